@@ -1,0 +1,156 @@
+//! The built-in demo environment, made procedurally: a courtyard with coloured walls,
+//! pillars, a checkered floor, the sky, moving coloured objects and animated coloured
+//! point lights — something worth seeing in a reflection.
+//!
+//! The courtyard spans x, z ∈ [−10, 10] with the floor at y = 0; the middle
+//! (|x|, |z| < 4, y ∈ [0.5, 4]) is kept free for the bubbles.
+
+use crate::resources::{ShaderProgram, VertexArray};
+use crate::scene::{Geometry, Light, NodeId, World};
+use crate::{shapes, Gl, Result};
+use glam::{Quat, Vec3};
+use std::f64::consts::TAU;
+use std::path::Path;
+use std::rc::Rc;
+
+/// A periodic motion: a circle of `radius` about `center` at `period` seconds a turn.
+#[derive(Clone, Copy, Debug)]
+struct Orbit {
+    center: Vec3,
+    radius: f32,
+    period: f64,
+    phase: f64,
+    bob: f32,
+}
+
+impl Orbit {
+    fn position(&self, time: f64) -> Vec3 {
+        // Reduce the phase in f64 so a late time stays exact in f32.
+        let turn = (time / self.period + self.phase).rem_euclid(1.0);
+        let a = (turn * TAU) as f32;
+        self.center + Vec3::new(a.cos() * self.radius, (2.0 * a).sin() * self.bob, a.sin() * self.radius)
+    }
+}
+
+/// Handles to the demo environment's animated nodes.
+pub struct DemoEnvironment {
+    /// The root group of the environment.
+    pub root: NodeId,
+    movers: Vec<(NodeId, Orbit, f64)>,
+    lights: Vec<(NodeId, Orbit)>,
+}
+
+fn colored(mesh: &Rc<VertexArray>, program: &Rc<ShaderProgram>, albedo: Vec3, specular: f32, radius: f32) -> Geometry {
+    let mut g = Geometry::new(mesh.clone(), "gbuffer", program.clone()).with_bound_radius(radius);
+    g.uniforms
+        .set("Albedo", albedo)
+        .set("Albedo2", albedo)
+        .set("Specular", specular)
+        .set("Emissive", 0.0f32)
+        .set("Pattern", 0)
+        .set("PatternScale", 1.0f32);
+    g
+}
+
+impl DemoEnvironment {
+    /// Builds the environment under `parent`, loading `gbuffer.vs/.fs` from `shader_dir`.
+    /// With `animated` false, [`DemoEnvironment::update`] still places everything but
+    /// the scene is the same at every time.
+    pub fn build(gl: &Gl, world: &mut World, parent: NodeId, shader_dir: &Path) -> Result<Self> {
+        let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
+        let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);
+        let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 24, 12))?);
+        let pillar = Rc::new(VertexArray::from_mesh(gl, &shapes::cylinder(0.5, 4.5, 20))?);
+        let cone = Rc::new(VertexArray::from_mesh(gl, &shapes::cone(0.7, 1.6, 20))?);
+        let floor = Rc::new(VertexArray::from_mesh(gl, &shapes::plane(20.0, 20.0, 1.0))?);
+        let root = world.add_group("environment", parent);
+
+        let mut f = colored(&floor, &program, Vec3::new(0.8, 0.74, 0.62), 0.3, 15.0);
+        f.uniforms
+            .set("Albedo2", Vec3::new(0.45, 0.12, 0.08))
+            .set("Pattern", 1)
+            .set("PatternScale", 0.5f32);
+        world.add_geometry("floor", root, f);
+
+        let walls = [
+            ("wall north", Vec3::new(0.0, 2.0, -10.0), Vec3::new(20.0, 4.0, 0.5), Vec3::new(0.7, 0.12, 0.1)),
+            ("wall south", Vec3::new(0.0, 2.0, 10.0), Vec3::new(20.0, 4.0, 0.5), Vec3::new(0.1, 0.25, 0.7)),
+            ("wall east", Vec3::new(10.0, 2.0, 0.0), Vec3::new(0.5, 4.0, 20.0), Vec3::new(0.12, 0.55, 0.15)),
+            ("wall west", Vec3::new(-10.0, 2.0, 0.0), Vec3::new(0.5, 4.0, 20.0), Vec3::new(0.8, 0.6, 0.1)),
+        ];
+        for (name, at, size, albedo) in walls {
+            let mut g = colored(&cube, &program, albedo, 0.2, size.length() / 2.0);
+            g.uniforms
+                .set("Albedo2", albedo * 0.45 + Vec3::splat(0.05))
+                .set("Pattern", 2)
+                .set("PatternScale", 1.0f32);
+            let id = world.add_geometry(name, root, g);
+            world.transform_mut(id).set_translation(at).set_scale(size);
+        }
+        for (i, (x, z)) in [(-6.0, -6.0), (6.0, -6.0), (6.0, 6.0), (-6.0, 6.0)].into_iter().enumerate() {
+            let id = world.add_geometry(
+                &format!("pillar {i}"),
+                root,
+                colored(&pillar, &program, Vec3::splat(0.85), 0.6, 2.5),
+            );
+            world.transform_mut(id).set_translation(Vec3::new(x, 0.0, z));
+        }
+
+        let mut movers = Vec::new();
+        let objects: [(&str, &Rc<VertexArray>, Vec3, f32, Orbit, f64); 4] = [
+            ("red ball", &ball, Vec3::new(0.9, 0.1, 0.1), 0.6, Orbit { center: Vec3::new(0.0, 1.0, 0.0), radius: 7.5, period: 17.0, phase: 0.0, bob: 0.4 }, 0.0),
+            ("teal ball", &ball, Vec3::new(0.1, 0.7, 0.7), 0.6, Orbit { center: Vec3::new(0.0, 2.5, 0.0), radius: 6.0, period: -23.0, phase: 0.3, bob: 0.8 }, 0.0),
+            ("spinning box", &cube, Vec3::new(0.9, 0.9, 0.2), 0.4, Orbit { center: Vec3::new(-4.5, 0.6, 5.0), radius: 0.0, period: 1.0, phase: 0.0, bob: 0.0 }, 40.0),
+            ("purple cone", &cone, Vec3::new(0.55, 0.2, 0.8), 0.5, Orbit { center: Vec3::new(4.5, 0.0, -4.5), radius: 1.0, period: 11.0, phase: 0.6, bob: 0.0 }, 0.0),
+        ];
+        for (name, mesh, albedo, spec, orbit, spin) in objects {
+            let id = world.add_geometry(name, root, colored(mesh, &program, albedo, spec, 1.7));
+            if name == "spinning box" {
+                world.transform_mut(id).set_scale(Vec3::splat(1.2));
+            } else if name.ends_with("ball") {
+                world.transform_mut(id).set_scale(Vec3::splat(0.6));
+            }
+            movers.push((id, orbit, spin));
+        }
+
+        let mut lights = Vec::new();
+        let lamps = [
+            (Vec3::new(1.0, 0.55, 0.25), Orbit { center: Vec3::new(0.0, 3.2, 0.0), radius: 5.0, period: 13.0, phase: 0.0, bob: 0.5 }),
+            (Vec3::new(0.3, 0.5, 1.0), Orbit { center: Vec3::new(0.0, 2.0, 0.0), radius: 8.0, period: -19.0, phase: 0.25, bob: 0.6 }),
+            (Vec3::new(0.4, 1.0, 0.45), Orbit { center: Vec3::new(3.0, 1.2, 3.0), radius: 2.5, period: 7.0, phase: 0.5, bob: 0.3 }),
+            (Vec3::new(1.0, 0.3, 0.7), Orbit { center: Vec3::new(-3.0, 3.5, -3.0), radius: 3.0, period: 9.0, phase: 0.75, bob: 0.4 }),
+        ];
+        for (i, (color, orbit)) in lamps.into_iter().enumerate() {
+            let light = world.add_light(&format!("lamp {i}"), root, Light { color, intensity: 14.0, radius: 11.0 });
+            let mut marker = colored(&ball, &program, color, 0.0, 1.0);
+            marker.uniforms.set("Emissive", 6.0f32);
+            let m = world.add_geometry(&format!("lamp {i} bulb"), light, marker);
+            world.transform_mut(m).set_scale(Vec3::splat(0.12));
+            lights.push((light, orbit));
+        }
+        let mut env = DemoEnvironment { root, movers, lights };
+        env.update(world, 0.0);
+        Ok(env)
+    }
+
+    /// Places every moving object and light for `time` seconds.
+    pub fn update(&mut self, world: &mut World, time: f64) {
+        for (id, orbit, spin) in &self.movers {
+            let p = orbit.position(time);
+            // `spin` is in degrees per second; reduce whole turns in f64.
+            let angle = ((time * spin / 360.0).rem_euclid(1.0) * TAU) as f32;
+            world
+                .transform_mut(*id)
+                .set_translation(p)
+                .set_rotation(Quat::from_rotation_y(angle));
+        }
+        for (id, orbit) in &self.lights {
+            world.transform_mut(*id).set_translation(orbit.position(time));
+        }
+    }
+
+    /// The light nodes.
+    pub fn lights(&self) -> impl Iterator<Item = NodeId> + '_ {
+        self.lights.iter().map(|(id, _)| *id)
+    }
+}

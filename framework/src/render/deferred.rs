@@ -1,0 +1,334 @@
+//! Deferred shading, RenderChimp's final-assignment pipeline made reusable.
+//!
+//! 1. **G-buffer pass**: every geometry node with a `"gbuffer"` program writes
+//!    albedo + specular (RGBA8), normal + emissive (RGBA16F) and depth (DEPTH32F,
+//!    sampleable).
+//! 2. **Light pass**: one full-screen triangle per point light, scissored to the
+//!    light's screen rectangle, added into an RGBA16F accumulation target. Lights whose
+//!    sphere is outside the frustum are skipped; no lights, no pass.
+//! 3. **Composite**: ambient (sky-coloured, by normal) + lights + emissive, with the
+//!    sky where nothing was drawn, into an RGBA16F HDR target — the frame's own HDR
+//!    target (which shares the G-buffer's depth, so forward passes can depth-test
+//!    against the scene) or any other target of the same size, e.g. one face of a cube
+//!    map.
+//! 4. **Tone map** ([`DeferredRenderer::tonemap`]): exposure, ACES fit, sRGB encoding.
+//!
+//! It renders from any [`CameraView`] into a target of any size; per-size targets are
+//! made on first use and kept.
+
+use super::{Blend, CameraView, RenderState, Renderer};
+use crate::resources::{
+    Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, ShaderProgram, Texture,
+    TextureFormat, Uniforms,
+};
+use crate::scene::{Light, NodeId, World};
+use crate::{Gl, Result};
+use glam::{Vec2, Vec3, Vec4};
+use std::collections::HashMap;
+use std::path::Path;
+use std::rc::Rc;
+
+/// The procedural sky: a gradient from ground to horizon to zenith, and a sun.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sky {
+    /// Linear radiance straight up.
+    pub zenith: Vec3,
+    /// At the horizon.
+    pub horizon: Vec3,
+    /// Below the horizon.
+    pub ground: Vec3,
+    /// Unit direction toward the sun.
+    pub sun_direction: Vec3,
+    /// The sun disc's radiance.
+    pub sun_color: Vec3,
+}
+
+impl Default for Sky {
+    fn default() -> Self {
+        Sky {
+            zenith: Vec3::new(0.18, 0.35, 0.85),
+            horizon: Vec3::new(0.75, 0.82, 0.95),
+            ground: Vec3::new(0.22, 0.2, 0.18),
+            sun_direction: Vec3::new(0.4, 0.6, -0.7).normalize(),
+            sun_color: Vec3::new(40.0, 36.0, 30.0),
+        }
+    }
+}
+
+/// What the last [`DeferredRenderer::render_scene`] calls did, summed since the last
+/// reset.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DeferredStats {
+    /// Scenes rendered (each is one G-buffer + light + composite sequence).
+    pub scenes: u32,
+    /// Light passes run (a scene with no visible lights runs none).
+    pub light_passes: u32,
+    /// Lights drawn.
+    pub lights_drawn: u32,
+    /// Lights skipped because their sphere is outside the view.
+    pub lights_culled: u32,
+}
+
+/// The targets of one resolution.
+pub struct FrameTargets {
+    gbuffer: RenderTarget,
+    light: RenderTarget,
+    hdr: RenderTarget,
+}
+
+impl FrameTargets {
+    fn new(gl: &Gl, width: u32, height: u32) -> Result<Self> {
+        let gbuffer = RenderTarget::with_textures(
+            gl,
+            &format!("gbuffer {width}x{height}"),
+            width,
+            height,
+            &[TextureFormat::Rgba8, TextureFormat::Rgba16F],
+            Some(TextureFormat::Depth32F),
+        )?;
+        let light = RenderTarget::with_textures(
+            gl,
+            &format!("light accumulation {width}x{height}"),
+            width,
+            height,
+            &[TextureFormat::Rgba16F],
+            None,
+        )?;
+        let hdr = RenderTarget::new(
+            gl,
+            RenderTargetDesc {
+                name: format!("hdr {width}x{height}"),
+                colors: vec![Attachment::Texture(Rc::new(Texture::empty(
+                    gl,
+                    width,
+                    height,
+                    TextureFormat::Rgba16F,
+                )?))],
+                depth: DepthAttachment::Shared(gbuffer.depth().expect("made with depth").clone()),
+            },
+        )?;
+        Ok(FrameTargets { gbuffer, light, hdr })
+    }
+
+    /// The HDR colour target; its depth is the G-buffer's.
+    pub fn hdr(&self) -> &RenderTarget {
+        &self.hdr
+    }
+    /// The G-buffer (albedo+specular, normal+emissive, depth).
+    pub fn gbuffer(&self) -> &RenderTarget {
+        &self.gbuffer
+    }
+    /// The G-buffer's depth texture.
+    pub fn depth(&self) -> Rc<Texture> {
+        self.gbuffer.depth_texture().expect("made with depth").clone()
+    }
+}
+
+/// The deferred pipeline's programs, targets and lighting parameters.
+pub struct DeferredRenderer {
+    gl: Gl,
+    light: ShaderProgram,
+    composite: ShaderProgram,
+    tonemap: ShaderProgram,
+    frames: HashMap<(u32, u32), Rc<FrameTargets>>,
+    /// The sky, also the colour of the ambient light.
+    pub sky: Sky,
+    /// Scale of the sky-coloured ambient term.
+    pub ambient: f32,
+    /// Exposure applied before tone mapping.
+    pub exposure: f32,
+    stats: DeferredStats,
+}
+
+impl DeferredRenderer {
+    /// Loads the pipeline's programs from `shader_dir`.
+    pub fn new(gl: &Gl, shader_dir: &Path) -> Result<Self> {
+        let light = ShaderProgram::load(gl, shader_dir, "deferred_light", "")?;
+        light.set_render_state(RenderState::fullscreen().with_blend(Blend::Additive));
+        let composite = ShaderProgram::load(gl, shader_dir, "deferred_composite", "")?;
+        composite.set_render_state(RenderState::fullscreen());
+        let tonemap = ShaderProgram::load(gl, shader_dir, "tonemap", "")?;
+        tonemap.set_render_state(RenderState::fullscreen());
+        Ok(DeferredRenderer {
+            gl: gl.clone(),
+            light,
+            composite,
+            tonemap,
+            frames: HashMap::new(),
+            sky: Sky::default(),
+            ambient: 0.35,
+            exposure: 1.0,
+            stats: DeferredStats::default(),
+        })
+    }
+
+    /// The targets for a resolution, made on first use.
+    pub fn frame(&mut self, width: u32, height: u32) -> Result<Rc<FrameTargets>> {
+        if let Some(f) = self.frames.get(&(width, height)) {
+            return Ok(f.clone());
+        }
+        let f = Rc::new(FrameTargets::new(&self.gl, width, height)?);
+        self.frames.insert((width, height), f.clone());
+        Ok(f)
+    }
+
+    /// Drops the targets of every resolution but `keep` (after a window resize).
+    pub fn retain_frames(&mut self, keep: &[(u32, u32)]) {
+        self.frames.retain(|size, _| keep.contains(size));
+    }
+
+    /// How many resolutions have targets.
+    pub fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// Counts since the last reset.
+    pub fn stats(&self) -> DeferredStats {
+        self.stats
+    }
+    /// Zeroes the counts.
+    pub fn reset_stats(&mut self) {
+        self.stats = DeferredStats::default();
+    }
+
+    /// Renders the lit scene seen from `view`, without the nodes in `exclude`, into
+    /// `out` (any target whose first attachment is HDR colour) or, when `out` is `None`,
+    /// into the frame's own HDR target of `size`. Returns that frame's targets.
+    pub fn render_scene(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        view: &CameraView,
+        exclude: &[NodeId],
+        out: Option<&RenderTarget>,
+        size: (u32, u32),
+    ) -> Result<Rc<FrameTargets>> {
+        let size = out.map_or(size, |t| (t.width(), t.height()));
+        let frame = self.frame(size.0, size.1)?;
+        self.stats.scenes += 1;
+
+        r.set_render_target(&frame.gbuffer);
+        r.clear(Some(Vec4::ZERO), true);
+        r.render_pass(world, view, "gbuffer", exclude);
+
+        r.set_render_target(&frame.light);
+        r.clear(Some(Vec4::ZERO), false);
+        self.light_pass(r, world, view, &frame, size);
+        r.set_scissor(None);
+
+        match out {
+            Some(t) => r.set_render_target(t),
+            None => r.set_render_target(&frame.hdr),
+        }
+        let mut u = self.gbuffer_uniforms(&frame, size);
+        u.set("LightAccumulation", frame.light.color_texture(0).expect("made").clone());
+        u.set("AmbientScale", self.ambient);
+        self.sky_uniforms(&mut u);
+        r.draw_fullscreen(&self.composite, &u, Some(view));
+        Ok(frame)
+    }
+
+    fn gbuffer_uniforms(&self, frame: &FrameTargets, size: (u32, u32)) -> Uniforms {
+        let mut u = Uniforms::new();
+        u.set("AlbedoSpecular", frame.gbuffer.color_texture(0).expect("made").clone());
+        u.set("NormalEmissive", frame.gbuffer.color_texture(1).expect("made").clone());
+        u.set("Depth", frame.depth());
+        u.set("InvResolution", Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32));
+        u
+    }
+
+    /// Sets the sky's uniforms on `u` (any program that includes `common/sky.glsl`).
+    pub fn sky_uniforms(&self, u: &mut Uniforms) {
+        u.set("SkyZenith", self.sky.zenith);
+        u.set("SkyHorizon", self.sky.horizon);
+        u.set("SkyGround", self.sky.ground);
+        u.set("SunDirection", self.sky.sun_direction.normalize());
+        u.set("SunColor", self.sky.sun_color);
+    }
+
+    fn light_pass(&mut self, r: &mut Renderer, world: &World, view: &CameraView, frame: &FrameTargets, size: (u32, u32)) {
+        let lights: Vec<(Light, Vec3)> = world.lights().map(|(_, l, p)| (*l, p)).collect();
+        let frustum = view.frustum();
+        let mut u = self.gbuffer_uniforms(frame, size);
+        let mut drew_any = false;
+        for (light, position) in lights {
+            if !frustum.intersects_sphere(position, light.radius) {
+                self.stats.lights_culled += 1;
+                continue;
+            }
+            let Some(rect) = scissor_rect(view, position, light.radius, size) else {
+                self.stats.lights_culled += 1;
+                continue;
+            };
+            r.set_scissor(Some(rect));
+            u.set("LightPosition", position);
+            u.set("LightColor", light.color * light.intensity);
+            u.set("LightRadius", light.radius);
+            r.draw_fullscreen(&self.light, &u, Some(view));
+            self.stats.lights_drawn += 1;
+            drew_any = true;
+        }
+        if drew_any {
+            self.stats.light_passes += 1;
+        }
+    }
+
+    /// Tone maps `hdr` into the bound target (exposure, ACES fit, sRGB encode).
+    pub fn tonemap(&mut self, r: &mut Renderer, hdr: &Rc<Texture>) {
+        let mut u = Uniforms::new();
+        u.set("Hdr", hdr.clone());
+        u.set("Exposure", self.exposure);
+        r.draw_fullscreen(&self.tonemap, &u, None);
+    }
+}
+
+/// The pixel rectangle `(x, y, w, h)` that bounds a sphere on screen, or `None` when the
+/// sphere is entirely behind the eye. A sphere that reaches the near side of the eye
+/// gets the whole screen (its projection is unbounded).
+pub fn scissor_rect(view: &CameraView, center: Vec3, radius: f32, size: (u32, u32)) -> Option<(i32, i32, i32, i32)> {
+    let c = view.view.transform_point3(center);
+    if c.z - radius > 0.0 {
+        return None;
+    }
+    let full = Some((0, 0, size.0 as i32, size.1 as i32));
+    if c.z + radius > -1e-3 {
+        return full;
+    }
+    let (mut lo, mut hi) = (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY));
+    for i in 0..8 {
+        let corner = c + Vec3::new(
+            if i & 1 == 0 { -radius } else { radius },
+            if i & 2 == 0 { -radius } else { radius },
+            if i & 4 == 0 { -radius } else { radius },
+        );
+        let clip = view.projection * corner.extend(1.0);
+        let ndc = clip.truncate().truncate() / clip.w;
+        lo = lo.min(ndc);
+        hi = hi.max(ndc);
+    }
+    let lo = ((lo.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5) * Vec2::new(size.0 as f32, size.1 as f32);
+    let hi = ((hi.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5) * Vec2::new(size.0 as f32, size.1 as f32);
+    let (x0, y0) = (lo.x.floor() as i32, lo.y.floor() as i32);
+    let (x1, y1) = (hi.x.ceil() as i32, hi.y.ceil() as i32);
+    if x1 <= x0 || y1 <= y0 {
+        return None;
+    }
+    Some((x0, y0, x1 - x0, y1 - y0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scissor_bounds_the_projected_sphere() {
+        let view = CameraView::look_at(Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, 1.2, 1.0, 0.1, 100.0);
+        let size = (200, 200);
+        let (x, y, w, h) = scissor_rect(&view, Vec3::new(0.0, 0.0, -10.0), 1.0, size).unwrap();
+        // A centred sphere gives a centred rectangle that excludes most of the screen.
+        assert!((x + w / 2 - 100).abs() <= 1 && (y + h / 2 - 100).abs() <= 1);
+        assert!(w < 60 && w > 10, "{w}");
+        assert_eq!(scissor_rect(&view, Vec3::new(0.0, 0.0, 5.0), 1.0, size), None, "behind");
+        assert_eq!(scissor_rect(&view, Vec3::new(0.0, 0.0, -0.5), 1.0, size), Some((0, 0, 200, 200)), "around the eye");
+    }
+}

@@ -1,0 +1,16 @@
+//! Drawing: render state, automatic uniforms, the [`Renderer`], the deferred pipeline
+//! and cube-map capture.
+
+mod auto_uniforms;
+mod camera_view;
+mod cube_capture;
+mod deferred;
+mod renderer;
+mod state;
+
+pub use auto_uniforms::AutoUniform;
+pub use camera_view::CameraView;
+pub use cube_capture::CubeCapture;
+pub use deferred::{DeferredRenderer, DeferredStats, Sky};
+pub use renderer::{DrawStats, Renderer};
+pub use state::{Blend, Cull, DepthFunc, RenderState};

@@ -1,0 +1,102 @@
+//! The per-program render state: depth test and write, blending, culling.
+
+/// How source and destination colours combine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Blend {
+    /// No blending: the fragment replaces the destination.
+    None,
+    /// `RGB_d = A_s·RGB_s + (1 − A_s)·RGB_d` — the report's equation (1).
+    Alpha,
+    /// `RGB_d = RGB_s + RGB_d` (light accumulation).
+    Additive,
+    /// `RGB_d = RGB_s + (1 − A_s)·RGB_d` (premultiplied alpha).
+    Premultiplied,
+}
+
+/// Which faces are discarded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cull {
+    /// Draw both sides.
+    None,
+    /// Discard back faces (counter-clockwise is front).
+    Back,
+    /// Discard front faces.
+    Front,
+}
+
+/// The depth comparison.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthFunc {
+    /// `<`.
+    Less,
+    /// `<=`.
+    LessEqual,
+    /// Always passes.
+    Always,
+}
+
+/// State applied whenever a program draws.
+///
+/// The default is what opaque geometry wants: depth test `Less` and depth write on,
+/// no blending, back faces culled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RenderState {
+    /// Test fragments against the depth buffer.
+    pub depth_test: bool,
+    /// Write depth.
+    pub depth_write: bool,
+    /// The depth comparison (when testing).
+    pub depth_func: DepthFunc,
+    /// Blending.
+    pub blend: Blend,
+    /// Face culling.
+    pub cull: Cull,
+}
+
+impl Default for RenderState {
+    fn default() -> Self {
+        RenderState {
+            depth_test: true,
+            depth_write: true,
+            depth_func: DepthFunc::Less,
+            blend: Blend::None,
+            cull: Cull::Back,
+        }
+    }
+}
+
+impl RenderState {
+    /// A full-screen pass: no depth, no culling, no blending.
+    pub fn fullscreen() -> Self {
+        RenderState {
+            depth_test: false,
+            depth_write: false,
+            depth_func: DepthFunc::Always,
+            blend: Blend::None,
+            cull: Cull::None,
+        }
+    }
+
+    /// Translucent geometry: depth test on, depth write off, alpha blending.
+    pub fn translucent(cull: Cull) -> Self {
+        RenderState {
+            depth_test: true,
+            depth_write: false,
+            depth_func: DepthFunc::Less,
+            blend: Blend::Alpha,
+            cull,
+        }
+    }
+
+    /// Returns the state with a different blend.
+    pub fn with_blend(mut self, blend: Blend) -> Self {
+        self.blend = blend;
+        self
+    }
+
+    /// Returns the state with a different cull mode.
+    pub fn with_cull(mut self, cull: Cull) -> Self {
+        self.cull = cull;
+        self
+    }
+}

@@ -1,0 +1,188 @@
+//! Cube maps: from six images, from pixels, or empty and renderable (the dynamic
+//! reflections of the bubbles are rendered into them).
+//!
+//! # Orientation (OpenGL's convention)
+//! A direction `r` selects the face of its largest component; within the face the
+//! texel coordinates are `s = (sc/|ma| + 1)/2`, `t = (tc/|ma| + 1)/2` with
+//!
+//! | face | ma | sc | tc |
+//! |------|----|----|----|
+//! | PosX | +rx | −rz | −ry |
+//! | NegX | −rx | +rz | −ry |
+//! | PosY | +ry | +rx | +rz |
+//! | NegY | −ry | +rx | −rz |
+//! | PosZ | +rz | +rx | −ry |
+//! | NegZ | −rz | −rx | −ry |
+//!
+//! Row 0 of a face's pixel data is `t = 0`. So a camera that renders a face into an FBO
+//! (whose row 0 is the bottom) must look along the face's axis with "up" =
+//! [`CubeFace::up`]: −Y for the four side faces, +Z for PosY, −Z for NegY.
+
+use super::TextureFormat;
+use crate::{Error, Gl, Result};
+use glam::Vec3;
+use glow::HasContext;
+
+/// One face of a cube map, in GL's order (`GL_TEXTURE_CUBE_MAP_POSITIVE_X + index`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CubeFace {
+    /// +X.
+    PosX,
+    /// −X.
+    NegX,
+    /// +Y.
+    PosY,
+    /// −Y.
+    NegY,
+    /// +Z.
+    PosZ,
+    /// −Z.
+    NegZ,
+}
+
+impl CubeFace {
+    /// All six, in GL order.
+    pub const ALL: [CubeFace; 6] = [
+        CubeFace::PosX,
+        CubeFace::NegX,
+        CubeFace::PosY,
+        CubeFace::NegY,
+        CubeFace::PosZ,
+        CubeFace::NegZ,
+    ];
+
+    /// 0..6 in GL order (also the layer index for layered rendering).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// `GL_TEXTURE_CUBE_MAP_POSITIVE_X + index`.
+    pub fn gl_target(self) -> u32 {
+        glow::TEXTURE_CUBE_MAP_POSITIVE_X + self as u32
+    }
+
+    /// The world direction through the face's centre.
+    pub fn direction(self) -> Vec3 {
+        match self {
+            CubeFace::PosX => Vec3::X,
+            CubeFace::NegX => Vec3::NEG_X,
+            CubeFace::PosY => Vec3::Y,
+            CubeFace::NegY => Vec3::NEG_Y,
+            CubeFace::PosZ => Vec3::Z,
+            CubeFace::NegZ => Vec3::NEG_Z,
+        }
+    }
+
+    /// The camera "up" that makes an FBO render match the face's texel layout.
+    pub fn up(self) -> Vec3 {
+        match self {
+            CubeFace::PosY => Vec3::Z,
+            CubeFace::NegY => Vec3::NEG_Z,
+            _ => Vec3::NEG_Y,
+        }
+    }
+
+    /// The short name, e.g. `"+X"`.
+    pub fn label(self) -> &'static str {
+        ["+X", "-X", "+Y", "-Y", "+Z", "-Z"][self.index()]
+    }
+}
+
+/// A cube-map texture. Freed on drop.
+pub struct CubeMap {
+    gl: Gl,
+    raw: glow::Texture,
+    size: u32,
+    format: TextureFormat,
+}
+
+impl CubeMap {
+    /// An empty, renderable cube map with `size`×`size` faces, linear filtering, no mips.
+    pub fn empty(gl: &Gl, size: u32, format: TextureFormat) -> Result<Self> {
+        Self::from_faces(gl, size, format, [None; 6])
+    }
+
+    /// A cube map from six RGBA8 images of `size`×`size` each, in [`CubeFace::ALL`]
+    /// order, each with row 0 at `t = 0`.
+    pub fn from_rgba8(gl: &Gl, size: u32, faces: [&[u8]; 6]) -> Result<Self> {
+        for (face, data) in CubeFace::ALL.iter().zip(faces) {
+            if data.len() != (size * size * 4) as usize {
+                return Err(Error::Invalid {
+                    what: format!("cube map face {}", face.label()),
+                    reason: format!("{} bytes, expected {}", data.len(), size * size * 4),
+                });
+            }
+        }
+        Self::from_faces(gl, size, TextureFormat::Rgba8, faces.map(Some))
+    }
+
+    fn from_faces(
+        gl: &Gl,
+        size: u32,
+        format: TextureFormat,
+        faces: [Option<&[u8]>; 6],
+    ) -> Result<Self> {
+        if size == 0 {
+            return Err(Error::Invalid {
+                what: "cube map".into(),
+                reason: "face size 0".into(),
+            });
+        }
+        let (internal, pixel_format, pixel_type) = format.gl();
+        unsafe {
+            let raw = gl.create_texture().map_err(Error::Gl)?;
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(raw));
+            for (face, data) in CubeFace::ALL.iter().zip(faces) {
+                gl.tex_image_2d(
+                    face.gl_target(),
+                    0,
+                    internal,
+                    size as i32,
+                    size as i32,
+                    0,
+                    pixel_format,
+                    pixel_type,
+                    glow::PixelUnpackData::Slice(data),
+                );
+            }
+            let filter = if format.is_depth() {
+                glow::NEAREST
+            } else {
+                glow::LINEAR
+            } as i32;
+            let t = glow::TEXTURE_CUBE_MAP;
+            gl.tex_parameter_i32(t, glow::TEXTURE_MIN_FILTER, filter);
+            gl.tex_parameter_i32(t, glow::TEXTURE_MAG_FILTER, filter);
+            for wrap in [glow::TEXTURE_WRAP_S, glow::TEXTURE_WRAP_T, glow::TEXTURE_WRAP_R] {
+                gl.tex_parameter_i32(t, wrap, glow::CLAMP_TO_EDGE as i32);
+            }
+            gl.tex_parameter_i32(t, glow::TEXTURE_MAX_LEVEL, 0);
+            gl.bind_texture(t, None);
+            Ok(CubeMap {
+                gl: gl.clone(),
+                raw,
+                size,
+                format,
+            })
+        }
+    }
+
+    /// The GL name.
+    pub fn raw(&self) -> glow::Texture {
+        self.raw
+    }
+    /// Face size in texels.
+    pub fn size(&self) -> u32 {
+        self.size
+    }
+    /// The internal format.
+    pub fn format(&self) -> TextureFormat {
+        self.format
+    }
+}
+
+impl Drop for CubeMap {
+    fn drop(&mut self) {
+        unsafe { self.gl.delete_texture(self.raw) }
+    }
+}

@@ -1,0 +1,88 @@
+//! Texture formats: one enum for colour and depth, mapped to GL's three numbers.
+
+/// An internal format the framework can allocate, sample and render into.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TextureFormat {
+    /// 8-bit unsigned normalised RGBA.
+    Rgba8,
+    /// 8-bit sRGB-encoded RGB with linear alpha; sampling decodes to linear.
+    Srgb8Alpha8,
+    /// Half-float RGBA (the HDR format).
+    Rgba16F,
+    /// Float RGBA.
+    Rgba32F,
+    /// Half-float RG.
+    Rg16F,
+    /// Single float channel.
+    R32F,
+    /// Packed small floats, RGB only.
+    R11fG11fB10f,
+    /// 24-bit depth.
+    Depth24,
+    /// 32-bit float depth.
+    Depth32F,
+    /// 24-bit depth with 8-bit stencil.
+    Depth24Stencil8,
+}
+
+impl TextureFormat {
+    /// Every format, for tests that check completeness of each.
+    pub const ALL: [TextureFormat; 10] = [
+        TextureFormat::Rgba8,
+        TextureFormat::Srgb8Alpha8,
+        TextureFormat::Rgba16F,
+        TextureFormat::Rgba32F,
+        TextureFormat::Rg16F,
+        TextureFormat::R32F,
+        TextureFormat::R11fG11fB10f,
+        TextureFormat::Depth24,
+        TextureFormat::Depth32F,
+        TextureFormat::Depth24Stencil8,
+    ];
+
+    /// `(internal format, pixel format, pixel type)` for `glTexImage*`.
+    pub fn gl(self) -> (i32, u32, u32) {
+        use glow::*;
+        let (i, f, t) = match self {
+            TextureFormat::Rgba8 => (RGBA8, RGBA, UNSIGNED_BYTE),
+            TextureFormat::Srgb8Alpha8 => (SRGB8_ALPHA8, RGBA, UNSIGNED_BYTE),
+            TextureFormat::Rgba16F => (RGBA16F, RGBA, HALF_FLOAT),
+            TextureFormat::Rgba32F => (RGBA32F, RGBA, FLOAT),
+            TextureFormat::Rg16F => (RG16F, RG, HALF_FLOAT),
+            TextureFormat::R32F => (R32F, RED, FLOAT),
+            TextureFormat::R11fG11fB10f => (R11F_G11F_B10F, RGB, FLOAT),
+            TextureFormat::Depth24 => (DEPTH_COMPONENT24, DEPTH_COMPONENT, UNSIGNED_INT),
+            TextureFormat::Depth32F => (DEPTH_COMPONENT32F, DEPTH_COMPONENT, FLOAT),
+            TextureFormat::Depth24Stencil8 => (DEPTH24_STENCIL8, DEPTH_STENCIL, UNSIGNED_INT_24_8),
+        };
+        (i as i32, f, t)
+    }
+
+    /// Whether this is a depth (or depth-stencil) format.
+    pub fn is_depth(self) -> bool {
+        matches!(
+            self,
+            TextureFormat::Depth24 | TextureFormat::Depth32F | TextureFormat::Depth24Stencil8
+        )
+    }
+
+    /// The framebuffer attachment point a texture of this format uses.
+    pub fn depth_attachment_point(self) -> u32 {
+        match self {
+            TextureFormat::Depth24Stencil8 => glow::DEPTH_STENCIL_ATTACHMENT,
+            _ => glow::DEPTH_ATTACHMENT,
+        }
+    }
+
+    /// Whether colour values are floating point (read back as `f32`).
+    pub fn is_float(self) -> bool {
+        matches!(
+            self,
+            TextureFormat::Rgba16F
+                | TextureFormat::Rgba32F
+                | TextureFormat::Rg16F
+                | TextureFormat::R32F
+                | TextureFormat::R11fG11fB10f
+        )
+    }
+}

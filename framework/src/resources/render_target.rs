@@ -1,0 +1,324 @@
+//! Render targets (framebuffer objects): N colour attachments, each with its own format,
+//! an optional *sampleable* depth texture that several targets may share, and
+//! attachment of one cube-map face or of a whole cube map (layered) — the extension the
+//! 2014 report had to write by hand.
+
+use super::{CubeFace, CubeMap, Texture, TextureFormat};
+use crate::{Error, Gl, Result};
+use glow::HasContext;
+use std::rc::Rc;
+
+/// What one attachment point of a render target holds.
+#[derive(Clone)]
+pub enum Attachment {
+    /// A 2D texture (colour or depth).
+    Texture(Rc<Texture>),
+    /// One face of a cube map.
+    CubeFace(Rc<CubeMap>, CubeFace),
+    /// All six faces; a shader picks one with `gl_Layer` (layered rendering).
+    CubeLayered(Rc<CubeMap>),
+}
+
+impl Attachment {
+    fn size(&self) -> (u32, u32) {
+        match self {
+            Attachment::Texture(t) => (t.width(), t.height()),
+            Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => (c.size(), c.size()),
+        }
+    }
+
+    fn format(&self) -> TextureFormat {
+        match self {
+            Attachment::Texture(t) => t.format(),
+            Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => c.format(),
+        }
+    }
+
+    unsafe fn attach(&self, gl: &glow::Context, point: u32) {
+        match self {
+            Attachment::Texture(t) => gl.framebuffer_texture_2d(
+                glow::FRAMEBUFFER,
+                point,
+                glow::TEXTURE_2D,
+                Some(t.raw()),
+                0,
+            ),
+            Attachment::CubeFace(c, face) => gl.framebuffer_texture_2d(
+                glow::FRAMEBUFFER,
+                point,
+                face.gl_target(),
+                Some(c.raw()),
+                0,
+            ),
+            Attachment::CubeLayered(c) => {
+                gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(c.raw()), 0)
+            }
+        }
+    }
+}
+
+/// The depth attachment of a new target.
+#[derive(Clone)]
+pub enum DepthAttachment {
+    /// No depth buffer.
+    None,
+    /// Make a new sampleable depth texture of this format.
+    New(TextureFormat),
+    /// Use an existing depth attachment (shared with another target).
+    Shared(Attachment),
+}
+
+/// How to build a [`RenderTarget`].
+#[derive(Clone)]
+pub struct RenderTargetDesc {
+    /// Name used in errors and logs.
+    pub name: String,
+    /// Colour attachments, bound to `COLOR_ATTACHMENT0..N` and draw buffers `0..N`.
+    pub colors: Vec<Attachment>,
+    /// The depth attachment.
+    pub depth: DepthAttachment,
+}
+
+/// A framebuffer object with its attachments. Freed on drop (the textures are freed
+/// when their last owner drops).
+pub struct RenderTarget {
+    gl: Gl,
+    raw: glow::Framebuffer,
+    name: String,
+    width: u32,
+    height: u32,
+    colors: Vec<Attachment>,
+    depth: Option<Attachment>,
+}
+
+fn status_name(status: u32) -> String {
+    match status {
+        glow::FRAMEBUFFER_UNDEFINED => "GL_FRAMEBUFFER_UNDEFINED".into(),
+        glow::FRAMEBUFFER_INCOMPLETE_ATTACHMENT => "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT".into(),
+        glow::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT => {
+            "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT".into()
+        }
+        glow::FRAMEBUFFER_UNSUPPORTED => "GL_FRAMEBUFFER_UNSUPPORTED".into(),
+        glow::FRAMEBUFFER_INCOMPLETE_MULTISAMPLE => "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE".into(),
+        glow::FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS => {
+            "GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS".into()
+        }
+        other => format!("status 0x{other:04X}"),
+    }
+}
+
+impl RenderTarget {
+    /// A target with new 2D textures of the given colour formats and optional depth.
+    pub fn with_textures(
+        gl: &Gl,
+        name: &str,
+        width: u32,
+        height: u32,
+        colors: &[TextureFormat],
+        depth: Option<TextureFormat>,
+    ) -> Result<Self> {
+        let colors = colors
+            .iter()
+            .map(|&f| Texture::empty(gl, width, height, f).map(|t| Attachment::Texture(Rc::new(t))))
+            .collect::<Result<Vec<_>>>()?;
+        Self::new(
+            gl,
+            RenderTargetDesc {
+                name: name.into(),
+                colors,
+                depth: depth.map_or(DepthAttachment::None, DepthAttachment::New),
+            },
+        )
+    }
+
+    /// Builds the framebuffer from `desc` and checks completeness; an incomplete target
+    /// is an [`Error::IncompleteTarget`] naming it and the status.
+    pub fn new(gl: &Gl, desc: RenderTargetDesc) -> Result<Self> {
+        let invalid = |reason: String| Error::Invalid {
+            what: format!("render target '{}'", desc.name),
+            reason,
+        };
+        let first = desc.colors.first().map(Attachment::size).or(match &desc.depth {
+            DepthAttachment::Shared(a) => Some(a.size()),
+            _ => None,
+        });
+        let (width, height) = first.ok_or_else(|| invalid("no attachments".into()))?;
+        for a in &desc.colors {
+            if a.size() != (width, height) {
+                return Err(invalid(format!(
+                    "attachment {:?} differs from {width}x{height}",
+                    a.size()
+                )));
+            }
+            if a.format().is_depth() {
+                return Err(invalid("a depth format used as a colour attachment".into()));
+            }
+        }
+        let depth = match desc.depth {
+            DepthAttachment::None => None,
+            DepthAttachment::New(format) => {
+                if !format.is_depth() {
+                    return Err(invalid(format!("{format:?} is not a depth format")));
+                }
+                Some(Attachment::Texture(Rc::new(Texture::empty(
+                    gl, width, height, format,
+                )?)))
+            }
+            DepthAttachment::Shared(a) => {
+                if a.size() != (width, height) {
+                    return Err(invalid(format!(
+                        "shared depth {:?} differs from {width}x{height}",
+                        a.size()
+                    )));
+                }
+                Some(a)
+            }
+        };
+        unsafe {
+            let raw = gl.create_framebuffer().map_err(Error::Gl)?;
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(raw));
+            for (i, a) in desc.colors.iter().enumerate() {
+                a.attach(gl, glow::COLOR_ATTACHMENT0 + i as u32);
+            }
+            if let Some(d) = &depth {
+                d.attach(gl, d.format().depth_attachment_point());
+            }
+            let buffers: Vec<u32> = (0..desc.colors.len() as u32)
+                .map(|i| glow::COLOR_ATTACHMENT0 + i)
+                .collect();
+            if buffers.is_empty() {
+                gl.draw_buffers(&[glow::NONE]);
+                gl.read_buffer(glow::NONE);
+            } else {
+                gl.draw_buffers(&buffers);
+            }
+            let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+            let target = RenderTarget {
+                gl: gl.clone(),
+                raw,
+                name: desc.name,
+                width,
+                height,
+                colors: desc.colors,
+                depth,
+            };
+            if status != glow::FRAMEBUFFER_COMPLETE {
+                return Err(Error::IncompleteTarget {
+                    name: target.name.clone(),
+                    status: status_name(status),
+                });
+            }
+            Ok(target)
+        }
+    }
+
+    /// The GL framebuffer name.
+    pub fn raw(&self) -> glow::Framebuffer {
+        self.raw
+    }
+    /// The name given at creation.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    /// The colour attachments.
+    pub fn colors(&self) -> &[Attachment] {
+        &self.colors
+    }
+
+    /// Colour attachment `i` as a 2D texture, if it is one.
+    pub fn color_texture(&self, i: usize) -> Option<&Rc<Texture>> {
+        match self.colors.get(i) {
+            Some(Attachment::Texture(t)) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// The depth attachment, to share with another target.
+    pub fn depth(&self) -> Option<&Attachment> {
+        self.depth.as_ref()
+    }
+
+    /// The depth attachment as a 2D texture, if it is one.
+    pub fn depth_texture(&self) -> Option<&Rc<Texture>> {
+        match &self.depth {
+            Some(Attachment::Texture(t)) => Some(t),
+            _ => None,
+        }
+    }
+
+    fn bind_for_read(&self, index: usize) -> Result<TextureFormat> {
+        let attachment = self.colors.get(index).ok_or_else(|| Error::Invalid {
+            what: format!("render target '{}'", self.name),
+            reason: format!("no colour attachment {index}"),
+        })?;
+        unsafe {
+            self.gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.raw));
+            self.gl.read_buffer(glow::COLOR_ATTACHMENT0 + index as u32);
+            self.gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+        }
+        Ok(attachment.format())
+    }
+
+    /// Reads colour attachment `index` as 8-bit RGBA, top row first (image order).
+    /// Float attachments are clamped to 0..1 by GL.
+    pub fn read_rgba8(&self, index: usize) -> Result<image::RgbaImage> {
+        self.bind_for_read(index)?;
+        let (w, h) = (self.width, self.height);
+        let mut data = vec![0u8; (w * h * 4) as usize];
+        unsafe {
+            self.gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelPackData::Slice(Some(&mut data)),
+            );
+            self.gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        }
+        let image = image::RgbaImage::from_raw(w, h, data).expect("buffer sized to the target");
+        Ok(image::imageops::flip_vertical(&image))
+    }
+
+    /// Reads colour attachment `index` as RGBA `f32`, bottom row first (GL order).
+    pub fn read_rgba_f32(&self, index: usize) -> Result<Vec<f32>> {
+        self.bind_for_read(index)?;
+        let (w, h) = (self.width, self.height);
+        let mut data = vec![0f32; (w * h * 4) as usize];
+        unsafe {
+            self.gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(bytemuck_f32(&mut data))),
+            );
+            self.gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        }
+        Ok(data)
+    }
+}
+
+/// Views an `f32` buffer as bytes for `glReadPixels`.
+fn bytemuck_f32(data: &mut [f32]) -> &mut [u8] {
+    // SAFETY: f32 has no invalid bit patterns and u8 has alignment 1.
+    unsafe { std::slice::from_raw_parts_mut(data.as_mut_ptr().cast(), data.len() * 4) }
+}
+
+impl Drop for RenderTarget {
+    fn drop(&mut self) {
+        unsafe { self.gl.delete_framebuffer(self.raw) }
+    }
+}

@@ -1,0 +1,252 @@
+//! Shader programs loaded from `shaders/Name.vs` + `shaders/Name.fs` (RenderChimp's
+//! convention), with includes, a `#define` prefix, cached uniform locations, automatic
+//! uniforms and a per-program [`RenderState`].
+
+use super::preprocess::{preprocess, PreprocessedSource};
+use super::{UniformValue, Uniforms, ATTRIBUTES};
+use crate::render::{AutoUniform, RenderState};
+use crate::{Error, Gl, Result};
+use glow::HasContext;
+use std::cell::{Cell, RefCell};
+use std::collections::{HashMap, HashSet};
+use std::path::Path;
+
+#[derive(Clone, Copy, Debug)]
+struct UniformInfo {
+    location: glow::NativeUniformLocation,
+    gl_type: u32,
+}
+
+/// A linked GL program. Freed on drop.
+pub struct ShaderProgram {
+    gl: Gl,
+    raw: glow::Program,
+    name: String,
+    uniforms: HashMap<String, UniformInfo>,
+    automatic: Vec<(AutoUniform, glow::NativeUniformLocation)>,
+    defaults: RefCell<Uniforms>,
+    warned: RefCell<HashSet<String>>,
+    state: Cell<RenderState>,
+}
+
+impl ShaderProgram {
+    /// Loads `dir/name.vs` and `dir/name.fs`. `defines` is inserted after `#version`
+    /// (e.g. `"#define MODE 2\n"`).
+    pub fn load(gl: &Gl, dir: &Path, name: &str, defines: &str) -> Result<Self> {
+        let vs = dir.join(format!("{name}.vs"));
+        let fs = dir.join(format!("{name}.fs"));
+        Self::from_files(gl, name, &vs, &fs, defines)
+    }
+
+    /// Loads a program from two explicit files.
+    pub fn from_files(gl: &Gl, name: &str, vs: &Path, fs: &Path, defines: &str) -> Result<Self> {
+        let vs = preprocess(vs, defines)?;
+        let fs = preprocess(fs, defines)?;
+        unsafe {
+            let raw = gl.create_program().map_err(Error::Gl)?;
+            let mut shaders = Vec::new();
+            for (kind, src) in [(glow::VERTEX_SHADER, &vs), (glow::FRAGMENT_SHADER, &fs)] {
+                match compile(gl, kind, src) {
+                    Ok(s) => {
+                        gl.attach_shader(raw, s);
+                        shaders.push(s);
+                    }
+                    Err(e) => {
+                        for s in shaders {
+                            gl.delete_shader(s);
+                        }
+                        gl.delete_program(raw);
+                        return Err(e);
+                    }
+                }
+            }
+            for (location, attribute) in ATTRIBUTES.iter().enumerate() {
+                gl.bind_attrib_location(raw, location as u32, attribute);
+            }
+            gl.link_program(raw);
+            for s in shaders {
+                gl.detach_shader(raw, s);
+                gl.delete_shader(s);
+            }
+            if !gl.get_program_link_status(raw) {
+                let log = gl.get_program_info_log(raw);
+                gl.delete_program(raw);
+                return Err(Error::ShaderLink {
+                    program: name.into(),
+                    log: log.trim().into(),
+                });
+            }
+            let uniforms = active_uniforms(gl, raw);
+            let automatic = AutoUniform::ALL
+                .iter()
+                .filter_map(|a| uniforms.get(a.name()).map(|u| (*a, u.location)))
+                .collect();
+            Ok(ShaderProgram {
+                gl: gl.clone(),
+                raw,
+                name: name.into(),
+                uniforms,
+                automatic,
+                defaults: RefCell::new(Uniforms::new()),
+                warned: RefCell::new(HashSet::new()),
+                state: Cell::new(RenderState::default()),
+            })
+        }
+    }
+
+    /// The program's name (the file stem it was loaded from).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The GL name.
+    pub fn raw(&self) -> glow::Program {
+        self.raw
+    }
+
+    /// The render state used whenever this program draws.
+    pub fn render_state(&self) -> RenderState {
+        self.state.get()
+    }
+    /// Replaces the render state.
+    pub fn set_render_state(&self, state: RenderState) {
+        self.state.set(state)
+    }
+
+    /// Sets a program-level uniform value, uploaded on every draw with this program
+    /// before the geometry's own values (which win).
+    pub fn set_uniform(&self, name: &str, value: impl Into<UniformValue>) {
+        self.defaults.borrow_mut().set(name, value);
+    }
+
+    /// Whether the linked program has an active uniform of this name.
+    pub fn has_uniform(&self, name: &str) -> bool {
+        self.uniforms.contains_key(name)
+    }
+
+    pub(crate) fn automatic(&self) -> &[(AutoUniform, glow::NativeUniformLocation)] {
+        &self.automatic
+    }
+
+    /// Uploads the program's defaults, then `overrides`; textures take units from `unit`.
+    pub(crate) fn upload(&self, overrides: Option<&Uniforms>, unit: &mut u32) {
+        let defaults = self.defaults.borrow();
+        for (name, value) in defaults.iter() {
+            if overrides.is_some_and(|o| o.get(name).is_some()) {
+                continue;
+            }
+            self.upload_one(name, value, unit);
+        }
+        if let Some(o) = overrides {
+            self.upload_only(o, unit);
+        }
+    }
+
+    /// Uploads exactly `values` (no program defaults).
+    pub(crate) fn upload_only(&self, values: &Uniforms, unit: &mut u32) {
+        for (name, value) in values.iter() {
+            self.upload_one(name, value, unit);
+        }
+    }
+
+    fn warn_once(&self, name: &str, why: &str) {
+        if self.warned.borrow_mut().insert(name.to_string()) {
+            log::warn!("program {}: uniform '{name}' {why}", self.name);
+        }
+    }
+
+    fn upload_one(&self, name: &str, value: &UniformValue, unit: &mut u32) {
+        let Some(info) = self.uniforms.get(name) else {
+            self.warn_once(name, "is not an active uniform (misspelt, or optimised away)");
+            return;
+        };
+        if !value.matches(info.gl_type) {
+            self.warn_once(name, &format!("has GL type 0x{:04X}; value ignored", info.gl_type));
+            return;
+        }
+        let gl = &self.gl;
+        let loc = Some(&info.location);
+        unsafe {
+            match value {
+                UniformValue::Int(v) => gl.uniform_1_i32(loc, *v),
+                UniformValue::Float(v) => gl.uniform_1_f32(loc, *v),
+                UniformValue::Vec2(v) => gl.uniform_2_f32_slice(loc, &v.to_array()),
+                UniformValue::Vec3(v) => gl.uniform_3_f32_slice(loc, &v.to_array()),
+                UniformValue::Vec4(v) => gl.uniform_4_f32_slice(loc, &v.to_array()),
+                UniformValue::Mat3(m) => gl.uniform_matrix_3_f32_slice(loc, false, &m.to_cols_array()),
+                UniformValue::Mat4(m) => gl.uniform_matrix_4_f32_slice(loc, false, &m.to_cols_array()),
+                UniformValue::FloatArray(v) => gl.uniform_1_f32_slice(loc, v),
+                UniformValue::Vec3Array(v) => {
+                    let flat: Vec<f32> = v.iter().flat_map(|x| x.to_array()).collect();
+                    gl.uniform_3_f32_slice(loc, &flat)
+                }
+                UniformValue::Vec4Array(v) => {
+                    let flat: Vec<f32> = v.iter().flat_map(|x| x.to_array()).collect();
+                    gl.uniform_4_f32_slice(loc, &flat)
+                }
+                UniformValue::Texture2D(t) => {
+                    gl.active_texture(glow::TEXTURE0 + *unit);
+                    gl.bind_texture(glow::TEXTURE_2D, Some(t.raw()));
+                    gl.uniform_1_i32(loc, *unit as i32);
+                    *unit += 1;
+                }
+                UniformValue::CubeMap(c) => {
+                    gl.active_texture(glow::TEXTURE0 + *unit);
+                    gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(c.raw()));
+                    gl.uniform_1_i32(loc, *unit as i32);
+                    *unit += 1;
+                }
+            }
+        }
+    }
+}
+
+unsafe fn compile(gl: &glow::Context, kind: u32, src: &PreprocessedSource) -> Result<glow::Shader> {
+    let shader = gl.create_shader(kind).map_err(Error::Gl)?;
+    gl.shader_source(shader, &src.text);
+    gl.compile_shader(shader);
+    if gl.get_shader_compile_status(shader) {
+        return Ok(shader);
+    }
+    let log = gl.get_shader_info_log(shader);
+    gl.delete_shader(shader);
+    let at = src.locate(&log);
+    Err(Error::ShaderCompile {
+        file: at.file,
+        line: at.line,
+        message: at.message,
+        log: src.rewrite_log(&log),
+    })
+}
+
+/// Every active uniform by name; arrays also under `name[i]` for each element.
+unsafe fn active_uniforms(gl: &glow::Context, program: glow::Program) -> HashMap<String, UniformInfo> {
+    let mut map = HashMap::new();
+    for index in 0..gl.get_active_uniforms(program) {
+        let Some(active) = gl.get_active_uniform(program, index) else {
+            continue;
+        };
+        let base = active.name.trim_end_matches("[0]").to_string();
+        let mut names = vec![base.clone()];
+        if active.size > 1 {
+            names.extend((0..active.size).map(|i| format!("{base}[{i}]")));
+        }
+        for name in names {
+            if let Some(location) = gl.get_uniform_location(program, &name) {
+                map.insert(
+                    name,
+                    UniformInfo {
+                        location,
+                        gl_type: active.utype,
+                    },
+                );
+            }
+        }
+    }
+    map
+}
+
+impl Drop for ShaderProgram {
+    fn drop(&mut self) {
+        unsafe { self.gl.delete_program(self.raw) }
+    }
+}

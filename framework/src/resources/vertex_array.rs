@@ -1,0 +1,164 @@
+//! Vertex arrays: interleaved vertex data with attributes bound by name, an index
+//! buffer and a primitive type.
+
+use crate::{Error, Gl, Result};
+use glam::{Vec2, Vec3};
+use glow::HasContext;
+
+/// Attribute names and their fixed locations (RenderChimp's names): every program binds
+/// `Vertex` to 0, `Normal` to 1 and `Texcoord` to 2 before linking, so any mesh works
+/// with any program.
+pub const ATTRIBUTES: [&str; 3] = ["Vertex", "Normal", "Texcoord"];
+
+/// How indices are assembled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Primitive {
+    /// Triangle list.
+    Triangles,
+    /// Line list.
+    Lines,
+    /// Points.
+    Points,
+}
+
+/// Mesh data on the CPU: positions, normals, texture coordinates and indices.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    /// `Vertex`.
+    pub positions: Vec<Vec3>,
+    /// `Normal` (unit length).
+    pub normals: Vec<Vec3>,
+    /// `Texcoord`.
+    pub texcoords: Vec<Vec2>,
+    /// Triangle-list indices.
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    /// Checks that the attribute arrays agree and indices are in range.
+    pub fn validate(&self) -> Result<()> {
+        let n = self.positions.len();
+        let bad = |reason: String| Error::Invalid {
+            what: "mesh".into(),
+            reason,
+        };
+        if self.normals.len() != n || self.texcoords.len() != n {
+            return Err(bad(format!(
+                "{n} positions, {} normals, {} texcoords",
+                self.normals.len(),
+                self.texcoords.len()
+            )));
+        }
+        if let Some(&i) = self.indices.iter().find(|&&i| i as usize >= n) {
+            return Err(bad(format!("index {i} out of range for {n} vertices")));
+        }
+        if self.indices.len() % 3 != 0 {
+            return Err(bad(format!("{} indices is not a triangle list", self.indices.len())));
+        }
+        Ok(())
+    }
+}
+
+/// A VAO with its vertex and index buffers. Freed on drop.
+pub struct VertexArray {
+    gl: Gl,
+    vao: glow::VertexArray,
+    vbo: glow::Buffer,
+    ibo: glow::Buffer,
+    count: i32,
+    primitive: Primitive,
+}
+
+impl VertexArray {
+    /// Uploads a triangle mesh as interleaved `Vertex, Normal, Texcoord` (8 floats).
+    pub fn from_mesh(gl: &Gl, mesh: &Mesh) -> Result<Self> {
+        mesh.validate()?;
+        let mut data = Vec::with_capacity(mesh.positions.len() * 8);
+        for i in 0..mesh.positions.len() {
+            data.extend_from_slice(&mesh.positions[i].to_array());
+            data.extend_from_slice(&mesh.normals[i].to_array());
+            data.extend_from_slice(&mesh.texcoords[i].to_array());
+        }
+        Self::new(gl, &[3, 3, 2], &data, &mesh.indices, Primitive::Triangles)
+    }
+
+    /// Uploads interleaved data. `components[i]` floats belong to attribute location `i`
+    /// (see [`ATTRIBUTES`]).
+    pub fn new(
+        gl: &Gl,
+        components: &[i32],
+        data: &[f32],
+        indices: &[u32],
+        primitive: Primitive,
+    ) -> Result<Self> {
+        let stride: i32 = components.iter().sum::<i32>() * 4;
+        if components.len() > ATTRIBUTES.len() || stride == 0 {
+            return Err(Error::Invalid {
+                what: "vertex array".into(),
+                reason: format!("layout {components:?}"),
+            });
+        }
+        unsafe {
+            let vao = gl.create_vertex_array().map_err(Error::Gl)?;
+            let vbo = gl.create_buffer().map_err(Error::Gl)?;
+            let ibo = gl.create_buffer().map_err(Error::Gl)?;
+            gl.bind_vertex_array(Some(vao));
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+            gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, as_bytes(data), glow::STATIC_DRAW);
+            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ibo));
+            gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, as_bytes(indices), glow::STATIC_DRAW);
+            let mut offset = 0;
+            for (location, &n) in components.iter().enumerate() {
+                gl.enable_vertex_attrib_array(location as u32);
+                gl.vertex_attrib_pointer_f32(location as u32, n, glow::FLOAT, false, stride, offset);
+                offset += n * 4;
+            }
+            gl.bind_vertex_array(None);
+            Ok(VertexArray {
+                gl: gl.clone(),
+                vao,
+                vbo,
+                ibo,
+                count: indices.len() as i32,
+                primitive,
+            })
+        }
+    }
+
+    /// Draws all indices (`instances` > 1 draws instanced).
+    pub fn draw(&self, instances: u32) {
+        let mode = match self.primitive {
+            Primitive::Triangles => glow::TRIANGLES,
+            Primitive::Lines => glow::LINES,
+            Primitive::Points => glow::POINTS,
+        };
+        unsafe {
+            self.gl.bind_vertex_array(Some(self.vao));
+            if instances > 1 {
+                self.gl.draw_elements_instanced(mode, self.count, glow::UNSIGNED_INT, 0, instances as i32);
+            } else {
+                self.gl.draw_elements(mode, self.count, glow::UNSIGNED_INT, 0);
+            }
+        }
+    }
+
+    /// The number of indices.
+    pub fn index_count(&self) -> u32 {
+        self.count as u32
+    }
+}
+
+fn as_bytes<T: Copy>(data: &[T]) -> &[u8] {
+    // SAFETY: only called with f32 and u32, which have no padding.
+    unsafe { std::slice::from_raw_parts(data.as_ptr().cast(), std::mem::size_of_val(data)) }
+}
+
+impl Drop for VertexArray {
+    fn drop(&mut self) {
+        unsafe {
+            self.gl.delete_vertex_array(self.vao);
+            self.gl.delete_buffer(self.vbo);
+            self.gl.delete_buffer(self.ibo);
+        }
+    }
+}

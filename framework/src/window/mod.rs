@@ -1,0 +1,325 @@
+//! The desktop window: winit 0.30's `ApplicationHandler`, a glutin context made with
+//! glutin-winit, and a loop that calls a [`WindowApp`]'s `update` and `render`.
+//!
+//! The app renders into the default framebuffer with the same code it uses headless
+//! (its own targets, then a final pass to the screen). A 0×0 window (minimised) skips
+//! rendering; a resize reaches the app once per new size.
+
+mod input;
+
+pub use input::{Input, KeyCode};
+
+use crate::{Error, GlContext, Result};
+use glutin::config::{Config, ConfigTemplateBuilder};
+use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version};
+use glutin::display::GetGlDisplay;
+use glutin::prelude::*;
+use glutin::surface::{Surface, SwapInterval, WindowSurface};
+use glutin_winit::{DisplayBuilder, GlWindow};
+use raw_window_handle::HasWindowHandle;
+use std::num::NonZeroU32;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::keyboard::PhysicalKey;
+use winit::window::{Window, WindowId};
+
+/// What the app wants after a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Control {
+    /// Keep running.
+    Continue,
+    /// Close the window and return from [`run`].
+    Exit,
+}
+
+/// A program shown in a window: RenderChimp's `init` / `update` / `destroy` shape
+/// (`destroy` is `Drop`).
+pub trait WindowApp: Sized {
+    /// What [`run`] returns once the window closes.
+    type Output;
+    /// Makes the app once the context exists; `size` is the window's in pixels.
+    fn init(context: &GlContext, size: (u32, u32)) -> Result<Self>;
+    /// The framebuffer changed to `size` (never 0×0).
+    fn resize(&mut self, context: &GlContext, size: (u32, u32));
+    /// Advances by `dt` seconds with this frame's input.
+    fn update(&mut self, context: &GlContext, input: &Input, dt: f32) -> Control;
+    /// Draws the frame into the default framebuffer of `size`.
+    fn render(&mut self, context: &GlContext, size: (u32, u32)) -> Result<()>;
+    /// Called once, with the context still current, when the loop ends.
+    fn finish(self, context: &GlContext) -> Self::Output;
+}
+
+/// Window options.
+#[derive(Clone, Debug)]
+pub struct WindowOptions {
+    /// The title.
+    pub title: String,
+    /// Initial inner size in pixels.
+    pub size: (u32, u32),
+    /// Wait for vertical sync when presenting.
+    pub vsync: bool,
+    /// Close after this many rendered frames (tests and screenshots).
+    pub max_frames: Option<u64>,
+}
+
+impl Default for WindowOptions {
+    fn default() -> Self {
+        WindowOptions {
+            title: "framework".into(),
+            size: (960, 540),
+            vsync: true,
+            max_frames: None,
+        }
+    }
+}
+
+// Field order is drop order: the app's GL objects, then the context, the surface and
+// last the window.
+struct Running<A> {
+    app: Option<A>,
+    context: GlContext,
+    gl_context: PossiblyCurrentContext,
+    surface: Surface<WindowSurface>,
+    window: Window,
+    size: (u32, u32),
+}
+
+struct Handler<A: WindowApp> {
+    options: WindowOptions,
+    running: Option<Running<A>>,
+    input: Input,
+    last_frame: Option<std::time::Instant>,
+    frames: u64,
+    result: Result<()>,
+    finished: Option<<A as WindowApp>::Output>,
+    cursor: Option<(f64, f64)>,
+}
+
+fn window_error(e: impl std::fmt::Display) -> Error {
+    Error::BackendUnavailable {
+        backend: "window",
+        reason: e.to_string(),
+    }
+}
+
+fn pick_config(configs: Box<dyn Iterator<Item = Config> + '_>) -> Config {
+    // Prefer no multisampling: every pass renders into the framework's own targets.
+    configs
+        .min_by_key(|c| c.num_samples())
+        .expect("glutin returns at least one config")
+}
+
+impl<A: WindowApp> Handler<A> {
+    fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<Running<A>> {
+        let attributes = Window::default_attributes()
+            .with_title(self.options.title.clone())
+            .with_inner_size(winit::dpi::PhysicalSize::new(self.options.size.0, self.options.size.1));
+        let (window, config) = DisplayBuilder::new()
+            .with_window_attributes(Some(attributes))
+            .build(event_loop, ConfigTemplateBuilder::new(), pick_config)
+            .map_err(window_error)?;
+        let window = window.ok_or_else(|| window_error("no window was created"))?;
+        let display = config.display();
+        let handle = window.window_handle().map_err(window_error)?.as_raw();
+        let attributes = ContextAttributesBuilder::new()
+            .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
+            .with_profile(GlProfile::Core)
+            .build(Some(handle));
+        let not_current = unsafe { display.create_context(&config, &attributes) }.map_err(window_error)?;
+        let size = window.inner_size();
+        let surface_attributes = window
+            .build_surface_attributes(Default::default())
+            .map_err(window_error)?;
+        let surface = unsafe { display.create_window_surface(&config, &surface_attributes) }.map_err(window_error)?;
+        let gl_context = not_current.make_current(&surface).map_err(window_error)?;
+        let interval = if self.options.vsync {
+            SwapInterval::Wait(NonZeroU32::MIN)
+        } else {
+            SwapInterval::DontWait
+        };
+        if let Err(e) = surface.set_swap_interval(&gl_context, interval) {
+            log::warn!("cannot set the swap interval: {e}");
+        }
+        let gl = unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
+        let context = GlContext::new(gl, crate::Backend::Window)?;
+        let size = (size.width, size.height);
+        let app = A::init(&context, size)?;
+        Ok(Running {
+            window,
+            surface,
+            gl_context,
+            context,
+            app: Some(app),
+            size,
+        })
+    }
+
+    fn frame(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(run) = self.running.as_mut() else { return };
+        let Some(app) = run.app.as_mut() else { return };
+        let now = std::time::Instant::now();
+        let dt = self.last_frame.map_or(1.0 / 60.0, |t| (now - t).as_secs_f32()).min(0.25);
+        self.last_frame = Some(now);
+        let mut control = app.update(&run.context, &self.input, dt);
+        if self.input.was_pressed(KeyCode::Escape) {
+            control = Control::Exit;
+        }
+        self.input.end_frame();
+        if run.size.0 > 0 && run.size.1 > 0 {
+            if let Err(e) = app.render(&run.context, run.size) {
+                self.result = Err(e);
+                control = Control::Exit;
+            } else if let Err(e) = run.surface.swap_buffers(&run.gl_context) {
+                self.result = Err(window_error(e));
+                control = Control::Exit;
+            }
+            self.frames += 1;
+        }
+        if self.options.max_frames.is_some_and(|n| self.frames >= n) {
+            control = Control::Exit;
+        }
+        if control == Control::Exit {
+            self.finished = run.app.take().map(|a| a.finish(&run.context));
+            event_loop.exit();
+        } else {
+            run.window.request_redraw();
+        }
+    }
+}
+
+impl<A: WindowApp> ApplicationHandler for Handler<A> {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.running.is_some() {
+            return;
+        }
+        match self.start(event_loop) {
+            Ok(r) => {
+                r.window.request_redraw();
+                self.running = Some(r);
+            }
+            Err(e) => {
+                self.result = Err(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        match event {
+            WindowEvent::CloseRequested => {
+                if let Some(run) = self.running.as_mut() {
+                    self.finished = run.app.take().map(|a| a.finish(&run.context));
+                }
+                event_loop.exit();
+            }
+            WindowEvent::Resized(size) => {
+                let Some(run) = self.running.as_mut() else { return };
+                let new = (size.width, size.height);
+                if new == run.size {
+                    return;
+                }
+                run.size = new;
+                if let (Some(w), Some(h)) = (NonZeroU32::new(new.0), NonZeroU32::new(new.1)) {
+                    run.surface.resize(&run.gl_context, w, h);
+                    if let Some(app) = run.app.as_mut() {
+                        app.resize(&run.context, new);
+                    }
+                }
+            }
+            WindowEvent::KeyboardInput { event, .. } => {
+                if let PhysicalKey::Code(code) = event.physical_key {
+                    match event.state {
+                        ElementState::Pressed => {
+                            if !event.repeat {
+                                self.input.pressed.push(code);
+                            }
+                            self.input.held.insert(code);
+                        }
+                        ElementState::Released => {
+                            self.input.held.remove(&code);
+                        }
+                    }
+                }
+            }
+            WindowEvent::MouseInput { state, .. } => {
+                self.input.button_held = state == ElementState::Pressed;
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                if let Some((x, y)) = self.cursor {
+                    if self.input.button_held {
+                        self.input.drag += glam::Vec2::new((position.x - x) as f32, (position.y - y) as f32);
+                    }
+                }
+                self.cursor = Some((position.x, position.y));
+            }
+            WindowEvent::RedrawRequested => self.frame(event_loop),
+            _ => {}
+        }
+    }
+
+    fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
+        // The app's GL objects go while the context is still current.
+        if let Some(run) = self.running.as_mut() {
+            if self.finished.is_none() {
+                self.finished = run.app.take().map(|a| a.finish(&run.context));
+            }
+        }
+    }
+}
+
+/// Opens a window, runs `A` until it exits (Esc, the close button, `Control::Exit` or
+/// `max_frames`) and returns what its `finish` made. An error from `init` or `render`
+/// ends the loop and is returned. May be called once per process (a winit limitation),
+/// from any thread.
+pub fn run<A: WindowApp>(options: WindowOptions) -> Result<A::Output> {
+    let mut builder = EventLoop::builder();
+    #[cfg(target_os = "linux")]
+    {
+        use winit::platform::wayland::EventLoopBuilderExtWayland;
+        use winit::platform::x11::EventLoopBuilderExtX11;
+        EventLoopBuilderExtX11::with_any_thread(&mut builder, true);
+        EventLoopBuilderExtWayland::with_any_thread(&mut builder, true);
+    }
+    let event_loop = builder.build().map_err(window_error)?;
+    let mut handler = Handler::<A> {
+        options,
+        running: None,
+        input: Input::default(),
+        last_frame: None,
+        frames: 0,
+        result: Ok(()),
+        finished: None,
+        cursor: None,
+    };
+    event_loop.run_app(&mut handler).map_err(window_error)?;
+    handler.result?;
+    handler
+        .finished
+        .take()
+        .ok_or_else(|| window_error("the window closed before the app started"))
+}
+
+/// Reads the default framebuffer (the window's back buffer after `render`) as RGBA8,
+/// top row first.
+pub fn read_screen(context: &GlContext, width: u32, height: u32) -> image::RgbaImage {
+    use glow::HasContext;
+    let gl = context.gl();
+    let mut data = vec![0u8; (width * height * 4) as usize];
+    unsafe {
+        gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        gl.read_buffer(glow::BACK);
+        gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+        gl.read_pixels(
+            0,
+            0,
+            width as i32,
+            height as i32,
+            glow::RGBA,
+            glow::UNSIGNED_BYTE,
+            glow::PixelPackData::Slice(Some(&mut data)),
+        );
+    }
+    let image = image::RgbaImage::from_raw(width, height, data).expect("sized buffer");
+    image::imageops::flip_vertical(&image)
+}

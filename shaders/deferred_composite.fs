@@ -1,0 +1,28 @@
+// Composite: ambient + accumulated lights + emissive, and the sky where nothing was
+// drawn, into an HDR target.
+#include "common/gbuffer_read.glsl"
+#include "common/sky.glsl"
+
+uniform sampler2D LightAccumulation;
+uniform float AmbientScale;
+uniform vec3 ViewPosition; // automatic
+
+in vec2 Uv;
+layout(location = 0) out vec4 Color;
+
+void main()
+{
+    ivec2 texel = ivec2(gl_FragCoord.xy);
+    float depth = texelFetch(Depth, texel, 0).r;
+    if (depth >= 1.0) {
+        vec3 dir = normalize(world_position(gl_FragCoord.xy, 1.0) - ViewPosition);
+        Color = vec4(sky_radiance(dir), 1.0);
+        return;
+    }
+    vec3 albedo = texelFetch(AlbedoSpecular, texel, 0).rgb;
+    vec4 normal_emissive = texelFetch(NormalEmissive, texel, 0);
+    vec3 n = normalize(normal_emissive.xyz);
+    vec3 lit = texelFetch(LightAccumulation, texel, 0).rgb;
+    vec3 color = albedo * (AmbientScale * sky_ambient(n) + normal_emissive.w) + lit;
+    Color = vec4(color, 1.0);
+}

@@ -1,0 +1,31 @@
+// G-buffer pass: albedo (optionally patterned), specular, normal, emissive.
+uniform vec3 Albedo;       // linear RGB
+uniform vec3 Albedo2;      // second colour of a pattern
+uniform float Specular;    // 0..1
+uniform float Emissive;    // added as albedo * Emissive in the composite
+uniform int Pattern;       // 0 plain, 1 world-XZ checker, 2 horizontal bands, 3 texcoord tiles
+uniform float PatternScale;
+
+in vec3 WorldPosition;
+in vec3 WorldNormal;
+in vec2 Uv;
+
+layout(location = 0) out vec4 AlbedoSpecular;
+layout(location = 1) out vec4 NormalEmissive;
+
+void main()
+{
+    float t = 0.0;
+    if (Pattern == 1) {
+        vec2 c = floor(WorldPosition.xz * PatternScale);
+        t = mod(c.x + c.y, 2.0);
+    } else if (Pattern == 2) {
+        t = step(0.5, fract(WorldPosition.y * PatternScale));
+    } else if (Pattern == 3) {
+        vec2 c = floor(Uv * PatternScale);
+        t = mod(c.x + c.y, 2.0);
+    }
+    vec3 albedo = mix(Albedo, Albedo2, t);
+    AlbedoSpecular = vec4(albedo, Specular);
+    NormalEmissive = vec4(normalize(WorldNormal), Emissive);
+}

@@ -1,0 +1,20 @@
+// G-buffer pass for opaque geometry.
+layout(location = 0) in vec3 Vertex;
+layout(location = 1) in vec3 Normal;
+layout(location = 2) in vec2 Texcoord;
+
+uniform mat4 World;                  // automatic
+uniform mat4 WorldInverseTranspose;  // automatic: the normal matrix
+uniform mat4 WorldViewProjection;    // automatic
+
+out vec3 WorldPosition;
+out vec3 WorldNormal;
+out vec2 Uv;
+
+void main()
+{
+    WorldPosition = (World * vec4(Vertex, 1.0)).xyz;
+    WorldNormal = mat3(WorldInverseTranspose) * Normal;
+    Uv = Texcoord;
+    gl_Position = WorldViewProjection * vec4(Vertex, 1.0);
+}
