@@ -5,8 +5,11 @@
 mod common;
 
 use clap::Parser;
-use common::{exit_on_error, Args, DemoScene};
-use framework::{image_io, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer, TextureFormat};
+use common::{exit_on_error, Args};
+use framework::demo_env::DemoScene;
+use framework::{
+    image_io, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer, TextureFormat,
+};
 
 fn main() {
     env_logger::init();
@@ -21,14 +24,36 @@ fn run(args: Args) -> framework::Result<()> {
     let scene = DemoScene::new(gl, args.width as f32 / args.height as f32)?;
     let mut renderer = Renderer::new(&context)?;
     let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir())?;
-    let output = RenderTarget::with_textures(gl, "output", args.width, args.height, &[TextureFormat::Rgba8], None)?;
+    let output = RenderTarget::with_textures(
+        gl,
+        "output",
+        args.width,
+        args.height,
+        &[TextureFormat::Rgba8],
+        None,
+    )?;
 
     // render: G-buffer, lights, composite into the HDR target, then tone map.
     let view = CameraView::from_camera(&scene.world, scene.camera).expect("a camera node");
-    let frame = deferred.render_scene(&mut renderer, &scene.world, &view, &[], None, (args.width, args.height))?;
+    let frame = deferred.render_scene(
+        &mut renderer,
+        &scene.world,
+        &view,
+        &[],
+        None,
+        (args.width, args.height),
+    )?;
     renderer.set_render_target(&output);
-    deferred.tonemap(&mut renderer, frame.hdr().color_texture(0).expect("hdr colour"));
+    deferred.tonemap(
+        &mut renderer,
+        frame.hdr().color_texture(0).expect("hdr colour"),
+    );
     image_io::save_png(&args.out, &output.read_rgba8(0)?)?;
-    println!("{} ({}): wrote {}", context.backend().name(), context.caps().renderer, args.out.display());
+    println!(
+        "{} ({}): wrote {}",
+        context.backend().name(),
+        context.caps().renderer,
+        args.out.display()
+    );
     Ok(())
 }

@@ -3,9 +3,7 @@
 //!
 //! `cargo run --release -p framework --example window`
 
-mod common;
-
-use common::DemoScene;
+use framework::demo_env::DemoScene;
 use framework::fly_camera::FlyCamera;
 use framework::window::{self, Control, Input, WindowApp, WindowOptions};
 use framework::{CameraView, DeferredRenderer, GlContext, Renderer, Result};
@@ -43,15 +41,27 @@ impl WindowApp for Demo {
     fn update(&mut self, _context: &GlContext, input: &Input, dt: f32) -> Control {
         self.time += dt as f64;
         self.fly.update(&mut self.scene.world, &input.fly(), dt);
-        self.scene.environment.update(&mut self.scene.world, self.time);
+        self.scene
+            .environment
+            .update(&mut self.scene.world, self.time);
         Control::Continue
     }
 
     fn render(&mut self, _context: &GlContext, size: (u32, u32)) -> Result<()> {
         let view = CameraView::from_camera(&self.scene.world, self.scene.camera).expect("camera");
-        let frame = self.deferred.render_scene(&mut self.renderer, &self.scene.world, &view, &[], None, size)?;
+        let frame = self.deferred.render_scene(
+            &mut self.renderer,
+            &self.scene.world,
+            &view,
+            &[],
+            None,
+            size,
+        )?;
         self.renderer.set_screen(size.0, size.1);
-        self.deferred.tonemap(&mut self.renderer, frame.hdr().color_texture(0).expect("hdr"));
+        self.deferred.tonemap(
+            &mut self.renderer,
+            frame.hdr().color_texture(0).expect("hdr"),
+        );
         Ok(())
     }
 

@@ -6,7 +6,7 @@
 //! (|x|, |z| < 4, y ∈ [0.5, 4]) is kept free for the bubbles.
 
 use crate::resources::{ShaderProgram, VertexArray};
-use crate::scene::{Geometry, Light, NodeId, World};
+use crate::scene::{Camera, Geometry, Light, NodeId, World};
 use crate::{shapes, Gl, Result};
 use glam::{Quat, Vec3};
 use std::f64::consts::TAU;
@@ -23,12 +23,28 @@ struct Orbit {
     bob: f32,
 }
 
+/// An [`Orbit`] in one line.
+fn orbit(center: [f32; 3], radius: f32, period: f64, phase: f64, bob: f32) -> Orbit {
+    Orbit {
+        center: Vec3::from_array(center),
+        radius,
+        period,
+        phase,
+        bob,
+    }
+}
+
 impl Orbit {
     fn position(&self, time: f64) -> Vec3 {
         // Reduce the phase in f64 so a late time stays exact in f32.
         let turn = (time / self.period + self.phase).rem_euclid(1.0);
         let a = (turn * TAU) as f32;
-        self.center + Vec3::new(a.cos() * self.radius, (2.0 * a).sin() * self.bob, a.sin() * self.radius)
+        self.center
+            + Vec3::new(
+                a.cos() * self.radius,
+                (2.0 * a).sin() * self.bob,
+                a.sin() * self.radius,
+            )
     }
 }
 
@@ -40,7 +56,13 @@ pub struct DemoEnvironment {
     lights: Vec<(NodeId, Orbit)>,
 }
 
-fn colored(mesh: &Rc<VertexArray>, program: &Rc<ShaderProgram>, albedo: Vec3, specular: f32, radius: f32) -> Geometry {
+fn colored(
+    mesh: &Rc<VertexArray>,
+    program: &Rc<ShaderProgram>,
+    albedo: Vec3,
+    specular: f32,
+    radius: f32,
+) -> Geometry {
     let mut g = Geometry::new(mesh.clone(), "gbuffer", program.clone()).with_bound_radius(radius);
     g.uniforms
         .set("Albedo", albedo)
@@ -73,10 +95,30 @@ impl DemoEnvironment {
         world.add_geometry("floor", root, f);
 
         let walls = [
-            ("wall north", Vec3::new(0.0, 2.0, -10.0), Vec3::new(20.0, 4.0, 0.5), Vec3::new(0.7, 0.12, 0.1)),
-            ("wall south", Vec3::new(0.0, 2.0, 10.0), Vec3::new(20.0, 4.0, 0.5), Vec3::new(0.1, 0.25, 0.7)),
-            ("wall east", Vec3::new(10.0, 2.0, 0.0), Vec3::new(0.5, 4.0, 20.0), Vec3::new(0.12, 0.55, 0.15)),
-            ("wall west", Vec3::new(-10.0, 2.0, 0.0), Vec3::new(0.5, 4.0, 20.0), Vec3::new(0.8, 0.6, 0.1)),
+            (
+                "wall north",
+                Vec3::new(0.0, 2.0, -10.0),
+                Vec3::new(20.0, 4.0, 0.5),
+                Vec3::new(0.7, 0.12, 0.1),
+            ),
+            (
+                "wall south",
+                Vec3::new(0.0, 2.0, 10.0),
+                Vec3::new(20.0, 4.0, 0.5),
+                Vec3::new(0.1, 0.25, 0.7),
+            ),
+            (
+                "wall east",
+                Vec3::new(10.0, 2.0, 0.0),
+                Vec3::new(0.5, 4.0, 20.0),
+                Vec3::new(0.12, 0.55, 0.15),
+            ),
+            (
+                "wall west",
+                Vec3::new(-10.0, 2.0, 0.0),
+                Vec3::new(0.5, 4.0, 20.0),
+                Vec3::new(0.8, 0.6, 0.1),
+            ),
         ];
         for (name, at, size, albedo) in walls {
             let mut g = colored(&cube, &program, albedo, 0.2, size.length() / 2.0);
@@ -87,48 +129,100 @@ impl DemoEnvironment {
             let id = world.add_geometry(name, root, g);
             world.transform_mut(id).set_translation(at).set_scale(size);
         }
-        for (i, (x, z)) in [(-6.0, -6.0), (6.0, -6.0), (6.0, 6.0), (-6.0, 6.0)].into_iter().enumerate() {
+        for (i, (x, z)) in [(-6.0, -6.0), (6.0, -6.0), (6.0, 6.0), (-6.0, 6.0)]
+            .into_iter()
+            .enumerate()
+        {
             let id = world.add_geometry(
                 &format!("pillar {i}"),
                 root,
                 colored(&pillar, &program, Vec3::splat(0.85), 0.6, 2.5),
             );
-            world.transform_mut(id).set_translation(Vec3::new(x, 0.0, z));
+            world
+                .transform_mut(id)
+                .set_translation(Vec3::new(x, 0.0, z));
         }
 
+        // Moving objects: (name, mesh, albedo, scale, orbit, spin in degrees per second).
         let mut movers = Vec::new();
-        let objects: [(&str, &Rc<VertexArray>, Vec3, f32, Orbit, f64); 4] = [
-            ("red ball", &ball, Vec3::new(0.9, 0.1, 0.1), 0.6, Orbit { center: Vec3::new(0.0, 1.0, 0.0), radius: 7.5, period: 17.0, phase: 0.0, bob: 0.4 }, 0.0),
-            ("teal ball", &ball, Vec3::new(0.1, 0.7, 0.7), 0.6, Orbit { center: Vec3::new(0.0, 2.5, 0.0), radius: 6.0, period: -23.0, phase: 0.3, bob: 0.8 }, 0.0),
-            ("spinning box", &cube, Vec3::new(0.9, 0.9, 0.2), 0.4, Orbit { center: Vec3::new(-4.5, 0.6, 5.0), radius: 0.0, period: 1.0, phase: 0.0, bob: 0.0 }, 40.0),
-            ("purple cone", &cone, Vec3::new(0.55, 0.2, 0.8), 0.5, Orbit { center: Vec3::new(4.5, 0.0, -4.5), radius: 1.0, period: 11.0, phase: 0.6, bob: 0.0 }, 0.0),
+        let objects = [
+            (
+                "red ball",
+                &ball,
+                Vec3::new(0.9, 0.1, 0.1),
+                0.6,
+                orbit([0.0, 1.0, 0.0], 7.5, 17.0, 0.0, 0.4),
+                0.0,
+            ),
+            (
+                "teal ball",
+                &ball,
+                Vec3::new(0.1, 0.7, 0.7),
+                0.6,
+                orbit([0.0, 2.5, 0.0], 6.0, -23.0, 0.3, 0.8),
+                0.0,
+            ),
+            (
+                "spinning box",
+                &cube,
+                Vec3::new(0.9, 0.9, 0.2),
+                1.2,
+                orbit([-4.5, 0.6, 5.0], 0.0, 1.0, 0.0, 0.0),
+                40.0,
+            ),
+            (
+                "purple cone",
+                &cone,
+                Vec3::new(0.55, 0.2, 0.8),
+                1.0,
+                orbit([4.5, 0.0, -4.5], 1.0, 11.0, 0.6, 0.0),
+                0.0,
+            ),
         ];
-        for (name, mesh, albedo, spec, orbit, spin) in objects {
-            let id = world.add_geometry(name, root, colored(mesh, &program, albedo, spec, 1.7));
-            if name == "spinning box" {
-                world.transform_mut(id).set_scale(Vec3::splat(1.2));
-            } else if name.ends_with("ball") {
-                world.transform_mut(id).set_scale(Vec3::splat(0.6));
-            }
-            movers.push((id, orbit, spin));
+        for (name, mesh, albedo, scale, path, spin) in objects {
+            let id = world.add_geometry(name, root, colored(mesh, &program, albedo, 0.5, 1.7));
+            world.transform_mut(id).set_scale(Vec3::splat(scale));
+            movers.push((id, path, spin));
         }
 
+        // Coloured point lights, each carrying a small glowing bulb.
         let mut lights = Vec::new();
         let lamps = [
-            (Vec3::new(1.0, 0.55, 0.25), Orbit { center: Vec3::new(0.0, 3.2, 0.0), radius: 5.0, period: 13.0, phase: 0.0, bob: 0.5 }),
-            (Vec3::new(0.3, 0.5, 1.0), Orbit { center: Vec3::new(0.0, 2.0, 0.0), radius: 8.0, period: -19.0, phase: 0.25, bob: 0.6 }),
-            (Vec3::new(0.4, 1.0, 0.45), Orbit { center: Vec3::new(3.0, 1.2, 3.0), radius: 2.5, period: 7.0, phase: 0.5, bob: 0.3 }),
-            (Vec3::new(1.0, 0.3, 0.7), Orbit { center: Vec3::new(-3.0, 3.5, -3.0), radius: 3.0, period: 9.0, phase: 0.75, bob: 0.4 }),
+            (
+                Vec3::new(1.0, 0.55, 0.25),
+                orbit([0.0, 3.2, 0.0], 5.0, 13.0, 0.0, 0.5),
+            ),
+            (
+                Vec3::new(0.3, 0.5, 1.0),
+                orbit([0.0, 2.0, 0.0], 8.0, -19.0, 0.25, 0.6),
+            ),
+            (
+                Vec3::new(0.4, 1.0, 0.45),
+                orbit([3.0, 1.2, 3.0], 2.5, 7.0, 0.5, 0.3),
+            ),
+            (
+                Vec3::new(1.0, 0.3, 0.7),
+                orbit([-3.0, 3.5, -3.0], 3.0, 9.0, 0.75, 0.4),
+            ),
         ];
-        for (i, (color, orbit)) in lamps.into_iter().enumerate() {
-            let light = world.add_light(&format!("lamp {i}"), root, Light { color, intensity: 14.0, radius: 11.0 });
-            let mut marker = colored(&ball, &program, color, 0.0, 1.0);
-            marker.uniforms.set("Emissive", 6.0f32);
-            let m = world.add_geometry(&format!("lamp {i} bulb"), light, marker);
-            world.transform_mut(m).set_scale(Vec3::splat(0.12));
-            lights.push((light, orbit));
+        for (i, (color, path)) in lamps.into_iter().enumerate() {
+            let light = Light {
+                color,
+                intensity: 14.0,
+                radius: 11.0,
+            };
+            let light = world.add_light(&format!("lamp {i}"), root, light);
+            let mut bulb = colored(&ball, &program, color, 0.0, 1.0);
+            bulb.uniforms.set("Emissive", 2.5f32);
+            let b = world.add_geometry(&format!("lamp {i} bulb"), light, bulb);
+            world.transform_mut(b).set_scale(Vec3::splat(0.12));
+            lights.push((light, path));
         }
-        let mut env = DemoEnvironment { root, movers, lights };
+        let mut env = DemoEnvironment {
+            root,
+            movers,
+            lights,
+        };
         env.update(world, 0.0);
         Ok(env)
     }
@@ -145,12 +239,48 @@ impl DemoEnvironment {
                 .set_rotation(Quat::from_rotation_y(angle));
         }
         for (id, orbit) in &self.lights {
-            world.transform_mut(*id).set_translation(orbit.position(time));
+            world
+                .transform_mut(*id)
+                .set_translation(orbit.position(time));
         }
     }
 
     /// The light nodes.
     pub fn lights(&self) -> impl Iterator<Item = NodeId> + '_ {
         self.lights.iter().map(|(id, _)| *id)
+    }
+}
+
+/// The demo environment with a camera looking into the courtyard: what the examples
+/// and the framework's tests render.
+pub struct DemoScene {
+    /// The world.
+    pub world: World,
+    /// Its animated environment.
+    pub environment: DemoEnvironment,
+    /// The camera node.
+    pub camera: NodeId,
+}
+
+impl DemoScene {
+    /// Builds the scene for a view of `aspect` = width / height.
+    pub fn new(gl: &Gl, aspect: f32) -> Result<Self> {
+        let mut world = World::new();
+        let root = world.root();
+        let environment = DemoEnvironment::build(gl, &mut world, root, &crate::shader_dir())?;
+        let camera = world.add_camera(
+            "camera",
+            root,
+            Camera::perspective(60f32.to_radians(), aspect, 0.1, 100.0),
+        );
+        world
+            .transform_mut(camera)
+            .set_translation(Vec3::new(0.0, 2.4, 8.5))
+            .look_at(Vec3::new(0.0, 1.4, 0.0), Vec3::Y);
+        Ok(DemoScene {
+            world,
+            environment,
+            camera,
+        })
     }
 }

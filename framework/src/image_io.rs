@@ -8,16 +8,22 @@ use std::path::{Path, PathBuf};
 /// Loads any PNG as 8-bit RGBA.
 pub fn load_rgba(path: &Path) -> Result<image::RgbaImage> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let image = image::load_from_memory_with_format(&bytes, image::ImageFormat::Png).map_err(|e| Error::Image {
-        path: path.to_path_buf(),
-        reason: format!("not a readable PNG: {e}"),
-    })?;
+    let image =
+        image::load_from_memory_with_format(&bytes, image::ImageFormat::Png).map_err(|e| {
+            Error::Image {
+                path: path.to_path_buf(),
+                reason: format!("not a readable PNG: {e}"),
+            }
+        })?;
     Ok(image.to_rgba8())
 }
 
 /// The temporary name used while writing `path`.
 fn temporary_name(path: &Path) -> PathBuf {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
 }
 

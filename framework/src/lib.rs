@@ -36,11 +36,10 @@ pub mod window;
 pub use context::{Backend, BackendChoice, Capabilities, GlContext, HeadlessContext};
 pub use error::{Error, Result};
 pub use render::{CameraView, DeferredRenderer, RenderState, Renderer};
-pub use resources::{
-    CubeFace, CubeMap, ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms,
-    VertexArray,
-};
 pub use resources::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
+pub use resources::{
+    CubeFace, CubeMap, ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms, VertexArray,
+};
 pub use scene::{Camera, Geometry, Light, NodeId, NodeKind, Projection, Transform, World};
 
 /// The shared handle to the GL function table. Every resource keeps one so that it can

@@ -14,11 +14,17 @@ pub fn sphere(radius: f32, segments: u32, rings: u32) -> Mesh {
     let mut m = Mesh::default();
     for r in 0..=rings {
         let v = r as f32 / rings as f32;
-        let theta = PI * (1.0 - v); // from the south pole (π) up to the north pole (0)
+        // θ from the south pole (π) up to the north pole (0); exact at the poles so the
+        // pole vertices coincide.
+        let (sin_t, cos_t) = match r {
+            0 => (0.0, -1.0),
+            _ if r == rings => (0.0, 1.0),
+            _ => (PI * (1.0 - v)).sin_cos(),
+        };
         for s in 0..=segments {
             let u = s as f32 / segments as f32;
             let phi = TAU * u;
-            let n = Vec3::new(theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin());
+            let n = Vec3::new(sin_t * phi.cos(), cos_t, -sin_t * phi.sin());
             m.positions.push(n * radius);
             m.normals.push(n);
             m.texcoords.push(Vec2::new(u, v));
@@ -57,7 +63,8 @@ pub fn cuboid(size: Vec3) -> Mesh {
         for (du, dv) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             m.positions.push((n + u * du + v * dv) * h);
             m.normals.push(n);
-            m.texcoords.push(Vec2::new((du + 1.0) / 2.0, (dv + 1.0) / 2.0));
+            m.texcoords
+                .push(Vec2::new((du + 1.0) / 2.0, (dv + 1.0) / 2.0));
         }
         m.indices
             .extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
@@ -70,7 +77,8 @@ pub fn cuboid(size: Vec3) -> Mesh {
 pub fn plane(width: f32, depth: f32, tiles: f32) -> Mesh {
     let mut m = Mesh::default();
     for (x, z) in [(-1.0, 1.0), (1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
-        m.positions.push(Vec3::new(x * width / 2.0, 0.0, z * depth / 2.0));
+        m.positions
+            .push(Vec3::new(x * width / 2.0, 0.0, z * depth / 2.0));
         m.normals.push(Vec3::Y);
         m.texcoords
             .push(Vec2::new((x + 1.0) / 2.0 * tiles, (1.0 - z) / 2.0 * tiles));
@@ -107,7 +115,8 @@ fn frustum_of_cone(bottom: f32, top: f32, height: f32, segments: u32) -> Mesh {
     }
     for s in 0..segments {
         let a = 2 * s;
-        m.indices.extend_from_slice(&[a, a + 2, a + 3, a, a + 3, a + 1]);
+        m.indices
+            .extend_from_slice(&[a, a + 2, a + 3, a, a + 3, a + 1]);
     }
     for (r, y, n) in [(bottom, 0.0, Vec3::NEG_Y), (top, height, Vec3::Y)] {
         if r <= 0.0 {
@@ -121,7 +130,8 @@ fn frustum_of_cone(bottom: f32, top: f32, height: f32, segments: u32) -> Mesh {
             let (sin, cos) = (TAU * s as f32 / segments as f32).sin_cos();
             m.positions.push(Vec3::new(cos * r, y, -sin * r));
             m.normals.push(n);
-            m.texcoords.push(Vec2::new(cos * 0.5 + 0.5, sin * 0.5 + 0.5));
+            m.texcoords
+                .push(Vec2::new(cos * 0.5 + 0.5, sin * 0.5 + 0.5));
         }
         for s in 0..segments {
             let (a, b) = (centre + 1 + s, centre + 2 + s);
@@ -165,7 +175,10 @@ mod tests {
             assert!((p.length() - 2.0).abs() < 1e-5);
         }
         assert_eq!(m.indices.len() as u32 / 3, sphere_triangles(16, 8));
-        assert_eq!(sphere(1.0, 1, 1).indices.len() as u32 / 3, sphere_triangles(3, 2));
+        assert_eq!(
+            sphere(1.0, 1, 1).indices.len() as u32 / 3,
+            sphere_triangles(3, 2)
+        );
     }
 
     #[test]

@@ -1,9 +1,7 @@
-//! What the three examples share: the command line and the demo scene with a camera.
+//! What the examples share: the command line and error reporting.
 #![allow(dead_code)]
 
-use framework::demo_env::DemoEnvironment;
-use framework::{BackendChoice, Camera, Gl, NodeId, Result, World};
-use glam::Vec3;
+use framework::{BackendChoice, Result};
 use std::path::PathBuf;
 
 /// Flags of the headless examples.
@@ -24,27 +22,6 @@ pub struct Args {
     /// Output PNG.
     #[arg(long, default_value = "out.png")]
     pub out: PathBuf,
-}
-
-/// The demo environment with a camera looking into the courtyard.
-pub struct DemoScene {
-    pub world: World,
-    pub environment: DemoEnvironment,
-    pub camera: NodeId,
-}
-
-impl DemoScene {
-    pub fn new(gl: &Gl, aspect: f32) -> Result<Self> {
-        let mut world = World::new();
-        let root = world.root();
-        let environment = DemoEnvironment::build(gl, &mut world, root, &framework::shader_dir())?;
-        let camera = world.add_camera("camera", root, Camera::perspective(60f32.to_radians(), aspect, 0.1, 100.0));
-        world
-            .transform_mut(camera)
-            .set_translation(Vec3::new(0.0, 2.4, 8.5))
-            .look_at(Vec3::new(0.0, 1.4, 0.0), Vec3::Y);
-        Ok(DemoScene { world, environment, camera })
-    }
 }
 
 /// Prints `error: …` and exits with status 2 on failure.

@@ -244,4 +244,3 @@ impl std::ops::Deref for HeadlessContext {
         &self.context
     }
 }
-

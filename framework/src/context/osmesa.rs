@@ -98,7 +98,8 @@ impl OsmesaHeadless {
                 destroy(context);
                 return Err(unavailable("OSMesaMakeCurrent failed"));
             }
-            let gl = glow::Context::from_loader_function_cstr(|name: &CStr| get_proc(name.as_ptr()));
+            let gl =
+                glow::Context::from_loader_function_cstr(|name: &CStr| get_proc(name.as_ptr()));
             Ok((
                 OsmesaHeadless {
                     context,

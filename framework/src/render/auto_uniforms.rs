@@ -91,18 +91,36 @@ mod tests {
         assert!(names.contains(&"WorldInverseTranspose"));
         assert!(names.contains(&"ViewProjectionInverse"));
         assert_eq!(names[24], "ViewPosition");
-        assert_eq!(names.iter().collect::<std::collections::HashSet<_>>().len(), 25);
+        assert_eq!(
+            names.iter().collect::<std::collections::HashSet<_>>().len(),
+            25
+        );
     }
 
     #[test]
     fn values_compose_in_the_right_order() {
         let world = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
-        let view = CameraView::look_at(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, Vec3::Y, 1.0, 1.0, 0.1, 100.0);
+        let view = CameraView::look_at(
+            Vec3::new(0.0, 0.0, 10.0),
+            Vec3::ZERO,
+            Vec3::Y,
+            1.0,
+            1.0,
+            0.1,
+            100.0,
+        );
         let find = |n: &str| *AutoUniform::ALL.iter().find(|a| a.name() == n).unwrap();
-        let AutoValue::Mat4(wvp) = find("WorldViewProjection").value(world, &view) else { panic!() };
+        let AutoValue::Mat4(wvp) = find("WorldViewProjection").value(world, &view) else {
+            panic!()
+        };
         assert!(wvp.abs_diff_eq(view.projection * view.view * world, 1e-6));
-        let AutoValue::Mat4(inv) = find("WorldViewInverse").value(world, &view) else { panic!() };
+        let AutoValue::Mat4(inv) = find("WorldViewInverse").value(world, &view) else {
+            panic!()
+        };
         assert!((inv * view.view * world).abs_diff_eq(Mat4::IDENTITY, 1e-5));
-        assert_eq!(find("ViewPosition").value(world, &view), AutoValue::Vec3(Vec3::new(0.0, 0.0, 10.0)));
+        assert_eq!(
+            find("ViewPosition").value(world, &view),
+            AutoValue::Vec3(Vec3::new(0.0, 0.0, 10.0))
+        );
     }
 }

@@ -30,7 +30,15 @@ impl CameraView {
     }
 
     /// A perspective view from `eye` toward `target`.
-    pub fn look_at(eye: Vec3, target: Vec3, up: Vec3, fov_y: f32, aspect: f32, near: f32, far: f32) -> Self {
+    pub fn look_at(
+        eye: Vec3,
+        target: Vec3,
+        up: Vec3,
+        fov_y: f32,
+        aspect: f32,
+        near: f32,
+        far: f32,
+    ) -> Self {
         CameraView {
             view: Mat4::look_at_rh(eye, target, up),
             projection: Mat4::perspective_rh_gl(fov_y, aspect, near, far),

@@ -107,7 +107,11 @@ impl FrameTargets {
                 depth: DepthAttachment::Shared(gbuffer.depth().expect("made with depth").clone()),
             },
         )?;
-        Ok(FrameTargets { gbuffer, light, hdr })
+        Ok(FrameTargets {
+            gbuffer,
+            light,
+            hdr,
+        })
     }
 
     /// The HDR colour target; its depth is the G-buffer's.
@@ -120,7 +124,10 @@ impl FrameTargets {
     }
     /// The G-buffer's depth texture.
     pub fn depth(&self) -> Rc<Texture> {
-        self.gbuffer.depth_texture().expect("made with depth").clone()
+        self.gbuffer
+            .depth_texture()
+            .expect("made with depth")
+            .clone()
     }
 }
 
@@ -221,7 +228,10 @@ impl DeferredRenderer {
             None => r.set_render_target(&frame.hdr),
         }
         let mut u = self.gbuffer_uniforms(&frame, size);
-        u.set("LightAccumulation", frame.light.color_texture(0).expect("made").clone());
+        u.set(
+            "LightAccumulation",
+            frame.light.color_texture(0).expect("made").clone(),
+        );
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
         r.draw_fullscreen(&self.composite, &u, Some(view));
@@ -230,10 +240,19 @@ impl DeferredRenderer {
 
     fn gbuffer_uniforms(&self, frame: &FrameTargets, size: (u32, u32)) -> Uniforms {
         let mut u = Uniforms::new();
-        u.set("AlbedoSpecular", frame.gbuffer.color_texture(0).expect("made").clone());
-        u.set("NormalEmissive", frame.gbuffer.color_texture(1).expect("made").clone());
+        u.set(
+            "AlbedoSpecular",
+            frame.gbuffer.color_texture(0).expect("made").clone(),
+        );
+        u.set(
+            "NormalEmissive",
+            frame.gbuffer.color_texture(1).expect("made").clone(),
+        );
         u.set("Depth", frame.depth());
-        u.set("InvResolution", Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32));
+        u.set(
+            "InvResolution",
+            Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32),
+        );
         u
     }
 
@@ -246,7 +265,14 @@ impl DeferredRenderer {
         u.set("SunColor", self.sky.sun_color);
     }
 
-    fn light_pass(&mut self, r: &mut Renderer, world: &World, view: &CameraView, frame: &FrameTargets, size: (u32, u32)) {
+    fn light_pass(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        view: &CameraView,
+        frame: &FrameTargets,
+        size: (u32, u32),
+    ) {
         let lights: Vec<(Light, Vec3)> = world.lights().map(|(_, l, p)| (*l, p)).collect();
         let frustum = view.frustum();
         let mut u = self.gbuffer_uniforms(frame, size);
@@ -285,7 +311,12 @@ impl DeferredRenderer {
 /// The pixel rectangle `(x, y, w, h)` that bounds a sphere on screen, or `None` when the
 /// sphere is entirely behind the eye. A sphere that reaches the near side of the eye
 /// gets the whole screen (its projection is unbounded).
-pub fn scissor_rect(view: &CameraView, center: Vec3, radius: f32, size: (u32, u32)) -> Option<(i32, i32, i32, i32)> {
+pub fn scissor_rect(
+    view: &CameraView,
+    center: Vec3,
+    radius: f32,
+    size: (u32, u32),
+) -> Option<(i32, i32, i32, i32)> {
     let c = view.view.transform_point3(center);
     if c.z - radius > 0.0 {
         return None;
@@ -306,8 +337,10 @@ pub fn scissor_rect(view: &CameraView, center: Vec3, radius: f32, size: (u32, u3
         lo = lo.min(ndc);
         hi = hi.max(ndc);
     }
-    let lo = ((lo.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5) * Vec2::new(size.0 as f32, size.1 as f32);
-    let hi = ((hi.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5) * Vec2::new(size.0 as f32, size.1 as f32);
+    let lo = ((lo.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5)
+        * Vec2::new(size.0 as f32, size.1 as f32);
+    let hi = ((hi.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5)
+        * Vec2::new(size.0 as f32, size.1 as f32);
     let (x0, y0) = (lo.x.floor() as i32, lo.y.floor() as i32);
     let (x1, y1) = (hi.x.ceil() as i32, hi.y.ceil() as i32);
     if x1 <= x0 || y1 <= y0 {
@@ -328,7 +361,15 @@ mod tests {
         // A centred sphere gives a centred rectangle that excludes most of the screen.
         assert!((x + w / 2 - 100).abs() <= 1 && (y + h / 2 - 100).abs() <= 1);
         assert!(w < 60 && w > 10, "{w}");
-        assert_eq!(scissor_rect(&view, Vec3::new(0.0, 0.0, 5.0), 1.0, size), None, "behind");
-        assert_eq!(scissor_rect(&view, Vec3::new(0.0, 0.0, -0.5), 1.0, size), Some((0, 0, 200, 200)), "around the eye");
+        assert_eq!(
+            scissor_rect(&view, Vec3::new(0.0, 0.0, 5.0), 1.0, size),
+            None,
+            "behind"
+        );
+        assert_eq!(
+            scissor_rect(&view, Vec3::new(0.0, 0.0, -0.5), 1.0, size),
+            Some((0, 0, 200, 200)),
+            "around the eye"
+        );
     }
 }

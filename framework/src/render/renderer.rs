@@ -52,7 +52,8 @@ impl Renderer {
     /// Binds `target` for drawing and sets the viewport to its size.
     pub fn set_render_target(&mut self, target: &RenderTarget) {
         unsafe {
-            self.gl.bind_framebuffer(glow::FRAMEBUFFER, Some(target.raw()));
+            self.gl
+                .bind_framebuffer(glow::FRAMEBUFFER, Some(target.raw()));
         }
         self.set_viewport(target.width(), target.height());
     }
@@ -87,7 +88,10 @@ impl Renderer {
             if depth {
                 // Clearing depth obeys the depth mask.
                 self.gl.depth_mask(true);
-                self.applied = self.applied.map(|s| RenderState { depth_write: true, ..s });
+                self.applied = self.applied.map(|s| RenderState {
+                    depth_write: true,
+                    ..s
+                });
                 self.gl.clear_depth_f32(1.0);
                 mask |= glow::DEPTH_BUFFER_BIT;
             }
@@ -136,7 +140,12 @@ impl Renderer {
                     Blend::Alpha => {
                         gl.enable(glow::BLEND);
                         // Alpha of the destination is kept, so HDR targets stay opaque.
-                        gl.blend_func_separate(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA, glow::ZERO, glow::ONE);
+                        gl.blend_func_separate(
+                            glow::SRC_ALPHA,
+                            glow::ONE_MINUS_SRC_ALPHA,
+                            glow::ZERO,
+                            glow::ONE,
+                        );
                     }
                     Blend::Additive => {
                         gl.enable(glow::BLEND);
@@ -144,7 +153,12 @@ impl Renderer {
                     }
                     Blend::Premultiplied => {
                         gl.enable(glow::BLEND);
-                        gl.blend_func_separate(glow::ONE, glow::ONE_MINUS_SRC_ALPHA, glow::ZERO, glow::ONE);
+                        gl.blend_func_separate(
+                            glow::ONE,
+                            glow::ONE_MINUS_SRC_ALPHA,
+                            glow::ZERO,
+                            glow::ONE,
+                        );
                     }
                 }
             }
@@ -175,7 +189,13 @@ impl Renderer {
     }
 
     /// Draws each of `ids` with `program` instead of their own (e.g. a depth-only pass).
-    pub fn render_with(&mut self, world: &World, view: &CameraView, ids: &[NodeId], program: &ShaderProgram) {
+    pub fn render_with(
+        &mut self,
+        world: &World,
+        view: &CameraView,
+        ids: &[NodeId],
+        program: &ShaderProgram,
+    ) {
         for &id in ids {
             self.draw_node(world, view, id, program, None);
         }
@@ -202,7 +222,13 @@ impl Renderer {
 
     /// Draws every visible geometry node that has a program for `pass`, except those in
     /// `exclude`, culling against the view frustum by each node's bounding sphere.
-    pub fn render_pass(&mut self, world: &World, view: &CameraView, pass: &str, exclude: &[NodeId]) {
+    pub fn render_pass(
+        &mut self,
+        world: &World,
+        view: &CameraView,
+        pass: &str,
+        exclude: &[NodeId],
+    ) {
         let ids: Vec<NodeId> = world
             .geometries()
             .filter(|(id, g)| g.program(pass).is_some() && !exclude.contains(id))
@@ -229,7 +255,11 @@ impl Renderer {
         }
         let model = world.world_matrix(id);
         if geometry.bound_radius.is_finite() {
-            let scale = model.x_axis.length().max(model.y_axis.length()).max(model.z_axis.length());
+            let scale = model
+                .x_axis
+                .length()
+                .max(model.y_axis.length())
+                .max(model.z_axis.length());
             if !view
                 .frustum()
                 .intersects_sphere(model.w_axis.truncate(), geometry.bound_radius * scale)
@@ -259,11 +289,14 @@ impl Renderer {
         for (auto, location) in program.automatic() {
             unsafe {
                 match auto.value(model, view) {
-                    AutoValue::Mat4(m) => {
-                        self.gl
-                            .uniform_matrix_4_f32_slice(Some(location), false, &m.to_cols_array())
+                    AutoValue::Mat4(m) => self.gl.uniform_matrix_4_f32_slice(
+                        Some(location),
+                        false,
+                        &m.to_cols_array(),
+                    ),
+                    AutoValue::Vec3(v) => {
+                        self.gl.uniform_3_f32_slice(Some(location), &v.to_array())
                     }
-                    AutoValue::Vec3(v) => self.gl.uniform_3_f32_slice(Some(location), &v.to_array()),
                 }
             }
         }
@@ -272,7 +305,12 @@ impl Renderer {
     /// Draws a full-screen triangle with `program` (its vertex shader makes the corners
     /// from `gl_VertexID`; see `shaders/common/fullscreen.glsl`), applying `uniforms`
     /// after the program's own. Automatic uniforms get `view` with an identity world.
-    pub fn draw_fullscreen(&mut self, program: &ShaderProgram, uniforms: &Uniforms, view: Option<&CameraView>) {
+    pub fn draw_fullscreen(
+        &mut self,
+        program: &ShaderProgram,
+        uniforms: &Uniforms,
+        view: Option<&CameraView>,
+    ) {
         self.use_program(program);
         let mut unit = 0;
         program.upload(Some(uniforms), &mut unit);
@@ -312,6 +350,10 @@ unsafe fn toggle(gl: &glow::Context, cap: u32, on: bool) {
 
 impl Drop for Renderer {
     fn drop(&mut self) {
-        unsafe { self.gl.delete_vertex_array(self.empty_vao) }
+        unsafe {
+            // A deleted program stays alive while it is current: release it.
+            self.gl.use_program(None);
+            self.gl.delete_vertex_array(self.empty_vao)
+        }
     }
 }

@@ -153,7 +153,11 @@ impl CubeMap {
             let t = glow::TEXTURE_CUBE_MAP;
             gl.tex_parameter_i32(t, glow::TEXTURE_MIN_FILTER, filter);
             gl.tex_parameter_i32(t, glow::TEXTURE_MAG_FILTER, filter);
-            for wrap in [glow::TEXTURE_WRAP_S, glow::TEXTURE_WRAP_T, glow::TEXTURE_WRAP_R] {
+            for wrap in [
+                glow::TEXTURE_WRAP_S,
+                glow::TEXTURE_WRAP_T,
+                glow::TEXTURE_WRAP_R,
+            ] {
                 gl.tex_parameter_i32(t, wrap, glow::CLAMP_TO_EDGE as i32);
             }
             gl.tex_parameter_i32(t, glow::TEXTURE_MAX_LEVEL, 0);

@@ -3,16 +3,22 @@
 //! Shader files do not start with `#version`; the loader writes `#version 330 core`
 //! and the `#define` prefix first, then the file. Each `#include "name"` is resolved
 //! relative to the including file's folder and replaced by that file's text between
-//! `#line` directives, so the compiler's line numbers point into the right file: GLSL's
-//! `#line N S` takes a source-string *number* S, which is the index into
-//! [`PreprocessedSource::files`]; [`PreprocessedSource::locate`] turns a compiler log
-//! back into file names.
+//! `#line` directives, so the compiler's line numbers point into the right file.
+//!
+//! GLSL's `#line N S` takes a source-string *number* S, not a name, and Mesa 22 reports
+//! S = 0 whatever the directive said. So the file is also encoded in the line number:
+//! line `L` of file `k` (the index into [`PreprocessedSource::files`]) is numbered
+//! `k · LINE_STRIDE + L`. [`PreprocessedSource::locate`] decodes a compiler log back
+//! into file and line, whichever of the two the driver kept.
 //!
 //! Every file is included at most once per shader (as with `#pragma once`), so include
 //! cycles and diamonds are harmless.
 
 use crate::{Error, Result};
 use std::path::{Path, PathBuf};
+
+/// Line numbers of file `k` start at `k · LINE_STRIDE + 1` (files are shorter).
+pub const LINE_STRIDE: u32 = 100_000;
 
 /// A shader source with its includes resolved.
 #[derive(Clone, Debug)]
@@ -64,7 +70,9 @@ fn expand(path: &Path, out: &mut PreprocessedSource, from: Option<(&Path, u32)>)
     let text = std::fs::read_to_string(&canonical).map_err(|e| Error::io(path, e))?;
     let index = out.files.len();
     out.files.push(canonical.clone());
-    out.text.push_str(&format!("#line 1 {index}\n"));
+    let first_line = index as u32 * LINE_STRIDE;
+    out.text
+        .push_str(&format!("#line {} {index}\n", first_line + 1));
     for (n, line) in text.lines().enumerate() {
         let number = n as u32 + 1;
         let directive = line.trim_start();
@@ -72,11 +80,15 @@ fn expand(path: &Path, out: &mut PreprocessedSource, from: Option<(&Path, u32)>)
             let name = parse_include(rest).ok_or_else(|| Error::ShaderSource {
                 file: path.to_path_buf(),
                 line: number,
-                message: format!("malformed include '{}': expected #include \"file\"", line.trim()),
+                message: format!(
+                    "malformed include '{}': expected #include \"file\"",
+                    line.trim()
+                ),
             })?;
             let dir = canonical.parent().unwrap_or(Path::new("."));
             expand(&dir.join(name), out, Some((path, number)))?;
-            out.text.push_str(&format!("#line {} {index}\n", number + 1));
+            out.text
+                .push_str(&format!("#line {} {index}\n", first_line + number + 1));
         } else if directive.starts_with("#version") {
             return Err(Error::ShaderSource {
                 file: path.to_path_buf(),
@@ -108,7 +120,12 @@ impl PreprocessedSource {
         let fallback = LogLocation {
             file: self.files.first().cloned().unwrap_or_default(),
             line: 0,
-            message: log.lines().next().unwrap_or("unknown error").trim().to_string(),
+            message: log
+                .lines()
+                .next()
+                .unwrap_or("unknown error")
+                .trim()
+                .to_string(),
         };
         let error_line = log
             .lines()
@@ -118,15 +135,18 @@ impl PreprocessedSource {
             return fallback;
         };
         match parse_location(text) {
-            Some((source, line, message)) => LogLocation {
-                file: self
-                    .files
-                    .get(source)
-                    .cloned()
-                    .unwrap_or_else(|| fallback.file.clone()),
-                line,
-                message: message.trim().to_string(),
-            },
+            Some((source, line, message)) => {
+                let (index, line) = decode(source, line);
+                LogLocation {
+                    file: self
+                        .files
+                        .get(index)
+                        .cloned()
+                        .unwrap_or_else(|| fallback.file.clone()),
+                    line,
+                    message: message.trim().to_string(),
+                }
+            }
             None => LogLocation {
                 message: text.trim().to_string(),
                 ..fallback
@@ -138,14 +158,27 @@ impl PreprocessedSource {
     pub fn rewrite_log(&self, log: &str) -> String {
         log.lines()
             .map(|l| match parse_location(l) {
-                Some((s, line, msg)) => match self.files.get(s) {
-                    Some(f) => format!("{}:{line}: {}", f.display(), msg.trim()),
-                    None => l.to_string(),
-                },
+                Some((s, line, msg)) => {
+                    let (index, line) = decode(s, line);
+                    match self.files.get(index) {
+                        Some(f) => format!("{}:{line}: {}", f.display(), msg.trim()),
+                        None => l.to_string(),
+                    }
+                }
                 None => l.to_string(),
             })
             .collect::<Vec<_>>()
             .join("\n")
+    }
+}
+
+/// The file index and in-file line of a reported (source, line): the line number
+/// carries the file (see [`LINE_STRIDE`]); the source number is used if the line does not.
+fn decode(source: usize, line: u32) -> (usize, u32) {
+    if line > LINE_STRIDE {
+        ((line / LINE_STRIDE) as usize, line % LINE_STRIDE)
+    } else {
+        (source, line)
     }
 }
 
@@ -204,7 +237,8 @@ mod tests {
             ("lib/x.glsl", "x1\nx2\n"),
         ]);
         let p = preprocess(&d.join("main.fs"), "#define K 1").unwrap();
-        let expected = "#version 330 core\n#define K 1\n#line 1 0\na\n#line 1 1\nx1\nx2\n#line 3 0\nb\n";
+        let expected =
+            "#version 330 core\n#define K 1\n#line 1 0\na\n#line 100001 1\nx1\nx2\n#line 3 0\nb\n";
         assert_eq!(p.text, expected);
         assert_eq!(p.files.len(), 2);
         assert!(p.files[1].ends_with("lib/x.glsl"));
@@ -233,7 +267,10 @@ mod tests {
 
     #[test]
     fn malformed_include_and_version_are_errors() {
-        let d = dir(&[("m1.fs", "#include <x.glsl>\n"), ("m2.fs", "\n#version 450\n")]);
+        let d = dir(&[
+            ("m1.fs", "#include <x.glsl>\n"),
+            ("m2.fs", "\n#version 450\n"),
+        ]);
         let e = preprocess(&d.join("m1.fs"), "").unwrap_err().to_string();
         assert!(e.contains("m1.fs:1:") && e.contains("malformed"), "{e}");
         let e = preprocess(&d.join("m2.fs"), "").unwrap_err().to_string();
@@ -247,6 +284,9 @@ mod tests {
             files: vec!["main.fs".into(), "noise.glsl".into()],
         };
         let mesa = "1:17(12): error: `foo' undeclared\n0:3(1): error: x";
+        // Mesa 22 drops the source number; the line number still carries the file.
+        let mesa22 = "0:100017(12): error: `foo' undeclared";
+        assert_eq!(p.locate(mesa22), p.locate(mesa));
         assert_eq!(
             p.locate(mesa),
             LogLocation {

@@ -131,6 +131,25 @@ impl RenderTarget {
         )
     }
 
+    /// A target with only a new depth texture (a shadow map or depth pre-pass).
+    pub fn depth_only(
+        gl: &Gl,
+        name: &str,
+        width: u32,
+        height: u32,
+        format: TextureFormat,
+    ) -> Result<Self> {
+        let depth = Texture::empty(gl, width, height, format)?;
+        Self::new(
+            gl,
+            RenderTargetDesc {
+                name: name.into(),
+                colors: Vec::new(),
+                depth: DepthAttachment::Shared(Attachment::Texture(Rc::new(depth))),
+            },
+        )
+    }
+
     /// Builds the framebuffer from `desc` and checks completeness; an incomplete target
     /// is an [`Error::IncompleteTarget`] naming it and the status.
     pub fn new(gl: &Gl, desc: RenderTargetDesc) -> Result<Self> {
@@ -138,10 +157,16 @@ impl RenderTarget {
             what: format!("render target '{}'", desc.name),
             reason,
         };
-        let first = desc.colors.first().map(Attachment::size).or(match &desc.depth {
-            DepthAttachment::Shared(a) => Some(a.size()),
-            _ => None,
-        });
+        let first = desc
+            .colors
+            .first()
+            .map(Attachment::size)
+            .or(match &desc.depth {
+                DepthAttachment::Shared(a) => Some(a.size()),
+                _ => None,
+            });
+        // A new depth texture takes its size from the colour attachments, so a target
+        // needs at least one colour or shared attachment (see `depth_only`).
         let (width, height) = first.ok_or_else(|| invalid("no attachments".into()))?;
         for a in &desc.colors {
             if a.size() != (width, height) {
@@ -261,7 +286,8 @@ impl RenderTarget {
             reason: format!("no colour attachment {index}"),
         })?;
         unsafe {
-            self.gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.raw));
+            self.gl
+                .bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.raw));
             self.gl.read_buffer(glow::COLOR_ATTACHMENT0 + index as u32);
             self.gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
         }

@@ -156,11 +156,17 @@ impl ShaderProgram {
 
     fn upload_one(&self, name: &str, value: &UniformValue, unit: &mut u32) {
         let Some(info) = self.uniforms.get(name) else {
-            self.warn_once(name, "is not an active uniform (misspelt, or optimised away)");
+            self.warn_once(
+                name,
+                "is not an active uniform (misspelt, or optimised away)",
+            );
             return;
         };
         if !value.matches(info.gl_type) {
-            self.warn_once(name, &format!("has GL type 0x{:04X}; value ignored", info.gl_type));
+            self.warn_once(
+                name,
+                &format!("has GL type 0x{:04X}; value ignored", info.gl_type),
+            );
             return;
         }
         let gl = &self.gl;
@@ -172,8 +178,12 @@ impl ShaderProgram {
                 UniformValue::Vec2(v) => gl.uniform_2_f32_slice(loc, &v.to_array()),
                 UniformValue::Vec3(v) => gl.uniform_3_f32_slice(loc, &v.to_array()),
                 UniformValue::Vec4(v) => gl.uniform_4_f32_slice(loc, &v.to_array()),
-                UniformValue::Mat3(m) => gl.uniform_matrix_3_f32_slice(loc, false, &m.to_cols_array()),
-                UniformValue::Mat4(m) => gl.uniform_matrix_4_f32_slice(loc, false, &m.to_cols_array()),
+                UniformValue::Mat3(m) => {
+                    gl.uniform_matrix_3_f32_slice(loc, false, &m.to_cols_array())
+                }
+                UniformValue::Mat4(m) => {
+                    gl.uniform_matrix_4_f32_slice(loc, false, &m.to_cols_array())
+                }
                 UniformValue::FloatArray(v) => gl.uniform_1_f32_slice(loc, v),
                 UniformValue::Vec3Array(v) => {
                     let flat: Vec<f32> = v.iter().flat_map(|x| x.to_array()).collect();
@@ -219,7 +229,10 @@ unsafe fn compile(gl: &glow::Context, kind: u32, src: &PreprocessedSource) -> Re
 }
 
 /// Every active uniform by name; arrays also under `name[i]` for each element.
-unsafe fn active_uniforms(gl: &glow::Context, program: glow::Program) -> HashMap<String, UniformInfo> {
+unsafe fn active_uniforms(
+    gl: &glow::Context,
+    program: glow::Program,
+) -> HashMap<String, UniformInfo> {
     let mut map = HashMap::new();
     for index in 0..gl.get_active_uniforms(program) {
         let Some(active) = gl.get_active_uniform(program, index) else {

@@ -52,8 +52,11 @@ impl Mesh {
         if let Some(&i) = self.indices.iter().find(|&&i| i as usize >= n) {
             return Err(bad(format!("index {i} out of range for {n} vertices")));
         }
-        if self.indices.len() % 3 != 0 {
-            return Err(bad(format!("{} indices is not a triangle list", self.indices.len())));
+        if !self.indices.len().is_multiple_of(3) {
+            return Err(bad(format!(
+                "{} indices is not a triangle list",
+                self.indices.len()
+            )));
         }
         Ok(())
     }
@@ -106,11 +109,22 @@ impl VertexArray {
             gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
             gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, as_bytes(data), glow::STATIC_DRAW);
             gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ibo));
-            gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, as_bytes(indices), glow::STATIC_DRAW);
+            gl.buffer_data_u8_slice(
+                glow::ELEMENT_ARRAY_BUFFER,
+                as_bytes(indices),
+                glow::STATIC_DRAW,
+            );
             let mut offset = 0;
             for (location, &n) in components.iter().enumerate() {
                 gl.enable_vertex_attrib_array(location as u32);
-                gl.vertex_attrib_pointer_f32(location as u32, n, glow::FLOAT, false, stride, offset);
+                gl.vertex_attrib_pointer_f32(
+                    location as u32,
+                    n,
+                    glow::FLOAT,
+                    false,
+                    stride,
+                    offset,
+                );
                 offset += n * 4;
             }
             gl.bind_vertex_array(None);
@@ -135,9 +149,16 @@ impl VertexArray {
         unsafe {
             self.gl.bind_vertex_array(Some(self.vao));
             if instances > 1 {
-                self.gl.draw_elements_instanced(mode, self.count, glow::UNSIGNED_INT, 0, instances as i32);
+                self.gl.draw_elements_instanced(
+                    mode,
+                    self.count,
+                    glow::UNSIGNED_INT,
+                    0,
+                    instances as i32,
+                );
             } else {
-                self.gl.draw_elements(mode, self.count, glow::UNSIGNED_INT, 0);
+                self.gl
+                    .draw_elements(mode, self.count, glow::UNSIGNED_INT, 0);
             }
         }
     }

@@ -97,9 +97,8 @@ impl Camera {
     /// Near and far distances.
     pub fn near_far(&self) -> (f32, f32) {
         match self.projection {
-            Projection::Perspective { near, far, .. } | Projection::Orthographic { near, far, .. } => {
-                (near, far)
-            }
+            Projection::Perspective { near, far, .. }
+            | Projection::Orthographic { near, far, .. } => (near, far),
         }
     }
 }
@@ -174,7 +173,10 @@ mod tests {
         assert!(f.intersects_sphere(Vec3::new(0.0, 0.0, -10.0), 1.0));
         assert!(!f.intersects_sphere(Vec3::new(0.0, 0.0, 10.0), 1.0));
         assert!(!f.intersects_sphere(Vec3::new(100.0, 0.0, -10.0), 1.0));
-        assert!(f.intersects_sphere(Vec3::new(0.0, 0.0, 0.5), 1.0), "straddles the near plane");
+        assert!(
+            f.intersects_sphere(Vec3::new(0.0, 0.0, 0.5), 1.0),
+            "straddles the near plane"
+        );
         assert!(!f.intersects_sphere(Vec3::new(0.0, 0.0, -200.0), 1.0));
     }
 }

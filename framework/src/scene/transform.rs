@@ -86,7 +86,9 @@ impl Transform {
     pub fn look_at(&mut self, target: Vec3, up: Vec3) -> &mut Self {
         let forward = target - self.translation;
         let right = forward.cross(up);
-        if forward.length_squared() < 1e-12 || right.length_squared() < 1e-12 * forward.length_squared() {
+        if forward.length_squared() < 1e-12
+            || right.length_squared() < 1e-12 * forward.length_squared()
+        {
             return self;
         }
         let f = forward.normalize();

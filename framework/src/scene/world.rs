@@ -207,18 +207,20 @@ impl World {
 
     /// Visible geometry nodes, in insertion order.
     pub fn geometries(&self) -> impl Iterator<Item = (NodeId, &Geometry)> + '_ {
-        self.ids().filter_map(move |id| match &self.nodes[id.index()].kind {
-            NodeKind::Geometry(g) if self.is_visible(id) => Some((id, g)),
-            _ => None,
-        })
+        self.ids()
+            .filter_map(move |id| match &self.nodes[id.index()].kind {
+                NodeKind::Geometry(g) if self.is_visible(id) => Some((id, g)),
+                _ => None,
+            })
     }
 
     /// Visible lights with their world positions.
     pub fn lights(&self) -> impl Iterator<Item = (NodeId, &Light, Vec3)> + '_ {
-        self.ids().filter_map(move |id| match &self.nodes[id.index()].kind {
-            NodeKind::Light(l) if self.is_visible(id) => Some((id, l, self.world_position(id))),
-            _ => None,
-        })
+        self.ids()
+            .filter_map(move |id| match &self.nodes[id.index()].kind {
+                NodeKind::Light(l) if self.is_visible(id) => Some((id, l, self.world_position(id))),
+                _ => None,
+            })
     }
 
     /// The camera of a camera node.
@@ -271,9 +273,17 @@ mod tests {
         w.transform_mut(b).set_translation(Vec3::new(0.0, 2.0, 0.0));
         assert_eq!(w.world_position(b), Vec3::new(1.0, 2.0, 0.0));
         w.transform_mut(a).translate(Vec3::new(0.0, 0.0, 3.0));
-        assert_eq!(w.world_position(b), Vec3::new(1.0, 2.0, 3.0), "child follows a moved parent");
+        assert_eq!(
+            w.world_position(b),
+            Vec3::new(1.0, 2.0, 3.0),
+            "child follows a moved parent"
+        );
         w.transform_mut(a).set_scale(Vec3::splat(2.0));
-        assert_eq!(w.world_position(b), Vec3::new(1.0, 4.0, 3.0), "parent scale applies to child offset");
+        assert_eq!(
+            w.world_position(b),
+            Vec3::new(1.0, 4.0, 3.0),
+            "parent scale applies to child offset"
+        );
     }
 
     #[test]

@@ -36,7 +36,8 @@ impl Input {
                 axis(KeyCode::KeyS, KeyCode::KeyW),
             ),
             look: self.drag,
-            fast: self.held.contains(&KeyCode::ShiftLeft) || self.held.contains(&KeyCode::ShiftRight),
+            fast: self.held.contains(&KeyCode::ShiftLeft)
+                || self.held.contains(&KeyCode::ShiftRight),
         }
     }
 

@@ -11,7 +11,9 @@ pub use input::{Input, KeyCode};
 
 use crate::{Error, GlContext, Result};
 use glutin::config::{Config, ConfigTemplateBuilder};
-use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version};
+use glutin::context::{
+    ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version,
+};
 use glutin::display::GetGlDisplay;
 use glutin::prelude::*;
 use glutin::surface::{Surface, SwapInterval, WindowSurface};
@@ -114,7 +116,10 @@ impl<A: WindowApp> Handler<A> {
     fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<Running<A>> {
         let attributes = Window::default_attributes()
             .with_title(self.options.title.clone())
-            .with_inner_size(winit::dpi::PhysicalSize::new(self.options.size.0, self.options.size.1));
+            .with_inner_size(winit::dpi::PhysicalSize::new(
+                self.options.size.0,
+                self.options.size.1,
+            ));
         let (window, config) = DisplayBuilder::new()
             .with_window_attributes(Some(attributes))
             .build(event_loop, ConfigTemplateBuilder::new(), pick_config)
@@ -126,12 +131,14 @@ impl<A: WindowApp> Handler<A> {
             .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
             .with_profile(GlProfile::Core)
             .build(Some(handle));
-        let not_current = unsafe { display.create_context(&config, &attributes) }.map_err(window_error)?;
+        let not_current =
+            unsafe { display.create_context(&config, &attributes) }.map_err(window_error)?;
         let size = window.inner_size();
         let surface_attributes = window
             .build_surface_attributes(Default::default())
             .map_err(window_error)?;
-        let surface = unsafe { display.create_window_surface(&config, &surface_attributes) }.map_err(window_error)?;
+        let surface = unsafe { display.create_window_surface(&config, &surface_attributes) }
+            .map_err(window_error)?;
         let gl_context = not_current.make_current(&surface).map_err(window_error)?;
         let interval = if self.options.vsync {
             SwapInterval::Wait(NonZeroU32::MIN)
@@ -141,7 +148,8 @@ impl<A: WindowApp> Handler<A> {
         if let Err(e) = surface.set_swap_interval(&gl_context, interval) {
             log::warn!("cannot set the swap interval: {e}");
         }
-        let gl = unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
+        let gl =
+            unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
         let context = GlContext::new(gl, crate::Backend::Window)?;
         let size = (size.width, size.height);
         let app = A::init(&context, size)?;
@@ -156,10 +164,15 @@ impl<A: WindowApp> Handler<A> {
     }
 
     fn frame(&mut self, event_loop: &ActiveEventLoop) {
-        let Some(run) = self.running.as_mut() else { return };
+        let Some(run) = self.running.as_mut() else {
+            return;
+        };
         let Some(app) = run.app.as_mut() else { return };
         let now = std::time::Instant::now();
-        let dt = self.last_frame.map_or(1.0 / 60.0, |t| (now - t).as_secs_f32()).min(0.25);
+        let dt = self
+            .last_frame
+            .map_or(1.0 / 60.0, |t| (now - t).as_secs_f32())
+            .min(0.25);
         self.last_frame = Some(now);
         let mut control = app.update(&run.context, &self.input, dt);
         if self.input.was_pressed(KeyCode::Escape) {
@@ -214,7 +227,9 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
                 event_loop.exit();
             }
             WindowEvent::Resized(size) => {
-                let Some(run) = self.running.as_mut() else { return };
+                let Some(run) = self.running.as_mut() else {
+                    return;
+                };
                 let new = (size.width, size.height);
                 if new == run.size {
                     return;
@@ -248,7 +263,8 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
             WindowEvent::CursorMoved { position, .. } => {
                 if let Some((x, y)) = self.cursor {
                     if self.input.button_held {
-                        self.input.drag += glam::Vec2::new((position.x - x) as f32, (position.y - y) as f32);
+                        self.input.drag +=
+                            glam::Vec2::new((position.x - x) as f32, (position.y - y) as f32);
                     }
                 }
                 self.cursor = Some((position.x, position.y));

@@ -1,0 +1,11 @@
+// The sky behind the forward reference.
+#include "../../shaders/common/sky.glsl"
+uniform mat4 ViewProjectionInverse;
+uniform vec3 ViewPosition;
+in vec2 Uv;
+layout(location = 0) out vec4 Color;
+void main()
+{
+    vec4 far = ViewProjectionInverse * vec4(Uv * 2.0 - 1.0, 1.0, 1.0);
+    Color = vec4(sky_radiance(normalize(far.xyz / far.w - ViewPosition)), 1.0);
+}

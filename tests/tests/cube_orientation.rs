@@ -1,0 +1,123 @@
+//! Cube-map capture orientation, on both backends. Eighteen emissive markers of
+//! distinct colours sit around a point: one on each axis and, for each face, two more
+//! off-centre toward the face's neighbours. After a capture:
+//! * each face's centre pixel shows its axis marker (the face order is right);
+//! * sampling the cube map *through GL* along each marker's direction returns that
+//!   marker's colour (the in-face orientation — up and right — is right too).
+
+use framework::render::CubeCapture;
+use framework::shapes;
+use framework::{
+    CameraView, CubeFace, DeferredRenderer, Geometry, RenderTarget, Renderer, ShaderProgram,
+    TextureFormat, Uniforms, VertexArray, World,
+};
+use glam::{Vec3, Vec4};
+use integration_tests::{context, repo_root, BACKENDS};
+use std::rc::Rc;
+
+const EMISSIVE: f32 = 4.0;
+
+/// Marker directions: the six axes, then two off-axis per face (toward +perp1, +perp2).
+fn markers() -> Vec<Vec3> {
+    let mut dirs: Vec<Vec3> = CubeFace::ALL.iter().map(|f| f.direction()).collect();
+    for f in CubeFace::ALL {
+        let a = f.direction();
+        let (p1, p2) = if a.x != 0.0 {
+            (Vec3::Y, Vec3::Z)
+        } else if a.y != 0.0 {
+            (Vec3::Z, Vec3::X)
+        } else {
+            (Vec3::X, Vec3::Y)
+        };
+        dirs.push((a + 0.55 * p1).normalize());
+        dirs.push((a - 0.55 * p2).normalize());
+    }
+    dirs
+}
+
+/// Distinct albedos: the corners of a 3×3×3 grid in RGB.
+fn colour(i: usize) -> Vec3 {
+    let level = |k: usize| [0.1, 0.5, 0.9][k % 3];
+    Vec3::new(level(i), level(i / 3), level(i / 9))
+}
+
+#[test]
+fn faces_and_sampling_follow_the_gl_convention() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let shaders = framework::shader_dir();
+        let program = Rc::new(ShaderProgram::load(gl, &shaders, "gbuffer", "").unwrap());
+        let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 16, 8)).unwrap());
+        let mut world = World::new();
+        let root = world.root();
+        let eye = Vec3::new(0.5, 1.0, -0.25);
+        let dirs = markers();
+        for (i, d) in dirs.iter().enumerate() {
+            let mut g =
+                Geometry::new(ball.clone(), "gbuffer", program.clone()).with_bound_radius(1.0);
+            g.uniforms
+                .set("Albedo", colour(i))
+                .set("Albedo2", colour(i))
+                .set("Specular", 0.0f32)
+                .set("Emissive", EMISSIVE)
+                .set("Pattern", 0)
+                .set("PatternScale", 1.0f32);
+            let id = world.add_geometry(&format!("marker {i}"), root, g);
+            world
+                .transform_mut(id)
+                .set_translation(eye + *d * 6.0)
+                .set_scale(Vec3::splat(0.9));
+        }
+        let mut r = Renderer::new(&ctx).unwrap();
+        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
+        deferred.ambient = 0.0; // only the emissive term: the marker colour times EMISSIVE
+        let capture = CubeCapture::new(gl, 64, TextureFormat::Rgba16F).unwrap();
+        capture
+            .capture(&mut deferred, &mut r, &world, eye, 0.1, 50.0, &[])
+            .unwrap();
+
+        for (i, face) in CubeFace::ALL.into_iter().enumerate() {
+            let px = capture.face_target(face).read_rgba_f32(0).unwrap();
+            let centre = ((32 * 64 + 32) * 4) as usize;
+            let got = Vec3::new(px[centre], px[centre + 1], px[centre + 2]);
+            assert!(
+                (got - colour(i) * EMISSIVE).length() < 0.05,
+                "{backend:?} face {}: {got} vs {}",
+                face.label(),
+                colour(i) * EMISSIVE
+            );
+        }
+
+        let probe = ShaderProgram::from_files(
+            gl,
+            "cube_probe",
+            &repo_root().join("tests/shaders/cube_probe.vs"),
+            &repo_root().join("tests/shaders/cube_probe.fs"),
+            "",
+        )
+        .unwrap();
+        probe.set_render_state(framework::RenderState::fullscreen());
+        let out = RenderTarget::with_textures(gl, "probe", 32, 1, &[TextureFormat::Rgba32F], None)
+            .unwrap();
+        let mut u = Uniforms::new();
+        u.set("Cube", capture.cube_map().clone());
+        let mut padded = dirs.clone();
+        padded.resize(32, Vec3::Y);
+        u.set("Directions", framework::UniformValue::Vec3Array(padded));
+        r.set_render_target(&out);
+        r.clear(Some(Vec4::ZERO), false);
+        r.draw_fullscreen(&probe, &u, None::<&CameraView>);
+        let px = out.read_rgba_f32(0).unwrap();
+        for i in 0..dirs.len() {
+            let got = Vec3::new(px[4 * i], px[4 * i + 1], px[4 * i + 2]);
+            assert!(
+                (got - colour(i) * EMISSIVE).length() < 0.1,
+                "{backend:?} marker {i} along {}: sampled {got}, expected {}",
+                dirs[i],
+                colour(i) * EMISSIVE
+            );
+        }
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

@@ -1,0 +1,297 @@
+//! The deferred pipeline on both backends: it matches a forward-shaded reference of the
+//! same scene, matches its golden images, gives the same image on EGL and OSMesa, raises
+//! no GL error through a full frame and leaks no GL object.
+
+use framework::demo_env::DemoScene;
+use framework::render::CubeCapture;
+use framework::scene::Light;
+use framework::{
+    shapes, BackendChoice, CameraView, DeferredRenderer, Geometry, GlContext, RenderState,
+    RenderTarget, Renderer, ShaderProgram, TextureFormat, Uniforms, VertexArray, World,
+};
+use glam::{Vec3, Vec4};
+use glow::HasContext;
+use integration_tests::{
+    backend_name, check_golden, context, image_error, repo_root, Tolerance, BACKENDS, SAME_RENDERER,
+};
+use std::rc::Rc;
+
+const W: u32 = 192;
+const H: u32 = 108;
+
+/// Renders the demo scene at time `t` and returns the tone-mapped image.
+fn demo_image(ctx: &GlContext, t: f64) -> image::RgbaImage {
+    let gl = ctx.gl();
+    let mut scene = DemoScene::new(gl, W as f32 / H as f32).unwrap();
+    scene.environment.update(&mut scene.world, t);
+    let mut r = Renderer::new(ctx).unwrap();
+    let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
+    let view = CameraView::from_camera(&scene.world, scene.camera).unwrap();
+    let frame = deferred
+        .render_scene(&mut r, &scene.world, &view, &[], None, (W, H))
+        .unwrap();
+    let out = RenderTarget::with_textures(gl, "out", W, H, &[TextureFormat::Rgba8], None).unwrap();
+    r.set_render_target(&out);
+    deferred.tonemap(&mut r, frame.hdr().color_texture(0).unwrap());
+    out.read_rgba8(0).unwrap()
+}
+
+#[test]
+fn demo_scene_matches_golden_on_both_backends() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let image = demo_image(&ctx, 2.5);
+        check_golden("deferred_scene", &image, SAME_RENDERER);
+        let _ = backend_name(backend);
+    }
+}
+
+#[test]
+fn egl_and_osmesa_give_the_same_image() {
+    let a = demo_image(&context(BackendChoice::Egl), 4.0);
+    let b = demo_image(&context(BackendChoice::Osmesa), 4.0);
+    let e = image_error(&a, &b);
+    eprintln!("egl vs osmesa: {e:?}");
+    assert!(e.flip_mean <= 0.001 && e.flip_p99 <= 0.01, "{e:?}");
+}
+
+#[test]
+fn cube_cross_matches_golden_on_both_backends() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let scene = DemoScene::new(gl, 1.0).unwrap();
+        let mut r = Renderer::new(&ctx).unwrap();
+        let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
+        let capture = CubeCapture::new(gl, 48, TextureFormat::Rgba16F).unwrap();
+        capture
+            .capture(
+                &mut deferred,
+                &mut r,
+                &scene.world,
+                Vec3::new(0.0, 1.6, 0.0),
+                0.05,
+                100.0,
+                &[],
+            )
+            .unwrap();
+        let cross = capture.cross_image(&mut deferred, &mut r).unwrap();
+        check_golden("cube_cross", &cross, SAME_RENDERER);
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// A floor and a box, one point light, the sky: drawn deferred and forward.
+#[test]
+fn deferred_matches_a_forward_reference() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let shaders = framework::shader_dir();
+        let gbuffer = Rc::new(ShaderProgram::load(gl, &shaders, "gbuffer", "").unwrap());
+        let t = repo_root().join("tests/shaders");
+        let forward = Rc::new(
+            ShaderProgram::from_files(
+                gl,
+                "forward",
+                &t.join("forward_reference.vs"),
+                &t.join("forward_reference.fs"),
+                "",
+            )
+            .unwrap(),
+        );
+        let sky = ShaderProgram::from_files(
+            gl,
+            "sky",
+            &t.join("sky_reference.vs"),
+            &t.join("sky_reference.fs"),
+            "",
+        )
+        .unwrap();
+        sky.set_render_state(RenderState::fullscreen());
+
+        let mut world = World::new();
+        let root = world.root();
+        let objects = [
+            (
+                shapes::plane(12.0, 12.0, 1.0),
+                Vec3::ZERO,
+                Vec3::new(0.7, 0.7, 0.65),
+                0.3,
+            ),
+            (
+                shapes::cuboid(Vec3::ONE),
+                Vec3::new(0.3, 0.5, -0.5),
+                Vec3::new(0.8, 0.2, 0.15),
+                0.8,
+            ),
+            (
+                shapes::sphere(0.6, 32, 16),
+                Vec3::new(-1.2, 0.6, 0.4),
+                Vec3::new(0.2, 0.5, 0.9),
+                0.8,
+            ),
+        ];
+        for (i, (mesh, at, albedo, spec)) in objects.into_iter().enumerate() {
+            let va = Rc::new(VertexArray::from_mesh(gl, &mesh).unwrap());
+            let mut g = Geometry::new(va, "gbuffer", gbuffer.clone())
+                .with_program("forward", forward.clone());
+            g.uniforms
+                .set("Albedo", albedo)
+                .set("Albedo2", albedo)
+                .set("Specular", spec)
+                .set("Emissive", 0.0f32)
+                .set("Pattern", 0)
+                .set("PatternScale", 1.0f32);
+            let id = world.add_geometry(&format!("object {i}"), root, g);
+            world.transform_mut(id).set_translation(at);
+        }
+        let light = Light {
+            color: Vec3::new(1.0, 0.9, 0.7),
+            intensity: 12.0,
+            radius: 9.0,
+        };
+        let lamp = world.add_light("lamp", root, light);
+        world
+            .transform_mut(lamp)
+            .set_translation(Vec3::new(1.0, 2.5, 1.5));
+        let view = CameraView::look_at(
+            Vec3::new(0.5, 2.0, 4.5),
+            Vec3::new(0.0, 0.4, 0.0),
+            Vec3::Y,
+            1.0,
+            W as f32 / H as f32,
+            0.1,
+            50.0,
+        );
+
+        let mut r = Renderer::new(&ctx).unwrap();
+        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
+        let frame = deferred
+            .render_scene(&mut r, &world, &view, &[], None, (W, H))
+            .unwrap();
+        let out =
+            RenderTarget::with_textures(gl, "out", W, H, &[TextureFormat::Rgba8], None).unwrap();
+        r.set_render_target(&out);
+        deferred.tonemap(&mut r, frame.hdr().color_texture(0).unwrap());
+        let deferred_image = out.read_rgba8(0).unwrap();
+
+        let hdr = RenderTarget::with_textures(
+            gl,
+            "forward hdr",
+            W,
+            H,
+            &[TextureFormat::Rgba16F],
+            Some(TextureFormat::Depth24),
+        )
+        .unwrap();
+        r.set_render_target(&hdr);
+        r.clear(Some(Vec4::ZERO), true);
+        let mut u = Uniforms::new();
+        deferred.sky_uniforms(&mut u);
+        r.draw_fullscreen(&sky, &u, Some(&view));
+        deferred.sky_uniforms(&mut u);
+        u.set("AmbientScale", deferred.ambient)
+            .set("LightPosition", world.world_position(lamp))
+            .set("LightColor", light.color * light.intensity)
+            .set("LightRadius", light.radius);
+        for (name, value) in u.iter() {
+            forward.set_uniform(name, value.clone());
+        }
+        r.render_pass(&world, &view, "forward", &[]);
+        r.set_render_target(&out);
+        deferred.tonemap(&mut r, hdr.color_texture(0).unwrap());
+        let forward_image = out.read_rgba8(0).unwrap();
+        let e = image_error(&forward_image, &deferred_image);
+        eprintln!("{backend:?} deferred vs forward: {e:?}");
+        deferred_image
+            .save(integration_tests::output_dir().join("deferred_vs_forward_deferred.png"))
+            .unwrap();
+        forward_image
+            .save(integration_tests::output_dir().join("deferred_vs_forward_forward.png"))
+            .unwrap();
+        // The G-buffer stores albedo in 8 bits, so the two differ by rounding only: at
+        // most 2 levels in any channel (FLIP sees such ±1 steps in smooth gradients).
+        let gate = Tolerance {
+            mean: 0.02,
+            p99: 0.06,
+        };
+        assert!(
+            e.flip_mean <= gate.mean && e.flip_p99 <= gate.p99 && e.max_diff <= 2,
+            "{backend:?}: {e:?}"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// Counts live GL names 1..=limit of each kind (GL hands out small names first).
+fn live_objects(gl: &glow::Context) -> [usize; 4] {
+    use std::num::NonZeroU32;
+    let mut counts = [0; 4];
+    for i in 1..=4000u32 {
+        let n = NonZeroU32::new(i).unwrap();
+        unsafe {
+            counts[0] += gl.is_texture(glow::NativeTexture(n)) as usize;
+            counts[1] += gl.is_framebuffer(glow::NativeFramebuffer(n)) as usize;
+            counts[2] += gl.is_buffer(glow::NativeBuffer(n)) as usize;
+            counts[3] += gl.is_program(glow::NativeProgram(n)) as usize;
+        }
+    }
+    counts
+}
+
+#[test]
+fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let before = live_objects(ctx.gl());
+        {
+            let gl = ctx.gl();
+            let mut scene = DemoScene::new(gl, 1.5).unwrap();
+            let mut r = Renderer::new(&ctx).unwrap();
+            let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
+            let capture = CubeCapture::new(gl, 32, TextureFormat::Rgba16F).unwrap();
+            let out = RenderTarget::with_textures(gl, "out", 96, 64, &[TextureFormat::Rgba8], None)
+                .unwrap();
+            for frame in 0..3 {
+                scene
+                    .environment
+                    .update(&mut scene.world, frame as f64 / 60.0);
+                capture
+                    .capture(
+                        &mut deferred,
+                        &mut r,
+                        &scene.world,
+                        Vec3::new(0.0, 1.5, 0.0),
+                        0.05,
+                        60.0,
+                        &[],
+                    )
+                    .unwrap();
+                let view = CameraView::from_camera(&scene.world, scene.camera).unwrap();
+                let f = deferred
+                    .render_scene(&mut r, &scene.world, &view, &[], None, (96, 64))
+                    .unwrap();
+                r.set_render_target(&out);
+                deferred.tonemap(&mut r, f.hdr().color_texture(0).unwrap());
+                out.read_rgba8(0).unwrap();
+            }
+            assert!(deferred.stats().lights_drawn > 0);
+            let during = live_objects(gl);
+            assert!(
+                during.iter().zip(&before).all(|(d, b)| d > b),
+                "{backend:?}: objects were made: {during:?}"
+            );
+        }
+        assert_eq!(
+            ctx.gl_error_count(),
+            0,
+            "{backend:?}: GL errors in a full frame"
+        );
+        let after = live_objects(ctx.gl());
+        assert_eq!(
+            after, before,
+            "{backend:?}: textures, framebuffers, buffers, programs left after drop"
+        );
+    }
+}
