@@ -1,0 +1,8 @@
+//! Soap bubbles after the 2014 EDAN35 project: translucency, simplex-noise wobble and
+//! colour, a physically built thin-film gradient, and a dynamic cube map per bubble.
+#![warn(missing_docs)]
+
+pub mod gradient;
+pub mod noise;
+pub mod spectrum;
+pub mod thin_film;

@@ -1,0 +1,208 @@
+//! The CPU reference of `shaders/common/simplex_noise.glsl`: McEwan's 3D simplex noise,
+//! both variants, following the GLSL operation by operation in `f32`.
+//!
+//! The exact order matters: in float32 the literal `0.142857142857` for 1/7 and the
+//! rounding of each product decide which of the 49 gradients a corner gets at cell
+//! edges, so an `f64` port with exact constants computes a (slightly) different
+//! function. Dot products are summed left to right, as Mesa does.
+
+// The long literals are the shader's, digit for digit: their f32 rounding is part of
+// the function.
+#![allow(clippy::excessive_precision)]
+
+use std::fmt;
+use std::str::FromStr;
+
+/// Which constants of the noise function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Deserialize)]
+pub enum NoiseVariant {
+    /// The current upstream function: permutation (34x + 10)x, r² = 0.5, scale 105.
+    #[default]
+    #[serde(rename = "webgl-noise")]
+    WebglNoise,
+    /// The function the 2014 report used: (34x + 1)x, r² = 0.6, scale 42.
+    #[serde(rename = "mcewan2011")]
+    McEwan2011,
+}
+
+impl NoiseVariant {
+    /// The value of `SNOISE_VARIANT` in the shader.
+    pub fn define(self) -> u32 {
+        match self {
+            NoiseVariant::WebglNoise => 0,
+            NoiseVariant::McEwan2011 => 1,
+        }
+    }
+
+    /// (permutation addend, kernel radius², output scale).
+    fn constants(self) -> (f32, f32, f32) {
+        match self {
+            NoiseVariant::WebglNoise => (10.0, 0.5, 105.0),
+            NoiseVariant::McEwan2011 => (1.0, 0.6, 42.0),
+        }
+    }
+
+    /// The names accepted on the command line and in scene files.
+    pub const NAMES: [&'static str; 2] = ["webgl-noise", "mcewan2011"];
+}
+
+impl fmt::Display for NoiseVariant {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(Self::NAMES[*self as usize])
+    }
+}
+
+impl FromStr for NoiseVariant {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "webgl-noise" => Ok(NoiseVariant::WebglNoise),
+            "mcewan2011" => Ok(NoiseVariant::McEwan2011),
+            _ => Err(format!("unknown noise '{s}' (expected webgl-noise or mcewan2011)")),
+        }
+    }
+}
+
+type V3 = [f32; 3];
+type V4 = [f32; 4];
+
+fn mod289(x: f32) -> f32 {
+    x - (x * (1.0 / 289.0)).floor() * 289.0
+}
+
+fn permute(x: V4, add: f32) -> V4 {
+    x.map(|x| mod289((x * 34.0 + add) * x))
+}
+
+fn dot3(a: V3, b: V3) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn step(edge: f32, x: f32) -> f32 {
+    if x < edge {
+        0.0
+    } else {
+        1.0
+    }
+}
+
+/// `snoise(v)` of the given variant, as the shader computes it.
+pub fn snoise(v: V3, variant: NoiseVariant) -> f32 {
+    let (add, radius2, scale) = variant.constants();
+    const F3: f32 = 1.0 / 3.0;
+    const G3: f32 = 1.0 / 6.0;
+
+    let s = dot3(v, [F3; 3]);
+    let cell = v.map(|c| (c + s).floor());
+    let u = dot3(cell, [G3; 3]);
+    let d0: V3 = std::array::from_fn(|k| v[k] - cell[k] + u);
+
+    // ge = step(d0.yzx, d0.xyz); lt = 1 - ge.
+    let ge: V3 = [step(d0[1], d0[0]), step(d0[2], d0[1]), step(d0[0], d0[2])];
+    let lt: V3 = ge.map(|g| 1.0 - g);
+    // o1 = min(ge.xyz, lt.zxy); o2 = max(ge.xyz, lt.zxy).
+    let lt_zxy = [lt[2], lt[0], lt[1]];
+    let o1: V3 = std::array::from_fn(|k| ge[k].min(lt_zxy[k]));
+    let o2: V3 = std::array::from_fn(|k| ge[k].max(lt_zxy[k]));
+
+    let d1: V3 = std::array::from_fn(|k| d0[k] - o1[k] + G3);
+    let d2: V3 = std::array::from_fn(|k| d0[k] - o2[k] + F3);
+    let d3: V3 = d0.map(|c| c - 0.5);
+
+    let cell = cell.map(mod289);
+    let corner = |k: usize| -> V4 { [0.0, o1[k], o2[k], 1.0] };
+    let add4 = |a: V4, s: f32, b: V4| -> V4 { std::array::from_fn(|i| a[i] + s + b[i]) };
+    let h0 = permute(corner(2).map(|c| cell[2] + c), add);
+    let h1 = permute(add4(h0, cell[1], corner(1)), add);
+    let h = permute(add4(h1, cell[0], corner(0)), add);
+
+    const ONE_SEVENTH: f32 = 0.142857142857;
+    let j = h.map(|h| h - 49.0 * (h * ONE_SEVENTH * ONE_SEVENTH).floor());
+    let gx_ = j.map(|j| (j * ONE_SEVENTH).floor());
+    let gy_: V4 = std::array::from_fn(|i| (j[i] - 7.0 * gx_[i]).floor());
+    let a = 2.0 * ONE_SEVENTH;
+    let b = 0.5 * ONE_SEVENTH - 1.0;
+    let mut gx = gx_.map(|x| x * a + b);
+    let mut gy = gy_.map(|y| y * a + b);
+    let gz: V4 = std::array::from_fn(|i| 1.0 - gx[i].abs() - gy[i].abs());
+    for i in 0..4 {
+        let fold = -step(gz[i], 0.0);
+        let sx = gx[i].floor() * 2.0 + 1.0;
+        let sy = gy[i].floor() * 2.0 + 1.0;
+        gx[i] += sx * fold;
+        gy[i] += sy * fold;
+    }
+    let g: [V3; 4] = std::array::from_fn(|i| [gx[i], gy[i], gz[i]]);
+    let norm: V4 = std::array::from_fn(|i| 1.79284291400159 - 0.85373472095314 * dot3(g[i], g[i]));
+    let g: [V3; 4] = std::array::from_fn(|i| g[i].map(|c| c * norm[i]));
+
+    let d = [d0, d1, d2, d3];
+    let w: V4 = std::array::from_fn(|i| (radius2 - dot3(d[i], d[i])).max(0.0));
+    let w = w.map(|w| w * w);
+    let ramps: V4 = std::array::from_fn(|i| dot3(g[i], d[i]));
+    let w4 = w.map(|w| w * w);
+    scale * (w4[0] * ramps[0] + w4[1] * ramps[1] + w4[2] * ramps[2] + w4[3] * ramps[3])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stays_in_range_and_spans_it() {
+        for variant in [NoiseVariant::WebglNoise, NoiseVariant::McEwan2011] {
+            let mut lo = f32::MAX;
+            let mut hi = f32::MIN;
+            for i in 0..20000 {
+                let t = i as f32 * 0.0137;
+                let v = [t.sin() * 7.3, t * 0.91, (t * 1.7).cos() * 5.1];
+                let n = snoise(v, variant);
+                lo = lo.min(n);
+                hi = hi.max(n);
+            }
+            assert!(lo >= -1.1 && hi <= 1.1, "{variant}: {lo}..{hi}");
+            assert!(lo < -0.5 && hi > 0.5, "{variant} spans its range: {lo}..{hi}");
+        }
+    }
+
+    #[test]
+    fn webgl_noise_is_continuous_and_2011_is_not_quite() {
+        // Largest jump between points 1e-4 apart along a line through many cells.
+        let jump = |variant| {
+            let mut worst = 0.0f32;
+            let mut prev = snoise([0.0, 0.3, 0.7], variant);
+            for i in 1..200_000 {
+                let t = i as f32 * 1e-4;
+                let n = snoise([t, 0.3 + t * 0.37, 0.7 - t * 0.11], variant);
+                worst = worst.max((n - prev).abs());
+                prev = n;
+            }
+            worst
+        };
+        let smooth = jump(NoiseVariant::WebglNoise);
+        assert!(smooth < 5e-3, "webgl-noise jumps by {smooth}");
+        let rough = jump(NoiseVariant::McEwan2011);
+        assert!(rough > smooth, "the 2011 kernel radius 0.6 reaches past the simplex: {rough} vs {smooth}");
+    }
+
+    #[test]
+    fn periodic_along_the_diagonal() {
+        // Shifting by 144.5·(1,1,1) moves the lattice by 289 in each axis: the same noise.
+        for variant in [NoiseVariant::WebglNoise, NoiseVariant::McEwan2011] {
+            for i in 0..100 {
+                let v = [i as f32 * 0.173, 1.0 - i as f32 * 0.05, 0.3 * i as f32];
+                let a = snoise(v, variant);
+                let b = snoise(v.map(|c| c + 144.5), variant);
+                assert!((a - b).abs() < 2e-4, "{variant} at {v:?}: {a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn names_parse() {
+        for name in NoiseVariant::NAMES {
+            assert_eq!(name.parse::<NoiseVariant>().unwrap().to_string(), name);
+        }
+        assert!("perlin".parse::<NoiseVariant>().is_err());
+    }
+}

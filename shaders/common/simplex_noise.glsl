@@ -1,0 +1,111 @@
+// 3D simplex noise, `float snoise(vec3 v)`, in [-1, 1].
+//
+// The algorithm of Ian McEwan and Stefan Gustavson ("webgl-noise", 2011), which the 2014
+// report used, written here from its description: the simplex lattice is found by
+// skewing space along (1,1,1); each of the four simplex corners hashes its integer
+// lattice point with a permutation polynomial (34x + a)x mod 289 (no lookup tables);
+// the hash picks one of 7x7 gradients spread over an octahedron; corner contributions
+// fall off as (r² - |d|²)⁴ and their sum is scaled to about [-1, 1].
+//
+// Two variants, chosen by SNOISE_VARIANT (define it before including this file):
+//   0  "webgl-noise" (default): the current upstream constants a = 10, r² = 0.5,
+//      scale 105, which removed the 2011 version's small discontinuities;
+//   1  "mcewan2011": the function the report used, a = 1, r² = 0.6, scale 42.
+// The CPU reference in bubbles/src/noise.rs follows this file operation by operation
+// in f32; keep the two in step.
+#ifndef SNOISE_VARIANT
+#define SNOISE_VARIANT 0
+#endif
+
+#if SNOISE_VARIANT == 1
+const float SNOISE_PERMUTE_ADD = 1.0;
+const float SNOISE_RADIUS2 = 0.6;
+const float SNOISE_SCALE = 42.0;
+#else
+const float SNOISE_PERMUTE_ADD = 10.0;
+const float SNOISE_RADIUS2 = 0.5;
+const float SNOISE_SCALE = 105.0;
+#endif
+
+vec3 snoise_mod289(vec3 x)
+{
+    return x - floor(x * (1.0 / 289.0)) * 289.0;
+}
+
+vec4 snoise_mod289(vec4 x)
+{
+    return x - floor(x * (1.0 / 289.0)) * 289.0;
+}
+
+// The permutation polynomial: a hash of integers 0..288 onto 0..288.
+vec4 snoise_permute(vec4 x)
+{
+    return snoise_mod289((x * 34.0 + SNOISE_PERMUTE_ADD) * x);
+}
+
+// First-order Taylor expansion of 1/sqrt(r) around r = 0.7 (gradient lengths lie near it).
+vec4 snoise_inv_sqrt(vec4 r)
+{
+    return 1.79284291400159 - 0.85373472095314 * r;
+}
+
+float snoise(vec3 v)
+{
+    const float F3 = 1.0 / 3.0; // skew factor
+    const float G3 = 1.0 / 6.0; // unskew factor
+
+    // The simplex cell: skew, floor, then the offset of v from the cell origin.
+    vec3 cell = floor(v + dot(v, vec3(F3)));
+    vec3 d0 = v - cell + dot(cell, vec3(G3));
+
+    // Which of the six tetrahedra: rank the components of d0.
+    vec3 ge = step(d0.yzx, d0.xyz);
+    vec3 lt = 1.0 - ge;
+    vec3 o1 = min(ge.xyz, lt.zxy);
+    vec3 o2 = max(ge.xyz, lt.zxy);
+
+    // Offsets from the other three corners.
+    vec3 d1 = d0 - o1 + G3;
+    vec3 d2 = d0 - o2 + F3; // 2 * G3
+    vec3 d3 = d0 - 0.5; // d0 - 1 + 3 * G3
+
+    // Hash the four corners' lattice points.
+    cell = snoise_mod289(cell);
+    vec4 h = snoise_permute(snoise_permute(snoise_permute(
+                 cell.z + vec4(0.0, o1.z, o2.z, 1.0))
+               + cell.y + vec4(0.0, o1.y, o2.y, 1.0))
+               + cell.x + vec4(0.0, o1.x, o2.x, 1.0));
+
+    // Map each hash to a gradient: a point of a 7x7 grid on [-1,1]², folded onto an
+    // octahedron. The literal below is 1/7 as the original writes it; in float32 it
+    // decides the grid cell at the edges, so it must not be "improved".
+    const float ONE_SEVENTH = 0.142857142857;
+    vec4 j = h - 49.0 * floor(h * ONE_SEVENTH * ONE_SEVENTH);
+    vec4 gx_ = floor(j * ONE_SEVENTH);
+    vec4 gy_ = floor(j - 7.0 * gx_);
+    vec4 gx = gx_ * (2.0 * ONE_SEVENTH) + (0.5 * ONE_SEVENTH - 1.0);
+    vec4 gy = gy_ * (2.0 * ONE_SEVENTH) + (0.5 * ONE_SEVENTH - 1.0);
+    vec4 gz = 1.0 - abs(gx) - abs(gy);
+    // Fold the lower half of the octahedron up: move x, y away from the axes by one
+    // cell's sign where z < 0.
+    vec4 fold = -step(gz, vec4(0.0));
+    vec4 sx = floor(gx) * 2.0 + 1.0;
+    vec4 sy = floor(gy) * 2.0 + 1.0;
+    gx = gx + sx * fold;
+    gy = gy + sy * fold;
+
+    vec3 g0 = vec3(gx.x, gy.x, gz.x);
+    vec3 g1 = vec3(gx.y, gy.y, gz.y);
+    vec3 g2 = vec3(gx.z, gy.z, gz.z);
+    vec3 g3 = vec3(gx.w, gy.w, gz.w);
+    vec4 norm = snoise_inv_sqrt(vec4(dot(g0, g0), dot(g1, g1), dot(g2, g2), dot(g3, g3)));
+    g0 *= norm.x;
+    g1 *= norm.y;
+    g2 *= norm.z;
+    g3 *= norm.w;
+
+    // Sum the corners' radially attenuated gradient ramps.
+    vec4 w = max(SNOISE_RADIUS2 - vec4(dot(d0, d0), dot(d1, d1), dot(d2, d2), dot(d3, d3)), 0.0);
+    w = w * w;
+    return SNOISE_SCALE * dot(w * w, vec4(dot(g0, d0), dot(g1, d1), dot(g2, d2), dot(g3, d3)));
+}
