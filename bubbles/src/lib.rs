@@ -3,6 +3,9 @@
 #![warn(missing_docs)]
 
 pub mod gradient;
+pub mod mode;
 pub mod noise;
+pub mod ordering;
+pub mod scene;
 pub mod spectrum;
 pub mod thin_film;

@@ -1,0 +1,470 @@
+//! Scene files: TOML with the schema below. Every field is optional; missing ones take
+//! the defaults shown. Unknown keys and invalid values are errors that name the file,
+//! line, column and field.
+//!
+//! ```toml
+//! [render]
+//! width = 640              # pixels, 1 ..= 16384
+//! height = 360
+//! mode = "final"           # radial | noise | cubemap | final | underwater
+//! time = 4.0               # seconds; the last rendered frame is at this time
+//! frames = 1               # frames simulated (1/60 s apart), ending at `time`
+//! noise = "webgl-noise"    # webgl-noise | mcewan2011
+//! cube_size = 128          # cube-map face size of each bubble's reflection
+//! exposure = 1.0
+//! reflect_bubbles = true   # whether captures include the other bubbles
+//!
+//! [environment]
+//! courtyard = true         # the framework's demo environment
+//! animated = true          # its objects and lights move
+//!
+//! [camera]
+//! position = [0.0, 1.9, 6.8]
+//! target = [0.0, 1.7, 0.0]
+//! fov_y_deg = 55.0         # 1 ..= 170
+//! near = 0.05
+//! far = 100.0
+//!
+//! [[light]]                # extra point lights (the courtyard has its own)
+//! position = [0.0, 3.0, 0.0]
+//! color = [1.0, 1.0, 1.0]
+//! intensity = 10.0
+//! radius = 10.0
+//!
+//! [[bubble]]
+//! center = [0.0, 1.6, 0.0]
+//! radius = 0.7             # scene units, > 0
+//! wobble_amplitude = 0.04  # fraction of the radius, 0 ..= 0.5
+//! wobble_frequency = 1.3   # noise frequency on the unit sphere
+//! wobble_speed = 1.7       # radians per second
+//! drift = [0.15, 0.25, 0.15]  # amplitude of the floating motion, scene units
+//! noise_weight = 0.45      # weight of the noise colour against the radial colour
+//! seed = 0                 # noise seed (default: the bubble's index)
+//! ```
+
+use crate::mode::RenderMode;
+use crate::noise::NoiseVariant;
+use glam::Vec3;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+use toml::Spanned;
+
+/// Files larger than this are refused before parsing.
+pub const MAX_SCENE_BYTES: u64 = 1 << 20;
+
+/// A scene-file error: where and what.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}:{line}:{column}: {message}", .file.display())]
+pub struct SceneError {
+    /// The file.
+    pub file: PathBuf,
+    /// 1-based line (0 if unknown).
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// What is wrong, naming the field.
+    pub message: String,
+}
+
+/// Validated render settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderSettings {
+    /// Image width.
+    pub width: u32,
+    /// Image height.
+    pub height: u32,
+    /// The render mode.
+    pub mode: RenderMode,
+    /// Time of the last frame, seconds.
+    pub time: f64,
+    /// Frames to simulate.
+    pub frames: u32,
+    /// The noise function.
+    pub noise: NoiseVariant,
+    /// Cube-map face size.
+    pub cube_size: u32,
+    /// Exposure before tone mapping.
+    pub exposure: f32,
+    /// Whether bubbles appear in each other's reflections.
+    pub reflect_bubbles: bool,
+}
+
+/// Validated camera settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraSettings {
+    /// The eye.
+    pub position: Vec3,
+    /// The point looked at.
+    pub target: Vec3,
+    /// Vertical field of view, degrees.
+    pub fov_y_deg: f32,
+    /// Near plane.
+    pub near: f32,
+    /// Far plane.
+    pub far: f32,
+}
+
+/// An extra point light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightSettings {
+    /// World position.
+    pub position: Vec3,
+    /// Linear RGB.
+    pub color: Vec3,
+    /// Scale on the colour.
+    pub intensity: f32,
+    /// Falloff radius.
+    pub radius: f32,
+}
+
+/// One bubble.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BubbleSettings {
+    /// Rest position of the centre.
+    pub center: Vec3,
+    /// Radius.
+    pub radius: f32,
+    /// Wobble amplitude, fraction of the radius.
+    pub wobble_amplitude: f32,
+    /// Wobble noise frequency.
+    pub wobble_frequency: f32,
+    /// Wobble phase speed, radians per second.
+    pub wobble_speed: f32,
+    /// Floating motion amplitude per axis.
+    pub drift: Vec3,
+    /// Weight of the noise colour component.
+    pub noise_weight: f32,
+    /// Noise seed.
+    pub seed: u32,
+}
+
+/// A whole validated scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Where it came from (for messages).
+    pub file: PathBuf,
+    /// Render settings.
+    pub render: RenderSettings,
+    /// Whether the courtyard is present.
+    pub courtyard: bool,
+    /// Whether the courtyard moves.
+    pub animated: bool,
+    /// The camera.
+    pub camera: CameraSettings,
+    /// Extra lights.
+    pub lights: Vec<LightSettings>,
+    /// The bubbles.
+    pub bubbles: Vec<BubbleSettings>,
+}
+
+type S<T> = Spanned<T>;
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct FileSpec {
+    render: Option<RenderSpec>,
+    environment: Option<EnvironmentSpec>,
+    camera: Option<CameraSpec>,
+    #[serde(default)]
+    light: Vec<LightSpec>,
+    #[serde(default)]
+    bubble: Vec<BubbleSpec>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RenderSpec {
+    width: Option<S<i64>>,
+    height: Option<S<i64>>,
+    mode: Option<RenderMode>,
+    time: Option<S<f64>>,
+    frames: Option<S<i64>>,
+    noise: Option<NoiseVariant>,
+    cube_size: Option<S<i64>>,
+    exposure: Option<S<f64>>,
+    reflect_bubbles: Option<bool>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct EnvironmentSpec {
+    courtyard: Option<bool>,
+    animated: Option<bool>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct CameraSpec {
+    position: Option<S<[f64; 3]>>,
+    target: Option<S<[f64; 3]>>,
+    fov_y_deg: Option<S<f64>>,
+    near: Option<S<f64>>,
+    far: Option<S<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LightSpec {
+    position: S<[f64; 3]>,
+    color: Option<S<[f64; 3]>>,
+    intensity: Option<S<f64>>,
+    radius: Option<S<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BubbleSpec {
+    center: S<[f64; 3]>,
+    radius: S<f64>,
+    wobble_amplitude: Option<S<f64>>,
+    wobble_frequency: Option<S<f64>>,
+    wobble_speed: Option<S<f64>>,
+    drift: Option<S<[f64; 3]>>,
+    noise_weight: Option<S<f64>>,
+    seed: Option<S<i64>>,
+}
+
+/// Turns spans into line/column and values into checked settings.
+struct Checker<'a> {
+    file: &'a Path,
+    text: &'a str,
+}
+
+impl Checker<'_> {
+    fn error_at(&self, offset: Option<usize>, message: String) -> SceneError {
+        let (line, column) = match offset {
+            Some(o) => {
+                let before = &self.text[..o.min(self.text.len())];
+                let line = before.matches('\n').count() + 1;
+                let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+                (line, column)
+            }
+            None => (0, 0),
+        };
+        SceneError { file: self.file.to_path_buf(), line, column, message }
+    }
+
+    /// A number in `range` (inclusive), or the default.
+    fn number(&self, v: &Option<S<f64>>, field: &str, default: f64, lo: f64, hi: f64) -> Result<f64, SceneError> {
+        let Some(v) = v else { return Ok(default) };
+        let x = *v.get_ref();
+        if !x.is_finite() || x < lo || x > hi {
+            return Err(self.error_at(Some(v.span().start), format!("{field}: {x} is out of range {lo} ..= {hi}")));
+        }
+        Ok(x)
+    }
+
+    /// A number that must be strictly positive and at most `hi`.
+    fn positive(&self, v: &Option<S<f64>>, field: &str, default: f64, hi: f64) -> Result<f64, SceneError> {
+        let Some(s) = v else { return Ok(default) };
+        let x = *s.get_ref();
+        if !x.is_finite() || x <= 0.0 || x > hi {
+            return Err(self.error_at(Some(s.span().start), format!("{field}: {x} must be > 0 and ≤ {hi}")));
+        }
+        Ok(x)
+    }
+
+    fn integer(&self, v: &Option<S<i64>>, field: &str, default: u32, lo: i64, hi: i64) -> Result<u32, SceneError> {
+        let Some(v) = v else { return Ok(default) };
+        let x = *v.get_ref();
+        if x < lo || x > hi {
+            return Err(self.error_at(Some(v.span().start), format!("{field}: {x} is out of range {lo} ..= {hi}")));
+        }
+        Ok(x as u32)
+    }
+
+    fn vector(&self, v: &Option<S<[f64; 3]>>, field: &str, default: Vec3, limit: f64) -> Result<Vec3, SceneError> {
+        let Some(s) = v else { return Ok(default) };
+        let a = *s.get_ref();
+        if let Some(x) = a.iter().find(|x| !x.is_finite() || x.abs() > limit) {
+            return Err(self.error_at(Some(s.span().start), format!("{field}: component {x} is not a finite number within ±{limit}")));
+        }
+        Ok(Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32))
+    }
+}
+
+/// Positions and sizes beyond this are refused (far beyond any useful scene).
+const COORDINATE_LIMIT: f64 = 1e7;
+
+/// Parses and validates a scene from `text`; `file` is used in messages.
+pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
+    let c = Checker { file, text };
+    let spec: FileSpec = toml::from_str(text).map_err(|e| {
+        let message = e.message().trim().to_string();
+        c.error_at(e.span().map(|s| s.start), message)
+    })?;
+    let render = spec.render.unwrap_or_default();
+    let camera = spec.camera.unwrap_or_default();
+    let env = spec.environment.unwrap_or_default();
+
+    let render = RenderSettings {
+        width: c.integer(&render.width, "render.width", 640, 1, 16384)?,
+        height: c.integer(&render.height, "render.height", 360, 1, 16384)?,
+        mode: render.mode.unwrap_or_default(),
+        time: c.number(&render.time, "render.time", 4.0, 0.0, 1e9)?,
+        frames: c.integer(&render.frames, "render.frames", 1, 1, 100_000)?,
+        noise: render.noise.unwrap_or_default(),
+        cube_size: c.integer(&render.cube_size, "render.cube_size", 128, 1, 4096)?,
+        exposure: c.positive(&render.exposure, "render.exposure", 1.0, 1e4)? as f32,
+        reflect_bubbles: render.reflect_bubbles.unwrap_or(true),
+    };
+
+    let position = c.vector(&camera.position, "camera.position", Vec3::new(0.0, 1.9, 6.8), COORDINATE_LIMIT)?;
+    let target = c.vector(&camera.target, "camera.target", Vec3::new(0.0, 1.7, 0.0), COORDINATE_LIMIT)?;
+    if (target - position).length() < 1e-6 {
+        let at = camera.target.as_ref().or(camera.position.as_ref()).map(|s| s.span().start);
+        return Err(c.error_at(at, "camera.target: equals camera.position, so there is no view direction".into()));
+    }
+    let near = c.positive(&camera.near, "camera.near", 0.05, 1e6)? as f32;
+    let far = c.positive(&camera.far, "camera.far", 100.0, 1e8)? as f32;
+    if far <= near {
+        let at = camera.far.as_ref().map(|s| s.span().start);
+        return Err(c.error_at(at, format!("camera.far: {far} must be greater than camera.near ({near})")));
+    }
+    let camera = CameraSettings {
+        position,
+        target,
+        fov_y_deg: c.number(&camera.fov_y_deg, "camera.fov_y_deg", 55.0, 1.0, 170.0)? as f32,
+        near,
+        far,
+    };
+
+    let lights = spec
+        .light
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let field = |f: &str| format!("light[{i}].{f}");
+            Ok(LightSettings {
+                position: c.vector(&Some(l.position.clone()), &field("position"), Vec3::ZERO, COORDINATE_LIMIT)?,
+                color: c.vector(&l.color, &field("color"), Vec3::ONE, 1e3)?,
+                intensity: c.number(&l.intensity, &field("intensity"), 10.0, 0.0, 1e6)? as f32,
+                radius: c.positive(&l.radius, &field("radius"), 10.0, 1e6)? as f32,
+            })
+        })
+        .collect::<Result<Vec<_>, SceneError>>()?;
+    if let Some(i) = lights.iter().position(|l| l.color.min_element() < 0.0) {
+        let at = spec.light[i].color.as_ref().map(|s| s.span().start);
+        return Err(c.error_at(at, format!("light[{i}].color: components must be ≥ 0")));
+    }
+
+    let bubbles = spec
+        .bubble
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            let field = |f: &str| format!("bubble[{i}].{f}");
+            let drift = c.vector(&b.drift, &field("drift"), Vec3::new(0.15, 0.25, 0.15), 1e6)?;
+            if drift.min_element() < 0.0 {
+                let at = b.drift.as_ref().map(|s| s.span().start);
+                return Err(c.error_at(at, format!("{}: amplitudes must be ≥ 0", field("drift"))));
+            }
+            Ok(BubbleSettings {
+                center: c.vector(&Some(b.center.clone()), &field("center"), Vec3::ZERO, COORDINATE_LIMIT)?,
+                radius: c.positive(&Some(b.radius.clone()), &field("radius"), 1.0, 1e6)? as f32,
+                wobble_amplitude: c.number(&b.wobble_amplitude, &field("wobble_amplitude"), 0.04, 0.0, 0.5)? as f32,
+                wobble_frequency: c.number(&b.wobble_frequency, &field("wobble_frequency"), 1.3, 0.0, 100.0)? as f32,
+                wobble_speed: c.number(&b.wobble_speed, &field("wobble_speed"), 1.7, 0.0, 1000.0)? as f32,
+                drift,
+                noise_weight: c.number(&b.noise_weight, &field("noise_weight"), 0.45, 0.0, 1.0)? as f32,
+                seed: c.integer(&b.seed, &field("seed"), i as u32, 0, u32::MAX as i64)?,
+            })
+        })
+        .collect::<Result<Vec<_>, SceneError>>()?;
+
+    Ok(Scene {
+        file: file.to_path_buf(),
+        render,
+        courtyard: env.courtyard.unwrap_or(true),
+        animated: env.animated.unwrap_or(true),
+        camera,
+        lights,
+        bubbles,
+    })
+}
+
+/// Reads, parses and validates a scene file. Refuses files over [`MAX_SCENE_BYTES`] and
+/// text that is not UTF-8.
+pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let fail = |message: String| SceneError { file: path.to_path_buf(), line: 0, column: 0, message };
+    let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    if meta.len() > MAX_SCENE_BYTES {
+        return Err(fail(format!("{} bytes is larger than the {} byte limit for scene files", meta.len(), MAX_SCENE_BYTES)));
+    }
+    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        let text = String::from_utf8_lossy(&e.as_bytes()[..offset]).into_owned();
+        Checker { file: path, text: &text }.error_at(Some(offset), "not UTF-8 text".into())
+    })?;
+    parse(&text, path)
+}
+
+/// The shipped default scene, `assets/scenes/default.toml`.
+pub fn default_path() -> PathBuf {
+    framework::asset_dir().join("scenes/default.toml")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(text: &str) -> SceneError {
+        parse(text, Path::new("s.toml")).unwrap_err()
+    }
+
+    #[test]
+    fn empty_file_is_the_defaults() {
+        let s = parse("", Path::new("e.toml")).unwrap();
+        assert_eq!((s.render.width, s.render.height, s.render.mode), (640, 360, RenderMode::Final));
+        assert!(s.bubbles.is_empty() && s.courtyard);
+    }
+
+    #[test]
+    fn a_full_file_parses() {
+        let s = parse(
+            "[render]\nwidth = 200\nheight = 100\nmode = \"noise\"\ntime = 2.5\nnoise = \"mcewan2011\"\n\
+             [camera]\nposition = [0, 1, 5]\ntarget = [0, 1, 0]\n\
+             [[light]]\nposition = [1, 2, 3]\n\
+             [[bubble]]\ncenter = [0, 1, 0]\nradius = 0.5\n[[bubble]]\ncenter = [1, 1, 0]\nradius = 0.25\nseed = 9\n",
+            Path::new("f.toml"),
+        )
+        .unwrap();
+        assert_eq!(s.render.mode, RenderMode::Noise);
+        assert_eq!(s.render.noise, NoiseVariant::McEwan2011);
+        assert_eq!(s.bubbles.len(), 2);
+        assert_eq!((s.bubbles[0].seed, s.bubbles[1].seed), (0, 9));
+        assert_eq!(s.lights[0].position, Vec3::new(1.0, 2.0, 3.0));
+    }
+
+    #[test]
+    fn errors_name_line_column_and_field() {
+        let e = err("[render]\nwidth = 200\n\n[[bubble]]\ncenter = [0, 1, 0]\nradius = -1.0\n");
+        assert_eq!((e.line, e.column), (6, 10), "{e}");
+        assert!(e.message.contains("bubble[0].radius"), "{e}");
+        assert!(e.to_string().starts_with("s.toml:6:10: "), "{e}");
+
+        let e = err("[render]\nwidht = 200\n");
+        assert_eq!(e.line, 2, "{e}");
+        assert!(e.message.contains("widht"), "{e}");
+
+        let e = err("[render]\nmode = \"glossy\"\n");
+        assert_eq!(e.line, 2, "{e}");
+        assert!(e.message.contains("glossy"), "{e}");
+
+        let e = err("[camera]\nposition = [1, 2]\n");
+        assert_eq!(e.line, 2, "{e}");
+
+        let e = err("[camera]\nposition = [0, 1, 0]\ntarget = [0, 1, 0]\n");
+        assert!(e.message.contains("camera.target"), "{e}");
+
+        let e = err("[render]\ntime = nan\n");
+        assert!(e.message.contains("render.time"), "{e}");
+
+        let e = err("[[bubble]]\ncenter = [0, 1, 0]\n");
+        assert!(e.message.contains("radius"), "missing required field: {e}");
+
+        let e = err("this is not toml");
+        assert_eq!(e.line, 1, "{e}");
+    }
+}
