@@ -2,10 +2,17 @@
 //! colour, a physically built thin-film gradient, and a dynamic cube map per bubble.
 #![warn(missing_docs)]
 
+pub mod app;
+pub mod bubble;
+pub mod demo;
+mod error;
 pub mod gradient;
+pub mod look;
 pub mod mode;
 pub mod noise;
 pub mod ordering;
 pub mod scene;
 pub mod spectrum;
 pub mod thin_film;
+
+pub use error::Error;

@@ -1,1 +1,230 @@
-fn main() {}
+//! `bubbles`: the desktop demo, and the headless renderer (`render`, `figures`,
+//! `gradient`). Exit status 0 on success, 2 on bad usage or input, with one line
+//! `error: …` that names the file.
+
+use bubbles::app::BubblesApp;
+use bubbles::demo::{Demo, DemoConfig};
+use bubbles::mode::RenderMode;
+use bubbles::noise::NoiseVariant;
+use bubbles::scene::{self, Scene};
+use bubbles::{gradient, thin_film, Error};
+use clap::{Args, Parser, Subcommand};
+use framework::{image_io, BackendChoice, HeadlessContext};
+use std::path::{Path, PathBuf};
+
+#[derive(Parser)]
+#[command(name = "bubbles", version, about = "Soap bubbles with dynamic reflections (EDAN35 2014, in Rust)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Close the window after this many frames.
+    #[arg(long)]
+    exit_after: Option<u64>,
+    /// Write the last frame here when the window closes.
+    #[arg(long)]
+    screenshot: Option<PathBuf>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render the scene headless into a PNG.
+    Render(RenderArgs),
+    /// Regenerate the report's figures 3–7 (one PNG per render mode).
+    Figures(FiguresArgs),
+    /// Build the thin-film colour gradient (the report's figure 2) from physics.
+    Gradient(GradientArgs),
+}
+
+/// Scene selection and overrides shared by all rendering commands.
+#[derive(Args, Clone)]
+struct SceneArgs {
+    /// Scene file (TOML); default: assets/scenes/default.toml.
+    #[arg(long, global = true)]
+    scene: Option<PathBuf>,
+    /// Render mode: radial, noise, cubemap, final or underwater.
+    #[arg(long, global = true)]
+    mode: Option<RenderMode>,
+    /// Image width.
+    #[arg(long, global = true)]
+    width: Option<u32>,
+    /// Image height.
+    #[arg(long, global = true)]
+    height: Option<u32>,
+    /// Time of the last frame, seconds.
+    #[arg(long, global = true)]
+    time: Option<f64>,
+    /// Frames to simulate, 1/60 s apart, ending at --time.
+    #[arg(long, global = true)]
+    frames: Option<u32>,
+    /// Noise function: webgl-noise or mcewan2011.
+    #[arg(long, global = true)]
+    noise: Option<NoiseVariant>,
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    /// GL backend: egl, osmesa or auto.
+    #[arg(long, default_value = "auto")]
+    backend: BackendChoice,
+    /// Output PNG.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+#[derive(Args)]
+struct FiguresArgs {
+    /// GL backend: egl, osmesa or auto.
+    #[arg(long, default_value = "auto")]
+    backend: BackendChoice,
+    /// Folder for fig3-radial.png … fig7-underwater.png.
+    #[arg(long)]
+    out_dir: PathBuf,
+}
+
+#[derive(Args)]
+struct GradientArgs {
+    /// Output PNG (exposure-normalised, sRGB).
+    #[arg(long)]
+    out: PathBuf,
+    /// Also write the linear, un-normalised colours as CSV.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+}
+
+impl SceneArgs {
+    /// Loads the scene and applies the command-line overrides.
+    fn load(&self) -> Result<Scene, Error> {
+        let path = self.scene.clone().unwrap_or_else(scene::default_path);
+        let mut s = scene::load(&path)?;
+        if let Some(m) = self.mode {
+            s.render.mode = m;
+        }
+        let check = |v: u32, what: &str| {
+            if (1..=16384).contains(&v) {
+                Ok(v)
+            } else {
+                Err(Error::Input(format!("--{what} {v} is out of range 1 ..= 16384")))
+            }
+        };
+        if let Some(w) = self.width {
+            s.render.width = check(w, "width")?;
+        }
+        if let Some(h) = self.height {
+            s.render.height = check(h, "height")?;
+        }
+        if let Some(t) = self.time {
+            if !t.is_finite() || t < 0.0 {
+                return Err(Error::Input(format!("--time {t} must be a finite number ≥ 0")));
+            }
+            s.render.time = t;
+        }
+        if let Some(f) = self.frames {
+            s.render.frames = f.clamp(1, 100_000);
+        }
+        if let Some(n) = self.noise {
+            s.render.noise = n;
+        }
+        Ok(s)
+    }
+}
+
+fn render(scene_args: &SceneArgs, args: &RenderArgs) -> Result<(), Error> {
+    let scene = scene_args.load()?;
+    image_io::check_writable(&args.out)?;
+    let context = HeadlessContext::new(args.backend)?;
+    let (frames, time) = (scene.render.frames, scene.render.time);
+    let mut app = BubblesApp::new(&context, scene)?;
+    let image = app.simulate(frames, time)?;
+    image_io::save_png(&args.out, &image)?;
+    let s = app.stats();
+    println!(
+        "{}: wrote {} ({} cube faces, {} bubble draws, {} draw calls in the last frame)",
+        context.backend().name(),
+        args.out.display(),
+        s.cube_faces,
+        s.bubble_draws,
+        s.draw_calls
+    );
+    Ok(())
+}
+
+/// The file name of a mode's figure.
+fn figure_name(mode: RenderMode) -> String {
+    format!("fig{}-{}.png", mode.figure(), mode.name())
+}
+
+fn figures(scene_args: &SceneArgs, args: &FiguresArgs) -> Result<(), Error> {
+    let scene = scene_args.load()?;
+    std::fs::create_dir_all(&args.out_dir).map_err(|source| Error::Io { path: args.out_dir.clone(), source })?;
+    for mode in RenderMode::ALL {
+        image_io::check_writable(&args.out_dir.join(figure_name(mode)))?;
+    }
+    let context = HeadlessContext::new(args.backend)?;
+    let (frames, time) = (scene.render.frames, scene.render.time);
+    let mut app = BubblesApp::new(&context, scene)?;
+    for mode in RenderMode::ALL {
+        app.set_mode(mode);
+        let image = app.simulate(frames, time)?;
+        let path = args.out_dir.join(figure_name(mode));
+        image_io::save_png(&path, &image)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn gradient(args: &GradientArgs) -> Result<(), Error> {
+    image_io::check_writable(&args.out)?;
+    let film = thin_film::FilmColour::new();
+    image_io::save_png(&args.out, &gradient::image(&film))?;
+    println!(
+        "wrote {} ({}x{}, 0..{} nm, exposure x{:.2})",
+        args.out.display(),
+        gradient::WIDTH,
+        gradient::HEIGHT,
+        gradient::MAX_THICKNESS_NM,
+        gradient::exposure(&gradient::texels(&film))
+    );
+    if let Some(csv) = &args.csv {
+        gradient::write_csv(&film, csv).map_err(|source| Error::Io { path: csv.clone(), source })?;
+        println!("wrote {}", csv.display());
+    }
+    Ok(())
+}
+
+fn demo(cli: &Cli) -> Result<(), Error> {
+    let scene = cli.scene.load()?;
+    if let Some(p) = &cli.screenshot {
+        image_io::check_writable(p)?;
+    }
+    let options = framework::window::WindowOptions {
+        title: "Bubbles".into(),
+        size: (scene.render.width, scene.render.height),
+        vsync: true,
+        max_frames: cli.exit_after,
+    };
+    let config = DemoConfig {
+        scene,
+        screenshot_dir: Path::new(".").to_path_buf(),
+        final_screenshot: cli.screenshot.clone(),
+    };
+    let frames = framework::window::run::<Demo>(options, config)?;
+    println!("rendered {frames} frames");
+    Ok(())
+}
+
+fn main() {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        None => demo(&cli),
+        Some(Command::Render(args)) => render(&cli.scene, args),
+        Some(Command::Figures(args)) => figures(&cli.scene, args),
+        Some(Command::Gradient(args)) => gradient(args),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    }
+}

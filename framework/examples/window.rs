@@ -17,9 +17,10 @@ struct Demo {
 }
 
 impl WindowApp for Demo {
+    type Config = ();
     type Output = ();
 
-    fn init(context: &GlContext, size: (u32, u32)) -> Result<Self> {
+    fn init(context: &GlContext, size: (u32, u32), _config: ()) -> Result<Self> {
         let scene = DemoScene::new(context.gl(), size.0.max(1) as f32 / size.1.max(1) as f32)?;
         let fly = FlyCamera::new(&scene.world, scene.camera);
         Ok(Demo {
@@ -74,7 +75,7 @@ fn main() {
         title: "framework: deferred demo environment".into(),
         ..Default::default()
     };
-    if let Err(e) = window::run::<Demo>(options) {
+    if let Err(e) = window::run::<Demo>(options, ()) {
         eprintln!("error: {e}");
         std::process::exit(2);
     }

@@ -21,6 +21,18 @@ pub struct CubeCapture {
 impl CubeCapture {
     /// A cube map of `size`² faces in `format` (RGBA16F keeps reflections in HDR).
     pub fn new(gl: &Gl, size: u32, format: TextureFormat) -> Result<Self> {
+        Self::build(gl, size, format, None)
+    }
+
+    /// Like [`CubeCapture::new`], with every face target also attaching `depth` — pass
+    /// the deferred G-buffer depth of this size (`DeferredRenderer::frame(size, size)`),
+    /// so that forward passes drawn after each face's composite (translucent bubbles)
+    /// are depth-tested against that face's scene.
+    pub fn with_depth(gl: &Gl, size: u32, format: TextureFormat, depth: Attachment) -> Result<Self> {
+        Self::build(gl, size, format, Some(depth))
+    }
+
+    fn build(gl: &Gl, size: u32, format: TextureFormat, depth: Option<Attachment>) -> Result<Self> {
         let cube = Rc::new(CubeMap::empty(gl, size, format)?);
         let faces = CubeFace::ALL
             .iter()
@@ -30,7 +42,7 @@ impl CubeCapture {
                     RenderTargetDesc {
                         name: format!("cube {size} face {}", face.label()),
                         colors: vec![Attachment::CubeFace(cube.clone(), face)],
-                        depth: DepthAttachment::None,
+                        depth: depth.clone().map_or(DepthAttachment::None, DepthAttachment::Shared),
                     },
                 )
             })
@@ -48,8 +60,17 @@ impl CubeCapture {
         &self.faces[face.index()]
     }
 
+    /// Fills every face with one colour (a cube map is undefined until rendered).
+    pub fn clear(&self, r: &mut Renderer, color: glam::Vec4) {
+        for face in &self.faces {
+            r.set_render_target(face);
+            r.clear(Some(color), false);
+        }
+    }
+
     /// Renders the faces in `faces` from `eye`, leaving out `exclude` (a bubble must not
-    /// see itself).
+    /// see itself). After each face's composite, with that face still bound, `after` is
+    /// called with the face's view (to draw forward passes into the reflection).
     #[allow(clippy::too_many_arguments)]
     pub fn capture_faces(
         &self,
@@ -61,17 +82,13 @@ impl CubeCapture {
         far: f32,
         exclude: &[NodeId],
         faces: &[CubeFace],
+        after: &mut dyn FnMut(&mut Renderer, &CameraView),
     ) -> Result<()> {
         for &face in faces {
             let view = CameraView::cube_face(eye, face, near, far);
-            deferred.render_scene(
-                r,
-                world,
-                &view,
-                exclude,
-                Some(&self.faces[face.index()]),
-                (0, 0),
-            )?;
+            let target = &self.faces[face.index()];
+            deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
+            after(r, &view);
         }
         Ok(())
     }
@@ -88,7 +105,7 @@ impl CubeCapture {
         far: f32,
         exclude: &[NodeId],
     ) -> Result<()> {
-        self.capture_faces(deferred, r, world, eye, near, far, exclude, &CubeFace::ALL)
+        self.capture_faces(deferred, r, world, eye, near, far, exclude, &CubeFace::ALL, &mut |_, _| {})
     }
 }
 

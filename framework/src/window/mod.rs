@@ -38,10 +38,12 @@ pub enum Control {
 /// A program shown in a window: RenderChimp's `init` / `update` / `destroy` shape
 /// (`destroy` is `Drop`).
 pub trait WindowApp: Sized {
+    /// What [`run`] hands to `init`.
+    type Config;
     /// What [`run`] returns once the window closes.
     type Output;
     /// Makes the app once the context exists; `size` is the window's in pixels.
-    fn init(context: &GlContext, size: (u32, u32)) -> Result<Self>;
+    fn init(context: &GlContext, size: (u32, u32), config: Self::Config) -> Result<Self>;
     /// The framebuffer changed to `size` (never 0×0).
     fn resize(&mut self, context: &GlContext, size: (u32, u32));
     /// Advances by `dt` seconds with this frame's input.
@@ -89,6 +91,7 @@ struct Running<A> {
 
 struct Handler<A: WindowApp> {
     options: WindowOptions,
+    config: Option<A::Config>,
     running: Option<Running<A>>,
     input: Input,
     last_frame: Option<std::time::Instant>,
@@ -152,7 +155,8 @@ impl<A: WindowApp> Handler<A> {
             unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
         let context = GlContext::new(gl, crate::Backend::Window)?;
         let size = (size.width, size.height);
-        let app = A::init(&context, size)?;
+        let config = self.config.take().ok_or_else(|| window_error("the app was started twice"))?;
+        let app = A::init(&context, size, config)?;
         Ok(Running {
             window,
             surface,
@@ -288,7 +292,7 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
 /// `max_frames`) and returns what its `finish` made. An error from `init` or `render`
 /// ends the loop and is returned. May be called once per process (a winit limitation),
 /// from any thread.
-pub fn run<A: WindowApp>(options: WindowOptions) -> Result<A::Output> {
+pub fn run<A: WindowApp>(options: WindowOptions, config: A::Config) -> Result<A::Output> {
     let mut builder = EventLoop::builder();
     #[cfg(target_os = "linux")]
     {
@@ -300,6 +304,7 @@ pub fn run<A: WindowApp>(options: WindowOptions) -> Result<A::Output> {
     let event_loop = builder.build().map_err(window_error)?;
     let mut handler = Handler::<A> {
         options,
+        config: Some(config),
         running: None,
         input: Input::default(),
         last_frame: None,

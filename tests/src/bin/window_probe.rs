@@ -17,9 +17,10 @@ struct Probe {
 }
 
 impl WindowApp for Probe {
+    type Config = ();
     type Output = (image::RgbaImage, u32, String);
 
-    fn init(context: &GlContext, size: (u32, u32)) -> Result<Self> {
+    fn init(context: &GlContext, size: (u32, u32), _config: ()) -> Result<Self> {
         let mut scene = DemoScene::new(context.gl(), size.0 as f32 / size.1 as f32)?;
         scene.environment.update(&mut scene.world, 2.5);
         Ok(Probe {
@@ -92,7 +93,7 @@ fn main() {
         vsync: false,
         max_frames: Some(parse(&args[3]) as u64),
     };
-    match window::run::<Probe>(options) {
+    match window::run::<Probe>(options, ()) {
         Ok((image, frames, renderer)) => {
             framework::image_io::save_png(std::path::Path::new(&args[4]), &image)
                 .expect("write PNG");

@@ -1,0 +1,124 @@
+//! One bubble at run time: its settings, its scene-graph node, its reflection, and its
+//! motion. Everything derived from time is reduced in `f64` to a bounded range before
+//! it becomes an `f32` uniform, so a bubble looks the same after a week as after a
+//! second.
+
+use crate::scene::BubbleSettings;
+use framework::render::CubeCapture;
+use framework::NodeId;
+use glam::Vec3;
+use std::f64::consts::TAU;
+
+/// Period of the simplex noise along the diagonal (1,1,1): shifting the input by
+/// 144.5·(1,1,1) moves the lattice by 289 on every axis, where the permutation
+/// polynomial repeats. Noise drift wraps at this length without a visible jump.
+pub const NOISE_DIAGONAL_PERIOD: f64 = 144.5;
+/// How fast the noise pattern drifts, noise units per second.
+pub const NOISE_DRIFT_SPEED: f64 = 0.04;
+
+/// A bubble in the running demo.
+pub struct Bubble {
+    /// Its settings from the scene file.
+    pub settings: BubbleSettings,
+    /// Its geometry node.
+    pub node: NodeId,
+    /// Its dynamic reflection (none in modes that never sample it).
+    pub capture: Option<CubeCapture>,
+    /// Angular frequencies of the floating motion per axis, rad/s.
+    float_rate: [f64; 3],
+    /// Phases of the floating motion.
+    float_phase: [f64; 3],
+    /// The bubble's own place in noise space, within [0, 64)³.
+    noise_seed: Vec3,
+}
+
+/// A well-mixed 64-bit hash (SplitMix64's finaliser) for per-bubble constants.
+fn mix(mut x: u64) -> u64 {
+    x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    x ^ (x >> 31)
+}
+
+/// The `k`-th pseudo-random number in [0, 1) of `seed`.
+fn unit(seed: u32, k: u64) -> f64 {
+    (mix(((seed as u64) << 8) ^ k) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+impl Bubble {
+    /// A bubble for `settings` drawn by `node`.
+    pub fn new(settings: BubbleSettings, node: NodeId, capture: Option<CubeCapture>) -> Self {
+        let s = settings.seed;
+        Bubble {
+            settings,
+            node,
+            capture,
+            float_rate: [0, 1, 2].map(|k| 0.25 + 0.35 * unit(s, k)),
+            float_phase: [3, 4, 5].map(|k| TAU * unit(s, k)),
+            noise_seed: Vec3::new(unit(s, 6) as f32, unit(s, 7) as f32, unit(s, 8) as f32) * 64.0,
+        }
+    }
+
+    /// Where the centre is at `time` seconds: the rest position plus a bounded float.
+    pub fn center(&self, time: f64) -> Vec3 {
+        let offset: [f32; 3] = std::array::from_fn(|k| {
+            let angle = (self.float_rate[k] * time + self.float_phase[k]).rem_euclid(TAU);
+            angle.sin() as f32
+        });
+        self.settings.center + self.settings.drift * Vec3::from_array(offset)
+    }
+
+    /// The wobble phase at `time`, in [0, 2π).
+    pub fn wobble_phase(&self, time: f64) -> f32 {
+        (self.settings.wobble_speed as f64 * time).rem_euclid(TAU) as f32
+    }
+
+    /// The noise-space offset at `time`: the bubble's seed plus a drift along the
+    /// noise's periodic diagonal, wrapped (bounded, and continuous across the wrap).
+    pub fn noise_offset(&self, time: f64) -> Vec3 {
+        let drift = (NOISE_DRIFT_SPEED * time).rem_euclid(NOISE_DIAGONAL_PERIOD) as f32;
+        self.noise_seed + Vec3::splat(drift)
+    }
+
+    /// The bounding sphere at `time` (the wobble can add half the radius at most).
+    pub fn bounds(&self, time: f64) -> (Vec3, f32) {
+        (self.center(time), self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(0.5)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::BubbleSettings;
+
+    fn bubble(seed: u32) -> Bubble {
+        let settings = BubbleSettings {
+            center: Vec3::new(0.0, 1.5, 0.0),
+            radius: 0.5,
+            wobble_amplitude: 0.05,
+            wobble_frequency: 1.3,
+            wobble_speed: 1.7,
+            drift: Vec3::new(0.2, 0.3, 0.2),
+            noise_weight: 0.4,
+            seed,
+        };
+        Bubble::new(settings, framework::World::new().root(), None)
+    }
+
+    #[test]
+    fn motion_is_bounded_and_time_inputs_are_reduced() {
+        let b = bubble(3);
+        for t in [0.0, 10.0, 1e6, 1e8, 1e12] {
+            let c = b.center(t);
+            assert!((c - b.settings.center).abs().cmple(b.settings.drift + 1e-6).all(), "{t}: {c}");
+            assert!((0.0..std::f32::consts::TAU + 1e-6).contains(&b.wobble_phase(t)));
+            let n = b.noise_offset(t);
+            assert!(n.max_element() < 64.0 + 145.0 && n.min_element() >= 0.0, "{t}: {n}");
+        }
+    }
+
+    #[test]
+    fn seeds_differ() {
+        assert_ne!(bubble(1).noise_seed, bubble(2).noise_seed);
+        assert_ne!(bubble(1).center(5.0), bubble(2).center(5.0));
+    }
+}

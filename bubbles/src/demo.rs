@@ -1,0 +1,113 @@
+//! The desktop demo: the scene in a window with the course's fly camera.
+//!
+//! Keys: WASD + Q/E fly, drag with a mouse button to look, Shift runs; 1–5 switch the
+//! five render modes (the report's figures 3–7); F5 writes a screenshot; F6 reloads the
+//! bubble shader (a broken shader keeps the last good one running and prints the
+//! error); Esc quits.
+
+use crate::app::{BubblesApp, Output};
+use crate::mode::RenderMode;
+use crate::scene::Scene;
+use framework::fly_camera::FlyCamera;
+use framework::window::{read_screen, Control, Input, KeyCode, WindowApp};
+use framework::{GlContext, Result};
+use std::path::PathBuf;
+
+/// How the demo was started.
+pub struct DemoConfig {
+    /// The scene.
+    pub scene: Scene,
+    /// Where F5 screenshots go (a number is appended).
+    pub screenshot_dir: PathBuf,
+    /// Write the last frame here when the window closes (for tests).
+    pub final_screenshot: Option<PathBuf>,
+}
+
+/// The running demo.
+pub struct Demo {
+    app: BubblesApp,
+    fly: FlyCamera,
+    config: DemoConfig,
+    screenshot_due: bool,
+    screenshots: u32,
+    size: (u32, u32),
+    frames: u64,
+}
+
+fn save_screenshot(context: &GlContext, size: (u32, u32), path: &std::path::Path) {
+    let image = read_screen(context, size.0, size.1);
+    match framework::image_io::save_png(path, &image) {
+        Ok(()) => println!("wrote {}", path.display()),
+        Err(e) => eprintln!("error: {e}"),
+    }
+}
+
+impl WindowApp for Demo {
+    type Config = DemoConfig;
+    type Output = u64;
+
+    fn init(context: &GlContext, size: (u32, u32), config: DemoConfig) -> Result<Self> {
+        let mut scene = config.scene.clone();
+        (scene.render.width, scene.render.height) = (size.0.max(1), size.1.max(1));
+        let app = BubblesApp::new(context, scene).map_err(|e| framework::Error::Invalid {
+            what: "bubbles".into(),
+            reason: e.to_string(),
+        })?;
+        let fly = FlyCamera::new(app.world_ref(), app.camera());
+        println!("bubbles: WASD/QE fly, drag to look, 1-5 modes, F5 screenshot, F6 reload shaders, Esc quits");
+        Ok(Demo { app, fly, config, screenshot_due: false, screenshots: 0, size, frames: 0 })
+    }
+
+    fn resize(&mut self, _context: &GlContext, size: (u32, u32)) {
+        self.size = size;
+        self.app.resize(size.0, size.1);
+    }
+
+    fn update(&mut self, _context: &GlContext, input: &Input, dt: f32) -> Control {
+        let keys = [KeyCode::Digit1, KeyCode::Digit2, KeyCode::Digit3, KeyCode::Digit4, KeyCode::Digit5];
+        for (key, mode) in keys.into_iter().zip(RenderMode::ALL) {
+            if input.was_pressed(key) {
+                self.app.set_mode(mode);
+                println!("mode: {mode} (figure {})", mode.figure());
+            }
+        }
+        if input.was_pressed(KeyCode::F5) {
+            self.screenshot_due = true;
+        }
+        if input.was_pressed(KeyCode::F6) {
+            match self.app.reload_shaders() {
+                Ok(()) => println!("shaders reloaded"),
+                Err(e) => eprintln!("error: {e} (keeping the last good shader)"),
+            }
+        }
+        self.fly.update(self.app.world_mut(), &input.fly(), dt);
+        let t = self.app.time() + dt as f64;
+        self.app.set_time(t);
+        Control::Continue
+    }
+
+    fn render(&mut self, context: &GlContext, size: (u32, u32)) -> Result<()> {
+        self.app.render(Output::Screen(size.0, size.1)).map_err(|e| framework::Error::Invalid {
+            what: "frame".into(),
+            reason: e.to_string(),
+        })?;
+        self.frames += 1;
+        if self.screenshot_due {
+            self.screenshot_due = false;
+            self.screenshots += 1;
+            let path = self.config.screenshot_dir.join(format!("bubbles-screenshot-{}.png", self.screenshots));
+            save_screenshot(context, size, &path);
+        }
+        Ok(())
+    }
+
+    fn finish(mut self, context: &GlContext) -> u64 {
+        if let Some(path) = self.config.final_screenshot.take() {
+            let size = self.size;
+            if self.app.render(Output::Screen(size.0, size.1)).is_ok() {
+                save_screenshot(context, size, &path);
+            }
+        }
+        self.frames
+    }
+}
