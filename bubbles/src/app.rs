@@ -22,8 +22,8 @@ use framework::demo_env::DemoEnvironment;
 use framework::render::{CubeCapture, Cull};
 use framework::scene::Light;
 use framework::{
-    shapes, Camera, CameraView, DeferredRenderer, Geometry, GlContext, NodeId, RenderState, RenderTarget, Renderer,
-    ShaderProgram, Texture, TextureFormat, VertexArray, World,
+    shapes, Camera, CameraView, DeferredRenderer, Geometry, GlContext, NodeId, RenderState,
+    RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{Vec3, Vec4};
 use std::path::{Path, PathBuf};
@@ -120,7 +120,12 @@ fn bubble_defines(noise: NoiseVariant) -> String {
 }
 
 /// Loads the bubble program for a noise variant, with its render state and look.
-pub fn load_bubble_program(gl: &framework::Gl, dir: &Path, noise: NoiseVariant, look: &Look) -> Result<ShaderProgram, Error> {
+pub fn load_bubble_program(
+    gl: &framework::Gl,
+    dir: &Path,
+    noise: NoiseVariant,
+    look: &Look,
+) -> Result<ShaderProgram, Error> {
     let program = ShaderProgram::load(gl, dir, "bubble", &bubble_defines(noise))?;
     program.set_render_state(RenderState::translucent(Cull::None));
     look.apply(&program);
@@ -156,15 +161,27 @@ impl BubblesApp {
             None
         };
         for (i, l) in scene.lights.iter().enumerate() {
-            let light = Light { color: l.color, intensity: l.intensity, radius: l.radius };
+            let light = Light {
+                color: l.color,
+                intensity: l.intensity,
+                radius: l.radius,
+            };
             let id = world.add_light(&format!("scene light {i}"), root, light);
             world.transform_mut(id).set_translation(l.position);
         }
         let c = scene.camera;
-        let camera = Camera::perspective(c.fov_y_deg.to_radians(), w as f32 / h as f32, c.near, c.far);
+        let camera =
+            Camera::perspective(c.fov_y_deg.to_radians(), w as f32 / h as f32, c.near, c.far);
         let camera = world.add_camera("camera", root, camera);
-        let up = if (c.target - c.position).normalize().y.abs() > 0.999 { Vec3::Z } else { Vec3::Y };
-        world.transform_mut(camera).set_translation(c.position).look_at(c.target, up);
+        let up = if (c.target - c.position).normalize().y.abs() > 0.999 {
+            Vec3::Z
+        } else {
+            Vec3::Y
+        };
+        world
+            .transform_mut(camera)
+            .set_translation(c.position)
+            .look_at(c.target, up);
 
         let look = Look::default();
         let noise = scene.render.noise;
@@ -177,19 +194,28 @@ impl BubblesApp {
         let mut deferred = DeferredRenderer::new(gl, &shader_dir)?;
         deferred.exposure = scene.render.exposure;
         let s = scene.render.cube_size;
-        let face_depth = deferred.frame(s, s)?.gbuffer().depth().expect("G-buffer has depth").clone();
+        let face_depth = deferred
+            .frame(s, s)?
+            .gbuffer()
+            .depth()
+            .expect("G-buffer has depth")
+            .clone();
         let mut bubbles = Vec::new();
         for (i, settings) in scene.bubbles.iter().enumerate() {
-            let capture = CubeCapture::with_depth(gl, s, TextureFormat::Rgba16F, face_depth.clone())?;
+            let capture =
+                CubeCapture::with_depth(gl, s, TextureFormat::Rgba16F, face_depth.clone())?;
             capture.clear(&mut renderer, Vec4::ZERO);
-            let mut g = Geometry::new(sphere.clone(), BUBBLE_PASS, program.clone()).with_bound_radius(1.5);
+            let mut g =
+                Geometry::new(sphere.clone(), BUBBLE_PASS, program.clone()).with_bound_radius(1.5);
             g.uniforms
                 .set("Reflection", capture.cube_map().clone())
                 .set("WobbleAmplitude", settings.wobble_amplitude)
                 .set("WobbleFrequency", settings.wobble_frequency)
                 .set("NoiseWeight", settings.noise_weight);
             let node = world.add_geometry(&format!("bubble {i}"), root, g);
-            world.transform_mut(node).set_scale(Vec3::splat(settings.radius));
+            world
+                .transform_mut(node)
+                .set_scale(Vec3::splat(settings.radius));
             bubbles.push(Bubble::new(*settings, node, Some(capture)));
         }
         let mut app = BubblesApp {
@@ -233,7 +259,12 @@ impl BubblesApp {
     /// On an error the last good program stays in use and the error is returned.
     pub fn reload_shaders(&mut self) -> Result<(), Error> {
         let gl = self.renderer.gl().clone();
-        let fresh = Rc::new(load_bubble_program(&gl, &self.shader_dir, self.noise, &self.look)?);
+        let fresh = Rc::new(load_bubble_program(
+            &gl,
+            &self.shader_dir,
+            self.noise,
+            &self.look,
+        )?);
         fresh.set_uniform("Mode", self.mode.shader_value());
         fresh.set_uniform("Gradient", self.gradient.clone());
         for b in &self.bubbles {
@@ -262,7 +293,9 @@ impl BubblesApp {
             let (phase, offset) = (b.wobble_phase(time), b.noise_offset(time));
             self.world.transform_mut(b.node).set_translation(center);
             if let Some(g) = self.world.geometry_mut(b.node) {
-                g.uniforms.set("WobblePhase", phase).set("NoiseOffset", offset);
+                g.uniforms
+                    .set("WobblePhase", phase)
+                    .set("NoiseOffset", offset);
             }
         }
     }
@@ -312,21 +345,47 @@ impl BubblesApp {
             self.capture_reflections(&mut stats)?;
         }
         let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
-        let frame = self.deferred.render_scene(&mut self.renderer, &self.world, &view, &[], None, self.size)?;
+        let frame = self.deferred.render_scene(
+            &mut self.renderer,
+            &self.world,
+            &view,
+            &[],
+            None,
+            self.size,
+        )?;
         self.renderer.set_render_target(frame.hdr());
-        stats.bubble_draws += draw_bubbles(&mut self.renderer, &self.world, &self.bubbles, &view, None, self.time, self.sidedness);
+        stats.bubble_draws += draw_bubbles(
+            &mut self.renderer,
+            &self.world,
+            &self.bubbles,
+            &view,
+            None,
+            self.time,
+            self.sidedness,
+        );
         match output {
             Output::Screen(w, h) => self.renderer.set_screen(w, h),
             Output::Image => {
                 if self.image.is_none() {
                     let (w, h) = self.size;
                     let gl = self.renderer.gl().clone();
-                    self.image = Some(RenderTarget::with_textures(&gl, "bubbles output", w, h, &[TextureFormat::Rgba8], None)?);
+                    self.image = Some(RenderTarget::with_textures(
+                        &gl,
+                        "bubbles output",
+                        w,
+                        h,
+                        &[TextureFormat::Rgba8],
+                        None,
+                    )?);
                 }
-                self.renderer.set_render_target(self.image.as_ref().expect("made above"));
+                self.renderer
+                    .set_render_target(self.image.as_ref().expect("made above"));
             }
         }
-        self.deferred.tonemap(&mut self.renderer, frame.hdr().color_texture(0).expect("hdr colour"));
+        self.deferred.tonemap(
+            &mut self.renderer,
+            frame.hdr().color_texture(0).expect("hdr colour"),
+        );
         stats.draw_calls = self.renderer.stats().draw_calls;
         self.stats = stats;
         Ok(())
@@ -349,7 +408,8 @@ impl BubblesApp {
             let Some(capture) = &b.capture else { continue };
             let (eye, _) = b.bounds(self.time);
             let mut draws = 0;
-            let (world, bubbles, time, sidedness) = (&self.world, &self.bubbles, self.time, self.sidedness);
+            let (world, bubbles, time, sidedness) =
+                (&self.world, &self.bubbles, self.time, self.sidedness);
             capture.capture_faces(
                 &mut self.deferred,
                 &mut self.renderer,
@@ -407,7 +467,11 @@ fn draw_bubbles(
             continue;
         }
         let node = bubbles[i].node;
-        let Some(program) = world.geometry(node).and_then(|g| g.program(BUBBLE_PASS)).cloned() else {
+        let Some(program) = world
+            .geometry(node)
+            .and_then(|g| g.program(BUBBLE_PASS))
+            .cloned()
+        else {
             continue;
         };
         let passes: &[Cull] = match sidedness {
@@ -415,7 +479,14 @@ fn draw_bubbles(
             Sidedness::TwoPass => &[Cull::Front, Cull::Back],
         };
         for &cull in passes {
-            if r.render_node_with(world, view, node, &program, RenderState::translucent(cull), None) {
+            if r.render_node_with(
+                world,
+                view,
+                node,
+                &program,
+                RenderState::translucent(cull),
+                None,
+            ) {
                 draws += 1;
             }
         }

@@ -81,7 +81,10 @@ impl Bubble {
 
     /// The bounding sphere at `time` (the wobble can add half the radius at most).
     pub fn bounds(&self, time: f64) -> (Vec3, f32) {
-        (self.center(time), self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(0.5)))
+        (
+            self.center(time),
+            self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(0.5)),
+        )
     }
 }
 
@@ -109,10 +112,19 @@ mod tests {
         let b = bubble(3);
         for t in [0.0, 10.0, 1e6, 1e8, 1e12] {
             let c = b.center(t);
-            assert!((c - b.settings.center).abs().cmple(b.settings.drift + 1e-6).all(), "{t}: {c}");
+            assert!(
+                (c - b.settings.center)
+                    .abs()
+                    .cmple(b.settings.drift + 1e-6)
+                    .all(),
+                "{t}: {c}"
+            );
             assert!((0.0..std::f32::consts::TAU + 1e-6).contains(&b.wobble_phase(t)));
             let n = b.noise_offset(t);
-            assert!(n.max_element() < 64.0 + 145.0 && n.min_element() >= 0.0, "{t}: {n}");
+            assert!(
+                n.max_element() < 64.0 + 145.0 && n.min_element() >= 0.0,
+                "{t}: {n}"
+            );
         }
     }
 

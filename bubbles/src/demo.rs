@@ -55,7 +55,15 @@ impl WindowApp for Demo {
         })?;
         let fly = FlyCamera::new(app.world_ref(), app.camera());
         println!("bubbles: WASD/QE fly, drag to look, 1-5 modes, F5 screenshot, F6 reload shaders, Esc quits");
-        Ok(Demo { app, fly, config, screenshot_due: false, screenshots: 0, size, frames: 0 })
+        Ok(Demo {
+            app,
+            fly,
+            config,
+            screenshot_due: false,
+            screenshots: 0,
+            size,
+            frames: 0,
+        })
     }
 
     fn resize(&mut self, _context: &GlContext, size: (u32, u32)) {
@@ -64,7 +72,13 @@ impl WindowApp for Demo {
     }
 
     fn update(&mut self, _context: &GlContext, input: &Input, dt: f32) -> Control {
-        let keys = [KeyCode::Digit1, KeyCode::Digit2, KeyCode::Digit3, KeyCode::Digit4, KeyCode::Digit5];
+        let keys = [
+            KeyCode::Digit1,
+            KeyCode::Digit2,
+            KeyCode::Digit3,
+            KeyCode::Digit4,
+            KeyCode::Digit5,
+        ];
         for (key, mode) in keys.into_iter().zip(RenderMode::ALL) {
             if input.was_pressed(key) {
                 self.app.set_mode(mode);
@@ -87,15 +101,20 @@ impl WindowApp for Demo {
     }
 
     fn render(&mut self, context: &GlContext, size: (u32, u32)) -> Result<()> {
-        self.app.render(Output::Screen(size.0, size.1)).map_err(|e| framework::Error::Invalid {
-            what: "frame".into(),
-            reason: e.to_string(),
-        })?;
+        self.app
+            .render(Output::Screen(size.0, size.1))
+            .map_err(|e| framework::Error::Invalid {
+                what: "frame".into(),
+                reason: e.to_string(),
+            })?;
         self.frames += 1;
         if self.screenshot_due {
             self.screenshot_due = false;
             self.screenshots += 1;
-            let path = self.config.screenshot_dir.join(format!("bubbles-screenshot-{}.png", self.screenshots));
+            let path = self
+                .config
+                .screenshot_dir
+                .join(format!("bubbles-screenshot-{}.png", self.screenshots));
             save_screenshot(context, size, &path);
         }
         Ok(())

@@ -37,13 +37,20 @@ pub fn texels(film: &FilmColour) -> Vec<Vec3> {
 
 /// The exposure that maps the brightest texel channel to 1.
 pub fn exposure(texels: &[Vec3]) -> f32 {
-    let peak = texels.iter().map(|c| c.max(Vec3::ZERO).max_element()).fold(0.0, f32::max);
+    let peak = texels
+        .iter()
+        .map(|c| c.max(Vec3::ZERO).max_element())
+        .fold(0.0, f32::max);
     1.0 / peak
 }
 
 fn srgb_encode(c: f32) -> u8 {
     let c = c.clamp(0.0, 1.0);
-    let e = if c <= 0.003_130_8 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 };
+    let e = if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    };
     (e * 255.0).round() as u8
 }
 
@@ -88,7 +95,11 @@ mod tests {
     #[test]
     fn black_at_zero_then_white_near_100_nm() {
         let film = FilmColour::new();
-        assert_eq!(film.linear_srgb(0.0, 1.0), Vec3::ZERO, "a vanishing film is black");
+        assert_eq!(
+            film.linear_srgb(0.0, 1.0),
+            Vec3::ZERO,
+            "a vanishing film is black"
+        );
         // Luminance Y over the first 400 nm: the brightest band is the first-order
         // white, near 100 nm.
         let (mut best, mut best_y) = (0.0, 0.0);
@@ -103,7 +114,10 @@ mod tests {
         // A few percent of white (the quarter-wave maximum is 7.7 %).
         assert!((0.04..0.08).contains(&best_y), "{best_y}");
         let white = film.linear_srgb(best, 1.0);
-        assert!(white.min_element() / white.max_element() > 0.6, "near-white: {white}");
+        assert!(
+            white.min_element() / white.max_element() > 0.6,
+            "near-white: {white}"
+        );
     }
 
     #[test]
@@ -122,9 +136,16 @@ mod tests {
             let c = film.linear_srgb(d, 1.0);
             assert_eq!(hue_order(c), order, "{d} nm ({what}): {c}");
         }
-        for (d, what) in [(200.0, "first-order violet"), (400.0, "second-order magenta")] {
+        for (d, what) in [
+            (200.0, "first-order violet"),
+            (400.0, "second-order magenta"),
+        ] {
             let c = film.linear_srgb(d, 1.0);
-            assert_eq!(hue_order(c)[2], 1, "{d} nm ({what}): green is the weakest: {c}");
+            assert_eq!(
+                hue_order(c)[2],
+                1,
+                "{d} nm ({what}): green is the weakest: {c}"
+            );
         }
         // Thin films below the white band are dim and bluish (R grows as 1/λ²).
         let grey = film.linear_srgb(40.0, 1.0);
@@ -140,7 +161,11 @@ mod tests {
         let img = image(&film);
         assert_eq!(img.dimensions(), (WIDTH, HEIGHT));
         assert_eq!(img.get_pixel(0, 0).0[..3], [0, 0, 0], "0 nm is black");
-        let brightest = img.pixels().map(|p| p[0].max(p[1]).max(p[2])).max().unwrap();
+        let brightest = img
+            .pixels()
+            .map(|p| p[0].max(p[1]).max(p[2]))
+            .max()
+            .unwrap();
         assert_eq!(brightest, 255);
         let dir = std::env::temp_dir().join(format!("gradient-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
@@ -149,11 +174,19 @@ mod tests {
         let text = std::fs::read_to_string(&csv).unwrap();
         let mut lines = text.lines();
         assert_eq!(lines.next(), Some("thickness_nm,r,g,b"));
-        let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
         assert_eq!(rows.len(), 601);
         assert_eq!(rows.last().unwrap()[0], 1500.0);
         assert!(rows.windows(2).all(|w| w[1][0] - w[0][0] <= 5.0));
-        let peak = rows.iter().map(|r| r[1].max(r[2]).max(r[3])).fold(0.0, f64::max);
-        assert!(peak > 0.03 && peak < 0.12, "linear, un-normalised: peak {peak}");
+        let peak = rows
+            .iter()
+            .map(|r| r[1].max(r[2]).max(r[3]))
+            .fold(0.0, f64::max);
+        assert!(
+            peak > 0.03 && peak < 0.12,
+            "linear, un-normalised: peak {peak}"
+        );
     }
 }

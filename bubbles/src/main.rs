@@ -13,7 +13,11 @@ use framework::{image_io, BackendChoice, HeadlessContext};
 use std::path::{Path, PathBuf};
 
 #[derive(Parser)]
-#[command(name = "bubbles", version, about = "Soap bubbles with dynamic reflections (EDAN35 2014, in Rust)")]
+#[command(
+    name = "bubbles",
+    version,
+    about = "Soap bubbles with dynamic reflections (EDAN35 2014, in Rust)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -105,7 +109,9 @@ impl SceneArgs {
             if (1..=16384).contains(&v) {
                 Ok(v)
             } else {
-                Err(Error::Input(format!("--{what} {v} is out of range 1 ..= 16384")))
+                Err(Error::Input(format!(
+                    "--{what} {v} is out of range 1 ..= 16384"
+                )))
             }
         };
         if let Some(w) = self.width {
@@ -116,7 +122,9 @@ impl SceneArgs {
         }
         if let Some(t) = self.time {
             if !t.is_finite() || t < 0.0 {
-                return Err(Error::Input(format!("--time {t} must be a finite number ≥ 0")));
+                return Err(Error::Input(format!(
+                    "--time {t} must be a finite number ≥ 0"
+                )));
             }
             s.render.time = t;
         }
@@ -157,7 +165,10 @@ fn figure_name(mode: RenderMode) -> String {
 
 fn figures(scene_args: &SceneArgs, args: &FiguresArgs) -> Result<(), Error> {
     let scene = scene_args.load()?;
-    std::fs::create_dir_all(&args.out_dir).map_err(|source| Error::Io { path: args.out_dir.clone(), source })?;
+    std::fs::create_dir_all(&args.out_dir).map_err(|source| Error::Io {
+        path: args.out_dir.clone(),
+        source,
+    })?;
     for mode in RenderMode::ALL {
         image_io::check_writable(&args.out_dir.join(figure_name(mode)))?;
     }
@@ -187,7 +198,10 @@ fn gradient(args: &GradientArgs) -> Result<(), Error> {
         gradient::exposure(&gradient::texels(&film))
     );
     if let Some(csv) = &args.csv {
-        gradient::write_csv(&film, csv).map_err(|source| Error::Io { path: csv.clone(), source })?;
+        gradient::write_csv(&film, csv).map_err(|source| Error::Io {
+            path: csv.clone(),
+            source,
+        })?;
         println!("wrote {}", csv.display());
     }
     Ok(())

@@ -53,7 +53,10 @@ impl RenderMode {
 
     /// Whether the mode samples the bubbles' cube maps (if not, no capture is needed).
     pub fn samples_reflections(self) -> bool {
-        matches!(self, RenderMode::Cubemap | RenderMode::Final | RenderMode::Underwater)
+        matches!(
+            self,
+            RenderMode::Cubemap | RenderMode::Final | RenderMode::Underwater
+        )
     }
 }
 
@@ -66,9 +69,12 @@ impl fmt::Display for RenderMode {
 impl FromStr for RenderMode {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        RenderMode::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| {
-            format!("unknown mode '{s}' (expected radial, noise, cubemap, final or underwater)")
-        })
+        RenderMode::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| {
+                format!("unknown mode '{s}' (expected radial, noise, cubemap, final or underwater)")
+            })
     }
 }
 
@@ -83,6 +89,8 @@ mod tests {
             assert_eq!(m.figure(), 3 + i as u32);
         }
         assert!("glossy".parse::<RenderMode>().is_err());
-        assert!(!RenderMode::Radial.samples_reflections() && !RenderMode::Noise.samples_reflections());
+        assert!(
+            !RenderMode::Radial.samples_reflections() && !RenderMode::Noise.samples_reflections()
+        );
     }
 }

@@ -58,7 +58,9 @@ impl FromStr for NoiseVariant {
         match s {
             "webgl-noise" => Ok(NoiseVariant::WebglNoise),
             "mcewan2011" => Ok(NoiseVariant::McEwan2011),
-            _ => Err(format!("unknown noise '{s}' (expected webgl-noise or mcewan2011)")),
+            _ => Err(format!(
+                "unknown noise '{s}' (expected webgl-noise or mcewan2011)"
+            )),
         }
     }
 }
@@ -161,7 +163,10 @@ mod tests {
                 hi = hi.max(n);
             }
             assert!(lo >= -1.1 && hi <= 1.1, "{variant}: {lo}..{hi}");
-            assert!(lo < -0.5 && hi > 0.5, "{variant} spans its range: {lo}..{hi}");
+            assert!(
+                lo < -0.5 && hi > 0.5,
+                "{variant} spans its range: {lo}..{hi}"
+            );
         }
     }
 
@@ -182,7 +187,10 @@ mod tests {
         let smooth = jump(NoiseVariant::WebglNoise);
         assert!(smooth < 5e-3, "webgl-noise jumps by {smooth}");
         let rough = jump(NoiseVariant::McEwan2011);
-        assert!(rough > smooth, "the 2011 kernel radius 0.6 reaches past the simplex: {rough} vs {smooth}");
+        assert!(
+            rough > smooth,
+            "the 2011 kernel radius 0.6 reaches past the simplex: {rough} vs {smooth}"
+        );
     }
 
     #[test]

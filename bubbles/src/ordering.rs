@@ -46,8 +46,15 @@ mod tests {
         let radius = 0.5 * ((centre - big.0).length() - big.1);
         let small = (centre, radius);
         assert!(radius > 0.0, "disjoint");
-        assert!(centre.length() < big.0.length(), "centre order would draw the big one first");
-        assert_eq!(back_to_front(eye, &[big, small]), vec![1, 0], "power order draws the hidden small one first");
+        assert!(
+            centre.length() < big.0.length(),
+            "centre order would draw the big one first"
+        );
+        assert_eq!(
+            back_to_front(eye, &[big, small]),
+            vec![1, 0],
+            "power order draws the hidden small one first"
+        );
     }
 
     #[test]
@@ -55,7 +62,11 @@ mod tests {
         let eye = Vec3::ZERO;
         let s = [(Vec3::new(0.0, 0.0, -3.0), 1.0); 4];
         assert_eq!(back_to_front(eye, &s), vec![0, 1, 2, 3]);
-        let with_nan = [(Vec3::new(0.0, 0.0, -3.0), 1.0), (Vec3::splat(f32::NAN), 1.0), (Vec3::new(0.0, 0.0, -9.0), 1.0)];
+        let with_nan = [
+            (Vec3::new(0.0, 0.0, -3.0), 1.0),
+            (Vec3::splat(f32::NAN), 1.0),
+            (Vec3::new(0.0, 0.0, -9.0), 1.0),
+        ];
         assert_eq!(back_to_front(eye, &with_nan), vec![1, 2, 0]);
     }
 }

@@ -241,43 +241,86 @@ impl Checker<'_> {
             }
             None => (0, 0),
         };
-        SceneError { file: self.file.to_path_buf(), line, column, message }
+        SceneError {
+            file: self.file.to_path_buf(),
+            line,
+            column,
+            message,
+        }
     }
 
     /// A number in `range` (inclusive), or the default.
-    fn number(&self, v: &Option<S<f64>>, field: &str, default: f64, lo: f64, hi: f64) -> Result<f64, SceneError> {
+    fn number(
+        &self,
+        v: &Option<S<f64>>,
+        field: &str,
+        default: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Result<f64, SceneError> {
         let Some(v) = v else { return Ok(default) };
         let x = *v.get_ref();
         if !x.is_finite() || x < lo || x > hi {
-            return Err(self.error_at(Some(v.span().start), format!("{field}: {x} is out of range {lo} ..= {hi}")));
+            return Err(self.error_at(
+                Some(v.span().start),
+                format!("{field}: {x} is out of range {lo} ..= {hi}"),
+            ));
         }
         Ok(x)
     }
 
     /// A number that must be strictly positive and at most `hi`.
-    fn positive(&self, v: &Option<S<f64>>, field: &str, default: f64, hi: f64) -> Result<f64, SceneError> {
+    fn positive(
+        &self,
+        v: &Option<S<f64>>,
+        field: &str,
+        default: f64,
+        hi: f64,
+    ) -> Result<f64, SceneError> {
         let Some(s) = v else { return Ok(default) };
         let x = *s.get_ref();
         if !x.is_finite() || x <= 0.0 || x > hi {
-            return Err(self.error_at(Some(s.span().start), format!("{field}: {x} must be > 0 and ≤ {hi}")));
+            return Err(self.error_at(
+                Some(s.span().start),
+                format!("{field}: {x} must be > 0 and ≤ {hi}"),
+            ));
         }
         Ok(x)
     }
 
-    fn integer(&self, v: &Option<S<i64>>, field: &str, default: u32, lo: i64, hi: i64) -> Result<u32, SceneError> {
+    fn integer(
+        &self,
+        v: &Option<S<i64>>,
+        field: &str,
+        default: u32,
+        lo: i64,
+        hi: i64,
+    ) -> Result<u32, SceneError> {
         let Some(v) = v else { return Ok(default) };
         let x = *v.get_ref();
         if x < lo || x > hi {
-            return Err(self.error_at(Some(v.span().start), format!("{field}: {x} is out of range {lo} ..= {hi}")));
+            return Err(self.error_at(
+                Some(v.span().start),
+                format!("{field}: {x} is out of range {lo} ..= {hi}"),
+            ));
         }
         Ok(x as u32)
     }
 
-    fn vector(&self, v: &Option<S<[f64; 3]>>, field: &str, default: Vec3, limit: f64) -> Result<Vec3, SceneError> {
+    fn vector(
+        &self,
+        v: &Option<S<[f64; 3]>>,
+        field: &str,
+        default: Vec3,
+        limit: f64,
+    ) -> Result<Vec3, SceneError> {
         let Some(s) = v else { return Ok(default) };
         let a = *s.get_ref();
         if let Some(x) = a.iter().find(|x| !x.is_finite() || x.abs() > limit) {
-            return Err(self.error_at(Some(s.span().start), format!("{field}: component {x} is not a finite number within ±{limit}")));
+            return Err(self.error_at(
+                Some(s.span().start),
+                format!("{field}: component {x} is not a finite number within ±{limit}"),
+            ));
         }
         Ok(Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32))
     }
@@ -309,17 +352,37 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         reflect_bubbles: render.reflect_bubbles.unwrap_or(true),
     };
 
-    let position = c.vector(&camera.position, "camera.position", Vec3::new(0.0, 1.9, 6.8), COORDINATE_LIMIT)?;
-    let target = c.vector(&camera.target, "camera.target", Vec3::new(0.0, 1.7, 0.0), COORDINATE_LIMIT)?;
+    let position = c.vector(
+        &camera.position,
+        "camera.position",
+        Vec3::new(0.0, 1.9, 6.8),
+        COORDINATE_LIMIT,
+    )?;
+    let target = c.vector(
+        &camera.target,
+        "camera.target",
+        Vec3::new(0.0, 1.7, 0.0),
+        COORDINATE_LIMIT,
+    )?;
     if (target - position).length() < 1e-6 {
-        let at = camera.target.as_ref().or(camera.position.as_ref()).map(|s| s.span().start);
-        return Err(c.error_at(at, "camera.target: equals camera.position, so there is no view direction".into()));
+        let at = camera
+            .target
+            .as_ref()
+            .or(camera.position.as_ref())
+            .map(|s| s.span().start);
+        return Err(c.error_at(
+            at,
+            "camera.target: equals camera.position, so there is no view direction".into(),
+        ));
     }
     let near = c.positive(&camera.near, "camera.near", 0.05, 1e6)? as f32;
     let far = c.positive(&camera.far, "camera.far", 100.0, 1e8)? as f32;
     if far <= near {
         let at = camera.far.as_ref().map(|s| s.span().start);
-        return Err(c.error_at(at, format!("camera.far: {far} must be greater than camera.near ({near})")));
+        return Err(c.error_at(
+            at,
+            format!("camera.far: {far} must be greater than camera.near ({near})"),
+        ));
     }
     let camera = CameraSettings {
         position,
@@ -336,7 +399,12 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         .map(|(i, l)| {
             let field = |f: &str| format!("light[{i}].{f}");
             Ok(LightSettings {
-                position: c.vector(&Some(l.position.clone()), &field("position"), Vec3::ZERO, COORDINATE_LIMIT)?,
+                position: c.vector(
+                    &Some(l.position.clone()),
+                    &field("position"),
+                    Vec3::ZERO,
+                    COORDINATE_LIMIT,
+                )?,
                 color: c.vector(&l.color, &field("color"), Vec3::ONE, 1e3)?,
                 intensity: c.number(&l.intensity, &field("intensity"), 10.0, 0.0, 1e6)? as f32,
                 radius: c.positive(&l.radius, &field("radius"), 10.0, 1e6)? as f32,
@@ -360,13 +428,32 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 return Err(c.error_at(at, format!("{}: amplitudes must be ≥ 0", field("drift"))));
             }
             Ok(BubbleSettings {
-                center: c.vector(&Some(b.center.clone()), &field("center"), Vec3::ZERO, COORDINATE_LIMIT)?,
+                center: c.vector(
+                    &Some(b.center.clone()),
+                    &field("center"),
+                    Vec3::ZERO,
+                    COORDINATE_LIMIT,
+                )?,
                 radius: c.positive(&Some(b.radius.clone()), &field("radius"), 1.0, 1e6)? as f32,
-                wobble_amplitude: c.number(&b.wobble_amplitude, &field("wobble_amplitude"), 0.04, 0.0, 0.5)? as f32,
-                wobble_frequency: c.number(&b.wobble_frequency, &field("wobble_frequency"), 1.3, 0.0, 100.0)? as f32,
-                wobble_speed: c.number(&b.wobble_speed, &field("wobble_speed"), 1.7, 0.0, 1000.0)? as f32,
+                wobble_amplitude: c.number(
+                    &b.wobble_amplitude,
+                    &field("wobble_amplitude"),
+                    0.04,
+                    0.0,
+                    0.5,
+                )? as f32,
+                wobble_frequency: c.number(
+                    &b.wobble_frequency,
+                    &field("wobble_frequency"),
+                    1.3,
+                    0.0,
+                    100.0,
+                )? as f32,
+                wobble_speed: c.number(&b.wobble_speed, &field("wobble_speed"), 1.7, 0.0, 1000.0)?
+                    as f32,
                 drift,
-                noise_weight: c.number(&b.noise_weight, &field("noise_weight"), 0.45, 0.0, 1.0)? as f32,
+                noise_weight: c.number(&b.noise_weight, &field("noise_weight"), 0.45, 0.0, 1.0)?
+                    as f32,
                 seed: c.integer(&b.seed, &field("seed"), i as u32, 0, u32::MAX as i64)?,
             })
         })
@@ -386,16 +473,29 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
 /// Reads, parses and validates a scene file. Refuses files over [`MAX_SCENE_BYTES`] and
 /// text that is not UTF-8.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let fail = |message: String| SceneError { file: path.to_path_buf(), line: 0, column: 0, message };
+    let fail = |message: String| SceneError {
+        file: path.to_path_buf(),
+        line: 0,
+        column: 0,
+        message,
+    };
     let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
     if meta.len() > MAX_SCENE_BYTES {
-        return Err(fail(format!("{} bytes is larger than the {} byte limit for scene files", meta.len(), MAX_SCENE_BYTES)));
+        return Err(fail(format!(
+            "{} bytes is larger than the {} byte limit for scene files",
+            meta.len(),
+            MAX_SCENE_BYTES
+        )));
     }
     let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let offset = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(&e.as_bytes()[..offset]).into_owned();
-        Checker { file: path, text: &text }.error_at(Some(offset), "not UTF-8 text".into())
+        Checker {
+            file: path,
+            text: &text,
+        }
+        .error_at(Some(offset), "not UTF-8 text".into())
     })?;
     parse(&text, path)
 }
@@ -416,7 +516,10 @@ mod tests {
     #[test]
     fn empty_file_is_the_defaults() {
         let s = parse("", Path::new("e.toml")).unwrap();
-        assert_eq!((s.render.width, s.render.height, s.render.mode), (640, 360, RenderMode::Final));
+        assert_eq!(
+            (s.render.width, s.render.height, s.render.mode),
+            (640, 360, RenderMode::Final)
+        );
         assert!(s.bubbles.is_empty() && s.courtyard);
     }
 

@@ -22,7 +22,11 @@ fn rows(csv: &str) -> impl Iterator<Item = Vec<f64>> + '_ {
     csv.lines()
         .skip(1)
         .filter(|l| !l.trim().is_empty())
-        .map(|l| l.split(',').map(|v| v.trim().parse::<f64>().expect("embedded CSV is numeric")).collect())
+        .map(|l| {
+            l.split(',')
+                .map(|v| v.trim().parse::<f64>().expect("embedded CSV is numeric"))
+                .collect()
+        })
 }
 
 /// The 81 samples, 380..=780 nm in 5 nm steps.
@@ -31,7 +35,11 @@ pub fn samples() -> Vec<Sample> {
         .zip(rows(D65_CSV))
         .map(|(c, d)| {
             assert_eq!(c[0], d[0], "the two tables share wavelengths");
-            Sample { wavelength: c[0], cmf: [c[1], c[2], c[3]], d65: d[1] }
+            Sample {
+                wavelength: c[0],
+                cmf: [c[1], c[2], c[3]],
+                d65: d[1],
+            }
         })
         .collect()
 }
@@ -39,9 +47,15 @@ pub fn samples() -> Vec<Sample> {
 /// XYZ → linear sRGB (IEC 61966-2-1; Rec. 709 primaries, D65 white).
 pub fn xyz_to_linear_srgb(xyz: [f64; 3]) -> Vec3 {
     let m = Mat3::from_cols_array(&[
-        3.240_454_2, -0.969_266, 0.055_643_4, //
-        -1.537_138_5, 1.876_010_8, -0.204_025_9, //
-        -0.498_531_4, 0.041_556, 1.057_225_2,
+        3.240_454_2,
+        -0.969_266,
+        0.055_643_4, //
+        -1.537_138_5,
+        1.876_010_8,
+        -0.204_025_9, //
+        -0.498_531_4,
+        0.041_556,
+        1.057_225_2,
     ]);
     m * Vec3::new(xyz[0] as f32, xyz[1] as f32, xyz[2] as f32)
 }
@@ -55,7 +69,10 @@ mod tests {
         let s = samples();
         assert_eq!(s.len(), 81);
         assert_eq!((s[0].wavelength, s[80].wavelength), (380.0, 780.0));
-        let peak = s.iter().max_by(|a, b| a.cmf[1].total_cmp(&b.cmf[1])).unwrap();
+        let peak = s
+            .iter()
+            .max_by(|a, b| a.cmf[1].total_cmp(&b.cmf[1]))
+            .unwrap();
         assert_eq!(peak.wavelength, 555.0, "ȳ peaks at 555 nm");
         assert_eq!(s.iter().find(|x| x.wavelength == 560.0).unwrap().d65, 100.0);
     }

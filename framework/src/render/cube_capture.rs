@@ -28,7 +28,12 @@ impl CubeCapture {
     /// the deferred G-buffer depth of this size (`DeferredRenderer::frame(size, size)`),
     /// so that forward passes drawn after each face's composite (translucent bubbles)
     /// are depth-tested against that face's scene.
-    pub fn with_depth(gl: &Gl, size: u32, format: TextureFormat, depth: Attachment) -> Result<Self> {
+    pub fn with_depth(
+        gl: &Gl,
+        size: u32,
+        format: TextureFormat,
+        depth: Attachment,
+    ) -> Result<Self> {
         Self::build(gl, size, format, Some(depth))
     }
 
@@ -42,7 +47,9 @@ impl CubeCapture {
                     RenderTargetDesc {
                         name: format!("cube {size} face {}", face.label()),
                         colors: vec![Attachment::CubeFace(cube.clone(), face)],
-                        depth: depth.clone().map_or(DepthAttachment::None, DepthAttachment::Shared),
+                        depth: depth
+                            .clone()
+                            .map_or(DepthAttachment::None, DepthAttachment::Shared),
                     },
                 )
             })
@@ -105,7 +112,17 @@ impl CubeCapture {
         far: f32,
         exclude: &[NodeId],
     ) -> Result<()> {
-        self.capture_faces(deferred, r, world, eye, near, far, exclude, &CubeFace::ALL, &mut |_, _| {})
+        self.capture_faces(
+            deferred,
+            r,
+            world,
+            eye,
+            near,
+            far,
+            exclude,
+            &CubeFace::ALL,
+            &mut |_, _| {},
+        )
     }
 }
 

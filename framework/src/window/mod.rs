@@ -155,7 +155,10 @@ impl<A: WindowApp> Handler<A> {
             unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
         let context = GlContext::new(gl, crate::Backend::Window)?;
         let size = (size.width, size.height);
-        let config = self.config.take().ok_or_else(|| window_error("the app was started twice"))?;
+        let config = self
+            .config
+            .take()
+            .ok_or_else(|| window_error("the app was started twice"))?;
         let app = A::init(&context, size, config)?;
         Ok(Running {
             window,

@@ -1,0 +1,201 @@
+//! The `bubbles` command line: every subcommand runs and writes what it says; bad input
+//! exits with status 2 and one `error:` line naming the file, writing nothing; the
+//! window demo renders frames under Xvfb.
+
+use integration_tests::{image_error, output_dir, XDisplay};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bubbles(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bubbles"))
+        .args(args)
+        .output()
+        .expect("run bubbles")
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = output_dir().join("cli").join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn render_writes_the_same_image_on_egl_and_osmesa() {
+    let d = dir("render");
+    let mut images = Vec::new();
+    for backend in ["egl", "osmesa"] {
+        let out = d.join(format!("{backend}.png"));
+        let o = bubbles(&[
+            "render",
+            "--backend",
+            backend,
+            "--width",
+            "160",
+            "--height",
+            "90",
+            "--frames",
+            "2",
+            "--time",
+            "1.5",
+            "--out",
+            s(&out),
+        ]);
+        assert!(o.status.success(), "{}", text(&o));
+        let img = image::open(&out).unwrap().to_rgba8();
+        assert_eq!(img.dimensions(), (160, 90));
+        images.push(img);
+    }
+    let e = image_error(&images[0], &images[1]);
+    assert!(e.max_diff <= 1, "{e:?}");
+}
+
+#[test]
+fn figures_writes_five_different_images() {
+    let d = dir("figures");
+    let o = bubbles(&[
+        "figures",
+        "--backend",
+        "auto",
+        "--width",
+        "128",
+        "--height",
+        "72",
+        "--out-dir",
+        s(&d),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let names = [
+        "fig3-radial.png",
+        "fig4-noise.png",
+        "fig5-cubemap.png",
+        "fig6-final.png",
+        "fig7-underwater.png",
+    ];
+    let images: Vec<_> = names
+        .iter()
+        .map(|n| image::open(d.join(n)).unwrap().to_rgba8())
+        .collect();
+    for i in 0..5 {
+        for j in i + 1..5 {
+            assert!(images[i] != images[j], "{} equals {}", names[i], names[j]);
+        }
+    }
+}
+
+#[test]
+fn gradient_writes_png_and_csv() {
+    let d = dir("gradient");
+    let (png, csv) = (d.join("g.png"), d.join("g.csv"));
+    let o = bubbles(&["gradient", "--out", s(&png), "--csv", s(&csv)]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(
+        image::open(&png).unwrap().to_rgba8().dimensions(),
+        (512, 16)
+    );
+    let t = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        t.starts_with("thickness_nm,r,g,b\n0,0.000000,0.000000,0.000000\n"),
+        "{}",
+        &t[..80]
+    );
+    // The shipped asset is what the command makes.
+    let shipped =
+        image::open(Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/thin_film_gradient.png"))
+            .unwrap()
+            .to_rgba8();
+    assert!(
+        shipped == image::open(&png).unwrap().to_rgba8(),
+        "assets/thin_film_gradient.png is stale: run `bubbles gradient`"
+    );
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_file_and_writes_nothing() {
+    let d = dir("bad");
+    let scene = d.join("bad.toml");
+    std::fs::write(
+        &scene,
+        "[render]\nwidth = 100\n\n[[bubble]]\ncenter = [0, 1, 0]\nradius = -2\n",
+    )
+    .unwrap();
+    let out = d.join("never.png");
+    let o = bubbles(&["render", "--scene", s(&scene), "--out", s(&out)]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.starts_with("error: ")
+            && err.contains("bad.toml:6:10")
+            && err.contains("bubble[0].radius"),
+        "{err}"
+    );
+    assert_eq!(err.lines().count(), 1, "one line: {err}");
+    assert!(!out.exists());
+
+    let o = bubbles(&["render", "--mode", "glossy", "--out", s(&out)]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let o = bubbles(&[
+        "render",
+        "--scene",
+        s(&d.join("missing.toml")),
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("missing.toml"));
+    let o = bubbles(&["render", "--out", "/nonexistent-dir/x.png"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("/nonexistent-dir/x.png"));
+    assert!(
+        std::fs::read_dir(&d).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .contains("tmp")),
+        "no temporary files left"
+    );
+}
+
+#[test]
+fn the_window_demo_renders_frames_under_xvfb() {
+    let display = XDisplay::get();
+    let d = dir("demo");
+    let shot = d.join("demo.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_bubbles"))
+        .args([
+            "--width",
+            "200",
+            "--height",
+            "120",
+            "--exit-after",
+            "3",
+            "--screenshot",
+            s(&shot),
+        ])
+        .env("DISPLAY", &display.display)
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("rendered 3 frames"), "{}", text(&o));
+    let img = image::open(&shot).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (200, 120));
+    let distinct: std::collections::HashSet<_> = img.pixels().map(|p| p.0).collect();
+    assert!(
+        distinct.len() > 500,
+        "a real picture, not a clear colour: {} colours",
+        distinct.len()
+    );
+}

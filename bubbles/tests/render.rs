@@ -1,0 +1,137 @@
+//! The bubbles rendered on llvmpipe, on both backends: golden images of the five render
+//! modes (the report's figures 3–7), EGL against OSMesa, the within-bubble ordering
+//! defect of the report and its fix, and which passes each mode runs.
+
+use bubbles::app::{BubblesApp, Sidedness};
+use bubbles::mode::RenderMode;
+use bubbles::scene::{self, Scene};
+use glam::Vec3;
+use integration_tests::{check_golden, context, image_error, output_dir, BACKENDS, SAME_RENDERER};
+
+fn small_scene() -> Scene {
+    let mut s = scene::load(&scene::default_path()).unwrap();
+    (s.render.width, s.render.height, s.render.cube_size) = (192, 108, 32);
+    s
+}
+
+#[test]
+fn five_modes_match_their_golden_images_on_both_backends() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
+        let mut images = Vec::new();
+        for mode in RenderMode::ALL {
+            app.set_mode(mode);
+            let image = app.render_image().unwrap();
+            check_golden(&format!("bubbles_{}", mode.name()), &image, SAME_RENDERER);
+            images.push(image);
+        }
+        // The five figures are clearly different from each other.
+        for i in 0..images.len() {
+            for j in i + 1..images.len() {
+                let e = image_error(&images[i], &images[j]);
+                assert!(
+                    e.flip_mean > 0.01,
+                    "{:?} and {:?} look alike: {e:?}",
+                    RenderMode::ALL[i],
+                    RenderMode::ALL[j]
+                );
+            }
+        }
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+#[test]
+fn egl_and_osmesa_render_the_same_bubbles() {
+    let mut images = Vec::new();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
+        images.push(app.simulate(3, 2.0).unwrap());
+    }
+    let e = image_error(&images[0], &images[1]);
+    eprintln!("egl vs osmesa: {e:?}");
+    assert!(e.max_diff <= 1 && e.flip_mean < 0.001, "{e:?}");
+}
+
+/// A lone bubble seen from below: its sphere mesh runs from the south pole up, so drawn
+/// in one pass the far (upper) half comes last and covers the near half — the report's
+/// section 4 defect. Seen from above the mesh order happens to be right, so there one
+/// pass and two agree: the difference is draw order alone, which two passes fix.
+#[test]
+fn two_passes_fix_the_far_side_drawn_over_the_near_side() {
+    let ctx = context(BACKENDS[0]);
+    let mut s = small_scene();
+    s.courtyard = false;
+    // Noise colour differs between the two halves, so drawing the far half last shows.
+    s.render.mode = RenderMode::Noise;
+    s.bubbles.truncate(1);
+    s.bubbles[0].center = Vec3::ZERO;
+    s.bubbles[0].drift = Vec3::ZERO;
+    s.bubbles[0].wobble_amplitude = 0.0; // a round sphere: front and back split by rings
+    let mut app = BubblesApp::new(&ctx, s).unwrap();
+    let mut shot = |eye: Vec3, sidedness: Sidedness| {
+        let cam = app.camera();
+        app.world_mut()
+            .transform_mut(cam)
+            .set_translation(eye)
+            .look_at(Vec3::ZERO, Vec3::Z);
+        app.sidedness = sidedness;
+        app.render_image().unwrap()
+    };
+    let below = Vec3::new(0.0, -3.0, 0.0);
+    let above = Vec3::new(0.0, 3.0, 0.0);
+    let below_one = shot(below, Sidedness::SinglePass);
+    let below_two = shot(below, Sidedness::TwoPass);
+    let above_one = shot(above, Sidedness::SinglePass);
+    let above_two = shot(above, Sidedness::TwoPass);
+    below_one
+        .save(output_dir().join("ordering_below_single_pass.png"))
+        .unwrap();
+    below_two
+        .save(output_dir().join("ordering_below_two_pass.png"))
+        .unwrap();
+    let defect = image_error(&below_two, &below_one);
+    let same = image_error(&above_two, &above_one);
+    eprintln!("from below, one pass vs two: {defect:?}; from above: {same:?}");
+    assert!(
+        defect.flip_mean > 0.02 && defect.max_diff > 20,
+        "the defect shows: {defect:?}"
+    );
+    assert!(
+        same.max_diff <= 1,
+        "with the right mesh order one pass equals two: {same:?}"
+    );
+}
+
+#[test]
+fn reflections_are_captured_only_when_a_mode_samples_them() {
+    let ctx = context(BACKENDS[0]);
+    let scene = small_scene();
+    let n = scene.bubbles.len() as u32;
+    let mut app = BubblesApp::new(&ctx, scene).unwrap();
+    app.set_mode(RenderMode::Radial);
+    app.render_image().unwrap();
+    assert_eq!(app.stats().cube_faces, 0, "radial samples no reflection");
+    app.set_mode(RenderMode::Noise);
+    app.render_image().unwrap();
+    assert_eq!(app.stats().cube_faces, 0, "noise samples no reflection");
+    app.set_mode(RenderMode::Final);
+    app.render_image().unwrap();
+    assert_eq!(
+        app.stats().cube_faces,
+        2 * 6 * n,
+        "first capture: a bootstrap round, then one with the bubbles"
+    );
+    app.render_image().unwrap();
+    assert_eq!(
+        app.stats().cube_faces,
+        6 * n,
+        "then six faces per bubble per frame (the report's scheme)"
+    );
+    assert!(
+        app.stats().bubble_draws >= 2 * n * n,
+        "bubbles in each other's reflections and the view, two draws each"
+    );
+}
