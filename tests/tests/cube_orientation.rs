@@ -121,3 +121,71 @@ fn faces_and_sampling_follow_the_gl_convention() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// A cube map loaded from six PNG files: each axis direction samples its own file.
+#[test]
+fn cube_map_from_six_png_files() {
+    let dir = integration_tests::output_dir().join("cube_files");
+    std::fs::create_dir_all(&dir).unwrap();
+    let colours: [[u8; 3]; 6] = [
+        [255, 0, 0],
+        [0, 255, 0],
+        [0, 0, 255],
+        [255, 255, 0],
+        [0, 255, 255],
+        [255, 0, 255],
+    ];
+    let paths: Vec<_> = CubeFace::ALL
+        .iter()
+        .map(|f| dir.join(format!("face{}.png", f.index())))
+        .collect();
+    for (p, c) in paths.iter().zip(colours) {
+        image::RgbaImage::from_pixel(8, 8, image::Rgba([c[0], c[1], c[2], 255]))
+            .save(p)
+            .unwrap();
+    }
+    let bad = dir.join("not_square.png");
+    image::RgbaImage::new(8, 4).save(&bad).unwrap();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let refs: [&std::path::Path; 6] = std::array::from_fn(|i| paths[i].as_path());
+        let cube = Rc::new(framework::CubeMap::from_png_files(gl, refs).unwrap());
+        let mut wrong = refs;
+        wrong[3] = &bad;
+        let err = framework::CubeMap::from_png_files(gl, wrong)
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(err.contains("not_square.png"), "{err}");
+
+        let probe = ShaderProgram::from_files(
+            gl,
+            "cube_probe",
+            &repo_root().join("tests/shaders/cube_probe.vs"),
+            &repo_root().join("tests/shaders/cube_probe.fs"),
+            "",
+        )
+        .unwrap();
+        probe.set_render_state(framework::RenderState::fullscreen());
+        let out = RenderTarget::with_textures(gl, "probe", 32, 1, &[TextureFormat::Rgba32F], None)
+            .unwrap();
+        let mut dirs: Vec<Vec3> = CubeFace::ALL.iter().map(|f| f.direction()).collect();
+        dirs.resize(32, Vec3::Y);
+        let mut u = Uniforms::new();
+        u.set("Cube", cube)
+            .set("Directions", framework::UniformValue::Vec3Array(dirs));
+        let mut r = Renderer::new(&ctx).unwrap();
+        r.set_render_target(&out);
+        r.draw_fullscreen(&probe, &u, None::<&CameraView>);
+        let px = out.read_rgba_f32(0).unwrap();
+        for (i, c) in colours.iter().enumerate() {
+            let got = Vec3::new(px[4 * i], px[4 * i + 1], px[4 * i + 2]);
+            let want = Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32) / 255.0;
+            assert!(
+                (got - want).length() < 1e-3,
+                "{backend:?} face {i}: {got} vs {want}"
+            );
+        }
+    }
+}

@@ -116,6 +116,31 @@ impl CubeMap {
         Self::from_faces(gl, size, TextureFormat::Rgba8, faces.map(Some))
     }
 
+    /// A cube map from six PNG files in [`CubeFace::ALL`] order (+X, −X, +Y, −Y, +Z,
+    /// −Z), square and all the same size, each in GL's texel layout (top row = `t = 0`).
+    /// Colour images are stored as sRGB. An error names the offending file.
+    pub fn from_png_files(gl: &Gl, paths: [&std::path::Path; 6]) -> Result<Self> {
+        let mut images = Vec::with_capacity(6);
+        for path in paths {
+            let image = crate::image_io::load_rgba(path)?;
+            let (w, h) = image.dimensions();
+            let size = images.first().map_or(w, |i: &image::RgbaImage| i.width());
+            if w != h || w != size {
+                return Err(Error::Image {
+                    path: path.to_path_buf(),
+                    reason: format!(
+                        "cube faces must be square and equal: {w}x{h}, expected {size}x{size}"
+                    ),
+                });
+            }
+            images.push(image);
+        }
+        let size = images[0].width();
+        let faces: [Option<&[u8]>; 6] =
+            std::array::from_fn(|i| Some(images[i].as_raw().as_slice()));
+        Self::from_faces(gl, size, TextureFormat::Srgb8Alpha8, faces)
+    }
+
     fn from_faces(
         gl: &Gl,
         size: u32,
