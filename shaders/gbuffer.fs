@@ -3,10 +3,12 @@ uniform vec3 Albedo;       // linear RGB
 uniform vec3 Albedo2;      // second colour of a pattern
 uniform float Specular;    // 0..1
 uniform float Emissive;    // added as albedo * Emissive in the composite
-uniform int Pattern;       // 0 plain, 1 world-XZ checker, 2 horizontal bands, 3 texcoord tiles
+// Patterns are laid in the node's own frame (not absolute world coordinates), so they
+// stay exact when a scene is far from the origin or rendered camera-relative.
+uniform int Pattern;       // 0 plain, 1 XZ checker, 2 horizontal bands, 3 texcoord tiles
 uniform float PatternScale;
 
-in vec3 WorldPosition;
+in vec3 ObjectOffset;
 in vec3 WorldNormal;
 in vec2 Uv;
 
@@ -17,10 +19,10 @@ void main()
 {
     float t = 0.0;
     if (Pattern == 1) {
-        vec2 c = floor(WorldPosition.xz * PatternScale);
+        vec2 c = floor(ObjectOffset.xz * PatternScale);
         t = mod(c.x + c.y, 2.0);
     } else if (Pattern == 2) {
-        t = step(0.5, fract(WorldPosition.y * PatternScale));
+        t = step(0.5, fract(ObjectOffset.y * PatternScale));
     } else if (Pattern == 3) {
         vec2 c = floor(Uv * PatternScale);
         t = mod(c.x + c.y, 2.0);

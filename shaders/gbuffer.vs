@@ -8,12 +8,14 @@ uniform mat4 WorldInverseTranspose;  // automatic: the normal matrix
 uniform mat4 WorldViewProjection;    // automatic
 
 out vec3 WorldPosition;
+out vec3 ObjectOffset; // the vertex relative to the node's origin, in world orientation and scale
 out vec3 WorldNormal;
 out vec2 Uv;
 
 void main()
 {
     WorldPosition = (World * vec4(Vertex, 1.0)).xyz;
+    ObjectOffset = mat3(World) * Vertex;
     WorldNormal = mat3(WorldInverseTranspose) * Normal;
     Uv = Texcoord;
     gl_Position = WorldViewProjection * vec4(Vertex, 1.0);

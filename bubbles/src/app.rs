@@ -25,7 +25,7 @@ use framework::{
     shapes, Camera, CameraView, DeferredRenderer, Geometry, GlContext, NodeId, RenderState,
     RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
-use glam::{Vec3, Vec4};
+use glam::{DVec3, Vec3, Vec4};
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
@@ -67,7 +67,15 @@ pub struct BubblesApp {
     pub scene: Scene,
     world: World,
     environment: Option<DemoEnvironment>,
+    /// The group the courtyard hangs from, placed relative to the eye.
+    environment_root: NodeId,
+    /// Extra lights and their absolute positions.
+    lights: Vec<(NodeId, DVec3)>,
     camera: NodeId,
+    /// The eye, absolute, in f64. The GPU only ever sees positions relative to it
+    /// (camera-relative rendering), so the image does not depend on where in the world
+    /// the scene is.
+    eye: DVec3,
     bubbles: Vec<Bubble>,
     renderer: Renderer,
     deferred: DeferredRenderer,
@@ -155,11 +163,19 @@ impl BubblesApp {
         let shader_dir = framework::shader_dir();
         let mut world = World::new();
         let root = world.root();
+        let offset = DVec3::from_array(scene.render.world_offset);
+        let environment_root = world.add_group("courtyard origin", root);
         let environment = if scene.courtyard {
-            Some(DemoEnvironment::build(gl, &mut world, root, &shader_dir)?)
+            Some(DemoEnvironment::build(
+                gl,
+                &mut world,
+                environment_root,
+                &shader_dir,
+            )?)
         } else {
             None
         };
+        let mut lights = Vec::new();
         for (i, l) in scene.lights.iter().enumerate() {
             let light = Light {
                 color: l.color,
@@ -167,7 +183,7 @@ impl BubblesApp {
                 radius: l.radius,
             };
             let id = world.add_light(&format!("scene light {i}"), root, light);
-            world.transform_mut(id).set_translation(l.position);
+            lights.push((id, offset + l.position.as_dvec3()));
         }
         let c = scene.camera;
         let camera =
@@ -178,10 +194,11 @@ impl BubblesApp {
         } else {
             Vec3::Y
         };
+        // The camera node stays at the origin; the eye lives in f64 (`eye`).
         world
             .transform_mut(camera)
-            .set_translation(c.position)
-            .look_at(c.target, up);
+            .look_at(c.target - c.position, up);
+        let eye = offset + c.position.as_dvec3();
 
         let look = Look::default();
         let noise = scene.render.noise;
@@ -225,7 +242,10 @@ impl BubblesApp {
             scene,
             world,
             environment,
+            environment_root,
+            lights,
             camera,
+            eye,
             bubbles,
             renderer,
             deferred,
@@ -281,15 +301,54 @@ impl BubblesApp {
         self.time
     }
 
-    /// Places the environment and the bubbles for `time` seconds.
+    /// The eye's absolute position.
+    pub fn eye(&self) -> DVec3 {
+        self.eye
+    }
+
+    /// Puts the eye at `eye` looking at `target` (absolute positions) and re-places the
+    /// scene around it.
+    pub fn set_camera(&mut self, eye: DVec3, target: DVec3) {
+        self.eye = eye;
+        let forward = (target - eye).as_vec3();
+        let up = if forward.normalize_or_zero().y.abs() > 0.999 {
+            Vec3::Z
+        } else {
+            Vec3::Y
+        };
+        self.world
+            .transform_mut(self.camera)
+            .set_translation(Vec3::ZERO)
+            .look_at(forward, up);
+        self.set_time(self.time);
+    }
+
+    /// Places the environment and the bubbles for `time` seconds, relative to the eye.
+    /// A camera node moved since the last call (the fly camera) moves the eye: its
+    /// offset is folded into the f64 eye and the node returns to the origin.
     pub fn set_time(&mut self, time: f64) {
         self.time = time;
+        let moved = self.world.node(self.camera).transform().translation;
+        if moved != Vec3::ZERO {
+            self.eye += moved.as_dvec3();
+            self.world
+                .transform_mut(self.camera)
+                .set_translation(Vec3::ZERO);
+        }
+        let offset = DVec3::from_array(self.scene.render.world_offset);
+        let relative = |absolute: DVec3| (absolute - self.eye).as_vec3();
+        self.world
+            .transform_mut(self.environment_root)
+            .set_translation(relative(offset));
+        for &(id, at) in &self.lights {
+            self.world.transform_mut(id).set_translation(relative(at));
+        }
         if let Some(env) = self.environment.as_mut() {
             let t = if self.scene.animated { time } else { 0.0 };
             env.update(&mut self.world, t);
         }
         for b in &self.bubbles {
-            let center = b.center(time);
+            let center = relative(offset + b.center(time).as_dvec3());
             let (phase, offset) = (b.wobble_phase(time), b.noise_offset(time));
             self.world.transform_mut(b.node).set_translation(center);
             if let Some(g) = self.world.geometry_mut(b.node) {
@@ -406,7 +465,7 @@ impl BubblesApp {
         let far = self.scene.camera.far;
         for (i, b) in self.bubbles.iter().enumerate() {
             let Some(capture) = &b.capture else { continue };
-            let (eye, _) = b.bounds(self.time);
+            let eye = self.world.world_position(b.node);
             let mut draws = 0;
             let (world, bubbles, time, sidedness) =
                 (&self.world, &self.bubbles, self.time, self.sidedness);
@@ -460,7 +519,11 @@ fn draw_bubbles(
     time: f64,
     sidedness: Sidedness,
 ) -> u32 {
-    let spheres: Vec<(Vec3, f32)> = bubbles.iter().map(|b| b.bounds(time)).collect();
+    let _ = time;
+    let spheres: Vec<(Vec3, f32)> = bubbles
+        .iter()
+        .map(|b| (world.world_position(b.node), b.bound_radius()))
+        .collect();
     let mut draws = 0;
     for i in back_to_front(view.position, &spheres) {
         if Some(i) == skip {

@@ -79,12 +79,9 @@ impl Bubble {
         self.noise_seed + Vec3::splat(drift)
     }
 
-    /// The bounding sphere at `time` (the wobble can add half the radius at most).
-    pub fn bounds(&self, time: f64) -> (Vec3, f32) {
-        (
-            self.center(time),
-            self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(0.5)),
-        )
+    /// The radius of the bounding sphere (the wobble adds at most half the radius).
+    pub fn bound_radius(&self) -> f32 {
+        self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(0.5))
     }
 }
 

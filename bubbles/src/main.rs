@@ -65,6 +65,25 @@ struct SceneArgs {
     /// Noise function: webgl-noise or mcewan2011.
     #[arg(long, global = true)]
     noise: Option<NoiseVariant>,
+    /// Move the whole scene by X,Y,Z (precision far from the origin).
+    #[arg(long, global = true, value_parser = parse_offset, allow_hyphen_values = true)]
+    world_offset: Option<[f64; 3]>,
+}
+
+fn parse_offset(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let bad = || format!("'{s}' is not X,Y,Z (three finite numbers within ±1e12)");
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let mut v = [0.0; 3];
+    for (slot, p) in v.iter_mut().zip(parts) {
+        *slot = p.trim().parse::<f64>().map_err(|_| bad())?;
+        if !slot.is_finite() || slot.abs() > 1e12 {
+            return Err(bad());
+        }
+    }
+    Ok(v)
 }
 
 #[derive(Args)]
@@ -133,6 +152,9 @@ impl SceneArgs {
         }
         if let Some(n) = self.noise {
             s.render.noise = n;
+        }
+        if let Some(o) = self.world_offset {
+            s.render.world_offset = o;
         }
         Ok(s)
     }

@@ -13,6 +13,7 @@
 //! cube_size = 128          # cube-map face size of each bubble's reflection
 //! exposure = 1.0
 //! reflect_bubbles = true   # whether captures include the other bubbles
+//! world_offset = [0, 0, 0] # moves the whole scene (tests precision far from the origin)
 //!
 //! [environment]
 //! courtyard = true         # the framework's demo environment
@@ -87,6 +88,9 @@ pub struct RenderSettings {
     pub exposure: f32,
     /// Whether bubbles appear in each other's reflections.
     pub reflect_bubbles: bool,
+    /// Where the whole scene is moved in the world (camera, lights, bubbles,
+    /// courtyard); positions stay exact because rendering is camera-relative.
+    pub world_offset: [f64; 3],
 }
 
 /// Validated camera settings.
@@ -183,6 +187,7 @@ struct RenderSpec {
     cube_size: Option<S<i64>>,
     exposure: Option<S<f64>>,
     reflect_bubbles: Option<bool>,
+    world_offset: Option<S<[f64; 3]>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -350,6 +355,15 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         cube_size: c.integer(&render.cube_size, "render.cube_size", 128, 1, 4096)?,
         exposure: c.positive(&render.exposure, "render.exposure", 1.0, 1e4)? as f32,
         reflect_bubbles: render.reflect_bubbles.unwrap_or(true),
+        world_offset: c
+            .vector(
+                &render.world_offset,
+                "render.world_offset",
+                Vec3::ZERO,
+                1e12,
+            )?
+            .to_array()
+            .map(f64::from),
     };
 
     let position = c.vector(

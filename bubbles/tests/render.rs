@@ -72,11 +72,7 @@ fn two_passes_fix_the_far_side_drawn_over_the_near_side() {
     s.bubbles[0].wobble_amplitude = 0.0; // a round sphere: front and back split by rings
     let mut app = BubblesApp::new(&ctx, s).unwrap();
     let mut shot = |eye: Vec3, sidedness: Sidedness| {
-        let cam = app.camera();
-        app.world_mut()
-            .transform_mut(cam)
-            .set_translation(eye)
-            .look_at(Vec3::ZERO, Vec3::Z);
+        app.set_camera(eye.as_dvec3(), glam::DVec3::ZERO);
         app.sidedness = sidedness;
         app.render_image().unwrap()
     };
