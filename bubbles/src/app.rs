@@ -490,6 +490,40 @@ impl BubblesApp {
         Ok(())
     }
 
+    /// The last frame's HDR colour (RGBA `f32`, bottom row first), for checks.
+    pub fn hdr_pixels(&mut self) -> Result<Vec<f32>, Error> {
+        let (w, h) = self.size;
+        Ok(self.deferred.frame(w, h)?.hdr().read_rgba_f32(0)?)
+    }
+
+    /// Every face of every bubble's cube map (RGBA `f32`), for checks.
+    pub fn cube_pixels(&self) -> Result<Vec<f32>, Error> {
+        let mut all = Vec::new();
+        for capture in self.bubbles.iter().filter_map(|b| b.capture.as_ref()) {
+            for face in framework::CubeFace::ALL {
+                all.extend(capture.face_target(face).read_rgba_f32(0)?);
+            }
+        }
+        Ok(all)
+    }
+
+    /// How many bubbles touch the camera's view frustum.
+    pub fn bubbles_in_view(&self) -> usize {
+        let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
+        let frustum = view.frustum();
+        self.bubbles
+            .iter()
+            .filter(|b| {
+                frustum.intersects_sphere(self.world.world_position(b.node), b.bound_radius())
+            })
+            .count()
+    }
+
+    /// Targets the deferred pipeline has made so far (one set per resolution).
+    pub fn targets_created(&self) -> u32 {
+        self.deferred.targets_created()
+    }
+
     /// Renders into the image target and reads it back (top row first).
     pub fn render_image(&mut self) -> Result<image::RgbaImage, Error> {
         self.render(Output::Image)?;

@@ -35,7 +35,8 @@
 //! [[bubble]]
 //! center = [0.0, 1.6, 0.0]
 //! radius = 0.7             # scene units, > 0
-//! wobble_amplitude = 0.04  # fraction of the radius, 0 ..= 0.5
+//! wobble_amplitude = 0.04  # fraction of the radius, 0 ..= 10; above 0.5 it is clamped
+//!                          # to 0.5 (a deeper dent would turn the sphere inside out)
 //! wobble_frequency = 1.3   # noise frequency on the unit sphere
 //! wobble_speed = 1.7       # radians per second
 //! drift = [0.15, 0.25, 0.15]  # amplitude of the floating motion, scene units
@@ -50,12 +51,14 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
+/// The largest wobble amplitude, as a fraction of the radius; larger values are clamped.
+pub const MAX_WOBBLE: f32 = 0.5;
+
 /// Files larger than this are refused before parsing.
 pub const MAX_SCENE_BYTES: u64 = 1 << 20;
 
 /// A scene-file error: where and what.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{}:{line}:{column}: {message}", .file.display())]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SceneError {
     /// The file.
     pub file: PathBuf,
@@ -66,6 +69,24 @@ pub struct SceneError {
     /// What is wrong, naming the field.
     pub message: String,
 }
+
+impl std::fmt::Display for SceneError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self.line {
+            0 => write!(f, "{}: {}", self.file.display(), self.message),
+            _ => write!(
+                f,
+                "{}:{}:{}: {}",
+                self.file.display(),
+                self.line,
+                self.column,
+                self.message
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
 
 /// Validated render settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -187,7 +208,7 @@ struct RenderSpec {
     cube_size: Option<S<i64>>,
     exposure: Option<S<f64>>,
     reflect_bubbles: Option<bool>,
-    world_offset: Option<S<[f64; 3]>>,
+    world_offset: Option<S<Vec<f64>>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -200,8 +221,8 @@ struct EnvironmentSpec {
 #[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 struct CameraSpec {
-    position: Option<S<[f64; 3]>>,
-    target: Option<S<[f64; 3]>>,
+    position: Option<S<Vec<f64>>>,
+    target: Option<S<Vec<f64>>>,
     fov_y_deg: Option<S<f64>>,
     near: Option<S<f64>>,
     far: Option<S<f64>>,
@@ -210,8 +231,8 @@ struct CameraSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct LightSpec {
-    position: S<[f64; 3]>,
-    color: Option<S<[f64; 3]>>,
+    position: S<Vec<f64>>,
+    color: Option<S<Vec<f64>>>,
     intensity: Option<S<f64>>,
     radius: Option<S<f64>>,
 }
@@ -219,12 +240,12 @@ struct LightSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct BubbleSpec {
-    center: S<[f64; 3]>,
+    center: S<Vec<f64>>,
     radius: S<f64>,
     wobble_amplitude: Option<S<f64>>,
     wobble_frequency: Option<S<f64>>,
     wobble_speed: Option<S<f64>>,
-    drift: Option<S<[f64; 3]>>,
+    drift: Option<S<Vec<f64>>>,
     noise_weight: Option<S<f64>>,
     seed: Option<S<i64>>,
 }
@@ -314,13 +335,17 @@ impl Checker<'_> {
 
     fn vector(
         &self,
-        v: &Option<S<[f64; 3]>>,
+        v: &Option<S<Vec<f64>>>,
         field: &str,
         default: Vec3,
         limit: f64,
     ) -> Result<Vec3, SceneError> {
         let Some(s) = v else { return Ok(default) };
-        let a = *s.get_ref();
+        let a = s.get_ref();
+        if a.len() != 3 {
+            let message = format!("{field}: expected 3 numbers [x, y, z], got {}", a.len());
+            return Err(self.error_at(Some(s.span().start), message));
+        }
         if let Some(x) = a.iter().find(|x| !x.is_finite() || x.abs() > limit) {
             return Err(self.error_at(
                 Some(s.span().start),
@@ -338,8 +363,14 @@ const COORDINATE_LIMIT: f64 = 1e7;
 pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
     let c = Checker { file, text };
     let spec: FileSpec = toml::from_str(text).map_err(|e| {
-        let message = e.message().trim().to_string();
-        c.error_at(e.span().map(|s| s.start), message)
+        let at = e.span().map(|s| s.start);
+        let mut message = with_suggestion(e.message().trim());
+        if let Some(field) = at.and_then(|o| field_at(text, o)) {
+            if !message.contains(&field) {
+                message = format!("{field}: {message}");
+            }
+        }
+        c.error_at(at, message)
     })?;
     let render = spec.render.unwrap_or_default();
     let camera = spec.camera.unwrap_or_default();
@@ -449,13 +480,14 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                     COORDINATE_LIMIT,
                 )?,
                 radius: c.positive(&Some(b.radius.clone()), &field("radius"), 1.0, 1e6)? as f32,
-                wobble_amplitude: c.number(
+                wobble_amplitude: (c.number(
                     &b.wobble_amplitude,
                     &field("wobble_amplitude"),
                     0.04,
                     0.0,
-                    0.5,
-                )? as f32,
+                    10.0,
+                )? as f32)
+                    .min(MAX_WOBBLE),
                 wobble_frequency: c.number(
                     &b.wobble_frequency,
                     &field("wobble_frequency"),
@@ -482,6 +514,76 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         lights,
         bubbles,
     })
+}
+
+/// The dotted field name (`render.width`, `bubble[2].radius`) of the `key = value` line
+/// that holds byte `offset`, found from the text itself (serde's type errors do not say).
+fn field_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[line_start..].lines().next()?;
+    let key = line.split_once('=')?.0.trim();
+    if key.is_empty() || key.starts_with('[') {
+        return None;
+    }
+    // The table: the last header before this line; arrays of tables get their index.
+    let mut table = String::new();
+    let mut counts = std::collections::HashMap::new();
+    for l in text[..line_start].lines() {
+        let l = l.trim();
+        if let Some(name) = l.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
+            let n = counts.entry(name.trim().to_string()).or_insert(0usize);
+            table = format!("{}[{}].", name.trim(), *n);
+            *n += 1;
+        } else if let Some(name) = l.strip_prefix('[').and_then(|r| r.split(']').next()) {
+            table = format!("{}.", name.trim());
+        }
+    }
+    Some(format!("{table}{key}"))
+}
+
+/// Adds "did you mean …?" to serde's "unknown field `x`, expected one of `a`, `b`".
+fn with_suggestion(message: &str) -> String {
+    let quoted = |s: &str| -> Vec<String> {
+        s.split('`')
+            .skip(1)
+            .step_by(2)
+            .map(str::to_string)
+            .collect()
+    };
+    let Some(rest) = message.strip_prefix("unknown field ") else {
+        return message.to_string();
+    };
+    let names = quoted(rest);
+    let Some((unknown, expected)) = names.split_first() else {
+        return message.to_string();
+    };
+    let best = expected
+        .iter()
+        .map(|e| (edit_distance(unknown, e), e))
+        .min();
+    match best {
+        Some((d, e)) if d <= 2 || (d <= 3 && unknown.len() > 8) => {
+            format!("{message}; did you mean `{e}`?")
+        }
+        _ => message.to_string(),
+    }
+}
+
+/// Levenshtein distance (small strings only).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + (ca != cb) as usize).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
 }
 
 /// Reads, parses and validates a scene file. Refuses files over [`MAX_SCENE_BYTES`] and

@@ -138,6 +138,7 @@ pub struct DeferredRenderer {
     composite: ShaderProgram,
     tonemap: ShaderProgram,
     frames: HashMap<(u32, u32), Rc<FrameTargets>>,
+    targets_created: u32,
     /// The sky, also the colour of the ambient light.
     pub sky: Sky,
     /// Scale of the sky-coloured ambient term.
@@ -162,6 +163,7 @@ impl DeferredRenderer {
             composite,
             tonemap,
             frames: HashMap::new(),
+            targets_created: 0,
             sky: Sky::default(),
             ambient: 0.35,
             exposure: 1.0,
@@ -175,6 +177,7 @@ impl DeferredRenderer {
             return Ok(f.clone());
         }
         let f = Rc::new(FrameTargets::new(&self.gl, width, height)?);
+        self.targets_created += 1;
         self.frames.insert((width, height), f.clone());
         Ok(f)
     }
@@ -182,6 +185,12 @@ impl DeferredRenderer {
     /// Drops the targets of every resolution but `keep` (after a window resize).
     pub fn retain_frames(&mut self, keep: &[(u32, u32)]) {
         self.frames.retain(|size, _| keep.contains(size));
+    }
+
+    /// How many sets of targets were made (one per resolution first used; a resolution
+    /// dropped by `retain_frames` and used again counts again).
+    pub fn targets_created(&self) -> u32 {
+        self.targets_created
     }
 
     /// How many resolutions have targets.

@@ -1,0 +1,294 @@
+//! The stress suite: late times, far from the origin, view and geometry extremes.
+//! Each case prints one line with its measured figure. Every case checks that no HDR or
+//! cube-map value is NaN or infinite, that GL reported no error, and that the image is
+//! plausible: close (mean ꟻLIP) to a neighbouring configuration, so no speckles.
+
+use bubbles::app::BubblesApp;
+use bubbles::mode::RenderMode;
+use bubbles::scene::{self, BubbleSettings, Scene};
+use glam::{DVec3, Vec3};
+use integration_tests::{context, image_error, BACKENDS};
+
+fn small_scene() -> Scene {
+    let mut s = scene::load(&scene::default_path()).unwrap();
+    (s.render.width, s.render.height, s.render.cube_size) = (192, 108, 16);
+    s
+}
+
+fn mean_abs_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> f64 {
+    let sum: u64 = a
+        .as_raw()
+        .iter()
+        .zip(b.as_raw())
+        .map(|(&x, &y)| x.abs_diff(y) as u64)
+        .sum();
+    sum as f64 / a.as_raw().len() as f64
+}
+
+#[test]
+fn late_times_change_frames_like_early_ones() {
+    let ctx = context(BACKENDS[0]);
+    let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
+    let mut changes = Vec::new();
+    for t in [10.0, 1e6, 1e8] {
+        app.set_time(t);
+        let a = app.render_image().unwrap();
+        let in_view = app.bubbles_in_view();
+        app.set_time(t + 1.0 / 60.0);
+        let b = app.render_image().unwrap();
+        let change = mean_abs_diff(&a, &b);
+        println!("stress time t = {t:>9.0e} s: mean change over 1/60 s = {change:.3} levels, {in_view} of {} bubbles in view", app.bubbles().len());
+        assert!(change > 0.02, "t = {t}: frozen ({change})");
+        assert!(
+            in_view >= app.bubbles().len() - 1,
+            "t = {t}: bubbles left the view"
+        );
+        changes.push(change);
+    }
+    for c in &changes[1..] {
+        let ratio = c / changes[0];
+        assert!(
+            (0.25..4.0).contains(&ratio),
+            "late frames change unlike early ones: {changes:?}"
+        );
+    }
+}
+
+#[test]
+fn far_from_the_origin_matches_the_origin() {
+    let ctx = context(BACKENDS[0]);
+    let render = |offset: [f64; 3]| {
+        let mut s = small_scene();
+        s.render.world_offset = offset;
+        BubblesApp::new(&ctx, s).unwrap().simulate(2, 3.0).unwrap()
+    };
+    let origin = render([0.0; 3]);
+    for offset in [[1e4, 0.0, 1e4], [1e5, 0.0, 1e5], [1e7, -1e6, 3e6]] {
+        let e = image_error(&origin, &render(offset));
+        println!(
+            "stress offset {offset:?}: max diff {} levels, flip mean {:.5} (reflections included)",
+            e.max_diff, e.flip_mean
+        );
+        assert!(e.max_diff <= 1 && e.flip_mean < 1e-3, "{offset:?}: {e:?}");
+    }
+}
+
+/// Renders `scene` with the eye at `eye` looking at `target`; returns the image and the
+/// number of non-finite values in the HDR target and the cube maps.
+fn shot(
+    ctx: &framework::HeadlessContext,
+    scene: Scene,
+    eye: DVec3,
+    target: DVec3,
+) -> (image::RgbaImage, usize) {
+    let mut app = BubblesApp::new(ctx, scene).unwrap();
+    app.set_camera(eye, target);
+    let image = app.render_image().unwrap();
+    let mut values = app.hdr_pixels().unwrap();
+    values.extend(app.cube_pixels().unwrap());
+    (image, values.iter().filter(|v| !v.is_finite()).count())
+}
+
+struct Case {
+    name: &'static str,
+    scene: Scene,
+    eye: DVec3,
+    target: DVec3,
+    neighbour: Scene,
+    neighbour_eye: DVec3,
+    /// Largest mean ꟻLIP against the neighbour.
+    gate: f32,
+}
+
+fn cases() -> Vec<Case> {
+    let base = small_scene();
+    let b0 = base.bubbles[0];
+    let c = b0.center.as_dvec3();
+    let r = b0.radius as f64;
+    let still = |mut s: Scene| {
+        s.animated = false;
+        for b in &mut s.bubbles {
+            b.drift = Vec3::ZERO;
+        }
+        s
+    };
+    let base = still(base);
+    let ahead = DVec3::new(0.0, 0.0, -1.0);
+    let mut out = vec![
+        Case {
+            name: "camera inside a bubble",
+            scene: base.clone(),
+            eye: c + DVec3::Z * 0.5 * r,
+            target: c + ahead * 3.0,
+            neighbour: base.clone(),
+            neighbour_eye: c + DVec3::Z * 0.505 * r,
+            gate: 0.05,
+        },
+        Case {
+            name: "camera at a bubble's centre",
+            scene: base.clone(),
+            eye: c,
+            target: c + ahead,
+            neighbour: base.clone(),
+            neighbour_eye: c + DVec3::Z * 1e-3 * r,
+            gate: 0.05,
+        },
+        Case {
+            name: "near plane cuts a bubble",
+            scene: base.clone(),
+            eye: c + DVec3::Z * (r * 1.04 + 0.025),
+            target: c,
+            neighbour: base.clone(),
+            neighbour_eye: c + DVec3::Z * (r * 1.04 + 0.03),
+            gate: 0.05,
+        },
+        Case {
+            name: "grazing: eye on the surface",
+            scene: base.clone(),
+            eye: c + DVec3::Z * r * 1.0001,
+            target: c + DVec3::Z * r * 1.0001 + DVec3::X,
+            neighbour: base.clone(),
+            neighbour_eye: c + DVec3::Z * r * 1.001,
+            gate: 0.05,
+        },
+    ];
+    let mut wobbly = base.clone();
+    for b in &mut wobbly.bubbles {
+        b.wobble_amplitude = scene::MAX_WOBBLE; // what 2.0 in a file becomes
+    }
+    let mut less = wobbly.clone();
+    for b in &mut less.bubbles {
+        b.wobble_amplitude = 0.45;
+    }
+    let eye = base.camera.position.as_dvec3();
+    let look = base.camera.target.as_dvec3();
+    out.push(Case {
+        name: "wobble larger than the radius",
+        scene: wobbly,
+        eye,
+        target: look,
+        neighbour: less,
+        neighbour_eye: eye,
+        gate: 0.05,
+    });
+
+    let tiny = |radius: f32| {
+        let mut s = base.clone();
+        s.bubbles = vec![BubbleSettings {
+            center: Vec3::new(0.0, 1.7, 6.7),
+            radius,
+            ..b0
+        }];
+        s
+    };
+    out.push(Case {
+        name: "radius 1e-3, 0.1 from the eye",
+        scene: tiny(1e-3),
+        eye,
+        target: look,
+        neighbour: tiny(1.1e-3),
+        neighbour_eye: eye,
+        gate: 0.02,
+    });
+    let huge = |radius: f32| {
+        let mut s = base.clone();
+        s.camera.far = 5000.0;
+        s.bubbles = vec![BubbleSettings {
+            center: Vec3::new(0.0, 1.7, 0.0),
+            radius,
+            ..b0
+        }];
+        s
+    };
+    out.push(Case {
+        name: "radius 1e3, eye inside",
+        scene: huge(1e3),
+        eye,
+        target: look,
+        neighbour: huge(1.01e3),
+        neighbour_eye: eye,
+        gate: 0.05,
+    });
+
+    let many = |dy: f32| {
+        let mut s = base.clone();
+        s.render.mode = RenderMode::Radial;
+        s.bubbles = (0..1000)
+            .map(|i| {
+                let f = i as f32;
+                let at = Vec3::new(
+                    (f * 0.618).fract() * 8.0 - 4.0,
+                    0.3 + (f * 0.382).fract() * 3.5 + dy,
+                    (f * 0.757).fract() * 8.0 - 4.0,
+                );
+                BubbleSettings {
+                    center: at,
+                    radius: 0.04 + 0.06 * (f * 0.123).fract(),
+                    seed: i,
+                    ..b0
+                }
+            })
+            .collect();
+        s
+    };
+    out.push(Case {
+        name: "1000 small bubbles (radial)",
+        scene: many(0.0),
+        eye,
+        target: look,
+        neighbour: many(0.002),
+        neighbour_eye: eye,
+        gate: 0.05,
+    });
+
+    let twins = |gap: f32| {
+        let mut s = base.clone();
+        let mut twin = s.bubbles[0];
+        twin.center.x += gap;
+        s.bubbles.push(twin);
+        s
+    };
+    out.push(Case {
+        name: "two bubbles at the same place",
+        scene: twins(0.0),
+        eye,
+        target: look,
+        neighbour: twins(1e-4),
+        neighbour_eye: eye,
+        gate: 0.05,
+    });
+    out
+}
+
+#[test]
+fn view_and_geometry_extremes_stay_finite_and_plausible() {
+    let ctx = context(BACKENDS[0]);
+    for case in cases() {
+        let errors_before = ctx.gl_error_count();
+        let (image, bad) = shot(&ctx, case.scene.clone(), case.eye, case.target);
+        let (neighbour, bad_n) = shot(
+            &ctx,
+            case.neighbour.clone(),
+            case.neighbour_eye,
+            case.target,
+        );
+        let errors = ctx.gl_error_count() - errors_before;
+        let e = image_error(&neighbour, &image);
+        println!("stress {:>30}: {bad} non-finite values, {errors} GL errors, flip mean {:.4} vs its neighbour", case.name, e.flip_mean);
+        image
+            .save(integration_tests::output_dir().join(format!("stress {}.png", case.name)))
+            .unwrap();
+        assert_eq!(
+            (bad, bad_n),
+            (0, 0),
+            "{}: NaN or Inf in a float target",
+            case.name
+        );
+        assert_eq!(errors, 0, "{}: GL errors", case.name);
+        assert!(
+            e.flip_mean <= case.gate,
+            "{}: implausible, {e:?}",
+            case.name
+        );
+    }
+}
