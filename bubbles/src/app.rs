@@ -143,6 +143,11 @@ pub fn load_bubble_program(
 impl BubblesApp {
     /// Builds the world of `scene` on `context`.
     pub fn new(context: &GlContext, scene: Scene) -> Result<Self, Error> {
+        Self::with_shader_dir(context, scene, framework::shader_dir())
+    }
+
+    /// Like [`BubblesApp::new`], loading (and reloading) shaders from `shader_dir`.
+    pub fn with_shader_dir(context: &GlContext, scene: Scene, shader_dir: PathBuf) -> Result<Self, Error> {
         let gl = context.gl();
         let max = context.caps().max_texture_size;
         let (w, h) = (scene.render.width, scene.render.height);
@@ -160,7 +165,6 @@ impl BubblesApp {
                 context.caps().max_cube_map_size
             )));
         }
-        let shader_dir = framework::shader_dir();
         let mut world = World::new();
         let root = world.root();
         let offset = DVec3::from_array(scene.render.world_offset);

@@ -42,9 +42,20 @@ fn save_screenshot(context: &GlContext, size: (u32, u32), path: &std::path::Path
     }
 }
 
+/// What a demo run did, printed when the window closes.
+#[derive(Clone, Copy, Debug)]
+pub struct DemoReport {
+    /// Frames rendered.
+    pub frames: u64,
+    /// Sets of render targets made (one per resolution).
+    pub targets_created: u32,
+    /// GL errors seen.
+    pub gl_errors: u32,
+}
+
 impl WindowApp for Demo {
     type Config = DemoConfig;
-    type Output = u64;
+    type Output = DemoReport;
 
     fn init(context: &GlContext, size: (u32, u32), config: DemoConfig) -> Result<Self> {
         let mut scene = config.scene.clone();
@@ -120,13 +131,17 @@ impl WindowApp for Demo {
         Ok(())
     }
 
-    fn finish(mut self, context: &GlContext) -> u64 {
+    fn finish(mut self, context: &GlContext) -> DemoReport {
         if let Some(path) = self.config.final_screenshot.take() {
             let size = self.size;
-            if self.app.render(Output::Screen(size.0, size.1)).is_ok() {
+            if size.0 > 0 && size.1 > 0 && self.app.render(Output::Screen(size.0, size.1)).is_ok() {
                 save_screenshot(context, size, &path);
             }
         }
-        self.frames
+        DemoReport {
+            frames: self.frames,
+            targets_created: self.app.targets_created(),
+            gl_errors: context.gl_error_count(),
+        }
     }
 }

@@ -29,6 +29,24 @@ struct Cli {
     /// Write the last frame here when the window closes.
     #[arg(long)]
     screenshot: Option<PathBuf>,
+    /// Resize the window through these sizes, WxH,WxH,… (tests; 0x0 is a minimise).
+    #[arg(long, hide = true, value_parser = parse_sizes)]
+    resize_script: Option<Sizes>,
+}
+
+/// A list of window sizes (one flag value, not repeated flags).
+#[derive(Clone, Debug)]
+struct Sizes(Vec<(u32, u32)>);
+
+fn parse_sizes(s: &str) -> Result<Sizes, String> {
+    s.split(',')
+        .map(|p| {
+            let (w, h) = p.split_once('x').ok_or_else(|| format!("'{p}' is not WxH"))?;
+            let n = |v: &str| v.trim().parse::<u32>().map_err(|_| format!("'{p}' is not WxH"));
+            Ok((n(w)?, n(h)?))
+        })
+        .collect::<Result<Vec<_>, String>>()
+        .map(Sizes)
 }
 
 #[derive(Subcommand)]
@@ -239,14 +257,18 @@ fn demo(cli: &Cli) -> Result<(), Error> {
         size: (scene.render.width, scene.render.height),
         vsync: true,
         max_frames: cli.exit_after,
+        resize_script: cli.resize_script.clone().map(|s| s.0).unwrap_or_default(),
     };
     let config = DemoConfig {
         scene,
         screenshot_dir: Path::new(".").to_path_buf(),
         final_screenshot: cli.screenshot.clone(),
     };
-    let frames = framework::window::run::<Demo>(options, config)?;
-    println!("rendered {frames} frames");
+    let report = framework::window::run::<Demo>(options, config)?;
+    println!(
+        "rendered {} frames; render targets made for {} sizes; {} GL errors",
+        report.frames, report.targets_created, report.gl_errors
+    );
     Ok(())
 }
 
@@ -262,5 +284,21 @@ fn main() {
     if let Err(e) = result {
         eprintln!("error: {e}");
         std::process::exit(2);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_well_formed() {
+        Cli::command().debug_assert();
+        let cli = Cli::try_parse_from(["bubbles", "--resize-script", "1x1,0x0,20x10", "render", "--out", "x.png", "--world-offset", "-1,2.5,3e5"]).unwrap();
+        assert_eq!(cli.resize_script.unwrap().0, vec![(1, 1), (0, 0), (20, 10)]);
+        assert_eq!(cli.scene.world_offset, Some([-1.0, 2.5, 3e5]));
+        assert!(Cli::try_parse_from(["bubbles", "render", "--out", "x.png", "--world-offset", "1,2"]).is_err());
+        assert!(Cli::try_parse_from(["bubbles", "render", "--out", "x.png", "--mode", "glossy"]).is_err());
     }
 }

@@ -135,7 +135,7 @@ mod tests {
                 + (b * b - big.0.length_squared() + big.1 * big.1)
                     .max(0.0)
                     .sqrt();
-            let centre = dir * (exit + 0.2 + rng.next());
+            let centre = dir * (exit + 0.05 + 0.3 * rng.next());
             let small = (centre, 0.45 * ((centre - big.0).length() - big.1));
             let mut spheres: Vec<(Vec3, f32)> = vec![big];
             if small.1 > 0.01 {

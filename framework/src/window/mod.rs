@@ -65,6 +65,11 @@ pub struct WindowOptions {
     pub vsync: bool,
     /// Close after this many rendered frames (tests and screenshots).
     pub max_frames: Option<u64>,
+    /// Scripted resizes, for tests: after a frame at the previous scripted size the next
+    /// size is requested from the window system. A size with a 0 is delivered as a
+    /// minimise — a 0×0 resize, as Windows and some compositors send — through the same
+    /// path as a real resize event.
+    pub resize_script: Vec<(u32, u32)>,
 }
 
 impl Default for WindowOptions {
@@ -74,6 +79,7 @@ impl Default for WindowOptions {
             size: (960, 540),
             vsync: true,
             max_frames: None,
+            resize_script: Vec::new(),
         }
     }
 }
@@ -99,6 +105,10 @@ struct Handler<A: WindowApp> {
     result: Result<()>,
     finished: Option<<A as WindowApp>::Output>,
     cursor: Option<(f64, f64)>,
+    script: std::collections::VecDeque<(u32, u32)>,
+    /// A requested size not yet granted, and for how many frames it has been awaited
+    /// (a window system may refuse or clamp a size; after 30 frames the script goes on).
+    awaiting: Option<((u32, u32), u32)>,
 }
 
 fn window_error(e: impl std::fmt::Display) -> Error {
@@ -196,14 +206,65 @@ impl<A: WindowApp> Handler<A> {
             }
             self.frames += 1;
         }
-        if self.options.max_frames.is_some_and(|n| self.frames >= n) {
+        self.advance_script();
+        let script_done = self.script.is_empty() && self.awaiting.is_none();
+        if self.options.max_frames.is_some_and(|n| self.frames >= n) && script_done {
             control = Control::Exit;
         }
+        let Some(run) = self.running.as_mut() else {
+            return;
+        };
         if control == Control::Exit {
             self.finished = run.app.take().map(|a| a.finish(&run.context));
             event_loop.exit();
         } else {
             run.window.request_redraw();
+        }
+    }
+}
+
+impl<A: WindowApp> Handler<A> {
+    /// The framebuffer is now `new`: resize the surface and tell the app, once per
+    /// change; a size with a 0 (minimised) only stops rendering.
+    fn resized(&mut self, new: (u32, u32)) {
+        let Some(run) = self.running.as_mut() else {
+            return;
+        };
+        if new == run.size {
+            return;
+        }
+        run.size = new;
+        if let (Some(w), Some(h)) = (NonZeroU32::new(new.0), NonZeroU32::new(new.1)) {
+            run.surface.resize(&run.gl_context, w, h);
+            if let Some(app) = run.app.as_mut() {
+                app.resize(&run.context, new);
+            }
+        }
+    }
+
+    /// Applies the next scripted size once the previous one has taken effect.
+    fn advance_script(&mut self) {
+        let Some(run) = self.running.as_ref() else {
+            return;
+        };
+        if let Some((size, waited)) = self.awaiting.as_mut() {
+            *waited += 1;
+            if *size != run.size && *waited < 30 {
+                return;
+            }
+        }
+        self.awaiting = None;
+        let Some(next) = self.script.pop_front() else {
+            return;
+        };
+        if next.0 == 0 || next.1 == 0 {
+            self.resized((0, 0));
+            return;
+        }
+        self.awaiting = Some((next, 0));
+        let granted = run.window.request_inner_size(winit::dpi::PhysicalSize::new(next.0, next.1));
+        if let Some(size) = granted {
+            self.resized((size.width, size.height));
         }
     }
 }
@@ -233,22 +294,7 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
                 }
                 event_loop.exit();
             }
-            WindowEvent::Resized(size) => {
-                let Some(run) = self.running.as_mut() else {
-                    return;
-                };
-                let new = (size.width, size.height);
-                if new == run.size {
-                    return;
-                }
-                run.size = new;
-                if let (Some(w), Some(h)) = (NonZeroU32::new(new.0), NonZeroU32::new(new.1)) {
-                    run.surface.resize(&run.gl_context, w, h);
-                    if let Some(app) = run.app.as_mut() {
-                        app.resize(&run.context, new);
-                    }
-                }
-            }
+            WindowEvent::Resized(size) => self.resized((size.width, size.height)),
             WindowEvent::KeyboardInput { event, .. } => {
                 if let PhysicalKey::Code(code) = event.physical_key {
                     match event.state {
@@ -305,6 +351,7 @@ pub fn run<A: WindowApp>(options: WindowOptions, config: A::Config) -> Result<A:
         EventLoopBuilderExtWayland::with_any_thread(&mut builder, true);
     }
     let event_loop = builder.build().map_err(window_error)?;
+    let options_script = options.resize_script.iter().copied().collect();
     let mut handler = Handler::<A> {
         options,
         config: Some(config),
@@ -315,6 +362,8 @@ pub fn run<A: WindowApp>(options: WindowOptions, config: A::Config) -> Result<A:
         result: Ok(()),
         finished: None,
         cursor: None,
+        script: options_script,
+        awaiting: None,
     };
     event_loop.run_app(&mut handler).map_err(window_error)?;
     handler.result?;
