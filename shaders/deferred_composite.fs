@@ -3,7 +3,8 @@
 #include "common/gbuffer_read.glsl"
 #include "common/sky.glsl"
 
-uniform sampler2D LightAccumulation;
+uniform sampler2D LightAccumulation; // only when HasLights != 0
+uniform int HasLights;
 uniform float AmbientScale;
 uniform vec3 ViewPosition; // automatic
 
@@ -22,7 +23,7 @@ void main()
     vec3 albedo = texelFetch(AlbedoSpecular, texel, 0).rgb;
     vec4 normal_emissive = texelFetch(NormalEmissive, texel, 0);
     vec3 n = normalize(normal_emissive.xyz);
-    vec3 lit = texelFetch(LightAccumulation, texel, 0).rgb;
+    vec3 lit = HasLights != 0 ? texelFetch(LightAccumulation, texel, 0).rgb : vec3(0.0);
     vec3 color = albedo * (AmbientScale * sky_ambient(n) + normal_emissive.w) + lit;
     Color = vec4(color, 1.0);
 }

@@ -147,7 +147,11 @@ impl BubblesApp {
     }
 
     /// Like [`BubblesApp::new`], loading (and reloading) shaders from `shader_dir`.
-    pub fn with_shader_dir(context: &GlContext, scene: Scene, shader_dir: PathBuf) -> Result<Self, Error> {
+    pub fn with_shader_dir(
+        context: &GlContext,
+        scene: Scene,
+        shader_dir: PathBuf,
+    ) -> Result<Self, Error> {
         let gl = context.gl();
         let max = context.caps().max_texture_size;
         let (w, h) = (scene.render.width, scene.render.height);

@@ -41,8 +41,14 @@ struct Sizes(Vec<(u32, u32)>);
 fn parse_sizes(s: &str) -> Result<Sizes, String> {
     s.split(',')
         .map(|p| {
-            let (w, h) = p.split_once('x').ok_or_else(|| format!("'{p}' is not WxH"))?;
-            let n = |v: &str| v.trim().parse::<u32>().map_err(|_| format!("'{p}' is not WxH"));
+            let (w, h) = p
+                .split_once('x')
+                .ok_or_else(|| format!("'{p}' is not WxH"))?;
+            let n = |v: &str| {
+                v.trim()
+                    .parse::<u32>()
+                    .map_err(|_| format!("'{p}' is not WxH"))
+            };
             Ok((n(w)?, n(h)?))
         })
         .collect::<Result<Vec<_>, String>>()
@@ -295,10 +301,31 @@ mod tests {
     #[test]
     fn the_command_line_is_well_formed() {
         Cli::command().debug_assert();
-        let cli = Cli::try_parse_from(["bubbles", "--resize-script", "1x1,0x0,20x10", "render", "--out", "x.png", "--world-offset", "-1,2.5,3e5"]).unwrap();
+        let cli = Cli::try_parse_from([
+            "bubbles",
+            "--resize-script",
+            "1x1,0x0,20x10",
+            "render",
+            "--out",
+            "x.png",
+            "--world-offset",
+            "-1,2.5,3e5",
+        ])
+        .unwrap();
         assert_eq!(cli.resize_script.unwrap().0, vec![(1, 1), (0, 0), (20, 10)]);
         assert_eq!(cli.scene.world_offset, Some([-1.0, 2.5, 3e5]));
-        assert!(Cli::try_parse_from(["bubbles", "render", "--out", "x.png", "--world-offset", "1,2"]).is_err());
-        assert!(Cli::try_parse_from(["bubbles", "render", "--out", "x.png", "--mode", "glossy"]).is_err());
+        assert!(Cli::try_parse_from([
+            "bubbles",
+            "render",
+            "--out",
+            "x.png",
+            "--world-offset",
+            "1,2"
+        ])
+        .is_err());
+        assert!(
+            Cli::try_parse_from(["bubbles", "render", "--out", "x.png", "--mode", "glossy"])
+                .is_err()
+        );
     }
 }

@@ -34,25 +34,50 @@ fn a_failed_shader_reload_keeps_the_last_good_program() {
 
     let fs = dir.join("bubble.fs");
     let good = std::fs::read_to_string(&fs).unwrap();
-    let broken = good.replacen("void main()\n{", "void main()\n{\n    float oops = undefined_thing;", 1);
-    let line = broken.lines().position(|l| l.contains("undefined_thing")).unwrap() + 1;
+    let broken = good.replacen(
+        "void main()\n{",
+        "void main()\n{\n    float oops = undefined_thing;",
+        1,
+    );
+    let line = broken
+        .lines()
+        .position(|l| l.contains("undefined_thing"))
+        .unwrap()
+        + 1;
     std::fs::write(&fs, &broken).unwrap();
     let err = app.reload_shaders().unwrap_err().to_string();
     println!("reload error: {err}");
-    assert!(err.contains(&format!("bubble.fs:{line}:")), "names file and line {line}: {err}");
+    assert!(
+        err.contains(&format!("bubble.fs:{line}:")),
+        "names file and line {line}: {err}"
+    );
     let after = app.render_image().unwrap();
-    assert!(before == after, "the last good program still draws the same image");
+    assert!(
+        before == after,
+        "the last good program still draws the same image"
+    );
 
     // A broken include is reported in the included file.
     std::fs::write(&fs, &good).unwrap();
     let noise = dir.join("common/simplex_noise.glsl");
     let text = std::fs::read_to_string(&noise).unwrap();
-    std::fs::write(&noise, text.replacen("vec4 snoise_permute(vec4 x)\n{", "vec4 snoise_permute(vec4 x)\n{\n    nonsense;", 1)).unwrap();
+    std::fs::write(
+        &noise,
+        text.replacen(
+            "vec4 snoise_permute(vec4 x)\n{",
+            "vec4 snoise_permute(vec4 x)\n{\n    nonsense;",
+            1,
+        ),
+    )
+    .unwrap();
     let err = app.reload_shaders().unwrap_err().to_string();
     assert!(err.contains("simplex_noise.glsl:"), "{err}");
     std::fs::write(&noise, text).unwrap();
     app.reload_shaders().unwrap();
-    assert!(app.render_image().unwrap() == before, "reloaded from good files: the same image");
+    assert!(
+        app.render_image().unwrap() == before,
+        "reloaded from good files: the same image"
+    );
 
     // A missing shader file.
     std::fs::remove_file(dir.join("bubble.vs")).unwrap();
@@ -71,7 +96,10 @@ fn bad_gradient_files_are_errors_naming_the_file() {
     let wrong = d.join("wrong_size.png");
     image::RgbaImage::new(64, 64).save(&wrong).unwrap();
     for path in [&missing, &corrupt, &wrong] {
-        let err = load_gradient(ctx.gl(), path).err().expect("must fail").to_string();
+        let err = load_gradient(ctx.gl(), path)
+            .err()
+            .expect("must fail")
+            .to_string();
         println!("bad asset: {err}");
         assert!(err.contains(path.to_str().unwrap()), "{err}");
     }

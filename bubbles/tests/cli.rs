@@ -206,17 +206,34 @@ fn the_window_survives_minimise_and_extreme_sizes() {
     let d = dir("resize");
     let shot = d.join("last.png");
     let o = Command::new(env!("CARGO_BIN_EXE_bubbles"))
-        .args(["--width", "200", "--height", "120", "--exit-after", "2", "--resize-script", "1x1,0x0,200x120,2560x1440,0x0,320x180", "--screenshot", s(&shot)])
+        .args([
+            "--width",
+            "200",
+            "--height",
+            "120",
+            "--exit-after",
+            "2",
+            "--resize-script",
+            "1x1,0x0,200x120,2560x1440,0x0,320x180",
+            "--screenshot",
+            s(&shot),
+        ])
         .env("DISPLAY", &display.display)
         .current_dir(&d)
         .output()
         .unwrap();
     let out = text(&o);
-    println!("stress window resize 1x1, 0x0, 200x120, 2560x1440, 0x0, 320x180: {}", out.lines().last().unwrap_or(""));
+    println!(
+        "stress window resize 1x1, 0x0, 200x120, 2560x1440, 0x0, 320x180: {}",
+        out.lines().last().unwrap_or("")
+    );
     assert!(o.status.success(), "{out}");
     assert!(out.contains("0 GL errors"), "{out}");
     // 200x120 at start, the 128² cube faces, then 1x1, 200x120 again, 2560x1440 and
     // 320x180: once per size change, none for the minimised 0x0.
     assert!(out.contains("render targets made for 6 sizes"), "{out}");
-    assert_eq!(image::open(&shot).unwrap().to_rgba8().dimensions(), (320, 180));
+    assert_eq!(
+        image::open(&shot).unwrap().to_rgba8().dimensions(),
+        (320, 180)
+    );
 }

@@ -24,6 +24,7 @@ use crate::resources::{
 use crate::scene::{Light, NodeId, World};
 use crate::{Gl, Result};
 use glam::{Vec2, Vec3, Vec4};
+use std::cell::OnceCell;
 use std::collections::HashMap;
 use std::path::Path;
 use std::rc::Rc;
@@ -63,17 +64,27 @@ pub struct DeferredStats {
     pub scenes: u32,
     /// Light passes run (a scene with no visible lights runs none).
     pub light_passes: u32,
+    /// Scenes whose light pass was skipped because no light touches the view.
+    pub light_passes_skipped: u32,
     /// Lights drawn.
     pub lights_drawn: u32,
     /// Lights skipped because their sphere is outside the view.
     pub lights_culled: u32,
 }
 
-/// The targets of one resolution.
+/// A light that touches the view: the light, its position and its scissor rectangle.
+type VisibleLight = (Light, Vec3, (i32, i32, i32, i32));
+
+/// The targets of one resolution. The G-buffer always exists; the light accumulation
+/// and HDR targets are made on first use, so a resolution used only for cube faces
+/// (composited straight into the face) never allocates an HDR target, and a scene
+/// without lights never allocates a light target.
 pub struct FrameTargets {
+    gl: Gl,
+    size: (u32, u32),
     gbuffer: RenderTarget,
-    light: RenderTarget,
-    hdr: RenderTarget,
+    light: OnceCell<RenderTarget>,
+    hdr: OnceCell<RenderTarget>,
 }
 
 impl FrameTargets {
@@ -86,37 +97,59 @@ impl FrameTargets {
             &[TextureFormat::Rgba8, TextureFormat::Rgba16F],
             Some(TextureFormat::Depth32F),
         )?;
-        let light = RenderTarget::with_textures(
-            gl,
-            &format!("light accumulation {width}x{height}"),
-            width,
-            height,
-            &[TextureFormat::Rgba16F],
-            None,
-        )?;
-        let hdr = RenderTarget::new(
-            gl,
-            RenderTargetDesc {
-                name: format!("hdr {width}x{height}"),
-                colors: vec![Attachment::Texture(Rc::new(Texture::empty(
-                    gl,
-                    width,
-                    height,
-                    TextureFormat::Rgba16F,
-                )?))],
-                depth: DepthAttachment::Shared(gbuffer.depth().expect("made with depth").clone()),
-            },
-        )?;
         Ok(FrameTargets {
+            gl: gl.clone(),
+            size: (width, height),
             gbuffer,
-            light,
-            hdr,
+            light: OnceCell::new(),
+            hdr: OnceCell::new(),
         })
     }
 
-    /// The HDR colour target; its depth is the G-buffer's.
+    fn light(&self) -> Result<&RenderTarget> {
+        if let Some(t) = self.light.get() {
+            return Ok(t);
+        }
+        let (w, h) = self.size;
+        let t = RenderTarget::with_textures(
+            &self.gl,
+            &format!("light accumulation {w}x{h}"),
+            w,
+            h,
+            &[TextureFormat::Rgba16F],
+            None,
+        )?;
+        Ok(self.light.get_or_init(|| t))
+    }
+
+    fn ensure_hdr(&self) -> Result<&RenderTarget> {
+        if let Some(t) = self.hdr.get() {
+            return Ok(t);
+        }
+        let (w, h) = self.size;
+        let colour = Rc::new(Texture::empty(&self.gl, w, h, TextureFormat::Rgba16F)?);
+        let t = RenderTarget::new(
+            &self.gl,
+            RenderTargetDesc {
+                name: format!("hdr {w}x{h}"),
+                colors: vec![Attachment::Texture(colour)],
+                depth: DepthAttachment::Shared(
+                    self.gbuffer.depth().expect("made with depth").clone(),
+                ),
+            },
+        )?;
+        Ok(self.hdr.get_or_init(|| t))
+    }
+
+    /// The HDR colour target (its depth is the G-buffer's). Exists once a scene was
+    /// rendered into it (`render_scene` with no `out`).
+    ///
+    /// # Panics
+    /// If no scene was rendered into this frame's own HDR target yet.
     pub fn hdr(&self) -> &RenderTarget {
-        &self.hdr
+        self.hdr
+            .get()
+            .expect("render_scene(…, None, …) makes the HDR target first")
     }
     /// The G-buffer (albedo+specular, normal+emissive, depth).
     pub fn gbuffer(&self) -> &RenderTarget {
@@ -128,6 +161,10 @@ impl FrameTargets {
             .depth_texture()
             .expect("made with depth")
             .clone()
+    }
+    /// How many render targets this resolution has allocated (1 to 3).
+    pub fn allocated(&self) -> usize {
+        1 + self.light.get().is_some() as usize + self.hdr.get().is_some() as usize
     }
 }
 
@@ -193,6 +230,11 @@ impl DeferredRenderer {
         self.targets_created
     }
 
+    /// Render targets allocated across all resolutions (G-buffers, light and HDR).
+    pub fn allocated_targets(&self) -> usize {
+        self.frames.values().map(|f| f.allocated()).sum()
+    }
+
     /// How many resolutions have targets.
     pub fn frame_count(&self) -> usize {
         self.frames.len()
@@ -227,20 +269,29 @@ impl DeferredRenderer {
         r.clear(Some(Vec4::ZERO), true);
         r.render_pass(world, view, "gbuffer", exclude);
 
-        r.set_render_target(&frame.light);
-        r.clear(Some(Vec4::ZERO), false);
-        self.light_pass(r, world, view, &frame, size);
-        r.set_scissor(None);
+        // Lights that touch the view; none means no light pass and no light target.
+        let lights = self.visible_lights(world, view, size);
+        let mut u = self.gbuffer_uniforms(&frame, size);
+        if lights.is_empty() {
+            self.stats.light_passes_skipped += 1;
+            u.set("HasLights", 0);
+        } else {
+            let target = frame.light()?;
+            r.set_render_target(target);
+            r.clear(Some(Vec4::ZERO), false);
+            self.light_pass(r, view, &lights, &frame, size);
+            r.set_scissor(None);
+            u.set("HasLights", 1);
+            u.set(
+                "LightAccumulation",
+                target.color_texture(0).expect("made").clone(),
+            );
+        }
 
         match out {
             Some(t) => r.set_render_target(t),
-            None => r.set_render_target(&frame.hdr),
+            None => r.set_render_target(frame.ensure_hdr()?),
         }
-        let mut u = self.gbuffer_uniforms(&frame, size);
-        u.set(
-            "LightAccumulation",
-            frame.light.color_texture(0).expect("made").clone(),
-        );
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
         r.draw_fullscreen(&self.composite, &u, Some(view));
@@ -274,38 +325,46 @@ impl DeferredRenderer {
         u.set("SunColor", self.sky.sun_color);
     }
 
+    /// The lights whose sphere touches the view, with their scissor rectangles.
+    fn visible_lights(
+        &mut self,
+        world: &World,
+        view: &CameraView,
+        size: (u32, u32),
+    ) -> Vec<VisibleLight> {
+        let frustum = view.frustum();
+        let mut visible = Vec::new();
+        for (_, light, position) in world.lights() {
+            let rect = frustum
+                .intersects_sphere(position, light.radius)
+                .then(|| scissor_rect(view, position, light.radius, size))
+                .flatten();
+            match rect {
+                Some(rect) => visible.push((*light, position, rect)),
+                None => self.stats.lights_culled += 1,
+            }
+        }
+        visible
+    }
+
     fn light_pass(
         &mut self,
         r: &mut Renderer,
-        world: &World,
         view: &CameraView,
+        lights: &[VisibleLight],
         frame: &FrameTargets,
         size: (u32, u32),
     ) {
-        let lights: Vec<(Light, Vec3)> = world.lights().map(|(_, l, p)| (*l, p)).collect();
-        let frustum = view.frustum();
         let mut u = self.gbuffer_uniforms(frame, size);
-        let mut drew_any = false;
-        for (light, position) in lights {
-            if !frustum.intersects_sphere(position, light.radius) {
-                self.stats.lights_culled += 1;
-                continue;
-            }
-            let Some(rect) = scissor_rect(view, position, light.radius, size) else {
-                self.stats.lights_culled += 1;
-                continue;
-            };
+        for &(light, position, rect) in lights {
             r.set_scissor(Some(rect));
             u.set("LightPosition", position);
             u.set("LightColor", light.color * light.intensity);
             u.set("LightRadius", light.radius);
             r.draw_fullscreen(&self.light, &u, Some(view));
             self.stats.lights_drawn += 1;
-            drew_any = true;
         }
-        if drew_any {
-            self.stats.light_passes += 1;
-        }
+        self.stats.light_passes += 1;
     }
 
     /// Tone maps `hdr` into the bound target (exposure, ACES fit, sRGB encode).

@@ -5,6 +5,7 @@ mod auto_uniforms;
 mod camera_view;
 mod cube_capture;
 mod deferred;
+mod frame_plan;
 mod renderer;
 mod state;
 
@@ -12,5 +13,6 @@ pub use auto_uniforms::AutoUniform;
 pub use camera_view::CameraView;
 pub use cube_capture::CubeCapture;
 pub use deferred::{DeferredRenderer, DeferredStats, Sky};
+pub use frame_plan::{FramePlan, PassId, PlanReport, SkipReason};
 pub use renderer::{DrawStats, Renderer};
 pub use state::{Blend, Cull, DepthFunc, RenderState};

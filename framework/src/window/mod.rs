@@ -106,9 +106,9 @@ struct Handler<A: WindowApp> {
     finished: Option<<A as WindowApp>::Output>,
     cursor: Option<(f64, f64)>,
     script: std::collections::VecDeque<(u32, u32)>,
-    /// A requested size not yet granted, and for how many frames it has been awaited
-    /// (a window system may refuse or clamp a size; after 30 frames the script goes on).
-    awaiting: Option<((u32, u32), u32)>,
+    /// A requested size not yet granted, and since when (a window system may refuse or
+    /// clamp a size; after 3 s the script goes on).
+    awaiting: Option<((u32, u32), std::time::Instant)>,
 }
 
 fn window_error(e: impl std::fmt::Display) -> Error {
@@ -247,9 +247,8 @@ impl<A: WindowApp> Handler<A> {
         let Some(run) = self.running.as_ref() else {
             return;
         };
-        if let Some((size, waited)) = self.awaiting.as_mut() {
-            *waited += 1;
-            if *size != run.size && *waited < 30 {
+        if let Some((size, since)) = self.awaiting {
+            if size != run.size && since.elapsed() < std::time::Duration::from_secs(3) {
                 return;
             }
         }
@@ -261,8 +260,10 @@ impl<A: WindowApp> Handler<A> {
             self.resized((0, 0));
             return;
         }
-        self.awaiting = Some((next, 0));
-        let granted = run.window.request_inner_size(winit::dpi::PhysicalSize::new(next.0, next.1));
+        self.awaiting = Some((next, std::time::Instant::now()));
+        let granted = run
+            .window
+            .request_inner_size(winit::dpi::PhysicalSize::new(next.0, next.1));
         if let Some(size) = granted {
             self.resized((size.width, size.height));
         }
