@@ -16,14 +16,16 @@ use crate::look::Look;
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::ordering::back_to_front;
+use crate::probe::Probe;
+use crate::reflections::{choose_faces, share_groups, FaceCandidate, Policy, ReflectionSettings};
 use crate::scene::Scene;
 use crate::{gradient, Error};
 use framework::demo_env::DemoEnvironment;
-use framework::render::{CubeCapture, Cull};
+use framework::render::{CubeCapture, Cull, FramePlan, PlanReport};
 use framework::scene::Light;
 use framework::{
-    shapes, Camera, CameraView, DeferredRenderer, Geometry, GlContext, NodeId, RenderState,
-    RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
+    shapes, Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId,
+    RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
 use std::path::{Path, PathBuf};
@@ -59,7 +61,16 @@ pub struct FrameStats {
     pub bubble_draws: u32,
     /// All draw calls.
     pub draw_calls: u32,
+    /// Passes the frame plan ran.
+    pub passes_run: u32,
+    /// Passes the frame plan skipped (unread or up to date).
+    pub passes_skipped: u32,
 }
+
+/// Tessellations of the bubble sphere: (segments around, rings).
+const LODS: [(u32, u32); 4] = [(12, 6), (24, 12), (48, 24), (96, 48)];
+/// The tessellation used when it is not chosen by screen size.
+const DEFAULT_LOD: usize = 2;
 
 /// The bubbles program's state and GL resources.
 pub struct BubblesApp {
@@ -91,9 +102,13 @@ pub struct BubblesApp {
     size: (u32, u32),
     image: Option<RenderTarget>,
     stats: FrameStats,
-    /// Whether every cube map holds a capture (until then, reflections of bubbles would
-    /// show empty cube maps).
-    reflections_ready: bool,
+    plan_report: PlanReport,
+    /// How reflections are kept up to date.
+    reflections: ReflectionSettings,
+    probes: Vec<Probe>,
+    /// The sphere at each tessellation of [`LODS`].
+    lods: Vec<Rc<VertexArray>>,
+    frame_index: u64,
 }
 
 /// The gradient texture shipped in `assets/`.
@@ -161,11 +176,11 @@ impl BubblesApp {
                 scene.file.display()
             )));
         }
-        if scene.render.cube_size > context.caps().max_cube_map_size {
+        if scene.reflections.face_size > context.caps().max_cube_map_size {
             return Err(Error::Input(format!(
-                "{}: cube_size {} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE {}",
+                "{}: cube face size {} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE {}",
                 scene.file.display(),
-                scene.render.cube_size,
+                scene.reflections.face_size,
                 context.caps().max_cube_map_size
             )));
         }
@@ -213,27 +228,32 @@ impl BubblesApp {
         let program = Rc::new(load_bubble_program(gl, &shader_dir, noise, &look)?);
         let gradient = Rc::new(load_gradient(gl, &gradient_path())?);
         program.set_uniform("Gradient", gradient.clone());
-        let sphere = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 48, 24))?);
+        let lods = LODS
+            .iter()
+            .map(|&(seg, rings)| {
+                VertexArray::from_mesh(gl, &shapes::sphere(1.0, seg, rings)).map(Rc::new)
+            })
+            .collect::<framework::Result<Vec<_>>>()?;
 
         let mut renderer = Renderer::new(context)?;
         let mut deferred = DeferredRenderer::new(gl, &shader_dir)?;
         deferred.exposure = scene.render.exposure;
-        let s = scene.render.cube_size;
-        let face_depth = deferred
-            .frame(s, s)?
-            .gbuffer()
-            .depth()
-            .expect("G-buffer has depth")
-            .clone();
+        let reflections = scene.reflections;
+        let groups = share_groups(
+            &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
+            reflections.share_distance,
+        );
+        let mut probe_of = vec![0; scene.bubbles.len()];
+        for (p, g) in groups.iter().enumerate() {
+            for &i in g {
+                probe_of[i] = p;
+            }
+        }
         let mut bubbles = Vec::new();
         for (i, settings) in scene.bubbles.iter().enumerate() {
-            let capture =
-                CubeCapture::with_depth(gl, s, TextureFormat::Rgba16F, face_depth.clone())?;
-            capture.clear(&mut renderer, Vec4::ZERO);
-            let mut g =
-                Geometry::new(sphere.clone(), BUBBLE_PASS, program.clone()).with_bound_radius(1.5);
+            let mut g = Geometry::new(lods[DEFAULT_LOD].clone(), BUBBLE_PASS, program.clone())
+                .with_bound_radius(1.5);
             g.uniforms
-                .set("Reflection", capture.cube_map().clone())
                 .set("WobbleAmplitude", settings.wobble_amplitude)
                 .set("WobbleFrequency", settings.wobble_frequency)
                 .set("NoiseWeight", settings.noise_weight);
@@ -241,7 +261,18 @@ impl BubblesApp {
             world
                 .transform_mut(node)
                 .set_scale(Vec3::splat(settings.radius));
-            bubbles.push(Bubble::new(*settings, node, Some(capture)));
+            bubbles.push(Bubble::new(*settings, node, probe_of[i]));
+        }
+        let mut probes = Vec::new();
+        for members in groups {
+            let capture = new_capture(&mut deferred, &mut renderer, reflections.face_size)?;
+            let nodes = members.iter().map(|&i| bubbles[i].node).collect();
+            for &i in &members {
+                if let Some(g) = world.geometry_mut(bubbles[i].node) {
+                    g.uniforms.set("Reflection", capture.cube_map().clone());
+                }
+            }
+            probes.push(Probe::new(members, nodes, capture));
         }
         let mut app = BubblesApp {
             mode: scene.render.mode,
@@ -265,7 +296,11 @@ impl BubblesApp {
             look,
             image: None,
             stats: FrameStats::default(),
-            reflections_ready: false,
+            plan_report: PlanReport::default(),
+            reflections,
+            probes,
+            lods,
+            frame_index: 0,
         };
         app.set_mode(app.mode);
         app.set_time(app.time);
@@ -393,9 +428,10 @@ impl BubblesApp {
         if let Some(c) = self.world.camera_mut(self.camera) {
             c.set_aspect(width as f32 / height as f32);
         }
-        let s = self.scene.render.cube_size;
         // Keep the cube-face targets: the captures share their depth.
-        self.deferred.retain_frames(&[(width, height), (s, s)]);
+        let mut keep: Vec<(u32, u32)> = self.probes.iter().map(|p| (p.size(), p.size())).collect();
+        keep.push((width, height));
+        self.deferred.retain_frames(&keep);
         self.image = None;
     }
 
@@ -404,14 +440,196 @@ impl BubblesApp {
         self.stats
     }
 
-    /// Renders one frame at the current time into `output`.
+    /// The frame plan's report of the last frame: which passes ran, which were skipped.
+    pub fn plan_report(&self) -> &PlanReport {
+        &self.plan_report
+    }
+
+    /// The reflection settings.
+    pub fn reflections(&self) -> &ReflectionSettings {
+        &self.reflections
+    }
+
+    /// Whether nothing the reflections show changes over time: a still courtyard,
+    /// bubbles that neither float nor (when they reflect each other) wobble.
+    fn scene_is_static(&self) -> bool {
+        let courtyard_moves = self.scene.courtyard && self.scene.animated;
+        let bubbles_move = self.scene.bubbles.iter().any(|b| {
+            b.drift != Vec3::ZERO
+                || (self.scene.render.reflect_bubbles
+                    && b.wobble_amplitude > 0.0
+                    && b.wobble_speed > 0.0)
+        });
+        !courtyard_moves && !bubbles_move
+    }
+
+    /// Each bubble's (in view, radius on screen in pixels).
+    fn screen_sizes(&self, view: &CameraView) -> Vec<(bool, f32)> {
+        let frustum = view.frustum();
+        let (fov, _) = self
+            .world
+            .camera(self.camera)
+            .map_or((1.0, 0.0), |c| match c.projection {
+                framework::Projection::Perspective { fov_y, .. } => (fov_y, 0.0),
+                _ => (1.0, 0.0),
+            });
+        let focal = self.size.1 as f32 / 2.0 / (fov / 2.0).tan();
+        self.bubbles
+            .iter()
+            .map(|b| {
+                let c = self.world.world_position(b.node);
+                let r = b.bound_radius();
+                let d = c.length();
+                let radius_px = if d <= r {
+                    f32::INFINITY
+                } else {
+                    focal * r / (d * d - r * r).sqrt()
+                };
+                (frustum.intersects_sphere(c, r), radius_px)
+            })
+            .collect()
+    }
+
+    /// Renders one frame at the current time into `output`: plans the frame, captures
+    /// the reflections the plan keeps, then the main view.
     pub fn render(&mut self, output: Output) -> Result<(), Error> {
         self.renderer.reset_stats();
+        self.frame_index += 1;
         let mut stats = FrameStats::default();
-        if self.mode.samples_reflections() {
-            self.capture_reflections(&mut stats)?;
-        }
         let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
+        let sizes = self.screen_sizes(&view);
+        if self.reflections.lod_by_screen {
+            for (b, &(_, radius_px)) in self.bubbles.iter().zip(&sizes) {
+                // Silhouette error of n segments ≈ r·π²/(2n²) pixels: n ≥ π√r keeps it
+                // under half a pixel.
+                let wanted = std::f32::consts::PI * radius_px.min(1e6).sqrt();
+                let lod = LODS
+                    .iter()
+                    .position(|&(seg, _)| seg as f32 >= wanted)
+                    .unwrap_or(LODS.len() - 1);
+                if let Some(g) = self.world.geometry_mut(b.node) {
+                    g.vertex_array = self.lods[lod].clone();
+                }
+            }
+        }
+
+        // Plan: which probes are read, and which of their faces are due.
+        let samples = self.mode.samples_reflections();
+        let scene_static = self.scene_is_static();
+        let screen_area = (self.size.0 * self.size.1) as f32;
+        let mut plan = FramePlan::new();
+        let mut due = Vec::new();
+        let mut needed = vec![false; self.probes.len()];
+        for (p, probe) in self.probes.iter().enumerate() {
+            needed[p] = samples && probe.members.iter().any(|&i| sizes[i].0);
+            let radius_px = probe
+                .members
+                .iter()
+                .map(|&i| sizes[i].1)
+                .fold(0.0, f32::max);
+            let coverage = probe
+                .members
+                .iter()
+                .map(|&i| std::f32::consts::PI * sizes[i].1.min(1e4).powi(2) / screen_area)
+                .sum::<f32>()
+                .min(1.0);
+            let allowed = self.reflections.allowed_staleness(coverage);
+            let interval_due = match self.reflections.policy {
+                Policy::Fixed => (self.frame_index + p as u64)
+                    .is_multiple_of(self.reflections.interval.max(1) as u64),
+                Policy::Off => false,
+                Policy::Adaptive { .. } => true,
+            };
+            for face in CubeFace::ALL {
+                let age = probe.age(face, self.frame_index);
+                let current = probe.face_current(face, self.time, scene_static);
+                let stale_enough = match self.reflections.policy {
+                    Policy::Adaptive { .. } => age >= allowed,
+                    _ => interval_due,
+                };
+                if age == u32::MAX || (!current && stale_enough) {
+                    due.push(FaceCandidate {
+                        probe: p,
+                        face: face.index(),
+                        age,
+                        radius_px,
+                    });
+                }
+            }
+        }
+        let due: Vec<FaceCandidate> = due.into_iter().filter(|c| needed[c.probe]).collect();
+        let chosen = choose_faces(
+            due,
+            self.reflections.budget_faces,
+            self.reflections.priority,
+        );
+        let names: Vec<String> = (0..self.probes.len())
+            .map(|p| format!("reflection {p}"))
+            .collect();
+        let mut capture_pass = Vec::new();
+        for (p, name) in names.iter().enumerate() {
+            let id = plan.pass(&format!("capture probe {p}"), &["scene"], &[name]);
+            if !chosen.iter().any(|c| c.probe == p) {
+                plan.mark_up_to_date(id);
+            }
+            capture_pass.push(id);
+        }
+        let lights_visible = self.deferred.lights_in_view(&self.world, &view, self.size) > 0;
+        plan.pass("gbuffer", &["scene"], &["gbuffer"]);
+        plan.pass("lights", &["gbuffer"], &["light"]);
+        let composite_reads: &[&str] = if lights_visible {
+            &["gbuffer", "light"]
+        } else {
+            &["gbuffer"]
+        };
+        plan.pass("composite", composite_reads, &["hdr"]);
+        let mut bubble_reads: Vec<&str> = vec!["hdr"];
+        bubble_reads.extend(
+            names
+                .iter()
+                .enumerate()
+                .filter(|(p, _)| needed[*p])
+                .map(|(_, n)| n.as_str()),
+        );
+        plan.pass("bubbles", &bubble_reads, &["hdr with bubbles"]);
+        plan.pass("tonemap", &["hdr with bubbles"], &["output"]);
+        plan.cull(&["output"]);
+
+        // Execute the captures the plan keeps, at the face size each probe needs now.
+        // First every probe that is (or became, by resizing) empty is filled without
+        // bubbles, so that no capture below shows a bubble with an empty map.
+        let running: Vec<usize> = (0..self.probes.len())
+            .filter(|&p| plan.runs(capture_pass[p]))
+            .collect();
+        let mut faces_of: Vec<Vec<CubeFace>> = vec![Vec::new(); self.probes.len()];
+        for &p in &running {
+            let radius_px = self.probes[p]
+                .members
+                .iter()
+                .map(|&i| sizes[i].1)
+                .fold(0.0, f32::max);
+            self.fit_probe_size(p, self.reflections.face_size_for(radius_px))?;
+            faces_of[p] = chosen
+                .iter()
+                .filter(|c| c.probe == p)
+                .map(|c| CubeFace::ALL[c.face])
+                .collect();
+            if self.probes[p].has_empty_faces() {
+                faces_of[p] = CubeFace::ALL.to_vec();
+                if self.scene.render.reflect_bubbles {
+                    self.capture_probe(p, &CubeFace::ALL, false, &mut stats)?;
+                }
+            }
+        }
+        for &p in &running {
+            self.capture_probe(
+                p,
+                &faces_of[p],
+                self.scene.render.reflect_bubbles,
+                &mut stats,
+            )?;
+        }
+
         let frame = self.deferred.render_scene(
             &mut self.renderer,
             &self.world,
@@ -426,8 +644,6 @@ impl BubblesApp {
             &self.world,
             &self.bubbles,
             &view,
-            None,
-            self.time,
             self.sidedness,
         );
         match output {
@@ -454,47 +670,76 @@ impl BubblesApp {
             frame.hdr().color_texture(0).expect("hdr colour"),
         );
         stats.draw_calls = self.renderer.stats().draw_calls;
+        let report = plan.report();
+        stats.passes_run = report.ran.len() as u32;
+        stats.passes_skipped = report.skipped.len() as u32;
+        self.plan_report = report;
         self.stats = stats;
         Ok(())
     }
 
-    fn capture_reflections(&mut self, stats: &mut FrameStats) -> Result<(), Error> {
-        if !self.reflections_ready && self.scene.render.reflect_bubbles {
-            // Bootstrap: fill every cube map once without bubbles, so the first frame's
-            // captures see the other bubbles with real reflections, not empty ones.
-            self.capture_all(stats, false)?;
+    /// Re-creates probe `p`'s cube map when the wanted face size is at least twice
+    /// larger or smaller than the current one (the factor keeps it from flip-flopping).
+    fn fit_probe_size(&mut self, p: usize, wanted: u32) -> Result<(), Error> {
+        let current = self.probes[p].size();
+        if wanted == current || (wanted < current * 2 && wanted * 2 > current) {
+            return Ok(());
         }
-        self.capture_all(stats, self.scene.render.reflect_bubbles)?;
-        self.reflections_ready = true;
+        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted)?;
+        for &node in &self.probes[p].member_nodes {
+            if let Some(g) = self.world.geometry_mut(node) {
+                g.uniforms.set("Reflection", capture.cube_map().clone());
+            }
+        }
+        self.probes[p].replace_capture(capture);
         Ok(())
     }
 
-    fn capture_all(&mut self, stats: &mut FrameStats, reflect_bubbles: bool) -> Result<(), Error> {
+    /// Captures `faces` of probe `p` at the centre of its bubbles, leaving them out.
+    fn capture_probe(
+        &mut self,
+        p: usize,
+        faces: &[CubeFace],
+        reflect_bubbles: bool,
+        stats: &mut FrameStats,
+    ) -> Result<(), Error> {
         let far = self.scene.camera.far;
-        for (i, b) in self.bubbles.iter().enumerate() {
-            let Some(capture) = &b.capture else { continue };
-            let eye = self.world.world_position(b.node);
-            let mut draws = 0;
-            let (world, bubbles, time, sidedness) =
-                (&self.world, &self.bubbles, self.time, self.sidedness);
-            capture.capture_faces(
-                &mut self.deferred,
-                &mut self.renderer,
-                world,
-                eye,
-                0.02,
-                far,
-                &[b.node],
-                &framework::CubeFace::ALL,
-                &mut |r, view| {
-                    if reflect_bubbles {
-                        draws += draw_bubbles(r, world, bubbles, view, Some(i), time, sidedness);
-                    }
-                },
-            )?;
-            stats.cube_faces += 6;
-            stats.bubble_draws += draws;
+        let probe = &self.probes[p];
+        let eye = probe
+            .member_nodes
+            .iter()
+            .map(|&n| self.world.world_position(n))
+            .sum::<Vec3>()
+            / probe.member_nodes.len() as f32;
+        let mut draws = 0;
+        // Leave out this probe's bubbles, and bubbles whose own map was never captured
+        // (off screen so far): drawn, they would show an empty reflection.
+        let mut skip = probe.members.clone();
+        skip.extend(
+            (0..self.bubbles.len())
+                .filter(|&i| self.probes[self.bubbles[i].probe].has_empty_faces()),
+        );
+        let (world, bubbles, sidedness, skip) = (&self.world, &self.bubbles, self.sidedness, &skip);
+        probe.capture.capture_faces(
+            &mut self.deferred,
+            &mut self.renderer,
+            world,
+            eye,
+            0.02,
+            far,
+            &probe.member_nodes,
+            faces,
+            &mut |r, view| {
+                if reflect_bubbles {
+                    draws += draw_bubbles_except(r, world, bubbles, view, skip, sidedness);
+                }
+            },
+        )?;
+        for &face in faces {
+            self.probes[p].mark_captured(face, self.time, self.frame_index);
         }
+        stats.cube_faces += faces.len() as u32;
+        stats.bubble_draws += draws;
         Ok(())
     }
 
@@ -504,15 +749,20 @@ impl BubblesApp {
         Ok(self.deferred.frame(w, h)?.hdr().read_rgba_f32(0)?)
     }
 
-    /// Every face of every bubble's cube map (RGBA `f32`), for checks.
+    /// Every face of every probe's cube map (RGBA `f32`), for checks.
     pub fn cube_pixels(&self) -> Result<Vec<f32>, Error> {
         let mut all = Vec::new();
-        for capture in self.bubbles.iter().filter_map(|b| b.capture.as_ref()) {
-            for face in framework::CubeFace::ALL {
-                all.extend(capture.face_target(face).read_rgba_f32(0)?);
+        for probe in &self.probes {
+            for face in CubeFace::ALL {
+                all.extend(probe.capture.face_target(face).read_rgba_f32(0)?);
             }
         }
         Ok(all)
+    }
+
+    /// How many cube maps there are (fewer than bubbles when they share).
+    pub fn probe_count(&self) -> usize {
+        self.probes.len()
     }
 
     /// How many bubbles touch the camera's view frustum.
@@ -550,25 +800,52 @@ impl BubblesApp {
     }
 }
 
-/// Draws the bubbles seen from `view`, far to near, leaving out `skip`. Returns the draw
-/// calls made.
+/// A cube map of `size`² faces whose targets share the deferred G-buffer depth of that
+/// size, cleared to black.
+fn new_capture(
+    deferred: &mut DeferredRenderer,
+    renderer: &mut Renderer,
+    size: u32,
+) -> Result<CubeCapture, Error> {
+    let gl = renderer.gl().clone();
+    let depth = deferred
+        .frame(size, size)?
+        .gbuffer()
+        .depth()
+        .expect("G-buffer has depth")
+        .clone();
+    let capture = CubeCapture::with_depth(&gl, size, TextureFormat::Rgba16F, depth)?;
+    capture.clear(renderer, Vec4::ZERO);
+    Ok(capture)
+}
+
+/// Draws the bubbles seen from `view`, far to near. Returns the draw calls made.
 fn draw_bubbles(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],
     view: &CameraView,
-    skip: Option<usize>,
-    time: f64,
     sidedness: Sidedness,
 ) -> u32 {
-    let _ = time;
+    draw_bubbles_except(r, world, bubbles, view, &[], sidedness)
+}
+
+/// Draws the bubbles seen from `view`, far to near, leaving out `skip` (by index).
+fn draw_bubbles_except(
+    r: &mut Renderer,
+    world: &World,
+    bubbles: &[Bubble],
+    view: &CameraView,
+    skip: &[usize],
+    sidedness: Sidedness,
+) -> u32 {
     let spheres: Vec<(Vec3, f32)> = bubbles
         .iter()
         .map(|b| (world.world_position(b.node), b.bound_radius()))
         .collect();
     let mut draws = 0;
     for i in back_to_front(view.position, &spheres) {
-        if Some(i) == skip {
+        if skip.contains(&i) {
             continue;
         }
         let node = bubbles[i].node;

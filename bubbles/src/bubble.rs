@@ -4,7 +4,6 @@
 //! second.
 
 use crate::scene::BubbleSettings;
-use framework::render::CubeCapture;
 use framework::NodeId;
 use glam::Vec3;
 use std::f64::consts::TAU;
@@ -22,8 +21,8 @@ pub struct Bubble {
     pub settings: BubbleSettings,
     /// Its geometry node.
     pub node: NodeId,
-    /// Its dynamic reflection (none in modes that never sample it).
-    pub capture: Option<CubeCapture>,
+    /// The probe (cube map) it samples its reflection from.
+    pub probe: usize,
     /// Angular frequencies of the floating motion per axis, rad/s.
     float_rate: [f64; 3],
     /// Phases of the floating motion.
@@ -46,12 +45,12 @@ fn unit(seed: u32, k: u64) -> f64 {
 
 impl Bubble {
     /// A bubble for `settings` drawn by `node`.
-    pub fn new(settings: BubbleSettings, node: NodeId, capture: Option<CubeCapture>) -> Self {
+    pub fn new(settings: BubbleSettings, node: NodeId, probe: usize) -> Self {
         let s = settings.seed;
         Bubble {
             settings,
             node,
-            capture,
+            probe,
             float_rate: [0, 1, 2].map(|k| 0.25 + 0.35 * unit(s, k)),
             float_phase: [3, 4, 5].map(|k| TAU * unit(s, k)),
             noise_seed: Vec3::new(unit(s, 6) as f32, unit(s, 7) as f32, unit(s, 8) as f32) * 64.0,
@@ -101,7 +100,7 @@ mod tests {
             noise_weight: 0.4,
             seed,
         };
-        Bubble::new(settings, framework::World::new().root(), None)
+        Bubble::new(settings, framework::World::new().root(), 0)
     }
 
     #[test]

@@ -11,6 +11,8 @@ pub mod look;
 pub mod mode;
 pub mod noise;
 pub mod ordering;
+pub mod probe;
+pub mod reflections;
 pub mod scene;
 pub mod spectrum;
 pub mod thin_film;

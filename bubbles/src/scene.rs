@@ -15,6 +15,17 @@
 //! reflect_bubbles = true   # whether captures include the other bubbles
 //! world_offset = [0, 0, 0] # moves the whole scene (tests precision far from the origin)
 //!
+//! [reflections]            # how the cube maps are kept up to date (reflections.rs)
+//! preset = "every-frame"   # every-frame | reference | off | adaptive
+//! face_size = 128          # overrides render.cube_size; 1 ..= 4096
+//! face_by_screen = false   # face size from the bubble's size on screen
+//! interval = 1             # capture each cube map every n-th frame
+//! budget_faces = 0         # at most this many faces per frame (0: no limit)
+//! priority = "round-robin" # round-robin | screen-size
+//! share_distance = 0.0     # bubbles closer than this share one cube map
+//! lod_by_screen = false    # sphere tessellation from size on screen
+//! error_budget = 0.004     # adaptive only: allowed mean error from stale reflections
+//!
 //! [environment]
 //! courtyard = true         # the framework's demo environment
 //! animated = true          # its objects and lights move
@@ -46,6 +57,7 @@
 
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
+use crate::reflections::{Policy, Priority, ReflectionSettings};
 use glam::Vec3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -180,6 +192,8 @@ pub struct Scene {
     pub lights: Vec<LightSettings>,
     /// The bubbles.
     pub bubbles: Vec<BubbleSettings>,
+    /// How reflections are kept up to date.
+    pub reflections: ReflectionSettings,
 }
 
 type S<T> = Spanned<T>;
@@ -188,6 +202,7 @@ type S<T> = Spanned<T>;
 #[serde(deny_unknown_fields)]
 struct FileSpec {
     render: Option<RenderSpec>,
+    reflections: Option<ReflectionSpec>,
     environment: Option<EnvironmentSpec>,
     camera: Option<CameraSpec>,
     #[serde(default)]
@@ -209,6 +224,20 @@ struct RenderSpec {
     exposure: Option<S<f64>>,
     reflect_bubbles: Option<bool>,
     world_offset: Option<S<Vec<f64>>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct ReflectionSpec {
+    preset: Option<S<String>>,
+    face_size: Option<S<i64>>,
+    face_by_screen: Option<bool>,
+    interval: Option<S<i64>>,
+    budget_faces: Option<S<i64>>,
+    priority: Option<S<String>>,
+    share_distance: Option<S<f64>>,
+    lod_by_screen: Option<bool>,
+    error_budget: Option<S<f64>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -505,7 +534,11 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         })
         .collect::<Result<Vec<_>, SceneError>>()?;
 
+    let reflections =
+        reflection_settings(&c, spec.reflections.unwrap_or_default(), render.cube_size)?;
+
     Ok(Scene {
+        reflections,
         file: file.to_path_buf(),
         render,
         courtyard: env.courtyard.unwrap_or(true),
@@ -584,6 +617,65 @@ fn edit_distance(a: &str, b: &str) -> usize {
         }
     }
     row[b.len()]
+}
+
+fn reflection_settings(
+    c: &Checker,
+    r: ReflectionSpec,
+    cube_size: u32,
+) -> Result<ReflectionSettings, SceneError> {
+    let face_size = c.integer(&r.face_size, "reflections.face_size", cube_size, 1, 4096)?;
+    let mut s = match &r.preset {
+        Some(p) => ReflectionSettings::preset(p.get_ref(), face_size)
+            .map_err(|m| c.error_at(Some(p.span().start), format!("reflections.preset: {m}")))?,
+        None => ReflectionSettings {
+            face_size,
+            ..Default::default()
+        },
+    };
+    if r.face_size.is_some() {
+        s.face_size = face_size;
+    }
+    if let Some(v) = r.face_by_screen {
+        s.face_by_screen = v;
+    }
+    s.interval = c.integer(&r.interval, "reflections.interval", s.interval, 1, 1000)?;
+    s.budget_faces = c.integer(
+        &r.budget_faces,
+        "reflections.budget_faces",
+        s.budget_faces,
+        0,
+        1_000_000,
+    )?;
+    if let Some(p) = &r.priority {
+        s.priority = p
+            .get_ref()
+            .parse::<Priority>()
+            .map_err(|m| c.error_at(Some(p.span().start), format!("reflections.priority: {m}")))?;
+    }
+    s.share_distance = c.number(
+        &r.share_distance,
+        "reflections.share_distance",
+        s.share_distance as f64,
+        0.0,
+        1e6,
+    )? as f32;
+    if let Some(v) = r.lod_by_screen {
+        s.lod_by_screen = v;
+    }
+    if let Some(e) = &r.error_budget {
+        let budget = c.positive(&Some(e.clone()), "reflections.error_budget", 0.004, 1.0)? as f32;
+        match &mut s.policy {
+            Policy::Adaptive { error_budget } => *error_budget = budget,
+            _ => {
+                return Err(c.error_at(
+                    Some(e.span().start),
+                    "reflections.error_budget: only the adaptive preset has an error budget".into(),
+                ))
+            }
+        }
+    }
+    Ok(s)
 }
 
 /// Reads, parses and validates a scene file. Refuses files over [`MAX_SCENE_BYTES`] and

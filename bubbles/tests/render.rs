@@ -123,6 +123,13 @@ fn reflections_are_captured_only_when_a_mode_samples_them() {
     app.render_image().unwrap();
     assert_eq!(
         app.stats().cube_faces,
+        0,
+        "the same time again: every face is up to date"
+    );
+    app.set_time(app.time() + 1.0 / 60.0);
+    app.render_image().unwrap();
+    assert_eq!(
+        app.stats().cube_faces,
         6 * n,
         "then six faces per bubble per frame (the report's scheme)"
     );

@@ -139,7 +139,7 @@ fn cases() -> Vec<Case> {
             eye: c + DVec3::Z * (r * 1.04 + 0.025),
             target: c,
             neighbour: base.clone(),
-            neighbour_eye: c + DVec3::Z * (r * 1.04 + 0.03),
+            neighbour_eye: c + DVec3::Z * (r * 1.04 + 0.026),
             gate: 0.05,
         },
         Case {

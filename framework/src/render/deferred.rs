@@ -325,6 +325,14 @@ impl DeferredRenderer {
         u.set("SunColor", self.sky.sun_color);
     }
 
+    /// How many lights touch `view` (a scene with none runs no light pass).
+    pub fn lights_in_view(&mut self, world: &World, view: &CameraView, size: (u32, u32)) -> usize {
+        let culled = self.stats.lights_culled;
+        let n = self.visible_lights(world, view, size).len();
+        self.stats.lights_culled = culled;
+        n
+    }
+
     /// The lights whose sphere touches the view, with their scissor rectangles.
     fn visible_lights(
         &mut self,

@@ -1,0 +1,329 @@
+//! Keeping the bubbles' reflections up to date at a fraction of the report's cost.
+//!
+//! The report's scheme is six faces of every bubble's cube map, every frame; its
+//! section 4 proposes updating every n-th frame, updating only a few per frame, and
+//! sharing one map between bubbles close together. Each is a knob here, plus face size
+//! and tessellation chosen by the bubble's size on screen, and an `adaptive` policy that
+//! picks per bubble from an error budget. The benchmark (`bubbles bench`) measures what
+//! each costs and buys.
+//!
+//! A *probe* is one cube map and the bubbles that sample it (one bubble, or several
+//! when shared). Each face remembers when it was last captured; a face is *due* when the
+//! policy says so, and the per-frame budget takes the most overdue faces first.
+
+use glam::Vec3;
+use std::fmt;
+use std::str::FromStr;
+
+/// Which faces to capture when.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Policy {
+    /// Capture once, never update (the performance floor: a static environment map).
+    Off,
+    /// Every probe every `interval`-th frame (staggered), within the face budget.
+    Fixed,
+    /// Per probe, from an error budget: a probe that covers a fraction `c` of the screen
+    /// may be `error_budget / (c · STALENESS_ERROR)` frames stale; face size follows its
+    /// size on screen.
+    Adaptive {
+        /// The allowed mean image error from stale reflections (ꟻLIP units).
+        error_budget: f32,
+    },
+}
+
+/// Which due faces the budget takes first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Priority {
+    /// The least recently captured face first.
+    RoundRobin,
+    /// The face of the probe largest on screen first (ties: oldest).
+    ScreenSize,
+}
+
+/// How reflections are captured. Defaults: the report's scheme at 128² faces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReflectionSettings {
+    /// The policy.
+    pub policy: Policy,
+    /// Face size in texels (with `face_by_screen`, the largest allowed).
+    pub face_size: u32,
+    /// Choose each probe's face size from its size on screen.
+    pub face_by_screen: bool,
+    /// Capture each probe every n-th frame (`Fixed`).
+    pub interval: u32,
+    /// At most this many faces per frame (0: no limit).
+    pub budget_faces: u32,
+    /// Which faces the budget takes first.
+    pub priority: Priority,
+    /// Bubbles whose centres are closer than this share one cube map (0: no sharing).
+    pub share_distance: f32,
+    /// Choose each bubble's sphere tessellation from its size on screen.
+    pub lod_by_screen: bool,
+}
+
+impl Default for ReflectionSettings {
+    fn default() -> Self {
+        ReflectionSettings {
+            policy: Policy::Fixed,
+            face_size: 128,
+            face_by_screen: false,
+            interval: 1,
+            budget_faces: 0,
+            priority: Priority::RoundRobin,
+            share_distance: 0.0,
+            lod_by_screen: false,
+        }
+    }
+}
+
+/// Mean image error (ꟻLIP) one frame of staleness adds for a bubble covering the whole
+/// screen in the animated courtyard; measured with `bubbles bench` (interval sweeps).
+pub const STALENESS_ERROR: f32 = 0.01;
+/// Smallest face size chosen by screen size.
+pub const MIN_FACE: u32 = 16;
+
+/// The preset names accepted by `--reflections` and `[reflections] preset`.
+pub const PRESETS: [&str; 4] = ["every-frame", "reference", "off", "adaptive"];
+
+impl ReflectionSettings {
+    /// A named preset: `every-frame` (the report's scheme at `face_size`), `reference`
+    /// (the same at 512²), `off` (captured once) or `adaptive` (the demo's default).
+    pub fn preset(name: &str, face_size: u32) -> Result<Self, String> {
+        let every = ReflectionSettings {
+            face_size,
+            ..Default::default()
+        };
+        match name {
+            "every-frame" => Ok(every),
+            "reference" => Ok(ReflectionSettings {
+                face_size: 512,
+                ..every
+            }),
+            "off" => Ok(ReflectionSettings {
+                policy: Policy::Off,
+                ..every
+            }),
+            "adaptive" => Ok(ReflectionSettings {
+                policy: Policy::Adaptive {
+                    error_budget: 0.004,
+                },
+                face_size: face_size.max(128),
+                face_by_screen: true,
+                budget_faces: 12,
+                priority: Priority::ScreenSize,
+                lod_by_screen: true,
+                ..every
+            }),
+            other => Err(format!(
+                "unknown reflections preset '{other}' (expected {})",
+                PRESETS.join(", ")
+            )),
+        }
+    }
+
+    /// The face size for a probe whose largest bubble has `radius_px` on screen.
+    pub fn face_size_for(&self, radius_px: f32) -> u32 {
+        if !self.face_by_screen {
+            return self.face_size;
+        }
+        // About one texel per pixel across the bubble's diameter, rounded up to a
+        // power of two.
+        let wanted = (2.0 * radius_px).clamp(1.0, 1e6).ceil() as u32;
+        wanted
+            .next_power_of_two()
+            .clamp(MIN_FACE, self.face_size.max(MIN_FACE))
+    }
+
+    /// How many frames a probe covering `coverage` of the screen may go stale.
+    pub fn allowed_staleness(&self, coverage: f32) -> u32 {
+        match self.policy {
+            Policy::Off => u32::MAX,
+            Policy::Fixed => self.interval.max(1),
+            Policy::Adaptive { error_budget } => {
+                let frames = error_budget / (coverage.max(1e-6) * STALENESS_ERROR);
+                frames.clamp(1.0, 120.0) as u32
+            }
+        }
+    }
+}
+
+impl fmt::Display for ReflectionSettings {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        match self.policy {
+            Policy::Off => write!(f, "off")?,
+            Policy::Fixed => write!(f, "every {} frame(s)", self.interval)?,
+            Policy::Adaptive { error_budget } => {
+                write!(f, "adaptive (error budget {error_budget})")?
+            }
+        }
+        write!(
+            f,
+            ", faces {}{}",
+            self.face_size,
+            if self.face_by_screen {
+                " max, by screen size"
+            } else {
+                ""
+            }
+        )?;
+        if self.budget_faces > 0 {
+            write!(f, ", ≤ {} faces/frame", self.budget_faces)?;
+        }
+        if self.share_distance > 0.0 {
+            write!(f, ", shared within {}", self.share_distance)?;
+        }
+        if self.lod_by_screen {
+            write!(f, ", tessellation by screen size")?;
+        }
+        Ok(())
+    }
+}
+
+impl FromStr for Priority {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "round-robin" => Ok(Priority::RoundRobin),
+            "screen-size" => Ok(Priority::ScreenSize),
+            _ => Err(format!(
+                "unknown priority '{s}' (expected round-robin or screen-size)"
+            )),
+        }
+    }
+}
+
+/// Groups bubbles whose rest centres are closer than `distance` (greedy, in order: a
+/// bubble joins the first group whose first member is near enough). Groups are made
+/// once, from rest positions, so they do not change from frame to frame.
+pub fn share_groups(centres: &[Vec3], distance: f32) -> Vec<Vec<usize>> {
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for (i, c) in centres.iter().enumerate() {
+        let near = groups
+            .iter_mut()
+            .find(|g| distance > 0.0 && (centres[g[0]] - *c).length() < distance);
+        match near {
+            Some(g) => g.push(i),
+            None => groups.push(vec![i]),
+        }
+    }
+    groups
+}
+
+/// One face that may be captured this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FaceCandidate {
+    /// The probe.
+    pub probe: usize,
+    /// The face index (GL order).
+    pub face: usize,
+    /// Frames since it was captured (`u32::MAX`: never).
+    pub age: u32,
+    /// The probe's radius on screen, pixels.
+    pub radius_px: f32,
+}
+
+/// Picks which of the due faces to capture: faces never captured always (an empty map
+/// would show), the rest in priority order up to `budget` (0: all).
+pub fn choose_faces(
+    mut due: Vec<FaceCandidate>,
+    budget: u32,
+    priority: Priority,
+) -> Vec<FaceCandidate> {
+    let (mut chosen, mut rest): (Vec<_>, Vec<_>) = due.drain(..).partition(|c| c.age == u32::MAX);
+    match priority {
+        Priority::RoundRobin => rest.sort_by(|a, b| {
+            b.age
+                .cmp(&a.age)
+                .then(a.probe.cmp(&b.probe))
+                .then(a.face.cmp(&b.face))
+        }),
+        Priority::ScreenSize => rest.sort_by(|a, b| {
+            let key = |c: &FaceCandidate| c.radius_px * (1.0 + c.age as f32);
+            key(b)
+                .total_cmp(&key(a))
+                .then(a.probe.cmp(&b.probe))
+                .then(a.face.cmp(&b.face))
+        }),
+    }
+    let room = if budget == 0 {
+        rest.len()
+    } else {
+        (budget as usize).saturating_sub(chosen.len())
+    };
+    chosen.extend(rest.into_iter().take(room));
+    chosen
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_and_their_names() {
+        for p in PRESETS {
+            ReflectionSettings::preset(p, 128).unwrap();
+        }
+        assert_eq!(
+            ReflectionSettings::preset("reference", 64)
+                .unwrap()
+                .face_size,
+            512
+        );
+        assert!(ReflectionSettings::preset("fast", 64).is_err());
+    }
+
+    #[test]
+    fn face_size_follows_screen_size() {
+        let s = ReflectionSettings {
+            face_by_screen: true,
+            face_size: 256,
+            ..Default::default()
+        };
+        assert_eq!(s.face_size_for(3.0), MIN_FACE);
+        assert_eq!(s.face_size_for(20.0), 64);
+        assert_eq!(s.face_size_for(5000.0), 256);
+        assert_eq!(ReflectionSettings::default().face_size_for(5000.0), 128);
+    }
+
+    #[test]
+    fn staleness_grows_as_coverage_shrinks() {
+        let s = ReflectionSettings::preset("adaptive", 128).unwrap();
+        let big = s.allowed_staleness(0.2);
+        let small = s.allowed_staleness(0.002);
+        assert!(big >= 1 && small > big, "{big} {small}");
+        assert_eq!(
+            ReflectionSettings {
+                interval: 4,
+                ..Default::default()
+            }
+            .allowed_staleness(0.5),
+            4
+        );
+    }
+
+    #[test]
+    fn sharing_groups_near_bubbles_only() {
+        let c = [
+            Vec3::ZERO,
+            Vec3::new(0.5, 0.0, 0.0),
+            Vec3::new(5.0, 0.0, 0.0),
+            Vec3::new(5.2, 0.0, 0.0),
+        ];
+        assert_eq!(share_groups(&c, 1.0), vec![vec![0, 1], vec![2, 3]]);
+        assert_eq!(share_groups(&c, 0.0).len(), 4);
+    }
+
+    #[test]
+    fn budget_takes_never_captured_then_oldest() {
+        let f = |probe, face, age| FaceCandidate {
+            probe,
+            face,
+            age,
+            radius_px: 10.0,
+        };
+        let due = vec![f(0, 0, 3), f(0, 1, 9), f(1, 0, u32::MAX), f(1, 1, 1)];
+        let chosen = choose_faces(due.clone(), 2, Priority::RoundRobin);
+        assert_eq!(chosen, vec![f(1, 0, u32::MAX), f(0, 1, 9)]);
+        assert_eq!(choose_faces(due, 0, Priority::RoundRobin).len(), 4);
+    }
+}
