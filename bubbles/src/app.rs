@@ -569,7 +569,7 @@ impl BubblesApp {
         let mut capture_pass = Vec::new();
         for (p, name) in names.iter().enumerate() {
             let id = plan.pass(&format!("capture probe {p}"), &["scene"], &[name]);
-            if !chosen.iter().any(|c| c.probe == p) {
+            if needed[p] && !chosen.iter().any(|c| c.probe == p) {
                 plan.mark_up_to_date(id);
             }
             capture_pass.push(id);
@@ -775,6 +775,11 @@ impl BubblesApp {
                 frustum.intersects_sphere(self.world.world_position(b.node), b.bound_radius())
             })
             .count()
+    }
+
+    /// Render targets the deferred pipeline holds now (G-buffers, light and HDR targets).
+    pub fn allocated_targets(&self) -> usize {
+        self.deferred.allocated_targets()
     }
 
     /// Targets the deferred pipeline has made so far (one set per resolution).

@@ -89,6 +89,9 @@ struct SceneArgs {
     /// Noise function: webgl-noise or mcewan2011.
     #[arg(long, global = true)]
     noise: Option<NoiseVariant>,
+    /// Reflection preset: every-frame, reference, off or adaptive.
+    #[arg(long, global = true)]
+    reflections: Option<String>,
     /// Move the whole scene by X,Y,Z (precision far from the origin).
     #[arg(long, global = true, value_parser = parse_offset, allow_hyphen_values = true)]
     world_offset: Option<[f64; 3]>,
@@ -118,6 +121,9 @@ struct RenderArgs {
     /// Output PNG.
     #[arg(long)]
     out: PathBuf,
+    /// Print what the frame plan ran and skipped, cube faces and draw calls.
+    #[arg(long)]
+    stats: bool,
 }
 
 #[derive(Args)]
@@ -180,6 +186,9 @@ impl SceneArgs {
         if let Some(o) = self.world_offset {
             s.render.world_offset = o;
         }
+        if let Some(name) = &self.reflections {
+            s.reflections = bubbles::reflections::ReflectionSettings::preset(name, s.render.cube_size).map_err(Error::Input)?;
+        }
         Ok(s)
     }
 }
@@ -201,6 +210,16 @@ fn render(scene_args: &SceneArgs, args: &RenderArgs) -> Result<(), Error> {
         s.bubble_draws,
         s.draw_calls
     );
+    if args.stats {
+        let plan = app.plan_report();
+        println!("reflections: {}", app.reflections());
+        println!("passes run ({}): {}", plan.ran.len(), plan.ran.join(", "));
+        let skipped: Vec<String> = plan.skipped.iter().map(|(n, why)| format!("{n} ({why:?})")).collect();
+        println!("passes skipped ({}): {}", skipped.len(), skipped.join(", "));
+        println!("cube faces rendered: {}", s.cube_faces);
+        println!("draw calls: {} ({} of bubbles)", s.draw_calls, s.bubble_draws);
+        println!("render targets allocated: {}", app.allocated_targets());
+    }
     Ok(())
 }
 
