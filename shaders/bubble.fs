@@ -56,7 +56,8 @@ void main()
     vec3 radial = film_colour(mix(RadialThickness.x, RadialThickness.y, facing));
     float noise = snoise(LocalPosition * ColourNoiseFrequency + NoiseOffset.zxy);
     vec3 noisy = film_colour(mix(NoiseThickness.x, NoiseThickness.y, noise * 0.5 + 0.5));
-    vec3 env = textureLod(Reflection, reflect(-v, n), 0.0).rgb;
+    // Mipmapped: a small bubble samples a filtered map instead of aliasing.
+    vec3 env = texture(Reflection, reflect(-v, n)).rgb;
 
     vec3 rgb;
     if (Mode == MODE_RADIAL) {

@@ -109,6 +109,9 @@ pub struct BubblesApp {
     /// The sphere at each tessellation of [`LODS`].
     lods: Vec<Rc<VertexArray>>,
     frame_index: u64,
+    /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
+    /// probe's, or while that is being filled a complete neighbour's).
+    map_ready: Vec<bool>,
 }
 
 /// The gradient texture shipped in `assets/`.
@@ -265,7 +268,13 @@ impl BubblesApp {
         }
         let mut probes = Vec::new();
         for members in groups {
-            let capture = new_capture(&mut deferred, &mut renderer, reflections.face_size)?;
+            // Sized by screen: start small, and grow on first capture if needed.
+            let first_size = if reflections.face_by_screen {
+                crate::reflections::MIN_FACE
+            } else {
+                reflections.face_size
+            };
+            let capture = new_capture(&mut deferred, &mut renderer, first_size)?;
             let nodes = members.iter().map(|&i| bubbles[i].node).collect();
             for &i in &members {
                 if let Some(g) = world.geometry_mut(bubbles[i].node) {
@@ -301,6 +310,7 @@ impl BubblesApp {
             probes,
             lods,
             frame_index: 0,
+            map_ready: Vec::new(),
         };
         app.set_mode(app.mode);
         app.set_time(app.time);
@@ -500,13 +510,24 @@ impl BubblesApp {
         let sizes = self.screen_sizes(&view);
         if self.reflections.lod_by_screen {
             for (b, &(_, radius_px)) in self.bubbles.iter().zip(&sizes) {
-                // Silhouette error of n segments ≈ r·π²/(2n²) pixels: n ≥ π√r keeps it
-                // under half a pixel.
-                let wanted = std::f32::consts::PI * radius_px.min(1e6).sqrt();
+                // Silhouette error of n segments ≈ r·π²/(2n²) pixels: n ≥ 2π√r keeps it
+                // under an eighth of a pixel (the wobble and shading need the margin).
+                let wanted = std::f32::consts::TAU * radius_px.min(1e6).sqrt();
                 let lod = LODS
                     .iter()
                     .position(|&(seg, _)| seg as f32 >= wanted)
                     .unwrap_or(LODS.len() - 1);
+                if let Some(g) = self.world.geometry_mut(b.node) {
+                    g.vertex_array = self.lods[lod].clone();
+                }
+            }
+        } else {
+            let lod = if self.reflections.fine_tessellation {
+                LODS.len() - 1
+            } else {
+                DEFAULT_LOD
+            };
+            for b in &self.bubbles {
                 if let Some(g) = self.world.geometry_mut(b.node) {
                     g.vertex_array = self.lods[lod].clone();
                 }
@@ -596,8 +617,6 @@ impl BubblesApp {
         plan.cull(&["output"]);
 
         // Execute the captures the plan keeps, at the face size each probe needs now.
-        // First every probe that is (or became, by resizing) empty is filled without
-        // bubbles, so that no capture below shows a bubble with an empty map.
         let running: Vec<usize> = (0..self.probes.len())
             .filter(|&p| plan.runs(capture_pass[p]))
             .collect();
@@ -614,12 +633,23 @@ impl BubblesApp {
                 .filter(|c| c.probe == p)
                 .map(|c| CubeFace::ALL[c.face])
                 .collect();
-            if self.probes[p].has_empty_faces() {
+            if self.probes[p].has_empty_faces()
+                && (self.reflections.budget_faces == 0 || self.probes.iter().all(|q| !q.complete()))
+            {
+                // Unlimited (or nothing to borrow from yet): fill the whole map now.
                 faces_of[p] = CubeFace::ALL.to_vec();
-                if self.scene.render.reflect_bubbles {
+            }
+        }
+        self.assign_maps();
+        if self.reflections.budget_faces == 0 && self.scene.render.reflect_bubbles {
+            // Bootstrap: probes still empty are first filled without bubbles, so no
+            // capture below shows a bubble whose map is missing.
+            for &p in &running {
+                if self.probes[p].has_empty_faces() {
                     self.capture_probe(p, &CubeFace::ALL, false, &mut stats)?;
                 }
             }
+            self.assign_maps();
         }
         for &p in &running {
             self.capture_probe(
@@ -629,6 +659,7 @@ impl BubblesApp {
                 &mut stats,
             )?;
         }
+        self.assign_maps();
 
         let frame = self.deferred.render_scene(
             &mut self.renderer,
@@ -678,6 +709,44 @@ impl BubblesApp {
         Ok(())
     }
 
+    /// Points each bubble's `Reflection` at its own probe's map when that is complete,
+    /// else at the nearest complete probe's (time slicing: a map being filled is not
+    /// shown), and records which bubbles have any complete map.
+    fn assign_maps(&mut self) {
+        let centres: Vec<Vec3> = self
+            .probes
+            .iter()
+            .map(|p| {
+                p.member_nodes
+                    .iter()
+                    .map(|&n| self.world.world_position(n))
+                    .sum::<Vec3>()
+                    / p.member_nodes.len() as f32
+            })
+            .collect();
+        self.map_ready = vec![false; self.bubbles.len()];
+        for (i, b) in self.bubbles.iter().enumerate() {
+            let source = if self.probes[b.probe].complete() {
+                Some(b.probe)
+            } else {
+                let here = self.world.world_position(b.node);
+                (0..self.probes.len())
+                    .filter(|&q| self.probes[q].complete())
+                    .min_by(|&a, &c| {
+                        (centres[a] - here)
+                            .length_squared()
+                            .total_cmp(&(centres[c] - here).length_squared())
+                    })
+            };
+            let Some(q) = source else { continue };
+            self.map_ready[i] = true;
+            let cube = self.probes[q].capture.cube_map().clone();
+            if let Some(g) = self.world.geometry_mut(b.node) {
+                g.uniforms.set("Reflection", cube);
+            }
+        }
+    }
+
     /// Re-creates probe `p`'s cube map when the wanted face size is at least twice
     /// larger or smaller than the current one (the factor keeps it from flip-flopping).
     fn fit_probe_size(&mut self, p: usize, wanted: u32) -> Result<(), Error> {
@@ -712,13 +781,12 @@ impl BubblesApp {
             .sum::<Vec3>()
             / probe.member_nodes.len() as f32;
         let mut draws = 0;
-        // Leave out this probe's bubbles, and bubbles whose own map was never captured
-        // (off screen so far): drawn, they would show an empty reflection.
+        // Leave out this probe's bubbles, and bubbles with no complete map to show yet.
         let mut skip = probe.members.clone();
         skip.extend(
-            (0..self.bubbles.len())
-                .filter(|&i| self.probes[self.bubbles[i].probe].has_empty_faces()),
+            (0..self.bubbles.len()).filter(|&i| !self.map_ready.get(i).copied().unwrap_or(false)),
         );
+        let texel_angle = std::f32::consts::FRAC_PI_2 / probe.size() as f32;
         let (world, bubbles, sidedness, skip) = (&self.world, &self.bubbles, self.sidedness, &skip);
         probe.capture.capture_faces(
             &mut self.deferred,
@@ -731,7 +799,8 @@ impl BubblesApp {
             faces,
             &mut |r, view| {
                 if reflect_bubbles {
-                    draws += draw_bubbles_except(r, world, bubbles, view, skip, sidedness);
+                    draws +=
+                        draw_bubbles_except(r, world, bubbles, view, skip, texel_angle, sidedness);
                 }
             },
         )?;
@@ -787,6 +856,21 @@ impl BubblesApp {
         self.deferred.targets_created()
     }
 
+    /// Waits until GL has finished all work (for timing).
+    pub fn finish(&self) {
+        use glow::HasContext;
+        unsafe { self.renderer.gl().finish() }
+    }
+
+    /// Reads back the image target of the last `render(Output::Image)`.
+    pub fn read_image(&self) -> Result<image::RgbaImage, Error> {
+        let image = self
+            .image
+            .as_ref()
+            .ok_or_else(|| Error::Input("no image rendered yet".into()))?;
+        Ok(image.read_rgba8(0)?)
+    }
+
     /// Renders into the image target and reads it back (top row first).
     pub fn render_image(&mut self) -> Result<image::RgbaImage, Error> {
         self.render(Output::Image)?;
@@ -819,7 +903,7 @@ fn new_capture(
         .depth()
         .expect("G-buffer has depth")
         .clone();
-    let capture = CubeCapture::with_depth(&gl, size, TextureFormat::Rgba16F, depth)?;
+    let capture = CubeCapture::mipmapped_with_depth(&gl, size, TextureFormat::Rgba16F, depth)?;
     capture.clear(renderer, Vec4::ZERO);
     Ok(capture)
 }
@@ -832,16 +916,19 @@ fn draw_bubbles(
     view: &CameraView,
     sidedness: Sidedness,
 ) -> u32 {
-    draw_bubbles_except(r, world, bubbles, view, &[], sidedness)
+    draw_bubbles_except(r, world, bubbles, view, &[], 0.0, sidedness)
 }
 
-/// Draws the bubbles seen from `view`, far to near, leaving out `skip` (by index).
+/// Draws the bubbles seen from `view`, far to near, leaving out `skip` (by index) and
+/// bubbles that subtend less than `min_angle` radians (smaller than a texel of a cube
+/// face: they would not show, and drawing every bubble into every face is N²).
 fn draw_bubbles_except(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],
     view: &CameraView,
     skip: &[usize],
+    min_angle: f32,
     sidedness: Sidedness,
 ) -> u32 {
     let spheres: Vec<(Vec3, f32)> = bubbles
@@ -850,7 +937,8 @@ fn draw_bubbles_except(
         .collect();
     let mut draws = 0;
     for i in back_to_front(view.position, &spheres) {
-        if skip.contains(&i) {
+        let (centre, radius) = spheres[i];
+        if skip.contains(&i) || 2.0 * radius < min_angle * (centre - view.position).length() {
             continue;
         }
         let node = bubbles[i].node;

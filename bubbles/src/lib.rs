@@ -3,6 +3,7 @@
 #![warn(missing_docs)]
 
 pub mod app;
+pub mod bench;
 pub mod bubble;
 pub mod demo;
 mod error;
@@ -11,6 +12,7 @@ pub mod look;
 pub mod mode;
 pub mod noise;
 pub mod ordering;
+pub mod plot;
 pub mod probe;
 pub mod reflections;
 pub mod scene;

@@ -63,6 +63,33 @@ enum Command {
     Figures(FiguresArgs),
     /// Build the thin-film colour gradient (the report's figure 2) from physics.
     Gradient(GradientArgs),
+    /// Measure frame time against image error for every reflection knob.
+    Bench(BenchArgs),
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// A small run (smoke test): 4 bubbles, 160x90, 6 frames.
+    #[arg(long)]
+    quick: bool,
+    /// Number of bubbles (default 16).
+    #[arg(long)]
+    bubbles: Option<usize>,
+    /// Timed frames per configuration (default 120).
+    #[arg(long = "bench-frames")]
+    frames: Option<u32>,
+    /// Also measure the adaptive policy at 4, 16, 64 and 256 bubbles, and 2000.
+    #[arg(long)]
+    scaling: bool,
+    /// Run only these configurations (comma-separated names; `reference` always runs).
+    #[arg(long, value_delimiter = ',')]
+    configs: Vec<String>,
+    /// GL backend: egl, osmesa or auto.
+    #[arg(long, default_value = "auto")]
+    backend: BackendChoice,
+    /// Folder for results.csv, pareto.png and report.md.
+    #[arg(long)]
+    out_dir: PathBuf,
 }
 
 /// Scene selection and overrides shared by all rendering commands.
@@ -187,7 +214,9 @@ impl SceneArgs {
             s.render.world_offset = o;
         }
         if let Some(name) = &self.reflections {
-            s.reflections = bubbles::reflections::ReflectionSettings::preset(name, s.render.cube_size).map_err(Error::Input)?;
+            s.reflections =
+                bubbles::reflections::ReflectionSettings::preset(name, s.render.cube_size)
+                    .map_err(Error::Input)?;
         }
         Ok(s)
     }
@@ -214,10 +243,17 @@ fn render(scene_args: &SceneArgs, args: &RenderArgs) -> Result<(), Error> {
         let plan = app.plan_report();
         println!("reflections: {}", app.reflections());
         println!("passes run ({}): {}", plan.ran.len(), plan.ran.join(", "));
-        let skipped: Vec<String> = plan.skipped.iter().map(|(n, why)| format!("{n} ({why:?})")).collect();
+        let skipped: Vec<String> = plan
+            .skipped
+            .iter()
+            .map(|(n, why)| format!("{n} ({why:?})"))
+            .collect();
         println!("passes skipped ({}): {}", skipped.len(), skipped.join(", "));
         println!("cube faces rendered: {}", s.cube_faces);
-        println!("draw calls: {} ({} of bubbles)", s.draw_calls, s.bubble_draws);
+        println!(
+            "draw calls: {} ({} of bubbles)",
+            s.draw_calls, s.bubble_draws
+        );
         println!("render targets allocated: {}", app.allocated_targets());
     }
     Ok(())
@@ -272,8 +308,99 @@ fn gradient(args: &GradientArgs) -> Result<(), Error> {
     Ok(())
 }
 
+fn bench(scene_args: &SceneArgs, args: &BenchArgs) -> Result<(), Error> {
+    use bubbles::bench::{self as b, BenchOptions};
+    let mut o = if args.quick {
+        BenchOptions::quick()
+    } else {
+        BenchOptions::full()
+    };
+    if let Some(n) = args.bubbles {
+        o.bubbles = n.clamp(1, 100_000);
+    }
+    if let Some(f) = args.frames.or(scene_args.frames) {
+        o.frames = f.clamp(1, 100_000);
+    }
+    if let Some(w) = scene_args.width {
+        o.width = w.clamp(1, 16384);
+    }
+    if let Some(h) = scene_args.height {
+        o.height = h.clamp(1, 16384);
+    }
+    std::fs::create_dir_all(&args.out_dir).map_err(|source| Error::Io {
+        path: args.out_dir.clone(),
+        source,
+    })?;
+    for f in ["results.csv", "report.md", "pareto.png"] {
+        image_io::check_writable(&args.out_dir.join(f))?;
+    }
+    let context = HeadlessContext::new(args.backend)?;
+    let mut configs = b::configs(&o);
+    if !args.configs.is_empty() {
+        let known: Vec<String> = configs.iter().map(|c| c.name.clone()).collect();
+        if let Some(bad) = args.configs.iter().find(|n| !known.contains(n)) {
+            return Err(Error::Input(format!(
+                "--configs: unknown configuration '{bad}' (known: {})",
+                known.join(", ")
+            )));
+        }
+        configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
+    }
+    let total = configs.len() as u64 * (o.frames + o.warmup) as u64;
+    let bar = indicatif::ProgressBar::new(total);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {msg}")
+            .expect("a valid template"),
+    );
+    let mut rows = Vec::new();
+    let mut reference = Vec::new();
+    for config in &configs {
+        bar.set_message(config.name.clone());
+        let (images, mut row) = b::run_config(&context, &o, config, || bar.inc(1))?;
+        if config.name == "reference" {
+            reference = images.clone();
+        }
+        b::score(&mut row, &images, &reference);
+        rows.push(row);
+    }
+    bar.finish_and_clear();
+    let mut extra = String::new();
+    if args.scaling {
+        let counts = [4, 16, 64, 256];
+        let curve = b::scaling(&context, &o, &counts, o.frames.min(30))?;
+        extra.push_str("## Scaling of the adaptive policy\n\n| bubbles | median ms | faces/frame |\n|---|---|---|\n");
+        for (n, ms, faces) in &curve {
+            extra.push_str(&format!("| {n} | {ms:.2} | {faces:.1} |\n"));
+        }
+        let start = std::time::Instant::now();
+        let big = b::scaling(&context, &o, &[2000], 2)?;
+        extra.push_str(&format!(
+            "\n2000 bubbles (adaptive): {:.0} ms median frame over 2 frames; {:.1} s in all including the setup and the first captures.\n",
+            big[0].1,
+            start.elapsed().as_secs_f64()
+        ));
+    }
+    b::write_outputs(&args.out_dir, &rows, &o, &context, &extra)?;
+    for r in &rows {
+        println!("{}", r.csv());
+    }
+    println!("{}", b::Targets::of(&rows).describe());
+    print!("{extra}");
+    println!(
+        "wrote {}/results.csv, report.md, pareto.png",
+        args.out_dir.display()
+    );
+    Ok(())
+}
+
 fn demo(cli: &Cli) -> Result<(), Error> {
-    let scene = cli.scene.load()?;
+    let mut scene = cli.scene.load()?;
+    if cli.scene.reflections.is_none() && !scene.reflections_from_file {
+        // The demo's default: reflections at a fraction of the report's cost.
+        scene.reflections =
+            bubbles::reflections::ReflectionSettings::preset("adaptive", scene.render.cube_size)
+                .map_err(Error::Input)?;
+    }
     if let Some(p) = &cli.screenshot {
         image_io::check_writable(p)?;
     }
@@ -305,6 +432,7 @@ fn main() {
         Some(Command::Render(args)) => render(&cli.scene, args),
         Some(Command::Figures(args)) => figures(&cli.scene, args),
         Some(Command::Gradient(args)) => gradient(args),
+        Some(Command::Bench(args)) => bench(&cli.scene, args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

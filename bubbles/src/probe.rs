@@ -55,6 +55,11 @@ impl Probe {
         }
     }
 
+    /// Whether every face holds a capture (only then do its bubbles sample it).
+    pub fn complete(&self) -> bool {
+        self.captured.iter().all(Option::is_some)
+    }
+
     /// Whether any face was never captured.
     pub fn has_empty_faces(&self) -> bool {
         self.captured.iter().any(Option::is_none)

@@ -59,6 +59,8 @@ pub struct ReflectionSettings {
     pub share_distance: f32,
     /// Choose each bubble's sphere tessellation from its size on screen.
     pub lod_by_screen: bool,
+    /// Draw every bubble with the finest tessellation (the reference's quality).
+    pub fine_tessellation: bool,
 }
 
 impl Default for ReflectionSettings {
@@ -72,13 +74,15 @@ impl Default for ReflectionSettings {
             priority: Priority::RoundRobin,
             share_distance: 0.0,
             lod_by_screen: false,
+            fine_tessellation: false,
         }
     }
 }
 
 /// Mean image error (ꟻLIP) one frame of staleness adds for a bubble covering the whole
-/// screen in the animated courtyard; measured with `bubbles bench` (interval sweeps).
-pub const STALENESS_ERROR: f32 = 0.01;
+/// screen in the animated courtyard, from `bubbles bench`'s interval sweep: 16 bubbles
+/// covering about 15 % of the image gain about 0.0007 per frame of mean staleness.
+pub const STALENESS_ERROR: f32 = 0.005;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
 
@@ -111,7 +115,6 @@ impl ReflectionSettings {
                 face_by_screen: true,
                 budget_faces: 12,
                 priority: Priority::ScreenSize,
-                lod_by_screen: true,
                 ..every
             }),
             other => Err(format!(
@@ -222,36 +225,30 @@ pub struct FaceCandidate {
     pub radius_px: f32,
 }
 
-/// Picks which of the due faces to capture: faces never captured always (an empty map
-/// would show), the rest in priority order up to `budget` (0: all).
+/// Picks which of the due faces to capture: all of them without a budget; with one,
+/// faces never captured first (their bubbles borrow a neighbour's map meanwhile), then
+/// in priority order, up to `budget`.
 pub fn choose_faces(
     mut due: Vec<FaceCandidate>,
     budget: u32,
     priority: Priority,
 ) -> Vec<FaceCandidate> {
-    let (mut chosen, mut rest): (Vec<_>, Vec<_>) = due.drain(..).partition(|c| c.age == u32::MAX);
-    match priority {
-        Priority::RoundRobin => rest.sort_by(|a, b| {
-            b.age
-                .cmp(&a.age)
-                .then(a.probe.cmp(&b.probe))
-                .then(a.face.cmp(&b.face))
-        }),
-        Priority::ScreenSize => rest.sort_by(|a, b| {
-            let key = |c: &FaceCandidate| c.radius_px * (1.0 + c.age as f32);
-            key(b)
-                .total_cmp(&key(a))
-                .then(a.probe.cmp(&b.probe))
-                .then(a.face.cmp(&b.face))
-        }),
+    if budget == 0 {
+        return due;
     }
-    let room = if budget == 0 {
-        rest.len()
-    } else {
-        (budget as usize).saturating_sub(chosen.len())
+    let key = |c: &FaceCandidate| match priority {
+        Priority::RoundRobin => c.age as f32,
+        Priority::ScreenSize => c.radius_px.max(1e-3) * (1.0 + c.age.min(1 << 20) as f32),
     };
-    chosen.extend(rest.into_iter().take(room));
-    chosen
+    due.sort_by(|a, b| {
+        (b.age == u32::MAX)
+            .cmp(&(a.age == u32::MAX))
+            .then(key(b).total_cmp(&key(a)))
+            .then(a.probe.cmp(&b.probe))
+            .then(a.face.cmp(&b.face))
+    });
+    due.truncate(budget as usize);
+    due
 }
 
 #[cfg(test)]
@@ -314,7 +311,7 @@ mod tests {
     }
 
     #[test]
-    fn budget_takes_never_captured_then_oldest() {
+    fn budget_takes_never_captured_then_by_priority() {
         let f = |probe, face, age| FaceCandidate {
             probe,
             face,
@@ -324,6 +321,17 @@ mod tests {
         let due = vec![f(0, 0, 3), f(0, 1, 9), f(1, 0, u32::MAX), f(1, 1, 1)];
         let chosen = choose_faces(due.clone(), 2, Priority::RoundRobin);
         assert_eq!(chosen, vec![f(1, 0, u32::MAX), f(0, 1, 9)]);
-        assert_eq!(choose_faces(due, 0, Priority::RoundRobin).len(), 4);
+        assert_eq!(choose_faces(due.clone(), 0, Priority::RoundRobin).len(), 4);
+        let big = FaceCandidate {
+            radius_px: 100.0,
+            ..f(2, 3, 1)
+        };
+        let mut with_big = due;
+        with_big.push(big);
+        let chosen = choose_faces(with_big, 2, Priority::ScreenSize);
+        assert_eq!(
+            chosen[1], big,
+            "a big bubble's face before older faces of small ones"
+        );
     }
 }

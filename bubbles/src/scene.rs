@@ -194,6 +194,9 @@ pub struct Scene {
     pub bubbles: Vec<BubbleSettings>,
     /// How reflections are kept up to date.
     pub reflections: ReflectionSettings,
+    /// Whether the file had a `[reflections]` table (else the program picks: the demo
+    /// uses the adaptive policy, headless rendering the report's scheme).
+    pub reflections_from_file: bool,
 }
 
 type S<T> = Spanned<T>;
@@ -534,11 +537,13 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         })
         .collect::<Result<Vec<_>, SceneError>>()?;
 
+    let reflections_from_file = spec.reflections.is_some();
     let reflections =
         reflection_settings(&c, spec.reflections.unwrap_or_default(), render.cube_size)?;
 
     Ok(Scene {
         reflections,
+        reflections_from_file,
         file: file.to_path_buf(),
         render,
         courtyard: env.courtyard.unwrap_or(true),

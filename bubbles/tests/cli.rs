@@ -213,6 +213,9 @@ fn the_window_survives_minimise_and_extreme_sizes() {
             "120",
             "--exit-after",
             "2",
+            // The report's scheme: one cube-face size, so the count below is exact.
+            "--reflections",
+            "every-frame",
             "--resize-script",
             "1x1,0x0,200x120,2560x1440,0x0,320x180",
             "--screenshot",
@@ -235,5 +238,50 @@ fn the_window_survives_minimise_and_extreme_sizes() {
     assert_eq!(
         image::open(&shot).unwrap().to_rgba8().dimensions(),
         (320, 180)
+    );
+}
+
+#[test]
+fn bench_quick_writes_its_three_files() {
+    let d = dir("bench");
+    let o = bubbles(&["bench", "--quick", "--backend", "auto", "--out-dir", s(&d)]);
+    assert!(o.status.success(), "{}", text(&o));
+    let csv = std::fs::read_to_string(d.join("results.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let row = |name: &str| {
+        rows.iter()
+            .find(|r| r[0] == name)
+            .unwrap_or_else(|| panic!("no row {name}"))
+    };
+    assert_eq!(
+        row("reference")[3],
+        "0.00000",
+        "the reference against itself"
+    );
+    assert_eq!(
+        row("no-reflections")[6],
+        "0.00",
+        "no faces captured while timed"
+    );
+    assert!(row("seed")[6].parse::<f64>().unwrap() > 0.0);
+    for r in &rows {
+        assert_eq!(r.len(), 9);
+        assert!(r[1].parse::<f64>().unwrap() > 0.0, "{r:?}");
+    }
+    let md = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(
+        md.contains("GL_RENDERER") && md.contains("| reference |"),
+        "{md}"
+    );
+    let png = image::open(d.join("pareto.png")).unwrap();
+    assert!(png.width() >= 800);
+    println!(
+        "bench quick: {} configurations; {}",
+        rows.len(),
+        md.lines()
+            .find(|l| l.starts_with("The fastest"))
+            .unwrap_or("")
     );
 }

@@ -11,7 +11,10 @@ use integration_tests::{context, image_error, BACKENDS};
 fn scene() -> Scene {
     let mut s = scene::load(&scene::default_path()).unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (128, 72, 16);
-    s.reflections = ReflectionSettings { face_size: 16, ..Default::default() };
+    s.reflections = ReflectionSettings {
+        face_size: 16,
+        ..Default::default()
+    };
     s
 }
 
@@ -30,9 +33,18 @@ fn modes_without_reflections_capture_nothing() {
         let mut app = BubblesApp::new(&ctx, s).unwrap();
         next_frame(&mut app);
         let plan = app.plan_report();
-        println!("skip {mode}: {} passes run, {} skipped, {} cube faces", plan.ran.len(), plan.skipped.len(), app.stats().cube_faces);
+        println!(
+            "skip {mode}: {} passes run, {} skipped, {} cube faces",
+            plan.ran.len(),
+            plan.skipped.len(),
+            app.stats().cube_faces
+        );
         assert_eq!(app.stats().cube_faces, 0);
-        assert_eq!(plan.skipped_for(SkipReason::Unread), n, "every capture unread");
+        assert_eq!(
+            plan.skipped_for(SkipReason::Unread),
+            n,
+            "every capture unread"
+        );
     }
 }
 
@@ -48,7 +60,12 @@ fn off_screen_bubbles_are_not_captured() {
     app.render_image().unwrap();
     next_frame(&mut app);
     let plan = app.plan_report();
-    println!("skip off-screen: {} cube faces for {} bubbles in view, {} captures unread", app.stats().cube_faces, app.bubbles_in_view(), plan.skipped_for(SkipReason::Unread));
+    println!(
+        "skip off-screen: {} cube faces for {} bubbles in view, {} captures unread",
+        app.stats().cube_faces,
+        app.bubbles_in_view(),
+        plan.skipped_for(SkipReason::Unread)
+    );
     assert_eq!(app.bubbles_in_view() as u32, n - 2);
     assert_eq!(app.stats().cube_faces, 6 * (n - 2));
     assert_eq!(plan.skipped_for(SkipReason::Unread), 2);
@@ -70,10 +87,20 @@ fn a_static_scene_captures_once() {
     assert_eq!(app.stats().cube_faces, 6 * n);
     for _ in 0..3 {
         next_frame(&mut app);
-        assert_eq!(app.stats().cube_faces, 0, "nothing a bubble sees has changed");
-        assert_eq!(app.plan_report().skipped_for(SkipReason::UpToDate), n as usize);
+        assert_eq!(
+            app.stats().cube_faces,
+            0,
+            "nothing a bubble sees has changed"
+        );
+        assert_eq!(
+            app.plan_report().skipped_for(SkipReason::UpToDate),
+            n as usize
+        );
     }
-    println!("skip static: {} cube faces on the first frame, 0 on the next three", 6 * n);
+    println!(
+        "skip static: {} cube faces on the first frame, 0 on the next three",
+        6 * n
+    );
     // The bubbles still wobble; their reflections stay valid, and the image stays close.
     let later = app.render_image().unwrap();
     assert!(image_error(&first, &later).flip_mean < 0.05);
@@ -88,9 +115,16 @@ fn no_lights_means_no_light_pass_and_no_light_targets() {
     let mut app = BubblesApp::new(&ctx, s).unwrap();
     app.render_image().unwrap();
     let plan = app.plan_report();
-    println!("skip no lights: lights pass run = {}, render targets allocated = {}", plan.ran("lights"), app.allocated_targets());
+    println!(
+        "skip no lights: lights pass run = {}, render targets allocated = {}",
+        plan.ran("lights"),
+        app.allocated_targets()
+    );
     assert!(!plan.ran("lights"));
-    assert!(plan.skipped.iter().any(|(n, r)| n == "lights" && *r == SkipReason::Unread));
+    assert!(plan
+        .skipped
+        .iter()
+        .any(|(n, r)| n == "lights" && *r == SkipReason::Unread));
     // The main view's G-buffer and HDR target, and the cube faces' G-buffer: no light
     // accumulation targets, and no HDR target for the face size.
     assert_eq!(app.allocated_targets(), 3);
@@ -102,7 +136,10 @@ fn cube_face_sizes_allocate_no_hdr_target() {
     let mut app = BubblesApp::new(&ctx, scene()).unwrap();
     app.render_image().unwrap();
     // Main view: G-buffer, light, HDR. Faces (16²): G-buffer and light only.
-    println!("skip face targets: {} render targets allocated", app.allocated_targets());
+    println!(
+        "skip face targets: {} render targets allocated",
+        app.allocated_targets()
+    );
     assert_eq!(app.allocated_targets(), 5);
 }
 
@@ -116,7 +153,10 @@ fn shared_maps_capture_fewer_faces() {
     app.render_image().unwrap();
     next_frame(&mut app);
     let probes = app.probe_count();
-    println!("skip sharing within 2.5: {n} bubbles, {probes} cube maps, {} faces per frame", app.stats().cube_faces);
+    println!(
+        "skip sharing within 2.5: {n} bubbles, {probes} cube maps, {} faces per frame",
+        app.stats().cube_faces
+    );
     assert!(probes < n && probes >= 1);
     assert_eq!(app.stats().cube_faces as usize, 6 * probes);
 }

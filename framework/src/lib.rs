@@ -26,6 +26,8 @@ pub mod demo_env;
 mod error;
 pub mod fly_camera;
 pub mod image_io;
+#[cfg(feature = "metrics")]
+pub mod metrics;
 pub mod render;
 pub mod resources;
 pub mod scene;

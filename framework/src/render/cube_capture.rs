@@ -16,6 +16,7 @@ use std::rc::Rc;
 pub struct CubeCapture {
     cube: Rc<CubeMap>,
     faces: Vec<RenderTarget>,
+    mipmapped: bool,
 }
 
 impl CubeCapture {
@@ -37,8 +38,30 @@ impl CubeCapture {
         Self::build(gl, size, format, Some(depth))
     }
 
+    /// Like [`CubeCapture::with_depth`], with a mip chain that
+    /// [`CubeCapture::capture_faces`] rebuilds after every capture.
+    pub fn mipmapped_with_depth(
+        gl: &Gl,
+        size: u32,
+        format: TextureFormat,
+        depth: Attachment,
+    ) -> Result<Self> {
+        let cube = Rc::new(CubeMap::empty_mipmapped(gl, size, format)?);
+        Self::around(gl, cube, Some(depth), true)
+    }
+
     fn build(gl: &Gl, size: u32, format: TextureFormat, depth: Option<Attachment>) -> Result<Self> {
         let cube = Rc::new(CubeMap::empty(gl, size, format)?);
+        Self::around(gl, cube, depth, false)
+    }
+
+    fn around(
+        gl: &Gl,
+        cube: Rc<CubeMap>,
+        depth: Option<Attachment>,
+        mipmapped: bool,
+    ) -> Result<Self> {
+        let size = cube.size();
         let faces = CubeFace::ALL
             .iter()
             .map(|&face| {
@@ -54,7 +77,11 @@ impl CubeCapture {
                 )
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(CubeCapture { cube, faces })
+        Ok(CubeCapture {
+            cube,
+            faces,
+            mipmapped,
+        })
     }
 
     /// The cube map, to sample.
@@ -96,6 +123,9 @@ impl CubeCapture {
             let target = &self.faces[face.index()];
             deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
             after(r, &view);
+        }
+        if self.mipmapped && !faces.is_empty() {
+            self.cube.generate_mipmaps();
         }
         Ok(())
     }

@@ -102,6 +102,55 @@ impl CubeMap {
         Self::from_faces(gl, size, format, [None; 6])
     }
 
+    /// An empty, renderable cube map with a full mip chain and trilinear filtering:
+    /// render into level 0, then call [`CubeMap::generate_mipmaps`]. Sampled far away
+    /// (a small bubble), it is filtered instead of aliasing.
+    pub fn empty_mipmapped(gl: &Gl, size: u32, format: TextureFormat) -> Result<Self> {
+        let cube = Self::from_faces(gl, size, format, [None; 6])?;
+        let (internal, pixel_format, pixel_type) = format.gl();
+        let levels = 32 - size.leading_zeros(); // log2(size) + 1
+        unsafe {
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(cube.raw));
+            for level in 1..levels {
+                let s = (size >> level).max(1) as i32;
+                for face in CubeFace::ALL {
+                    gl.tex_image_2d(
+                        face.gl_target(),
+                        level as i32,
+                        internal,
+                        s,
+                        s,
+                        0,
+                        pixel_format,
+                        pixel_type,
+                        glow::PixelUnpackData::Slice(None),
+                    );
+                }
+            }
+            gl.tex_parameter_i32(
+                glow::TEXTURE_CUBE_MAP,
+                glow::TEXTURE_MAX_LEVEL,
+                levels as i32 - 1,
+            );
+            gl.tex_parameter_i32(
+                glow::TEXTURE_CUBE_MAP,
+                glow::TEXTURE_MIN_FILTER,
+                glow::LINEAR_MIPMAP_LINEAR as i32,
+            );
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+        }
+        Ok(cube)
+    }
+
+    /// Rebuilds the mip chain from level 0 (after rendering into it).
+    pub fn generate_mipmaps(&self) {
+        unsafe {
+            self.gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(self.raw));
+            self.gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
+            self.gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+        }
+    }
+
     /// A cube map from six RGBA8 images of `size`×`size` each, in [`CubeFace::ALL`]
     /// order, each with row 0 at `t = 0`.
     pub fn from_rgba8(gl: &Gl, size: u32, faces: [&[u8]; 6]) -> Result<Self> {

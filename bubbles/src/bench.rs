@@ -1,0 +1,560 @@
+//! `bubbles bench`: frame time against image error for every reflection knob.
+//!
+//! A deterministic animated scene (seeded bubble layout, the moving courtyard) is
+//! rendered for F frames by each configuration. Warm-up frames come first and are not
+//! timed (llvmpipe compiles shaders on first use; the first captures fill the maps).
+//! Frame time is wall time with `glFinish`. Each frame is compared with the same frame
+//! of the `reference` configuration (the report's scheme at 512² faces): mean and 99th
+//! percentile ꟻLIP and PSNR, averaged over the frames.
+
+use crate::app::{BubblesApp, Output};
+use crate::mode::RenderMode;
+use crate::reflections::{Policy, Priority, ReflectionSettings};
+use crate::scene::{self, BubbleSettings, Scene};
+use crate::Error;
+use framework::metrics::image_error;
+use framework::GlContext;
+use glam::Vec3;
+use std::time::Instant;
+
+/// What to run.
+#[derive(Clone, Debug)]
+pub struct BenchOptions {
+    /// Number of bubbles.
+    pub bubbles: usize,
+    /// Timed frames per configuration.
+    pub frames: u32,
+    /// Untimed warm-up frames per configuration.
+    pub warmup: u32,
+    /// Image size.
+    pub width: u32,
+    /// Image size.
+    pub height: u32,
+    /// Face size of the `reference` configuration.
+    pub reference_face: u32,
+    /// Face size of the `seed` configuration (the report's scheme as shipped).
+    pub seed_face: u32,
+}
+
+impl BenchOptions {
+    /// The full benchmark: 16 bubbles, 640×360, 120 frames.
+    pub fn full() -> Self {
+        BenchOptions {
+            bubbles: 16,
+            frames: 120,
+            warmup: 4,
+            width: 640,
+            height: 360,
+            reference_face: 512,
+            seed_face: 128,
+        }
+    }
+
+    /// A smoke test small enough for the test command.
+    pub fn quick() -> Self {
+        BenchOptions {
+            bubbles: 4,
+            frames: 6,
+            warmup: 2,
+            width: 160,
+            height: 90,
+            reference_face: 128,
+            seed_face: 64,
+        }
+    }
+}
+
+/// One configuration: a name and its reflection settings.
+#[derive(Clone, Debug)]
+pub struct Config {
+    /// The row name.
+    pub name: String,
+    /// How reflections are captured.
+    pub reflections: ReflectionSettings,
+}
+
+/// One result row (the columns of `results.csv`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// Configuration name.
+    pub config: String,
+    /// Median frame time, ms.
+    pub frame_ms_median: f64,
+    /// 90th percentile frame time, ms.
+    pub frame_ms_p90: f64,
+    /// Mean ꟻLIP against the reference, averaged over frames.
+    pub flip_mean: f64,
+    /// 99th-percentile ꟻLIP, averaged over frames.
+    pub flip_p99: f64,
+    /// PSNR against the reference, dB, averaged over frames (capped at 100).
+    pub psnr_db: f64,
+    /// Cube faces rendered per frame, mean.
+    pub cube_faces_per_frame: f64,
+    /// Frame-plan passes run per frame, mean.
+    pub passes_run: f64,
+    /// Frame-plan passes skipped per frame, mean.
+    pub passes_skipped: f64,
+}
+
+/// The CSV header of `results.csv`.
+pub const CSV_HEADER: &str = "config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped";
+
+impl Row {
+    /// The row as CSV.
+    pub fn csv(&self) -> String {
+        format!(
+            "{},{:.3},{:.3},{:.5},{:.5},{:.2},{:.2},{:.2},{:.2}",
+            self.config,
+            self.frame_ms_median,
+            self.frame_ms_p90,
+            self.flip_mean,
+            self.flip_p99,
+            self.psnr_db,
+            self.cube_faces_per_frame,
+            self.passes_run,
+            self.passes_skipped
+        )
+    }
+}
+
+/// A well-mixed hash to place bubbles deterministically.
+fn unit(i: usize, k: u64) -> f32 {
+    let mut x =
+        (i as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ k.wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x ^= x >> 31;
+    x = x.wrapping_mul(0x94d0_49bb_1331_11eb);
+    x ^= x >> 29;
+    (x >> 40) as f32 / (1u64 << 24) as f32
+}
+
+/// The benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes shrinking
+/// as their number grows so they fit, the courtyard animated.
+pub fn bench_scene(n: usize, width: u32, height: u32) -> Result<Scene, Error> {
+    let mut s = scene::load(&scene::default_path())?;
+    (s.render.width, s.render.height) = (width, height);
+    s.render.mode = RenderMode::Final;
+    s.animated = true;
+    let template = s.bubbles[0];
+    let shrink = (16.0 / n.max(1) as f32).cbrt().min(1.5);
+    s.bubbles = (0..n)
+        .map(|i| BubbleSettings {
+            center: Vec3::new(
+                unit(i, 1) * 7.0 - 3.5,
+                0.6 + unit(i, 2) * 2.8,
+                unit(i, 3) * 6.0 - 3.0,
+            ),
+            radius: (0.25 + 0.55 * unit(i, 4)) * shrink,
+            seed: i as u32,
+            ..template
+        })
+        .collect();
+    Ok(s)
+}
+
+/// The configurations: the reference, the report's scheme, the floor, and a sweep of
+/// every knob.
+pub fn configs(o: &BenchOptions) -> Vec<Config> {
+    let seed = ReflectionSettings {
+        face_size: o.seed_face,
+        ..Default::default()
+    };
+    let mut c = vec![
+        Config {
+            name: "reference".into(),
+            reflections: ReflectionSettings {
+                face_size: o.reference_face,
+                ..seed
+            },
+        },
+        Config {
+            name: "seed".into(),
+            reflections: seed,
+        },
+        Config {
+            name: "no-reflections".into(),
+            reflections: ReflectionSettings {
+                policy: Policy::Off,
+                ..seed
+            },
+        },
+    ];
+    let mut add = |name: String, r: ReflectionSettings| {
+        c.push(Config {
+            name,
+            reflections: r,
+        })
+    };
+    for face in [16, 32, 64, 256] {
+        if face != o.seed_face {
+            add(
+                format!("face-{face}"),
+                ReflectionSettings {
+                    face_size: face,
+                    ..seed
+                },
+            );
+        }
+    }
+    for n in [2, 4, 8, 16] {
+        add(
+            format!("interval-{n}"),
+            ReflectionSettings {
+                interval: n,
+                ..seed
+            },
+        );
+    }
+    for k in [1, 3, 6, 12, 24] {
+        add(
+            format!("budget-{k}"),
+            ReflectionSettings {
+                budget_faces: k,
+                ..seed
+            },
+        );
+    }
+    add(
+        "budget-6-screen-priority".into(),
+        ReflectionSettings {
+            budget_faces: 6,
+            priority: Priority::ScreenSize,
+            ..seed
+        },
+    );
+    for d in [1.5, 3.0] {
+        add(
+            format!("share-{d}"),
+            ReflectionSettings {
+                share_distance: d,
+                ..seed
+            },
+        );
+    }
+    add(
+        "face-by-screen".into(),
+        ReflectionSettings {
+            face_by_screen: true,
+            face_size: 256,
+            ..seed
+        },
+    );
+    add(
+        "lod-by-screen".into(),
+        ReflectionSettings {
+            lod_by_screen: true,
+            ..seed
+        },
+    );
+    add(
+        "interval-4-face-by-screen".into(),
+        ReflectionSettings {
+            interval: 4,
+            face_by_screen: true,
+            face_size: 256,
+            lod_by_screen: true,
+            ..seed
+        },
+    );
+    for e in [0.0005, 0.001, 0.002, 0.004, 0.01] {
+        let mut r = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+        r.policy = Policy::Adaptive { error_budget: e };
+        add(format!("adaptive-{e}"), r);
+    }
+    c
+}
+
+fn percentile(sorted: &[f64], q: f64) -> f64 {
+    let i = ((sorted.len() - 1) as f64 * q).round() as usize;
+    sorted[i]
+}
+
+/// Renders the frames of one configuration; returns the images and the row's timing
+/// and counts (errors filled in later).
+pub fn run_config(
+    context: &GlContext,
+    o: &BenchOptions,
+    config: &Config,
+    mut tick: impl FnMut(),
+) -> Result<(Vec<image::RgbaImage>, Row), Error> {
+    let mut scene = bench_scene(o.bubbles, o.width, o.height)?;
+    scene.reflections = config.reflections;
+    let mut app = BubblesApp::new(context, scene)?;
+    let t0 = 2.0;
+    for k in 0..o.warmup {
+        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
+        app.render(Output::Image)?;
+        app.finish();
+        tick();
+    }
+    let (mut times, mut images) = (Vec::new(), Vec::new());
+    let (mut faces, mut run, mut skipped) = (0u64, 0u64, 0u64);
+    for k in 0..o.frames {
+        app.set_time(t0 + k as f64 / 60.0);
+        let start = Instant::now();
+        app.render(Output::Image)?;
+        app.finish();
+        times.push(start.elapsed().as_secs_f64() * 1000.0);
+        let s = app.stats();
+        (faces, run, skipped) = (
+            faces + s.cube_faces as u64,
+            run + s.passes_run as u64,
+            skipped + s.passes_skipped as u64,
+        );
+        images.push(app.read_image()?);
+        tick();
+    }
+    times.sort_by(f64::total_cmp);
+    let n = o.frames as f64;
+    Ok((
+        images,
+        Row {
+            config: config.name.clone(),
+            frame_ms_median: percentile(&times, 0.5),
+            frame_ms_p90: percentile(&times, 0.9),
+            flip_mean: 0.0,
+            flip_p99: 0.0,
+            psnr_db: 0.0,
+            cube_faces_per_frame: faces as f64 / n,
+            passes_run: run as f64 / n,
+            passes_skipped: skipped as f64 / n,
+        },
+    ))
+}
+
+/// Fills in a row's errors against the reference frames.
+pub fn score(row: &mut Row, images: &[image::RgbaImage], reference: &[image::RgbaImage]) {
+    let (mut mean, mut p99, mut psnr) = (0.0, 0.0, 0.0);
+    for (a, b) in reference.iter().zip(images) {
+        let e = image_error(a, b);
+        mean += e.flip_mean as f64;
+        p99 += e.flip_p99 as f64;
+        psnr += e.psnr_db.min(100.0);
+    }
+    let n = images.len().max(1) as f64;
+    (row.flip_mean, row.flip_p99, row.psnr_db) = (mean / n, p99 / n, psnr / n);
+}
+
+/// The rows no other row beats in both frame time and error.
+pub fn pareto_front(rows: &[Row]) -> Vec<usize> {
+    (0..rows.len())
+        .filter(|&i| {
+            !rows.iter().enumerate().any(|(j, r)| {
+                j != i
+                    && r.frame_ms_median <= rows[i].frame_ms_median
+                    && r.flip_mean <= rows[i].flip_mean
+                    && (r.frame_ms_median < rows[i].frame_ms_median
+                        || r.flip_mean < rows[i].flip_mean)
+            })
+        })
+        .collect()
+}
+
+/// What the targets of the issue ask, evaluated on the rows.
+#[derive(Clone, Debug)]
+pub struct Targets {
+    /// The fastest configuration within mean ꟻLIP 0.02 of the reference, and its time.
+    pub fastest_within: Option<(String, f64)>,
+    /// `seed`'s median frame time.
+    pub seed_ms: f64,
+    /// `no-reflections`' median frame time.
+    pub floor_ms: f64,
+}
+
+impl Targets {
+    /// Evaluates the rows.
+    pub fn of(rows: &[Row]) -> Self {
+        let ms = |name: &str| {
+            rows.iter()
+                .find(|r| r.config == name)
+                .map_or(f64::NAN, |r| r.frame_ms_median)
+        };
+        let fastest_within = rows
+            .iter()
+            .filter(|r| r.flip_mean <= 0.02 && r.config != "no-reflections")
+            .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
+            .map(|r| (r.config.clone(), r.frame_ms_median));
+        Targets {
+            fastest_within,
+            seed_ms: ms("seed"),
+            floor_ms: ms("no-reflections"),
+        }
+    }
+
+    /// The lines of the report about the targets.
+    pub fn describe(&self) -> String {
+        match &self.fastest_within {
+            Some((name, t)) => {
+                let speedup = self.seed_ms / t;
+                let floor = t / self.floor_ms;
+                format!(
+                    "The fastest configuration within mean FLIP 0.02 of `reference` is `{name}`: {t:.2} ms, \
+                     {speedup:.1}x faster than `seed` ({:.2} ms; target 5x: {}) and {floor:.2}x the time of \
+                     `no-reflections` ({:.2} ms; target within 1.5x: {}).",
+                    self.seed_ms,
+                    if speedup >= 5.0 { "met" } else { "missed" },
+                    self.floor_ms,
+                    if floor <= 1.5 { "met" } else { "missed" },
+                )
+            }
+            None => "No configuration is within mean FLIP 0.02 of `reference`.".into(),
+        }
+    }
+}
+
+/// Writes `results.csv`, `report.md` and `pareto.png` into `dir`.
+pub fn write_outputs(
+    dir: &std::path::Path,
+    rows: &[Row],
+    o: &BenchOptions,
+    context: &GlContext,
+    extra: &str,
+) -> Result<(), Error> {
+    let io = |path: &std::path::Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Io {
+            path: path.clone(),
+            source,
+        }
+    };
+    let mut csv = String::from(CSV_HEADER);
+    csv.push('\n');
+    for r in rows {
+        csv.push_str(&r.csv());
+        csv.push('\n');
+    }
+    let csv_path = dir.join("results.csv");
+    write_atomic(&csv_path, &csv).map_err(io(&csv_path))?;
+
+    let caps = context.caps();
+    let front = pareto_front(rows);
+    let mut md = String::new();
+    md.push_str("# Bubbles benchmark\n\n");
+    md.push_str(&format!(
+        "{} bubbles, {}x{}, {} timed frames after {} warm-up frames per configuration, final mode, animated courtyard.\n\n",
+        o.bubbles, o.width, o.height, o.frames, o.warmup
+    ));
+    md.push_str(&format!(
+        "Machine: {} logical CPUs; GL_RENDERER `{}`; GL_VERSION `{}`; LP_NUM_THREADS {}; timer queries {} (frame time is wall time with glFinish).\n\n",
+        std::thread::available_parallelism().map_or(0, |n| n.get()),
+        caps.renderer,
+        caps.version,
+        std::env::var("LP_NUM_THREADS").unwrap_or_else(|_| "unset".into()),
+        if caps.timer_query { "available" } else { "unavailable" },
+    ));
+    md.push_str("| config | median ms | p90 ms | mean FLIP | p99 FLIP | PSNR dB | faces/frame | passes run | passes skipped | Pareto |\n");
+    md.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (i, r) in rows.iter().enumerate() {
+        md.push_str(&format!(
+            "| {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.1} | {:.1} | {:.1} | {:.1} | {} |\n",
+            r.config,
+            r.frame_ms_median,
+            r.frame_ms_p90,
+            r.flip_mean,
+            r.flip_p99,
+            r.psnr_db,
+            r.cube_faces_per_frame,
+            r.passes_run,
+            r.passes_skipped,
+            if front.contains(&i) { "yes" } else { "" }
+        ));
+    }
+    md.push('\n');
+    md.push_str(&Targets::of(rows).describe());
+    md.push_str("\n\n");
+    md.push_str(extra);
+    let md_path = dir.join("report.md");
+    write_atomic(&md_path, &md).map_err(io(&md_path))?;
+    let png = dir.join("pareto.png");
+    crate::plot::pareto_png(
+        rows,
+        &png,
+        &format!(
+            "{} bubbles, {}x{}: frame time against error",
+            o.bubbles, o.width, o.height
+        ),
+    )
+    .map_err(Error::Input)?;
+    Ok(())
+}
+
+fn write_atomic(path: &std::path::Path, text: &str) -> std::io::Result<()> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, text)?;
+    std::fs::rename(&tmp, path)
+}
+
+/// Median frame time of the adaptive policy for each bubble count (the scaling curve).
+pub fn scaling(
+    context: &GlContext,
+    o: &BenchOptions,
+    counts: &[usize],
+    frames: u32,
+) -> Result<Vec<(usize, f64, f64)>, Error> {
+    let mut out = Vec::new();
+    for &n in counts {
+        let opts = BenchOptions {
+            bubbles: n,
+            frames,
+            ..o.clone()
+        };
+        let adaptive = Config {
+            name: format!("adaptive N={n}"),
+            reflections: ReflectionSettings::preset("adaptive", o.seed_face).expect("preset"),
+        };
+        let (_, row) = run_config(context, &opts, &adaptive, || {})?;
+        out.push((n, row.frame_ms_median, row.cube_faces_per_frame));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(name: &str, ms: f64, flip: f64) -> Row {
+        Row {
+            config: name.into(),
+            frame_ms_median: ms,
+            frame_ms_p90: ms,
+            flip_mean: flip,
+            flip_p99: flip,
+            psnr_db: 40.0,
+            cube_faces_per_frame: 0.0,
+            passes_run: 0.0,
+            passes_skipped: 0.0,
+        }
+    }
+
+    #[test]
+    fn pareto_front_keeps_the_undominated() {
+        let rows = [
+            row("a", 10.0, 0.0),
+            row("b", 5.0, 0.01),
+            row("c", 6.0, 0.02),
+            row("d", 1.0, 0.1),
+        ];
+        assert_eq!(pareto_front(&rows), vec![0, 1, 3]);
+    }
+
+    #[test]
+    fn configs_have_unique_names_and_the_three_anchors() {
+        let c = configs(&BenchOptions::full());
+        let names: std::collections::HashSet<_> = c.iter().map(|c| c.name.clone()).collect();
+        assert_eq!(names.len(), c.len());
+        for anchor in ["reference", "seed", "no-reflections"] {
+            assert!(names.contains(anchor));
+        }
+        assert_eq!(
+            CSV_HEADER.split(',').count(),
+            row("x", 1.0, 0.0).csv().split(',').count()
+        );
+    }
+
+    #[test]
+    fn the_scene_is_deterministic() {
+        let a = bench_scene(16, 64, 36).unwrap();
+        let b = bench_scene(16, 64, 36).unwrap();
+        assert_eq!(a.bubbles, b.bubbles);
+        assert_eq!(a.bubbles.len(), 16);
+    }
+}
