@@ -7,6 +7,7 @@ mod common;
 use clap::Parser;
 use common::{exit_on_error, Args};
 use framework::demo_env::DemoScene;
+use framework::render::Destination;
 use framework::{
     image_io, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer, TextureFormat,
 };
@@ -35,19 +36,14 @@ fn run(args: Args) -> framework::Result<()> {
 
     // render: G-buffer, lights, composite into the HDR target, then tone map.
     let view = CameraView::from_camera(&scene.world, scene.camera).expect("a camera node");
-    let frame = deferred.render_scene(
+    let size = (args.width, args.height);
+    deferred.render_view(
         &mut renderer,
         &scene.world,
         &view,
-        &[],
-        None,
-        (args.width, args.height),
+        size,
+        Destination::Target(&output),
     )?;
-    renderer.set_render_target(&output);
-    deferred.tonemap(
-        &mut renderer,
-        frame.hdr().color_texture(0).expect("hdr colour"),
-    );
     image_io::save_png(&args.out, &output.read_rgba8(0)?)?;
     println!(
         "{} ({}): wrote {}",

@@ -41,6 +41,37 @@ fn colour(i: usize) -> Vec3 {
     Vec3::new(level(i), level(i / 3), level(i / 9))
 }
 
+/// Samples `cube` through GL along each of `dirs` (at most 32), returning RGBA f32s.
+fn sample_cube(
+    ctx: &framework::HeadlessContext,
+    cube: &Rc<framework::CubeMap>,
+    dirs: &[Vec3],
+) -> Vec<f32> {
+    let gl = ctx.gl();
+    let dir = repo_root().join("tests/shaders");
+    let probe = ShaderProgram::from_files(
+        gl,
+        "cube_probe",
+        &dir.join("cube_probe.vs"),
+        &dir.join("cube_probe.fs"),
+        "",
+    )
+    .unwrap();
+    probe.set_render_state(framework::RenderState::fullscreen());
+    let out =
+        RenderTarget::with_textures(gl, "probe", 32, 1, &[TextureFormat::Rgba32F], None).unwrap();
+    let mut padded = dirs.to_vec();
+    padded.resize(32, Vec3::Y);
+    let mut u = Uniforms::new();
+    u.set("Cube", cube.clone())
+        .set("Directions", framework::UniformValue::Vec3Array(padded));
+    let mut r = Renderer::new(ctx).unwrap();
+    r.set_render_target(&out);
+    r.clear(Some(Vec4::ZERO), false);
+    r.draw_fullscreen(&probe, &u, None::<&CameraView>);
+    out.read_rgba_f32(0).unwrap()
+}
+
 #[test]
 fn faces_and_sampling_follow_the_gl_convention() {
     for backend in BACKENDS {
@@ -89,26 +120,7 @@ fn faces_and_sampling_follow_the_gl_convention() {
             );
         }
 
-        let probe = ShaderProgram::from_files(
-            gl,
-            "cube_probe",
-            &repo_root().join("tests/shaders/cube_probe.vs"),
-            &repo_root().join("tests/shaders/cube_probe.fs"),
-            "",
-        )
-        .unwrap();
-        probe.set_render_state(framework::RenderState::fullscreen());
-        let out = RenderTarget::with_textures(gl, "probe", 32, 1, &[TextureFormat::Rgba32F], None)
-            .unwrap();
-        let mut u = Uniforms::new();
-        u.set("Cube", capture.cube_map().clone());
-        let mut padded = dirs.clone();
-        padded.resize(32, Vec3::Y);
-        u.set("Directions", framework::UniformValue::Vec3Array(padded));
-        r.set_render_target(&out);
-        r.clear(Some(Vec4::ZERO), false);
-        r.draw_fullscreen(&probe, &u, None::<&CameraView>);
-        let px = out.read_rgba_f32(0).unwrap();
+        let px = sample_cube(&ctx, capture.cube_map(), &dirs);
         for i in 0..dirs.len() {
             let got = Vec3::new(px[4 * i], px[4 * i + 1], px[4 * i + 2]);
             assert!(
@@ -159,26 +171,8 @@ fn cube_map_from_six_png_files() {
             .to_string();
         assert!(err.contains("not_square.png"), "{err}");
 
-        let probe = ShaderProgram::from_files(
-            gl,
-            "cube_probe",
-            &repo_root().join("tests/shaders/cube_probe.vs"),
-            &repo_root().join("tests/shaders/cube_probe.fs"),
-            "",
-        )
-        .unwrap();
-        probe.set_render_state(framework::RenderState::fullscreen());
-        let out = RenderTarget::with_textures(gl, "probe", 32, 1, &[TextureFormat::Rgba32F], None)
-            .unwrap();
-        let mut dirs: Vec<Vec3> = CubeFace::ALL.iter().map(|f| f.direction()).collect();
-        dirs.resize(32, Vec3::Y);
-        let mut u = Uniforms::new();
-        u.set("Cube", cube)
-            .set("Directions", framework::UniformValue::Vec3Array(dirs));
-        let mut r = Renderer::new(&ctx).unwrap();
-        r.set_render_target(&out);
-        r.draw_fullscreen(&probe, &u, None::<&CameraView>);
-        let px = out.read_rgba_f32(0).unwrap();
+        let dirs: Vec<Vec3> = CubeFace::ALL.iter().map(|f| f.direction()).collect();
+        let px = sample_cube(&ctx, &cube, &dirs);
         for (i, c) in colours.iter().enumerate() {
             let got = Vec3::new(px[4 * i], px[4 * i + 1], px[4 * i + 2]);
             let want = Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32) / 255.0;

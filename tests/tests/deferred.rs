@@ -3,7 +3,7 @@
 //! no GL error through a full frame and leaks no GL object.
 
 use framework::demo_env::DemoScene;
-use framework::render::CubeCapture;
+use framework::render::{CubeCapture, Destination};
 use framework::scene::Light;
 use framework::{
     shapes, BackendChoice, CameraView, DeferredRenderer, Geometry, GlContext, RenderState,
@@ -27,12 +27,16 @@ fn demo_image(ctx: &GlContext, t: f64) -> image::RgbaImage {
     let mut r = Renderer::new(ctx).unwrap();
     let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
     let view = CameraView::from_camera(&scene.world, scene.camera).unwrap();
-    let frame = deferred
-        .render_scene(&mut r, &scene.world, &view, &[], None, (W, H))
-        .unwrap();
     let out = RenderTarget::with_textures(gl, "out", W, H, &[TextureFormat::Rgba8], None).unwrap();
-    r.set_render_target(&out);
-    deferred.tonemap(&mut r, frame.hdr().color_texture(0).unwrap());
+    deferred
+        .render_view(
+            &mut r,
+            &scene.world,
+            &view,
+            (W, H),
+            Destination::Target(&out),
+        )
+        .unwrap();
     out.read_rgba8(0).unwrap()
 }
 

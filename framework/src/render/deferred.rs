@@ -72,6 +72,15 @@ pub struct DeferredStats {
     pub lights_culled: u32,
 }
 
+/// Where [`DeferredRenderer::render_view`] puts the tone-mapped image.
+#[derive(Clone, Copy)]
+pub enum Destination<'a> {
+    /// The default framebuffer (the window).
+    Screen,
+    /// A render target (8-bit colour).
+    Target(&'a RenderTarget),
+}
+
 /// A light that touches the view: the light, its position and its scissor rectangle.
 type VisibleLight = (Light, Vec3, (i32, i32, i32, i32));
 
@@ -373,6 +382,25 @@ impl DeferredRenderer {
             self.stats.lights_drawn += 1;
         }
         self.stats.light_passes += 1;
+    }
+
+    /// The whole frame for one view: the lit scene into the frame's HDR target of
+    /// `size`, then tone mapped into `destination` (the window, or an 8-bit target).
+    pub fn render_view(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        view: &CameraView,
+        size: (u32, u32),
+        destination: Destination,
+    ) -> Result<()> {
+        let frame = self.render_scene(r, world, view, &[], None, size)?;
+        match destination {
+            Destination::Screen => r.set_screen(size.0, size.1),
+            Destination::Target(t) => r.set_render_target(t),
+        }
+        self.tonemap(r, frame.hdr().color_texture(0).expect("hdr colour"));
+        Ok(())
     }
 
     /// Tone maps `hdr` into the bound target (exposure, ACES fit, sRGB encode).

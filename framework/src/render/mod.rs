@@ -12,7 +12,7 @@ mod state;
 pub use auto_uniforms::AutoUniform;
 pub use camera_view::CameraView;
 pub use cube_capture::CubeCapture;
-pub use deferred::{DeferredRenderer, DeferredStats, Sky};
+pub use deferred::{DeferredRenderer, DeferredStats, Destination, Sky};
 pub use frame_plan::{FramePlan, PassId, PlanReport, SkipReason};
 pub use renderer::{DrawStats, Renderer};
 pub use state::{Blend, Cull, DepthFunc, RenderState};

@@ -5,6 +5,7 @@
 //! `window_probe WIDTH HEIGHT FRAMES OUT.png`
 
 use framework::demo_env::DemoScene;
+use framework::render::Destination;
 use framework::window::{self, read_screen, Control, Input, WindowApp, WindowOptions};
 use framework::{CameraView, DeferredRenderer, GlContext, Renderer, Result};
 
@@ -42,19 +43,9 @@ impl WindowApp for Probe {
 
     fn render(&mut self, _context: &GlContext, size: (u32, u32)) -> Result<()> {
         let view = CameraView::from_camera(&self.scene.world, self.scene.camera).expect("camera");
-        let frame = self.deferred.render_scene(
-            &mut self.renderer,
-            &self.scene.world,
-            &view,
-            &[],
-            None,
-            size,
-        )?;
-        self.renderer.set_screen(size.0, size.1);
-        self.deferred.tonemap(
-            &mut self.renderer,
-            frame.hdr().color_texture(0).expect("hdr"),
-        );
+        let world = &self.scene.world;
+        self.deferred
+            .render_view(&mut self.renderer, world, &view, size, Destination::Screen)?;
         self.rendered += 1;
         Ok(())
     }
