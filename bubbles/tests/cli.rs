@@ -168,26 +168,33 @@ fn bad_input_exits_2_naming_the_file_and_writes_nothing() {
     );
 }
 
-#[test]
-fn the_window_demo_renders_frames_under_xvfb() {
+/// Runs the window demo at 200×120 under Xvfb in `folder` with extra `args`, writing its
+/// last frame to `folder/shot.png`.
+fn demo_under_xvfb(folder: &str, args: &[&str]) -> (Output, PathBuf) {
     let display = XDisplay::get();
-    let d = dir("demo");
-    let shot = d.join("demo.png");
+    let d = dir(folder);
+    let shot = d.join("shot.png");
+    let mut all = vec![
+        "--width",
+        "200",
+        "--height",
+        "120",
+        "--screenshot",
+        s(&shot),
+    ];
+    all.extend_from_slice(args);
     let o = Command::new(env!("CARGO_BIN_EXE_bubbles"))
-        .args([
-            "--width",
-            "200",
-            "--height",
-            "120",
-            "--exit-after",
-            "3",
-            "--screenshot",
-            s(&shot),
-        ])
+        .args(&all)
         .env("DISPLAY", &display.display)
         .current_dir(&d)
         .output()
         .unwrap();
+    (o, shot)
+}
+
+#[test]
+fn the_window_demo_renders_frames_under_xvfb() {
+    let (o, shot) = demo_under_xvfb("demo", &["--exit-after", "3"]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("rendered 3 frames"), "{}", text(&o));
     let img = image::open(&shot).unwrap().to_rgba8();
@@ -202,32 +209,22 @@ fn the_window_demo_renders_frames_under_xvfb() {
 
 #[test]
 fn the_window_survives_minimise_and_extreme_sizes() {
-    let display = XDisplay::get();
-    let d = dir("resize");
-    let shot = d.join("last.png");
-    let o = Command::new(env!("CARGO_BIN_EXE_bubbles"))
-        .args([
-            "--width",
-            "200",
-            "--height",
-            "120",
+    // The report's scheme: one cube-face size, so the count below is exact.
+    let script = "1x1,0x0,200x120,2560x1440,0x0,320x180";
+    let (o, shot) = demo_under_xvfb(
+        "resize",
+        &[
             "--exit-after",
             "2",
-            // The report's scheme: one cube-face size, so the count below is exact.
             "--reflections",
             "every-frame",
             "--resize-script",
-            "1x1,0x0,200x120,2560x1440,0x0,320x180",
-            "--screenshot",
-            s(&shot),
-        ])
-        .env("DISPLAY", &display.display)
-        .current_dir(&d)
-        .output()
-        .unwrap();
+            script,
+        ],
+    );
     let out = text(&o);
     println!(
-        "stress window resize 1x1, 0x0, 200x120, 2560x1440, 0x0, 320x180: {}",
+        "stress window resize {script}: {}",
         out.lines().last().unwrap_or("")
     );
     assert!(o.status.success(), "{out}");
