@@ -782,10 +782,12 @@ impl BubblesApp {
             / probe.member_nodes.len() as f32;
         let mut draws = 0;
         // Leave out this probe's bubbles, and bubbles with no complete map to show yet.
-        let mut skip = probe.members.clone();
-        skip.extend(
-            (0..self.bubbles.len()).filter(|&i| !self.map_ready.get(i).copied().unwrap_or(false)),
-        );
+        let mut skip: Vec<bool> = (0..self.bubbles.len())
+            .map(|i| !self.map_ready.get(i).copied().unwrap_or(false))
+            .collect();
+        for &m in &probe.members {
+            skip[m] = true;
+        }
         let texel_angle = std::f32::consts::FRAC_PI_2 / probe.size() as f32;
         let (world, bubbles, sidedness, skip) = (&self.world, &self.bubbles, self.sidedness, &skip);
         probe.capture.capture_faces(
@@ -916,10 +918,18 @@ fn draw_bubbles(
     view: &CameraView,
     sidedness: Sidedness,
 ) -> u32 {
-    draw_bubbles_except(r, world, bubbles, view, &[], 0.0, sidedness)
+    draw_bubbles_except(
+        r,
+        world,
+        bubbles,
+        view,
+        &vec![false; bubbles.len()],
+        0.0,
+        sidedness,
+    )
 }
 
-/// Draws the bubbles seen from `view`, far to near, leaving out `skip` (by index) and
+/// Draws the bubbles seen from `view`, far to near, leaving out those marked in `skip` and
 /// bubbles that subtend less than `min_angle` radians (smaller than a texel of a cube
 /// face: they would not show, and drawing every bubble into every face is N²).
 fn draw_bubbles_except(
@@ -927,7 +937,7 @@ fn draw_bubbles_except(
     world: &World,
     bubbles: &[Bubble],
     view: &CameraView,
-    skip: &[usize],
+    skip: &[bool],
     min_angle: f32,
     sidedness: Sidedness,
 ) -> u32 {
@@ -938,7 +948,7 @@ fn draw_bubbles_except(
     let mut draws = 0;
     for i in back_to_front(view.position, &spheres) {
         let (centre, radius) = spheres[i];
-        if skip.contains(&i) || 2.0 * radius < min_angle * (centre - view.position).length() {
+        if skip[i] || 2.0 * radius < min_angle * (centre - view.position).length() {
             continue;
         }
         let node = bubbles[i].node;

@@ -5,7 +5,7 @@
 use super::auto_uniforms::AutoValue;
 use super::{Blend, CameraView, Cull, DepthFunc, RenderState};
 use crate::resources::{RenderTarget, ShaderProgram, Uniforms};
-use crate::scene::{NodeId, World};
+use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
 use glam::Vec4;
 use glow::HasContext;
@@ -28,6 +28,9 @@ pub struct Renderer {
     /// (a core profile needs some VAO bound to draw).
     empty_vao: glow::VertexArray,
     stats: DrawStats,
+    /// The frustum of the last view drawn from, keyed by its view-projection matrix, so
+    /// culling does not rebuild it for every node.
+    frustum: Option<(glam::Mat4, Frustum)>,
 }
 
 impl Renderer {
@@ -41,6 +44,7 @@ impl Renderer {
             size: (0, 0),
             empty_vao,
             stats: DrawStats::default(),
+            frustum: None,
         })
     }
 
@@ -260,8 +264,8 @@ impl Renderer {
                 .length()
                 .max(model.y_axis.length())
                 .max(model.z_axis.length());
-            if !view
-                .frustum()
+            if !self
+                .frustum_of(view)
                 .intersects_sphere(model.w_axis.truncate(), geometry.bound_radius * scale)
             {
                 self.stats.culled += 1;
@@ -278,6 +282,18 @@ impl Renderer {
         geometry.vertex_array.draw(1);
         self.stats.draw_calls += 1;
         true
+    }
+
+    fn frustum_of(&mut self, view: &CameraView) -> Frustum {
+        let vp = view.view_projection();
+        match self.frustum {
+            Some((m, f)) if m == vp => f,
+            _ => {
+                let f = Frustum::from_matrix(vp);
+                self.frustum = Some((vp, f));
+                f
+            }
+        }
     }
 
     fn use_program(&mut self, program: &ShaderProgram) {
