@@ -115,9 +115,7 @@ impl XDisplay {
             }
         }
         for n in 90..140 {
-            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-                || Path::new(&format!("/tmp/.X{n}-lock")).exists()
-            {
+            if display_in_use(n) {
                 continue;
             }
             let display = format!(":{n}");
@@ -153,10 +151,30 @@ impl XDisplay {
     }
 }
 
+/// Whether an X server holds display `n`: its lock file names a live process. A lock
+/// left by a server that died (killed hard, it cannot clean up) does not count: Xvfb
+/// replaces a stale lock itself.
+fn display_in_use(n: u32) -> bool {
+    match std::fs::read_to_string(format!("/tmp/.X{n}-lock")) {
+        Ok(text) => match text.trim().parse::<u32>() {
+            Ok(pid) => Path::new(&format!("/proc/{pid}")).exists(),
+            Err(_) => true,
+        },
+        Err(_) => false,
+    }
+}
+
 impl Drop for XDisplay {
     fn drop(&mut self) {
         if let Some(c) = self.child.as_mut() {
-            let _ = c.kill();
+            // SIGTERM lets Xvfb remove its lock file and socket; SIGKILL would leave them.
+            let terminated = std::process::Command::new("kill")
+                .args(["-TERM", &c.id().to_string()])
+                .status()
+                .is_ok_and(|s| s.success());
+            if !terminated {
+                let _ = c.kill();
+            }
             let _ = c.wait();
         }
     }
