@@ -15,6 +15,7 @@
 //   rgb = ReflectionWeight * env * mix(1, film, FilmTint) + FilmWeight * film.
 #include "common/simplex_noise.glsl"
 #include "common/thin_film.glsl"
+#include "common/views_fragment.glsl"
 
 #define MODE_RADIAL 0
 #define MODE_NOISE 1
@@ -24,7 +25,7 @@
 
 uniform samplerCube Reflection;
 uniform int Mode;
-uniform vec3 ViewPosition; // automatic
+uniform vec3 ViewPosition PER_VIEW; // automatic
 uniform float AlphaRim;
 uniform float AlphaCentre;
 uniform float AlphaPower;
@@ -46,7 +47,7 @@ void main()
 {
     vec3 n = normalize(WorldNormal);
     n = gl_FrontFacing ? n : -n;
-    vec3 to_eye = ViewPosition - WorldPosition;
+    vec3 to_eye = ViewPosition THIS_VIEW - WorldPosition;
     vec3 v = to_eye / max(length(to_eye), 1e-20);
     float ndv = clamp(dot(n, v), 0.0, 1.0);
 

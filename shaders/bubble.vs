@@ -4,12 +4,13 @@
 // unit-sphere point plus a bounded per-bubble offset, so it stays precise anywhere in
 // the world; WobblePhase is reduced to [0, 2pi) on the CPU.
 #include "common/simplex_noise.glsl"
+#include "common/views_vertex.glsl"
 
 layout(location = 0) in vec3 Vertex;
 
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
-uniform mat4 WorldViewProjection;   // automatic
+uniform mat4 WorldViewProjection PER_VIEW; // automatic (per view when layered)
 uniform float WobbleAmplitude;      // fraction of the radius, clamped to 0.5
 uniform float WobbleFrequency;
 uniform float WobblePhase;
@@ -49,5 +50,6 @@ void main()
     LocalPosition = q;
     WorldPosition = (World * vec4(p0, 1.0)).xyz;
     WorldNormal = mat3(WorldInverseTranspose) * n;
-    gl_Position = WorldViewProjection * vec4(p0, 1.0);
+    gl_Position = WorldViewProjection THIS_VIEW * vec4(p0, 1.0);
+    select_view_layer();
 }

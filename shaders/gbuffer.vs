@@ -1,11 +1,13 @@
-// G-buffer pass for opaque geometry.
+// G-buffer pass for opaque geometry (one view, or layered: see common/views.glsl).
+#include "common/views_vertex.glsl"
+
 layout(location = 0) in vec3 Vertex;
 layout(location = 1) in vec3 Normal;
 layout(location = 2) in vec2 Texcoord;
 
 uniform mat4 World;                  // automatic
 uniform mat4 WorldInverseTranspose;  // automatic: the normal matrix
-uniform mat4 WorldViewProjection;    // automatic
+uniform mat4 WorldViewProjection PER_VIEW; // automatic
 
 out vec3 WorldPosition;
 out vec3 ObjectOffset; // the vertex relative to the node's origin, in world orientation and scale
@@ -18,5 +20,6 @@ void main()
     ObjectOffset = mat3(World) * Vertex;
     WorldNormal = mat3(WorldInverseTranspose) * Normal;
     Uv = Texcoord;
-    gl_Position = WorldViewProjection * vec4(Vertex, 1.0);
+    gl_Position = WorldViewProjection THIS_VIEW * vec4(Vertex, 1.0);
+    select_view_layer();
 }

@@ -21,7 +21,7 @@ use crate::reflections::{choose_faces, share_groups, FaceCandidate, Policy, Refl
 use crate::scene::Scene;
 use crate::{gradient, Error};
 use framework::demo_env::DemoEnvironment;
-use framework::render::{CubeCapture, Cull, FramePlan, PlanReport};
+use framework::render::{CaptureMode, CubeCapture, Cull, FramePlan, PlanReport, Views};
 use framework::scene::Light;
 use framework::{
     shapes, Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId,
@@ -111,7 +111,9 @@ pub struct BubblesApp {
     frame_index: u64,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
-    map_ready: Vec<bool>,
+    map_ready: Vec<bool>,    /// How cube maps are captured: the settings' choice, or six passes where the driver
+    /// cannot layer from the vertex shader.
+    capture_mode: CaptureMode,
 }
 
 /// The gradient texture shipped in `assets/`.
@@ -283,7 +285,18 @@ impl BubblesApp {
             }
             probes.push(Probe::new(members, nodes, capture));
         }
+        let mut capture_mode = reflections.capture;
+        if capture_mode == CaptureMode::Layered && !context.caps().viewport_layer_array {
+            log::warn!(
+                "{}: layered capture needs GL_ARB_shader_viewport_layer_array, which {} lacks; \
+                 capturing cube maps in six passes (the same image)",
+                scene.file.display(),
+                context.caps().renderer
+            );
+            capture_mode = CaptureMode::SixPasses;
+        }
         let mut app = BubblesApp {
+            capture_mode,
             mode: scene.render.mode,
             time: scene.render.time,
             size: (w, h),
@@ -453,6 +466,11 @@ impl BubblesApp {
     /// The frame plan's report of the last frame: which passes ran, which were skipped.
     pub fn plan_report(&self) -> &PlanReport {
         &self.plan_report
+    }
+
+    /// How cube maps are captured this run (six passes where layering is unsupported).
+    pub fn capture_mode(&self) -> CaptureMode {
+        self.capture_mode
     }
 
     /// The reflection settings.
@@ -676,7 +694,7 @@ impl BubblesApp {
             &self.bubbles,
             &view,
             self.sidedness,
-        );
+        )?;
         match output {
             Output::Screen(w, h) => self.renderer.set_screen(w, h),
             Output::Image => {
@@ -790,22 +808,26 @@ impl BubblesApp {
         }
         let texel_angle = std::f32::consts::FRAC_PI_2 / probe.size() as f32;
         let (world, bubbles, sidedness, skip) = (&self.world, &self.bubbles, self.sidedness, &skip);
+        let mut drawn = Ok(());
         probe.capture.capture_faces(
             &mut self.deferred,
             &mut self.renderer,
             world,
-            eye,
-            0.02,
-            far,
+            (eye, 0.02, far),
             &probe.member_nodes,
             faces,
-            &mut |r, view| {
-                if reflect_bubbles {
-                    draws +=
-                        draw_bubbles_except(r, world, bubbles, view, skip, texel_angle, sidedness);
+            self.capture_mode,
+            &mut |r, views| {
+                if reflect_bubbles && drawn.is_ok() {
+                    match draw_bubbles_except(r, world, bubbles, views, skip, texel_angle, sidedness)
+                    {
+                        Ok(n) => draws += n,
+                        Err(e) => drawn = Err(e),
+                    }
                 }
             },
         )?;
+        drawn?;
         for &face in faces {
             self.probes[p].mark_captured(face, self.time, self.frame_index);
         }
@@ -917,38 +939,41 @@ fn draw_bubbles(
     bubbles: &[Bubble],
     view: &CameraView,
     sidedness: Sidedness,
-) -> u32 {
+) -> Result<u32, Error> {
     draw_bubbles_except(
         r,
         world,
         bubbles,
-        view,
+        Views::One(view),
         &vec![false; bubbles.len()],
         0.0,
         sidedness,
     )
 }
 
-/// Draws the bubbles seen from `view`, far to near, leaving out those marked in `skip` and
-/// bubbles that subtend less than `min_angle` radians (smaller than a texel of a cube
-/// face: they would not show, and drawing every bubble into every face is N²).
+/// Draws the bubbles seen from `views` (one view, or the faces of a layered capture:
+/// they share the eye, so one back-to-front order serves them all), far to near, leaving
+/// out those marked in `skip` and bubbles that subtend less than `min_angle` radians
+/// (smaller than a texel of a cube face: they would not show, and drawing every bubble
+/// into every face is N²).
 fn draw_bubbles_except(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],
-    view: &CameraView,
+    views: Views,
     skip: &[bool],
     min_angle: f32,
     sidedness: Sidedness,
-) -> u32 {
+) -> Result<u32, Error> {
+    let eye = views.position();
     let spheres: Vec<(Vec3, f32)> = bubbles
         .iter()
         .map(|b| (world.world_position(b.node), b.bound_radius()))
         .collect();
     let mut draws = 0;
-    for i in back_to_front(view.position, &spheres) {
+    for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
-        if skip[i] || 2.0 * radius < min_angle * (centre - view.position).length() {
+        if skip[i] || 2.0 * radius < min_angle * (centre - eye).length() {
             continue;
         }
         let node = bubbles[i].node;
@@ -964,17 +989,17 @@ fn draw_bubbles_except(
             Sidedness::TwoPass => &[Cull::Front, Cull::Back],
         };
         for &cull in passes {
-            if r.render_node_with(
+            if r.render_node_in(
                 world,
-                view,
+                views,
                 node,
                 &program,
                 RenderState::translucent(cull),
                 None,
-            ) {
+            )? {
                 draws += 1;
             }
         }
     }
-    draws
+    Ok(draws)
 }

@@ -11,6 +11,7 @@
 //! when shared). Each face remembers when it was last captured; a face is *due* when the
 //! policy says so, and the per-frame budget takes the most overdue faces first.
 
+use framework::render::CaptureMode;
 use glam::Vec3;
 use std::fmt;
 use std::str::FromStr;
@@ -61,6 +62,9 @@ pub struct ReflectionSettings {
     pub lod_by_screen: bool,
     /// Draw every bubble with the finest tessellation (the reference's quality).
     pub fine_tessellation: bool,
+    /// Six passes a cube map, or one layered pass (the same image; where the driver
+    /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
+    pub capture: CaptureMode,
 }
 
 impl Default for ReflectionSettings {
@@ -75,6 +79,7 @@ impl Default for ReflectionSettings {
             share_distance: 0.0,
             lod_by_screen: false,
             fine_tessellation: false,
+            capture: CaptureMode::SixPasses,
         }
     }
 }

@@ -24,6 +24,7 @@
 //! priority = "round-robin" # round-robin | screen-size
 //! share_distance = 0.0     # bubbles closer than this share one cube map
 //! lod_by_screen = false    # sphere tessellation from size on screen
+//! capture = "six-passes"  # six-passes | layered (one pass for all faces, same image)
 //! error_budget = 0.004     # adaptive only: allowed mean error from stale reflections
 //!
 //! [environment]
@@ -58,6 +59,7 @@
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::reflections::{Policy, Priority, ReflectionSettings};
+use framework::render::CaptureMode;
 use glam::Vec3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -241,6 +243,7 @@ struct ReflectionSpec {
     share_distance: Option<S<f64>>,
     lod_by_screen: Option<bool>,
     error_budget: Option<S<f64>>,
+    capture: Option<S<String>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -667,6 +670,11 @@ fn reflection_settings(
     )? as f32;
     if let Some(v) = r.lod_by_screen {
         s.lod_by_screen = v;
+    }
+    if let Some(mode) = &r.capture {
+        s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
+            c.error_at(Some(mode.span().start), format!("reflections.capture: {m}"))
+        })?;
     }
     if let Some(e) = &r.error_budget {
         let budget = c.positive(&Some(e.clone()), "reflections.error_budget", 0.004, 1.0)? as f32;

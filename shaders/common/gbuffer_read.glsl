@@ -1,14 +1,32 @@
-// Reading the G-buffer in a full-screen pass.
-uniform sampler2D AlbedoSpecular;   // rgb albedo, a specular strength
-uniform sampler2D NormalEmissive;   // xyz world normal, w emissive scale
-uniform sampler2D Depth;            // window-space depth 0..1
-uniform vec2 InvResolution;         // 1 / target size in pixels
-uniform mat4 ViewProjectionInverse; // automatic: clip -> world
+// Reading the G-buffer in a screen pass: 2D textures, or when LAYERED 2D arrays with one
+// layer per view (read at this view's layer).
+#include "views_fragment.glsl"
+
+#ifdef LAYERED
+#define GBUFFER_SAMPLER sampler2DArray
+vec4 gbuffer_fetch(sampler2DArray s, ivec2 texel)
+{
+    return texelFetch(s, ivec3(texel, ViewLayer), 0);
+}
+#else
+#define GBUFFER_SAMPLER sampler2D
+vec4 gbuffer_fetch(sampler2D s, ivec2 texel)
+{
+    return texelFetch(s, texel, 0);
+}
+#endif
+
+uniform GBUFFER_SAMPLER AlbedoSpecular;        // rgb albedo, a specular strength
+uniform GBUFFER_SAMPLER NormalEmissive;        // xyz world normal, w emissive scale
+uniform GBUFFER_SAMPLER Depth;                 // window-space depth 0..1
+uniform vec2 InvResolution;                    // 1 / target size in pixels
+uniform mat4 ViewProjectionInverse PER_VIEW;   // automatic: clip -> world
+uniform vec3 ViewPosition PER_VIEW;            // automatic
 
 // The world position of the pixel at window coordinates `frag` with depth `depth`.
 vec3 world_position(vec2 frag, float depth)
 {
     vec4 ndc = vec4(frag * InvResolution * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-    vec4 world = ViewProjectionInverse * ndc;
+    vec4 world = ViewProjectionInverse THIS_VIEW * ndc;
     return world.xyz / world.w;
 }

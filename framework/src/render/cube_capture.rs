@@ -1,8 +1,10 @@
-//! Dynamic cube maps: the scene rendered six times with 90° cameras from one point,
-//! each composite written straight into one face (a render target with that face
-//! attached) — what the 2014 report did by hand.
+//! Dynamic cube maps: the scene rendered with 90° cameras from one point, each
+//! composite written straight into one face (a render target with that face attached)
+//! — what the 2014 report did by hand, six passes a map — or all faces in one layered
+//! pass ([`CaptureMode::Layered`]): one instanced draw per node covers every face, each
+//! instance routed to its face by `gl_Layer`. Both give the same image.
 
-use super::{CameraView, DeferredRenderer, Renderer};
+use super::{CameraView, DeferredRenderer, LayeredViews, Renderer, Views};
 use crate::resources::{
     Attachment, CubeFace, CubeMap, DepthAttachment, RenderTarget, RenderTargetDesc, TextureFormat,
 };
@@ -10,13 +12,51 @@ use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
 use glam::Vec3;
 use glow::HasContext;
+use std::cell::RefCell;
 use std::rc::Rc;
+
+/// How [`CubeCapture::capture_faces`] renders the faces it is given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CaptureMode {
+    /// One deferred pass per face (the report's way).
+    #[default]
+    SixPasses,
+    /// All the faces in one pass per stage through layered targets. Needs
+    /// `GL_ARB_shader_viewport_layer_array` (`Capabilities::viewport_layer_array`).
+    Layered,
+}
+
+impl CaptureMode {
+    /// Both modes, in the order `bubbles bench` sweeps them.
+    pub const ALL: [CaptureMode; 2] = [CaptureMode::SixPasses, CaptureMode::Layered];
+
+    /// The name used in scene files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            CaptureMode::SixPasses => "six-passes",
+            CaptureMode::Layered => "layered",
+        }
+    }
+}
+
+impl std::str::FromStr for CaptureMode {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        CaptureMode::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| format!("unknown capture mode '{s}' (expected six-passes or layered)"))
+    }
+}
 
 /// A renderable cube map and one render target per face.
 pub struct CubeCapture {
     cube: Rc<CubeMap>,
     faces: Vec<RenderTarget>,
     mipmapped: bool,
+    /// The whole cube map with the layered G-buffer depth of its size, made on the first
+    /// layered capture (and again if the deferred renderer replaced that depth).
+    layered: RefCell<Option<RenderTarget>>,
 }
 
 impl CubeCapture {
@@ -81,6 +121,7 @@ impl CubeCapture {
             cube,
             faces,
             mipmapped,
+            layered: RefCell::new(None),
         })
     }
 
@@ -103,29 +144,68 @@ impl CubeCapture {
     }
 
     /// Renders the faces in `faces` from `eye`, leaving out `exclude` (a bubble must not
-    /// see itself). After each face's composite, with that face still bound, `after` is
-    /// called with the face's view (to draw forward passes into the reflection).
+    /// see itself), as `mode` says. After the composite, with the face (or, layered, the
+    /// whole cube map) still bound with the G-buffer depth, `after` is called with the
+    /// views just rendered, to draw forward passes into the reflection: once per face,
+    /// or once for all of them when layered.
     #[allow(clippy::too_many_arguments)]
     pub fn capture_faces(
         &self,
         deferred: &mut DeferredRenderer,
         r: &mut Renderer,
         world: &World,
-        eye: Vec3,
-        near: f32,
-        far: f32,
+        (eye, near, far): (Vec3, f32, f32),
         exclude: &[NodeId],
         faces: &[CubeFace],
-        after: &mut dyn FnMut(&mut Renderer, &CameraView),
+        mode: CaptureMode,
+        after: &mut dyn FnMut(&mut Renderer, Views),
     ) -> Result<()> {
-        for &face in faces {
-            let view = CameraView::cube_face(eye, face, near, far);
-            let target = &self.faces[face.index()];
-            deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
-            after(r, &view);
+        match mode {
+            CaptureMode::SixPasses => {
+                for &face in faces {
+                    let view = CameraView::cube_face(eye, face, near, far);
+                    let target = &self.faces[face.index()];
+                    deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
+                    after(r, Views::One(&view));
+                }
+            }
+            CaptureMode::Layered if !faces.is_empty() => {
+                let views = LayeredViews::cube(eye, faces, near, far);
+                self.ensure_layered_target(deferred)?;
+                let target = self.layered.borrow();
+                let target = target.as_ref().expect("made above");
+                deferred.render_scene_layered(r, world, &views, exclude, target)?;
+                after(r, Views::Layered(&views));
+            }
+            CaptureMode::Layered => {}
         }
         if self.mipmapped && !faces.is_empty() {
             self.cube.generate_mipmaps();
+        }
+        Ok(())
+    }
+
+    /// Makes the layered target (the cube map + the layered G-buffer depth of its size)
+    /// unless it exists with the depth the deferred renderer has now.
+    fn ensure_layered_target(&self, deferred: &mut DeferredRenderer) -> Result<()> {
+        let size = self.cube.size();
+        let depth = deferred.layered_frame(size, size)?.depth().clone();
+        let current = self.layered.borrow().as_ref().is_some_and(|t| {
+            match (t.depth_array(), &depth) {
+                (Some(a), Attachment::ArrayLayered(b)) => Rc::ptr_eq(a, b),
+                _ => false,
+            }
+        });
+        if !current {
+            let target = RenderTarget::new(
+                deferred.gl(),
+                RenderTargetDesc {
+                    name: format!("cube {size} layered"),
+                    colors: vec![Attachment::CubeLayered(self.cube.clone())],
+                    depth: DepthAttachment::Shared(depth),
+                },
+            )?;
+            *self.layered.borrow_mut() = Some(target);
         }
         Ok(())
     }
@@ -146,11 +226,10 @@ impl CubeCapture {
             deferred,
             r,
             world,
-            eye,
-            near,
-            far,
+            (eye, near, far),
             exclude,
             &CubeFace::ALL,
+            CaptureMode::SixPasses,
             &mut |_, _| {},
         )
     }

@@ -3,9 +3,9 @@
 //! 1. **G-buffer pass**: every geometry node with a `"gbuffer"` program writes
 //!    albedo + specular (RGBA8), normal + emissive (RGBA16F) and depth (DEPTH32F,
 //!    sampleable).
-//! 2. **Light pass**: one full-screen triangle per point light, scissored to the
-//!    light's screen rectangle, added into an RGBA16F accumulation target. Lights whose
-//!    sphere is outside the frustum are skipped; no lights, no pass.
+//! 2. **Light pass**: one rectangle per point light, the pixels that bound its sphere
+//!    on screen, added into an RGBA16F accumulation target. Lights whose sphere is
+//!    outside the frustum are skipped; no lights, no pass.
 //! 3. **Composite**: ambient (sky-coloured, by normal) + lights + emissive, with the
 //!    sky where nothing was drawn, into an RGBA16F HDR target — the frame's own HDR
 //!    target (which shares the G-buffer's depth, so forward passes can depth-test
@@ -14,12 +14,14 @@
 //! 4. **Tone map** ([`DeferredRenderer::tonemap`]): exposure, ACES fit, sRGB encoding.
 //!
 //! It renders from any [`CameraView`] into a target of any size; per-size targets are
-//! made on first use and kept.
+//! made on first use and kept. [`DeferredRenderer::render_scene_layered`] renders up to
+//! six views at once (a whole cube map in one pass per stage) into layered targets; each
+//! stage's shaders are the same files compiled with `LAYERED` (`common/views.glsl`).
 
-use super::{Blend, CameraView, RenderState, Renderer};
+use super::{Blend, CameraView, LayeredViews, RenderState, Renderer, Views};
 use crate::resources::{
     Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, ShaderProgram, Texture,
-    TextureFormat, Uniforms,
+    TextureFormat, UniformValue, Uniforms, MAX_VIEWS,
 };
 use crate::scene::{Light, NodeId, World};
 use crate::{Gl, Result};
@@ -81,34 +83,56 @@ pub enum Destination<'a> {
     Target(&'a RenderTarget),
 }
 
-/// A light that touches the view: the light, its position and its scissor rectangle.
-type VisibleLight = (Light, Vec3, (i32, i32, i32, i32));
+/// A light that touches at least one view: the light, its position, and each view it
+/// touches with the pixel rectangle that bounds it there.
+struct VisibleLight {
+    light: Light,
+    position: Vec3,
+    rects: Vec<(usize, (i32, i32, i32, i32))>,
+}
 
 /// The targets of one resolution. The G-buffer always exists; the light accumulation
 /// and HDR targets are made on first use, so a resolution used only for cube faces
 /// (composited straight into the face) never allocates an HDR target, and a scene
-/// without lights never allocates a light target.
+/// without lights never allocates a light target. Layered targets (for single-pass cube
+/// captures) hold 2D arrays of [`MAX_VIEWS`] layers and have no HDR target: they
+/// composite straight into a layered cube map.
 pub struct FrameTargets {
     gl: Gl,
     size: (u32, u32),
+    /// `Some(layers)` for layered targets.
+    layers: Option<u32>,
     gbuffer: RenderTarget,
     light: OnceCell<RenderTarget>,
     hdr: OnceCell<RenderTarget>,
 }
 
+const GBUFFER_COLORS: [TextureFormat; 2] = [TextureFormat::Rgba8, TextureFormat::Rgba16F];
+const GBUFFER_DEPTH: TextureFormat = TextureFormat::Depth32F;
+
 impl FrameTargets {
-    fn new(gl: &Gl, width: u32, height: u32) -> Result<Self> {
-        let gbuffer = RenderTarget::with_textures(
-            gl,
-            &format!("gbuffer {width}x{height}"),
-            width,
-            height,
-            &[TextureFormat::Rgba8, TextureFormat::Rgba16F],
-            Some(TextureFormat::Depth32F),
-        )?;
+    fn new(gl: &Gl, width: u32, height: u32, layers: Option<u32>) -> Result<Self> {
+        let gbuffer = match layers {
+            None => RenderTarget::with_textures(
+                gl,
+                &format!("gbuffer {width}x{height}"),
+                width,
+                height,
+                &GBUFFER_COLORS,
+                Some(GBUFFER_DEPTH),
+            )?,
+            Some(n) => RenderTarget::with_arrays(
+                gl,
+                &format!("layered gbuffer {width}x{height}x{n}"),
+                (width, height, n),
+                &GBUFFER_COLORS,
+                Some(GBUFFER_DEPTH),
+            )?,
+        };
         Ok(FrameTargets {
             gl: gl.clone(),
             size: (width, height),
+            layers,
             gbuffer,
             light: OnceCell::new(),
             hdr: OnceCell::new(),
@@ -120,20 +144,36 @@ impl FrameTargets {
             return Ok(t);
         }
         let (w, h) = self.size;
-        let t = RenderTarget::with_textures(
-            &self.gl,
-            &format!("light accumulation {w}x{h}"),
-            w,
-            h,
-            &[TextureFormat::Rgba16F],
-            None,
-        )?;
+        let formats = [TextureFormat::Rgba16F];
+        let t = match self.layers {
+            None => RenderTarget::with_textures(
+                &self.gl,
+                &format!("light accumulation {w}x{h}"),
+                w,
+                h,
+                &formats,
+                None,
+            )?,
+            Some(n) => RenderTarget::with_arrays(
+                &self.gl,
+                &format!("layered light accumulation {w}x{h}x{n}"),
+                (w, h, n),
+                &formats,
+                None,
+            )?,
+        };
         Ok(self.light.get_or_init(|| t))
     }
 
     fn ensure_hdr(&self) -> Result<&RenderTarget> {
         if let Some(t) = self.hdr.get() {
             return Ok(t);
+        }
+        if self.layers.is_some() {
+            return Err(crate::Error::Invalid {
+                what: "layered frame targets".into(),
+                reason: "have no HDR target: composite into a layered target".into(),
+            });
         }
         let (w, h) = self.size;
         let colour = Rc::new(Texture::empty(&self.gl, w, h, TextureFormat::Rgba16F)?);
@@ -164,12 +204,10 @@ impl FrameTargets {
     pub fn gbuffer(&self) -> &RenderTarget {
         &self.gbuffer
     }
-    /// The G-buffer's depth texture.
-    pub fn depth(&self) -> Rc<Texture> {
-        self.gbuffer
-            .depth_texture()
-            .expect("made with depth")
-            .clone()
+    /// The G-buffer's depth attachment (a 2D texture, or a 2D array when layered), to
+    /// share with a target that forward passes draw into.
+    pub fn depth(&self) -> &Attachment {
+        self.gbuffer.depth().expect("made with depth")
     }
     /// How many render targets this resolution has allocated (1 to 3).
     pub fn allocated(&self) -> usize {
@@ -184,6 +222,7 @@ pub struct DeferredRenderer {
     composite: ShaderProgram,
     tonemap: ShaderProgram,
     frames: HashMap<(u32, u32), Rc<FrameTargets>>,
+    layered_frames: HashMap<(u32, u32), Rc<FrameTargets>>,
     targets_created: u32,
     /// The sky, also the colour of the ambient light.
     pub sky: Sky,
@@ -209,6 +248,7 @@ impl DeferredRenderer {
             composite,
             tonemap,
             frames: HashMap::new(),
+            layered_frames: HashMap::new(),
             targets_created: 0,
             sky: Sky::default(),
             ambient: 0.35,
@@ -217,20 +257,38 @@ impl DeferredRenderer {
         })
     }
 
+    /// The GL function table.
+    pub fn gl(&self) -> &Gl {
+        &self.gl
+    }
+
     /// The targets for a resolution, made on first use.
     pub fn frame(&mut self, width: u32, height: u32) -> Result<Rc<FrameTargets>> {
         if let Some(f) = self.frames.get(&(width, height)) {
             return Ok(f.clone());
         }
-        let f = Rc::new(FrameTargets::new(&self.gl, width, height)?);
+        let f = Rc::new(FrameTargets::new(&self.gl, width, height, None)?);
         self.targets_created += 1;
         self.frames.insert((width, height), f.clone());
+        Ok(f)
+    }
+
+    /// The layered targets ([`MAX_VIEWS`] layers) for a resolution, made on first use.
+    pub fn layered_frame(&mut self, width: u32, height: u32) -> Result<Rc<FrameTargets>> {
+        if let Some(f) = self.layered_frames.get(&(width, height)) {
+            return Ok(f.clone());
+        }
+        let layers = Some(MAX_VIEWS as u32);
+        let f = Rc::new(FrameTargets::new(&self.gl, width, height, layers)?);
+        self.targets_created += 1;
+        self.layered_frames.insert((width, height), f.clone());
         Ok(f)
     }
 
     /// Drops the targets of every resolution but `keep` (after a window resize).
     pub fn retain_frames(&mut self, keep: &[(u32, u32)]) {
         self.frames.retain(|size, _| keep.contains(size));
+        self.layered_frames.retain(|size, _| keep.contains(size));
     }
 
     /// How many sets of targets were made (one per resolution first used; a resolution
@@ -241,12 +299,16 @@ impl DeferredRenderer {
 
     /// Render targets allocated across all resolutions (G-buffers, light and HDR).
     pub fn allocated_targets(&self) -> usize {
-        self.frames.values().map(|f| f.allocated()).sum()
+        self.frames
+            .values()
+            .chain(self.layered_frames.values())
+            .map(|f| f.allocated())
+            .sum()
     }
 
     /// How many resolutions have targets.
     pub fn frame_count(&self) -> usize {
-        self.frames.len()
+        self.frames.len() + self.layered_frames.len()
     }
 
     /// Counts since the last reset.
@@ -272,52 +334,82 @@ impl DeferredRenderer {
     ) -> Result<Rc<FrameTargets>> {
         let size = out.map_or(size, |t| (t.width(), t.height()));
         let frame = self.frame(size.0, size.1)?;
-        self.stats.scenes += 1;
+        let out = match out {
+            Some(t) => t,
+            None => frame.ensure_hdr()?,
+        };
+        self.render_into(r, world, Views::One(view), exclude, &frame, out)?;
+        Ok(frame)
+    }
+
+    /// Renders the lit scene seen from every view of `views` in one pass per stage — one
+    /// instanced G-buffer draw per node, one light draw per light, one composite — into
+    /// the layers of `out`, a layered HDR target (e.g. a whole cube map) whose depth is
+    /// [`DeferredRenderer::layered_frame`]'s of its size, so that layered forward passes
+    /// can depth-test after it. Gives the same image as [`DeferredRenderer::render_scene`]
+    /// for each view into its own target. Needs `GL_ARB_shader_viewport_layer_array`.
+    pub fn render_scene_layered(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        views: &LayeredViews,
+        exclude: &[NodeId],
+        out: &RenderTarget,
+    ) -> Result<Rc<FrameTargets>> {
+        let frame = self.layered_frame(out.width(), out.height())?;
+        self.render_into(r, world, Views::Layered(views), exclude, &frame, out)?;
+        Ok(frame)
+    }
+
+    /// G-buffer, lights and composite for `views` with `frame`'s targets, into `out`.
+    fn render_into(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        views: Views,
+        exclude: &[NodeId],
+        frame: &FrameTargets,
+        out: &RenderTarget,
+    ) -> Result<()> {
+        let size = frame.size;
+        self.stats.scenes += views.len() as u32;
 
         r.set_render_target(&frame.gbuffer);
         r.clear(Some(Vec4::ZERO), true);
-        r.render_pass(world, view, "gbuffer", exclude);
+        r.render_pass_in(world, views, "gbuffer", exclude)?;
 
-        // Lights that touch the view; none means no light pass and no light target.
-        let lights = self.visible_lights(world, view, size);
-        let mut u = self.gbuffer_uniforms(&frame, size);
+        // Lights that touch a view; none means no light pass and no light target.
+        let lights = self.visible_lights(world, views, size);
+        let mut u = self.gbuffer_uniforms(frame, size);
         if lights.is_empty() {
-            self.stats.light_passes_skipped += 1;
+            self.stats.light_passes_skipped += views.len() as u32;
             u.set("HasLights", 0);
         } else {
             let target = frame.light()?;
             r.set_render_target(target);
             r.clear(Some(Vec4::ZERO), false);
-            self.light_pass(r, view, &lights, &frame, size);
-            r.set_scissor(None);
+            self.light_pass(r, views, &lights, frame, size)?;
             u.set("HasLights", 1);
             u.set(
                 "LightAccumulation",
-                target.color_texture(0).expect("made").clone(),
+                target.colors()[0].sampled().expect("a texture or an array"),
             );
         }
 
-        match out {
-            Some(t) => r.set_render_target(t),
-            None => r.set_render_target(frame.ensure_hdr()?),
-        }
+        r.set_render_target(out);
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
-        r.draw_fullscreen(&self.composite, &u, Some(view));
-        Ok(frame)
+        r.draw_procedural(&self.composite, &u, Some(views), 3)?;
+        Ok(())
     }
 
     fn gbuffer_uniforms(&self, frame: &FrameTargets, size: (u32, u32)) -> Uniforms {
+        let colors = frame.gbuffer.colors();
+        let sampled = |a: &Attachment| a.sampled().expect("a texture or an array");
         let mut u = Uniforms::new();
-        u.set(
-            "AlbedoSpecular",
-            frame.gbuffer.color_texture(0).expect("made").clone(),
-        );
-        u.set(
-            "NormalEmissive",
-            frame.gbuffer.color_texture(1).expect("made").clone(),
-        );
-        u.set("Depth", frame.depth());
+        u.set("AlbedoSpecular", sampled(&colors[0]));
+        u.set("NormalEmissive", sampled(&colors[1]));
+        u.set("Depth", sampled(frame.depth()));
         u.set(
             "InvResolution",
             Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32),
@@ -337,51 +429,74 @@ impl DeferredRenderer {
     /// How many lights touch `view` (a scene with none runs no light pass).
     pub fn lights_in_view(&mut self, world: &World, view: &CameraView, size: (u32, u32)) -> usize {
         let culled = self.stats.lights_culled;
-        let n = self.visible_lights(world, view, size).len();
+        let n = self.visible_lights(world, Views::One(view), size).len();
         self.stats.lights_culled = culled;
         n
     }
 
-    /// The lights whose sphere touches the view, with their scissor rectangles.
-    fn visible_lights(
-        &mut self,
-        world: &World,
-        view: &CameraView,
-        size: (u32, u32),
-    ) -> Vec<VisibleLight> {
-        let frustum = view.frustum();
+    /// The lights whose sphere touches at least one of the views, each with the views it
+    /// touches and its pixel rectangle in each.
+    fn visible_lights(&mut self, world: &World, views: Views, size: (u32, u32)) -> Vec<VisibleLight> {
         let mut visible = Vec::new();
         for (_, light, position) in world.lights() {
-            let rect = frustum
-                .intersects_sphere(position, light.radius)
-                .then(|| scissor_rect(view, position, light.radius, size))
-                .flatten();
-            match rect {
-                Some(rect) => visible.push((*light, position, rect)),
-                None => self.stats.lights_culled += 1,
+            let mut rects = Vec::new();
+            for i in 0..views.len() {
+                let view = views.view(i);
+                let rect = view
+                    .frustum()
+                    .intersects_sphere(position, light.radius)
+                    .then(|| scissor_rect(view, position, light.radius, size))
+                    .flatten();
+                match rect {
+                    Some(rect) => rects.push((i, rect)),
+                    None => self.stats.lights_culled += 1,
+                }
+            }
+            if !rects.is_empty() {
+                visible.push(VisibleLight {
+                    light: *light,
+                    position,
+                    rects,
+                });
             }
         }
         visible
     }
 
+    /// One draw per light: its screen rectangle in each view it touches (layered: one
+    /// instance per such view).
     fn light_pass(
         &mut self,
         r: &mut Renderer,
-        view: &CameraView,
+        views: Views,
         lights: &[VisibleLight],
         frame: &FrameTargets,
         size: (u32, u32),
-    ) {
+    ) -> Result<()> {
         let mut u = self.gbuffer_uniforms(frame, size);
-        for &(light, position, rect) in lights {
-            r.set_scissor(Some(rect));
-            u.set("LightPosition", position);
-            u.set("LightColor", light.color * light.intensity);
-            u.set("LightRadius", light.radius);
-            r.draw_fullscreen(&self.light, &u, Some(view));
-            self.stats.lights_drawn += 1;
+        let rect_value = |&(_, (x, y, w, h)): &(usize, (i32, i32, i32, i32))| {
+            Vec4::new(x as f32, y as f32, w as f32, h as f32)
+        };
+        for light in lights {
+            u.set("LightPosition", light.position);
+            u.set("LightColor", light.light.color * light.light.intensity);
+            u.set("LightRadius", light.light.radius);
+            match views {
+                Views::One(_) => {
+                    u.set("LightRect", rect_value(&light.rects[0]));
+                    r.draw_procedural(&self.light, &u, Some(views), 6)?;
+                }
+                Views::Layered(layered) => {
+                    let touched = layered.filter(|i| light.rects.iter().any(|&(v, _)| v == i));
+                    let rects: Vec<Vec4> = light.rects.iter().map(rect_value).collect();
+                    u.set("LightRect", UniformValue::Vec4Array(rects));
+                    r.draw_procedural(&self.light, &u, Some(Views::Layered(&touched)), 6)?;
+                }
+            }
+            self.stats.lights_drawn += light.rects.len() as u32;
         }
-        self.stats.light_passes += 1;
+        self.stats.light_passes += views.len() as u32;
+        Ok(())
     }
 
     /// The whole frame for one view: the lit scene into the frame's HDR target of

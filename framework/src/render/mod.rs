@@ -8,11 +8,13 @@ mod deferred;
 mod frame_plan;
 mod renderer;
 mod state;
+mod views;
 
 pub use auto_uniforms::AutoUniform;
 pub use camera_view::CameraView;
-pub use cube_capture::CubeCapture;
+pub use cube_capture::{CaptureMode, CubeCapture};
 pub use deferred::{DeferredRenderer, DeferredStats, Destination, Sky};
 pub use frame_plan::{FramePlan, PassId, PlanReport, SkipReason};
 pub use renderer::{DrawStats, Renderer};
 pub use state::{Blend, Cull, DepthFunc, RenderState};
+pub use views::{LayeredViews, Views};

@@ -3,11 +3,11 @@
 //! `render(geometries, program)`, without its global state.
 
 use super::auto_uniforms::AutoValue;
-use super::{Blend, CameraView, Cull, DepthFunc, RenderState};
-use crate::resources::{RenderTarget, ShaderProgram, Uniforms};
+use super::{Blend, CameraView, Cull, DepthFunc, LayeredViews, RenderState, Views};
+use crate::resources::{RenderTarget, ShaderProgram, UniformValue, Uniforms};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
-use glam::Vec4;
+use glam::{Mat4, Vec4};
 use glow::HasContext;
 
 /// Counts since the last [`Renderer::reset_stats`].
@@ -224,6 +224,53 @@ impl Renderer {
         drew
     }
 
+    /// [`Renderer::render_node_with`] for one view or a layered set of views (one
+    /// instanced draw with the program's layered variant, for the views the node is
+    /// visible in). Errors only when the layered variant fails to build.
+    pub fn render_node_in(
+        &mut self,
+        world: &World,
+        views: Views,
+        id: NodeId,
+        program: &ShaderProgram,
+        state: RenderState,
+        extra: Option<&Uniforms>,
+    ) -> Result<bool> {
+        match views {
+            Views::One(view) => Ok(self.render_node_with(world, view, id, program, state, extra)),
+            Views::Layered(views) => {
+                let saved = program.render_state();
+                program.set_render_state(state);
+                let drew = self.draw_node_layered(world, views, id, program, extra);
+                program.set_render_state(saved);
+                drew
+            }
+        }
+    }
+
+    /// [`Renderer::render_pass`] for one view or a layered set of views.
+    pub fn render_pass_in(
+        &mut self,
+        world: &World,
+        views: Views,
+        pass: &str,
+        exclude: &[NodeId],
+    ) -> Result<()> {
+        let Views::Layered(layered) = views else {
+            self.render_pass(world, views.view(0), pass, exclude);
+            return Ok(());
+        };
+        for id in pass_nodes(world, pass, exclude) {
+            let program = world
+                .geometry(id)
+                .and_then(|g| g.program(pass))
+                .cloned()
+                .expect("filtered by pass");
+            self.draw_node_layered(world, layered, id, &program, None)?;
+        }
+        Ok(())
+    }
+
     /// Draws every visible geometry node that has a program for `pass`, except those in
     /// `exclude`, culling against the view frustum by each node's bounding sphere.
     pub fn render_pass(
@@ -233,14 +280,67 @@ impl Renderer {
         pass: &str,
         exclude: &[NodeId],
     ) {
-        let ids: Vec<NodeId> = world
-            .geometries()
-            .filter(|(id, g)| g.program(pass).is_some() && !exclude.contains(id))
-            .map(|(id, _)| id)
-            .collect();
-        for id in ids {
+        for id in pass_nodes(world, pass, exclude) {
             self.render(world, view, id, pass);
         }
+    }
+
+    /// The node's world matrix and world-space bounding sphere (`None` when unbounded).
+    fn placed_bound(world: &World, id: NodeId) -> (Mat4, Option<(glam::Vec3, f32)>) {
+        let model = world.world_matrix(id);
+        let radius = world.geometry(id).map_or(f32::INFINITY, |g| g.bound_radius);
+        if !radius.is_finite() {
+            return (model, None);
+        }
+        let scale = model
+            .x_axis
+            .length()
+            .max(model.y_axis.length())
+            .max(model.z_axis.length());
+        (model, Some((model.w_axis.truncate(), radius * scale)))
+    }
+
+    /// One instanced draw of node `id` with `program`'s layered variant, one instance
+    /// per view in `views` that sees the node's bounding sphere.
+    fn draw_node_layered(
+        &mut self,
+        world: &World,
+        views: &LayeredViews,
+        id: NodeId,
+        program: &ShaderProgram,
+        extra: Option<&Uniforms>,
+    ) -> Result<bool> {
+        let Some(geometry) = world.geometry(id) else {
+            return Ok(false);
+        };
+        if !world.is_visible(id) {
+            return Ok(false);
+        }
+        let (model, bound) = Self::placed_bound(world, id);
+        let seen;
+        let views = match bound {
+            Some((centre, radius)) => {
+                seen = views.seeing_sphere(centre, radius);
+                &seen
+            }
+            None => views,
+        };
+        if views.is_empty() {
+            self.stats.culled += 1;
+            return Ok(false);
+        }
+        let variant = program.layered()?;
+        self.apply_state(program.render_state());
+        unsafe { self.gl.use_program(Some(variant.raw())) }
+        let mut unit = 0;
+        variant.upload(Some(&geometry.uniforms), &mut unit);
+        if let Some(extra) = extra {
+            variant.upload_only(extra, &mut unit);
+        }
+        self.set_automatic_layered(&variant, model, views);
+        geometry.vertex_array.draw(views.len() as u32);
+        self.stats.draw_calls += 1;
+        Ok(true)
     }
 
     fn draw_node(
@@ -257,17 +357,9 @@ impl Renderer {
         if !world.is_visible(id) {
             return false;
         }
-        let model = world.world_matrix(id);
-        if geometry.bound_radius.is_finite() {
-            let scale = model
-                .x_axis
-                .length()
-                .max(model.y_axis.length())
-                .max(model.z_axis.length());
-            if !self
-                .frustum_of(view)
-                .intersects_sphere(model.w_axis.truncate(), geometry.bound_radius * scale)
-            {
+        let (model, bound) = Self::placed_bound(world, id);
+        if let Some((centre, radius)) = bound {
+            if !self.frustum_of(view).intersects_sphere(centre, radius) {
                 self.stats.culled += 1;
                 return false;
             }
@@ -302,7 +394,7 @@ impl Renderer {
     }
 
     fn set_automatic(&self, program: &ShaderProgram, model: glam::Mat4, view: &CameraView) {
-        for (auto, location) in program.automatic() {
+        for (auto, location, _) in program.automatic() {
             unsafe {
                 match auto.value(model, view) {
                     AutoValue::Mat4(m) => self.gl.uniform_matrix_4_f32_slice(
@@ -318,6 +410,100 @@ impl Renderer {
         }
     }
 
+    /// Sets the automatic uniforms of a layered variant: each is an array with one
+    /// element per view, and `Layers` holds each view's target layer.
+    fn set_automatic_layered(&self, program: &ShaderProgram, model: Mat4, views: &LayeredViews) {
+        for &(auto, location, length) in program.automatic() {
+            // A per-view array gets one value per view; a plain uniform (one that does
+            // not depend on the view, such as `World`) gets the first view's.
+            let values: Vec<_> = views
+                .views()
+                .iter()
+                .take(length)
+                .map(|v| auto.value(model, v))
+                .collect();
+            let flat: Vec<f32> = values
+                .iter()
+                .flat_map(|v| match v {
+                    AutoValue::Mat4(m) => m.to_cols_array().to_vec(),
+                    AutoValue::Vec3(v) => v.to_array().to_vec(),
+                })
+                .collect();
+            unsafe {
+                match values[0] {
+                    AutoValue::Mat4(_) => {
+                        self.gl
+                            .uniform_matrix_4_f32_slice(Some(&location), false, &flat)
+                    }
+                    AutoValue::Vec3(_) => self.gl.uniform_3_f32_slice(Some(&location), &flat),
+                }
+            }
+        }
+        let mut unit = 0;
+        let mut layers = Uniforms::new();
+        layers.set("Layers", UniformValue::IntArray(views.layers().to_vec()));
+        program.upload_only(&layers, &mut unit);
+    }
+
+    /// Draws `vertices` vertices made by `program`'s vertex shader from `gl_VertexID`
+    /// (no vertex buffer): a full-screen triangle, a screen rectangle. With layered
+    /// `views`, one instance per view through the program's layered variant. `uniforms`
+    /// are applied after the program's own; automatic uniforms get the views with an
+    /// identity world.
+    pub fn draw_procedural(
+        &mut self,
+        program: &ShaderProgram,
+        uniforms: &Uniforms,
+        views: Option<Views>,
+        vertices: i32,
+    ) -> Result<()> {
+        let Some(Views::Layered(layered)) = views else {
+            self.draw_generated(program, uniforms, views.map(|v| *v.view(0)), vertices);
+            return Ok(());
+        };
+        if layered.is_empty() {
+            return Ok(());
+        }
+        let variant = program.layered()?;
+        self.apply_state(program.render_state());
+        unsafe { self.gl.use_program(Some(variant.raw())) }
+        let mut unit = 0;
+        variant.upload(Some(uniforms), &mut unit);
+        self.set_automatic_layered(&variant, Mat4::IDENTITY, layered);
+        self.draw_empty(vertices, layered.len());
+        Ok(())
+    }
+
+    fn draw_generated(
+        &mut self,
+        program: &ShaderProgram,
+        uniforms: &Uniforms,
+        view: Option<CameraView>,
+        vertices: i32,
+    ) {
+        self.use_program(program);
+        let mut unit = 0;
+        program.upload(Some(uniforms), &mut unit);
+        if let Some(view) = view {
+            self.set_automatic(program, glam::Mat4::IDENTITY, &view);
+        }
+        self.draw_empty(vertices, 1);
+    }
+
+    /// Draws `vertices` vertices `instances` times from the attribute-less VAO.
+    fn draw_empty(&mut self, vertices: i32, instances: usize) {
+        unsafe {
+            self.gl.bind_vertex_array(Some(self.empty_vao));
+            if instances > 1 {
+                self.gl
+                    .draw_arrays_instanced(glow::TRIANGLES, 0, vertices, instances as i32);
+            } else {
+                self.gl.draw_arrays(glow::TRIANGLES, 0, vertices);
+            }
+        }
+        self.stats.draw_calls += 1;
+    }
+
     /// Draws a full-screen triangle with `program` (its vertex shader makes the corners
     /// from `gl_VertexID`; see `shaders/common/fullscreen.glsl`), applying `uniforms`
     /// after the program's own. Automatic uniforms get `view` with an identity world.
@@ -327,17 +513,7 @@ impl Renderer {
         uniforms: &Uniforms,
         view: Option<&CameraView>,
     ) {
-        self.use_program(program);
-        let mut unit = 0;
-        program.upload(Some(uniforms), &mut unit);
-        if let Some(view) = view {
-            self.set_automatic(program, glam::Mat4::IDENTITY, view);
-        }
-        unsafe {
-            self.gl.bind_vertex_array(Some(self.empty_vao));
-            self.gl.draw_arrays(glow::TRIANGLES, 0, 3);
-        }
-        self.stats.draw_calls += 1;
+        self.draw_generated(program, uniforms, view.copied(), 3);
     }
 
     /// Counts since the last reset.
@@ -354,6 +530,15 @@ impl Renderer {
     pub fn invalidate_state(&mut self) {
         self.applied = None;
     }
+}
+
+/// The geometry nodes with a program for `pass`, less `exclude`.
+fn pass_nodes(world: &World, pass: &str, exclude: &[NodeId]) -> Vec<NodeId> {
+    world
+        .geometries()
+        .filter(|(id, g)| g.program(pass).is_some() && !exclude.contains(id))
+        .map(|(id, _)| id)
+        .collect()
 }
 
 unsafe fn toggle(gl: &glow::Context, cap: u32, on: bool) {

@@ -6,6 +6,7 @@ mod preprocess;
 mod render_target;
 mod shader_program;
 mod texture;
+mod texture_array;
 mod uniforms;
 mod vertex_array;
 
@@ -13,7 +14,8 @@ pub use cube_map::{CubeFace, CubeMap};
 pub use format::TextureFormat;
 pub use preprocess::{preprocess, PreprocessedSource};
 pub use render_target::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
-pub use shader_program::ShaderProgram;
+pub use shader_program::{ShaderProgram, MAX_VIEWS};
 pub use texture::{Filter, Texture, Wrap};
+pub use texture_array::TextureArray;
 pub use uniforms::{UniformValue, Uniforms};
 pub use vertex_array::{Mesh, Primitive, VertexArray, ATTRIBUTES};

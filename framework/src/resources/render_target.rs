@@ -3,7 +3,7 @@
 //! attachment of one cube-map face or of a whole cube map (layered) — the extension the
 //! 2014 report had to write by hand.
 
-use super::{CubeFace, CubeMap, Texture, TextureFormat};
+use super::{CubeFace, CubeMap, Texture, TextureArray, TextureFormat, UniformValue};
 use crate::{Error, Gl, Result};
 use glow::HasContext;
 use std::rc::Rc;
@@ -17,6 +17,8 @@ pub enum Attachment {
     CubeFace(Rc<CubeMap>, CubeFace),
     /// All six faces; a shader picks one with `gl_Layer` (layered rendering).
     CubeLayered(Rc<CubeMap>),
+    /// Every layer of a 2D array texture; a shader picks one with `gl_Layer`.
+    ArrayLayered(Rc<TextureArray>),
 }
 
 impl Attachment {
@@ -24,6 +26,7 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => (t.width(), t.height()),
             Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => (c.size(), c.size()),
+            Attachment::ArrayLayered(a) => (a.width(), a.height()),
         }
     }
 
@@ -31,6 +34,17 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => t.format(),
             Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => c.format(),
+            Attachment::ArrayLayered(a) => a.format(),
+        }
+    }
+
+    /// The attachment as a sampler value (a 2D texture or a 2D array), or `None` for a
+    /// cube map.
+    pub fn sampled(&self) -> Option<UniformValue> {
+        match self {
+            Attachment::Texture(t) => Some(UniformValue::Texture2D(t.clone())),
+            Attachment::ArrayLayered(a) => Some(UniformValue::TextureArray(a.clone())),
+            Attachment::CubeFace(..) | Attachment::CubeLayered(_) => None,
         }
     }
 
@@ -52,6 +66,9 @@ impl Attachment {
             ),
             Attachment::CubeLayered(c) => {
                 gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(c.raw()), 0)
+            }
+            Attachment::ArrayLayered(a) => {
+                gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(a.raw()), 0)
             }
         }
     }
@@ -127,6 +144,34 @@ impl RenderTarget {
                 name: name.into(),
                 colors,
                 depth: depth.map_or(DepthAttachment::None, DepthAttachment::New),
+            },
+        )
+    }
+
+    /// A layered target: new 2D array textures of `layers` layers in the given colour
+    /// formats and optional depth format, every layer attached (`gl_Layer` picks one).
+    pub fn with_arrays(
+        gl: &Gl,
+        name: &str,
+        (width, height, layers): (u32, u32, u32),
+        colors: &[TextureFormat],
+        depth: Option<TextureFormat>,
+    ) -> Result<Self> {
+        let array = |f| {
+            TextureArray::empty(gl, width, height, layers, f)
+                .map(|a| Attachment::ArrayLayered(Rc::new(a)))
+        };
+        let colors = colors.iter().map(|&f| array(f)).collect::<Result<Vec<_>>>()?;
+        let depth = match depth {
+            Some(f) => DepthAttachment::Shared(array(f)?),
+            None => DepthAttachment::None,
+        };
+        Self::new(
+            gl,
+            RenderTargetDesc {
+                name: name.into(),
+                colors,
+                depth,
             },
         )
     }
@@ -270,6 +315,22 @@ impl RenderTarget {
     /// The depth attachment, to share with another target.
     pub fn depth(&self) -> Option<&Attachment> {
         self.depth.as_ref()
+    }
+
+    /// Colour attachment `i` as a 2D array texture, if it is one.
+    pub fn color_array(&self, i: usize) -> Option<&Rc<TextureArray>> {
+        match self.colors.get(i) {
+            Some(Attachment::ArrayLayered(a)) => Some(a),
+            _ => None,
+        }
+    }
+
+    /// The depth attachment as a 2D array texture, if it is one.
+    pub fn depth_array(&self) -> Option<&Rc<TextureArray>> {
+        match &self.depth {
+            Some(Attachment::ArrayLayered(a)) => Some(a),
+            _ => None,
+        }
     }
 
     /// The depth attachment as a 2D texture, if it is one.

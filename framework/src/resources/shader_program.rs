@@ -9,12 +9,25 @@ use crate::{Error, Gl, Result};
 use glow::HasContext;
 use std::cell::{Cell, RefCell};
 use std::collections::{HashMap, HashSet};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+
+/// The most views one layered draw renders (a cube map's six faces). Layered variants
+/// see it as `MAX_VIEWS`.
+pub const MAX_VIEWS: usize = 6;
+
+/// What the loader adds to the `#define` prefix of a program's layered variant. The
+/// extension lets the vertex shader write `gl_Layer`; it must precede any code, so it
+/// goes in the prefix rather than in an include.
+const LAYERED_HEADER: &str =
+    "#extension GL_ARB_shader_viewport_layer_array : require\n#define LAYERED 1\n";
 
 #[derive(Clone, Copy, Debug)]
 struct UniformInfo {
     location: glow::NativeUniformLocation,
     gl_type: u32,
+    /// Array length (1 for a plain uniform).
+    size: i32,
 }
 
 /// A linked GL program. Freed on drop.
@@ -23,10 +36,19 @@ pub struct ShaderProgram {
     raw: glow::Program,
     name: String,
     uniforms: HashMap<String, UniformInfo>,
-    automatic: Vec<(AutoUniform, glow::NativeUniformLocation)>,
-    defaults: RefCell<Uniforms>,
+    /// Automatic uniforms: which, where, and the array length (per-view arrays in a
+    /// layered variant have one element per view).
+    automatic: Vec<(AutoUniform, glow::NativeUniformLocation, usize)>,
+    /// Shared with the layered variant, so values set on either apply to both.
+    defaults: Rc<RefCell<Uniforms>>,
     warned: RefCell<HashSet<String>>,
     state: Cell<RenderState>,
+    /// The files and prefix it was built from, to build the layered variant.
+    source: (PathBuf, PathBuf, String),
+    /// Whether this is a layered variant.
+    is_layered: bool,
+    /// The layered variant, built on first use.
+    layered: RefCell<Option<Rc<ShaderProgram>>>,
 }
 
 impl ShaderProgram {
@@ -40,8 +62,27 @@ impl ShaderProgram {
 
     /// Loads a program from two explicit files.
     pub fn from_files(gl: &Gl, name: &str, vs: &Path, fs: &Path, defines: &str) -> Result<Self> {
-        let vs = preprocess(vs, defines)?;
-        let fs = preprocess(fs, defines)?;
+        Self::build(gl, name, vs, fs, defines, false)
+    }
+
+    fn build(
+        gl: &Gl,
+        name: &str,
+        vs_path: &Path,
+        fs_path: &Path,
+        defines: &str,
+        is_layered: bool,
+    ) -> Result<Self> {
+        let mut header = defines.to_string();
+        if is_layered {
+            if !header.is_empty() && !header.ends_with('\n') {
+                header.push('\n');
+            }
+            header.push_str(LAYERED_HEADER);
+            header.push_str(&format!("#define MAX_VIEWS {MAX_VIEWS}\n"));
+        }
+        let vs = preprocess(vs_path, &header)?;
+        let fs = preprocess(fs_path, &header)?;
         unsafe {
             let raw = gl.create_program().map_err(Error::Gl)?;
             let mut shaders = Vec::new();
@@ -79,7 +120,11 @@ impl ShaderProgram {
             let uniforms = active_uniforms(gl, raw);
             let automatic = AutoUniform::ALL
                 .iter()
-                .filter_map(|a| uniforms.get(a.name()).map(|u| (*a, u.location)))
+                .filter_map(|a| {
+                    uniforms
+                        .get(a.name())
+                        .map(|u| (*a, u.location, u.size.max(1) as usize))
+                })
                 .collect();
             Ok(ShaderProgram {
                 gl: gl.clone(),
@@ -87,11 +132,49 @@ impl ShaderProgram {
                 name: name.into(),
                 uniforms,
                 automatic,
-                defaults: RefCell::new(Uniforms::new()),
+                defaults: Rc::new(RefCell::new(Uniforms::new())),
                 warned: RefCell::new(HashSet::new()),
                 state: Cell::new(RenderState::default()),
+                source: (vs_path.into(), fs_path.into(), defines.into()),
+                is_layered,
+                layered: RefCell::new(None),
             })
         }
+    }
+
+    /// The same shaders compiled with `LAYERED` defined: one instanced draw renders up to
+    /// [`MAX_VIEWS`] views, instance `i` into layer `Layers[i]` of a layered target, and
+    /// per-view uniforms are arrays (see `shaders/common/views.glsl`). Built on first
+    /// use and kept; it shares this program's default uniform values. Needs
+    /// `GL_ARB_shader_viewport_layer_array` (`Capabilities::viewport_layer_array`).
+    pub fn layered(&self) -> Result<Rc<ShaderProgram>> {
+        if self.is_layered {
+            return Err(Error::Invalid {
+                what: format!("program '{}'", self.name),
+                reason: "is already the layered variant".into(),
+            });
+        }
+        if let Some(p) = self.layered.borrow().as_ref() {
+            return Ok(p.clone());
+        }
+        let (vs, fs, defines) = &self.source;
+        let mut variant = Self::build(
+            &self.gl,
+            &format!("{} (layered)", self.name),
+            vs,
+            fs,
+            defines,
+            true,
+        )?;
+        variant.defaults = self.defaults.clone();
+        let variant = Rc::new(variant);
+        *self.layered.borrow_mut() = Some(variant.clone());
+        Ok(variant)
+    }
+
+    /// Whether this is a layered variant (made by [`ShaderProgram::layered`]).
+    pub fn is_layered(&self) -> bool {
+        self.is_layered
     }
 
     /// The program's name (the file stem it was loaded from).
@@ -123,7 +206,7 @@ impl ShaderProgram {
         self.uniforms.contains_key(name)
     }
 
-    pub(crate) fn automatic(&self) -> &[(AutoUniform, glow::NativeUniformLocation)] {
+    pub(crate) fn automatic(&self) -> &[(AutoUniform, glow::NativeUniformLocation, usize)] {
         &self.automatic
     }
 
@@ -184,7 +267,12 @@ impl ShaderProgram {
                 UniformValue::Mat4(m) => {
                     gl.uniform_matrix_4_f32_slice(loc, false, &m.to_cols_array())
                 }
+                UniformValue::IntArray(v) => gl.uniform_1_i32_slice(loc, v),
                 UniformValue::FloatArray(v) => gl.uniform_1_f32_slice(loc, v),
+                UniformValue::Mat4Array(v) => {
+                    let flat: Vec<f32> = v.iter().flat_map(|m| m.to_cols_array()).collect();
+                    gl.uniform_matrix_4_f32_slice(loc, false, &flat)
+                }
                 UniformValue::Vec3Array(v) => {
                     let flat: Vec<f32> = v.iter().flat_map(|x| x.to_array()).collect();
                     gl.uniform_3_f32_slice(loc, &flat)
@@ -202,6 +290,12 @@ impl ShaderProgram {
                 UniformValue::CubeMap(c) => {
                     gl.active_texture(glow::TEXTURE0 + *unit);
                     gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(c.raw()));
+                    gl.uniform_1_i32(loc, *unit as i32);
+                    *unit += 1;
+                }
+                UniformValue::TextureArray(t) => {
+                    gl.active_texture(glow::TEXTURE0 + *unit);
+                    gl.bind_texture(glow::TEXTURE_2D_ARRAY, Some(t.raw()));
                     gl.uniform_1_i32(loc, *unit as i32);
                     *unit += 1;
                 }
@@ -250,6 +344,7 @@ unsafe fn active_uniforms(
                     UniformInfo {
                         location,
                         gl_type: active.utype,
+                        size: active.size,
                     },
                 );
             }

@@ -1,6 +1,6 @@
 //! Typed uniform values, and the ordered set of them that programs and geometry carry.
 
-use super::{CubeMap, Texture};
+use super::{CubeMap, Texture, TextureArray};
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use std::rc::Rc;
 
@@ -22,8 +22,12 @@ pub enum UniformValue {
     Mat3(Mat3),
     /// `mat4`.
     Mat4(Mat4),
+    /// `int[N]`.
+    IntArray(Vec<i32>),
     /// `float[N]`.
     FloatArray(Vec<f32>),
+    /// `mat4[N]`.
+    Mat4Array(Vec<Mat4>),
     /// `vec3[N]`.
     Vec3Array(Vec<Vec3>),
     /// `vec4[N]`.
@@ -32,6 +36,8 @@ pub enum UniformValue {
     Texture2D(Rc<Texture>),
     /// `samplerCube`.
     CubeMap(Rc<CubeMap>),
+    /// `sampler2DArray` (or its shadow sampler).
+    TextureArray(Rc<TextureArray>),
 }
 
 impl UniformValue {
@@ -39,15 +45,18 @@ impl UniformValue {
     pub fn matches(&self, gl_type: u32) -> bool {
         use glow::*;
         match self {
-            UniformValue::Int(_) => matches!(gl_type, INT | BOOL),
+            UniformValue::Int(_) | UniformValue::IntArray(_) => matches!(gl_type, INT | BOOL),
             UniformValue::Float(_) | UniformValue::FloatArray(_) => gl_type == FLOAT,
             UniformValue::Vec2(_) => gl_type == FLOAT_VEC2,
             UniformValue::Vec3(_) | UniformValue::Vec3Array(_) => gl_type == FLOAT_VEC3,
             UniformValue::Vec4(_) | UniformValue::Vec4Array(_) => gl_type == FLOAT_VEC4,
             UniformValue::Mat3(_) => gl_type == FLOAT_MAT3,
-            UniformValue::Mat4(_) => gl_type == FLOAT_MAT4,
+            UniformValue::Mat4(_) | UniformValue::Mat4Array(_) => gl_type == FLOAT_MAT4,
             UniformValue::Texture2D(_) => matches!(gl_type, SAMPLER_2D | SAMPLER_2D_SHADOW),
             UniformValue::CubeMap(_) => gl_type == SAMPLER_CUBE,
+            UniformValue::TextureArray(_) => {
+                matches!(gl_type, SAMPLER_2D_ARRAY | SAMPLER_2D_ARRAY_SHADOW)
+            }
         }
     }
 }
@@ -70,6 +79,7 @@ from_value!(Mat3, Mat3);
 from_value!(Mat4, Mat4);
 from_value!(Rc<Texture>, Texture2D);
 from_value!(Rc<CubeMap>, CubeMap);
+from_value!(Rc<TextureArray>, TextureArray);
 
 impl From<bool> for UniformValue {
     fn from(b: bool) -> Self {
