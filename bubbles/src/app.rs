@@ -111,7 +111,8 @@ pub struct BubblesApp {
     frame_index: u64,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
-    map_ready: Vec<bool>,    /// How cube maps are captured: the settings' choice, or six passes where the driver
+    map_ready: Vec<bool>,
+    /// How cube maps are captured: the settings' choice, or six passes where the driver
     /// cannot layer from the vertex shader.
     capture_mode: CaptureMode,
 }
@@ -819,8 +820,15 @@ impl BubblesApp {
             self.capture_mode,
             &mut |r, views| {
                 if reflect_bubbles && drawn.is_ok() {
-                    match draw_bubbles_except(r, world, bubbles, views, skip, texel_angle, sidedness)
-                    {
+                    match draw_bubbles_except(
+                        r,
+                        world,
+                        bubbles,
+                        views,
+                        skip,
+                        texel_angle,
+                        sidedness,
+                    ) {
                         Ok(n) => draws += n,
                         Err(e) => drawn = Err(e),
                     }

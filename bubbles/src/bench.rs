@@ -13,6 +13,7 @@ use crate::reflections::{Policy, Priority, ReflectionSettings};
 use crate::scene::{self, BubbleSettings, Scene};
 use crate::Error;
 use framework::metrics::image_error;
+use framework::render::CaptureMode;
 use framework::GlContext;
 use glam::Vec3;
 use std::time::Instant;
@@ -260,8 +261,32 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
         r.policy = Policy::Adaptive { error_budget: e };
         add(format!("adaptive-{e}"), r);
     }
+    // Single-pass layered capture against six passes: the same image (the error column
+    // must equal the six-pass twin's), so what it buys is time alone.
+    let twins: Vec<Config> = c
+        .iter()
+        .filter(|t| LAYERED_TWINS.contains(&t.name.as_str()))
+        .cloned()
+        .collect();
+    for t in twins {
+        c.push(Config {
+            name: format!("{}-layered", t.name),
+            reflections: ReflectionSettings {
+                capture: CaptureMode::Layered,
+                ..t.reflections
+            },
+        });
+    }
     c
 }
+
+/// The configurations also run with layered capture.
+const LAYERED_TWINS: [&str; 4] = [
+    "seed",
+    "interval-4",
+    "budget-6-screen-priority",
+    "adaptive-0.004",
+];
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     let i = ((sorted.len() - 1) as f64 * q).round() as usize;

@@ -138,3 +138,52 @@ fn reflections_are_captured_only_when_a_mode_samples_them() {
         "bubbles in each other's reflections and the view, two draws each"
     );
 }
+
+#[test]
+fn layered_capture_renders_the_same_frames_as_six_passes() {
+    use bubbles::reflections::ReflectionSettings;
+    use framework::render::CaptureMode;
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut results = Vec::new();
+        for capture in CaptureMode::ALL {
+            let mut s = small_scene();
+            // A face budget, so frames capture whole maps, single faces and partial
+            // sets; other bubbles drawn into each reflection (the layered forward pass).
+            s.reflections = ReflectionSettings {
+                face_size: 32,
+                budget_faces: 7,
+                capture,
+                ..Default::default()
+            };
+            s.render.reflect_bubbles = true;
+            let mut app = BubblesApp::new(&ctx, s).unwrap();
+            assert_eq!(app.capture_mode(), capture);
+            let (mut faces, mut draws) = (0, 0);
+            let mut frames = Vec::new();
+            for k in 0..4 {
+                app.set_time(3.0 + k as f64 / 60.0);
+                frames.push(app.render_image().unwrap());
+                faces += app.stats().cube_faces;
+                draws += app.stats().draw_calls;
+            }
+            results.push((frames, app.cube_pixels().unwrap(), faces, draws));
+        }
+        let (six, layered) = (&results[0], &results[1]);
+        for (k, (a, b)) in six.0.iter().zip(&layered.0).enumerate() {
+            assert!(
+                a == b,
+                "{backend:?} frame {k}: layered differs from six passes"
+            );
+        }
+        assert!(six.1 == layered.1, "{backend:?}: cube maps differ");
+        assert_eq!(six.2, layered.2, "the same faces captured");
+        println!(
+            "layered bubbles {backend:?}: 4 frames and {} cube faces bit-identical; draw calls {} \
+             (six passes) vs {} (layered)",
+            six.2, six.3, layered.3
+        );
+        assert!(layered.3 < six.3);
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

@@ -190,12 +190,14 @@ impl CubeCapture {
     fn ensure_layered_target(&self, deferred: &mut DeferredRenderer) -> Result<()> {
         let size = self.cube.size();
         let depth = deferred.layered_frame(size, size)?.depth().clone();
-        let current = self.layered.borrow().as_ref().is_some_and(|t| {
-            match (t.depth_array(), &depth) {
-                (Some(a), Attachment::ArrayLayered(b)) => Rc::ptr_eq(a, b),
-                _ => false,
-            }
-        });
+        let current =
+            self.layered
+                .borrow()
+                .as_ref()
+                .is_some_and(|t| match (t.depth_array(), &depth) {
+                    (Some(a), Attachment::ArrayLayered(b)) => Rc::ptr_eq(a, b),
+                    _ => false,
+                });
         if !current {
             let target = RenderTarget::new(
                 deferred.gl(),

@@ -105,6 +105,11 @@ pub struct FrameTargets {
     gbuffer: RenderTarget,
     light: OnceCell<RenderTarget>,
     hdr: OnceCell<RenderTarget>,
+    /// Layered only: one target per layer of the G-buffer and of the light target, to
+    /// clear just the layers a capture renders (a layered clear clears all of them).
+    /// They attach the same textures, so they allocate no memory.
+    gbuffer_layers: OnceCell<Vec<RenderTarget>>,
+    light_layers: OnceCell<Vec<RenderTarget>>,
 }
 
 const GBUFFER_COLORS: [TextureFormat; 2] = [TextureFormat::Rgba8, TextureFormat::Rgba16F];
@@ -136,7 +141,43 @@ impl FrameTargets {
             gbuffer,
             light: OnceCell::new(),
             hdr: OnceCell::new(),
+            gbuffer_layers: OnceCell::new(),
+            light_layers: OnceCell::new(),
         })
+    }
+
+    /// Clears to zero (and depth to 1 if `depth`) what `views` will render into: the
+    /// whole target, or for a layered capture of fewer faces than layers just theirs.
+    /// Leaves `target` bound.
+    fn clear_for(
+        r: &mut Renderer,
+        target: &RenderTarget,
+        per_layer: &OnceCell<Vec<RenderTarget>>,
+        views: Views,
+        depth: bool,
+    ) -> Result<()> {
+        if let Views::Layered(layered) = views {
+            if layered.len() < MAX_VIEWS {
+                let targets = match per_layer.get() {
+                    Some(t) => t,
+                    None => {
+                        let t = (0..MAX_VIEWS as u32)
+                            .map(|i| target.layer(i))
+                            .collect::<Result<Vec<_>>>()?;
+                        per_layer.get_or_init(|| t)
+                    }
+                };
+                for &layer in layered.layers() {
+                    r.set_render_target(&targets[layer as usize]);
+                    r.clear(Some(Vec4::ZERO), depth);
+                }
+                r.set_render_target(target);
+                return Ok(());
+            }
+        }
+        r.set_render_target(target);
+        r.clear(Some(Vec4::ZERO), depth);
+        Ok(())
     }
 
     fn light(&self) -> Result<&RenderTarget> {
@@ -374,8 +415,7 @@ impl DeferredRenderer {
         let size = frame.size;
         self.stats.scenes += views.len() as u32;
 
-        r.set_render_target(&frame.gbuffer);
-        r.clear(Some(Vec4::ZERO), true);
+        FrameTargets::clear_for(r, &frame.gbuffer, &frame.gbuffer_layers, views, true)?;
         r.render_pass_in(world, views, "gbuffer", exclude)?;
 
         // Lights that touch a view; none means no light pass and no light target.
@@ -386,8 +426,7 @@ impl DeferredRenderer {
             u.set("HasLights", 0);
         } else {
             let target = frame.light()?;
-            r.set_render_target(target);
-            r.clear(Some(Vec4::ZERO), false);
+            FrameTargets::clear_for(r, target, &frame.light_layers, views, false)?;
             self.light_pass(r, views, &lights, frame, size)?;
             u.set("HasLights", 1);
             u.set(
@@ -436,7 +475,12 @@ impl DeferredRenderer {
 
     /// The lights whose sphere touches at least one of the views, each with the views it
     /// touches and its pixel rectangle in each.
-    fn visible_lights(&mut self, world: &World, views: Views, size: (u32, u32)) -> Vec<VisibleLight> {
+    fn visible_lights(
+        &mut self,
+        world: &World,
+        views: Views,
+        size: (u32, u32),
+    ) -> Vec<VisibleLight> {
         let mut visible = Vec::new();
         for (_, light, position) in world.lights() {
             let mut rects = Vec::new();

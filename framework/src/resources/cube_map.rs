@@ -137,6 +137,11 @@ impl CubeMap {
                 glow::TEXTURE_MIN_FILTER,
                 glow::LINEAR_MIPMAP_LINEAR as i32,
             );
+            // Make the driver settle the storage of the whole chain now, before any
+            // framebuffer attaches it: Mesa allocates level 0 alone first and moves the
+            // texture to a new resource holding every level on first use, and a
+            // layered attachment made before that move kept writing to the old one.
+            gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
             gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
         }
         Ok(cube)

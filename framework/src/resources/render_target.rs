@@ -19,6 +19,8 @@ pub enum Attachment {
     CubeLayered(Rc<CubeMap>),
     /// Every layer of a 2D array texture; a shader picks one with `gl_Layer`.
     ArrayLayered(Rc<TextureArray>),
+    /// One layer of a 2D array texture (to clear or read just that layer).
+    ArrayLayer(Rc<TextureArray>, u32),
 }
 
 impl Attachment {
@@ -26,7 +28,7 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => (t.width(), t.height()),
             Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => (c.size(), c.size()),
-            Attachment::ArrayLayered(a) => (a.width(), a.height()),
+            Attachment::ArrayLayered(a) | Attachment::ArrayLayer(a, _) => (a.width(), a.height()),
         }
     }
 
@@ -34,7 +36,7 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => t.format(),
             Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => c.format(),
-            Attachment::ArrayLayered(a) => a.format(),
+            Attachment::ArrayLayered(a) | Attachment::ArrayLayer(a, _) => a.format(),
         }
     }
 
@@ -44,7 +46,9 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => Some(UniformValue::Texture2D(t.clone())),
             Attachment::ArrayLayered(a) => Some(UniformValue::TextureArray(a.clone())),
-            Attachment::CubeFace(..) | Attachment::CubeLayered(_) => None,
+            Attachment::CubeFace(..) | Attachment::CubeLayered(_) | Attachment::ArrayLayer(..) => {
+                None
+            }
         }
     }
 
@@ -70,6 +74,13 @@ impl Attachment {
             Attachment::ArrayLayered(a) => {
                 gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(a.raw()), 0)
             }
+            Attachment::ArrayLayer(a, layer) => gl.framebuffer_texture_layer(
+                glow::FRAMEBUFFER,
+                point,
+                Some(a.raw()),
+                0,
+                *layer as i32,
+            ),
         }
     }
 }
@@ -161,7 +172,10 @@ impl RenderTarget {
             TextureArray::empty(gl, width, height, layers, f)
                 .map(|a| Attachment::ArrayLayered(Rc::new(a)))
         };
-        let colors = colors.iter().map(|&f| array(f)).collect::<Result<Vec<_>>>()?;
+        let colors = colors
+            .iter()
+            .map(|&f| array(f))
+            .collect::<Result<Vec<_>>>()?;
         let depth = match depth {
             Some(f) => DepthAttachment::Shared(array(f)?),
             None => DepthAttachment::None,
@@ -280,6 +294,37 @@ impl RenderTarget {
                 });
             }
             Ok(target)
+        }
+    }
+
+    /// For a layered target: a target of the same attachments at layer `layer` only
+    /// (e.g. to clear one layer; clearing a layered target clears them all).
+    pub fn layer(&self, layer: u32) -> Result<RenderTarget> {
+        let one = |a: &Attachment| match a {
+            Attachment::ArrayLayered(t) => Ok(Attachment::ArrayLayer(t.clone(), layer)),
+            Attachment::CubeLayered(c) => CubeFace::ALL
+                .get(layer as usize)
+                .map(|&f| Attachment::CubeFace(c.clone(), f))
+                .ok_or_else(|| self.not_layered(&format!("a cube map has no layer {layer}"))),
+            _ => Err(self.not_layered("has a non-layered attachment")),
+        };
+        Self::new(
+            &self.gl,
+            RenderTargetDesc {
+                name: format!("{} layer {layer}", self.name),
+                colors: self.colors.iter().map(one).collect::<Result<Vec<_>>>()?,
+                depth: match &self.depth {
+                    Some(d) => DepthAttachment::Shared(one(d)?),
+                    None => DepthAttachment::None,
+                },
+            },
+        )
+    }
+
+    fn not_layered(&self, reason: &str) -> Error {
+        Error::Invalid {
+            what: format!("render target '{}'", self.name),
+            reason: format!("{reason}: not layered"),
         }
     }
 
