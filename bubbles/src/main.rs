@@ -9,6 +9,7 @@ use bubbles::noise::NoiseVariant;
 use bubbles::scene::{self, Scene};
 use bubbles::{gradient, thin_film, Error};
 use clap::{Args, Parser, Subcommand};
+use framework::render::CaptureMode;
 use framework::{image_io, BackendChoice, HeadlessContext};
 use std::path::{Path, PathBuf};
 
@@ -119,6 +120,9 @@ struct SceneArgs {
     /// Reflection preset: every-frame, reference, off or adaptive.
     #[arg(long, global = true)]
     reflections: Option<String>,
+    /// Cube-map capture: six-passes or layered (one pass for all faces; the same image).
+    #[arg(long, global = true)]
+    capture: Option<CaptureMode>,
     /// Move the whole scene by X,Y,Z (precision far from the origin).
     #[arg(long, global = true, value_parser = parse_offset, allow_hyphen_values = true)]
     world_offset: Option<[f64; 3]>,
@@ -218,6 +222,9 @@ impl SceneArgs {
                 bubbles::reflections::ReflectionSettings::preset(name, s.render.cube_size)
                     .map_err(Error::Input)?;
         }
+        if let Some(c) = self.capture {
+            s.reflections.capture = c;
+        }
         Ok(s)
     }
 }
@@ -242,6 +249,7 @@ fn render(scene_args: &SceneArgs, args: &RenderArgs) -> Result<(), Error> {
     if args.stats {
         let plan = app.plan_report();
         println!("reflections: {}", app.reflections());
+        println!("cube capture: {}", app.capture_mode().name());
         println!("passes run ({}): {}", plan.ran.len(), plan.ran.join(", "));
         let skipped: Vec<String> = plan
             .skipped
@@ -397,9 +405,13 @@ fn demo(cli: &Cli) -> Result<(), Error> {
     let mut scene = cli.scene.load()?;
     if cli.scene.reflections.is_none() && !scene.reflections_from_file {
         // The demo's default: reflections at a fraction of the report's cost.
+        let capture = scene.reflections.capture;
         scene.reflections =
             bubbles::reflections::ReflectionSettings::preset("adaptive", scene.render.cube_size)
                 .map_err(Error::Input)?;
+        if cli.scene.capture.is_some() {
+            scene.reflections.capture = capture;
+        }
     }
     if let Some(p) = &cli.screenshot {
         image_io::check_writable(p)?;

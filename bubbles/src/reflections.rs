@@ -183,7 +183,7 @@ impl fmt::Display for ReflectionSettings {
         if self.lod_by_screen {
             write!(f, ", tessellation by screen size")?;
         }
-        Ok(())
+        write!(f, ", {} capture", self.capture.name())
     }
 }
 

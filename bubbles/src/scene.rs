@@ -762,6 +762,28 @@ mod tests {
     }
 
     #[test]
+    fn the_reflections_table_sets_every_knob() {
+        let s = parse(
+            "[reflections]\npreset = \"adaptive\"\nface_size = 64\nbudget_faces = 5\n\
+             error_budget = 0.01\ncapture = \"layered\"\nshare_distance = 0.5\n",
+            Path::new("f.toml"),
+        )
+        .unwrap();
+        let r = s.reflections;
+        assert!(s.reflections_from_file);
+        assert_eq!(
+            (r.face_size, r.budget_faces, r.share_distance),
+            (64, 5, 0.5)
+        );
+        assert_eq!(r.policy, Policy::Adaptive { error_budget: 0.01 });
+        assert_eq!(r.capture, CaptureMode::Layered);
+        assert_eq!(
+            parse("", Path::new("f.toml")).unwrap().reflections.capture,
+            CaptureMode::SixPasses
+        );
+    }
+
+    #[test]
     fn errors_name_line_column_and_field() {
         let e = err("[render]\nwidth = 200\n\n[[bubble]]\ncenter = [0, 1, 0]\nradius = -1.0\n");
         assert_eq!((e.line, e.column), (6, 10), "{e}");

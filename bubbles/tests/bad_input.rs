@@ -52,6 +52,11 @@ const CASES: &[(&str, &str, &str, usize)] = &[
     ("zero exposure", "[render]\nexposure = 0.0\n", "render.exposure", 2),
     ("missing radius", "[[bubble]]\ncenter = [0, 0, 0]\n", "radius", 1),
     ("bubble not a table", "bubble = 3\n", "", 1),
+    ("unknown preset", "[reflections]\npreset = \"always\"\n", "reflections.preset", 2),
+    ("unknown capture", "[reflections]\ncapture = \"layerd\"\n", "reflections.capture", 2),
+    ("negative budget", "[reflections]\nbudget_faces = -1\n", "reflections.budget_faces", 2),
+    ("zero interval", "[reflections]\ninterval = 0\n", "reflections.interval", 2),
+    ("budget without adaptive", "[reflections]\nerror_budget = 0.01\n", "reflections.error_budget", 2),
 ];
 
 #[test]

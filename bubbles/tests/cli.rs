@@ -63,6 +63,49 @@ fn render_writes_the_same_image_on_egl_and_osmesa() {
 }
 
 #[test]
+fn capture_is_chosen_on_the_command_line_and_changes_no_pixel() {
+    let d = dir("capture");
+    let mut images = Vec::new();
+    for capture in ["six-passes", "layered"] {
+        let out = d.join(format!("{capture}.png"));
+        let o = bubbles(&[
+            "--capture",
+            capture,
+            "--width",
+            "160",
+            "--height",
+            "90",
+            "render",
+            "--stats",
+            "--out",
+            s(&out),
+        ]);
+        assert!(o.status.success(), "{}", text(&o));
+        assert!(
+            text(&o).contains(&format!("cube capture: {capture}")),
+            "{}",
+            text(&o)
+        );
+        images.push(image::open(&out).unwrap().to_rgba8());
+    }
+    assert!(images[0] == images[1], "layered and six-pass frames differ");
+    let o = bubbles(&[
+        "--capture",
+        "sideways",
+        "render",
+        "--out",
+        s(&d.join("x.png")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o).contains("unknown capture mode 'sideways'"),
+        "{}",
+        text(&o)
+    );
+    assert!(!d.join("x.png").exists());
+}
+
+#[test]
 fn figures_writes_five_different_images() {
     let d = dir("figures");
     let o = bubbles(&[
