@@ -259,6 +259,10 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     for e in [0.0005, 0.001, 0.002, 0.004, 0.01] {
         let mut r = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
         r.policy = Policy::Adaptive { error_budget: e };
+        // Every sweep captures in six passes, as `seed` does; the `-layered` rows below
+        // are the only ones that change the capture (the adaptive preset itself, the
+        // demo's default, is `adaptive-0.004-layered`).
+        r.capture = CaptureMode::SixPasses;
         add(format!("adaptive-{e}"), r);
     }
     // Single-pass layered capture against six passes: the same image (the error column
@@ -407,6 +411,11 @@ impl Targets {
 
     /// The lines of the report about the targets.
     pub fn describe(&self) -> String {
+        if self.seed_ms.is_nan() || self.floor_ms.is_nan() {
+            return "The targets need the `seed` and `no-reflections` rows; this run (--configs) \
+                    left one out."
+                .into();
+        }
         match &self.fastest_within {
             Some((name, t)) => {
                 let speedup = self.seed_ms / t;
@@ -551,6 +560,26 @@ mod tests {
     }
 
     #[test]
+    fn targets_are_judged_only_with_their_anchors() {
+        let full = [
+            row("seed", 700.0, 0.003),
+            row("no-reflections", 50.0, 0.03),
+            row("fast", 60.0, 0.01),
+        ];
+        let text = Targets::of(&full).describe();
+        assert!(text.contains("`fast`: 60.00 ms, 11.7x faster"), "{text}");
+        assert!(
+            text.contains("target 5x: met") && text.contains("1.5x: met"),
+            "{text}"
+        );
+        let partial = Targets::of(&full[1..]).describe();
+        assert!(
+            partial.contains("left one out") && !partial.contains("NaN"),
+            "{partial}"
+        );
+    }
+
+    #[test]
     fn pareto_front_keeps_the_undominated() {
         let rows = [
             row("a", 10.0, 0.0),
@@ -568,6 +597,26 @@ mod tests {
         assert_eq!(names.len(), c.len());
         for anchor in ["reference", "seed", "no-reflections"] {
             assert!(names.contains(anchor));
+        }
+        // Only the `-layered` rows change the capture; each has its six-pass twin.
+        for config in &c {
+            let layered = config.reflections.capture == CaptureMode::Layered;
+            assert_eq!(
+                layered,
+                config.name.ends_with("-layered"),
+                "{}",
+                config.name
+            );
+            if let Some(twin) = config.name.strip_suffix("-layered") {
+                let six = c.iter().find(|t| t.name == twin).expect("a twin");
+                assert_eq!(
+                    ReflectionSettings {
+                        capture: CaptureMode::SixPasses,
+                        ..config.reflections
+                    },
+                    six.reflections
+                );
+            }
         }
         assert_eq!(
             CSV_HEADER.split(',').count(),

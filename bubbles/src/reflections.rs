@@ -96,7 +96,9 @@ pub const PRESETS: [&str; 4] = ["every-frame", "reference", "off", "adaptive"];
 
 impl ReflectionSettings {
     /// A named preset: `every-frame` (the report's scheme at `face_size`), `reference`
-    /// (the same at 512²), `off` (captured once) or `adaptive` (the demo's default).
+    /// (the same at 512²), `off` (captured once) or `adaptive` (the demo's default;
+    /// layered capture where the driver has it). The first three capture in six
+    /// passes, as the report did.
     pub fn preset(name: &str, face_size: u32) -> Result<Self, String> {
         let every = ReflectionSettings {
             face_size,
@@ -120,6 +122,8 @@ impl ReflectionSettings {
                 face_by_screen: true,
                 budget_faces: 12,
                 priority: Priority::ScreenSize,
+                // The same image as six passes, and as fast or faster (`bubbles bench`).
+                capture: CaptureMode::Layered,
                 ..every
             }),
             other => Err(format!(

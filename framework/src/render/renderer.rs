@@ -217,11 +217,9 @@ impl Renderer {
         state: RenderState,
         extra: Option<&Uniforms>,
     ) -> bool {
-        let saved = program.render_state();
-        program.set_render_state(state);
-        let drew = self.draw_node(world, view, id, program, extra);
-        program.set_render_state(saved);
-        drew
+        // One view never fails (only building a layered variant can).
+        self.render_node_in(world, Views::One(view), id, program, state, extra)
+            .unwrap_or(false)
     }
 
     /// [`Renderer::render_node_with`] for one view or a layered set of views (one
@@ -236,16 +234,14 @@ impl Renderer {
         state: RenderState,
         extra: Option<&Uniforms>,
     ) -> Result<bool> {
-        match views {
-            Views::One(view) => Ok(self.render_node_with(world, view, id, program, state, extra)),
-            Views::Layered(views) => {
-                let saved = program.render_state();
-                program.set_render_state(state);
-                let drew = self.draw_node_layered(world, views, id, program, extra);
-                program.set_render_state(saved);
-                drew
-            }
-        }
+        let saved = program.render_state();
+        program.set_render_state(state);
+        let drew = match views {
+            Views::One(view) => Ok(self.draw_node(world, view, id, program, extra)),
+            Views::Layered(views) => self.draw_node_layered(world, views, id, program, extra),
+        };
+        program.set_render_state(saved);
+        drew
     }
 
     /// [`Renderer::render_pass`] for one view or a layered set of views.
