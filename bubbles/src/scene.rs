@@ -24,7 +24,7 @@
 //! priority = "round-robin" # round-robin | screen-size
 //! share_distance = 0.0     # bubbles closer than this share one cube map
 //! lod_by_screen = false    # sphere tessellation from size on screen
-//! capture = "six-passes"  # six-passes | layered (one pass for all faces, same image)
+//! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error from stale reflections
 //!
 //! [environment]

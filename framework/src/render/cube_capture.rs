@@ -22,12 +22,13 @@ pub enum CaptureMode {
     #[default]
     SixPasses,
     /// All the faces in one pass per stage through layered targets. Needs
-    /// `GL_ARB_shader_viewport_layer_array` (`Capabilities::viewport_layer_array`).
+    /// `GL_ARB_shader_viewport_layer_array` (`Capabilities::viewport_layer_array`);
+    /// without it the layered shader variants fail to compile, with the driver's error.
     Layered,
 }
 
 impl CaptureMode {
-    /// Both modes, in the order `bubbles bench` sweeps them.
+    /// Both modes.
     pub const ALL: [CaptureMode; 2] = [CaptureMode::SixPasses, CaptureMode::Layered];
 
     /// The name used in scene files and on the command line.

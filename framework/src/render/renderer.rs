@@ -4,11 +4,15 @@
 
 use super::auto_uniforms::AutoValue;
 use super::{Blend, CameraView, Cull, DepthFunc, LayeredViews, RenderState, Views};
-use crate::resources::{RenderTarget, ShaderProgram, UniformValue, Uniforms};
+use crate::resources::{RenderTarget, ShaderProgram, Uniforms};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
 use glam::{Mat4, Vec4};
 use glow::HasContext;
+
+/// The layered variants' `int Layers[MAX_VIEWS]`: each view's target layer
+/// (`shaders/common/views_vertex.glsl`).
+const LAYERS_UNIFORM: &str = "Layers";
 
 /// Counts since the last [`Renderer::reset_stats`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -409,36 +413,33 @@ impl Renderer {
     /// Sets the automatic uniforms of a layered variant: each is an array with one
     /// element per view, and `Layers` holds each view's target layer.
     fn set_automatic_layered(&self, program: &ShaderProgram, model: Mat4, views: &LayeredViews) {
+        let mut flat: Vec<f32> = Vec::with_capacity(16 * views.len());
         for &(auto, location, length) in program.automatic() {
             // A per-view array gets one value per view; a plain uniform (one that does
             // not depend on the view, such as `World`) gets the first view's.
-            let values: Vec<_> = views
-                .views()
-                .iter()
-                .take(length)
-                .map(|v| auto.value(model, v))
-                .collect();
-            let flat: Vec<f32> = values
-                .iter()
-                .flat_map(|v| match v {
-                    AutoValue::Mat4(m) => m.to_cols_array().to_vec(),
-                    AutoValue::Vec3(v) => v.to_array().to_vec(),
-                })
-                .collect();
-            unsafe {
-                match values[0] {
-                    AutoValue::Mat4(_) => {
-                        self.gl
-                            .uniform_matrix_4_f32_slice(Some(&location), false, &flat)
+            flat.clear();
+            let mut matrix = false;
+            for view in views.views().iter().take(length) {
+                match auto.value(model, view) {
+                    AutoValue::Mat4(m) => {
+                        matrix = true;
+                        flat.extend_from_slice(&m.to_cols_array());
                     }
-                    AutoValue::Vec3(_) => self.gl.uniform_3_f32_slice(Some(&location), &flat),
+                    AutoValue::Vec3(v) => flat.extend_from_slice(&v.to_array()),
+                }
+            }
+            unsafe {
+                if matrix {
+                    self.gl
+                        .uniform_matrix_4_f32_slice(Some(&location), false, &flat)
+                } else {
+                    self.gl.uniform_3_f32_slice(Some(&location), &flat)
                 }
             }
         }
-        let mut unit = 0;
-        let mut layers = Uniforms::new();
-        layers.set("Layers", UniformValue::IntArray(views.layers().to_vec()));
-        program.upload_only(&layers, &mut unit);
+        if let Some(location) = program.location(LAYERS_UNIFORM) {
+            unsafe { self.gl.uniform_1_i32_slice(Some(&location), views.layers()) }
+        }
     }
 
     /// Draws `vertices` vertices made by `program`'s vertex shader from `gl_VertexID`

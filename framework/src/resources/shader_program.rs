@@ -201,6 +201,11 @@ impl ShaderProgram {
         self.defaults.borrow_mut().set(name, value);
     }
 
+    /// The location of an active uniform (of an array: its first element).
+    pub(crate) fn location(&self, name: &str) -> Option<glow::NativeUniformLocation> {
+        self.uniforms.get(name).map(|u| u.location)
+    }
+
     /// Whether the linked program has an active uniform of this name.
     pub fn has_uniform(&self, name: &str) -> bool {
         self.uniforms.contains_key(name)
