@@ -481,13 +481,14 @@ impl DeferredRenderer {
         views: Views,
         size: (u32, u32),
     ) -> Vec<VisibleLight> {
+        // Built once per call, not once per light.
+        let frustums: Vec<_> = (0..views.len()).map(|i| views.view(i).frustum()).collect();
         let mut visible = Vec::new();
         for (_, light, position) in world.lights() {
             let mut rects = Vec::new();
-            for i in 0..views.len() {
+            for (i, frustum) in frustums.iter().enumerate() {
                 let view = views.view(i);
-                let rect = view
-                    .frustum()
+                let rect = frustum
                     .intersects_sphere(position, light.radius)
                     .then(|| scissor_rect(view, position, light.radius, size))
                     .flatten();

@@ -362,14 +362,6 @@ impl RenderTarget {
         self.depth.as_ref()
     }
 
-    /// Colour attachment `i` as a 2D array texture, if it is one.
-    pub fn color_array(&self, i: usize) -> Option<&Rc<TextureArray>> {
-        match self.colors.get(i) {
-            Some(Attachment::ArrayLayered(a)) => Some(a),
-            _ => None,
-        }
-    }
-
     /// The depth attachment as a 2D array texture, if it is one.
     pub fn depth_array(&self) -> Option<&Rc<TextureArray>> {
         match &self.depth {

@@ -172,11 +172,6 @@ impl ShaderProgram {
         Ok(variant)
     }
 
-    /// Whether this is a layered variant (made by [`ShaderProgram::layered`]).
-    pub fn is_layered(&self) -> bool {
-        self.is_layered
-    }
-
     /// The program's name (the file stem it was loaded from).
     pub fn name(&self) -> &str {
         &self.name
@@ -272,12 +267,7 @@ impl ShaderProgram {
                 UniformValue::Mat4(m) => {
                     gl.uniform_matrix_4_f32_slice(loc, false, &m.to_cols_array())
                 }
-                UniformValue::IntArray(v) => gl.uniform_1_i32_slice(loc, v),
                 UniformValue::FloatArray(v) => gl.uniform_1_f32_slice(loc, v),
-                UniformValue::Mat4Array(v) => {
-                    let flat: Vec<f32> = v.iter().flat_map(|m| m.to_cols_array()).collect();
-                    gl.uniform_matrix_4_f32_slice(loc, false, &flat)
-                }
                 UniformValue::Vec3Array(v) => {
                     let flat: Vec<f32> = v.iter().flat_map(|x| x.to_array()).collect();
                     gl.uniform_3_f32_slice(loc, &flat)

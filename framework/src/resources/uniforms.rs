@@ -22,12 +22,8 @@ pub enum UniformValue {
     Mat3(Mat3),
     /// `mat4`.
     Mat4(Mat4),
-    /// `int[N]`.
-    IntArray(Vec<i32>),
     /// `float[N]`.
     FloatArray(Vec<f32>),
-    /// `mat4[N]`.
-    Mat4Array(Vec<Mat4>),
     /// `vec3[N]`.
     Vec3Array(Vec<Vec3>),
     /// `vec4[N]`.
@@ -45,13 +41,13 @@ impl UniformValue {
     pub fn matches(&self, gl_type: u32) -> bool {
         use glow::*;
         match self {
-            UniformValue::Int(_) | UniformValue::IntArray(_) => matches!(gl_type, INT | BOOL),
+            UniformValue::Int(_) => matches!(gl_type, INT | BOOL),
             UniformValue::Float(_) | UniformValue::FloatArray(_) => gl_type == FLOAT,
             UniformValue::Vec2(_) => gl_type == FLOAT_VEC2,
             UniformValue::Vec3(_) | UniformValue::Vec3Array(_) => gl_type == FLOAT_VEC3,
             UniformValue::Vec4(_) | UniformValue::Vec4Array(_) => gl_type == FLOAT_VEC4,
             UniformValue::Mat3(_) => gl_type == FLOAT_MAT3,
-            UniformValue::Mat4(_) | UniformValue::Mat4Array(_) => gl_type == FLOAT_MAT4,
+            UniformValue::Mat4(_) => gl_type == FLOAT_MAT4,
             UniformValue::Texture2D(_) => matches!(gl_type, SAMPLER_2D | SAMPLER_2D_SHADOW),
             UniformValue::CubeMap(_) => gl_type == SAMPLER_CUBE,
             UniformValue::TextureArray(_) => {
