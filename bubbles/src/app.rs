@@ -13,6 +13,7 @@
 
 use crate::bubble::Bubble;
 use crate::look::Look;
+use crate::memory::{self, MemoryEstimate};
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::ordering::back_to_front;
@@ -28,7 +29,8 @@ use framework::{
     RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
-use std::path::{Path, PathBuf};
+use framework::SourceDir;
+use std::path::Path;
 use std::rc::Rc;
 
 /// The render pass bubbles are drawn in (they have no G-buffer program).
@@ -92,7 +94,7 @@ pub struct BubblesApp {
     deferred: DeferredRenderer,
     program: Rc<ShaderProgram>,
     gradient: Rc<Texture>,
-    shader_dir: PathBuf,
+    shader_dir: SourceDir,
     noise: NoiseVariant,
     mode: RenderMode,
     /// How bubbles are drawn.
@@ -115,17 +117,31 @@ pub struct BubblesApp {
     /// How cube maps are captured: the settings' choice, or six passes where the driver
     /// cannot layer from the vertex shader.
     capture_mode: CaptureMode,
+    /// Whether the memory budget has already held a probe back (warned once).
+    warned_budget: bool,
 }
 
-/// The gradient texture shipped in `assets/`.
-pub fn gradient_path() -> PathBuf {
-    framework::asset_dir().join("thin_film_gradient.png")
+/// Loads the shipped gradient (embedded, or from the asset folder that replaces it).
+pub fn load_shipped_gradient(gl: &framework::Gl) -> Result<Texture, Error> {
+    const REL: &str = "thin_film_gradient.png";
+    match crate::assets::on_disk(REL) {
+        Some(path) => load_gradient(gl, &path),
+        None => {
+            let path = crate::assets::embedded_name(REL);
+            let bytes = crate::assets::GRADIENT_PNG.to_vec();
+            let image = framework::image_io::decode_png(bytes, &path)?;
+            checked_gradient(Texture::from_image(gl, &image, true)?, &path)
+        }
+    }
 }
 
 /// Loads the gradient PNG as an sRGB texture; a missing, corrupt or wrongly sized file is
 /// an error naming it.
 pub fn load_gradient(gl: &framework::Gl, path: &Path) -> Result<Texture, Error> {
-    let texture = Texture::from_png(gl, path, true)?;
+    checked_gradient(Texture::from_png(gl, path, true)?, path)
+}
+
+fn checked_gradient(texture: Texture, path: &Path) -> Result<Texture, Error> {
     if (texture.width(), texture.height()) != (gradient::WIDTH, gradient::HEIGHT) {
         return Err(Error::Input(format!(
             "{}: the gradient must be {}x{} pixels, not {}x{} (make it with `bubbles gradient`)",
@@ -151,7 +167,7 @@ fn bubble_defines(noise: NoiseVariant) -> String {
 /// Loads the bubble program for a noise variant, with its render state and look.
 pub fn load_bubble_program(
     gl: &framework::Gl,
-    dir: &Path,
+    dir: &SourceDir,
     noise: NoiseVariant,
     look: &Look,
 ) -> Result<ShaderProgram, Error> {
@@ -171,25 +187,20 @@ impl BubblesApp {
     pub fn with_shader_dir(
         context: &GlContext,
         scene: Scene,
-        shader_dir: PathBuf,
+        shader_dir: SourceDir,
     ) -> Result<Self, Error> {
         let gl = context.gl();
-        let max = context.caps().max_texture_size;
         let (w, h) = (scene.render.width, scene.render.height);
-        if w > max || h > max {
-            return Err(Error::Input(format!(
-                "{}: render size {w}x{h} exceeds GL_MAX_TEXTURE_SIZE {max}",
-                scene.file.display()
-            )));
-        }
-        if scene.reflections.face_size > context.caps().max_cube_map_size {
-            return Err(Error::Input(format!(
-                "{}: cube face size {} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE {}",
-                scene.file.display(),
-                scene.reflections.face_size,
-                context.caps().max_cube_map_size
-            )));
-        }
+        // Before anything is allocated: the driver's limits, then the memory budget.
+        memory::check_limits(&scene, context.caps())?;
+        let probe_count = share_groups(
+            &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
+            scene.reflections.share_distance,
+        )
+        .len();
+        let layered = scene.reflections.capture == CaptureMode::Layered;
+        MemoryEstimate::first_frame(&scene, probe_count, layered)
+            .check(scene.render.memory_budget, &scene.file)?;
         let mut world = World::new();
         let root = world.root();
         let offset = DVec3::from_array(scene.render.world_offset);
@@ -232,7 +243,7 @@ impl BubblesApp {
         let look = Look::default();
         let noise = scene.render.noise;
         let program = Rc::new(load_bubble_program(gl, &shader_dir, noise, &look)?);
-        let gradient = Rc::new(load_gradient(gl, &gradient_path())?);
+        let gradient = Rc::new(load_shipped_gradient(gl)?);
         program.set_uniform("Gradient", gradient.clone());
         let lods = LODS
             .iter()
@@ -325,6 +336,7 @@ impl BubblesApp {
             lods,
             frame_index: 0,
             map_ready: Vec::new(),
+            warned_budget: false,
         };
         app.set_mode(app.mode);
         app.set_time(app.time);
@@ -773,6 +785,25 @@ impl BubblesApp {
         if wanted == current || (wanted < current * 2 && wanted * 2 > current) {
             return Ok(());
         }
+        if wanted > current {
+            let mut sizes: Vec<u32> = self.probes.iter().map(Probe::size).collect();
+            sizes[p] = wanted;
+            let layered = self.capture_mode == CaptureMode::Layered;
+            let need = MemoryEstimate::with_probes(&self.scene, &sizes, layered).total();
+            if need > self.scene.render.memory_budget {
+                if !self.warned_budget {
+                    self.warned_budget = true;
+                    log::warn!(
+                        "{}: reflections stay smaller than wanted: growing probe {p} to {wanted}² \
+                         would need {} of GPU memory, over the {} budget (--memory-budget)",
+                        self.scene.file.display(),
+                        memory::human(need),
+                        memory::human(self.scene.render.memory_budget)
+                    );
+                }
+                return Ok(());
+            }
+        }
         let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted)?;
         for &node in &self.probes[p].member_nodes {
             if let Some(g) = self.world.geometry_mut(node) {
@@ -911,13 +942,26 @@ impl BubblesApp {
 
     /// Simulates `frames` frames 1/60 s apart ending at `end_time` and returns the last.
     pub fn simulate(&mut self, frames: u32, end_time: f64) -> Result<image::RgbaImage, Error> {
+        self.simulate_with(frames, end_time, || {})
+    }
+
+    /// [`BubblesApp::simulate`], calling `progress` after each frame.
+    pub fn simulate_with(
+        &mut self,
+        frames: u32,
+        end_time: f64,
+        mut progress: impl FnMut(),
+    ) -> Result<image::RgbaImage, Error> {
         let frames = frames.max(1);
         for k in 0..frames - 1 {
             self.set_time(end_time - (frames - 1 - k) as f64 / 60.0);
             self.render(Output::Image)?;
+            progress();
         }
         self.set_time(end_time);
-        self.render_image()
+        let image = self.render_image();
+        progress();
+        image
     }
 }
 

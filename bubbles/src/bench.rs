@@ -35,6 +35,33 @@ pub struct BenchOptions {
     pub reference_face: u32,
     /// Face size of the `seed` configuration (the report's scheme as shipped).
     pub seed_face: u32,
+    /// The GPU memory budget of every configuration, bytes.
+    pub memory_budget: u64,
+}
+
+/// The three files a run writes, checked before it starts.
+pub struct Outputs {
+    /// `results.csv`.
+    pub csv: framework::output_file::OutputFile,
+    /// `report.md`.
+    pub report: framework::output_file::OutputFile,
+    /// `pareto.png`.
+    pub plot: framework::output_file::OutputFile,
+}
+
+/// One point of the scaling curve.
+#[derive(Clone, Copy, Debug)]
+pub struct ScalingPoint {
+    /// Bubbles in the scene.
+    pub bubbles: usize,
+    /// Median frame time.
+    pub median_ms: f64,
+    /// Cube faces captured per frame.
+    pub faces: f64,
+    /// The process's peak resident memory during this run (`VmHWM`, reset before it).
+    pub peak_rss: u64,
+    /// The app's GPU memory estimate for its first frame.
+    pub estimate: u64,
 }
 
 impl BenchOptions {
@@ -48,6 +75,7 @@ impl BenchOptions {
             height: 360,
             reference_face: 512,
             seed_face: 128,
+            memory_budget: scene::limits::DEFAULT_MEMORY_BUDGET,
         }
     }
 
@@ -61,6 +89,7 @@ impl BenchOptions {
             height: 90,
             reference_face: 128,
             seed_face: 64,
+            memory_budget: scene::limits::DEFAULT_MEMORY_BUDGET,
         }
     }
 }
@@ -131,7 +160,7 @@ fn unit(i: usize, k: u64) -> f32 {
 /// The benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes shrinking
 /// as their number grows so they fit, the courtyard animated.
 pub fn bench_scene(n: usize, width: u32, height: u32) -> Result<Scene, Error> {
-    let mut s = scene::load(&scene::default_path())?;
+    let mut s = scene::load_default()?;
     (s.render.width, s.render.height) = (width, height);
     s.render.mode = RenderMode::Final;
     s.animated = true;
@@ -307,6 +336,7 @@ pub fn run_config(
 ) -> Result<(Vec<image::RgbaImage>, Row), Error> {
     let mut scene = bench_scene(o.bubbles, o.width, o.height)?;
     scene.reflections = config.reflections;
+    scene.render.memory_budget = o.memory_budget;
     let mut app = BubblesApp::new(context, scene)?;
     let t0 = 2.0;
     for k in 0..o.warmup {
@@ -437,27 +467,19 @@ impl Targets {
 
 /// Writes `results.csv`, `report.md` and `pareto.png` into `dir`.
 pub fn write_outputs(
-    dir: &std::path::Path,
+    outputs: &Outputs,
     rows: &[Row],
     o: &BenchOptions,
     context: &GlContext,
     extra: &str,
 ) -> Result<(), Error> {
-    let io = |path: &std::path::Path| {
-        let path = path.to_path_buf();
-        move |source| Error::Io {
-            path: path.clone(),
-            source,
-        }
-    };
     let mut csv = String::from(CSV_HEADER);
     csv.push('\n');
     for r in rows {
         csv.push_str(&r.csv());
         csv.push('\n');
     }
-    let csv_path = dir.join("results.csv");
-    write_atomic(&csv_path, &csv).map_err(io(&csv_path))?;
+    let csv = outputs.csv.stage(csv.as_bytes())?;
 
     let caps = context.caps();
     let front = pareto_front(rows);
@@ -496,25 +518,37 @@ pub fn write_outputs(
     md.push_str(&Targets::of(rows).describe());
     md.push_str("\n\n");
     md.push_str(extra);
-    let md_path = dir.join("report.md");
-    write_atomic(&md_path, &md).map_err(io(&md_path))?;
-    let png = dir.join("pareto.png");
-    crate::plot::pareto_png(
+    let md = outputs.report.stage(md.as_bytes())?;
+    let plot = crate::plot::pareto_image(
         rows,
-        &png,
         &format!(
             "{} bubbles, {}x{}: frame time against error",
             o.bubbles, o.width, o.height
         ),
     )
-    .map_err(Error::Input)?;
+    .map_err(|e| Error::Input(format!("{}: {e}", outputs.plot.path().display())))?;
+    let plot = outputs.plot.stage_png(&plot)?;
+    // All three are staged before any is renamed: a failure leaves none half-written.
+    framework::output_file::commit_all(vec![csv, md, plot])?;
     Ok(())
 }
 
-fn write_atomic(path: &std::path::Path, text: &str) -> std::io::Result<()> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)
+/// The process's peak resident set (`VmHWM`), bytes; 0 where `/proc` lacks it.
+pub fn peak_rss() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        })
+        .map_or(0, |kib| kib * 1024)
+}
+
+/// Resets the peak resident set to the current one (Linux: `clear_refs` 5), so the next
+/// [`peak_rss`] measures one run.
+pub fn reset_peak_rss() {
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
 }
 
 /// Median frame time of the adaptive policy for each bubble count (the scaling curve).
@@ -523,7 +557,7 @@ pub fn scaling(
     o: &BenchOptions,
     counts: &[usize],
     frames: u32,
-) -> Result<Vec<(usize, f64, f64)>, Error> {
+) -> Result<Vec<ScalingPoint>, Error> {
     let mut out = Vec::new();
     for &n in counts {
         let opts = BenchOptions {
@@ -535,8 +569,24 @@ pub fn scaling(
             name: format!("adaptive N={n}"),
             reflections: ReflectionSettings::preset("adaptive", o.seed_face).expect("preset"),
         };
+        reset_peak_rss();
+        let mut scene = bench_scene(n, o.width, o.height)?;
+        scene.reflections = adaptive.reflections;
+        let groups = crate::reflections::share_groups(
+            &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
+            scene.reflections.share_distance,
+        );
+        let layered = scene.reflections.capture == framework::render::CaptureMode::Layered;
+        let estimate =
+            crate::memory::MemoryEstimate::first_frame(&scene, groups.len(), layered).total();
         let (_, row) = run_config(context, &opts, &adaptive, || {})?;
-        out.push((n, row.frame_ms_median, row.cube_faces_per_frame));
+        out.push(ScalingPoint {
+            bubbles: n,
+            median_ms: row.frame_ms_median,
+            faces: row.cube_faces_per_frame,
+            peak_rss: peak_rss(),
+            estimate,
+        });
     }
     Ok(out)
 }

@@ -10,17 +10,21 @@ use crate::mode::RenderMode;
 use crate::scene::Scene;
 use framework::fly_camera::FlyCamera;
 use framework::window::{read_screen, Control, Input, KeyCode, WindowApp};
-use framework::{GlContext, Result};
+use framework::{GlContext, Result, SourceDir};
+use framework::output_file::{next_free_numbered, OutputFile};
 use std::path::PathBuf;
 
 /// How the demo was started.
 pub struct DemoConfig {
     /// The scene.
     pub scene: Scene,
-    /// Where F5 screenshots go (a number is appended).
+    /// Where F5 screenshots go: `bubbles-screenshot-N.png` with the first N not taken.
     pub screenshot_dir: PathBuf,
-    /// Write the last frame here when the window closes (for tests).
-    pub final_screenshot: Option<PathBuf>,
+    /// Write the last frame here when the window closes (for tests); checked before
+    /// the window opens.
+    pub final_screenshot: Option<OutputFile>,
+    /// Where the shaders come from (a folder is re-read on F6).
+    pub shaders: SourceDir,
 }
 
 /// The running demo.
@@ -29,14 +33,23 @@ pub struct Demo {
     fly: FlyCamera,
     config: DemoConfig,
     screenshot_due: bool,
-    screenshots: u32,
     size: (u32, u32),
     frames: u64,
 }
 
-fn save_screenshot(context: &GlContext, size: (u32, u32), path: &std::path::Path) {
+/// Writes the screen to `path`; `new_only` refuses to replace a file that is there
+/// (F5 screenshots never overwrite one another, even one made meanwhile).
+fn save_screenshot(context: &GlContext, size: (u32, u32), path: &std::path::Path, new_only: bool) {
     let image = read_screen(context, size.0, size.1);
-    match framework::image_io::save_png(path, &image) {
+    let written = OutputFile::check(path).and_then(|out| {
+        let staged = out.stage_png(&image)?;
+        if new_only {
+            staged.commit_new()
+        } else {
+            staged.commit()
+        }
+    });
+    match written {
         Ok(()) => println!("wrote {}", path.display()),
         Err(e) => eprintln!("error: {e}"),
     }
@@ -60,7 +73,7 @@ impl WindowApp for Demo {
     fn init(context: &GlContext, size: (u32, u32), config: DemoConfig) -> Result<Self> {
         let mut scene = config.scene.clone();
         (scene.render.width, scene.render.height) = (size.0.max(1), size.1.max(1));
-        let app = BubblesApp::new(context, scene).map_err(|e| framework::Error::Invalid {
+        let app = BubblesApp::with_shader_dir(context, scene, config.shaders.clone()).map_err(|e| framework::Error::Invalid {
             what: "bubbles".into(),
             reason: e.to_string(),
         })?;
@@ -71,7 +84,6 @@ impl WindowApp for Demo {
             fly,
             config,
             screenshot_due: false,
-            screenshots: 0,
             size,
             frames: 0,
         })
@@ -101,6 +113,10 @@ impl WindowApp for Demo {
         }
         if input.was_pressed(KeyCode::F6) {
             match self.app.reload_shaders() {
+                Ok(()) if matches!(self.config.shaders, SourceDir::Embedded(_)) => println!(
+                    "shaders reloaded from the copy in the binary: to edit them live, start with \
+                     --shader-dir shaders (or FRAMEWORK_SHADERS=shaders)"
+                ),
                 Ok(()) => println!("shaders reloaded"),
                 Err(e) => eprintln!("error: {e} (keeping the last good shader)"),
             }
@@ -121,21 +137,17 @@ impl WindowApp for Demo {
         self.frames += 1;
         if self.screenshot_due {
             self.screenshot_due = false;
-            self.screenshots += 1;
-            let path = self
-                .config
-                .screenshot_dir
-                .join(format!("bubbles-screenshot-{}.png", self.screenshots));
-            save_screenshot(context, size, &path);
+            let path = next_free_numbered(&self.config.screenshot_dir, "bubbles-screenshot", "png");
+            save_screenshot(context, size, &path, true);
         }
         Ok(())
     }
 
     fn finish(mut self, context: &GlContext) -> DemoReport {
-        if let Some(path) = self.config.final_screenshot.take() {
+        if let Some(out) = self.config.final_screenshot.take() {
             let size = self.size;
             if size.0 > 0 && size.1 > 0 && self.app.render(Output::Screen(size.0, size.1)).is_ok() {
-                save_screenshot(context, size, &path);
+                save_screenshot(context, size, out.path(), false);
             }
         }
         DemoReport {

@@ -13,8 +13,6 @@
 
 use crate::thin_film::FilmColour;
 use glam::Vec3;
-use std::io::Write;
-use std::path::Path;
 
 /// The thickness at u = 1.
 pub const MAX_THICKNESS_NM: f64 = 1500.0;
@@ -64,9 +62,9 @@ pub fn image(film: &FilmColour) -> image::RgbaImage {
     })
 }
 
-/// Writes `thickness_nm,r,g,b` (linear, un-normalised) from 0 to [`MAX_THICKNESS_NM`]
-/// in [`CSV_STEP_NM`] steps, atomically (temporary file, then rename).
-pub fn write_csv(film: &FilmColour, path: &Path) -> std::io::Result<()> {
+/// The CSV `thickness_nm,r,g,b` (linear, un-normalised) from 0 to
+/// [`MAX_THICKNESS_NM`] in [`CSV_STEP_NM`] steps.
+pub fn csv_text(film: &FilmColour) -> String {
     let mut text = String::from("thickness_nm,r,g,b\n");
     let steps = (MAX_THICKNESS_NM / CSV_STEP_NM).round() as usize;
     for i in 0..=steps {
@@ -74,12 +72,7 @@ pub fn write_csv(film: &FilmColour, path: &Path) -> std::io::Result<()> {
         let c = film.linear_srgb(d, 1.0);
         text.push_str(&format!("{d},{:.6},{:.6},{:.6}\n", c.x, c.y, c.z));
     }
-    let tmp = path.with_extension("csv.tmp");
-    let mut f = std::fs::File::create(&tmp)?;
-    f.write_all(text.as_bytes())?;
-    f.sync_all()?;
-    drop(f);
-    std::fs::rename(&tmp, path)
+    text
 }
 
 #[cfg(test)]
@@ -167,11 +160,7 @@ mod tests {
             .max()
             .unwrap();
         assert_eq!(brightest, 255);
-        let dir = std::env::temp_dir().join(format!("gradient-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let csv = dir.join("g.csv");
-        write_csv(&film, &csv).unwrap();
-        let text = std::fs::read_to_string(&csv).unwrap();
+        let text = csv_text(&film);
         let mut lines = text.lines();
         assert_eq!(lines.next(), Some("thickness_nm,r,g,b"));
         let rows: Vec<Vec<f64>> = lines

@@ -3,12 +3,14 @@
 #![warn(missing_docs)]
 
 pub mod app;
+pub mod assets;
 pub mod bench;
 pub mod bubble;
 pub mod demo;
 mod error;
 pub mod gradient;
 pub mod look;
+pub mod memory;
 pub mod mode;
 pub mod noise;
 pub mod ordering;
@@ -16,6 +18,7 @@ pub mod plot;
 pub mod probe;
 pub mod reflections;
 pub mod scene;
+pub mod settings;
 pub mod spectrum;
 pub mod thin_film;
 

@@ -7,23 +7,31 @@ use bubbles::demo::{Demo, DemoConfig};
 use bubbles::mode::RenderMode;
 use bubbles::noise::NoiseVariant;
 use bubbles::scene::{self, Scene};
+use bubbles::settings::{self, Overrides};
 use bubbles::{gradient, thin_film, Error};
 use clap::{Args, Parser, Subcommand};
+use framework::output_file::{commit_all, OutputFile};
 use framework::render::CaptureMode;
-use framework::{image_io, BackendChoice, HeadlessContext};
+use framework::{BackendChoice, HeadlessContext, SourceDir};
 use std::path::{Path, PathBuf};
 
 #[derive(Parser)]
 #[command(
     name = "bubbles",
     version,
-    about = "Soap bubbles with dynamic reflections (EDAN35 2014, in Rust)"
+    about = "Soap bubbles with dynamic reflections (EDAN35 2014, in Rust)",
+    // The window's options belong to the window: `bubbles --mode noise render …` is an
+    // error, not an option silently ignored.
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
     #[command(flatten)]
     scene: SceneArgs,
+    /// Render mode: radial, noise, cubemap, final or underwater.
+    #[arg(long)]
+    mode: Option<RenderMode>,
     /// Close the window after this many frames.
     #[arg(long)]
     exit_after: Option<u64>,
@@ -42,14 +50,9 @@ struct Sizes(Vec<(u32, u32)>);
 fn parse_sizes(s: &str) -> Result<Sizes, String> {
     s.split(',')
         .map(|p| {
-            let (w, h) = p
-                .split_once('x')
-                .ok_or_else(|| format!("'{p}' is not WxH"))?;
-            let n = |v: &str| {
-                v.trim()
-                    .parse::<u32>()
-                    .map_err(|_| format!("'{p}' is not WxH"))
-            };
+            let bad = || format!("'{}' is not WxH", framework::input_file::excerpt(p));
+            let (w, h) = p.split_once('x').ok_or_else(bad)?;
+            let n = |v: &str| v.trim().parse::<u32>().map_err(|_| bad());
             Ok((n(w)?, n(h)?))
         })
         .collect::<Result<Vec<_>, String>>()
@@ -73,18 +76,27 @@ struct BenchArgs {
     /// A small run (smoke test): 4 bubbles, 160x90, 6 frames.
     #[arg(long)]
     quick: bool,
-    /// Number of bubbles (default 16).
+    /// Number of bubbles (default 16; 1 ..= 100000).
     #[arg(long)]
-    bubbles: Option<usize>,
-    /// Timed frames per configuration (default 120).
+    bubbles: Option<i64>,
+    /// Timed frames per configuration (default 120; 1 ..= 100000).
     #[arg(long = "bench-frames")]
-    frames: Option<u32>,
-    /// Also measure the adaptive policy at 4, 16, 64 and 256 bubbles, and 2000.
+    frames: Option<i64>,
+    /// Image width (default 640).
+    #[arg(long)]
+    width: Option<i64>,
+    /// Image height (default 360).
+    #[arg(long)]
+    height: Option<i64>,
+    /// Also measure the adaptive policy at 4, 16, 64 and 256 bubbles, and 5000.
     #[arg(long)]
     scaling: bool,
     /// Run only these configurations (comma-separated names; `reference` always runs).
     #[arg(long, value_delimiter = ',')]
     configs: Vec<String>,
+    /// GPU memory each configuration may plan to use (e.g. 2GiB).
+    #[arg(long)]
+    memory_budget: Option<String>,
     /// GL backend: egl, osmesa or auto.
     #[arg(long, default_value = "auto")]
     backend: BackendChoice,
@@ -93,59 +105,72 @@ struct BenchArgs {
     out_dir: PathBuf,
 }
 
-/// Scene selection and overrides shared by all rendering commands.
+/// Scene selection and the overrides every rendering command honours. Each value is
+/// checked with the scene file's rules (`bubbles/src/settings.rs`).
 #[derive(Args, Clone)]
 struct SceneArgs {
-    /// Scene file (TOML); default: assets/scenes/default.toml.
-    #[arg(long, global = true)]
+    /// Scene file (TOML); default: the shipped assets/scenes/default.toml.
+    #[arg(long)]
     scene: Option<PathBuf>,
-    /// Render mode: radial, noise, cubemap, final or underwater.
-    #[arg(long, global = true)]
-    mode: Option<RenderMode>,
-    /// Image width.
-    #[arg(long, global = true)]
-    width: Option<u32>,
-    /// Image height.
-    #[arg(long, global = true)]
-    height: Option<u32>,
-    /// Time of the last frame, seconds.
-    #[arg(long, global = true)]
+    /// Image width, 1 ..= 16384.
+    #[arg(long)]
+    width: Option<i64>,
+    /// Image height, 1 ..= 16384.
+    #[arg(long)]
+    height: Option<i64>,
+    /// Time of the last frame, seconds (0 ..= 1e9).
+    #[arg(long)]
     time: Option<f64>,
-    /// Frames to simulate, 1/60 s apart, ending at --time.
-    #[arg(long, global = true)]
-    frames: Option<u32>,
+    /// Frames to simulate, 1/60 s apart, ending at --time (1 ..= 100000).
+    #[arg(long)]
+    frames: Option<i64>,
     /// Noise function: webgl-noise or mcewan2011.
-    #[arg(long, global = true)]
+    #[arg(long)]
     noise: Option<NoiseVariant>,
     /// Reflection preset: every-frame, reference, off or adaptive.
-    #[arg(long, global = true)]
+    #[arg(long)]
     reflections: Option<String>,
     /// Cube-map capture: six-passes or layered (one pass for all faces; the same image).
-    #[arg(long, global = true)]
+    #[arg(long)]
     capture: Option<CaptureMode>,
     /// Move the whole scene by X,Y,Z (precision far from the origin).
-    #[arg(long, global = true, value_parser = parse_offset, allow_hyphen_values = true)]
+    #[arg(long, value_parser = parse_offset, allow_hyphen_values = true)]
     world_offset: Option<[f64; 3]>,
+    /// GPU memory the frame may plan to use, e.g. 512MiB or 4GiB (default 2GiB).
+    #[arg(long)]
+    memory_budget: Option<String>,
+    /// Read shaders from this folder instead of the copy in the binary (F6 reloads
+    /// them in the window); also `$FRAMEWORK_SHADERS`.
+    #[arg(long)]
+    shader_dir: Option<PathBuf>,
 }
 
 fn parse_offset(s: &str) -> Result<[f64; 3], String> {
     let parts: Vec<&str> = s.split(',').collect();
-    let bad = || format!("'{s}' is not X,Y,Z (three finite numbers within ±1e12)");
+    let bad = || {
+        format!(
+            "'{}' is not X,Y,Z (three finite numbers within ±{})",
+            framework::input_file::excerpt(s),
+            scene::limits::WORLD_OFFSET
+        )
+    };
     if parts.len() != 3 {
         return Err(bad());
     }
     let mut v = [0.0; 3];
     for (slot, p) in v.iter_mut().zip(parts) {
         *slot = p.trim().parse::<f64>().map_err(|_| bad())?;
-        if !slot.is_finite() || slot.abs() > 1e12 {
-            return Err(bad());
-        }
     }
     Ok(v)
 }
 
 #[derive(Args)]
 struct RenderArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Render mode: radial, noise, cubemap, final or underwater.
+    #[arg(long)]
+    mode: Option<RenderMode>,
     /// GL backend: egl, osmesa or auto.
     #[arg(long, default_value = "auto")]
     backend: BackendChoice,
@@ -159,6 +184,8 @@ struct RenderArgs {
 
 #[derive(Args)]
 struct FiguresArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
     /// GL backend: egl, osmesa or auto.
     #[arg(long, default_value = "auto")]
     backend: BackendChoice,
@@ -178,65 +205,61 @@ struct GradientArgs {
 }
 
 impl SceneArgs {
-    /// Loads the scene and applies the command-line overrides.
-    fn load(&self) -> Result<Scene, Error> {
-        let path = self.scene.clone().unwrap_or_else(scene::default_path);
-        let mut s = scene::load(&path)?;
-        if let Some(m) = self.mode {
-            s.render.mode = m;
-        }
-        let check = |v: u32, what: &str| {
-            if (1..=16384).contains(&v) {
-                Ok(v)
-            } else {
-                Err(Error::Input(format!(
-                    "--{what} {v} is out of range 1 ..= 16384"
-                )))
-            }
+    /// The resolved scene: defaults, the file, then these flags (and `mode`).
+    fn load(&self, mode: Option<RenderMode>, default_preset: &str) -> Result<Scene, Error> {
+        let overrides = Overrides {
+            mode,
+            width: self.width,
+            height: self.height,
+            time: self.time,
+            frames: self.frames,
+            noise: self.noise,
+            reflections: self.reflections.clone(),
+            capture: self.capture,
+            world_offset: self.world_offset,
+            memory_budget: self.memory_budget.clone(),
         };
-        if let Some(w) = self.width {
-            s.render.width = check(w, "width")?;
+        settings::resolve(self.scene.as_deref(), &overrides, default_preset)
+    }
+
+    /// Where shaders come from: `--shader-dir`, `$FRAMEWORK_SHADERS`, or the binary.
+    fn shader_dir(&self) -> Result<SourceDir, Error> {
+        match &self.shader_dir {
+            Some(d) if d.is_dir() => Ok(SourceDir::disk(d)),
+            Some(d) => Err(Error::Input(format!(
+                "--shader-dir {}: not a folder",
+                d.display()
+            ))),
+            None => Ok(framework::shader_dir()),
         }
-        if let Some(h) = self.height {
-            s.render.height = check(h, "height")?;
-        }
-        if let Some(t) = self.time {
-            if !t.is_finite() || t < 0.0 {
-                return Err(Error::Input(format!(
-                    "--time {t} must be a finite number ≥ 0"
-                )));
-            }
-            s.render.time = t;
-        }
-        if let Some(f) = self.frames {
-            s.render.frames = f.clamp(1, 100_000);
-        }
-        if let Some(n) = self.noise {
-            s.render.noise = n;
-        }
-        if let Some(o) = self.world_offset {
-            s.render.world_offset = o;
-        }
-        if let Some(name) = &self.reflections {
-            s.reflections =
-                bubbles::reflections::ReflectionSettings::preset(name, s.render.cube_size)
-                    .map_err(Error::Input)?;
-        }
-        if let Some(c) = self.capture {
-            s.reflections.capture = c;
-        }
-        Ok(s)
     }
 }
 
-fn render(scene_args: &SceneArgs, args: &RenderArgs) -> Result<(), Error> {
-    let scene = scene_args.load()?;
-    image_io::check_writable(&args.out)?;
+/// Headless runs keep the report's scheme (every cube map every frame) unless the scene
+/// or the command line says otherwise; the golden images were made with it.
+const HEADLESS_PRESET: &str = "every-frame";
+
+/// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs.
+fn simulate(app: &mut BubblesApp, frames: u32, time: f64) -> Result<image::RgbaImage, Error> {
+    let bar = if frames > 60 {
+        indicatif::ProgressBar::new(frames as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let image = app.simulate_with(frames, time, || bar.inc(1));
+    bar.finish_and_clear();
+    image
+}
+
+fn render(args: &RenderArgs) -> Result<(), Error> {
+    let scene = args.scene.load(args.mode, HEADLESS_PRESET)?;
+    let out = OutputFile::check(&args.out)?;
+    let shaders = args.scene.shader_dir()?;
     let context = HeadlessContext::new(args.backend)?;
     let (frames, time) = (scene.render.frames, scene.render.time);
-    let mut app = BubblesApp::new(&context, scene)?;
-    let image = app.simulate(frames, time)?;
-    image_io::save_png(&args.out, &image)?;
+    let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
+    let image = simulate(&mut app, frames, time)?;
+    out.write_png(&image)?;
     let s = app.stats();
     println!(
         "{}: wrote {} ({} cube faces, {} bubble draws, {} draw calls in the last frame)",
@@ -272,32 +295,46 @@ fn figure_name(mode: RenderMode) -> String {
     format!("fig{}-{}.png", mode.figure(), mode.name())
 }
 
-fn figures(scene_args: &SceneArgs, args: &FiguresArgs) -> Result<(), Error> {
-    let scene = scene_args.load()?;
-    std::fs::create_dir_all(&args.out_dir).map_err(|source| Error::Io {
-        path: args.out_dir.clone(),
+/// Creates `dir` if needed (an existing non-folder is refused by the output checks).
+fn ensure_dir(dir: &Path) -> Result<(), Error> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
         source,
-    })?;
-    for mode in RenderMode::ALL {
-        image_io::check_writable(&args.out_dir.join(figure_name(mode)))?;
-    }
+    })
+}
+
+fn figures(args: &FiguresArgs) -> Result<(), Error> {
+    let scene = args.scene.load(None, HEADLESS_PRESET)?;
+    ensure_dir(&args.out_dir)?;
+    let outputs = RenderMode::ALL
+        .iter()
+        .map(|&m| OutputFile::check(&args.out_dir.join(figure_name(m))))
+        .collect::<framework::Result<Vec<_>>>()?;
+    let shaders = args.scene.shader_dir()?;
     let context = HeadlessContext::new(args.backend)?;
     let (frames, time) = (scene.render.frames, scene.render.time);
-    let mut app = BubblesApp::new(&context, scene)?;
-    for mode in RenderMode::ALL {
+    let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
+    let mut staged = Vec::new();
+    for (mode, out) in RenderMode::ALL.into_iter().zip(&outputs) {
         app.set_mode(mode);
-        let image = app.simulate(frames, time)?;
-        let path = args.out_dir.join(figure_name(mode));
-        image_io::save_png(&path, &image)?;
-        println!("wrote {}", path.display());
+        staged.push(out.stage_png(&simulate(&mut app, frames, time)?)?);
+    }
+    commit_all(staged)?;
+    for out in &outputs {
+        println!("wrote {}", out.path().display());
     }
     Ok(())
 }
 
 fn gradient(args: &GradientArgs) -> Result<(), Error> {
-    image_io::check_writable(&args.out)?;
+    let png = OutputFile::check(&args.out)?;
+    let csv = args.csv.as_deref().map(OutputFile::check).transpose()?;
     let film = thin_film::FilmColour::new();
-    image_io::save_png(&args.out, &gradient::image(&film))?;
+    let mut staged = vec![png.stage_png(&gradient::image(&film))?];
+    if let Some(csv) = &csv {
+        staged.push(csv.stage(gradient::csv_text(&film).as_bytes())?);
+    }
+    commit_all(staged)?;
     println!(
         "wrote {} ({}x{}, 0..{} nm, exposure x{:.2})",
         args.out.display(),
@@ -306,54 +343,58 @@ fn gradient(args: &GradientArgs) -> Result<(), Error> {
         gradient::MAX_THICKNESS_NM,
         gradient::exposure(&gradient::texels(&film))
     );
-    if let Some(csv) = &args.csv {
-        gradient::write_csv(&film, csv).map_err(|source| Error::Io {
-            path: csv.clone(),
-            source,
-        })?;
-        println!("wrote {}", csv.display());
+    if let Some(csv) = &csv {
+        println!("wrote {}", csv.path().display());
     }
     Ok(())
 }
 
-fn bench(scene_args: &SceneArgs, args: &BenchArgs) -> Result<(), Error> {
+fn bench(args: &BenchArgs) -> Result<(), Error> {
     use bubbles::bench::{self as b, BenchOptions};
+    use scene::{check_integer, limits};
+    let flag = |name: &'static str| move |m: String| Error::Input(format!("--{name}: {m}"));
     let mut o = if args.quick {
         BenchOptions::quick()
     } else {
         BenchOptions::full()
     };
     if let Some(n) = args.bubbles {
-        o.bubbles = n.clamp(1, 100_000);
+        o.bubbles = check_integer(n, (1, 100_000)).map_err(flag("bubbles"))? as usize;
     }
-    if let Some(f) = args.frames.or(scene_args.frames) {
-        o.frames = f.clamp(1, 100_000);
+    if let Some(f) = args.frames {
+        o.frames = check_integer(f, limits::FRAMES).map_err(flag("bench-frames"))?;
     }
-    if let Some(w) = scene_args.width {
-        o.width = w.clamp(1, 16384);
+    if let Some(w) = args.width {
+        o.width = check_integer(w, limits::IMAGE_SIZE).map_err(flag("width"))?;
     }
-    if let Some(h) = scene_args.height {
-        o.height = h.clamp(1, 16384);
+    if let Some(h) = args.height {
+        o.height = check_integer(h, limits::IMAGE_SIZE).map_err(flag("height"))?;
     }
-    std::fs::create_dir_all(&args.out_dir).map_err(|source| Error::Io {
-        path: args.out_dir.clone(),
-        source,
-    })?;
-    for f in ["results.csv", "report.md", "pareto.png"] {
-        image_io::check_writable(&args.out_dir.join(f))?;
+    if let Some(m) = &args.memory_budget {
+        o.memory_budget = scene::parse_memory_size(m).map_err(flag("memory-budget"))?;
     }
-    let context = HeadlessContext::new(args.backend)?;
+    ensure_dir(&args.out_dir)?;
+    let outputs = ["results.csv", "report.md", "pareto.png"]
+        .map(|f| OutputFile::check(&args.out_dir.join(f)));
+    let [csv, md, png] = outputs;
+    let outputs = b::Outputs {
+        csv: csv?,
+        report: md?,
+        plot: png?,
+    };
     let mut configs = b::configs(&o);
     if !args.configs.is_empty() {
         let known: Vec<String> = configs.iter().map(|c| c.name.clone()).collect();
         if let Some(bad) = args.configs.iter().find(|n| !known.contains(n)) {
             return Err(Error::Input(format!(
-                "--configs: unknown configuration '{bad}' (known: {})",
+                "--configs: unknown configuration '{}' (known: {})",
+                framework::input_file::excerpt(bad),
                 known.join(", ")
             )));
         }
         configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
     }
+    let context = HeadlessContext::new(args.backend)?;
     let total = configs.len() as u64 * (o.frames + o.warmup) as u64;
     let bar = indicatif::ProgressBar::new(total);
     bar.set_style(
@@ -376,19 +417,27 @@ fn bench(scene_args: &SceneArgs, args: &BenchArgs) -> Result<(), Error> {
     if args.scaling {
         let counts = [4, 16, 64, 256];
         let curve = b::scaling(&context, &o, &counts, o.frames.min(30))?;
-        extra.push_str("## Scaling of the adaptive policy\n\n| bubbles | median ms | faces/frame |\n|---|---|---|\n");
-        for (n, ms, faces) in &curve {
-            extra.push_str(&format!("| {n} | {ms:.2} | {faces:.1} |\n"));
+        extra.push_str("## Scaling of the adaptive policy\n\n| bubbles | median ms | faces/frame | peak RSS |\n|---|---|---|---|\n");
+        for p in &curve {
+            extra.push_str(&format!(
+                "| {} | {:.2} | {:.1} | {} |\n",
+                p.bubbles,
+                p.median_ms,
+                p.faces,
+                bubbles::memory::human(p.peak_rss)
+            ));
         }
         let start = std::time::Instant::now();
-        let big = b::scaling(&context, &o, &[2000], 2)?;
+        let big = b::scaling(&context, &o, &[5000], 2)?;
         extra.push_str(&format!(
-            "\n2000 bubbles (adaptive): {:.0} ms median frame over 2 frames; {:.1} s in all including the setup and the first captures.\n",
-            big[0].1,
-            start.elapsed().as_secs_f64()
+            "\n5000 bubbles (adaptive): {:.0} ms median frame over 2 frames; {:.1} s in all including the setup and the first captures; peak RSS of the process {}; GPU memory estimate {}.\n",
+            big[0].median_ms,
+            start.elapsed().as_secs_f64(),
+            bubbles::memory::human(big[0].peak_rss),
+            bubbles::memory::human(big[0].estimate),
         ));
     }
-    b::write_outputs(&args.out_dir, &rows, &o, &context, &extra)?;
+    b::write_outputs(&outputs, &rows, &o, &context, &extra)?;
     for r in &rows {
         println!("{}", r.csv());
     }
@@ -402,20 +451,10 @@ fn bench(scene_args: &SceneArgs, args: &BenchArgs) -> Result<(), Error> {
 }
 
 fn demo(cli: &Cli) -> Result<(), Error> {
-    let mut scene = cli.scene.load()?;
-    if cli.scene.reflections.is_none() && !scene.reflections_from_file {
-        // The demo's default: reflections at a fraction of the report's cost.
-        let capture = scene.reflections.capture;
-        scene.reflections =
-            bubbles::reflections::ReflectionSettings::preset("adaptive", scene.render.cube_size)
-                .map_err(Error::Input)?;
-        if cli.scene.capture.is_some() {
-            scene.reflections.capture = capture;
-        }
-    }
-    if let Some(p) = &cli.screenshot {
-        image_io::check_writable(p)?;
-    }
+    // The demo's default: reflections at a fraction of the report's cost.
+    let scene = cli.scene.load(cli.mode, "adaptive")?;
+    let screenshot = cli.screenshot.as_deref().map(OutputFile::check).transpose()?;
+    let shaders = cli.scene.shader_dir()?;
     let options = framework::window::WindowOptions {
         title: "Bubbles".into(),
         size: (scene.render.width, scene.render.height),
@@ -425,8 +464,9 @@ fn demo(cli: &Cli) -> Result<(), Error> {
     };
     let config = DemoConfig {
         scene,
+        shaders,
         screenshot_dir: Path::new(".").to_path_buf(),
-        final_screenshot: cli.screenshot.clone(),
+        final_screenshot: screenshot,
     };
     let report = framework::window::run::<Demo>(options, config)?;
     println!(
@@ -441,10 +481,10 @@ fn main() {
     let cli = Cli::parse();
     let result = match &cli.command {
         None => demo(&cli),
-        Some(Command::Render(args)) => render(&cli.scene, args),
-        Some(Command::Figures(args)) => figures(&cli.scene, args),
+        Some(Command::Render(args)) => render(args),
+        Some(Command::Figures(args)) => figures(args),
         Some(Command::Gradient(args)) => gradient(args),
-        Some(Command::Bench(args)) => bench(&cli.scene, args),
+        Some(Command::Bench(args)) => bench(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");
@@ -460,10 +500,10 @@ mod tests {
     #[test]
     fn the_command_line_is_well_formed() {
         Cli::command().debug_assert();
+        let cli = Cli::try_parse_from(["bubbles", "--resize-script", "1x1,0x0,20x10"]).unwrap();
+        assert_eq!(cli.resize_script.unwrap().0, vec![(1, 1), (0, 0), (20, 10)]);
         let cli = Cli::try_parse_from([
             "bubbles",
-            "--resize-script",
-            "1x1,0x0,20x10",
             "render",
             "--out",
             "x.png",
@@ -471,8 +511,21 @@ mod tests {
             "-1,2.5,3e5",
         ])
         .unwrap();
-        assert_eq!(cli.resize_script.unwrap().0, vec![(1, 1), (0, 0), (20, 10)]);
-        assert_eq!(cli.scene.world_offset, Some([-1.0, 2.5, 3e5]));
+        let Some(Command::Render(r)) = cli.command else {
+            panic!("render")
+        };
+        assert_eq!(r.scene.world_offset, Some([-1.0, 2.5, 3e5]));
+        // Options a subcommand does not honour are not accepted.
+        for argv in [
+            &["bubbles", "bench", "--out-dir", "b", "--scene", "s.toml"][..],
+            &["bubbles", "bench", "--out-dir", "b", "--mode", "noise"],
+            &["bubbles", "bench", "--out-dir", "b", "--time", "3"],
+            &["bubbles", "figures", "--out-dir", "f", "--mode", "noise"],
+            &["bubbles", "gradient", "--out", "g.png", "--width", "0"],
+            &["bubbles", "--mode", "noise", "render", "--out", "x.png"],
+        ] {
+            assert!(Cli::try_parse_from(argv).is_err(), "{argv:?} accepted");
+        }
         assert!(Cli::try_parse_from([
             "bubbles",
             "render",

@@ -73,7 +73,10 @@ impl FromStr for RenderMode {
             .into_iter()
             .find(|m| m.name() == s)
             .ok_or_else(|| {
-                format!("unknown mode '{s}' (expected radial, noise, cubemap, final or underwater)")
+                format!(
+                    "unknown mode '{}' (expected radial, noise, cubemap, final or underwater)",
+                    framework::input_file::excerpt(s)
+                )
             })
     }
 }

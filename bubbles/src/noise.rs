@@ -59,7 +59,8 @@ impl FromStr for NoiseVariant {
             "webgl-noise" => Ok(NoiseVariant::WebglNoise),
             "mcewan2011" => Ok(NoiseVariant::McEwan2011),
             _ => Err(format!(
-                "unknown noise '{s}' (expected webgl-noise or mcewan2011)"
+                "unknown noise '{}' (expected webgl-noise or mcewan2011)",
+                framework::input_file::excerpt(s)
             )),
         }
     }

@@ -4,7 +4,6 @@
 use crate::bench::{pareto_front, Row};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
-use std::path::Path;
 
 /// The font the plot's text uses (Debian: fonts-dejavu-core).
 pub const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -23,12 +22,15 @@ fn register_font() -> Result<(), String> {
         .clone()
 }
 
-/// Draws `rows` into a PNG at `path` (written to a temporary file, then renamed).
-pub fn pareto_png(rows: &[Row], path: &Path, title: &str) -> Result<(), String> {
+/// The plot's size in pixels.
+const SIZE: (u32, u32) = (1000, 640);
+
+/// Draws `rows` into an image (the caller writes it, see `framework::output_file`).
+pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, String> {
     register_font()?;
-    let tmp = path.with_extension("tmp.png");
-    let draw = || -> Result<(), Box<dyn std::error::Error>> {
-        let root = BitMapBackend::new(&tmp, (1000, 640)).into_drawing_area();
+    let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+    let mut draw = || -> Result<(), Box<dyn std::error::Error>> {
+        let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
         root.fill(&WHITE)?;
         let max_ms = rows.iter().map(|r| r.frame_ms_median).fold(1.0, f64::max) * 1.15;
         let min_ms = rows
@@ -84,6 +86,7 @@ pub fn pareto_png(rows: &[Row], path: &Path, title: &str) -> Result<(), String> 
         root.present()?;
         Ok(())
     };
-    draw().map_err(|e| format!("{}: {e}", path.display()))?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+    draw().map_err(|e| e.to_string())?;
+    let rgb = image::RgbImage::from_raw(SIZE.0, SIZE.1, rgb).ok_or("plot buffer size")?;
+    Ok(image::DynamicImage::ImageRgb8(rgb).to_rgba8())
 }

@@ -127,7 +127,8 @@ impl ReflectionSettings {
                 ..every
             }),
             other => Err(format!(
-                "unknown reflections preset '{other}' (expected {})",
+                "unknown reflections preset '{}' (expected {})",
+                framework::input_file::excerpt(other),
                 PRESETS.join(", ")
             )),
         }
@@ -198,7 +199,8 @@ impl FromStr for Priority {
             "round-robin" => Ok(Priority::RoundRobin),
             "screen-size" => Ok(Priority::ScreenSize),
             _ => Err(format!(
-                "unknown priority '{s}' (expected round-robin or screen-size)"
+                "unknown priority '{}' (expected round-robin or screen-size)",
+                framework::input_file::excerpt(s)
             )),
         }
     }

@@ -14,6 +14,7 @@
 //! exposure = 1.0
 //! reflect_bubbles = true   # whether captures include the other bubbles
 //! world_offset = [0, 0, 0] # moves the whole scene (tests precision far from the origin)
+//! memory_budget = "2GiB"   # GPU memory the frame may plan to use (KiB, MiB or GiB)
 //!
 //! [reflections]            # how the cube maps are kept up to date (reflections.rs)
 //! preset = "every-frame"   # every-frame | reference | off | adaptive
@@ -68,8 +69,86 @@ use toml::Spanned;
 /// The largest wobble amplitude, as a fraction of the radius; larger values are clamped.
 pub const MAX_WOBBLE: f32 = 0.5;
 
-/// Files larger than this are refused before parsing.
+/// Files larger than this are refused (the read stops one byte past it).
 pub const MAX_SCENE_BYTES: u64 = 1 << 20;
+
+/// The ranges of validated values: one home for each, used by scene files and the
+/// command line alike (inclusive bounds).
+pub mod limits {
+    /// Image width and height, pixels.
+    pub const IMAGE_SIZE: (i64, i64) = (1, 16384);
+    /// Frames simulated by one run.
+    pub const FRAMES: (i64, i64) = (1, 100_000);
+    /// Time of the last frame, seconds.
+    pub const TIME: (f64, f64) = (0.0, 1e9);
+    /// Cube-map face size, texels.
+    pub const CUBE_SIZE: (i64, i64) = (1, 4096);
+    /// `world_offset` components.
+    pub const WORLD_OFFSET: f64 = 1e12;
+    /// The memory budget, bytes: 16 MiB to 1 TiB.
+    pub const MEMORY_BUDGET: (u64, u64) = (16 << 20, 1 << 40);
+    /// The default memory budget: 2 GiB.
+    pub const DEFAULT_MEMORY_BUDGET: u64 = 2 << 30;
+}
+
+/// `x` as a `u32` when it lies in `lo ..= hi`, else the reason.
+pub fn check_integer(x: i64, (lo, hi): (i64, i64)) -> Result<u32, String> {
+    if x < lo || x > hi {
+        return Err(format!("{x} is out of range {lo} ..= {hi}"));
+    }
+    Ok(x as u32)
+}
+
+/// `x` when it is finite and lies in `lo ..= hi`, else the reason.
+pub fn check_number(x: f64, (lo, hi): (f64, f64)) -> Result<f64, String> {
+    if !x.is_finite() || x < lo || x > hi {
+        return Err(format!("{} is out of range {lo} ..= {hi}", short_number(x)));
+    }
+    Ok(x)
+}
+
+/// `x` as written in messages: plain, or in scientific notation when plain would be long
+/// (`1e308`, not 309 digits).
+pub fn short_number(x: f64) -> String {
+    if x != 0.0 && (x.abs() >= 1e15 || x.abs() < 1e-6) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// A byte count written with a binary unit: `512MiB`, `2GiB`, `1.5 GiB`, `65536KiB`
+/// (also `K`, `M`, `G`), within [`limits::MEMORY_BUDGET`].
+pub fn parse_memory_size(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    let split = t
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(t.len());
+    let (number, unit) = t.split_at(split);
+    let scale: u64 = match unit.trim() {
+        "KiB" | "K" => 1 << 10,
+        "MiB" | "M" => 1 << 20,
+        "GiB" | "G" => 1 << 30,
+        _ => {
+            return Err(format!(
+                "'{}' is not a size: write a number and KiB, MiB or GiB (e.g. 2GiB)",
+                framework::input_file::excerpt(text)
+            ))
+        }
+    };
+    let n: f64 = number.parse().map_err(|_| {
+        format!(
+            "'{}' is not a size: write a number and KiB, MiB or GiB (e.g. 2GiB)",
+            framework::input_file::excerpt(text)
+        )
+    })?;
+    let bytes = n * scale as f64;
+    let (lo, hi) = limits::MEMORY_BUDGET;
+    if !bytes.is_finite() || bytes < lo as f64 || bytes > hi as f64 {
+        return Err(format!("{} is out of range 16MiB ..= 1024GiB", t));
+    }
+    Ok(bytes as u64)
+}
 
 /// A scene-file error: where and what.
 #[derive(Debug, Clone, PartialEq)]
@@ -126,6 +205,9 @@ pub struct RenderSettings {
     /// Where the whole scene is moved in the world (camera, lights, bubbles,
     /// courtyard); positions stay exact because rendering is camera-relative.
     pub world_offset: [f64; 3],
+    /// The GPU memory, bytes, that the frame may plan to allocate (checked before any
+    /// allocation; see `crate::memory`).
+    pub memory_budget: u64,
 }
 
 /// Validated camera settings.
@@ -229,6 +311,7 @@ struct RenderSpec {
     exposure: Option<S<f64>>,
     reflect_bubbles: Option<bool>,
     world_offset: Option<S<Vec<f64>>>,
+    memory_budget: Option<S<String>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -320,14 +403,8 @@ impl Checker<'_> {
         hi: f64,
     ) -> Result<f64, SceneError> {
         let Some(v) = v else { return Ok(default) };
-        let x = *v.get_ref();
-        if !x.is_finite() || x < lo || x > hi {
-            return Err(self.error_at(
-                Some(v.span().start),
-                format!("{field}: {x} is out of range {lo} ..= {hi}"),
-            ));
-        }
-        Ok(x)
+        check_number(*v.get_ref(), (lo, hi))
+            .map_err(|m| self.error_at(Some(v.span().start), format!("{field}: {m}")))
     }
 
     /// A number that must be strictly positive and at most `hi`.
@@ -358,14 +435,8 @@ impl Checker<'_> {
         hi: i64,
     ) -> Result<u32, SceneError> {
         let Some(v) = v else { return Ok(default) };
-        let x = *v.get_ref();
-        if x < lo || x > hi {
-            return Err(self.error_at(
-                Some(v.span().start),
-                format!("{field}: {x} is out of range {lo} ..= {hi}"),
-            ));
-        }
-        Ok(x as u32)
+        check_integer(*v.get_ref(), (lo, hi))
+            .map_err(|m| self.error_at(Some(v.span().start), format!("{field}: {m}")))
     }
 
     fn vector(
@@ -399,7 +470,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
     let c = Checker { file, text };
     let spec: FileSpec = toml::from_str(text).map_err(|e| {
         let at = e.span().map(|s| s.start);
-        let mut message = with_suggestion(e.message().trim());
+        let mut message = shorten_quoted(&with_suggestion(e.message().trim()));
         if let Some(field) = at.and_then(|o| field_at(text, o)) {
             if !message.contains(&field) {
                 message = format!("{field}: {message}");
@@ -411,14 +482,28 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
     let camera = spec.camera.unwrap_or_default();
     let env = spec.environment.unwrap_or_default();
 
+    use limits::*;
+    let memory_budget = match &render.memory_budget {
+        Some(m) => parse_memory_size(m.get_ref()).map_err(|reason| {
+            c.error_at(Some(m.span().start), format!("render.memory_budget: {reason}"))
+        })?,
+        None => DEFAULT_MEMORY_BUDGET,
+    };
+    let [size_lo, size_hi] = [IMAGE_SIZE.0, IMAGE_SIZE.1];
     let render = RenderSettings {
-        width: c.integer(&render.width, "render.width", 640, 1, 16384)?,
-        height: c.integer(&render.height, "render.height", 360, 1, 16384)?,
+        width: c.integer(&render.width, "render.width", 640, size_lo, size_hi)?,
+        height: c.integer(&render.height, "render.height", 360, size_lo, size_hi)?,
         mode: render.mode.unwrap_or_default(),
-        time: c.number(&render.time, "render.time", 4.0, 0.0, 1e9)?,
-        frames: c.integer(&render.frames, "render.frames", 1, 1, 100_000)?,
+        time: c.number(&render.time, "render.time", 4.0, TIME.0, TIME.1)?,
+        frames: c.integer(&render.frames, "render.frames", 1, FRAMES.0, FRAMES.1)?,
         noise: render.noise.unwrap_or_default(),
-        cube_size: c.integer(&render.cube_size, "render.cube_size", 128, 1, 4096)?,
+        cube_size: c.integer(
+            &render.cube_size,
+            "render.cube_size",
+            128,
+            CUBE_SIZE.0,
+            CUBE_SIZE.1,
+        )?,
         exposure: c.positive(&render.exposure, "render.exposure", 1.0, 1e4)? as f32,
         reflect_bubbles: render.reflect_bubbles.unwrap_or(true),
         world_offset: c
@@ -426,10 +511,11 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 &render.world_offset,
                 "render.world_offset",
                 Vec3::ZERO,
-                1e12,
+                WORLD_OFFSET,
             )?
             .to_array()
             .map(f64::from),
+        memory_budget,
     };
 
     let position = c.vector(
@@ -611,6 +697,23 @@ fn with_suggestion(message: &str) -> String {
     }
 }
 
+/// Shortens every backtick-quoted span of a parser message to an excerpt (serde quotes
+/// the offending value whole: a megabyte string would be echoed back in full).
+fn shorten_quoted(message: &str) -> String {
+    message
+        .split('`')
+        .enumerate()
+        .map(|(i, part)| {
+            if i % 2 == 1 {
+                framework::input_file::excerpt(part)
+            } else {
+                part.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("`")
+}
+
 /// Levenshtein distance (small strings only).
 fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
@@ -632,10 +735,13 @@ fn reflection_settings(
     r: ReflectionSpec,
     cube_size: u32,
 ) -> Result<ReflectionSettings, SceneError> {
-    let face_size = c.integer(&r.face_size, "reflections.face_size", cube_size, 1, 4096)?;
+    let (lo, hi) = limits::CUBE_SIZE;
+    let face_size = c.integer(&r.face_size, "reflections.face_size", cube_size, lo, hi)?;
     let mut s = match &r.preset {
         Some(p) => ReflectionSettings::preset(p.get_ref(), face_size)
-            .map_err(|m| c.error_at(Some(p.span().start), format!("reflections.preset: {m}")))?,
+            .map_err(|m| {
+                c.error_at(Some(p.span().start), format!("reflections.preset: {m}"))
+            })?,
         None => ReflectionSettings {
             face_size,
             ..Default::default()
@@ -691,8 +797,9 @@ fn reflection_settings(
     Ok(s)
 }
 
-/// Reads, parses and validates a scene file. Refuses files over [`MAX_SCENE_BYTES`] and
-/// text that is not UTF-8.
+/// Reads, parses and validates a scene file. Refuses anything that is not a regular
+/// file (a FIFO or device could block or never end), files over [`MAX_SCENE_BYTES`]
+/// (whatever their reported size) and text that is not UTF-8.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
     let fail = |message: String| SceneError {
         file: path.to_path_buf(),
@@ -700,15 +807,11 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
         column: 0,
         message,
     };
-    let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {e}")))?;
-    if meta.len() > MAX_SCENE_BYTES {
-        return Err(fail(format!(
-            "{} bytes is larger than the {} byte limit for scene files",
-            meta.len(),
-            MAX_SCENE_BYTES
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let bytes = framework::input_file::read_bounded(path, MAX_SCENE_BYTES, "scene files")
+        .map_err(|e| match e {
+            framework::Error::Input { reason, .. } => fail(reason),
+            other => fail(other.to_string()),
+        })?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let offset = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(&e.as_bytes()[..offset]).into_owned();
@@ -721,9 +824,14 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
     parse(&text, path)
 }
 
-/// The shipped default scene, `assets/scenes/default.toml`.
-pub fn default_path() -> PathBuf {
-    framework::asset_dir().join("scenes/default.toml")
+/// The shipped default scene, `assets/scenes/default.toml`: the embedded copy, or the
+/// file in the asset folder that replaces it.
+pub fn load_default() -> Result<Scene, SceneError> {
+    const REL: &str = "scenes/default.toml";
+    match crate::assets::on_disk(REL) {
+        Some(path) => load(&path),
+        None => parse(crate::assets::DEFAULT_SCENE, &crate::assets::embedded_name(REL)),
+    }
 }
 
 #[cfg(test)]

@@ -25,7 +25,7 @@ fn a_failed_shader_reload_keeps_the_last_good_program() {
     let dir = output_dir().join("reload_shaders");
     let _ = std::fs::remove_dir_all(&dir);
     copy_dir(&framework::shader_dir(), &dir);
-    let mut s = scene::load(&scene::default_path()).unwrap();
+    let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (96, 54, 8);
     // Without inter-reflections every frame at the same time is the same image.
     s.render.reflect_bubbles = false;

@@ -9,7 +9,7 @@ use glam::Vec3;
 use integration_tests::{check_golden, context, image_error, output_dir, BACKENDS, SAME_RENDERER};
 
 fn small_scene() -> Scene {
-    let mut s = scene::load(&scene::default_path()).unwrap();
+    let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (192, 108, 32);
     s
 }

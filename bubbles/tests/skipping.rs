@@ -9,7 +9,7 @@ use glam::Vec3;
 use integration_tests::{context, image_error, BACKENDS};
 
 fn scene() -> Scene {
-    let mut s = scene::load(&scene::default_path()).unwrap();
+    let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (128, 72, 16);
     s.reflections = ReflectionSettings {
         face_size: 16,

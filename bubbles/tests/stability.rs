@@ -10,7 +10,7 @@ use glam::{DVec3, Vec3};
 use integration_tests::{context, image_error, BACKENDS};
 
 fn small_scene() -> Scene {
-    let mut s = scene::load(&scene::default_path()).unwrap();
+    let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (192, 108, 16);
     s
 }

@@ -9,7 +9,7 @@ use clap::Parser;
 use common::{exit_on_error, Args};
 use framework::demo_env::DemoScene;
 use framework::render::CubeCapture;
-use framework::{image_io, DeferredRenderer, HeadlessContext, Renderer, TextureFormat};
+use framework::{output_file::OutputFile, DeferredRenderer, HeadlessContext, Renderer, TextureFormat};
 use glam::Vec3;
 
 fn main() {
@@ -18,7 +18,7 @@ fn main() {
 }
 
 fn run(args: Args) -> framework::Result<()> {
-    image_io::check_writable(&args.out)?;
+    let out = OutputFile::check(&args.out)?;
     let context = HeadlessContext::new(args.backend)?;
     let gl = context.gl();
     let scene = DemoScene::new(gl, 1.0)?;
@@ -35,10 +35,7 @@ fn run(args: Args) -> framework::Result<()> {
         100.0,
         &[],
     )?;
-    image_io::save_png(
-        &args.out,
-        &capture.cross_image(&mut deferred, &mut renderer)?,
-    )?;
+    out.write_png(&capture.cross_image(&mut deferred, &mut renderer)?)?;
     println!("{}: wrote {}", context.backend().name(), args.out.display());
     Ok(())
 }

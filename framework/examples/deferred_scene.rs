@@ -9,7 +9,7 @@ use common::{exit_on_error, Args};
 use framework::demo_env::DemoScene;
 use framework::render::Destination;
 use framework::{
-    image_io, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer, TextureFormat,
+    output_file::OutputFile, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer, TextureFormat,
 };
 
 fn main() {
@@ -18,7 +18,7 @@ fn main() {
 }
 
 fn run(args: Args) -> framework::Result<()> {
-    image_io::check_writable(&args.out)?;
+    let out = OutputFile::check(&args.out)?;
     // init
     let context = HeadlessContext::new(args.backend)?;
     let gl = context.gl();
@@ -44,7 +44,7 @@ fn run(args: Args) -> framework::Result<()> {
         size,
         Destination::Target(&output),
     )?;
-    image_io::save_png(&args.out, &output.read_rgba8(0)?)?;
+    out.write_png(&output.read_rgba8(0)?)?;
     println!(
         "{} ({}): wrote {}",
         context.backend().name(),

@@ -60,10 +60,21 @@ impl WindowApp for Demo {
     fn finish(self, _context: &GlContext) {}
 }
 
+/// The demo environment in a window: WASD + Q/E fly, drag to look, Shift runs, Esc quits.
+#[derive(clap::Parser)]
+#[command(name = "window")]
+struct Args {
+    /// Close the window after this many frames (default: when closed).
+    #[arg(long)]
+    exit_after: Option<u64>,
+}
+
 fn main() {
     env_logger::init();
+    let args = <Args as clap::Parser>::parse();
     let options = WindowOptions {
         title: "framework: deferred demo environment".into(),
+        max_frames: args.exit_after,
         ..Default::default()
     };
     if let Err(e) = window::run::<Demo>(options, ()) {

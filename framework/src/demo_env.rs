@@ -10,7 +10,6 @@ use crate::scene::{Camera, Geometry, Light, NodeId, World};
 use crate::{shapes, Gl, Result};
 use glam::{Quat, Vec3};
 use std::f64::consts::TAU;
-use std::path::Path;
 use std::rc::Rc;
 
 /// A periodic motion: a circle of `radius` about `center` at `period` seconds a turn.
@@ -78,7 +77,12 @@ impl DemoEnvironment {
     /// Builds the environment under `parent`, loading `gbuffer.vs/.fs` from `shader_dir`.
     /// With `animated` false, [`DemoEnvironment::update`] still places everything but
     /// the scene is the same at every time.
-    pub fn build(gl: &Gl, world: &mut World, parent: NodeId, shader_dir: &Path) -> Result<Self> {
+    pub fn build(
+        gl: &Gl,
+        world: &mut World,
+        parent: NodeId,
+        shader_dir: &crate::SourceDir,
+    ) -> Result<Self> {
         let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
         let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);
         let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 24, 12))?);

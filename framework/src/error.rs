@@ -87,6 +87,26 @@ pub enum Error {
         /// What is wrong.
         reason: String,
     },
+    /// An output path cannot be written safely (it is a device, a folder, a missing
+    /// folder's child, …); nothing was written.
+    #[error("{}: {reason}", .path.display())]
+    Output {
+        /// The path as given.
+        path: PathBuf,
+        /// Why it is refused.
+        reason: String,
+    },
+    /// An input file is not something the program can read in bounded time and space.
+    #[error("{}: {reason}", .path.display())]
+    Input {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The frame would need more memory than allowed, or more than the driver can make.
+    #[error("{0}")]
+    Budget(String),
     /// GL itself failed (object creation, a reported error).
     #[error("GL error: {0}")]
     Gl(String),

@@ -1,53 +1,38 @@
-//! Image files: loading with errors that name the file, and PNG writing that is atomic
-//! (a temporary file in the same folder, then a rename), so a crash never leaves a
-//! half-written image behind.
+//! Image files: loading with errors that name the file (through the bounded reader),
+//! and PNG writing through [`crate::output_file`], which never destroys what is at the
+//! path and never leaves a half-written image behind.
 
+use crate::output_file::OutputFile;
 use crate::{Error, Result};
-use std::path::{Path, PathBuf};
+use std::path::Path;
+
+/// PNG files larger than this are refused before decoding (a 16384² RGBA image
+/// compresses far below it).
+pub const MAX_PNG_BYTES: u64 = 256 << 20;
 
 /// Loads any PNG as 8-bit RGBA.
 pub fn load_rgba(path: &Path) -> Result<image::RgbaImage> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let image =
-        image::load_from_memory_with_format(&bytes, image::ImageFormat::Png).map_err(|e| {
-            Error::Image {
-                path: path.to_path_buf(),
-                reason: format!("not a readable PNG: {e}"),
-            }
-        })?;
+    let bytes = crate::input_file::read_bounded(path, MAX_PNG_BYTES, "PNG files")?;
+    decode_png(bytes, path)
+}
+
+/// Decodes PNG `bytes` as 8-bit RGBA; `path` names them in messages.
+pub fn decode_png(bytes: Vec<u8>, path: &Path) -> Result<image::RgbaImage> {
+    let mut reader = image::ImageReader::with_format(
+        std::io::Cursor::new(bytes),
+        image::ImageFormat::Png,
+    );
+    // The image crate's own limits bound what a small file may ask to allocate.
+    reader.limits(image::Limits::default());
+    let image = reader.decode().map_err(|e| Error::Image {
+        path: path.to_path_buf(),
+        reason: format!("not a readable PNG: {e}"),
+    })?;
     Ok(image.to_rgba8())
 }
 
-/// The temporary name used while writing `path`.
-fn temporary_name(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
-}
-
-/// Checks, before any work, that `path` can be written: its folder exists and accepts a
-/// file. Nothing is left behind.
-pub fn check_writable(path: &Path) -> Result<()> {
-    let tmp = temporary_name(path);
-    std::fs::write(&tmp, b"").map_err(|e| Error::io(path, e))?;
-    let _ = std::fs::remove_file(&tmp);
-    Ok(())
-}
-
-/// Writes `image` as PNG to `path` atomically.
+/// Checks `path` and writes `image` there as PNG (for one-output programs and tests;
+/// programs with several outputs check them all first, see [`crate::output_file`]).
 pub fn save_png(path: &Path, image: &image::RgbaImage) -> Result<()> {
-    let tmp = temporary_name(path);
-    let result = image
-        .save_with_format(&tmp, image::ImageFormat::Png)
-        .map_err(|e| Error::Image {
-            path: path.to_path_buf(),
-            reason: format!("cannot write PNG: {e}"),
-        })
-        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e)));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    OutputFile::check(path)?.write_png(image)
 }

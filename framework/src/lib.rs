@@ -26,8 +26,10 @@ pub mod demo_env;
 mod error;
 pub mod fly_camera;
 pub mod image_io;
+pub mod input_file;
 #[cfg(feature = "metrics")]
 pub mod metrics;
+pub mod output_file;
 pub mod render;
 pub mod resources;
 pub mod scene;
@@ -39,6 +41,7 @@ pub use context::{Backend, BackendChoice, Capabilities, GlContext, HeadlessConte
 pub use error::{Error, Result};
 pub use render::{CameraView, DeferredRenderer, RenderState, Renderer};
 pub use resources::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
+pub use resources::{SourceDir};
 pub use resources::{
     CubeFace, CubeMap, ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms, VertexArray,
 };
@@ -48,20 +51,25 @@ pub use scene::{Camera, Geometry, Light, NodeId, NodeKind, Projection, Transform
 /// free its GL object on drop. Resources must be dropped while their context is current.
 pub type Gl = std::rc::Rc<glow::Context>;
 
-/// The folder with the project's GLSL files: `$FRAMEWORK_SHADERS` if set, else the
-/// repository's `shaders/` (found from this crate's manifest directory at build time).
-pub fn shader_dir() -> std::path::PathBuf {
-    match std::env::var_os("FRAMEWORK_SHADERS") {
-        Some(dir) => dir.into(),
-        None => std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shaders"),
+/// The environment variable naming a shader folder that replaces the embedded copy.
+pub const SHADERS_ENV: &str = "FRAMEWORK_SHADERS";
+
+/// The environment variable naming an asset folder that replaces the embedded assets.
+pub const ASSETS_ENV: &str = "FRAMEWORK_ASSETS";
+
+/// The project's GLSL files: the folder `$FRAMEWORK_SHADERS` if set (read from disk, so
+/// edits show on reload), else the copy of `shaders/` compiled into the binary.
+pub fn shader_dir() -> resources::SourceDir {
+    match std::env::var_os(SHADERS_ENV) {
+        Some(dir) if !dir.is_empty() => resources::SourceDir::disk(dir),
+        _ => resources::embedded_shaders(),
     }
 }
 
-/// The folder with the project's assets: `$FRAMEWORK_ASSETS` if set, else the
-/// repository's `assets/`.
-pub fn asset_dir() -> std::path::PathBuf {
-    match std::env::var_os("FRAMEWORK_ASSETS") {
-        Some(dir) => dir.into(),
-        None => std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets"),
-    }
+/// The asset folder `$FRAMEWORK_ASSETS`, when set; programs use their embedded assets
+/// otherwise.
+pub fn asset_override() -> Option<std::path::PathBuf> {
+    std::env::var_os(ASSETS_ENV)
+        .filter(|d| !d.is_empty())
+        .map(Into::into)
 }

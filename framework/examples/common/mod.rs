@@ -11,13 +11,13 @@ pub struct Args {
     #[arg(long, default_value = "auto")]
     pub backend: BackendChoice,
     /// Image width in pixels.
-    #[arg(long, default_value_t = 640)]
+    #[arg(long, default_value_t = 640, value_parser = clap::value_parser!(u32).range(1..=16384))]
     pub width: u32,
     /// Image height in pixels.
-    #[arg(long, default_value_t = 360)]
+    #[arg(long, default_value_t = 360, value_parser = clap::value_parser!(u32).range(1..=16384))]
     pub height: u32,
     /// Cube-map face size (cube_capture only).
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 128, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub size: u32,
     /// Output PNG.
     #[arg(long, default_value = "out.png")]

@@ -28,6 +28,12 @@ pub struct Capabilities {
     pub max_texture_size: u32,
     /// `GL_MAX_CUBE_MAP_TEXTURE_SIZE`.
     pub max_cube_map_size: u32,
+    /// `GL_MAX_RENDERBUFFER_SIZE`.
+    pub max_renderbuffer_size: u32,
+    /// `GL_MAX_ARRAY_TEXTURE_LAYERS`.
+    pub max_array_layers: u32,
+    /// Reversed-Z is possible: `glClipControl` (GL 4.5 or `GL_ARB_clip_control`).
+    pub clip_control: bool,
     /// `GL_MAX_COLOR_ATTACHMENTS`.
     pub max_color_attachments: u32,
     /// `GL_MAX_SAMPLES`.
@@ -55,6 +61,9 @@ impl Capabilities {
                 seamless_cube_map: has("GL_ARB_seamless_cube_map") || at_least(3, 2),
                 max_texture_size: int(glow::MAX_TEXTURE_SIZE),
                 max_cube_map_size: int(glow::MAX_CUBE_MAP_TEXTURE_SIZE),
+                max_renderbuffer_size: int(glow::MAX_RENDERBUFFER_SIZE),
+                max_array_layers: int(glow::MAX_ARRAY_TEXTURE_LAYERS),
+                clip_control: has("GL_ARB_clip_control") || at_least(4, 5),
                 max_color_attachments: int(glow::MAX_COLOR_ATTACHMENTS),
                 max_samples: int(glow::MAX_SAMPLES),
             }

@@ -42,17 +42,49 @@ fn unavailable(reason: impl std::fmt::Display) -> Error {
     }
 }
 
+/// The Gallium drivers libOSMesa can run on. Mesa 22's OSMesa does not check that the
+/// driver named by `GALLIUM_DRIVER` exists: with any other name it dereferences a null
+/// screen inside `OSMesaCreateContextAttribs` and the process dies with SIGSEGV. So the
+/// variable is checked here, before the library is called.
+pub(crate) const OSMESA_DRIVERS: [&str; 2] = ["llvmpipe", "softpipe"];
+
+/// Refuses an environment in which libOSMesa would crash instead of failing.
+pub(crate) fn check_environment() -> Result<()> {
+    match std::env::var("GALLIUM_DRIVER") {
+        Ok(d) if !d.is_empty() && !OSMESA_DRIVERS.contains(&d.as_str()) => {
+            Err(unavailable(format!(
+                "GALLIUM_DRIVER={} names no software driver OSMesa can use (it supports {}); \
+                 unset it or pick one of those (Mesa's OSMesa would crash, not fail)",
+                crate::input_file::excerpt(&d),
+                OSMESA_DRIVERS.join(" or ")
+            )))
+        }
+        _ => Ok(()),
+    }
+}
+
 fn load_library() -> Result<Library> {
-    let mut errors = Vec::new();
+    let mut missing = Vec::new();
     for name in ["libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"] {
         match unsafe { Library::new(name) } {
             Ok(lib) => return Ok(lib),
-            Err(e) => errors.push(format!("{name}: {e}")),
+            Err(e) => {
+                let text = e.to_string();
+                // dlopen says "No such file" only when the name is nowhere on the search
+                // path; anything else means a file was found and could not be loaded.
+                if text.contains("No such file") {
+                    missing.push(format!("{name}: {text}"));
+                } else {
+                    return Err(unavailable(format!(
+                        "{name} was found but cannot be loaded (corrupt or wrong architecture?): {text}"
+                    )));
+                }
+            }
         }
     }
     Err(unavailable(format!(
         "libOSMesa not found (Debian: apt-get install libosmesa6): {}",
-        errors.join("; ")
+        missing.join("; ")
     )))
 }
 
@@ -64,6 +96,7 @@ unsafe fn symbol<T: Copy>(lib: &Library, name: &str) -> Result<T> {
 
 impl OsmesaHeadless {
     pub(crate) fn new() -> Result<(Self, glow::Context)> {
+        check_environment()?;
         let library = load_library()?;
         unsafe {
             let create: CreateContextAttribs = symbol(&library, "OSMesaCreateContextAttribs")?;

@@ -46,7 +46,10 @@ impl std::str::FromStr for CaptureMode {
         CaptureMode::ALL
             .into_iter()
             .find(|m| m.name() == s)
-            .ok_or_else(|| format!("unknown capture mode '{s}' (expected six-passes or layered)"))
+            .ok_or_else(|| format!(
+                    "unknown capture mode '{}' (expected six-passes or layered)",
+                    crate::input_file::excerpt(s)
+                ))
     }
 }
 

@@ -28,7 +28,6 @@ use crate::{Gl, Result};
 use glam::{Vec2, Vec3, Vec4};
 use std::cell::OnceCell;
 use std::collections::HashMap;
-use std::path::Path;
 use std::rc::Rc;
 
 /// The procedural sky: a gradient from ground to horizon to zenith, and a sun.
@@ -276,7 +275,7 @@ pub struct DeferredRenderer {
 
 impl DeferredRenderer {
     /// Loads the pipeline's programs from `shader_dir`.
-    pub fn new(gl: &Gl, shader_dir: &Path) -> Result<Self> {
+    pub fn new(gl: &Gl, shader_dir: &crate::SourceDir) -> Result<Self> {
         let light = ShaderProgram::load(gl, shader_dir, "deferred_light", "")?;
         light.set_render_state(RenderState::fullscreen().with_blend(Blend::Additive));
         let composite = ShaderProgram::load(gl, shader_dir, "deferred_composite", "")?;

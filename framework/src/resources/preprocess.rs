@@ -14,6 +14,7 @@
 //! Every file is included at most once per shader (as with `#pragma once`), so include
 //! cycles and diamonds are harmless.
 
+use super::source_dir::{normalize, SourceDir};
 use crate::{Error, Result};
 use std::path::{Path, PathBuf};
 
@@ -25,7 +26,8 @@ pub const LINE_STRIDE: u32 = 100_000;
 pub struct PreprocessedSource {
     /// The text handed to the compiler.
     pub text: String,
-    /// The files, indexed by the `#line` source-string numbers in `text`.
+    /// The files (as messages show them), indexed by the `#line` source-string
+    /// numbers in `text`.
     pub files: Vec<PathBuf>,
 }
 
@@ -40,8 +42,9 @@ pub struct LogLocation {
     pub message: String,
 }
 
-/// Reads `path`, resolving includes, and prefixes `#version 330 core` and `header`.
-pub fn preprocess(path: &Path, header: &str) -> Result<PreprocessedSource> {
+/// Reads `rel` from `dir`, resolving includes, and prefixes `#version 330 core` and
+/// `header`.
+pub fn preprocess(dir: &SourceDir, rel: &Path, header: &str) -> Result<PreprocessedSource> {
     let mut out = PreprocessedSource {
         text: String::new(),
         files: Vec::new(),
@@ -51,25 +54,34 @@ pub fn preprocess(path: &Path, header: &str) -> Result<PreprocessedSource> {
     if !header.is_empty() && !header.ends_with('\n') {
         out.text.push('\n');
     }
-    expand(path, &mut out, None)?;
+    let mut seen = Vec::new();
+    expand(dir, &normalize(rel), &mut out, &mut seen, None)?;
     Ok(out)
 }
 
-fn expand(path: &Path, out: &mut PreprocessedSource, from: Option<(&Path, u32)>) -> Result<()> {
-    let canonical = path.canonicalize().map_err(|e| match from {
+fn expand(
+    dir: &SourceDir,
+    rel: &Path,
+    out: &mut PreprocessedSource,
+    seen: &mut Vec<PathBuf>,
+    from: Option<(&Path, u32)>,
+) -> Result<()> {
+    if seen.iter().any(|s| s == rel) {
+        return Ok(());
+    }
+    let path = dir.display_path(rel);
+    let text = dir.read_text(rel).map_err(|e| match from {
         Some((file, line)) => Error::ShaderSource {
             file: file.to_path_buf(),
             line,
-            message: format!("cannot include \"{}\": {e}", path.display()),
+            message: format!("cannot include \"{}\": {e}", rel.display()),
         },
-        None => Error::io(path, e),
+        None => e,
     })?;
-    if out.files.contains(&canonical) {
-        return Ok(());
-    }
-    let text = std::fs::read_to_string(&canonical).map_err(|e| Error::io(path, e))?;
+    let path = path.as_path();
     let index = out.files.len();
-    out.files.push(canonical.clone());
+    seen.push(rel.to_path_buf());
+    out.files.push(path.to_path_buf());
     let first_line = index as u32 * LINE_STRIDE;
     out.text
         .push_str(&format!("#line {} {index}\n", first_line + 1));
@@ -85,8 +97,8 @@ fn expand(path: &Path, out: &mut PreprocessedSource, from: Option<(&Path, u32)>)
                     line.trim()
                 ),
             })?;
-            let dir = canonical.parent().unwrap_or(Path::new("."));
-            expand(&dir.join(name), out, Some((path, number)))?;
+            let folder = rel.parent().unwrap_or(Path::new(""));
+            expand(dir, &normalize(&folder.join(name)), out, seen, Some((path, number)))?;
             out.text
                 .push_str(&format!("#line {} {index}\n", first_line + number + 1));
         } else if directive.starts_with("#version") {
@@ -236,7 +248,7 @@ mod tests {
             ("main.fs", "a\n#include \"lib/x.glsl\"\nb\n"),
             ("lib/x.glsl", "x1\nx2\n"),
         ]);
-        let p = preprocess(&d.join("main.fs"), "#define K 1").unwrap();
+        let p = preprocess(&SourceDir::disk(&d), Path::new("main.fs"), "#define K 1").unwrap();
         let expected =
             "#version 330 core\n#define K 1\n#line 1 0\na\n#line 100001 1\nx1\nx2\n#line 3 0\nb\n";
         assert_eq!(p.text, expected);
@@ -251,7 +263,7 @@ mod tests {
             ("a/one.glsl", "#include \"two.glsl\"\none\n"),
             ("a/two.glsl", "#include \"one.glsl\"\ntwo\n"),
         ]);
-        let p = preprocess(&d.join("m.fs"), "").unwrap();
+        let p = preprocess(&SourceDir::disk(&d), Path::new("m.fs"), "").unwrap();
         assert_eq!(p.text.matches("one\n").count(), 1);
         assert_eq!(p.text.matches("two\n").count(), 1);
         assert_eq!(p.files.len(), 3);
@@ -260,7 +272,7 @@ mod tests {
     #[test]
     fn missing_include_names_file_and_line() {
         let d = dir(&[("bad.vs", "x\ny\n#include \"nope.glsl\"\n")]);
-        let e = preprocess(&d.join("bad.vs"), "").unwrap_err().to_string();
+        let e = preprocess(&SourceDir::disk(&d), Path::new("bad.vs"), "").unwrap_err().to_string();
         assert!(e.contains("bad.vs:3:"), "{e}");
         assert!(e.contains("nope.glsl"), "{e}");
     }
@@ -271,9 +283,9 @@ mod tests {
             ("m1.fs", "#include <x.glsl>\n"),
             ("m2.fs", "\n#version 450\n"),
         ]);
-        let e = preprocess(&d.join("m1.fs"), "").unwrap_err().to_string();
+        let e = preprocess(&SourceDir::disk(&d), Path::new("m1.fs"), "").unwrap_err().to_string();
         assert!(e.contains("m1.fs:1:") && e.contains("malformed"), "{e}");
-        let e = preprocess(&d.join("m2.fs"), "").unwrap_err().to_string();
+        let e = preprocess(&SourceDir::disk(&d), Path::new("m2.fs"), "").unwrap_err().to_string();
         assert!(e.contains("m2.fs:2:") && e.contains("#version"), "{e}");
     }
 

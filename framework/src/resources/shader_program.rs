@@ -3,6 +3,7 @@
 //! uniforms and a per-program [`RenderState`].
 
 use super::preprocess::{preprocess, PreprocessedSource};
+use super::source_dir::SourceDir;
 use super::{UniformValue, Uniforms, ATTRIBUTES};
 use crate::render::{AutoUniform, RenderState};
 use crate::{Error, Gl, Result};
@@ -44,32 +45,45 @@ pub struct ShaderProgram {
     warned: RefCell<HashSet<String>>,
     state: Cell<RenderState>,
     /// The files and prefix it was built from, to build the layered variant.
-    source: (PathBuf, PathBuf, String),
+    source: (ShaderFile, ShaderFile, String),
     /// Whether this is a layered variant.
     is_layered: bool,
     /// The layered variant, built on first use.
     layered: RefCell<Option<Rc<ShaderProgram>>>,
 }
 
+/// One shader file: a source and a path inside it.
+#[derive(Clone, Debug)]
+struct ShaderFile {
+    dir: SourceDir,
+    rel: PathBuf,
+}
+
 impl ShaderProgram {
-    /// Loads `dir/name.vs` and `dir/name.fs`. `defines` is inserted after `#version`
-    /// (e.g. `"#define MODE 2\n"`).
-    pub fn load(gl: &Gl, dir: &Path, name: &str, defines: &str) -> Result<Self> {
-        let vs = dir.join(format!("{name}.vs"));
-        let fs = dir.join(format!("{name}.fs"));
-        Self::from_files(gl, name, &vs, &fs, defines)
+    /// Loads `name.vs` and `name.fs` from `dir` (a folder or the embedded shaders).
+    /// `defines` is inserted after `#version` (e.g. `"#define MODE 2\n"`).
+    pub fn load(gl: &Gl, dir: &SourceDir, name: &str, defines: &str) -> Result<Self> {
+        let file = |ext: &str| ShaderFile {
+            dir: dir.clone(),
+            rel: PathBuf::from(format!("{name}.{ext}")),
+        };
+        Self::build(gl, name, &file("vs"), &file("fs"), defines, false)
     }
 
-    /// Loads a program from two explicit files.
+    /// Loads a program from two explicit files on disk.
     pub fn from_files(gl: &Gl, name: &str, vs: &Path, fs: &Path, defines: &str) -> Result<Self> {
-        Self::build(gl, name, vs, fs, defines, false)
+        let file = |p: &Path| ShaderFile {
+            dir: SourceDir::disk(p.parent().unwrap_or(Path::new("."))),
+            rel: PathBuf::from(p.file_name().unwrap_or_default()),
+        };
+        Self::build(gl, name, &file(vs), &file(fs), defines, false)
     }
 
     fn build(
         gl: &Gl,
         name: &str,
-        vs_path: &Path,
-        fs_path: &Path,
+        vs_file: &ShaderFile,
+        fs_file: &ShaderFile,
         defines: &str,
         is_layered: bool,
     ) -> Result<Self> {
@@ -81,8 +95,8 @@ impl ShaderProgram {
             header.push_str(LAYERED_HEADER);
             header.push_str(&format!("#define MAX_VIEWS {MAX_VIEWS}\n"));
         }
-        let vs = preprocess(vs_path, &header)?;
-        let fs = preprocess(fs_path, &header)?;
+        let vs = preprocess(&vs_file.dir, &vs_file.rel, &header)?;
+        let fs = preprocess(&fs_file.dir, &fs_file.rel, &header)?;
         unsafe {
             let raw = gl.create_program().map_err(Error::Gl)?;
             let mut shaders = Vec::new();
@@ -135,7 +149,7 @@ impl ShaderProgram {
                 defaults: Rc::new(RefCell::new(Uniforms::new())),
                 warned: RefCell::new(HashSet::new()),
                 state: Cell::new(RenderState::default()),
-                source: (vs_path.into(), fs_path.into(), defines.into()),
+                source: (vs_file.clone(), fs_file.clone(), defines.into()),
                 is_layered,
                 layered: RefCell::new(None),
             })

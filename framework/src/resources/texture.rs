@@ -96,9 +96,13 @@ impl Texture {
     /// sampling returns linear values; use it for colour images, not for data.
     /// Rows are flipped so texture coordinate (0,0) is the image's bottom-left.
     pub fn from_png(gl: &Gl, path: &Path, srgb: bool) -> Result<Self> {
-        let image = crate::image_io::load_rgba(path)?;
+        Self::from_image(gl, &crate::image_io::load_rgba(path)?, srgb)
+    }
+
+    /// A mipmapped texture holding `image` (top row first, as image files store it).
+    pub fn from_image(gl: &Gl, image: &image::RgbaImage, srgb: bool) -> Result<Self> {
         let (w, h) = image.dimensions();
-        let flipped = image::imageops::flip_vertical(&image);
+        let flipped = image::imageops::flip_vertical(image);
         let format = if srgb {
             TextureFormat::Srgb8Alpha8
         } else {

@@ -1,0 +1,198 @@
+//! GPU memory, estimated before it is allocated, against a budget.
+//!
+//! llvmpipe keeps "GPU" memory in the process's own RAM, and a valid scene can ask for
+//! far more than a machine has (28 000 bubbles with a 128² cube map each is 28 GiB; a
+//! 16384² image needs 5 GiB of render targets). So before anything is made, the app
+//! adds up what the frame will create — every render target, cube map and mip level,
+//! from the formats the deferred pipeline uses — and refuses with the estimate, the
+//! budget and the knob to turn when it does not fit. Probes that grow later (face size
+//! by screen size) are checked again when they grow, and stay at their size if the
+//! growth would not fit. The driver's size limits are checked here too, by name.
+
+use crate::scene::Scene;
+use crate::Error;
+use framework::Capabilities;
+
+/// Bytes per pixel of one view's targets: G-buffer RGBA8 + RGBA16F + 32-bit float
+/// depth, light accumulation RGBA16F, HDR colour RGBA16F.
+pub const VIEW_BYTES_PER_PIXEL: u64 = 4 + 8 + 4 + 8 + 8;
+
+/// Bytes per pixel of the main view's 8-bit output image and its read-back copy.
+pub const OUTPUT_BYTES_PER_PIXEL: u64 = 4 + 4;
+
+/// Bytes per texel of a reflection cube map (RGBA16F).
+pub const CUBE_BYTES_PER_TEXEL: u64 = 8;
+
+/// Texels of one face with its whole mip chain.
+pub fn mip_chain_texels(size: u32) -> u64 {
+    let mut s = size as u64;
+    let mut n = 0;
+    while s > 0 {
+        n += s * s;
+        s /= 2;
+    }
+    n
+}
+
+/// A mipmapped cube map of `size`² faces.
+pub fn cube_map_bytes(size: u32) -> u64 {
+    6 * mip_chain_texels(size) * CUBE_BYTES_PER_TEXEL
+}
+
+/// The deferred targets of captures at `size`² (one set per face size; six layers of
+/// each for layered capture).
+pub fn capture_targets_bytes(size: u32, layered: bool) -> u64 {
+    let layers = if layered { 6 } else { 1 };
+    layers * (size as u64).pow(2) * VIEW_BYTES_PER_PIXEL
+}
+
+/// A list of what a frame will allocate, with the budget it must fit.
+#[derive(Clone, Debug, Default)]
+pub struct MemoryEstimate {
+    /// (what, bytes), in the order added.
+    pub items: Vec<(String, u64)>,
+}
+
+/// `bytes` in the largest binary unit that keeps it ≥ 1.
+pub fn human(bytes: u64) -> String {
+    let b = bytes as f64;
+    if b >= (1u64 << 30) as f64 {
+        format!("{:.2} GiB", b / (1u64 << 30) as f64)
+    } else if b >= (1u64 << 20) as f64 {
+        format!("{:.1} MiB", b / (1u64 << 20) as f64)
+    } else {
+        format!("{:.0} KiB", b / 1024.0)
+    }
+}
+
+impl MemoryEstimate {
+    /// The sum.
+    pub fn total(&self) -> u64 {
+        self.items.iter().map(|(_, b)| b).sum()
+    }
+
+    fn add(&mut self, what: String, bytes: u64) {
+        self.items.push((what, bytes));
+    }
+
+    /// What the first frame of `scene` allocates: the main view's targets and output,
+    /// every probe's cube map at its first size, and the capture targets of that size.
+    pub fn first_frame(scene: &Scene, probes: usize, layered: bool) -> Self {
+        let (w, h) = (scene.render.width as u64, scene.render.height as u64);
+        let r = &scene.reflections;
+        let first = if r.face_by_screen {
+            crate::reflections::MIN_FACE
+        } else {
+            r.face_size
+        };
+        let mut e = MemoryEstimate::default();
+        e.add(
+            format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
+            w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
+        );
+        if probes > 0 {
+            e.add(
+                format!("{probes} cube maps at {first}² with mip levels"),
+                probes as u64 * cube_map_bytes(first),
+            );
+            e.add(
+                format!("capture targets at {first}²"),
+                capture_targets_bytes(first, layered),
+            );
+        }
+        e
+    }
+
+    /// What the app holds when its probes have these face sizes (each distinct size
+    /// also has its capture targets).
+    pub fn with_probes(scene: &Scene, sizes: &[u32], layered: bool) -> Self {
+        let mut e = Self::first_frame(scene, 0, layered);
+        let cubes: u64 = sizes.iter().map(|&s| cube_map_bytes(s)).sum();
+        e.add(format!("{} cube maps", sizes.len()), cubes);
+        let mut distinct = sizes.to_vec();
+        distinct.sort_unstable();
+        distinct.dedup();
+        for s in distinct {
+            e.add(format!("capture targets at {s}²"), capture_targets_bytes(s, layered));
+        }
+        e
+    }
+
+    /// Refuses when the total is over `budget`, naming the largest items and the knobs.
+    pub fn check(&self, budget: u64, file: &std::path::Path) -> Result<(), Error> {
+        let total = self.total();
+        if total <= budget {
+            return Ok(());
+        }
+        let mut items = self.items.clone();
+        items.sort_by(|a, b| b.1.cmp(&a.1));
+        let parts: Vec<String> = items
+            .iter()
+            .take(3)
+            .map(|(what, b)| format!("{what}: {}", human(*b)))
+            .collect();
+        Err(Error::Input(format!(
+            "{}: the frame needs an estimated {} of GPU memory ({}), over the memory budget of {}; \
+             lower --width/--height, render.cube_size or reflections.face_size, use fewer bubbles \
+             or share_distance, or raise --memory-budget",
+            file.display(),
+            human(total),
+            parts.join(", "),
+            human(budget)
+        )))
+    }
+}
+
+/// Checks the sizes the scene asks for against the driver's limits, by name.
+pub fn check_limits(scene: &Scene, caps: &Capabilities) -> Result<(), Error> {
+    let (w, h) = (scene.render.width, scene.render.height);
+    let file = scene.file.display();
+    for (limit, name) in [
+        (caps.max_texture_size, "GL_MAX_TEXTURE_SIZE"),
+        (caps.max_renderbuffer_size, "GL_MAX_RENDERBUFFER_SIZE"),
+    ] {
+        if w > limit || h > limit {
+            return Err(Error::Input(format!(
+                "{file}: render size {w}x{h} exceeds {name} = {limit} of {}",
+                caps.renderer
+            )));
+        }
+    }
+    let face = scene.reflections.face_size;
+    if face > caps.max_cube_map_size {
+        return Err(Error::Input(format!(
+            "{file}: cube face size {face} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE = {} of {}",
+            caps.max_cube_map_size, caps.renderer
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_follow_the_formats() {
+        assert_eq!(mip_chain_texels(4), 16 + 4 + 1);
+        assert_eq!(cube_map_bytes(1), 6 * 8);
+        // 128² RGBA16F cube, mipmapped: just over 1 MiB.
+        assert!((cube_map_bytes(128) as f64 / (1 << 20) as f64 - 1.0).abs() < 0.34);
+        assert_eq!(capture_targets_bytes(16, true), 6 * capture_targets_bytes(16, false));
+    }
+
+    #[test]
+    fn a_huge_frame_is_refused_naming_budget_estimate_and_knobs() {
+        let mut s = crate::scene::load_default().unwrap();
+        s.render.width = 16384;
+        s.render.height = 8192;
+        let e = MemoryEstimate::first_frame(&s, s.bubbles.len(), false);
+        let m = e.check(2 << 30, &s.file).unwrap_err().to_string();
+        for part in ["estimated", "5.00 GiB", "memory budget of 2.00 GiB", "--memory-budget", "main view 16384x8192"] {
+            assert!(m.contains(part), "{part}: {m}");
+        }
+        assert!(MemoryEstimate::first_frame(&crate::scene::load_default().unwrap(), 6, false)
+            .check(2 << 30, &s.file)
+            .is_ok());
+    }
+}
