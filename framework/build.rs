@@ -20,7 +20,9 @@ fn walk(dir: &Path, files: &mut Vec<PathBuf>) {
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shaders");
-    let root = root.canonicalize().expect("the repository's shaders/ folder");
+    let root = root
+        .canonicalize()
+        .expect("the repository's shaders/ folder");
     // A folder here makes cargo re-run this script when any file inside changes.
     println!("cargo:rerun-if-changed={}", root.display());
     let mut files = Vec::new();
@@ -38,6 +40,7 @@ fn main() {
         ));
     }
     out.push_str("    ],\n};\n");
-    let dest = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR")).join("embedded_shaders.rs");
+    let dest =
+        PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR")).join("embedded_shaders.rs");
     std::fs::write(dest, out).expect("write embedded_shaders.rs");
 }

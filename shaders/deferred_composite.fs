@@ -14,8 +14,8 @@ void main()
 {
     ivec2 texel = ivec2(gl_FragCoord.xy);
     float depth = gbuffer_fetch(Depth, texel).r;
-    if (depth >= 1.0) {
-        vec3 dir = normalize(world_position(gl_FragCoord.xy, 1.0) - ViewPosition THIS_VIEW);
+    if (depth_is_background(depth)) {
+        vec3 dir = normalize(world_position(gl_FragCoord.xy, NDC_FAR) - ViewPosition THIS_VIEW);
         Color = vec4(sky_radiance(dir), 1.0);
         return;
     }

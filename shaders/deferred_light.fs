@@ -12,12 +12,12 @@ void main()
 {
     ivec2 texel = ivec2(gl_FragCoord.xy);
     float depth = gbuffer_fetch(Depth, texel).r;
-    if (depth >= 1.0) {
+    if (depth_is_background(depth)) {
         discard;
     }
     vec4 albedo_spec = gbuffer_fetch(AlbedoSpecular, texel);
     vec3 n = normalize(gbuffer_fetch(NormalEmissive, texel).xyz);
-    vec3 p = world_position(gl_FragCoord.xy, depth);
+    vec3 p = world_position(gl_FragCoord.xy, depth_to_ndc(depth));
     vec3 lit = point_light(n, p, ViewPosition THIS_VIEW, albedo_spec.rgb, albedo_spec.a, LightPosition, LightColor, LightRadius);
     Radiance = vec4(lit, 0.0);
 }

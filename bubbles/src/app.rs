@@ -24,12 +24,12 @@ use crate::{gradient, Error};
 use framework::demo_env::DemoEnvironment;
 use framework::render::{CaptureMode, CubeCapture, Cull, FramePlan, PlanReport, Views};
 use framework::scene::Light;
+use framework::SourceDir;
 use framework::{
     shapes, Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId,
     RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
-use framework::SourceDir;
 use std::path::Path;
 use std::rc::Rc;
 

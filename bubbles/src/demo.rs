@@ -9,9 +9,9 @@ use crate::app::{BubblesApp, Output};
 use crate::mode::RenderMode;
 use crate::scene::Scene;
 use framework::fly_camera::FlyCamera;
+use framework::output_file::{next_free_numbered, OutputFile};
 use framework::window::{read_screen, Control, Input, KeyCode, WindowApp};
 use framework::{GlContext, Result, SourceDir};
-use framework::output_file::{next_free_numbered, OutputFile};
 use std::path::PathBuf;
 
 /// How the demo was started.
@@ -73,10 +73,13 @@ impl WindowApp for Demo {
     fn init(context: &GlContext, size: (u32, u32), config: DemoConfig) -> Result<Self> {
         let mut scene = config.scene.clone();
         (scene.render.width, scene.render.height) = (size.0.max(1), size.1.max(1));
-        let app = BubblesApp::with_shader_dir(context, scene, config.shaders.clone()).map_err(|e| framework::Error::Invalid {
-            what: "bubbles".into(),
-            reason: e.to_string(),
-        })?;
+        let app =
+            BubblesApp::with_shader_dir(context, scene, config.shaders.clone()).map_err(|e| {
+                framework::Error::Invalid {
+                    what: "bubbles".into(),
+                    reason: e.to_string(),
+                }
+            })?;
         let fly = FlyCamera::new(app.world_ref(), app.camera());
         println!("bubbles: WASD/QE fly, drag to look, 1-5 modes, F5 screenshot, F6 reload shaders, Esc quits");
         Ok(Demo {

@@ -453,7 +453,11 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
 fn demo(cli: &Cli) -> Result<(), Error> {
     // The demo's default: reflections at a fraction of the report's cost.
     let scene = cli.scene.load(cli.mode, "adaptive")?;
-    let screenshot = cli.screenshot.as_deref().map(OutputFile::check).transpose()?;
+    let screenshot = cli
+        .screenshot
+        .as_deref()
+        .map(OutputFile::check)
+        .transpose()?;
     let shaders = cli.scene.shader_dir()?;
     let options = framework::window::WindowOptions {
         title: "Bubbles".into(),

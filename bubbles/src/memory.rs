@@ -113,7 +113,10 @@ impl MemoryEstimate {
         distinct.sort_unstable();
         distinct.dedup();
         for s in distinct {
-            e.add(format!("capture targets at {s}²"), capture_targets_bytes(s, layered));
+            e.add(
+                format!("capture targets at {s}²"),
+                capture_targets_bytes(s, layered),
+            );
         }
         e
     }
@@ -178,7 +181,10 @@ mod tests {
         assert_eq!(cube_map_bytes(1), 6 * 8);
         // 128² RGBA16F cube, mipmapped: just over 1 MiB.
         assert!((cube_map_bytes(128) as f64 / (1 << 20) as f64 - 1.0).abs() < 0.34);
-        assert_eq!(capture_targets_bytes(16, true), 6 * capture_targets_bytes(16, false));
+        assert_eq!(
+            capture_targets_bytes(16, true),
+            6 * capture_targets_bytes(16, false)
+        );
     }
 
     #[test]
@@ -188,11 +194,19 @@ mod tests {
         s.render.height = 8192;
         let e = MemoryEstimate::first_frame(&s, s.bubbles.len(), false);
         let m = e.check(2 << 30, &s.file).unwrap_err().to_string();
-        for part in ["estimated", "5.00 GiB", "memory budget of 2.00 GiB", "--memory-budget", "main view 16384x8192"] {
+        for part in [
+            "estimated",
+            "5.00 GiB",
+            "memory budget of 2.00 GiB",
+            "--memory-budget",
+            "main view 16384x8192",
+        ] {
             assert!(m.contains(part), "{part}: {m}");
         }
-        assert!(MemoryEstimate::first_frame(&crate::scene::load_default().unwrap(), 6, false)
-            .check(2 << 30, &s.file)
-            .is_ok());
+        assert!(
+            MemoryEstimate::first_frame(&crate::scene::load_default().unwrap(), 6, false)
+                .check(2 << 30, &s.file)
+                .is_ok()
+        );
     }
 }

@@ -485,7 +485,10 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
     use limits::*;
     let memory_budget = match &render.memory_budget {
         Some(m) => parse_memory_size(m.get_ref()).map_err(|reason| {
-            c.error_at(Some(m.span().start), format!("render.memory_budget: {reason}"))
+            c.error_at(
+                Some(m.span().start),
+                format!("render.memory_budget: {reason}"),
+            )
         })?,
         None => DEFAULT_MEMORY_BUDGET,
     };
@@ -542,6 +545,18 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         ));
     }
     let near = c.positive(&camera.near, "camera.near", 0.05, 1e6)? as f32;
+    if near < framework::render::depth::MIN_NEAR {
+        let at = camera.near.as_ref().map(|s| s.span().start);
+        return Err(c.error_at(
+            at,
+            format!(
+                "camera.near: {} is below {:e}, the nearest plane reversed-Z depth resolves \
+                 in f32 (the eye's own precision is lost below it)",
+                short_number(near as f64),
+                framework::render::depth::MIN_NEAR
+            ),
+        ));
+    }
     let far = c.positive(&camera.far, "camera.far", 100.0, 1e8)? as f32;
     if far <= near {
         let at = camera.far.as_ref().map(|s| s.span().start);
@@ -739,9 +754,7 @@ fn reflection_settings(
     let face_size = c.integer(&r.face_size, "reflections.face_size", cube_size, lo, hi)?;
     let mut s = match &r.preset {
         Some(p) => ReflectionSettings::preset(p.get_ref(), face_size)
-            .map_err(|m| {
-                c.error_at(Some(p.span().start), format!("reflections.preset: {m}"))
-            })?,
+            .map_err(|m| c.error_at(Some(p.span().start), format!("reflections.preset: {m}")))?,
         None => ReflectionSettings {
             face_size,
             ..Default::default()
@@ -807,10 +820,12 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
         column: 0,
         message,
     };
-    let bytes = framework::input_file::read_bounded(path, MAX_SCENE_BYTES, "scene files")
-        .map_err(|e| match e {
-            framework::Error::Input { reason, .. } => fail(reason),
-            other => fail(other.to_string()),
+    let bytes =
+        framework::input_file::read_bounded(path, MAX_SCENE_BYTES, "scene files").map_err(|e| {
+            match e {
+                framework::Error::Input { reason, .. } => fail(reason),
+                other => fail(other.to_string()),
+            }
         })?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let offset = e.utf8_error().valid_up_to();
@@ -830,7 +845,10 @@ pub fn load_default() -> Result<Scene, SceneError> {
     const REL: &str = "scenes/default.toml";
     match crate::assets::on_disk(REL) {
         Some(path) => load(&path),
-        None => parse(crate::assets::DEFAULT_SCENE, &crate::assets::embedded_name(REL)),
+        None => parse(
+            crate::assets::DEFAULT_SCENE,
+            &crate::assets::embedded_name(REL),
+        ),
     }
 }
 

@@ -60,7 +60,8 @@ pub fn resolve(
         s.render.mode = m;
     }
     if let Some(w) = overrides.width {
-        s.render.width = check_integer(w, limits::IMAGE_SIZE).map_err(|m| flag_error("width", m))?;
+        s.render.width =
+            check_integer(w, limits::IMAGE_SIZE).map_err(|m| flag_error("width", m))?;
     }
     if let Some(h) = overrides.height {
         s.render.height =
@@ -82,7 +83,10 @@ pub fn resolve(
         {
             return Err(flag_error(
                 "world-offset",
-                format!("component {x} is not a finite number within ±{}", limits::WORLD_OFFSET),
+                format!(
+                    "component {x} is not a finite number within ±{}",
+                    limits::WORLD_OFFSET
+                ),
             ));
         }
         s.render.world_offset = o;
@@ -123,12 +127,48 @@ mod tests {
     #[test]
     fn the_command_line_follows_the_scene_files_rules() {
         let cases: [(Overrides, &str); 6] = [
-            (Overrides { frames: Some(0), ..Default::default() }, "--frames: 0 is out of range 1 ..= 100000"),
-            (Overrides { frames: Some(4_294_967_295), ..Default::default() }, "--frames: 4294967295"),
-            (Overrides { time: Some(1e308), ..Default::default() }, "--time: 1e308 is out of range"),
-            (Overrides { width: Some(0), ..Default::default() }, "--width: 0 is out of range 1 ..= 16384"),
-            (Overrides { memory_budget: Some("lots".into()), ..Default::default() }, "--memory-budget: 'lots' is not a size"),
-            (Overrides { reflections: Some("x".repeat(100_000)), ..Default::default() }, "more characters"),
+            (
+                Overrides {
+                    frames: Some(0),
+                    ..Default::default()
+                },
+                "--frames: 0 is out of range 1 ..= 100000",
+            ),
+            (
+                Overrides {
+                    frames: Some(4_294_967_295),
+                    ..Default::default()
+                },
+                "--frames: 4294967295",
+            ),
+            (
+                Overrides {
+                    time: Some(1e308),
+                    ..Default::default()
+                },
+                "--time: 1e308 is out of range",
+            ),
+            (
+                Overrides {
+                    width: Some(0),
+                    ..Default::default()
+                },
+                "--width: 0 is out of range 1 ..= 16384",
+            ),
+            (
+                Overrides {
+                    memory_budget: Some("lots".into()),
+                    ..Default::default()
+                },
+                "--memory-budget: 'lots' is not a size",
+            ),
+            (
+                Overrides {
+                    reflections: Some("x".repeat(100_000)),
+                    ..Default::default()
+                },
+                "more characters",
+            ),
         ];
         for (o, expected) in cases {
             let e = with(o).unwrap_err().to_string();
@@ -147,7 +187,10 @@ mod tests {
     #[test]
     fn presets_resolve_once() {
         let demo = resolve(None, &Overrides::default(), "adaptive").unwrap();
-        assert_eq!(demo.reflections, ReflectionSettings::preset("adaptive", 128).unwrap());
+        assert_eq!(
+            demo.reflections,
+            ReflectionSettings::preset("adaptive", 128).unwrap()
+        );
         let six = resolve(
             None,
             &Overrides {

@@ -24,12 +24,12 @@ fn a_failed_shader_reload_keeps_the_last_good_program() {
     let ctx = context(BACKENDS[0]);
     let dir = output_dir().join("reload_shaders");
     let _ = std::fs::remove_dir_all(&dir);
-    copy_dir(&framework::shader_dir(), &dir);
+    copy_dir(&integration_tests::repo_root().join("shaders"), &dir);
     let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (96, 54, 8);
     // Without inter-reflections every frame at the same time is the same image.
     s.render.reflect_bubbles = false;
-    let mut app = BubblesApp::with_shader_dir(&ctx, s, dir.clone()).unwrap();
+    let mut app = BubblesApp::with_shader_dir(&ctx, s, framework::SourceDir::disk(&dir)).unwrap();
     let before = app.render_image().unwrap();
 
     let fs = dir.join("bubble.fs");
@@ -103,5 +103,7 @@ fn bad_gradient_files_are_errors_naming_the_file() {
         println!("bad asset: {err}");
         assert!(err.contains(path.to_str().unwrap()), "{err}");
     }
-    assert!(load_gradient(ctx.gl(), &bubbles::app::gradient_path()).is_ok());
+    let shipped = integration_tests::repo_root().join("assets/thin_film_gradient.png");
+    assert!(load_gradient(ctx.gl(), &shipped).is_ok());
+    assert!(bubbles::app::load_shipped_gradient(ctx.gl()).is_ok());
 }

@@ -69,13 +69,13 @@ fn capture_is_chosen_on_the_command_line_and_changes_no_pixel() {
     for capture in ["six-passes", "layered"] {
         let out = d.join(format!("{capture}.png"));
         let o = bubbles(&[
+            "render",
             "--capture",
             capture,
             "--width",
             "160",
             "--height",
             "90",
-            "render",
             "--stats",
             "--out",
             s(&out),
@@ -90,9 +90,9 @@ fn capture_is_chosen_on_the_command_line_and_changes_no_pixel() {
     }
     assert!(images[0] == images[1], "layered and six-pass frames differ");
     let o = bubbles(&[
+        "render",
         "--capture",
         "sideways",
-        "render",
         "--out",
         s(&d.join("x.png")),
     ]);

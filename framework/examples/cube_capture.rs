@@ -9,7 +9,9 @@ use clap::Parser;
 use common::{exit_on_error, Args};
 use framework::demo_env::DemoScene;
 use framework::render::CubeCapture;
-use framework::{output_file::OutputFile, DeferredRenderer, HeadlessContext, Renderer, TextureFormat};
+use framework::{
+    output_file::OutputFile, DeferredRenderer, HeadlessContext, Renderer, TextureFormat,
+};
 use glam::Vec3;
 
 fn main() {

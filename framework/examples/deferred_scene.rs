@@ -9,7 +9,8 @@ use common::{exit_on_error, Args};
 use framework::demo_env::DemoScene;
 use framework::render::Destination;
 use framework::{
-    output_file::OutputFile, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer, TextureFormat,
+    output_file::OutputFile, CameraView, DeferredRenderer, HeadlessContext, RenderTarget, Renderer,
+    TextureFormat,
 };
 
 fn main() {

@@ -18,10 +18,8 @@ pub fn load_rgba(path: &Path) -> Result<image::RgbaImage> {
 
 /// Decodes PNG `bytes` as 8-bit RGBA; `path` names them in messages.
 pub fn decode_png(bytes: Vec<u8>, path: &Path) -> Result<image::RgbaImage> {
-    let mut reader = image::ImageReader::with_format(
-        std::io::Cursor::new(bytes),
-        image::ImageFormat::Png,
-    );
+    let mut reader =
+        image::ImageReader::with_format(std::io::Cursor::new(bytes), image::ImageFormat::Png);
     // The image crate's own limits bound what a small file may ask to allocate.
     reader.limits(image::Limits::default());
     let image = reader.decode().map_err(|e| Error::Image {

@@ -23,11 +23,7 @@ pub fn read_bounded(path: &Path, limit: u64, what: &str) -> Result<Vec<u8>> {
             "is {kind}; only regular files are read (a pipe or a device can block or never end)"
         )));
     }
-    let too_big = || {
-        refuse(format!(
-            "is larger than the {limit} byte limit for {what}"
-        ))
-    };
+    let too_big = || refuse(format!("is larger than the {limit} byte limit for {what}"));
     if meta.len() > limit {
         return Err(too_big());
     }
@@ -76,7 +72,10 @@ mod tests {
         assert_eq!(excerpt("glossy"), "glossy");
         assert_eq!(excerpt("a\nb\u{1b}"), "a\\nb\\u{1b}");
         let long = excerpt(&"x".repeat(1_000_000));
-        assert!(long.len() < 100 && long.ends_with("(999960 more characters)"), "{long}");
+        assert!(
+            long.len() < 100 && long.ends_with("(999960 more characters)"),
+            "{long}"
+        );
     }
 
     #[test]

@@ -40,8 +40,8 @@ pub mod window;
 pub use context::{Backend, BackendChoice, Capabilities, GlContext, HeadlessContext};
 pub use error::{Error, Result};
 pub use render::{CameraView, DeferredRenderer, RenderState, Renderer};
+pub use resources::SourceDir;
 pub use resources::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
-pub use resources::{SourceDir};
 pub use resources::{
     CubeFace, CubeMap, ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms, VertexArray,
 };

@@ -107,17 +107,16 @@ impl OutputFile {
         let folder = out.folder();
         match std::fs::metadata(&folder) {
             Ok(m) if m.is_dir() => {}
-            Ok(_) => {
-                return Err(refuse(format!(
-                    "{} is not a folder",
-                    folder.display()
-                )))
-            }
+            Ok(_) => return Err(refuse(format!("{} is not a folder", folder.display()))),
             Err(e) => return Err(refuse(format!("folder {}: {e}", folder.display()))),
         }
         // A temporary file made and dropped proves the folder accepts new files.
-        out.temporary()
-            .map_err(|e| refuse(format!("folder {} refuses new files: {e}", folder.display())))?;
+        out.temporary().map_err(|e| {
+            refuse(format!(
+                "folder {} refuses new files: {e}",
+                folder.display()
+            ))
+        })?;
         Ok(out)
     }
 
@@ -247,10 +246,7 @@ mod tests {
 
     #[test]
     fn devices_pipes_and_folders_are_refused_and_left_alone() {
-        for (path, kind) in [
-            ("/dev/null", "character device"),
-            ("/tmp", "folder"),
-        ] {
+        for (path, kind) in [("/dev/null", "character device"), ("/tmp", "folder")] {
             let e = OutputFile::check(Path::new(path)).unwrap_err().to_string();
             assert!(e.contains(kind), "{e}");
         }
@@ -263,8 +259,13 @@ mod tests {
             .success());
         let e = OutputFile::check(&fifo).unwrap_err().to_string();
         assert!(e.contains("FIFO"), "{e}");
-        assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
-        let e = OutputFile::check(&d.path().join("no/such/x.png")).unwrap_err().to_string();
+        assert!(std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo());
+        let e = OutputFile::check(&d.path().join("no/such/x.png"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("folder"), "{e}");
     }
 
@@ -277,7 +278,10 @@ mod tests {
         let link = d.path().join("link.txt");
         std::os::unix::fs::symlink(&real, &link).unwrap();
         OutputFile::check(&link).unwrap().write(b"new").unwrap();
-        assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+        assert!(std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
         assert_eq!(std::fs::read(&real).unwrap(), b"new");
         assert_eq!(std::fs::metadata(&real).unwrap().mode() & 0o777, 0o600);
         let dangling = d.path().join("dangling");

@@ -1,6 +1,7 @@
 // Reading the G-buffer in a screen pass: 2D textures, or when LAYERED 2D arrays with one
 // layer per view (read at this view's layer).
 #include "views_fragment.glsl"
+#include "depth.glsl"
 
 #ifdef LAYERED
 #define GBUFFER_SAMPLER sampler2DArray
@@ -18,15 +19,15 @@ vec4 gbuffer_fetch(sampler2D s, ivec2 texel)
 
 uniform GBUFFER_SAMPLER AlbedoSpecular;        // rgb albedo, a specular strength
 uniform GBUFFER_SAMPLER NormalEmissive;        // xyz world normal, w emissive scale
-uniform GBUFFER_SAMPLER Depth;                 // window-space depth 0..1
+uniform GBUFFER_SAMPLER Depth;                 // window-space depth, reversed (depth.glsl)
 uniform vec2 InvResolution;                    // 1 / target size in pixels
 uniform mat4 ViewProjectionInverse PER_VIEW;   // automatic: clip -> world
 uniform vec3 ViewPosition PER_VIEW;            // automatic
 
-// The world position of the pixel at window coordinates `frag` with depth `depth`.
-vec3 world_position(vec2 frag, float depth)
+// The world position of the pixel at window coordinates `frag` with NDC depth `ndc_z`.
+vec3 world_position(vec2 frag, float ndc_z)
 {
-    vec4 ndc = vec4(frag * InvResolution * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+    vec4 ndc = vec4(frag * InvResolution * 2.0 - 1.0, ndc_z, 1.0);
     vec4 world = ViewProjectionInverse THIS_VIEW * ndc;
     return world.xyz / world.w;
 }

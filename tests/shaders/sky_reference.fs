@@ -6,6 +6,6 @@ in vec2 Uv;
 layout(location = 0) out vec4 Color;
 void main()
 {
-    vec4 far = ViewProjectionInverse * vec4(Uv * 2.0 - 1.0, 1.0, 1.0);
+    vec4 far = ViewProjectionInverse * vec4(Uv * 2.0 - 1.0, 0.0, 1.0); // reversed-Z: 0 is far
     Color = vec4(sky_radiance(normalize(far.xyz / far.w - ViewPosition)), 1.0);
 }

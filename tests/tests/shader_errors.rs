@@ -66,10 +66,15 @@ fn errors_name_the_real_file_and_line() {
             }
             other => panic!("{backend:?}: wrong error {other}"),
         }
-        let missing = ShaderProgram::load(ctx.gl(), &dir, "does_not_exist", "")
-            .err()
-            .unwrap()
-            .to_string();
+        let missing = ShaderProgram::load(
+            ctx.gl(),
+            &framework::SourceDir::disk(&dir),
+            "does_not_exist",
+            "",
+        )
+        .err()
+        .unwrap()
+        .to_string();
         assert!(missing.contains("does_not_exist.vs"), "{missing}");
     }
 }

@@ -38,6 +38,11 @@ fn pick_device() -> Result<Device> {
 }
 
 impl EglHeadless {
+    /// A GL entry point by name.
+    pub(crate) fn proc_address(&self, name: &std::ffi::CStr) -> *const std::ffi::c_void {
+        self._display.get_proc_address(name)
+    }
+
     pub(crate) fn new() -> Result<(Self, glow::Context)> {
         let device = pick_device()?;
         let display = unsafe { Display::with_device(&device, None) }

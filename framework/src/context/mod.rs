@@ -91,7 +91,14 @@ impl GlContext {
     /// Wraps a freshly loaded function table: checks the version, reads the
     /// capabilities, routes `KHR_debug` output to `log` and sets the framework's
     /// global GL state (seamless cube maps).
-    pub(crate) fn new(mut gl: glow::Context, backend: Backend) -> Result<Self> {
+    ///
+    /// `load` finds GL entry points by name (for `glClipControl`, which glow's context
+    /// trait lacks; see `render/depth.rs`).
+    pub(crate) fn new(
+        mut gl: glow::Context,
+        backend: Backend,
+        load: &mut dyn FnMut(&std::ffi::CStr) -> *const std::ffi::c_void,
+    ) -> Result<Self> {
         let caps = Capabilities::query(&gl);
         if (caps.major, caps.minor) < (3, 3) {
             return Err(Error::GlTooOld {
@@ -99,6 +106,13 @@ impl GlContext {
             });
         }
         let debug = DebugLog::install(&mut gl, &caps);
+        if !crate::render::depth::enable_clip_control(&gl, load) {
+            log::warn!(
+                "{}: no glClipControl (GL 4.5 or GL_ARB_clip_control): reversed-Z depth runs \
+                 at reduced precision",
+                caps.renderer
+            );
+        }
         unsafe {
             if caps.seamless_cube_map {
                 gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
@@ -214,7 +228,7 @@ impl HeadlessContext {
     pub fn egl() -> Result<Self> {
         let (keep, gl) = egl::EglHeadless::new()?;
         Ok(HeadlessContext {
-            context: GlContext::new(gl, Backend::Egl)?,
+            context: GlContext::new(gl, Backend::Egl, &mut |n| keep.proc_address(n))?,
             _keep: Keep::Egl(keep),
         })
     }
@@ -226,7 +240,7 @@ impl HeadlessContext {
         {
             let (keep, gl) = osmesa::OsmesaHeadless::new()?;
             Ok(HeadlessContext {
-                context: GlContext::new(gl, Backend::Osmesa)?,
+                context: GlContext::new(gl, Backend::Osmesa, &mut |n| keep.proc_address(n))?,
                 _keep: Keep::Osmesa(keep),
             })
         }

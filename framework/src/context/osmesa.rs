@@ -30,6 +30,7 @@ type GetProcAddress = unsafe extern "C" fn(*const c_char) -> *const c_void;
 pub(crate) struct OsmesaHeadless {
     context: OsmesaContext,
     destroy: DestroyContext,
+    get_proc: GetProcAddress,
     _buffer: Box<[u8; 4]>,
     // Last: the library must outlive every pointer taken from it.
     _library: Library,
@@ -137,12 +138,20 @@ impl OsmesaHeadless {
                 OsmesaHeadless {
                     context,
                     destroy,
+                    get_proc,
                     _buffer: buffer,
                     _library: library,
                 },
                 gl,
             ))
         }
+    }
+}
+
+impl OsmesaHeadless {
+    /// A GL entry point by name.
+    pub(crate) fn proc_address(&self, name: &CStr) -> *const c_void {
+        unsafe { (self.get_proc)(name.as_ptr()) }
     }
 }
 

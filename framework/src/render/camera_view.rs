@@ -41,7 +41,7 @@ impl CameraView {
     ) -> Self {
         CameraView {
             view: Mat4::look_at_rh(eye, target, up),
-            projection: Mat4::perspective_rh_gl(fov_y, aspect, near, far),
+            projection: super::depth::perspective(fov_y, aspect, near, far),
             position: eye,
         }
     }

@@ -46,10 +46,12 @@ impl std::str::FromStr for CaptureMode {
         CaptureMode::ALL
             .into_iter()
             .find(|m| m.name() == s)
-            .ok_or_else(|| format!(
+            .ok_or_else(|| {
+                format!(
                     "unknown capture mode '{}' (expected six-passes or layered)",
                     crate::input_file::excerpt(s)
-                ))
+                )
+            })
     }
 }
 

@@ -5,6 +5,7 @@ mod auto_uniforms;
 mod camera_view;
 mod cube_capture;
 mod deferred;
+pub mod depth;
 mod frame_plan;
 mod renderer;
 mod state;

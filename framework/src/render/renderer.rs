@@ -100,7 +100,7 @@ impl Renderer {
                     depth_write: true,
                     ..s
                 });
-                self.gl.clear_depth_f32(1.0);
+                self.gl.clear_depth_f32(super::depth::CLEAR_DEPTH);
                 mask |= glow::DEPTH_BUFFER_BIT;
             }
             self.set_scissor(None);
@@ -137,8 +137,8 @@ impl Renderer {
             }
             if old.is_none_or(|o| o.depth_func != s.depth_func) {
                 gl.depth_func(match s.depth_func {
-                    DepthFunc::Less => glow::LESS,
-                    DepthFunc::LessEqual => glow::LEQUAL,
+                    DepthFunc::Nearer => glow::GREATER,
+                    DepthFunc::NearerOrEqual => glow::GEQUAL,
                     DepthFunc::Always => glow::ALWAYS,
                 });
             }

@@ -24,20 +24,21 @@ pub enum Cull {
     Front,
 }
 
-/// The depth comparison.
+/// The depth comparison, by meaning: with reversed-Z (`render/depth.rs`) "nearer" is
+/// a *greater* depth value, and the renderer maps it so.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DepthFunc {
-    /// `<`.
-    Less,
-    /// `<=`.
-    LessEqual,
+    /// Passes when nearer than what is there (`GL_GREATER` with reversed-Z).
+    Nearer,
+    /// Passes when nearer or at the same depth (`GL_GEQUAL`).
+    NearerOrEqual,
     /// Always passes.
     Always,
 }
 
 /// State applied whenever a program draws.
 ///
-/// The default is what opaque geometry wants: depth test `Less` and depth write on,
+/// The default is what opaque geometry wants: depth test `Nearer` and depth write on,
 /// no blending, back faces culled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RenderState {
@@ -58,7 +59,7 @@ impl Default for RenderState {
         RenderState {
             depth_test: true,
             depth_write: true,
-            depth_func: DepthFunc::Less,
+            depth_func: DepthFunc::Nearer,
             blend: Blend::None,
             cull: Cull::Back,
         }
@@ -82,7 +83,7 @@ impl RenderState {
         RenderState {
             depth_test: true,
             depth_write: false,
-            depth_func: DepthFunc::Less,
+            depth_func: DepthFunc::Nearer,
             blend: Blend::Alpha,
             cull,
         }

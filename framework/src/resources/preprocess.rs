@@ -98,7 +98,13 @@ fn expand(
                 ),
             })?;
             let folder = rel.parent().unwrap_or(Path::new(""));
-            expand(dir, &normalize(&folder.join(name)), out, seen, Some((path, number)))?;
+            expand(
+                dir,
+                &normalize(&folder.join(name)),
+                out,
+                seen,
+                Some((path, number)),
+            )?;
             out.text
                 .push_str(&format!("#line {} {index}\n", first_line + number + 1));
         } else if directive.starts_with("#version") {
@@ -272,7 +278,9 @@ mod tests {
     #[test]
     fn missing_include_names_file_and_line() {
         let d = dir(&[("bad.vs", "x\ny\n#include \"nope.glsl\"\n")]);
-        let e = preprocess(&SourceDir::disk(&d), Path::new("bad.vs"), "").unwrap_err().to_string();
+        let e = preprocess(&SourceDir::disk(&d), Path::new("bad.vs"), "")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("bad.vs:3:"), "{e}");
         assert!(e.contains("nope.glsl"), "{e}");
     }
@@ -283,9 +291,13 @@ mod tests {
             ("m1.fs", "#include <x.glsl>\n"),
             ("m2.fs", "\n#version 450\n"),
         ]);
-        let e = preprocess(&SourceDir::disk(&d), Path::new("m1.fs"), "").unwrap_err().to_string();
+        let e = preprocess(&SourceDir::disk(&d), Path::new("m1.fs"), "")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("m1.fs:1:") && e.contains("malformed"), "{e}");
-        let e = preprocess(&SourceDir::disk(&d), Path::new("m2.fs"), "").unwrap_err().to_string();
+        let e = preprocess(&SourceDir::disk(&d), Path::new("m2.fs"), "")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("m2.fs:2:") && e.contains("#version"), "{e}");
     }
 

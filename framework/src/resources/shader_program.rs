@@ -88,6 +88,10 @@ impl ShaderProgram {
         is_layered: bool,
     ) -> Result<Self> {
         let mut header = defines.to_string();
+        if !header.is_empty() && !header.ends_with('\n') {
+            header.push('\n');
+        }
+        header.push_str(crate::render::depth::shader_define(gl));
         if is_layered {
             if !header.is_empty() && !header.ends_with('\n') {
                 header.push('\n');

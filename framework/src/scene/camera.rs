@@ -70,20 +70,13 @@ impl Camera {
                 aspect,
                 near,
                 far,
-            } => Mat4::perspective_rh_gl(fov_y, aspect, near, far),
+            } => crate::render::depth::perspective(fov_y, aspect, near, far),
             Projection::Orthographic {
                 width,
                 height,
                 near,
                 far,
-            } => Mat4::orthographic_rh_gl(
-                -width / 2.0,
-                width / 2.0,
-                -height / 2.0,
-                height / 2.0,
-                near,
-                far,
-            ),
+            } => crate::render::depth::orthographic(width, height, near, far),
         }
     }
 
@@ -119,7 +112,9 @@ impl Frustum {
             rows[3] - rows[0],
             rows[3] + rows[1],
             rows[3] - rows[1],
-            rows[3] + rows[2],
+            // Clip depth is 0..w (reversed-Z, `render/depth.rs`): the far plane is
+            // z ≥ 0, the near plane z ≤ w.
+            rows[2],
             rows[3] - rows[2],
         ];
         for p in &mut planes {

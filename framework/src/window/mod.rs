@@ -163,7 +163,9 @@ impl<A: WindowApp> Handler<A> {
         }
         let gl =
             unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
-        let context = GlContext::new(gl, crate::Backend::Window)?;
+        let context = GlContext::new(gl, crate::Backend::Window, &mut |s| {
+            display.get_proc_address(s)
+        })?;
         let size = (size.width, size.height);
         let config = self
             .config
