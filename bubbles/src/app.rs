@@ -892,6 +892,11 @@ impl BubblesApp {
         Ok(all)
     }
 
+    /// The face size of each probe's cube map now.
+    pub fn probe_sizes(&self) -> Vec<u32> {
+        self.probes.iter().map(Probe::size).collect()
+    }
+
     /// How many cube maps there are (fewer than bubbles when they share).
     pub fn probe_count(&self) -> usize {
         self.probes.len()

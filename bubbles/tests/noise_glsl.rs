@@ -68,15 +68,22 @@ fn glsl_noise_matches_the_cpu_reference() {
                 let diff = (gpu[4 * i] - cpu).abs();
                 let mag = p.iter().fold(0.0f32, |m, c| m.max(c.abs()));
                 let tolerance = 2e-6 + 1e-6 * mag;
-                worst = worst.max(diff);
-                worst_ratio = worst_ratio.max(diff / tolerance);
-                if diff > tolerance {
+                // A NaN difference fails every `>` and vanishes in `max`: count it (and
+                // any infinity) as outside, and make it the worst.
+                if !diff.is_finite() || diff > tolerance {
                     outside += 1;
                 }
+                if !diff.is_finite() {
+                    worst = f32::INFINITY;
+                    worst_ratio = f32::INFINITY;
+                    continue;
+                }
+                worst = worst.max(diff);
+                worst_ratio = worst_ratio.max(diff / tolerance);
             }
             eprintln!("{backend:?} {variant}: max |gpu - cpu| = {worst:.2e}, worst / tolerance = {worst_ratio:.2}, {outside} of {} outside", pts.len());
             assert!(
-                worst <= 1e-3,
+                worst.is_finite() && worst <= 1e-3,
                 "{backend:?} {variant}: a point differs by {worst}"
             );
             assert_eq!(

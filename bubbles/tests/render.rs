@@ -6,7 +6,9 @@ use bubbles::app::{BubblesApp, Sidedness};
 use bubbles::mode::RenderMode;
 use bubbles::scene::{self, Scene};
 use glam::Vec3;
-use integration_tests::{check_golden, context, image_error, output_dir, BACKENDS, SAME_RENDERER};
+use integration_tests::{
+    backend_name, check_golden, context, image_error, output_dir, BACKENDS, SAME_RENDERER,
+};
 
 fn small_scene() -> Scene {
     let mut s = scene::load_default().unwrap();
@@ -23,7 +25,12 @@ fn five_modes_match_their_golden_images_on_both_backends() {
         for mode in RenderMode::ALL {
             app.set_mode(mode);
             let image = app.render_image().unwrap();
-            check_golden(&format!("bubbles_{}", mode.name()), &image, SAME_RENDERER);
+            check_golden(
+                &format!("bubbles_{}", mode.name()),
+                backend_name(backend),
+                &image,
+                SAME_RENDERER,
+            );
             images.push(image);
         }
         // The five figures are clearly different from each other.

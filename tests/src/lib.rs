@@ -3,8 +3,10 @@
 //! ꟻLIP, and an Xvfb display for the window tests.
 //!
 //! Golden images live in `tests/golden/`. A missing one fails the test. Regenerate
-//! them only on purpose, then review them:
-//! `UPDATE_GOLDEN=1 cargo test --release -p integration-tests` (see the README).
+//! them only on purpose, from one named backend, then review them:
+//! `UPDATE_GOLDEN=egl cargo test --workspace --release` (see the README). The named
+//! backend writes every golden image; the other backend (and the window) are compared
+//! against what it wrote in the same run, so a backend difference still fails.
 
 use framework::{BackendChoice, HeadlessContext};
 use std::path::{Path, PathBuf};
@@ -48,6 +50,43 @@ pub fn output_dir() -> PathBuf {
 
 pub use framework::metrics::{image_error, ImageError};
 
+/// Live GL objects of each kind (names 1..=8000; GL hands out small names first).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct LiveObjects {
+    /// Textures (2D, arrays, cube maps).
+    pub textures: usize,
+    /// Framebuffer objects.
+    pub framebuffers: usize,
+    /// Buffer objects.
+    pub buffers: usize,
+    /// Linked programs.
+    pub programs: usize,
+    /// Vertex array objects.
+    pub vertex_arrays: usize,
+    /// Shader objects (deleted once linked, so normally none).
+    pub shaders: usize,
+}
+
+/// Counts the live GL objects of `context` (for leak tests: equal before and after).
+pub fn live_objects(context: &framework::GlContext) -> LiveObjects {
+    use glow::HasContext;
+    let gl = context.gl();
+    use std::num::NonZeroU32;
+    let mut c = LiveObjects::default();
+    for i in 1..=8000u32 {
+        let n = NonZeroU32::new(i).expect("i > 0");
+        unsafe {
+            c.textures += gl.is_texture(glow::NativeTexture(n)) as usize;
+            c.framebuffers += gl.is_framebuffer(glow::NativeFramebuffer(n)) as usize;
+            c.buffers += gl.is_buffer(glow::NativeBuffer(n)) as usize;
+            c.programs += gl.is_program(glow::NativeProgram(n)) as usize;
+            c.vertex_arrays += context.is_vertex_array(n.get()) as usize;
+            c.shaders += gl.is_shader(glow::NativeShader(n)) as usize;
+        }
+    }
+    c
+}
+
 /// Gates for a golden comparison.
 #[derive(Clone, Copy, Debug)]
 pub struct Tolerance {
@@ -64,15 +103,34 @@ pub const SAME_RENDERER: Tolerance = Tolerance {
     p99: 0.05,
 };
 
-/// Compares `image` with `tests/golden/{name}.png`, or writes it there when
-/// `UPDATE_GOLDEN=1`. Saves the image under `target/test-output/` either way.
-pub fn check_golden(name: &str, image: &image::RgbaImage, tolerance: Tolerance) -> ImageError {
-    let actual_path = output_dir().join(format!("{name}.png"));
+/// The environment variable that regenerates golden images: `UPDATE_GOLDEN=egl` or
+/// `UPDATE_GOLDEN=osmesa` names the one backend whose images are written.
+pub const UPDATE_GOLDEN: &str = "UPDATE_GOLDEN";
+
+/// Compares `image`, rendered by `source` (`egl`, `osmesa`, `window`), with
+/// `tests/golden/{name}.png`; when `UPDATE_GOLDEN` names `source`, writes it there
+/// first. Saves the image under `target/test-output/` either way.
+pub fn check_golden(
+    name: &str,
+    source: &str,
+    image: &image::RgbaImage,
+    tolerance: Tolerance,
+) -> ImageError {
+    let actual_path = output_dir().join(format!("{name}-{source}.png"));
     image.save(&actual_path).expect("write test output");
     let golden = repo_root().join("tests/golden").join(format!("{name}.png"));
-    if std::env::var_os("UPDATE_GOLDEN").is_some_and(|v| v == "1") {
-        image.save(&golden).expect("write golden image");
-        eprintln!("updated {}", golden.display());
+    match std::env::var(UPDATE_GOLDEN) {
+        Ok(b) if b == "egl" || b == "osmesa" => {
+            if b == source {
+                image.save(&golden).expect("write golden image");
+                eprintln!("updated {} from {source}", golden.display());
+            }
+        }
+        Ok(other) if !other.is_empty() => panic!(
+            "{UPDATE_GOLDEN}={other}: name the backend that writes the golden images \
+             (egl or osmesa); the other is compared against them"
+        ),
+        _ => {}
     }
     let reference = match image::open(&golden) {
         Ok(i) => i.to_rgba8(),

@@ -10,9 +10,9 @@ use framework::{
     RenderTarget, Renderer, ShaderProgram, TextureFormat, Uniforms, VertexArray, World,
 };
 use glam::{Vec3, Vec4};
-use glow::HasContext;
 use integration_tests::{
-    backend_name, check_golden, context, image_error, repo_root, Tolerance, BACKENDS, SAME_RENDERER,
+    backend_name, check_golden, context, image_error, live_objects, repo_root, Tolerance, BACKENDS,
+    SAME_RENDERER,
 };
 use std::rc::Rc;
 
@@ -45,8 +45,12 @@ fn demo_scene_matches_golden_on_both_backends() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let image = demo_image(&ctx, 2.5);
-        check_golden("deferred_scene", &image, SAME_RENDERER);
-        let _ = backend_name(backend);
+        check_golden(
+            "deferred_scene",
+            backend_name(backend),
+            &image,
+            SAME_RENDERER,
+        );
     }
 }
 
@@ -80,7 +84,7 @@ fn cube_cross_matches_golden_on_both_backends() {
             )
             .unwrap();
         let cross = capture.cross_image(&mut deferred, &mut r).unwrap();
-        check_golden("cube_cross", &cross, SAME_RENDERER);
+        check_golden("cube_cross", backend_name(backend), &cross, SAME_RENDERER);
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
@@ -228,27 +232,11 @@ fn deferred_matches_a_forward_reference() {
     }
 }
 
-/// Counts live GL names 1..=limit of each kind (GL hands out small names first).
-fn live_objects(gl: &glow::Context) -> [usize; 4] {
-    use std::num::NonZeroU32;
-    let mut counts = [0; 4];
-    for i in 1..=4000u32 {
-        let n = NonZeroU32::new(i).unwrap();
-        unsafe {
-            counts[0] += gl.is_texture(glow::NativeTexture(n)) as usize;
-            counts[1] += gl.is_framebuffer(glow::NativeFramebuffer(n)) as usize;
-            counts[2] += gl.is_buffer(glow::NativeBuffer(n)) as usize;
-            counts[3] += gl.is_program(glow::NativeProgram(n)) as usize;
-        }
-    }
-    counts
-}
-
 #[test]
 fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
     for backend in BACKENDS {
         let ctx = context(backend);
-        let before = live_objects(ctx.gl());
+        let before = live_objects(&ctx);
         {
             let gl = ctx.gl();
             let mut scene = DemoScene::new(gl, 1.5).unwrap();
@@ -281,9 +269,14 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
                 out.read_rgba8(0).unwrap();
             }
             assert!(deferred.stats().lights_drawn > 0);
-            let during = live_objects(gl);
+            let during = live_objects(&ctx);
+            // Every kind but shaders (deleted once linked) was made.
             assert!(
-                during.iter().zip(&before).all(|(d, b)| d > b),
+                during.textures > before.textures
+                    && during.framebuffers > before.framebuffers
+                    && during.buffers > before.buffers
+                    && during.programs > before.programs
+                    && during.vertex_arrays > before.vertex_arrays,
                 "{backend:?}: objects were made: {during:?}"
             );
         }
@@ -292,10 +285,7 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
             0,
             "{backend:?}: GL errors in a full frame"
         );
-        let after = live_objects(ctx.gl());
-        assert_eq!(
-            after, before,
-            "{backend:?}: textures, framebuffers, buffers, programs left after drop"
-        );
+        let after = live_objects(&ctx);
+        assert_eq!(after, before, "{backend:?}: GL objects left after drop");
     }
 }

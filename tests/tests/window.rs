@@ -24,5 +24,5 @@ fn window_renders_frames_under_xvfb_and_matches_headless() {
     let image = image::open(&out).expect("probe wrote its PNG").to_rgba8();
     assert_eq!(image.dimensions(), (192, 108));
     // The same scene, camera and time as the headless golden image.
-    check_golden("deferred_scene", &image, SAME_RENDERER);
+    check_golden("deferred_scene", "window", &image, SAME_RENDERER);
 }

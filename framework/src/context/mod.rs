@@ -82,6 +82,8 @@ impl BackendChoice {
 /// A current GL context as the rest of the framework sees it.
 pub struct GlContext {
     gl: Gl,
+    /// `glIsVertexArray`, which glow's context trait lacks (for leak checks).
+    is_vertex_array: Option<extern "system" fn(u32) -> u8>,
     caps: Capabilities,
     debug: DebugLog,
     backend: Backend,
@@ -106,6 +108,15 @@ impl GlContext {
             });
         }
         let debug = DebugLog::install(&mut gl, &caps);
+        let pointer = load(c"glIsVertexArray");
+        let is_vertex_array = (!pointer.is_null()).then(|| {
+            // SAFETY: the driver's address for `GLboolean glIsVertexArray(GLuint)`.
+            unsafe {
+                std::mem::transmute::<*const std::ffi::c_void, extern "system" fn(u32) -> u8>(
+                    pointer,
+                )
+            }
+        });
         if !crate::render::depth::enable_clip_control(&gl, load) {
             log::warn!(
                 "{}: no glClipControl (GL 4.5 or GL_ARB_clip_control): reversed-Z depth runs \
@@ -126,6 +137,7 @@ impl GlContext {
         );
         Ok(GlContext {
             gl: Rc::new(gl),
+            is_vertex_array,
             caps,
             debug,
             backend,
@@ -135,6 +147,12 @@ impl GlContext {
     /// The GL function table, shared with every resource made from it.
     pub fn gl(&self) -> &Gl {
         &self.gl
+    }
+
+    /// Whether `name` is a live vertex array object (`glIsVertexArray`; false where the
+    /// driver did not give the entry point).
+    pub fn is_vertex_array(&self, name: u32) -> bool {
+        self.is_vertex_array.is_some_and(|f| f(name) != 0)
     }
 
     /// What this context can do.

@@ -28,14 +28,20 @@ pub enum SourceDir {
     Embedded(&'static EmbeddedDir),
 }
 
-/// `rel` with `.` removed and `..` applied (never above the root).
+/// `rel` with `.` removed and `..` applied to the components before it; a `..` that
+/// climbs above the root is kept (a folder on disk can include from its parent; the
+/// embedded copy has no parent, so such a file is simply not found there).
 pub fn normalize(rel: &Path) -> PathBuf {
     let mut out: Vec<String> = Vec::new();
     for c in rel.components() {
         match c {
             Component::Normal(s) => out.push(s.to_string_lossy().into_owned()),
             Component::ParentDir => {
-                out.pop();
+                if out.last().is_some_and(|l| l != "..") {
+                    out.pop();
+                } else {
+                    out.push("..".into());
+                }
             }
             _ => {}
         }
@@ -112,5 +118,9 @@ mod tests {
         let missing = e.read(Path::new("nope.fs")).unwrap_err().to_string();
         assert!(missing.contains("embedded shaders/nope.fs"), "{missing}");
         assert_eq!(normalize(Path::new("a/./b/../c")), PathBuf::from("a/c"));
+        assert_eq!(
+            normalize(Path::new("../../x/y")),
+            PathBuf::from("../../x/y")
+        );
     }
 }
