@@ -210,6 +210,10 @@ impl FromStr for Priority {
 /// bubble joins the first group whose first member is near enough). Groups are made
 /// once, from rest positions, so they do not change from frame to frame.
 pub fn share_groups(centres: &[Vec3], distance: f32) -> Vec<Vec<usize>> {
+    if distance <= 0.0 {
+        // No sharing: one group each (and no N² search through the groups).
+        return (0..centres.len()).map(|i| vec![i]).collect();
+    }
     let mut groups: Vec<Vec<usize>> = Vec::new();
     for (i, c) in centres.iter().enumerate() {
         let near = groups

@@ -108,9 +108,9 @@ pub fn check_number(x: f64, (lo, hi): (f64, f64)) -> Result<f64, String> {
 }
 
 /// `x` as written in messages: plain, or in scientific notation when plain would be long
-/// (`1e308`, not 309 digits).
+/// (`1e308`, not 309 digits; `1e-7`, not `0.0000001`).
 pub fn short_number(x: f64) -> String {
-    if x != 0.0 && (x.abs() >= 1e15 || x.abs() < 1e-6) {
+    if x != 0.0 && (x.abs() >= 1e10 || x.abs() < 1e-4) {
         format!("{x:e}")
     } else {
         format!("{x}")
@@ -544,15 +544,16 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
             "camera.target: equals camera.position, so there is no view direction".into(),
         ));
     }
-    let near = c.positive(&camera.near, "camera.near", 0.05, 1e6)? as f32;
-    if near < framework::render::depth::MIN_NEAR {
+    let near64 = c.positive(&camera.near, "camera.near", 0.05, 1e6)?;
+    let near = near64 as f32;
+    if near64 < framework::render::depth::MIN_NEAR as f64 {
         let at = camera.near.as_ref().map(|s| s.span().start);
         return Err(c.error_at(
             at,
             format!(
                 "camera.near: {} is below {:e}, the nearest plane reversed-Z depth resolves \
                  in f32 (the eye's own precision is lost below it)",
-                short_number(near as f64),
+                short_number(near64),
                 framework::render::depth::MIN_NEAR
             ),
         ));

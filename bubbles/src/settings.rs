@@ -84,8 +84,9 @@ pub fn resolve(
             return Err(flag_error(
                 "world-offset",
                 format!(
-                    "component {x} is not a finite number within ±{}",
-                    limits::WORLD_OFFSET
+                    "component {} is not a finite number within ±{}",
+                    scene::short_number(*x),
+                    scene::short_number(limits::WORLD_OFFSET)
                 ),
             ));
         }
