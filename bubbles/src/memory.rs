@@ -128,7 +128,7 @@ impl MemoryEstimate {
             return Ok(());
         }
         let mut items = self.items.clone();
-        items.sort_by(|a, b| b.1.cmp(&a.1));
+        items.sort_by_key(|item| std::cmp::Reverse(item.1));
         let parts: Vec<String> = items
             .iter()
             .take(3)

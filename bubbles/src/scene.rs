@@ -420,7 +420,7 @@ impl Checker<'_> {
         if !x.is_finite() || x <= 0.0 || x > hi {
             return Err(self.error_at(
                 Some(s.span().start),
-                format!("{field}: {x} must be > 0 and ≤ {hi}"),
+                format!("{field}: {} must be > 0 and ≤ {hi}", short_number(x)),
             ));
         }
         Ok(x)
@@ -455,7 +455,11 @@ impl Checker<'_> {
         if let Some(x) = a.iter().find(|x| !x.is_finite() || x.abs() > limit) {
             return Err(self.error_at(
                 Some(s.span().start),
-                format!("{field}: component {x} is not a finite number within ±{limit}"),
+                format!(
+                    "{field}: component {} is not a finite number within ±{}",
+                    short_number(*x),
+                    short_number(limit)
+                ),
             ));
         }
         Ok(Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32))
@@ -475,6 +479,16 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
             if !message.contains(&field) {
                 message = format!("{field}: {message}");
             }
+        } else if let (Some(table), Some(missing)) = (
+            at.and_then(|o| table_at(text, o)),
+            e.message().strip_prefix("missing field `"),
+        ) {
+            // serde points a missing field at its table's header: name it in full.
+            let name = missing.split('`').next().unwrap_or_default();
+            message = format!(
+                "{table}.{}: {message}",
+                framework::input_file::excerpt(name)
+            );
         }
         c.error_at(at, message)
     })?;
@@ -683,6 +697,32 @@ fn field_at(text: &str, offset: usize) -> Option<String> {
         }
     }
     Some(format!("{table}{key}"))
+}
+
+/// The dotted name (`bubble[2]`, `camera`) of the table whose `[header]` line holds
+/// byte `offset`.
+fn table_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[line_start..].lines().next()?.trim();
+    if let Some(name) = line.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
+        let name = name.trim();
+        let before = text[..line_start]
+            .lines()
+            .filter(|l| {
+                l.trim()
+                    .strip_prefix("[[")
+                    .and_then(|r| r.split("]]").next())
+                    .map(str::trim)
+                    == Some(name)
+            })
+            .count();
+        Some(format!("{name}[{before}]"))
+    } else {
+        line.strip_prefix('[')
+            .and_then(|r| r.split(']').next())
+            .map(|n| n.trim().to_string())
+    }
 }
 
 /// Adds "did you mean …?" to serde's "unknown field `x`, expected one of `a`, `b`".

@@ -18,60 +18,78 @@ fn file(name: &str, bytes: &[u8]) -> PathBuf {
     p
 }
 
-/// (name, scene text, what the error must mention, expected line)
-const CASES: &[(&str, &str, &str, usize)] = &[
-    ("not TOML", "this is not toml at all", "", 1),
-    ("truncated", "[render]\nwidth = 100\n[camera]\nposition = [1, 2", "", 4),
-    ("wrong type", "[render]\nwidth = \"wide\"\n", "render.width", 2),
-    ("wrong type in a bubble", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 1\n[[bubble]]\ncenter = [0, 0, 0]\nradius = \"big\"\n", "bubble[1].radius", 6),
-    ("vector too short", "[camera]\nposition = [1, 2]\n", "camera.position", 2),
-    ("vector too long", "[camera]\ntarget = [1, 2, 3, 4]\n", "camera.target", 2),
-    ("vector of strings", "[camera]\ntarget = [\"a\", 2, 3]\n", "camera.target", 2),
-    ("misspelt key", "[render]\nwidht = 100\n", "did you mean `width`", 2),
-    ("misspelt table", "[camra]\nnear = 1\n", "did you mean `camera`", 1),
-    ("misspelt bubble key", "[[bubble]]\ncenter = [0, 0, 0]\nradious = 1\n", "did you mean `radius`", 3),
-    ("NaN radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = nan\n", "bubble[0].radius", 3),
-    ("infinite radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = inf\n", "bubble[0].radius", 3),
-    ("negative radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = -1.0\n", "bubble[0].radius", 3),
-    ("zero radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 0.0\n", "bubble[0].radius", 3),
-    ("absurd radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 1e30\n", "bubble[0].radius", 3),
-    ("NaN centre", "[[bubble]]\ncenter = [0, nan, 0]\nradius = 1\n", "bubble[0].center", 2),
-    ("zero fov", "[camera]\nfov_y_deg = 0.0\n", "camera.fov_y_deg", 2),
-    ("fov 180", "[camera]\nfov_y_deg = 180.0\n", "camera.fov_y_deg", 2),
-    ("far before near", "[camera]\nnear = 5.0\nfar = 1.0\n", "camera.far", 3),
-    ("degenerate camera", "[camera]\nposition = [1, 2, 3]\ntarget = [1, 2, 3]\n", "camera.target", 3),
-    ("negative intensity", "[[light]]\nposition = [0, 1, 0]\nintensity = -3.0\n", "light[0].intensity", 3),
-    ("negative colour", "[[light]]\nposition = [0, 1, 0]\ncolor = [1, -1, 0]\n", "light[0].color", 3),
-    ("negative time", "[render]\ntime = -1.0\n", "render.time", 2),
-    ("infinite time", "[render]\ntime = inf\n", "render.time", 2),
-    ("unknown mode", "[render]\nmode = \"glossy\"\n", "glossy", 2),
-    ("unknown noise", "[render]\nnoise = \"perlin\"\n", "perlin", 2),
-    ("zero width", "[render]\nwidth = 0\n", "render.width", 2),
-    ("absurd height", "[render]\nheight = 100000\n", "render.height", 2),
-    ("zero cube size", "[render]\ncube_size = 0\n", "render.cube_size", 2),
-    ("zero exposure", "[render]\nexposure = 0.0\n", "render.exposure", 2),
-    ("missing radius", "[[bubble]]\ncenter = [0, 0, 0]\n", "radius", 1),
-    ("bubble not a table", "bubble = 3\n", "", 1),
-    ("unknown preset", "[reflections]\npreset = \"always\"\n", "reflections.preset", 2),
-    ("unknown capture", "[reflections]\ncapture = \"layerd\"\n", "reflections.capture", 2),
-    ("negative budget", "[reflections]\nbudget_faces = -1\n", "reflections.budget_faces", 2),
-    ("zero interval", "[reflections]\ninterval = 0\n", "reflections.interval", 2),
-    ("budget without adaptive", "[reflections]\nerror_budget = 0.01\n", "reflections.error_budget", 2),
+/// (name, scene text, what the error must mention — the field wherever there is one —,
+/// expected line, expected column).
+const CASES: &[(&str, &str, &str, usize, usize)] = &[
+    ("not TOML", "this is not toml at all", "expected `=`", 1, 6),
+    ("truncated", "[render]\nwidth = 100\n[camera]\nposition = [1, 2", "camera.position: unclosed array", 4, 17),
+    ("wrong type", "[render]\nwidth = \"wide\"\n", "render.width: invalid type: string", 2, 9),
+    ("wrong type in a bubble", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 1\n[[bubble]]\ncenter = [0, 0, 0]\nradius = \"big\"\n", "bubble[1].radius", 6, 10),
+    ("vector too short", "[camera]\nposition = [1, 2]\n", "camera.position: expected 3 numbers", 2, 12),
+    ("vector too long", "[camera]\ntarget = [1, 2, 3, 4]\n", "camera.target: expected 3 numbers", 2, 10),
+    ("vector of strings", "[camera]\ntarget = [\"a\", 2, 3]\n", "camera.target: invalid type", 2, 11),
+    ("misspelt key", "[render]\nwidht = 100\n", "render.widht: unknown field `widht`", 2, 1),
+    ("misspelt table", "[camra]\nnear = 1\n", "unknown field `camra`", 1, 2),
+    ("misspelt bubble key", "[[bubble]]\ncenter = [0, 0, 0]\nradious = 1\n", "bubble[0].radious", 3, 1),
+    ("NaN radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = nan\n", "bubble[0].radius: NaN must be > 0", 3, 10),
+    ("infinite radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = inf\n", "bubble[0].radius: inf must be > 0", 3, 10),
+    ("negative radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = -1.0\n", "bubble[0].radius: -1 must be > 0", 3, 10),
+    ("zero radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 0.0\n", "bubble[0].radius: 0 must be > 0", 3, 10),
+    ("absurd radius", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 1e30\n", "bubble[0].radius: 1e30 must be > 0", 3, 10),
+    ("NaN centre", "[[bubble]]\ncenter = [0, nan, 0]\nradius = 1\n", "bubble[0].center: component NaN", 2, 10),
+    ("zero fov", "[camera]\nfov_y_deg = 0.0\n", "camera.fov_y_deg: 0 is out of range 1 ..= 170", 2, 13),
+    ("fov 180", "[camera]\nfov_y_deg = 180.0\n", "camera.fov_y_deg: 180 is out of range", 2, 13),
+    ("far before near", "[camera]\nnear = 5.0\nfar = 1.0\n", "camera.far: 1 must be greater than camera.near (5)", 3, 7),
+    ("near below 1e-6", "[camera]\nnear = 1e-7\n", "camera.near: 1e-7 is below 1e-6", 2, 8),
+    ("degenerate camera", "[camera]\nposition = [1, 2, 3]\ntarget = [1, 2, 3]\n", "camera.target: equals camera.position", 3, 10),
+    ("negative intensity", "[[light]]\nposition = [0, 1, 0]\nintensity = -3.0\n", "light[0].intensity: -3 is out of range", 3, 13),
+    ("negative colour", "[[light]]\nposition = [0, 1, 0]\ncolor = [1, -1, 0]\n", "light[0].color: components must be ≥ 0", 3, 9),
+    ("negative time", "[render]\ntime = -1.0\n", "render.time: -1 is out of range", 2, 8),
+    ("infinite time", "[render]\ntime = inf\n", "render.time: inf is out of range", 2, 8),
+    ("time 1e308", "[render]\ntime = 1e308\n", "render.time: 1e308 is out of range 0 ..= 1000000000", 2, 8),
+    ("unknown mode", "[render]\nmode = \"glossy\"\n", "render.mode: unknown variant `glossy`", 2, 8),
+    ("unknown noise", "[render]\nnoise = \"perlin\"\n", "render.noise: unknown variant `perlin`", 2, 9),
+    ("zero width", "[render]\nwidth = 0\n", "render.width: 0 is out of range 1 ..= 16384", 2, 9),
+    ("absurd height", "[render]\nheight = 100000\n", "render.height: 100000 is out of range", 2, 10),
+    ("zero frames", "[render]\nframes = 0\n", "render.frames: 0 is out of range 1 ..= 100000", 2, 10),
+    ("zero cube size", "[render]\ncube_size = 0\n", "render.cube_size: 0 is out of range 1 ..= 4096", 2, 13),
+    ("zero exposure", "[render]\nexposure = 0.0\n", "render.exposure: 0 must be > 0", 2, 12),
+    ("memory budget not a size", "[render]\nmemory_budget = \"lots\"\n", "render.memory_budget: 'lots' is not a size", 2, 17),
+    ("memory budget too small", "[render]\nmemory_budget = \"1MiB\"\n", "render.memory_budget: 1MiB is out of range", 2, 17),
+    ("missing radius", "[[bubble]]\ncenter = [0, 0, 0]\n", "bubble[0].radius: missing field `radius`", 1, 1),
+    ("missing radius, second bubble", "[[bubble]]\ncenter = [0, 0, 0]\nradius = 1\n[[bubble]]\ncenter = [0, 0, 0]\n", "bubble[1].radius: missing field", 4, 1),
+    ("bubble not a table", "bubble = 3\n", "bubble: invalid type: integer `3`, expected a sequence", 1, 10),
+    ("unknown preset", "[reflections]\npreset = \"always\"\n", "reflections.preset: unknown reflections preset 'always'", 2, 10),
+    ("unknown capture", "[reflections]\ncapture = \"layerd\"\n", "reflections.capture: unknown capture mode 'layerd'", 2, 11),
+    ("negative budget", "[reflections]\nbudget_faces = -1\n", "reflections.budget_faces: -1 is out of range", 2, 16),
+    ("zero interval", "[reflections]\ninterval = 0\n", "reflections.interval: 0 is out of range 1 ..= 1000", 2, 12),
+    ("budget without adaptive", "[reflections]\nerror_budget = 0.01\n", "reflections.error_budget: only the adaptive preset", 2, 16),
+    ("a megabyte value", "[render]\nmode = \"{MB}\"\n", "render.mode: unknown variant `xxxxxxxx", 2, 8),
 ];
 
 #[test]
 fn every_bad_scene_is_refused_with_file_line_and_field() {
-    for &(name, text, mention, line) in CASES {
-        let e = parse(text).expect_err(name);
+    let megabyte = "x".repeat(1 << 20);
+    for &(name, text, mention, line, column) in CASES {
+        assert!(
+            !mention.is_empty(),
+            "{name}: every case says what the error must name"
+        );
+        let text = text.replace("{MB}", &megabyte);
+        let e = parse(&text).expect_err(name);
         let shown = e.to_string();
-        println!("bad input {name:>22}: {shown}");
-        assert!(shown.starts_with("case.toml:"), "{name}: {shown}");
+        println!("bad input {name:>29}: {shown}");
+        assert!(
+            shown.starts_with(&format!("case.toml:{line}:{column}: ")),
+            "{name}: expected line {line}, column {column}: {shown}"
+        );
         assert!(
             shown.contains(mention),
             "{name}: expected '{mention}' in {shown}"
         );
-        assert_eq!(e.line, line, "{name}: {shown}");
+        assert_eq!((e.line, e.column), (line, column), "{name}: {shown}");
         assert!(!shown.contains('\n'), "{name}: one line: {shown}");
+        assert!(shown.len() < 400, "{name}: a {} byte message", shown.len());
     }
 }
 
@@ -96,7 +114,8 @@ fn bad_files_are_refused() {
     println!("bad input {:>22}: {e}", "deeply nested arrays");
     assert!(e.to_string().contains("nested.toml:1:"), "{e}");
 
-    // A 100 MB file is refused from its size alone, without reading it.
+    // A 100 MB file is refused from its size alone, without reading it; devices and
+    // pipes (whose size says 0) are refused without reading, so they cannot hang.
     let big = output_dir().join("bad_input/huge.toml");
     let f = std::fs::File::create(&big).unwrap();
     f.set_len(100 << 20).unwrap();
@@ -104,6 +123,12 @@ fn bad_files_are_refused() {
     println!("bad input {:>22}: {e}", "100 MB file");
     assert!(e.message.contains(&MAX_SCENE_BYTES.to_string()), "{e}");
     std::fs::remove_file(&big).unwrap();
+
+    for device in ["/dev/zero", "/dev/urandom"] {
+        let e = scene::load(Path::new(device)).unwrap_err();
+        println!("bad input {device:>22}: {e}");
+        assert!(e.message.contains("character device"), "{e}");
+    }
 
     let missing = scene::load(Path::new("/nonexistent/scene.toml")).unwrap_err();
     assert!(missing.to_string().contains("/nonexistent/scene.toml"));

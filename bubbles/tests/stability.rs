@@ -30,14 +30,30 @@ fn late_times_change_frames_like_early_ones() {
     let ctx = context(BACKENDS[0]);
     let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
     let mut changes = Vec::new();
-    for t in [10.0, 1e6, 1e8] {
+    // Eight steps of 1/60 s at each time: the mean change between frames, which is what
+    // the eye sees as motion (a single pair depends too much on where the bubbles are).
+    const STEPS: usize = 6;
+    // Four early times give the natural spread of that figure (it depends on where the
+    // bubbles and the courtyard's objects happen to be); the late ones must lie in it.
+    let times = [10.0, 17.0, 23.0, 31.0, 1e6, 1e8];
+    for t in times {
         app.set_time(t);
-        let a = app.render_image().unwrap();
+        let mut previous = app.render_image().unwrap();
         let in_view = app.bubbles_in_view();
-        app.set_time(t + 1.0 / 60.0);
-        let b = app.render_image().unwrap();
-        let change = mean_abs_diff(&a, &b);
-        println!("stress time t = {t:>9.0e} s: mean change over 1/60 s = {change:.3} levels, {in_view} of {} bubbles in view", app.bubbles().len());
+        let mut change = 0.0;
+        let mut non_finite = 0;
+        for k in 1..=STEPS {
+            app.set_time(t + k as f64 / 60.0);
+            let frame = app.render_image().unwrap();
+            change += mean_abs_diff(&previous, &frame) / STEPS as f64;
+            previous = frame;
+            let mut values = app.hdr_pixels().unwrap();
+            values.extend(app.cube_pixels().unwrap());
+            non_finite += values.iter().filter(|v| !v.is_finite()).count();
+        }
+        println!("stress time t = {t:>9.0e} s: mean change over 1/60 s = {change:.3} levels ({STEPS} steps), {in_view} of {} bubbles in view, {non_finite} non-finite HDR/cube values", app.bubbles().len());
+        assert_eq!(non_finite, 0, "t = {t}: NaN or Inf in a float target");
+        assert_eq!(ctx.gl_error_count(), 0, "t = {t}");
         assert!(change > 0.02, "t = {t}: frozen ({change})");
         assert!(
             in_view >= app.bubbles().len() - 1,
@@ -45,13 +61,14 @@ fn late_times_change_frames_like_early_ones() {
         );
         changes.push(change);
     }
-    for c in &changes[1..] {
-        let ratio = c / changes[0];
-        assert!(
-            (0.25..4.0).contains(&ratio),
-            "late frames change unlike early ones: {changes:?}"
-        );
-    }
+    let (early, late) = changes.split_at(4);
+    let lo = early.iter().copied().fold(f64::INFINITY, f64::min) / 1.25;
+    let hi = early.iter().copied().fold(0.0, f64::max) * 1.25;
+    println!("stress time: early changes {early:.3?} give the band {lo:.3} ..= {hi:.3} (their range ±25 %); late {late:.3?}");
+    assert!(
+        late.iter().all(|c| c.is_finite() && (lo..=hi).contains(c)),
+        "late frames change unlike early ones: {changes:?}"
+    );
 }
 
 #[test]
@@ -60,7 +77,13 @@ fn far_from_the_origin_matches_the_origin() {
     let render = |offset: [f64; 3]| {
         let mut s = small_scene();
         s.render.world_offset = offset;
-        BubblesApp::new(&ctx, s).unwrap().simulate(2, 3.0).unwrap()
+        let mut app = BubblesApp::new(&ctx, s).unwrap();
+        let image = app.simulate(2, 3.0).unwrap();
+        let mut values = app.hdr_pixels().unwrap();
+        values.extend(app.cube_pixels().unwrap());
+        let non_finite = values.iter().filter(|v| !v.is_finite()).count();
+        assert_eq!(non_finite, 0, "{offset:?}: NaN or Inf in a float target");
+        image
     };
     let origin = render([0.0; 3]);
     for offset in [[1e4, 0.0, 1e4], [1e5, 0.0, 1e5], [1e7, -1e6, 3e6]] {
@@ -290,5 +313,37 @@ fn view_and_geometry_extremes_stay_finite_and_plausible() {
             "{}: implausible, {e:?}",
             case.name
         );
+    }
+}
+
+#[test]
+fn a_near_plane_of_1e_6_with_far_1e6_renders_like_near_0_05() {
+    // Reversed-Z into a float depth buffer (framework/src/render/depth.rs): with the
+    // conventional mapping this near plane loses the floor and the sky.
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let render = |near: f32, far: f32| {
+            let mut s = small_scene();
+            (s.camera.near, s.camera.far) = (near, far);
+            let mut app = BubblesApp::new(&ctx, s).unwrap();
+            let image = app.render_image().unwrap();
+            let non_finite = app
+                .hdr_pixels()
+                .unwrap()
+                .iter()
+                .filter(|v| !v.is_finite())
+                .count();
+            (image, non_finite)
+        };
+        let (usual, _) = render(0.05, 100.0);
+        let (extreme, non_finite) = render(1e-6, 1e6);
+        let e = image_error(&usual, &extreme);
+        println!(
+            "stress depth {backend:?}: near 1e-6 far 1e6 against near 0.05 far 100: flip mean {:.5}, p99 {:.4}, max diff {} levels (gates 0.002 / 0.02)",
+            e.flip_mean, e.flip_p99, e.max_diff
+        );
+        assert_eq!(non_finite, 0);
+        assert!(e.flip_mean <= 0.002 && e.flip_p99 <= 0.02, "{e:?}");
+        assert_eq!(ctx.gl_error_count(), 0);
     }
 }

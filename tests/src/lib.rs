@@ -120,12 +120,11 @@ pub fn check_golden(
     image.save(&actual_path).expect("write test output");
     let golden = repo_root().join("tests/golden").join(format!("{name}.png"));
     match std::env::var(UPDATE_GOLDEN) {
-        Ok(b) if b == "egl" || b == "osmesa" => {
-            if b == source {
-                image.save(&golden).expect("write golden image");
-                eprintln!("updated {} from {source}", golden.display());
-            }
+        Ok(b) if b == source && (b == "egl" || b == "osmesa") => {
+            image.save(&golden).expect("write golden image");
+            eprintln!("updated {} from {source}", golden.display());
         }
+        Ok(b) if b == "egl" || b == "osmesa" => {}
         Ok(other) if !other.is_empty() => panic!(
             "{UPDATE_GOLDEN}={other}: name the backend that writes the golden images \
              (egl or osmesa); the other is compared against them"
