@@ -17,7 +17,8 @@
 //! # Coordinate spaces
 //! * **Local/model space**: a node's own frame. **World space**: right-handed, +Y up.
 //! * **View space**: the camera looks down −Z with +Y up (RenderChimp's "front is −Z").
-//! * **Clip/NDC**: OpenGL's, depth −1..1 mapped to window depth 0..1.
+//! * **Clip/NDC**: x, y as OpenGL's; depth is **reversed-Z**, 0..1 (`glClipControl`):
+//!   near → 1, far → 0, into a 32-bit float depth buffer ([`render::depth`]).
 //! * **Cube maps**: OpenGL's convention (see [`CubeFace`]).
 #![warn(missing_docs)]
 

@@ -139,12 +139,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn perspective_maps_near_and_far_to_clip_depth() {
+    fn perspective_maps_near_to_one_and_far_to_zero() {
         let c = Camera::perspective(1.0, 1.5, 0.5, 50.0);
         let p = c.projection_matrix();
         let near = p.project_point3(Vec3::new(0.0, 0.0, -0.5));
         let far = p.project_point3(Vec3::new(0.0, 0.0, -50.0));
-        assert!((near.z + 1.0).abs() < 1e-5 && (far.z - 1.0).abs() < 1e-4);
+        // Reversed-Z (render/depth.rs).
+        assert!((near.z - 1.0).abs() < 1e-5 && far.z.abs() < 1e-4, "{near} {far}");
         // The top edge of the view at distance 1 is tan(fov/2).
         let top = p.project_point3(Vec3::new(0.0, (0.5f32).tan(), -1.0));
         assert!((top.y - 1.0).abs() < 1e-5);
@@ -157,8 +158,11 @@ mod tests {
     fn orthographic_is_a_box() {
         let c = Camera::orthographic(4.0, 2.0, 1.0, 11.0);
         let p = c.projection_matrix();
+        // The far top-right corner: x and y at the edge, depth 0 (reversed-Z).
         let q = p.project_point3(Vec3::new(2.0, 1.0, -11.0));
-        assert!((q - Vec3::ONE).length() < 1e-5, "{q}");
+        assert!((q - Vec3::new(1.0, 1.0, 0.0)).length() < 1e-5, "{q}");
+        let n = p.project_point3(Vec3::new(-2.0, -1.0, -1.0));
+        assert!((n - Vec3::new(-1.0, -1.0, 1.0)).length() < 1e-5, "{n}");
     }
 
     #[test]
