@@ -417,13 +417,14 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
     if args.scaling {
         let counts = [4, 16, 64, 256];
         let curve = b::scaling(&context, &o, &counts, o.frames.min(30))?;
-        extra.push_str("## Scaling of the adaptive policy\n\n| bubbles | median ms | faces/frame | peak RSS |\n|---|---|---|---|\n");
+        extra.push_str("## Scaling of the adaptive policy\n\n| bubbles | median ms | faces/frame | GPU memory estimate, first frame | peak RSS of the process |\n|---|---|---|---|---|\n");
         for p in &curve {
             extra.push_str(&format!(
-                "| {} | {:.2} | {:.1} | {} |\n",
+                "| {} | {:.2} | {:.1} | {} | {} |\n",
                 p.bubbles,
                 p.median_ms,
                 p.faces,
+                bubbles::memory::human(p.estimate),
                 bubbles::memory::human(p.peak_rss)
             ));
         }
