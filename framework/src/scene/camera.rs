@@ -145,7 +145,10 @@ mod tests {
         let near = p.project_point3(Vec3::new(0.0, 0.0, -0.5));
         let far = p.project_point3(Vec3::new(0.0, 0.0, -50.0));
         // Reversed-Z (render/depth.rs).
-        assert!((near.z - 1.0).abs() < 1e-5 && far.z.abs() < 1e-4, "{near} {far}");
+        assert!(
+            (near.z - 1.0).abs() < 1e-5 && far.z.abs() < 1e-4,
+            "{near} {far}"
+        );
         // The top edge of the view at distance 1 is tan(fov/2).
         let top = p.project_point3(Vec3::new(0.0, (0.5f32).tan(), -1.0));
         assert!((top.y - 1.0).abs() < 1e-5);

@@ -5,10 +5,10 @@
 use std::path::PathBuf;
 
 /// `assets/scenes/default.toml`.
-pub const DEFAULT_SCENE: &str = include_str!("../../assets/scenes/default.toml");
+pub const DEFAULT_SCENE: &str = include_str!("../../../assets/scenes/default.toml");
 
 /// `assets/thin_film_gradient.png` (made by `bubbles gradient`).
-pub const GRADIENT_PNG: &[u8] = include_bytes!("../../assets/thin_film_gradient.png");
+pub const GRADIENT_PNG: &[u8] = include_bytes!("../../../assets/thin_film_gradient.png");
 
 /// Where messages say an embedded asset came from.
 pub fn embedded_name(rel: &str) -> PathBuf {

@@ -7,6 +7,8 @@
 //! of the `reference` configuration (the report's scheme at 512² faces): mean and 99th
 //! percentile ꟻLIP and PSNR, averaged over the frames.
 
+pub mod plot;
+
 use crate::app::{BubblesApp, Output};
 use crate::mode::RenderMode;
 use crate::reflections::{Policy, Priority, ReflectionSettings};
@@ -519,7 +521,7 @@ pub fn write_outputs(
     md.push_str("\n\n");
     md.push_str(extra);
     let md = outputs.report.stage(md.as_bytes())?;
-    let plot = crate::plot::pareto_image(
+    let plot = plot::pareto_image(
         rows,
         &format!(
             "{} bubbles, {}x{}: frame time against error",

@@ -15,8 +15,8 @@ pub struct Sample {
     pub d65: f64,
 }
 
-const CMF_CSV: &str = include_str!("../../assets/cie/cie1931_2deg_5nm.csv");
-const D65_CSV: &str = include_str!("../../assets/cie/d65_5nm.csv");
+const CMF_CSV: &str = include_str!("../../../assets/cie/cie1931_2deg_5nm.csv");
+const D65_CSV: &str = include_str!("../../../assets/cie/d65_5nm.csv");
 
 fn rows(csv: &str) -> impl Iterator<Item = Vec<f64>> + '_ {
     csv.lines()

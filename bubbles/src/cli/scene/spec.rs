@@ -1,0 +1,92 @@
+//! The file's shape as serde reads it: every field optional and spanned, so the checker
+//! can say where a value was.
+
+use crate::mode::RenderMode;
+use crate::noise::NoiseVariant;
+use serde::Deserialize;
+use toml::Spanned;
+
+pub(super) type S<T> = Spanned<T>;
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct FileSpec {
+    pub(super) render: Option<RenderSpec>,
+    pub(super) reflections: Option<ReflectionSpec>,
+    pub(super) environment: Option<EnvironmentSpec>,
+    pub(super) camera: Option<CameraSpec>,
+    #[serde(default)]
+    pub(super) light: Vec<LightSpec>,
+    #[serde(default)]
+    pub(super) bubble: Vec<BubbleSpec>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RenderSpec {
+    pub(super) width: Option<S<i64>>,
+    pub(super) height: Option<S<i64>>,
+    pub(super) mode: Option<RenderMode>,
+    pub(super) time: Option<S<f64>>,
+    pub(super) frames: Option<S<i64>>,
+    pub(super) noise: Option<NoiseVariant>,
+    pub(super) cube_size: Option<S<i64>>,
+    pub(super) exposure: Option<S<f64>>,
+    pub(super) reflect_bubbles: Option<bool>,
+    pub(super) world_offset: Option<S<Vec<f64>>>,
+    pub(super) memory_budget: Option<S<String>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ReflectionSpec {
+    pub(super) preset: Option<S<String>>,
+    pub(super) face_size: Option<S<i64>>,
+    pub(super) face_by_screen: Option<bool>,
+    pub(super) interval: Option<S<i64>>,
+    pub(super) budget_faces: Option<S<i64>>,
+    pub(super) priority: Option<S<String>>,
+    pub(super) share_distance: Option<S<f64>>,
+    pub(super) lod_by_screen: Option<bool>,
+    pub(super) error_budget: Option<S<f64>>,
+    pub(super) capture: Option<S<String>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct EnvironmentSpec {
+    pub(super) courtyard: Option<bool>,
+    pub(super) animated: Option<bool>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct CameraSpec {
+    pub(super) position: Option<S<Vec<f64>>>,
+    pub(super) target: Option<S<Vec<f64>>>,
+    pub(super) fov_y_deg: Option<S<f64>>,
+    pub(super) near: Option<S<f64>>,
+    pub(super) far: Option<S<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct LightSpec {
+    pub(super) position: S<Vec<f64>>,
+    pub(super) color: Option<S<Vec<f64>>>,
+    pub(super) intensity: Option<S<f64>>,
+    pub(super) radius: Option<S<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct BubbleSpec {
+    pub(super) center: S<Vec<f64>>,
+    pub(super) radius: S<f64>,
+    pub(super) wobble_amplitude: Option<S<f64>>,
+    pub(super) wobble_frequency: Option<S<f64>>,
+    pub(super) wobble_speed: Option<S<f64>>,
+    pub(super) drift: Option<S<Vec<f64>>>,
+    pub(super) noise_weight: Option<S<f64>>,
+    pub(super) seed: Option<S<i64>>,
+}
