@@ -36,6 +36,7 @@ pub mod render {
     pub mod ordering;
     pub mod probe;
     pub mod reflections;
+    pub mod schedule;
 }
 
 /// The program around the renderer: scene files, settings, the window demo, assets.
@@ -50,4 +51,4 @@ pub use bench::plot;
 pub use cli::{assets, demo, scene, settings};
 pub use error::Error;
 pub use physics::{gradient, noise, spectrum, thin_film};
-pub use render::{app, bubble, look, memory, mode, ordering, probe, reflections};
+pub use render::{app, bubble, look, memory, mode, ordering, probe, reflections, schedule};

@@ -18,7 +18,8 @@ use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::ordering::back_to_front;
 use crate::probe::Probe;
-use crate::reflections::{choose_faces, share_groups, FaceCandidate, Policy, ReflectionSettings};
+use crate::reflections::{share_groups, ReflectionSettings};
+use crate::render::schedule::{due_faces, ProbeView};
 use crate::scene::Scene;
 use crate::{gradient, Error};
 use framework::demo_env::DemoEnvironment;
@@ -570,51 +571,28 @@ impl BubblesApp {
         let scene_static = self.scene_is_static();
         let screen_area = (self.size.0 * self.size.1) as f32;
         let mut plan = FramePlan::new();
-        let mut due = Vec::new();
-        let mut needed = vec![false; self.probes.len()];
-        for (p, probe) in self.probes.iter().enumerate() {
-            needed[p] = samples && probe.members.iter().any(|&i| sizes[i].0);
-            let radius_px = probe
-                .members
-                .iter()
-                .map(|&i| sizes[i].1)
-                .fold(0.0, f32::max);
-            let coverage = probe
-                .members
-                .iter()
-                .map(|&i| std::f32::consts::PI * sizes[i].1.min(1e4).powi(2) / screen_area)
-                .sum::<f32>()
-                .min(1.0);
-            let allowed = self.reflections.allowed_staleness(coverage);
-            let interval_due = match self.reflections.policy {
-                Policy::Fixed => (self.frame_index + p as u64)
-                    .is_multiple_of(self.reflections.interval.max(1) as u64),
-                Policy::Off => false,
-                Policy::Adaptive { .. } => true,
-            };
-            for face in CubeFace::ALL {
-                let age = probe.age(face, self.frame_index);
-                let current = probe.face_current(face, self.time, scene_static);
-                let stale_enough = match self.reflections.policy {
-                    Policy::Adaptive { .. } => age >= allowed,
-                    _ => interval_due,
-                };
-                if age == u32::MAX || (!current && stale_enough) {
-                    due.push(FaceCandidate {
-                        probe: p,
-                        face: face.index(),
-                        age,
-                        radius_px,
-                    });
-                }
-            }
-        }
-        let due: Vec<FaceCandidate> = due.into_iter().filter(|c| needed[c.probe]).collect();
-        let chosen = choose_faces(
-            due,
-            self.reflections.budget_faces,
-            self.reflections.priority,
-        );
+        let views: Vec<ProbeView> = self
+            .probes
+            .iter()
+            .map(|probe| ProbeView {
+                needed: samples && probe.members.iter().any(|&i| sizes[i].0),
+                radius_px: probe
+                    .members
+                    .iter()
+                    .map(|&i| sizes[i].1)
+                    .fold(0.0, f32::max),
+                coverage: probe
+                    .members
+                    .iter()
+                    .map(|&i| std::f32::consts::PI * sizes[i].1.min(1e4).powi(2) / screen_area)
+                    .sum::<f32>()
+                    .min(1.0),
+                age: CubeFace::ALL.map(|f| probe.age(f, self.frame_index)),
+                current: CubeFace::ALL.map(|f| probe.face_current(f, self.time, scene_static)),
+            })
+            .collect();
+        let needed: Vec<bool> = views.iter().map(|v| v.needed).collect();
+        let chosen = due_faces(&self.reflections, self.frame_index, &views);
         let names: Vec<String> = (0..self.probes.len())
             .map(|p| format!("reflection {p}"))
             .collect();
