@@ -38,6 +38,12 @@ impl Probe {
         self.captured = [None; 6];
     }
 
+    /// The largest on-screen radius of this probe's bubbles (`sizes`: per bubble,
+    /// visible and radius in pixels).
+    pub fn largest_radius_px(&self, sizes: &[(bool, f32)]) -> f32 {
+        self.members.iter().map(|&i| sizes[i].1).fold(0.0, f32::max)
+    }
+
     /// Frames since `face` was captured, or `u32::MAX` if never.
     pub fn age(&self, face: CubeFace, frame: u64) -> u32 {
         match self.captured[face.index()] {

@@ -41,7 +41,9 @@ pub fn due_faces(
         }
         let allowed = settings.allowed_staleness(probe.coverage);
         let interval_due = match settings.policy {
-            Policy::Fixed => (frame_index + p as u64).is_multiple_of(settings.interval.max(1) as u64),
+            Policy::Fixed => {
+                (frame_index + p as u64).is_multiple_of(settings.interval.max(1) as u64)
+            }
             Policy::Off => false,
             Policy::Adaptive { .. } => true,
         };
@@ -86,15 +88,31 @@ mod tests {
     fn never_captured_faces_are_due_and_current_ones_are_not() {
         let s = every_frame();
         assert_eq!(due_faces(&s, 1, &[probe(u32::MAX, false)]).len(), 6);
-        assert_eq!(due_faces(&s, 2, &[probe(1, false)]).len(), 6, "stale, every frame");
-        assert!(due_faces(&s, 2, &[probe(1, true)]).is_empty(), "a static scene: nothing");
-        let hidden = ProbeView { needed: false, ..probe(u32::MAX, false) };
-        assert!(due_faces(&s, 1, &[hidden]).is_empty(), "unseen probes capture nothing");
+        assert_eq!(
+            due_faces(&s, 2, &[probe(1, false)]).len(),
+            6,
+            "stale, every frame"
+        );
+        assert!(
+            due_faces(&s, 2, &[probe(1, true)]).is_empty(),
+            "a static scene: nothing"
+        );
+        let hidden = ProbeView {
+            needed: false,
+            ..probe(u32::MAX, false)
+        };
+        assert!(
+            due_faces(&s, 1, &[hidden]).is_empty(),
+            "unseen probes capture nothing"
+        );
     }
 
     #[test]
     fn the_interval_staggers_probes_and_off_captures_once() {
-        let s = ReflectionSettings { interval: 4, ..every_frame() };
+        let s = ReflectionSettings {
+            interval: 4,
+            ..every_frame()
+        };
         let probes = [probe(2, false); 4];
         for frame in 0..8u64 {
             let due = due_faces(&s, frame, &probes);
@@ -109,11 +127,20 @@ mod tests {
     #[test]
     fn adaptive_waits_by_coverage_and_the_budget_caps_the_frame() {
         let s = ReflectionSettings::preset("adaptive", 128).unwrap();
-        let big = ProbeView { coverage: 1.0, ..probe(1, false) };
-        let small = ProbeView { coverage: 1e-4, ..probe(1, false) };
+        let big = ProbeView {
+            coverage: 1.0,
+            ..probe(1, false)
+        };
+        let small = ProbeView {
+            coverage: 1e-4,
+            ..probe(1, false)
+        };
         let allowed_small = s.allowed_staleness(1e-4);
         assert!(allowed_small > 1);
-        assert!(due_faces(&s, 9, &[small]).is_empty(), "a small bubble may go stale longer");
+        assert!(
+            due_faces(&s, 9, &[small]).is_empty(),
+            "a small bubble may go stale longer"
+        );
         let due = due_faces(&s, 9, &[big, big, big]);
         assert_eq!(due.len(), s.budget_faces as usize, "at most the budget");
     }
