@@ -134,7 +134,7 @@ pub fn check_golden(
     let reference = match image::open(&golden) {
         Ok(i) => i.to_rgba8(),
         Err(e) => panic!(
-            "missing golden image {} ({e}); render it with UPDATE_GOLDEN=1 and review it",
+            "missing golden image {} ({e}); render it with UPDATE_GOLDEN=egl and review it",
             golden.display()
         ),
     };

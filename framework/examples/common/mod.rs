@@ -1,7 +1,10 @@
-//! What the examples share: the command line and error reporting.
+//! What the numbered examples share: the command line, a headless context, writing the
+//! result, and (from lesson 04 on) a small lit scene.
 #![allow(dead_code)]
 
-use framework::{BackendChoice, Result};
+pub mod little_scene;
+
+use framework::{output_file::OutputFile, BackendChoice, HeadlessContext, RenderTarget, Result};
 use std::path::PathBuf;
 
 /// Flags of the headless examples.
@@ -11,17 +14,39 @@ pub struct Args {
     #[arg(long, default_value = "auto")]
     pub backend: BackendChoice,
     /// Image width in pixels.
-    #[arg(long, default_value_t = 640, value_parser = clap::value_parser!(u32).range(1..=16384))]
+    #[arg(long, default_value_t = 640, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub width: u32,
     /// Image height in pixels.
-    #[arg(long, default_value_t = 360, value_parser = clap::value_parser!(u32).range(1..=16384))]
+    #[arg(long, default_value_t = 360, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub height: u32,
-    /// Cube-map face size (cube_capture only).
-    #[arg(long, default_value_t = 128, value_parser = clap::value_parser!(u32).range(1..=4096))]
-    pub size: u32,
     /// Output PNG.
     #[arg(long, default_value = "out.png")]
     pub out: PathBuf,
+}
+
+impl Args {
+    /// width / height.
+    pub fn aspect(&self) -> f32 {
+        self.width as f32 / self.height as f32
+    }
+}
+
+/// Checks the output path, then starts the headless context: bad input fails before
+/// any GL work.
+pub fn start(args: &Args) -> Result<(OutputFile, HeadlessContext)> {
+    let out = OutputFile::check(&args.out)?;
+    Ok((out, HeadlessContext::new(args.backend)?))
+}
+
+/// Reads colour attachment 0 of `target` back and writes it as PNG.
+pub fn finish(out: &OutputFile, target: &RenderTarget, context: &HeadlessContext) -> Result<()> {
+    out.write_png(&target.read_rgba8(0)?)?;
+    println!(
+        "{}: wrote {}",
+        context.backend().name(),
+        out.path().display()
+    );
+    Ok(())
 }
 
 /// Prints `error: …` and exits with status 2 on failure.
