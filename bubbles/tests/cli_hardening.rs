@@ -512,7 +512,12 @@ fn every_program_prints_its_help_without_opening_a_window() {
         .unwrap()
         .join("examples");
     let mut programs = vec![PathBuf::from(env!("CARGO_BIN_EXE_bubbles"))];
-    for e in ["01_triangle", "04_deferred_shading", "06_cube_map_capture", "07_window"] {
+    for e in [
+        "01_triangle",
+        "04_deferred_shading",
+        "06_cube_map_capture",
+        "07_window",
+    ] {
         programs.push(examples.join(e));
     }
     for exe in programs {

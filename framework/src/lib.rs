@@ -23,7 +23,6 @@
 #![warn(missing_docs)]
 
 pub mod context;
-pub mod demo_env;
 mod error;
 pub mod fly_camera;
 pub mod image_io;

@@ -2,7 +2,7 @@
 //! same scene, matches its golden images, gives the same image on EGL and OSMesa, raises
 //! no GL error through a full frame and leaks no GL object.
 
-use framework::demo_env::DemoScene;
+use courtyard::CourtyardScene;
 use framework::render::{CubeCapture, Destination};
 use framework::scene::Light;
 use framework::{
@@ -22,7 +22,7 @@ const H: u32 = 108;
 /// Renders the demo scene at time `t` and returns the tone-mapped image.
 fn demo_image(ctx: &GlContext, t: f64) -> image::RgbaImage {
     let gl = ctx.gl();
-    let mut scene = DemoScene::new(gl, W as f32 / H as f32).unwrap();
+    let mut scene = CourtyardScene::new(gl, W as f32 / H as f32).unwrap();
     scene.environment.update(&mut scene.world, t);
     let mut r = Renderer::new(ctx).unwrap();
     let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
@@ -68,7 +68,7 @@ fn cube_cross_matches_golden_on_both_backends() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
-        let scene = DemoScene::new(gl, 1.0).unwrap();
+        let scene = CourtyardScene::new(gl, 1.0).unwrap();
         let mut r = Renderer::new(&ctx).unwrap();
         let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
         let capture = CubeCapture::new(gl, 48, TextureFormat::Rgba16F).unwrap();
@@ -239,7 +239,7 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
         let before = live_objects(&ctx);
         {
             let gl = ctx.gl();
-            let mut scene = DemoScene::new(gl, 1.5).unwrap();
+            let mut scene = CourtyardScene::new(gl, 1.5).unwrap();
             let mut r = Renderer::new(&ctx).unwrap();
             let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
             let capture = CubeCapture::new(gl, 32, TextureFormat::Rgba16F).unwrap();

@@ -2,7 +2,7 @@
 //! bit-identical (the same matrices, pixel rectangles and shading reach every face), also
 //! when only some faces are captured and the rest must be left alone; fewer draw calls.
 
-use framework::demo_env::DemoEnvironment;
+use courtyard::Courtyard;
 use framework::render::{CaptureMode, CubeCapture, Views};
 use framework::{CubeFace, DeferredRenderer, Renderer, TextureFormat, World};
 use glam::Vec3;
@@ -30,7 +30,7 @@ fn layered_capture_gives_the_six_pass_image() {
         let shaders = framework::shader_dir();
         let mut world = World::new();
         let root = world.root();
-        let mut env = DemoEnvironment::build(gl, &mut world, root, &shaders).unwrap();
+        let mut env = Courtyard::build(gl, &mut world, root, &shaders).unwrap();
         env.update(&mut world, 1.3);
         let mut r = Renderer::new(&ctx).unwrap();
         let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();

@@ -4,13 +4,13 @@
 //!
 //! `window_probe WIDTH HEIGHT FRAMES OUT.png`
 
-use framework::demo_env::DemoScene;
+use courtyard::CourtyardScene;
 use framework::render::Destination;
 use framework::window::{self, read_screen, Control, Input, WindowApp, WindowOptions};
 use framework::{CameraView, DeferredRenderer, GlContext, Renderer, Result};
 
 struct Probe {
-    scene: DemoScene,
+    scene: CourtyardScene,
     renderer: Renderer,
     deferred: DeferredRenderer,
     size: (u32, u32),
@@ -22,7 +22,7 @@ impl WindowApp for Probe {
     type Output = (image::RgbaImage, u32, String);
 
     fn init(context: &GlContext, size: (u32, u32), _config: ()) -> Result<Self> {
-        let mut scene = DemoScene::new(context.gl(), size.0 as f32 / size.1 as f32)?;
+        let mut scene = CourtyardScene::new(context.gl(), size.0 as f32 / size.1 as f32)?;
         scene.environment.update(&mut scene.world, 2.5);
         Ok(Probe {
             scene,

@@ -22,7 +22,7 @@ use crate::reflections::{share_groups, ReflectionSettings};
 use crate::render::schedule::{due_faces, ProbeView};
 use crate::scene::Scene;
 use crate::Error;
-use framework::demo_env::DemoEnvironment;
+use courtyard::Courtyard;
 use framework::render::{CaptureMode, CubeCapture, Cull, FramePlan, PlanReport, Views};
 use framework::scene::Light;
 use framework::SourceDir;
@@ -86,7 +86,7 @@ pub struct BubblesApp {
     /// The scene as loaded (size, camera, bubbles…).
     pub scene: Scene,
     world: World,
-    environment: Option<DemoEnvironment>,
+    environment: Option<Courtyard>,
     /// The group the courtyard hangs from, placed relative to the eye.
     environment_root: NodeId,
     /// Extra lights and their absolute positions.
@@ -157,7 +157,7 @@ impl BubblesApp {
         let offset = DVec3::from_array(scene.render.world_offset);
         let environment_root = world.add_group("courtyard origin", root);
         let environment = if scene.courtyard {
-            Some(DemoEnvironment::build(
+            Some(Courtyard::build(
                 gl,
                 &mut world,
                 environment_root,

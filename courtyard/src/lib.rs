@@ -1,13 +1,14 @@
-//! The built-in demo environment, made procedurally: a courtyard with coloured walls,
+//! The courtyard: content the bubbles demo (and the framework's tests) render, kept out
+//! of the framework itself. Made procedurally: a courtyard with coloured walls,
 //! pillars, a checkered floor, the sky, moving coloured objects and animated coloured
 //! point lights — something worth seeing in a reflection.
 //!
 //! The courtyard spans x, z ∈ [−10, 10] with the floor at y = 0; the middle
 //! (|x|, |z| < 4, y ∈ [0.5, 4]) is kept free for the bubbles.
+#![warn(missing_docs)]
 
-use crate::resources::{ShaderProgram, VertexArray};
-use crate::scene::{Camera, Geometry, Light, NodeId, World};
-use crate::{shapes, Gl, Result};
+use framework::scene::{Camera, Geometry, Light, NodeId, World};
+use framework::{shapes, Gl, Result, ShaderProgram, SourceDir, VertexArray};
 use glam::{Quat, Vec3};
 use std::f64::consts::TAU;
 use std::rc::Rc;
@@ -48,7 +49,7 @@ impl Orbit {
 }
 
 /// Handles to the demo environment's animated nodes.
-pub struct DemoEnvironment {
+pub struct Courtyard {
     /// The root group of the environment.
     pub root: NodeId,
     movers: Vec<(NodeId, Orbit, f64)>,
@@ -73,15 +74,15 @@ fn colored(
     g
 }
 
-impl DemoEnvironment {
+impl Courtyard {
     /// Builds the environment under `parent`, loading `gbuffer.vs/.fs` from `shader_dir`.
-    /// With `animated` false, [`DemoEnvironment::update`] still places everything but
+    /// With `animated` false, [`Courtyard::update`] still places everything but
     /// the scene is the same at every time.
     pub fn build(
         gl: &Gl,
         world: &mut World,
         parent: NodeId,
-        shader_dir: &crate::SourceDir,
+        shader_dir: &SourceDir,
     ) -> Result<Self> {
         let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
         let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);
@@ -222,7 +223,7 @@ impl DemoEnvironment {
             world.transform_mut(b).set_scale(Vec3::splat(0.12));
             lights.push((light, path));
         }
-        let mut env = DemoEnvironment {
+        let mut env = Courtyard {
             root,
             movers,
             lights,
@@ -257,21 +258,21 @@ impl DemoEnvironment {
 
 /// The demo environment with a camera looking into the courtyard: what the examples
 /// and the framework's tests render.
-pub struct DemoScene {
+pub struct CourtyardScene {
     /// The world.
     pub world: World,
     /// Its animated environment.
-    pub environment: DemoEnvironment,
+    pub environment: Courtyard,
     /// The camera node.
     pub camera: NodeId,
 }
 
-impl DemoScene {
+impl CourtyardScene {
     /// Builds the scene for a view of `aspect` = width / height.
     pub fn new(gl: &Gl, aspect: f32) -> Result<Self> {
         let mut world = World::new();
         let root = world.root();
-        let environment = DemoEnvironment::build(gl, &mut world, root, &crate::shader_dir())?;
+        let environment = Courtyard::build(gl, &mut world, root, &framework::shader_dir())?;
         let camera = world.add_camera(
             "camera",
             root,
@@ -281,7 +282,7 @@ impl DemoScene {
             .transform_mut(camera)
             .set_translation(Vec3::new(0.0, 2.4, 8.5))
             .look_at(Vec3::new(0.0, 1.4, 0.0), Vec3::Y);
-        Ok(DemoScene {
+        Ok(CourtyardScene {
             world,
             environment,
             camera,
