@@ -11,7 +11,7 @@ layout(location = 0) in vec3 Vertex;
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
 uniform mat4 WorldViewProjection PER_VIEW; // automatic (per view when layered)
-uniform float WobbleAmplitude;      // fraction of the radius, clamped to 0.5
+uniform float WobbleAmplitude;      // fraction of the radius, clamped to MAX_WOBBLE (set by the loader)
 uniform float WobbleFrequency;
 uniform float WobblePhase;
 uniform vec3 NoiseOffset;
@@ -24,7 +24,7 @@ const float WOBBLE_WAVES = 3.0;
 
 float wobble(vec3 q)
 {
-    float a = clamp(WobbleAmplitude, 0.0, 0.5);
+    float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
     return a * sin(WOBBLE_WAVES * snoise(q * WobbleFrequency + NoiseOffset) + WobblePhase);
 }
 

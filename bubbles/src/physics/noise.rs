@@ -13,16 +13,23 @@
 use std::fmt;
 use std::str::FromStr;
 
-/// Which constants of the noise function.
+/// Which constants of the noise function. One name table (`FromStr`), read by the
+/// command line and, through `serde(try_from)`, by scene files.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(try_from = "String")]
 pub enum NoiseVariant {
     /// The current upstream function: permutation (34x + 10)x, r² = 0.5, scale 105.
     #[default]
-    #[serde(rename = "webgl-noise")]
     WebglNoise,
     /// The function the 2014 report used: (34x + 1)x, r² = 0.6, scale 42.
-    #[serde(rename = "mcewan2011")]
     McEwan2011,
+}
+
+impl TryFrom<String> for NoiseVariant {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, String> {
+        s.parse()
+    }
 }
 
 impl NoiseVariant {

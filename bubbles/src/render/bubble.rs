@@ -3,6 +3,11 @@
 //! it becomes an `f32` uniform, so a bubble looks the same after a week as after a
 //! second.
 
+/// The largest wobble amplitude, as a fraction of the radius: a deeper dent would turn
+/// the sphere inside out. Scene files clamp to it, the bound uses it, and the shader
+/// gets it as `MAX_WOBBLE` (`render/app/loading.rs`).
+pub const MAX_WOBBLE: f32 = 0.5;
+
 use crate::scene::BubbleSettings;
 use framework::NodeId;
 use glam::Vec3;
@@ -80,7 +85,7 @@ impl Bubble {
 
     /// The radius of the bounding sphere (the wobble adds at most half the radius).
     pub fn bound_radius(&self) -> f32 {
-        self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(0.5))
+        self.settings.radius * (1.0 + self.settings.wobble_amplitude.min(MAX_WOBBLE))
     }
 }
 

@@ -3,9 +3,11 @@
 use std::fmt;
 use std::str::FromStr;
 
-/// What the bubble shader shows.
+/// What the bubble shader shows. Its names (`name`, [`RenderMode::ALL`]) are the one
+/// table: `FromStr` reads them for the command line, and scene files go through
+/// `FromStr` too (`serde(try_from)`), so the two cannot disagree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(try_from = "String")]
 pub enum RenderMode {
     /// Figure 3: only the radial colour component (the alpha's value in the gradient).
     Radial,
@@ -63,6 +65,13 @@ impl RenderMode {
 impl fmt::Display for RenderMode {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
         f.write_str(self.name())
+    }
+}
+
+impl TryFrom<String> for RenderMode {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, String> {
+        s.parse()
     }
 }
 

@@ -63,8 +63,7 @@ use crate::reflections::ReflectionSettings;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
-/// The largest wobble amplitude, as a fraction of the radius; larger values are clamped.
-pub const MAX_WOBBLE: f32 = 0.5;
+pub use crate::bubble::MAX_WOBBLE;
 
 /// Files larger than this are refused (the read stops one byte past it).
 pub const MAX_SCENE_BYTES: u64 = 1 << 20;

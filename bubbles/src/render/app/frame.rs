@@ -69,14 +69,14 @@ impl BubblesApp {
     /// Gives each bubble its sphere mesh: by its size on screen, or one for all.
     fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) {
         for (b, &(_, radius_px)) in self.bubbles.iter().zip(sizes) {
-            let lod = if self.reflections.lod_by_screen {
+            let lod = if self.scene.reflections.lod_by_screen {
                 // Silhouette error of n segments ≈ r·π²/(2n²) pixels: n ≥ 2π√r keeps it
                 // under an eighth of a pixel (the wobble and shading need the margin).
                 let wanted = std::f32::consts::TAU * radius_px.min(1e6).sqrt();
                 LODS.iter()
                     .position(|&(seg, _)| seg as f32 >= wanted)
                     .unwrap_or(LODS.len() - 1)
-            } else if self.reflections.fine_tessellation {
+            } else if self.scene.reflections.fine_tessellation {
                 LODS.len() - 1
             } else {
                 DEFAULT_LOD
@@ -113,7 +113,7 @@ impl BubblesApp {
                 current: CubeFace::ALL.map(|f| probe.face_current(f, self.time, scene_static)),
             })
             .collect();
-        let chosen = due_faces(&self.reflections, self.frame_index, &probes);
+        let chosen = due_faces(&self.scene.reflections, self.frame_index, &probes);
 
         let mut plan = FramePlan::new();
         let names: Vec<String> = (0..self.probes.len())
@@ -173,9 +173,10 @@ impl BubblesApp {
         for (p, faces) in captures {
             let (p, mut faces) = (*p, faces.clone());
             let radius_px = self.probes[p].largest_radius_px(sizes);
-            self.fit_probe_size(p, self.reflections.face_size_for(radius_px))?;
+            self.fit_probe_size(p, self.scene.reflections.face_size_for(radius_px))?;
             if self.probes[p].has_empty_faces()
-                && (self.reflections.budget_faces == 0 || self.probes.iter().all(|q| !q.complete()))
+                && (self.scene.reflections.budget_faces == 0
+                    || self.probes.iter().all(|q| !q.complete()))
             {
                 // Unlimited (or nothing to borrow from yet): fill the whole map now.
                 faces = CubeFace::ALL.to_vec();
@@ -184,7 +185,7 @@ impl BubblesApp {
         }
         self.assign_maps();
         let reflect_bubbles = self.scene.render.reflect_bubbles;
-        if self.reflections.budget_faces == 0 && reflect_bubbles {
+        if self.scene.reflections.budget_faces == 0 && reflect_bubbles {
             // Bootstrap: probes still empty are first filled without bubbles, so no
             // capture below shows a bubble whose map is missing.
             for &(p, _) in &faces_of {
@@ -299,7 +300,7 @@ impl BubblesApp {
         if wanted > current {
             let mut sizes: Vec<u32> = self.probes.iter().map(Probe::size).collect();
             sizes[p] = wanted;
-            let layered = self.capture_mode == CaptureMode::Layered;
+            let layered = self.scene.reflections.capture == CaptureMode::Layered;
             let need = MemoryEstimate::with_probes(&self.scene, &sizes, layered).total();
             if need > self.scene.render.memory_budget {
                 if !self.warned_budget {
@@ -359,7 +360,7 @@ impl BubblesApp {
             (eye, 0.02, far),
             &probe.member_nodes,
             faces,
-            self.capture_mode,
+            self.scene.reflections.capture,
             &mut |r, views| {
                 if reflect_bubbles && drawn.is_ok() {
                     match draw_bubbles_except(

@@ -43,10 +43,12 @@ fn checked_gradient(texture: Texture, path: &Path) -> Result<Texture, Error> {
 
 fn bubble_defines(noise: NoiseVariant) -> String {
     format!(
-        "#define SNOISE_VARIANT {}\n#define FILM_MAX_NM {:.1}\n#define FILM_TEXELS {:.1}\n",
+        "#define SNOISE_VARIANT {}\n#define FILM_MAX_NM {:.1}\n#define FILM_TEXELS {:.1}\n\
+         #define MAX_WOBBLE {:?}\n",
         noise.define(),
         gradient::MAX_THICKNESS_NM,
-        gradient::WIDTH as f64
+        gradient::WIDTH as f64,
+        crate::bubble::MAX_WOBBLE
     )
 }
 

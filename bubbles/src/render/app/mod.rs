@@ -112,8 +112,6 @@ pub struct BubblesApp {
     image: Option<RenderTarget>,
     stats: FrameStats,
     plan_report: PlanReport,
-    /// How reflections are kept up to date.
-    reflections: ReflectionSettings,
     probes: Vec<Probe>,
     /// The sphere at each tessellation of [`LODS`].
     lods: Vec<Rc<VertexArray>>,
@@ -121,9 +119,6 @@ pub struct BubblesApp {
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
     map_ready: Vec<bool>,
-    /// How cube maps are captured: the settings' choice, or six passes where the driver
-    /// cannot layer from the vertex shader.
-    capture_mode: CaptureMode,
     /// Whether the memory budget has already held a probe back (warned once).
     warned_budget: bool,
 }
@@ -248,18 +243,19 @@ impl BubblesApp {
             }
             probes.push(Probe::new(members, nodes, capture));
         }
-        let mut capture_mode = reflections.capture;
-        if capture_mode == CaptureMode::Layered && !context.caps().viewport_layer_array {
+        let mut scene = scene;
+        if scene.reflections.capture == CaptureMode::Layered && !context.caps().viewport_layer_array
+        {
             log::warn!(
                 "{}: layered capture needs GL_ARB_shader_viewport_layer_array, which {} lacks; \
                  capturing cube maps in six passes (the same image)",
                 scene.file.display(),
                 context.caps().renderer
             );
-            capture_mode = CaptureMode::SixPasses;
+            // The app keeps only the effective settings: what it reports is what runs.
+            scene.reflections.capture = CaptureMode::SixPasses;
         }
         let mut app = BubblesApp {
-            capture_mode,
             mode: scene.render.mode,
             time: scene.render.time,
             size: (w, h),
@@ -282,7 +278,6 @@ impl BubblesApp {
             image: None,
             stats: FrameStats::default(),
             plan_report: PlanReport::default(),
-            reflections,
             probes,
             lods,
             frame_index: 0,
@@ -434,12 +429,12 @@ impl BubblesApp {
 
     /// How cube maps are captured this run (six passes where layering is unsupported).
     pub fn capture_mode(&self) -> CaptureMode {
-        self.capture_mode
+        self.scene.reflections.capture
     }
 
-    /// The reflection settings.
+    /// The effective reflection settings (the scene's, less what the driver cannot do).
     pub fn reflections(&self) -> &ReflectionSettings {
-        &self.reflections
+        &self.scene.reflections
     }
 
     /// The last frame's HDR colour (RGBA `f32`, bottom row first), for checks.
