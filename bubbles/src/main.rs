@@ -395,55 +395,8 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
         configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
     }
     let context = HeadlessContext::new(args.backend)?;
-    let total = configs.len() as u64 * (o.frames + o.warmup) as u64;
-    let bar = indicatif::ProgressBar::new(total);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {msg}")
-            .expect("a valid template"),
-    );
-    let mut rows = Vec::new();
-    let mut reference = Vec::new();
-    for config in &configs {
-        bar.set_message(config.name.clone());
-        let (images, mut row) = b::run_config(&context, &o, config, || bar.inc(1))?;
-        if config.name == "reference" {
-            reference = images.clone();
-        }
-        b::score(&mut row, &images, &reference);
-        rows.push(row);
-    }
-    bar.finish_and_clear();
-    let mut extra = String::new();
-    if args.scaling {
-        let counts = [4, 16, 64, 256];
-        let curve = b::scaling(&context, &o, &counts, o.frames.min(30))?;
-        extra.push_str("## Scaling of the adaptive policy\n\n| bubbles | median ms | faces/frame | GPU memory estimate, first frame | peak RSS of the process |\n|---|---|---|---|---|\n");
-        for p in &curve {
-            extra.push_str(&format!(
-                "| {} | {:.2} | {:.1} | {} | {} |\n",
-                p.bubbles,
-                p.median_ms,
-                p.faces,
-                bubbles::memory::human(p.estimate),
-                bubbles::memory::human(p.peak_rss)
-            ));
-        }
-        let start = std::time::Instant::now();
-        let big = b::scaling(&context, &o, &[5000], 2)?;
-        extra.push_str(&format!(
-            "\n5000 bubbles (adaptive): {:.0} ms median frame over 2 frames; {:.1} s in all including the setup and the first captures; peak RSS of the process {}; GPU memory estimate {}.\n",
-            big[0].median_ms,
-            start.elapsed().as_secs_f64(),
-            bubbles::memory::human(big[0].peak_rss),
-            bubbles::memory::human(big[0].estimate),
-        ));
-    }
-    b::write_outputs(&outputs, &rows, &o, &context, &extra)?;
-    for r in &rows {
-        println!("{}", r.csv());
-    }
+    let rows = b::run_suite(&context, &o, &configs, args.scaling, &outputs)?;
     println!("{}", b::Targets::of(&rows).describe());
-    print!("{extra}");
     println!(
         "wrote {}/results.csv, report.md, pareto.png",
         args.out_dir.display()

@@ -7,17 +7,21 @@
 //! of the `reference` configuration (the report's scheme at 512² faces): mean and 99th
 //! percentile ꟻLIP and PSNR, averaged over the frames.
 
+mod configs;
 pub mod plot;
+mod report;
+mod suite;
+
+pub use configs::{bench_scene, configs};
+pub use report::{pareto_front, write_outputs, Targets};
+pub use suite::run_suite;
 
 use crate::app::{BubblesApp, Output};
-use crate::mode::RenderMode;
-use crate::reflections::{Policy, Priority, ReflectionSettings};
-use crate::scene::{self, BubbleSettings, Scene};
+use crate::reflections::ReflectionSettings;
+use crate::scene;
 use crate::Error;
 use framework::metrics::image_error;
-use framework::render::CaptureMode;
 use framework::GlContext;
-use glam::Vec3;
 use std::time::Instant;
 
 /// What to run.
@@ -149,180 +153,6 @@ impl Row {
     }
 }
 
-/// A well-mixed hash to place bubbles deterministically.
-fn unit(i: usize, k: u64) -> f32 {
-    let mut x =
-        (i as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ k.wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    x ^= x >> 31;
-    x = x.wrapping_mul(0x94d0_49bb_1331_11eb);
-    x ^= x >> 29;
-    (x >> 40) as f32 / (1u64 << 24) as f32
-}
-
-/// The benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes shrinking
-/// as their number grows so they fit, the courtyard animated.
-pub fn bench_scene(n: usize, width: u32, height: u32) -> Result<Scene, Error> {
-    let mut s = scene::load_default()?;
-    (s.render.width, s.render.height) = (width, height);
-    s.render.mode = RenderMode::Final;
-    s.animated = true;
-    let template = s.bubbles[0];
-    let shrink = (16.0 / n.max(1) as f32).cbrt().min(1.5);
-    s.bubbles = (0..n)
-        .map(|i| BubbleSettings {
-            center: Vec3::new(
-                unit(i, 1) * 7.0 - 3.5,
-                0.6 + unit(i, 2) * 2.8,
-                unit(i, 3) * 6.0 - 3.0,
-            ),
-            radius: (0.25 + 0.55 * unit(i, 4)) * shrink,
-            seed: i as u32,
-            ..template
-        })
-        .collect();
-    Ok(s)
-}
-
-/// The configurations: the reference, the report's scheme, the floor, and a sweep of
-/// every knob.
-pub fn configs(o: &BenchOptions) -> Vec<Config> {
-    let seed = ReflectionSettings {
-        face_size: o.seed_face,
-        ..Default::default()
-    };
-    let mut c = vec![
-        Config {
-            name: "reference".into(),
-            reflections: ReflectionSettings {
-                face_size: o.reference_face,
-                ..seed
-            },
-        },
-        Config {
-            name: "seed".into(),
-            reflections: seed,
-        },
-        Config {
-            name: "no-reflections".into(),
-            reflections: ReflectionSettings {
-                policy: Policy::Off,
-                ..seed
-            },
-        },
-    ];
-    let mut add = |name: String, r: ReflectionSettings| {
-        c.push(Config {
-            name,
-            reflections: r,
-        })
-    };
-    for face in [16, 32, 64, 256] {
-        if face != o.seed_face {
-            add(
-                format!("face-{face}"),
-                ReflectionSettings {
-                    face_size: face,
-                    ..seed
-                },
-            );
-        }
-    }
-    for n in [2, 4, 8, 16] {
-        add(
-            format!("interval-{n}"),
-            ReflectionSettings {
-                interval: n,
-                ..seed
-            },
-        );
-    }
-    for k in [1, 3, 6, 12, 24] {
-        add(
-            format!("budget-{k}"),
-            ReflectionSettings {
-                budget_faces: k,
-                ..seed
-            },
-        );
-    }
-    add(
-        "budget-6-screen-priority".into(),
-        ReflectionSettings {
-            budget_faces: 6,
-            priority: Priority::ScreenSize,
-            ..seed
-        },
-    );
-    for d in [1.5, 3.0] {
-        add(
-            format!("share-{d}"),
-            ReflectionSettings {
-                share_distance: d,
-                ..seed
-            },
-        );
-    }
-    add(
-        "face-by-screen".into(),
-        ReflectionSettings {
-            face_by_screen: true,
-            face_size: 256,
-            ..seed
-        },
-    );
-    add(
-        "lod-by-screen".into(),
-        ReflectionSettings {
-            lod_by_screen: true,
-            ..seed
-        },
-    );
-    add(
-        "interval-4-face-by-screen".into(),
-        ReflectionSettings {
-            interval: 4,
-            face_by_screen: true,
-            face_size: 256,
-            lod_by_screen: true,
-            ..seed
-        },
-    );
-    for e in [0.0005, 0.001, 0.002, 0.004, 0.01] {
-        let mut r = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-        r.policy = Policy::Adaptive { error_budget: e };
-        // Every sweep captures in six passes, as `seed` does; the `-layered` rows below
-        // are the only ones that change the capture (the adaptive preset itself, the
-        // demo's default, is `adaptive-0.004-layered`).
-        r.capture = CaptureMode::SixPasses;
-        add(format!("adaptive-{e}"), r);
-    }
-    // Single-pass layered capture against six passes: the same image (the error column
-    // must equal the six-pass twin's), so what it buys is time alone.
-    let twins: Vec<Config> = c
-        .iter()
-        .filter(|t| LAYERED_TWINS.contains(&t.name.as_str()))
-        .cloned()
-        .collect();
-    for t in twins {
-        c.push(Config {
-            name: format!("{}-layered", t.name),
-            reflections: ReflectionSettings {
-                capture: CaptureMode::Layered,
-                ..t.reflections
-            },
-        });
-    }
-    c
-}
-
-/// The configurations also run with layered capture.
-const LAYERED_TWINS: [&str; 4] = [
-    "seed",
-    "interval-4",
-    "budget-6-screen-priority",
-    "adaptive-0.004",
-];
-
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     let i = ((sorted.len() - 1) as f64 * q).round() as usize;
     sorted[i]
@@ -395,146 +225,6 @@ pub fn score(row: &mut Row, images: &[image::RgbaImage], reference: &[image::Rgb
     (row.flip_mean, row.flip_p99, row.psnr_db) = (mean / n, p99 / n, psnr / n);
 }
 
-/// The rows no other row beats in both frame time and error.
-pub fn pareto_front(rows: &[Row]) -> Vec<usize> {
-    (0..rows.len())
-        .filter(|&i| {
-            !rows.iter().enumerate().any(|(j, r)| {
-                j != i
-                    && r.frame_ms_median <= rows[i].frame_ms_median
-                    && r.flip_mean <= rows[i].flip_mean
-                    && (r.frame_ms_median < rows[i].frame_ms_median
-                        || r.flip_mean < rows[i].flip_mean)
-            })
-        })
-        .collect()
-}
-
-/// What the targets of the issue ask, evaluated on the rows.
-#[derive(Clone, Debug)]
-pub struct Targets {
-    /// The fastest configuration within mean ꟻLIP 0.02 of the reference, and its time.
-    pub fastest_within: Option<(String, f64)>,
-    /// `seed`'s median frame time.
-    pub seed_ms: f64,
-    /// `no-reflections`' median frame time.
-    pub floor_ms: f64,
-}
-
-impl Targets {
-    /// Evaluates the rows.
-    pub fn of(rows: &[Row]) -> Self {
-        let ms = |name: &str| {
-            rows.iter()
-                .find(|r| r.config == name)
-                .map_or(f64::NAN, |r| r.frame_ms_median)
-        };
-        let fastest_within = rows
-            .iter()
-            .filter(|r| r.flip_mean <= 0.02 && r.config != "no-reflections")
-            .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
-            .map(|r| (r.config.clone(), r.frame_ms_median));
-        Targets {
-            fastest_within,
-            seed_ms: ms("seed"),
-            floor_ms: ms("no-reflections"),
-        }
-    }
-
-    /// The lines of the report about the targets.
-    pub fn describe(&self) -> String {
-        if self.seed_ms.is_nan() || self.floor_ms.is_nan() {
-            return "The targets need the `seed` and `no-reflections` rows; this run (--configs) \
-                    left one out."
-                .into();
-        }
-        match &self.fastest_within {
-            Some((name, t)) => {
-                let speedup = self.seed_ms / t;
-                let floor = t / self.floor_ms;
-                format!(
-                    "The fastest configuration within mean FLIP 0.02 of `reference` is `{name}`: {t:.2} ms, \
-                     {speedup:.1}x faster than `seed` ({:.2} ms; target 5x: {}) and {floor:.2}x the time of \
-                     `no-reflections` ({:.2} ms; target within 1.5x: {}).",
-                    self.seed_ms,
-                    if speedup >= 5.0 { "met" } else { "missed" },
-                    self.floor_ms,
-                    if floor <= 1.5 { "met" } else { "missed" },
-                )
-            }
-            None => "No configuration is within mean FLIP 0.02 of `reference`.".into(),
-        }
-    }
-}
-
-/// Writes `results.csv`, `report.md` and `pareto.png` into `dir`.
-pub fn write_outputs(
-    outputs: &Outputs,
-    rows: &[Row],
-    o: &BenchOptions,
-    context: &GlContext,
-    extra: &str,
-) -> Result<(), Error> {
-    let mut csv = String::from(CSV_HEADER);
-    csv.push('\n');
-    for r in rows {
-        csv.push_str(&r.csv());
-        csv.push('\n');
-    }
-    let csv = outputs.csv.stage(csv.as_bytes())?;
-
-    let caps = context.caps();
-    let front = pareto_front(rows);
-    let mut md = String::new();
-    md.push_str("# Bubbles benchmark\n\n");
-    md.push_str(&format!(
-        "{} bubbles, {}x{}, {} timed frames after {} warm-up frames per configuration, final mode, animated courtyard.\n\n",
-        o.bubbles, o.width, o.height, o.frames, o.warmup
-    ));
-    md.push_str(&format!(
-        "Machine: {} logical CPUs; GL_RENDERER `{}`; GL_VERSION `{}`; LP_NUM_THREADS {}; timer queries {} (frame time is wall time with glFinish).\n\n",
-        std::thread::available_parallelism().map_or(0, |n| n.get()),
-        caps.renderer,
-        caps.version,
-        std::env::var("LP_NUM_THREADS").unwrap_or_else(|_| "unset".into()),
-        if caps.timer_query { "available" } else { "unavailable" },
-    ));
-    md.push_str("| config | median ms | p90 ms | mean FLIP | p99 FLIP | PSNR dB | faces/frame | passes run | passes skipped | Pareto |\n");
-    md.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
-    for (i, r) in rows.iter().enumerate() {
-        md.push_str(&format!(
-            "| {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.1} | {:.1} | {:.1} | {:.1} | {} |\n",
-            r.config,
-            r.frame_ms_median,
-            r.frame_ms_p90,
-            r.flip_mean,
-            r.flip_p99,
-            r.psnr_db,
-            r.cube_faces_per_frame,
-            r.passes_run,
-            r.passes_skipped,
-            if front.contains(&i) { "yes" } else { "" }
-        ));
-    }
-    md.push('\n');
-    md.push_str(&Targets::of(rows).describe());
-    md.push_str("\n\n");
-    md.push_str(extra);
-    let md = outputs.report.stage(md.as_bytes())?;
-    let plot = plot::pareto_image(
-        rows,
-        &format!(
-            "{} bubbles, {}x{}: frame time against error",
-            o.bubbles, o.width, o.height
-        ),
-    )
-    .map_err(|e| Error::Input(format!("{}: {e}", outputs.plot.path().display())))?;
-    let plot = outputs.plot.stage_png(&plot)?;
-    // All three are staged before any is renamed: a failure leaves none half-written.
-    framework::output_file::commit_all(vec![csv, md, plot])?;
-    Ok(())
-}
-
 /// The process's peak resident set (`VmHWM`), bytes; 0 where `/proc` lacks it.
 pub fn peak_rss() -> u64 {
     std::fs::read_to_string("/proc/self/status")
@@ -596,6 +286,7 @@ pub fn scaling(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use framework::render::CaptureMode;
 
     fn row(name: &str, ms: f64, flip: f64) -> Row {
         Row {

@@ -1,0 +1,184 @@
+//! What the benchmark runs: its seeded scene and the list of configurations, one knob
+//! at a time, each with its layered twin where capture is the knob.
+
+use super::{BenchOptions, Config};
+use crate::mode::RenderMode;
+use crate::reflections::{Policy, Priority, ReflectionSettings};
+use crate::scene::{self, BubbleSettings, Scene};
+use crate::Error;
+use framework::render::CaptureMode;
+use glam::Vec3;
+
+/// A well-mixed hash to place bubbles deterministically.
+fn unit(i: usize, k: u64) -> f32 {
+    let mut x =
+        (i as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ k.wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x ^= x >> 31;
+    x = x.wrapping_mul(0x94d0_49bb_1331_11eb);
+    x ^= x >> 29;
+    (x >> 40) as f32 / (1u64 << 24) as f32
+}
+
+/// The benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes shrinking
+/// as their number grows so they fit, the courtyard animated.
+pub fn bench_scene(n: usize, width: u32, height: u32) -> Result<Scene, Error> {
+    let mut s = scene::load_default()?;
+    (s.render.width, s.render.height) = (width, height);
+    s.render.mode = RenderMode::Final;
+    s.animated = true;
+    let template = s.bubbles[0];
+    let shrink = (16.0 / n.max(1) as f32).cbrt().min(1.5);
+    s.bubbles = (0..n)
+        .map(|i| BubbleSettings {
+            center: Vec3::new(
+                unit(i, 1) * 7.0 - 3.5,
+                0.6 + unit(i, 2) * 2.8,
+                unit(i, 3) * 6.0 - 3.0,
+            ),
+            radius: (0.25 + 0.55 * unit(i, 4)) * shrink,
+            seed: i as u32,
+            ..template
+        })
+        .collect();
+    Ok(s)
+}
+
+/// The configurations: the reference, the report's scheme, the floor, and a sweep of
+/// every knob.
+pub fn configs(o: &BenchOptions) -> Vec<Config> {
+    let seed = ReflectionSettings {
+        face_size: o.seed_face,
+        ..Default::default()
+    };
+    let mut c = vec![
+        Config {
+            name: "reference".into(),
+            reflections: ReflectionSettings {
+                face_size: o.reference_face,
+                ..seed
+            },
+        },
+        Config {
+            name: "seed".into(),
+            reflections: seed,
+        },
+        Config {
+            name: "no-reflections".into(),
+            reflections: ReflectionSettings {
+                policy: Policy::Off,
+                ..seed
+            },
+        },
+    ];
+    let mut add = |name: String, r: ReflectionSettings| {
+        c.push(Config {
+            name,
+            reflections: r,
+        })
+    };
+    for face in [16, 32, 64, 256] {
+        if face != o.seed_face {
+            add(
+                format!("face-{face}"),
+                ReflectionSettings {
+                    face_size: face,
+                    ..seed
+                },
+            );
+        }
+    }
+    for n in [2, 4, 8, 16] {
+        add(
+            format!("interval-{n}"),
+            ReflectionSettings {
+                interval: n,
+                ..seed
+            },
+        );
+    }
+    for k in [1, 3, 6, 12, 24] {
+        add(
+            format!("budget-{k}"),
+            ReflectionSettings {
+                budget_faces: k,
+                ..seed
+            },
+        );
+    }
+    add(
+        "budget-6-screen-priority".into(),
+        ReflectionSettings {
+            budget_faces: 6,
+            priority: Priority::ScreenSize,
+            ..seed
+        },
+    );
+    for d in [1.5, 3.0] {
+        add(
+            format!("share-{d}"),
+            ReflectionSettings {
+                share_distance: d,
+                ..seed
+            },
+        );
+    }
+    add(
+        "face-by-screen".into(),
+        ReflectionSettings {
+            face_by_screen: true,
+            face_size: 256,
+            ..seed
+        },
+    );
+    add(
+        "lod-by-screen".into(),
+        ReflectionSettings {
+            lod_by_screen: true,
+            ..seed
+        },
+    );
+    add(
+        "interval-4-face-by-screen".into(),
+        ReflectionSettings {
+            interval: 4,
+            face_by_screen: true,
+            face_size: 256,
+            lod_by_screen: true,
+            ..seed
+        },
+    );
+    for e in [0.0005, 0.001, 0.002, 0.004, 0.01] {
+        let mut r = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+        r.policy = Policy::Adaptive { error_budget: e };
+        // Every sweep captures in six passes, as `seed` does; the `-layered` rows below
+        // are the only ones that change the capture (the adaptive preset itself, the
+        // demo's default, is `adaptive-0.004-layered`).
+        r.capture = CaptureMode::SixPasses;
+        add(format!("adaptive-{e}"), r);
+    }
+    // Single-pass layered capture against six passes: the same image (the error column
+    // must equal the six-pass twin's), so what it buys is time alone.
+    let twins: Vec<Config> = c
+        .iter()
+        .filter(|t| LAYERED_TWINS.contains(&t.name.as_str()))
+        .cloned()
+        .collect();
+    for t in twins {
+        c.push(Config {
+            name: format!("{}-layered", t.name),
+            reflections: ReflectionSettings {
+                capture: CaptureMode::Layered,
+                ..t.reflections
+            },
+        });
+    }
+    c
+}
+
+/// The configurations also run with layered capture.
+pub(super) const LAYERED_TWINS: [&str; 4] = [
+    "seed",
+    "interval-4",
+    "budget-6-screen-priority",
+    "adaptive-0.004",
+];
