@@ -373,15 +373,6 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
     if let Some(m) = &args.memory_budget {
         o.memory_budget = scene::parse_memory_size(m).map_err(flag("memory-budget"))?;
     }
-    ensure_dir(&args.out_dir)?;
-    let outputs = ["results.csv", "report.md", "pareto.png"]
-        .map(|f| OutputFile::check(&args.out_dir.join(f)));
-    let [csv, md, png] = outputs;
-    let outputs = b::Outputs {
-        csv: csv?,
-        report: md?,
-        plot: png?,
-    };
     let mut configs = b::configs(&o);
     if !args.configs.is_empty() {
         let known: Vec<String> = configs.iter().map(|c| c.name.clone()).collect();
@@ -394,6 +385,15 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
         }
         configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
     }
+    ensure_dir(&args.out_dir)?;
+    let outputs = ["results.csv", "report.md", "pareto.png"]
+        .map(|f| OutputFile::check(&args.out_dir.join(f)));
+    let [csv, md, png] = outputs;
+    let outputs = b::Outputs {
+        csv: csv?,
+        report: md?,
+        plot: png?,
+    };
     let context = HeadlessContext::new(args.backend)?;
     let rows = b::run_suite(&context, &o, &configs, args.scaling, &outputs)?;
     println!("{}", b::Targets::of(&rows).describe());

@@ -133,6 +133,8 @@ fn every_bad_input_exits_2_with_its_reason_and_writes_nothing() {
         p(&out_dir),
     );
     let long_flag = "y".repeat(100_000);
+    // A folder the command would create: refused input must not create it.
+    let never_made = format!("{}/never-made", p(&d));
     let mut cases = vec![
         case(
             "bad scene value",
@@ -315,6 +317,18 @@ fn every_bad_input_exits_2_with_its_reason_and_writes_nothing() {
                 "0",
             ],
             &["--bench-frames: 0 is out of range"],
+        ),
+        case(
+            "bench with an unknown configuration",
+            &[
+                "bench",
+                "--quick",
+                "--out-dir",
+                &never_made,
+                "--configs",
+                "fastest",
+            ],
+            &["--configs: unknown configuration 'fastest'"],
         ),
         case(
             "figures --mode",
