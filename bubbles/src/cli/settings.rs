@@ -102,14 +102,11 @@ pub fn resolve(
         (None, true) => None,
     };
     if let Some(name) = preset {
-        // A preset from the command line replaces the file's table; the capture mode
-        // given with it (below) is applied after.
-        let capture = s.reflections.capture;
+        // A preset from the command line replaces the file's whole table (a default
+        // preset only stands in for a table the file does not have); `--capture` below
+        // is applied after either.
         s.reflections = ReflectionSettings::preset(name, s.render.cube_size)
             .map_err(|m| flag_error("reflections", m))?;
-        if overrides.reflections.is_none() && s.reflections_from_file {
-            s.reflections.capture = capture;
-        }
     }
     if let Some(c) = overrides.capture {
         s.reflections.capture = c;
