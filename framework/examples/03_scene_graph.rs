@@ -13,10 +13,7 @@ mod common;
 
 use clap::Parser;
 use common::{exit_on_error, Args};
-use framework::{
-    shapes, CameraView, Geometry, RenderTarget, Renderer, ShaderProgram, TextureFormat,
-    VertexArray, World,
-};
+use framework::{shapes, Geometry, Renderer, ShaderProgram, VertexArray, World};
 use glam::{Quat, Vec3, Vec4};
 use std::rc::Rc;
 
@@ -73,28 +70,12 @@ fn run(args: Args) -> framework::Result<()> {
         world.world_position(moon)
     );
 
-    let depth = Some(TextureFormat::Depth32F);
-    let target = RenderTarget::with_textures(
-        gl,
-        "image",
-        args.width,
-        args.height,
-        &[TextureFormat::Rgba8],
-        depth,
-    )?;
+    let target = common::image_target(gl, args.size(), true)?;
     let mut renderer = Renderer::new(&context)?;
     renderer.set_render_target(&target);
     renderer.clear(Some(Vec4::new(0.02, 0.02, 0.05, 1.0)), true);
     let eye = Vec3::new(0.0, 2.2, 5.0);
-    let view = CameraView::look_at(
-        eye,
-        Vec3::ZERO,
-        Vec3::Y,
-        45f32.to_radians(),
-        args.aspect(),
-        0.1,
-        20.0,
-    );
+    let view = common::view_of_origin(eye, 45.0, args.aspect(), 20.0);
     renderer.render_pass(&world, &view, "lit", &[]);
     common::finish(&out, &target, &context)
 }

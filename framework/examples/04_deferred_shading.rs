@@ -15,7 +15,7 @@ use clap::Parser;
 use common::little_scene::LittleScene;
 use common::{exit_on_error, Args};
 use framework::render::Destination;
-use framework::{CameraView, DeferredRenderer, RenderTarget, Renderer, TextureFormat};
+use framework::{CameraView, DeferredRenderer, Renderer};
 
 fn main() {
     env_logger::init();
@@ -29,14 +29,7 @@ fn run(args: Args) -> framework::Result<()> {
     scene.update(1.0);
     let mut renderer = Renderer::new(&context)?;
     let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir())?;
-    let target = RenderTarget::with_textures(
-        gl,
-        "image",
-        args.width,
-        args.height,
-        &[TextureFormat::Rgba8],
-        None,
-    )?;
+    let target = common::image_target(gl, args.size(), false)?;
 
     let view = CameraView::from_camera(&scene.world, scene.camera).expect("a camera node");
     let size = (args.width, args.height);

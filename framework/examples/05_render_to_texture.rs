@@ -72,27 +72,11 @@ fn run(args: Args) -> framework::Result<()> {
         .transform_mut(node)
         .set_rotation(Quat::from_rotation_y(-0.35));
 
-    let depth = Some(TextureFormat::Depth32F);
-    let target = RenderTarget::with_textures(
-        gl,
-        "image",
-        args.width,
-        args.height,
-        &[TextureFormat::Rgba8],
-        depth,
-    )?;
+    let target = common::image_target(gl, args.size(), true)?;
     renderer.set_render_target(&target);
     renderer.clear(Some(Vec4::new(0.15, 0.13, 0.12, 1.0)), true);
     let eye = Vec3::new(0.0, 0.1, 1.9);
-    let view = CameraView::look_at(
-        eye,
-        Vec3::ZERO,
-        Vec3::Y,
-        50f32.to_radians(),
-        args.aspect(),
-        0.1,
-        10.0,
-    );
+    let view = common::view_of_origin(eye, 50.0, args.aspect(), 10.0);
     renderer.render(&world, &view, node, "textured");
     common::finish(&out, &target, &context)
 }

@@ -126,15 +126,7 @@ fn run(args: Args) -> Result<()> {
         let out = OutputFile::check(path)?;
         let context = framework::HeadlessContext::new(args.backend)?;
         let mut lesson = Lesson::init(&context, size, (None, true))?;
-        let formats = [framework::TextureFormat::Rgba8];
-        let target = framework::RenderTarget::with_textures(
-            context.gl(),
-            "image",
-            size.0,
-            size.1,
-            &formats,
-            None,
-        )?;
+        let target = common::image_target(context.gl(), size, false)?;
         lesson.draw(size, Destination::Target(&target))?;
         return common::finish(&out, &target, &context);
     }

@@ -4,7 +4,11 @@
 
 pub mod little_scene;
 
-use framework::{output_file::OutputFile, BackendChoice, HeadlessContext, RenderTarget, Result};
+use framework::{
+    output_file::OutputFile, BackendChoice, CameraView, Gl, HeadlessContext, RenderTarget, Result,
+    TextureFormat,
+};
+use glam::Vec3;
 use std::path::PathBuf;
 
 /// Flags of the headless examples.
@@ -25,6 +29,11 @@ pub struct Args {
 }
 
 impl Args {
+    /// (width, height).
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
     /// width / height.
     pub fn aspect(&self) -> f32 {
         self.width as f32 / self.height as f32
@@ -36,6 +45,26 @@ impl Args {
 pub fn start(args: &Args) -> Result<(OutputFile, HeadlessContext)> {
     let out = OutputFile::check(&args.out)?;
     Ok((out, HeadlessContext::new(args.backend)?))
+}
+
+/// The image lessons draw into (as lessons 1 and 2 make it): RGBA8 of `size`, with a
+/// 32-bit float depth buffer when `depth`.
+pub fn image_target(gl: &Gl, size: (u32, u32), depth: bool) -> Result<RenderTarget> {
+    let depth = depth.then_some(TextureFormat::Depth32F);
+    RenderTarget::with_textures(gl, "image", size.0, size.1, &[TextureFormat::Rgba8], depth)
+}
+
+/// A camera at `eye` looking at the origin, +Y up (as lesson 2 makes it).
+pub fn view_of_origin(eye: Vec3, fov_y_deg: f32, aspect: f32, far: f32) -> CameraView {
+    CameraView::look_at(
+        eye,
+        Vec3::ZERO,
+        Vec3::Y,
+        fov_y_deg.to_radians(),
+        aspect,
+        0.1,
+        far,
+    )
 }
 
 /// Reads colour attachment 0 of `target` back and writes it as PNG.
