@@ -270,7 +270,7 @@ fn render(args: &RenderArgs) -> Result<(), Error> {
         s.draw_calls
     );
     if args.stats {
-        let plan = app.plan_report();
+        let plan = app.frame_report();
         println!("reflections: {}", app.reflections());
         println!("cube capture: {}", app.capture_mode().name());
         println!("passes run ({}): {}", plan.ran.len(), plan.ran.join(", "));

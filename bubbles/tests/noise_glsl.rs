@@ -3,8 +3,9 @@
 //! 2e-6 + 1e-6·|v|∞, and none further than 1e-3.
 
 use bubbles::noise::{snoise, NoiseVariant};
+use framework::render::{ClearAction, Draw};
 use framework::{
-    RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, Uniforms,
+    Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, Uniforms,
 };
 use integration_tests::{context, repo_root, BACKENDS};
 use std::rc::Rc;
@@ -56,11 +57,14 @@ fn glsl_noise_matches_the_cpu_reference() {
                 &format!("#define SNOISE_VARIANT {}\n", variant.define()),
             )
             .unwrap();
-            program.set_render_state(RenderState::fullscreen());
+            let pipeline = Pipeline::new(Rc::new(program), RenderState::fullscreen(), "");
             let mut u = Uniforms::new();
             u.set("Points", input.clone());
-            r.set_render_target(&out);
-            r.draw_fullscreen(&program, &u, None);
+            r.begin_pass(&out, ClearAction::LOAD);
+            r.apply_pipeline(&pipeline);
+            r.apply_uniforms(&u);
+            r.draw(Draw::fullscreen()).unwrap();
+            r.end_pass();
             let gpu = out.read_rgba_f32(0).unwrap();
             let (mut worst, mut worst_ratio, mut outside) = (0.0f32, 0.0f32, 0);
             for (i, p) in pts.iter().enumerate() {

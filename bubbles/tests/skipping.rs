@@ -32,7 +32,7 @@ fn modes_without_reflections_capture_nothing() {
         let n = s.bubbles.len();
         let mut app = BubblesApp::new(&ctx, s).unwrap();
         next_frame(&mut app);
-        let plan = app.plan_report();
+        let plan = app.frame_report();
         println!(
             "skip {mode}: {} passes run, {} skipped, {} cube faces",
             plan.ran.len(),
@@ -59,7 +59,7 @@ fn off_screen_bubbles_are_not_captured() {
     let mut app = BubblesApp::new(&ctx, s).unwrap();
     app.render_image().unwrap();
     next_frame(&mut app);
-    let plan = app.plan_report();
+    let plan = app.frame_report();
     println!(
         "skip off-screen: {} cube faces for {} bubbles in view, {} captures unread",
         app.stats().cube_faces,
@@ -93,7 +93,7 @@ fn a_static_scene_captures_once() {
             "nothing a bubble sees has changed"
         );
         assert_eq!(
-            app.plan_report().skipped_for(SkipReason::UpToDate),
+            app.frame_report().skipped_for(SkipReason::UpToDate),
             n as usize
         );
     }
@@ -114,7 +114,7 @@ fn no_lights_means_no_light_pass_and_no_light_targets() {
     s.lights.clear();
     let mut app = BubblesApp::new(&ctx, s).unwrap();
     app.render_image().unwrap();
-    let plan = app.plan_report();
+    let plan = app.frame_report();
     println!(
         "skip no lights: lights pass run = {}, render targets allocated = {}",
         plan.ran("lights"),

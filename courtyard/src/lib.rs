@@ -8,7 +8,7 @@
 #![warn(missing_docs)]
 
 use framework::scene::{Camera, Geometry, Light, NodeId, World};
-use framework::{shapes, Gl, Result, ShaderProgram, SourceDir, VertexArray};
+use framework::{shapes, Gl, Pipeline, RenderState, Result, ShaderProgram, SourceDir, VertexArray};
 use glam::{Quat, Vec3};
 use std::f64::consts::TAU;
 use std::rc::Rc;
@@ -58,7 +58,7 @@ pub struct Courtyard {
 
 fn colored(
     mesh: &Rc<VertexArray>,
-    program: &Rc<ShaderProgram>,
+    program: &Rc<Pipeline>,
     albedo: Vec3,
     specular: f32,
     radius: f32,
@@ -85,6 +85,7 @@ impl Courtyard {
         shader_dir: &SourceDir,
     ) -> Result<Self> {
         let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
+        let program = Pipeline::new(program, RenderState::default(), "");
         let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);
         let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 24, 12))?);
         let pillar = Rc::new(VertexArray::from_mesh(gl, &shapes::cylinder(0.5, 4.5, 20))?);

@@ -1,21 +1,25 @@
-//! Lesson 1 — a triangle: a context, a mesh in a vertex array, a shader program, a
-//! render target, one draw.
+//! Lesson 1 — a triangle: a context, a mesh in a vertex array, a pipeline, a render
+//! target, one pass with one draw.
 //!
 //! `cargo run --release -p framework --example 01_triangle -- --out triangle.png`
 //!
 //! New here: [`HeadlessContext`] (a GL context with no window), [`Mesh`] →
 //! [`VertexArray`] (attributes `Vertex`, `Normal`, `Texcoord` at locations 0, 1, 2),
-//! [`ShaderProgram::load`] (`shaders/examples/flat.vs` + `.fs`), [`RenderTarget`] (a
-//! framebuffer with a texture to draw into), and [`Renderer`], which draws a geometry
-//! node of a [`World`] seen from a camera view.
+//! [`ShaderProgram::load`] (`shaders/examples/flat.vs` + `.fs`), a [`Pipeline`] (the
+//! program plus how it draws: depth, blending, culling; fixed once built),
+//! [`RenderTarget`] (a framebuffer with a texture to draw into), and the [`Renderer`]'s
+//! whole vocabulary: `begin_pass` (target + clear), `apply_pipeline`, `draw`,
+//! `end_pass`.
 
 mod common;
 
 use clap::Parser;
 use common::{exit_on_error, Args};
+use framework::render::{ClearAction, Draw, Views};
 use framework::resources::Mesh;
 use framework::{
-    CameraView, Geometry, RenderTarget, Renderer, ShaderProgram, TextureFormat, VertexArray, World,
+    CameraView, Geometry, Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram,
+    TextureFormat, VertexArray, World,
 };
 use glam::{Vec2, Vec3, Vec4};
 use std::rc::Rc;
@@ -47,13 +51,16 @@ fn run(args: Args) -> framework::Result<()> {
         "examples/flat",
         "",
     )?);
+    // The default state: depth test and write, no blending, back faces culled.
+    let pipeline = Pipeline::new(program, RenderState::default(), "");
 
     // The scene graph holds what is drawn: one geometry node, drawn in the pass "flat".
     let mut world = World::new();
     let root = world.root();
-    let node = world.add_geometry("triangle", root, Geometry::new(triangle, "flat", program));
+    let geometry = Geometry::new(triangle, "flat", pipeline.clone());
+    let node = world.add_geometry("triangle", root, geometry);
 
-    // Draw into an 8-bit RGBA target: bind, clear, draw, read back.
+    // One pass into an 8-bit RGBA target: clear, apply the pipeline, draw, read back.
     let target = RenderTarget::with_textures(
         gl,
         "image",
@@ -63,10 +70,11 @@ fn run(args: Args) -> framework::Result<()> {
         None,
     )?;
     let mut renderer = Renderer::new(&context)?;
-    renderer.set_render_target(&target);
-    renderer.clear(Some(Vec4::new(0.08, 0.08, 0.1, 1.0)), false);
     // The shader ignores the camera; any view will do.
     let view = CameraView::look_at(Vec3::Z, Vec3::ZERO, Vec3::Y, 1.0, args.aspect(), 0.1, 10.0);
-    renderer.render(&world, &view, node, "flat");
+    renderer.begin_pass(&target, ClearAction::color(Vec4::new(0.08, 0.08, 0.1, 1.0)));
+    renderer.apply_pipeline(&pipeline);
+    renderer.draw(Draw::node(&world, node, Views::One(&view)))?;
+    renderer.end_pass();
     common::finish(&out, &target, &context)
 }

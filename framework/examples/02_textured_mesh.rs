@@ -12,10 +12,11 @@ mod common;
 
 use clap::Parser;
 use common::{exit_on_error, Args};
+use framework::render::{ClearAction, Draw, Views};
 use framework::resources::Filter;
 use framework::{
-    shapes, CameraView, Geometry, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat,
-    VertexArray, World,
+    shapes, CameraView, Geometry, Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram,
+    Texture, TextureFormat, VertexArray, World,
 };
 use glam::{Quat, Vec3, Vec4};
 use std::rc::Rc;
@@ -60,7 +61,8 @@ fn run(args: Args) -> framework::Result<()> {
         "",
     )?);
     let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);
-    let mut geometry = Geometry::new(cube, "textured", program);
+    let pipeline = Pipeline::new(program, RenderState::default(), "");
+    let mut geometry = Geometry::new(cube, "textured", pipeline.clone());
     geometry
         .uniforms
         .set("Image", image)
@@ -84,8 +86,6 @@ fn run(args: Args) -> framework::Result<()> {
         depth,
     )?;
     let mut renderer = Renderer::new(&context)?;
-    renderer.set_render_target(&target);
-    renderer.clear(Some(Vec4::new(0.08, 0.08, 0.1, 1.0)), true);
     let eye = Vec3::new(0.0, 0.4, 2.6);
     let view = CameraView::look_at(
         eye,
@@ -96,6 +96,11 @@ fn run(args: Args) -> framework::Result<()> {
         0.1,
         10.0,
     );
-    renderer.render(&world, &view, node, "textured");
+    // Clear depth too: the far plane everywhere, so the box's nearest faces win.
+    let clear = ClearAction::color_and_depth(Vec4::new(0.08, 0.08, 0.1, 1.0));
+    renderer.begin_pass(&target, clear);
+    renderer.apply_pipeline(&pipeline);
+    renderer.draw(Draw::node(&world, node, Views::One(&view)))?;
+    renderer.end_pass();
     common::finish(&out, &target, &context)
 }

@@ -6,14 +6,17 @@
 //! local T·R·S ([`framework::Transform`]), so turning a group turns everything under it:
 //! a sun turns its group; a planet sits in an orbit group that turns at its own speed;
 //! a moon orbits inside the planet's group. `translate` moves in the parent's frame,
-//! front is −Z. [`Renderer::render_pass`] draws every node that has the pass, culled
-//! against the view frustum by its bounding sphere.
+//! front is −Z. [`Renderer::draw_scene_pass`] draws every node that has a pipeline for
+//! the pass with that pipeline, culled against the view frustum by its bounding sphere.
 
 mod common;
 
 use clap::Parser;
 use common::{exit_on_error, Args};
-use framework::{shapes, Geometry, Renderer, ShaderProgram, VertexArray, World};
+use framework::render::{ClearAction, Views};
+use framework::{
+    shapes, Geometry, Pipeline, RenderState, Renderer, ShaderProgram, VertexArray, World,
+};
 use glam::{Quat, Vec3, Vec4};
 use std::rc::Rc;
 
@@ -31,6 +34,7 @@ fn run(args: Args) -> framework::Result<()> {
         "examples/lit",
         "",
     )?);
+    let program = Pipeline::new(program, RenderState::default(), "");
     let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 32, 16))?);
     let body = |albedo: Vec3| {
         let mut g = Geometry::new(ball.clone(), "lit", program.clone()).with_bound_radius(1.0);
@@ -72,10 +76,11 @@ fn run(args: Args) -> framework::Result<()> {
 
     let target = common::image_target(gl, args.size(), true)?;
     let mut renderer = Renderer::new(&context)?;
-    renderer.set_render_target(&target);
-    renderer.clear(Some(Vec4::new(0.02, 0.02, 0.05, 1.0)), true);
     let eye = Vec3::new(0.0, 2.2, 5.0);
     let view = common::view_of_origin(eye, 45.0, args.aspect(), 20.0);
-    renderer.render_pass(&world, &view, "lit", &[]);
+    let clear = ClearAction::color_and_depth(Vec4::new(0.02, 0.02, 0.05, 1.0));
+    renderer.begin_pass(&target, clear);
+    renderer.draw_scene_pass(&world, Views::One(&view), "lit", &[])?;
+    renderer.end_pass();
     common::finish(&out, &target, &context)
 }

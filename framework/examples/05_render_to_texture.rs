@@ -13,10 +13,10 @@ mod common;
 use clap::Parser;
 use common::little_scene::LittleScene;
 use common::{exit_on_error, Args};
-use framework::render::Destination;
+use framework::render::{ClearAction, Destination, Draw, Views};
 use framework::{
-    shapes, CameraView, DeferredRenderer, Geometry, RenderTarget, Renderer, ShaderProgram,
-    TextureFormat, VertexArray, World,
+    shapes, CameraView, DeferredRenderer, Geometry, Pipeline, RenderState, RenderTarget, Renderer,
+    ShaderProgram, TextureFormat, VertexArray, World,
 };
 use glam::{Quat, Vec3, Vec4};
 use std::rc::Rc;
@@ -61,7 +61,8 @@ fn run(args: Args) -> framework::Result<()> {
         gl,
         &shapes::cuboid(Vec3::new(1.6, 0.9, 0.05)),
     )?);
-    let mut tv = Geometry::new(panel, "textured", program);
+    let pipeline = Pipeline::new(program, RenderState::default(), "");
+    let mut tv = Geometry::new(panel, "textured", pipeline.clone());
     tv.uniforms
         .set("Image", picture)
         .set("LightDirection", Vec3::new(0.0, 0.3, 1.0).normalize());
@@ -73,10 +74,12 @@ fn run(args: Args) -> framework::Result<()> {
         .set_rotation(Quat::from_rotation_y(-0.35));
 
     let target = common::image_target(gl, args.size(), true)?;
-    renderer.set_render_target(&target);
-    renderer.clear(Some(Vec4::new(0.15, 0.13, 0.12, 1.0)), true);
     let eye = Vec3::new(0.0, 0.1, 1.9);
     let view = common::view_of_origin(eye, 50.0, args.aspect(), 10.0);
-    renderer.render(&world, &view, node, "textured");
+    let clear = ClearAction::color_and_depth(Vec4::new(0.15, 0.13, 0.12, 1.0));
+    renderer.begin_pass(&target, clear);
+    renderer.apply_pipeline(&pipeline);
+    renderer.draw(Draw::node(&world, node, Views::One(&view)))?;
+    renderer.end_pass();
     common::finish(&out, &target, &context)
 }

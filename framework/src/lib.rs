@@ -12,17 +12,24 @@
 //!   face (or all six layers) of a [`CubeMap`].
 //!
 //! What it does *not* do: no SPIR-V, no multi-threaded GL, no resource streaming, no
-//! state tracking beyond the [`RenderState`] of the program being drawn.
+//! state tracking beyond the [`RenderState`] of the [`Pipeline`] being drawn.
+//!
+//! # Layers
+//! `context` (GL contexts and capabilities) → `resources` (GL objects, programs,
+//! pipelines) → `scene` (the node graph) → `render` (passes, deferred shading, cube
+//! capture, the frame graph) → `window`. Each imports only the layers before it;
+//! [`depth`] is the depth convention all of them share.
 //!
 //! # Coordinate spaces
 //! * **Local/model space**: a node's own frame. **World space**: right-handed, +Y up.
 //! * **View space**: the camera looks down −Z with +Y up (RenderChimp's "front is −Z").
 //! * **Clip/NDC**: x, y as OpenGL's; depth is **reversed-Z**, 0..1 (`glClipControl`):
-//!   near → 1, far → 0, into a 32-bit float depth buffer ([`render::depth`]).
+//!   near → 1, far → 0, into a 32-bit float depth buffer ([`depth`]).
 //! * **Cube maps**: OpenGL's convention (see [`CubeFace`]).
 #![warn(missing_docs)]
 
 pub mod context;
+pub mod depth;
 mod error;
 pub mod fly_camera;
 pub mod image_io;
@@ -39,12 +46,12 @@ pub mod window;
 
 pub use context::{Backend, BackendChoice, Capabilities, GlContext, HeadlessContext};
 pub use error::{Error, Result};
-pub use render::{CameraView, DeferredRenderer, RenderState, Renderer};
-pub use resources::SourceDir;
+pub use render::{CameraView, DeferredRenderer, Renderer};
 pub use resources::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
 pub use resources::{
     CubeFace, CubeMap, ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms, VertexArray,
 };
+pub use resources::{Pipeline, RenderState, SourceDir};
 pub use scene::{Camera, Geometry, Light, NodeId, NodeKind, Projection, Transform, World};
 
 /// The shared handle to the GL function table. Every resource keeps one so that it can

@@ -14,16 +14,80 @@ use std::path::{Path, PathBuf};
 /// Both headless backends; GL tests run on each.
 pub const BACKENDS: [BackendChoice; 2] = [BackendChoice::Egl, BackendChoice::Osmesa];
 
-/// A headless context on `backend`. Panics with the backend's own error if it cannot
-/// be made: a GL test must fail, not skip, when its context is missing.
-pub fn context(backend: BackendChoice) -> HeadlessContext {
+/// A headless context on `backend`, held for the test's turn at the GL (see
+/// [`TestContext`]). Panics with the backend's own error if it cannot be made: a GL test
+/// must fail, not skip, when its context is missing.
+pub fn context(backend: BackendChoice) -> TestContext {
     let _ = env_logger::builder().is_test(true).try_init();
+    let turn = GlTurn::take();
     match HeadlessContext::new(backend) {
-        Ok(c) => c,
+        Ok(context) => TestContext {
+            context,
+            _turn: turn,
+        },
         Err(e) => panic!(
             "cannot create a {backend:?} GL context: {e}\n\
              (Debian: apt-get install libegl1 libgl1-mesa-dri libosmesa6)"
         ),
+    }
+}
+
+/// A test's GL context. While one exists, GL tests on other threads of the same test
+/// binary wait: Mesa 22.3's llvmpipe shares one screen between the contexts of a
+/// process, and a texture allocated in one context while another thread draws in its
+/// own crashed inside `swrast_dri.so` (SIGSEGV in CI, and here in 2 of 13 paired runs
+/// of the stability tests; with turns, none in 60). Tests still run in parallel with
+/// each other's CPU work, and test binaries are separate processes.
+///
+/// Dereferences to [`HeadlessContext`]. Fields drop in order: the context first, then
+/// the turn.
+pub struct TestContext {
+    context: HeadlessContext,
+    _turn: GlTurn,
+}
+
+impl std::ops::Deref for TestContext {
+    type Target = HeadlessContext;
+    fn deref(&self) -> &HeadlessContext {
+        &self.context
+    }
+}
+
+/// One thread's hold on the process-wide GL turn; re-entrant, so a test may hold two
+/// contexts at once.
+struct GlTurn {
+    guard: Option<std::sync::MutexGuard<'static, ()>>,
+}
+
+static GL_TURN: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+thread_local! {
+    /// How many [`GlTurn`]s this thread holds.
+    static HELD: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+impl GlTurn {
+    fn take() -> GlTurn {
+        let guard = if HELD.get() == 0 {
+            // A test that panicked while holding the turn poisons it; the next test
+            // still gets its turn (its own context is new).
+            Some(
+                GL_TURN
+                    .lock()
+                    .unwrap_or_else(|poisoned| poisoned.into_inner()),
+            )
+        } else {
+            None
+        };
+        HELD.set(HELD.get() + 1);
+        GlTurn { guard }
+    }
+}
+
+impl Drop for GlTurn {
+    fn drop(&mut self) {
+        HELD.set(HELD.get() - 1);
+        drop(self.guard.take());
     }
 }
 

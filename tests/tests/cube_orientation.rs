@@ -5,11 +5,11 @@
 //! * sampling the cube map *through GL* along each marker's direction returns that
 //!   marker's colour (the in-face orientation — up and right — is right too).
 
-use framework::render::CubeCapture;
+use framework::render::{ClearAction, CubeCapture, Draw};
 use framework::shapes;
 use framework::{
-    CameraView, CubeFace, DeferredRenderer, Geometry, RenderTarget, Renderer, ShaderProgram,
-    TextureFormat, Uniforms, VertexArray, World,
+    CubeFace, DeferredRenderer, Geometry, Pipeline, RenderState, RenderTarget, Renderer,
+    ShaderProgram, TextureFormat, Uniforms, VertexArray, World,
 };
 use glam::{Vec3, Vec4};
 use integration_tests::{context, repo_root, BACKENDS};
@@ -57,7 +57,7 @@ fn sample_cube(
         "",
     )
     .unwrap();
-    probe.set_render_state(framework::RenderState::fullscreen());
+    let probe = Pipeline::new(Rc::new(probe), framework::RenderState::fullscreen(), "");
     let out =
         RenderTarget::with_textures(gl, "probe", 32, 1, &[TextureFormat::Rgba32F], None).unwrap();
     let mut padded = dirs.to_vec();
@@ -66,9 +66,11 @@ fn sample_cube(
     u.set("Cube", cube.clone())
         .set("Directions", framework::UniformValue::Vec3Array(padded));
     let mut r = Renderer::new(ctx).unwrap();
-    r.set_render_target(&out);
-    r.clear(Some(Vec4::ZERO), false);
-    r.draw_fullscreen(&probe, &u, None::<&CameraView>);
+    r.begin_pass(&out, ClearAction::color(Vec4::ZERO));
+    r.apply_pipeline(&probe);
+    r.apply_uniforms(&u);
+    r.draw(Draw::fullscreen()).unwrap();
+    r.end_pass();
     out.read_rgba_f32(0).unwrap()
 }
 
@@ -79,6 +81,7 @@ fn faces_and_sampling_follow_the_gl_convention() {
         let gl = ctx.gl();
         let shaders = framework::shader_dir();
         let program = Rc::new(ShaderProgram::load(gl, &shaders, "gbuffer", "").unwrap());
+        let program = Pipeline::new(program, RenderState::default(), "");
         let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 16, 8)).unwrap());
         let mut world = World::new();
         let root = world.root();

@@ -3,11 +3,12 @@
 //! no GL error through a full frame and leaks no GL object.
 
 use courtyard::CourtyardScene;
-use framework::render::{CubeCapture, Destination};
+use framework::render::{ClearAction, CubeCapture, Destination, Draw, Views};
 use framework::scene::Light;
 use framework::{
-    shapes, BackendChoice, CameraView, DeferredRenderer, Geometry, GlContext, RenderState,
-    RenderTarget, Renderer, ShaderProgram, TextureFormat, Uniforms, VertexArray, World,
+    shapes, BackendChoice, CameraView, DeferredRenderer, Geometry, GlContext, Pipeline,
+    RenderState, RenderTarget, Renderer, ShaderProgram, TextureFormat, Uniforms, VertexArray,
+    World,
 };
 use glam::{Vec3, Vec4};
 use integration_tests::{
@@ -116,7 +117,9 @@ fn deferred_matches_a_forward_reference() {
             "",
         )
         .unwrap();
-        sky.set_render_state(RenderState::fullscreen());
+        let sky = Pipeline::new(Rc::new(sky), RenderState::fullscreen(), "");
+        let gbuffer_pipeline = Pipeline::new(gbuffer.clone(), RenderState::default(), "");
+        let forward_pipeline = Pipeline::new(forward.clone(), RenderState::default(), "");
 
         let mut world = World::new();
         let root = world.root();
@@ -142,8 +145,8 @@ fn deferred_matches_a_forward_reference() {
         ];
         for (i, (mesh, at, albedo, spec)) in objects.into_iter().enumerate() {
             let va = Rc::new(VertexArray::from_mesh(gl, &mesh).unwrap());
-            let mut g = Geometry::new(va, "gbuffer", gbuffer.clone())
-                .with_program("forward", forward.clone());
+            let mut g = Geometry::new(va, "gbuffer", gbuffer_pipeline.clone())
+                .with_pipeline("forward", forward_pipeline.clone());
             g.uniforms
                 .set("Albedo", albedo)
                 .set("Albedo2", albedo)
@@ -180,8 +183,11 @@ fn deferred_matches_a_forward_reference() {
             .unwrap();
         let out =
             RenderTarget::with_textures(gl, "out", W, H, &[TextureFormat::Rgba8], None).unwrap();
-        r.set_render_target(&out);
-        deferred.tonemap(&mut r, frame.hdr().color_texture(0).unwrap());
+        r.begin_pass(&out, ClearAction::LOAD);
+        deferred
+            .tonemap(&mut r, frame.hdr().color_texture(0).unwrap())
+            .unwrap();
+        r.end_pass();
         let deferred_image = out.read_rgba8(0).unwrap();
 
         let hdr = RenderTarget::with_textures(
@@ -193,11 +199,12 @@ fn deferred_matches_a_forward_reference() {
             Some(TextureFormat::Depth24),
         )
         .unwrap();
-        r.set_render_target(&hdr);
-        r.clear(Some(Vec4::ZERO), true);
+        r.begin_pass(&hdr, ClearAction::color_and_depth(Vec4::ZERO));
         let mut u = Uniforms::new();
         deferred.sky_uniforms(&mut u);
-        r.draw_fullscreen(&sky, &u, Some(&view));
+        r.apply_pipeline(&sky);
+        r.apply_uniforms(&u);
+        r.draw(Draw::vertices(3, Views::One(&view))).unwrap();
         deferred.sky_uniforms(&mut u);
         u.set("AmbientScale", deferred.ambient)
             .set("LightPosition", world.world_position(lamp))
@@ -206,9 +213,14 @@ fn deferred_matches_a_forward_reference() {
         for (name, value) in u.iter() {
             forward.set_uniform(name, value.clone());
         }
-        r.render_pass(&world, &view, "forward", &[]);
-        r.set_render_target(&out);
-        deferred.tonemap(&mut r, hdr.color_texture(0).unwrap());
+        r.draw_scene_pass(&world, Views::One(&view), "forward", &[])
+            .unwrap();
+        r.end_pass();
+        r.begin_pass(&out, ClearAction::LOAD);
+        deferred
+            .tonemap(&mut r, hdr.color_texture(0).unwrap())
+            .unwrap();
+        r.end_pass();
         let forward_image = out.read_rgba8(0).unwrap();
         let e = image_error(&forward_image, &deferred_image);
         eprintln!("{backend:?} deferred vs forward: {e:?}");
@@ -264,8 +276,11 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
                 let f = deferred
                     .render_scene(&mut r, &scene.world, &view, &[], None, (96, 64))
                     .unwrap();
-                r.set_render_target(&out);
-                deferred.tonemap(&mut r, f.hdr().color_texture(0).unwrap());
+                r.begin_pass(&out, ClearAction::LOAD);
+                deferred
+                    .tonemap(&mut r, f.hdr().color_texture(0).unwrap())
+                    .unwrap();
+                r.end_pass();
                 out.read_rgba8(0).unwrap();
             }
             assert!(deferred.stats().lights_drawn > 0);

@@ -1,6 +1,7 @@
 //! Render targets on both backends: every format is complete and really stores what is
 //! rendered; cube faces and layered cube maps attach; failures name the target.
 
+use framework::render::ClearAction;
 use framework::{
     Attachment, CubeFace, CubeMap, DepthAttachment, RenderTarget, RenderTargetDesc, Renderer,
     Texture, TextureFormat,
@@ -25,9 +26,9 @@ fn every_colour_format_is_complete_and_holds_a_cleared_value() {
                 Some(TextureFormat::Depth24),
             )
             .unwrap_or_else(|e| panic!("{backend:?} {format:?}: {e}"));
-            r.set_render_target(&t);
             let value = Vec4::new(0.25, 0.5, 0.75, 1.0);
-            r.clear(Some(value), true);
+            r.begin_pass(&t, ClearAction::color_and_depth(value));
+            r.end_pass();
             let px = t.read_rgba_f32(0).unwrap();
             // Channels the format lacks read back as 0 (G, B) or 1 (A).
             let channels = match format {
@@ -56,8 +57,8 @@ fn float_targets_keep_values_above_one() {
         let mut r = Renderer::new(&ctx).unwrap();
         let t = RenderTarget::with_textures(ctx.gl(), "hdr", 4, 4, &[TextureFormat::Rgba16F], None)
             .unwrap();
-        r.set_render_target(&t);
-        r.clear(Some(Vec4::new(12.5, 0.0, 1000.0, 1.0)), false);
+        r.begin_pass(&t, ClearAction::color(Vec4::new(12.5, 0.0, 1000.0, 1.0)));
+        r.end_pass();
         let px = t.read_rgba_f32(0).unwrap();
         assert_eq!((px[0], px[2]), (12.5, 1000.0), "{backend:?}");
     }
@@ -117,8 +118,9 @@ fn cube_faces_and_layered_cube_maps_attach() {
                     },
                 )
                 .unwrap_or_else(|e| panic!("{backend:?} {format:?} {}: {e}", face.label()));
-                r.set_render_target(&t);
-                r.clear(Some(Vec4::new(i as f32 / 8.0, 0.0, 0.0, 1.0)), true);
+                let red = Vec4::new(i as f32 / 8.0, 0.0, 0.0, 1.0);
+                r.begin_pass(&t, ClearAction::color_and_depth(red));
+                r.end_pass();
             }
             // Each face kept its own value.
             for (i, face) in CubeFace::ALL.into_iter().enumerate() {

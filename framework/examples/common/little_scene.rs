@@ -1,10 +1,12 @@
 //! The scene of lessons 04–07: a checkered floor, a box, a ball and a cone, two coloured
-//! point lights and a camera. Geometry carries the `gbuffer` program for the deferred
-//! pipeline's G-buffer pass (`shaders/gbuffer.vs/.fs`); its uniforms are the material.
+//! point lights and a camera. Geometry carries the `gbuffer` pipeline for the deferred
+//! renderer's G-buffer pass (`shaders/gbuffer.vs/.fs`); its uniforms are the material.
 
 use framework::scene::Light;
 use framework::shapes;
-use framework::{Camera, Geometry, Gl, NodeId, Result, ShaderProgram, VertexArray, World};
+use framework::{
+    Camera, Geometry, Gl, NodeId, Pipeline, RenderState, Result, ShaderProgram, VertexArray, World,
+};
 use glam::Vec3;
 use std::rc::Rc;
 
@@ -25,6 +27,7 @@ impl LittleScene {
             "gbuffer",
             "",
         )?);
+        let gbuffer = Pipeline::new(gbuffer, RenderState::default(), "");
         let mesh = |m: framework::resources::Mesh| VertexArray::from_mesh(gl, &m).map(Rc::new);
         // One material: albedo, specular, and a pattern (0 plain, 1 checker).
         let material = |va: Rc<VertexArray>, albedo: Vec3, pattern: i32, radius: f32| {

@@ -117,7 +117,7 @@ impl GlContext {
                 )
             }
         });
-        if !crate::render::depth::enable_clip_control(&gl, load) {
+        if !crate::depth::enable_clip_control(&gl, load) {
             log::warn!(
                 "{}: no glClipControl (GL 4.5 or GL_ARB_clip_control): reversed-Z depth runs \
                  at reduced precision",

@@ -1,7 +1,7 @@
 //! A camera as the renderer needs it: view and projection matrices and the eye position.
 //! Made from a camera node, or directly (the six 90° cameras of a cube capture).
 
-use crate::resources::CubeFace;
+use crate::resources::{AutoInputs, CubeFace};
 use crate::scene::{Frustum, NodeId, World};
 use glam::{Mat4, Vec3};
 
@@ -41,7 +41,7 @@ impl CameraView {
     ) -> Self {
         CameraView {
             view: Mat4::look_at_rh(eye, target, up),
-            projection: super::depth::perspective(fov_y, aspect, near, far),
+            projection: crate::depth::perspective(fov_y, aspect, near, far),
             position: eye,
         }
     }
@@ -63,6 +63,16 @@ impl CameraView {
     /// `projection · view`.
     pub fn view_projection(&self) -> Mat4 {
         self.projection * self.view
+    }
+
+    /// What automatic uniforms are computed from, for a node with world matrix `world`.
+    pub fn auto_inputs(&self, world: Mat4) -> AutoInputs {
+        AutoInputs {
+            world,
+            view: self.view,
+            projection: self.projection,
+            eye: self.position,
+        }
     }
 
     /// The world-space frustum.

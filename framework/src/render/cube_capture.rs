@@ -4,7 +4,7 @@
 //! pass ([`CaptureMode::Layered`]): one instanced draw per node covers every face, each
 //! instance routed to its face by `gl_Layer`. Both give the same image.
 
-use super::{CameraView, DeferredRenderer, LayeredViews, Renderer, Views};
+use super::{CameraView, ClearAction, DeferredRenderer, LayeredViews, Renderer, Views};
 use crate::resources::{
     Attachment, CubeFace, CubeMap, DepthAttachment, RenderTarget, RenderTargetDesc, TextureFormat,
 };
@@ -144,14 +144,14 @@ impl CubeCapture {
     /// Fills every face with one colour (a cube map is undefined until rendered).
     pub fn clear(&self, r: &mut Renderer, color: glam::Vec4) {
         for face in &self.faces {
-            r.set_render_target(face);
-            r.clear(Some(color), false);
+            r.begin_pass(face, ClearAction::color(color));
+            r.end_pass();
         }
     }
 
     /// Renders the faces in `faces` from `eye`, leaving out `exclude` (a bubble must not
     /// see itself), as `mode` says. After the composite, with the face (or, layered, the
-    /// whole cube map) still bound with the G-buffer depth, `after` is called with the
+    /// whole cube map) open as a pass with the G-buffer depth, `after` is called with the
     /// views just rendered, to draw forward passes into the reflection: once per face,
     /// or once for all of them when layered.
     #[allow(clippy::too_many_arguments)]
@@ -172,7 +172,9 @@ impl CubeCapture {
                     let view = CameraView::cube_face(eye, face, near, far);
                     let target = &self.faces[face.index()];
                     deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
+                    r.begin_pass(target, ClearAction::LOAD);
                     after(r, Views::One(&view));
+                    r.end_pass();
                 }
             }
             CaptureMode::Layered if !faces.is_empty() => {
@@ -181,7 +183,9 @@ impl CubeCapture {
                 let target = self.layered.borrow();
                 let target = target.as_ref().expect("made above");
                 deferred.render_scene_layered(r, world, &views, exclude, target)?;
+                r.begin_pass(target, ClearAction::LOAD);
                 after(r, Views::Layered(&views));
+                r.end_pass();
             }
             CaptureMode::Layered => {}
         }
@@ -292,8 +296,9 @@ impl CubeCapture {
                 );
                 gl.bind_framebuffer(glow::FRAMEBUFFER, None);
             }
-            r.set_render_target(&ldr);
-            deferred.tonemap(r, hdr.color_texture(0).expect("colour"));
+            r.begin_pass(&ldr, ClearAction::LOAD);
+            deferred.tonemap(r, hdr.color_texture(0).expect("colour"))?;
+            r.end_pass();
             // read_rgba8 gives image order (GL's top row first); flip so row 0 is t = 0.
             let image = image::imageops::flip_vertical(&ldr.read_rgba8(0)?);
             let (cx, cy) = match face {

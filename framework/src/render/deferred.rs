@@ -18,10 +18,10 @@
 //! six views at once (a whole cube map in one pass per stage) into layered targets; each
 //! stage's shaders are the same files compiled with `LAYERED` (`common/views.glsl`).
 
-use super::{Blend, CameraView, LayeredViews, RenderState, Renderer, Views};
+use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Renderer, Views};
 use crate::resources::{
-    Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, ShaderProgram, Texture,
-    TextureFormat, UniformValue, Uniforms, MAX_VIEWS,
+    Attachment, Blend, DepthAttachment, Pipeline, RenderState, RenderTarget, RenderTargetDesc,
+    ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms, MAX_VIEWS,
 };
 use crate::scene::{Light, NodeId, World};
 use crate::{Gl, Result};
@@ -84,7 +84,7 @@ pub enum Destination<'a> {
 
 /// A light that touches at least one view: the light, its position, and each view it
 /// touches with the pixel rectangle that bounds it there.
-struct VisibleLight {
+pub struct VisibleLight {
     light: Light,
     position: Vec3,
     rects: Vec<(usize, (i32, i32, i32, i32))>,
@@ -145,16 +145,21 @@ impl FrameTargets {
         })
     }
 
-    /// Clears to zero (and depth to 1 if `depth`) what `views` will render into: the
-    /// whole target, or for a layered capture of fewer faces than layers just theirs.
-    /// Leaves `target` bound.
-    fn clear_for(
+    /// Begins a pass on `target` that clears to zero (and depth to the far plane if
+    /// `depth`) what `views` will render into: the whole target, or for a layered
+    /// capture of fewer faces than layers just theirs (one short pass per layer first).
+    fn begin_cleared(
         r: &mut Renderer,
         target: &RenderTarget,
         per_layer: &OnceCell<Vec<RenderTarget>>,
         views: Views,
         depth: bool,
     ) -> Result<()> {
+        let clear = if depth {
+            ClearAction::color_and_depth(Vec4::ZERO)
+        } else {
+            ClearAction::color(Vec4::ZERO)
+        };
         if let Views::Layered(layered) = views {
             if layered.len() < MAX_VIEWS {
                 let targets = match per_layer.get() {
@@ -167,15 +172,14 @@ impl FrameTargets {
                     }
                 };
                 for &layer in layered.layers() {
-                    r.set_render_target(&targets[layer as usize]);
-                    r.clear(Some(Vec4::ZERO), depth);
+                    r.begin_pass(&targets[layer as usize], clear);
+                    r.end_pass();
                 }
-                r.set_render_target(target);
+                r.begin_pass(target, ClearAction::LOAD);
                 return Ok(());
             }
         }
-        r.set_render_target(target);
-        r.clear(Some(Vec4::ZERO), depth);
+        r.begin_pass(target, clear);
         Ok(())
     }
 
@@ -205,7 +209,9 @@ impl FrameTargets {
         Ok(self.light.get_or_init(|| t))
     }
 
-    fn ensure_hdr(&self) -> Result<&RenderTarget> {
+    /// The HDR colour target (its depth is the G-buffer's), made on first use. Layered
+    /// targets have none.
+    pub fn ensure_hdr(&self) -> Result<&RenderTarget> {
         if let Some(t) = self.hdr.get() {
             return Ok(t);
         }
@@ -249,6 +255,10 @@ impl FrameTargets {
     pub fn depth(&self) -> &Attachment {
         self.gbuffer.depth().expect("made with depth")
     }
+    /// The pixel size.
+    pub fn size(&self) -> (u32, u32) {
+        self.size
+    }
     /// How many render targets this resolution has allocated (1 to 3).
     pub fn allocated(&self) -> usize {
         1 + self.light.get().is_some() as usize + self.hdr.get().is_some() as usize
@@ -258,9 +268,9 @@ impl FrameTargets {
 /// The deferred pipeline's programs, targets and lighting parameters.
 pub struct DeferredRenderer {
     gl: Gl,
-    light: ShaderProgram,
-    composite: ShaderProgram,
-    tonemap: ShaderProgram,
+    light: Rc<Pipeline>,
+    composite: Rc<Pipeline>,
+    tonemap: Rc<Pipeline>,
     frames: HashMap<(u32, u32), Rc<FrameTargets>>,
     layered_frames: HashMap<(u32, u32), Rc<FrameTargets>>,
     targets_created: u32,
@@ -276,12 +286,11 @@ pub struct DeferredRenderer {
 impl DeferredRenderer {
     /// Loads the pipeline's programs from `shader_dir`.
     pub fn new(gl: &Gl, shader_dir: &crate::SourceDir) -> Result<Self> {
-        let light = ShaderProgram::load(gl, shader_dir, "deferred_light", "")?;
-        light.set_render_state(RenderState::fullscreen().with_blend(Blend::Additive));
-        let composite = ShaderProgram::load(gl, shader_dir, "deferred_composite", "")?;
-        composite.set_render_state(RenderState::fullscreen());
-        let tonemap = ShaderProgram::load(gl, shader_dir, "tonemap", "")?;
-        tonemap.set_render_state(RenderState::fullscreen());
+        let load = |name: &str| ShaderProgram::load(gl, shader_dir, name, "").map(Rc::new);
+        let additive = RenderState::fullscreen().with_blend(Blend::Additive);
+        let light = Pipeline::new(load("deferred_light")?, additive, "");
+        let composite = Pipeline::new(load("deferred_composite")?, RenderState::fullscreen(), "");
+        let tonemap = Pipeline::new(load("tonemap")?, RenderState::fullscreen(), "");
         Ok(DeferredRenderer {
             gl: gl.clone(),
             light,
@@ -411,33 +420,104 @@ impl DeferredRenderer {
         frame: &FrameTargets,
         out: &RenderTarget,
     ) -> Result<()> {
-        let size = frame.size;
+        self.gbuffer_pass(r, world, views, exclude, frame)?;
+        let lights = self.visible_lights(world, views, frame.size);
+        let lit = !lights.is_empty();
+        if lit {
+            self.light_pass(r, views, &lights, frame)?;
+        }
+        self.composite_pass(r, views, frame, lit, out)
+    }
+
+    /// Stage 1: every geometry node with a `"gbuffer"` pipeline but those in `exclude`,
+    /// seen from `views`, into `frame`'s G-buffer (cleared first).
+    pub fn gbuffer_pass(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        views: Views,
+        exclude: &[NodeId],
+        frame: &FrameTargets,
+    ) -> Result<()> {
         self.stats.scenes += views.len() as u32;
+        FrameTargets::begin_cleared(r, &frame.gbuffer, &frame.gbuffer_layers, views, true)?;
+        r.draw_scene_pass(world, views, "gbuffer", exclude)?;
+        r.end_pass();
+        Ok(())
+    }
 
-        FrameTargets::clear_for(r, &frame.gbuffer, &frame.gbuffer_layers, views, true)?;
-        r.render_pass_in(world, views, "gbuffer", exclude)?;
-
-        // Lights that touch a view; none means no light pass and no light target.
-        let lights = self.visible_lights(world, views, size);
+    /// Stage 2: `lights` (from [`DeferredRenderer::visible_lights`]) added into
+    /// `frame`'s light target (made on first use, cleared first). One draw per light:
+    /// its screen rectangle in each view it touches (layered: one instance per view).
+    pub fn light_pass(
+        &mut self,
+        r: &mut Renderer,
+        views: Views,
+        lights: &[VisibleLight],
+        frame: &FrameTargets,
+    ) -> Result<()> {
+        let size = frame.size;
+        let target = frame.light()?;
+        FrameTargets::begin_cleared(r, target, &frame.light_layers, views, false)?;
         let mut u = self.gbuffer_uniforms(frame, size);
-        if lights.is_empty() {
-            self.stats.light_passes_skipped += views.len() as u32;
-            u.set("HasLights", 0);
-        } else {
-            let target = frame.light()?;
-            FrameTargets::clear_for(r, target, &frame.light_layers, views, false)?;
-            self.light_pass(r, views, &lights, frame, size)?;
+        r.apply_pipeline(&self.light);
+        let rect_value = |&(_, (x, y, w, h)): &(usize, (i32, i32, i32, i32))| {
+            Vec4::new(x as f32, y as f32, w as f32, h as f32)
+        };
+        for light in lights {
+            u.set("LightPosition", light.position);
+            u.set("LightColor", light.light.color * light.light.intensity);
+            u.set("LightRadius", light.light.radius);
+            match views {
+                Views::One(_) => {
+                    u.set("LightRect", rect_value(&light.rects[0]));
+                    r.apply_uniforms(&u);
+                    r.draw(Draw::vertices(6, views))?;
+                }
+                Views::Layered(layered) => {
+                    let touched = layered.filter(|i| light.rects.iter().any(|&(v, _)| v == i));
+                    let rects: Vec<Vec4> = light.rects.iter().map(rect_value).collect();
+                    u.set("LightRect", UniformValue::Vec4Array(rects));
+                    r.apply_uniforms(&u);
+                    r.draw(Draw::vertices(6, Views::Layered(&touched)))?;
+                }
+            }
+            self.stats.lights_drawn += light.rects.len() as u32;
+        }
+        r.end_pass();
+        self.stats.light_passes += views.len() as u32;
+        Ok(())
+    }
+
+    /// Stage 3: ambient + the light target (when `lit`, i.e. the light pass ran this
+    /// frame) + emissive, with the sky where nothing was drawn, into `out`.
+    pub fn composite_pass(
+        &mut self,
+        r: &mut Renderer,
+        views: Views,
+        frame: &FrameTargets,
+        lit: bool,
+        out: &RenderTarget,
+    ) -> Result<()> {
+        let mut u = self.gbuffer_uniforms(frame, frame.size);
+        if lit {
+            let light = frame.light()?;
             u.set("HasLights", 1);
             u.set(
                 "LightAccumulation",
-                target.colors()[0].sampled().expect("a texture or an array"),
+                light.colors()[0].sampled().expect("a texture or an array"),
             );
+        } else {
+            self.stats.light_passes_skipped += views.len() as u32;
+            u.set("HasLights", 0);
         }
-
-        r.set_render_target(out);
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
-        r.draw_procedural(&self.composite, &u, Some(views), 3)?;
+        r.begin_pass(out, ClearAction::LOAD);
+        r.apply_pipeline(&self.composite);
+        r.apply_uniforms(&u);
+        r.draw(Draw::vertices(3, views))?;
+        r.end_pass();
         Ok(())
     }
 
@@ -464,17 +544,10 @@ impl DeferredRenderer {
         u.set("SunColor", self.sky.sun_color);
     }
 
-    /// How many lights touch `view` (a scene with none runs no light pass).
-    pub fn lights_in_view(&mut self, world: &World, view: &CameraView, size: (u32, u32)) -> usize {
-        let culled = self.stats.lights_culled;
-        let n = self.visible_lights(world, Views::One(view), size).len();
-        self.stats.lights_culled = culled;
-        n
-    }
-
-    /// The lights whose sphere touches at least one of the views, each with the views it
-    /// touches and its pixel rectangle in each.
-    fn visible_lights(
+    /// The lights whose sphere touches at least one of the views (of pixel size `size`),
+    /// each with the views it touches and its pixel rectangle in each: what
+    /// [`DeferredRenderer::light_pass`] draws. None means no light pass is needed.
+    pub fn visible_lights(
         &mut self,
         world: &World,
         views: Views,
@@ -507,42 +580,6 @@ impl DeferredRenderer {
         visible
     }
 
-    /// One draw per light: its screen rectangle in each view it touches (layered: one
-    /// instance per such view).
-    fn light_pass(
-        &mut self,
-        r: &mut Renderer,
-        views: Views,
-        lights: &[VisibleLight],
-        frame: &FrameTargets,
-        size: (u32, u32),
-    ) -> Result<()> {
-        let mut u = self.gbuffer_uniforms(frame, size);
-        let rect_value = |&(_, (x, y, w, h)): &(usize, (i32, i32, i32, i32))| {
-            Vec4::new(x as f32, y as f32, w as f32, h as f32)
-        };
-        for light in lights {
-            u.set("LightPosition", light.position);
-            u.set("LightColor", light.light.color * light.light.intensity);
-            u.set("LightRadius", light.light.radius);
-            match views {
-                Views::One(_) => {
-                    u.set("LightRect", rect_value(&light.rects[0]));
-                    r.draw_procedural(&self.light, &u, Some(views), 6)?;
-                }
-                Views::Layered(layered) => {
-                    let touched = layered.filter(|i| light.rects.iter().any(|&(v, _)| v == i));
-                    let rects: Vec<Vec4> = light.rects.iter().map(rect_value).collect();
-                    u.set("LightRect", UniformValue::Vec4Array(rects));
-                    r.draw_procedural(&self.light, &u, Some(Views::Layered(&touched)), 6)?;
-                }
-            }
-            self.stats.lights_drawn += light.rects.len() as u32;
-        }
-        self.stats.light_passes += views.len() as u32;
-        Ok(())
-    }
-
     /// The whole frame for one view: the lit scene into the frame's HDR target of
     /// `size`, then tone mapped into `destination` (the window, or an 8-bit target).
     pub fn render_view(
@@ -554,20 +591,25 @@ impl DeferredRenderer {
         destination: Destination,
     ) -> Result<()> {
         let frame = self.render_scene(r, world, view, &[], None, size)?;
-        match destination {
-            Destination::Screen => r.set_screen(size.0, size.1),
-            Destination::Target(t) => r.set_render_target(t),
-        }
-        self.tonemap(r, frame.hdr().color_texture(0).expect("hdr colour"));
+        let target = match destination {
+            Destination::Screen => PassTarget::Screen(size.0, size.1),
+            Destination::Target(t) => PassTarget::Target(t),
+        };
+        r.begin_pass(target, ClearAction::LOAD);
+        self.tonemap(r, frame.hdr().color_texture(0).expect("hdr colour"))?;
+        r.end_pass();
         Ok(())
     }
 
-    /// Tone maps `hdr` into the bound target (exposure, ACES fit, sRGB encode).
-    pub fn tonemap(&mut self, r: &mut Renderer, hdr: &Rc<Texture>) {
+    /// Tone maps `hdr` into the open pass's target (exposure, ACES fit, sRGB encode).
+    pub fn tonemap(&mut self, r: &mut Renderer, hdr: &Rc<Texture>) -> Result<()> {
         let mut u = Uniforms::new();
         u.set("Hdr", hdr.clone());
         u.set("Exposure", self.exposure);
-        r.draw_fullscreen(&self.tonemap, &u, None);
+        r.apply_pipeline(&self.tonemap);
+        r.apply_uniforms(&u);
+        r.draw(Draw::fullscreen())?;
+        Ok(())
     }
 }
 

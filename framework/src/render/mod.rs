@@ -1,21 +1,18 @@
-//! Drawing: render state, automatic uniforms, the [`Renderer`], the deferred pipeline
-//! and cube-map capture.
+//! Drawing: the [`Renderer`]'s pass vocabulary, views, the deferred pipeline, cube-map
+//! capture and the frame graph. Builds on [`crate::resources`] and [`crate::scene`].
 
-mod auto_uniforms;
 mod camera_view;
 mod cube_capture;
 mod deferred;
-pub mod depth;
-mod frame_plan;
+pub mod frame_graph;
 mod renderer;
-mod state;
 mod views;
 
-pub use auto_uniforms::AutoUniform;
 pub use camera_view::CameraView;
 pub use cube_capture::{CaptureMode, CubeCapture};
-pub use deferred::{DeferredRenderer, DeferredStats, Destination, Sky};
-pub use frame_plan::{FramePlan, PassId, PlanReport, SkipReason};
-pub use renderer::{DrawStats, Renderer};
-pub use state::{Blend, Cull, DepthFunc, RenderState};
+pub use deferred::{DeferredRenderer, DeferredStats, Destination, FrameTargets, Sky, VisibleLight};
+pub use frame_graph::{FrameGraph, FrameReport, Handle, PassBuilder, PassId, SkipReason};
+pub use renderer::{ClearAction, Draw, DrawStats, PassTarget, Renderer};
+// The pipeline's parts, where drawing code looks for them.
+pub use crate::resources::{Blend, Cull, DepthFunc, Pipeline, RenderState};
 pub use views::{LayeredViews, Views};

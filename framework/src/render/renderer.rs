@@ -1,14 +1,28 @@
-//! The renderer: binds targets, applies render state, sets automatic uniforms and draws
-//! geometry nodes. RenderChimp's `Renderer::setRenderTarget`, `render(geometry)` and
-//! `render(geometries, program)`, without its global state.
+//! The renderer: a small, fixed vocabulary for drawing (sokol's, reduced).
+//!
+//! ```text
+//! begin_pass(target, clear)      bind a target, set the viewport, clear or keep it
+//!   apply_pipeline(&pipeline)    the program and its render state
+//!   apply_uniforms(&uniforms)    values for the draws that follow (after the node's own)
+//!   draw(Draw::node(..) | Draw::fullscreen() | Draw::vertices(..))
+//! end_pass()
+//! ```
+//!
+//! A draw is seen from one view or from a layered set of views (one instanced draw into
+//! the layers of a cube map, through the program's layered variant). Everything else —
+//! the deferred stages, cube captures, the bubbles — is written with these five calls;
+//! [`Renderer::draw_scene_pass`] is the loop "each node with a pipeline for this pass:
+//! apply it, draw the node" that RenderChimp called `render(world)`.
 
-use super::auto_uniforms::AutoValue;
-use super::{Blend, CameraView, Cull, DepthFunc, LayeredViews, RenderState, Views};
-use crate::resources::{RenderTarget, ShaderProgram, Uniforms};
+use super::{CameraView, LayeredViews, Views};
+use crate::resources::{
+    AutoValue, Blend, Cull, DepthFunc, Pipeline, RenderState, RenderTarget, ShaderProgram, Uniforms,
+};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
 use glam::{Mat4, Vec4};
 use glow::HasContext;
+use std::rc::Rc;
 
 /// The layered variants' `int Layers[MAX_VIEWS]`: each view's target layer
 /// (`shaders/common/views_vertex.glsl`).
@@ -17,24 +31,123 @@ const LAYERS_UNIFORM: &str = "Layers";
 /// Counts since the last [`Renderer::reset_stats`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DrawStats {
+    /// Passes begun.
+    pub passes: u32,
     /// Draw calls issued.
     pub draw_calls: u32,
     /// Geometry skipped by frustum culling.
     pub culled: u32,
 }
 
+/// Where a pass draws.
+#[derive(Clone, Copy)]
+pub enum PassTarget<'a> {
+    /// The default framebuffer (the window) of this size.
+    Screen(u32, u32),
+    /// A render target.
+    Target(&'a RenderTarget),
+}
+
+impl<'a> From<&'a RenderTarget> for PassTarget<'a> {
+    fn from(t: &'a RenderTarget) -> Self {
+        PassTarget::Target(t)
+    }
+}
+
+/// What [`Renderer::begin_pass`] does to the target before drawing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClearAction {
+    /// Clear the colour attachments to this value (`None`: keep what is there).
+    pub color: Option<Vec4>,
+    /// Clear depth to the far plane ([`crate::depth::CLEAR_DEPTH`]).
+    pub depth: bool,
+}
+
+impl ClearAction {
+    /// Keep colour and depth (draw over what an earlier pass left).
+    pub const LOAD: ClearAction = ClearAction {
+        color: None,
+        depth: false,
+    };
+
+    /// Clear colour, keep depth.
+    pub fn color(c: Vec4) -> Self {
+        ClearAction {
+            color: Some(c),
+            depth: false,
+        }
+    }
+
+    /// Clear colour and depth.
+    pub fn color_and_depth(c: Vec4) -> Self {
+        ClearAction {
+            color: Some(c),
+            depth: true,
+        }
+    }
+}
+
+/// One draw.
+#[derive(Clone, Copy)]
+pub enum Draw<'a> {
+    /// Geometry node `id` of `world`, with its mesh and uniforms, culled against the
+    /// views by its bounding sphere (layered: drawn only for the views that see it).
+    Node {
+        /// The scene.
+        world: &'a World,
+        /// The node.
+        id: NodeId,
+        /// Seen from.
+        views: Views<'a>,
+    },
+    /// `count` vertices made by the vertex shader from `gl_VertexID`, with no vertex
+    /// buffer (a full-screen triangle, a screen rectangle). Automatic uniforms get the
+    /// views with an identity world, when there are views.
+    Vertices {
+        /// How many vertices.
+        count: i32,
+        /// Seen from (`None`: a screen-space pass that needs no camera).
+        views: Option<Views<'a>>,
+    },
+}
+
+impl<'a> Draw<'a> {
+    /// A geometry node seen from `views`.
+    pub fn node(world: &'a World, id: NodeId, views: Views<'a>) -> Self {
+        Draw::Node { world, id, views }
+    }
+    /// A full-screen triangle with no camera (`shaders/common/fullscreen.glsl`).
+    pub fn fullscreen() -> Self {
+        Draw::Vertices {
+            count: 3,
+            views: None,
+        }
+    }
+    /// `count` generated vertices seen from `views`.
+    pub fn vertices(count: i32, views: Views<'a>) -> Self {
+        Draw::Vertices {
+            count,
+            views: Some(views),
+        }
+    }
+}
+
 /// Issues draws. One per context; holds no scene data.
 pub struct Renderer {
     gl: Gl,
-    applied: Option<RenderState>,
+    /// The GL state last set, to change only what differs.
+    applied_state: Option<RenderState>,
+    pipeline: Option<Rc<Pipeline>>,
+    uniforms: Uniforms,
+    in_pass: bool,
     size: (u32, u32),
-    /// A VAO with no attributes, for full-screen triangles made from `gl_VertexID`
-    /// (a core profile needs some VAO bound to draw).
+    /// A VAO with no attributes, for [`Draw::Vertices`] (a core profile needs some VAO
+    /// bound to draw).
     empty_vao: glow::VertexArray,
     stats: DrawStats,
     /// The frustum of the last view drawn from, keyed by its view-projection matrix, so
     /// culling does not rebuild it for every node.
-    frustum: Option<(glam::Mat4, Frustum)>,
+    frustum: Option<(Mat4, Frustum)>,
 }
 
 impl Renderer {
@@ -44,7 +157,10 @@ impl Renderer {
         let empty_vao = unsafe { gl.create_vertex_array().map_err(Error::Gl)? };
         Ok(Renderer {
             gl,
-            applied: None,
+            applied_state: None,
+            pipeline: None,
+            uniforms: Uniforms::new(),
+            in_pass: false,
             size: (0, 0),
             empty_vao,
             stats: DrawStats::default(),
@@ -57,232 +173,129 @@ impl Renderer {
         &self.gl
     }
 
-    /// Binds `target` for drawing and sets the viewport to its size.
-    pub fn set_render_target(&mut self, target: &RenderTarget) {
-        unsafe {
-            self.gl
-                .bind_framebuffer(glow::FRAMEBUFFER, Some(target.raw()));
-        }
-        self.set_viewport(target.width(), target.height());
-    }
-
-    /// Binds the default framebuffer (the window) of the given size.
-    pub fn set_screen(&mut self, width: u32, height: u32) {
-        unsafe {
-            self.gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-        }
-        self.set_viewport(width, height);
-    }
-
-    fn set_viewport(&mut self, width: u32, height: u32) {
+    /// Starts a pass: binds `target`, sets the viewport to its size and applies `clear`.
+    ///
+    /// # Panics
+    /// If a pass is already open (passes do not nest).
+    pub fn begin_pass<'t>(&mut self, target: impl Into<PassTarget<'t>>, clear: ClearAction) {
+        assert!(!self.in_pass, "begin_pass inside a pass: end_pass first");
+        self.in_pass = true;
+        self.stats.passes += 1;
+        let (fbo, (width, height)) = match target.into() {
+            PassTarget::Screen(w, h) => (None, (w, h)),
+            PassTarget::Target(t) => (Some(t.raw()), (t.width(), t.height())),
+        };
         self.size = (width, height);
-        unsafe { self.gl.viewport(0, 0, width as i32, height as i32) }
+        let gl = &self.gl;
+        unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, fbo);
+            gl.viewport(0, 0, width as i32, height as i32);
+            let mut mask = 0;
+            if let Some(c) = clear.color {
+                gl.color_mask(true, true, true, true);
+                gl.clear_color(c.x, c.y, c.z, c.w);
+                mask |= glow::COLOR_BUFFER_BIT;
+            }
+            if clear.depth {
+                // Clearing depth obeys the depth mask.
+                gl.depth_mask(true);
+                self.applied_state = self.applied_state.map(|s| RenderState {
+                    depth_write: true,
+                    ..s
+                });
+                gl.clear_depth_f32(crate::depth::CLEAR_DEPTH);
+                mask |= glow::DEPTH_BUFFER_BIT;
+            }
+            if mask != 0 {
+                gl.disable(glow::SCISSOR_TEST);
+                gl.clear(mask);
+            }
+        }
     }
 
-    /// The size of the bound target.
+    /// Ends the pass begun last.
+    ///
+    /// # Panics
+    /// If no pass is open.
+    pub fn end_pass(&mut self) {
+        assert!(self.in_pass, "end_pass without begin_pass");
+        self.in_pass = false;
+        self.pipeline = None;
+    }
+
+    /// The size of the open pass's target.
     pub fn target_size(&self) -> (u32, u32) {
         self.size
     }
 
-    /// Clears colour (if given) and depth (if `depth`) of the bound target.
-    pub fn clear(&mut self, color: Option<Vec4>, depth: bool) {
-        let mut mask = 0;
-        unsafe {
-            if let Some(c) = color {
-                self.gl.color_mask(true, true, true, true);
-                self.gl.clear_color(c.x, c.y, c.z, c.w);
-                mask |= glow::COLOR_BUFFER_BIT;
-            }
-            if depth {
-                // Clearing depth obeys the depth mask.
-                self.gl.depth_mask(true);
-                self.applied = self.applied.map(|s| RenderState {
-                    depth_write: true,
-                    ..s
-                });
-                self.gl.clear_depth_f32(super::depth::CLEAR_DEPTH);
-                mask |= glow::DEPTH_BUFFER_BIT;
-            }
-            self.set_scissor(None);
-            if mask != 0 {
-                self.gl.clear(mask);
+    /// Makes `pipeline` the one the next draws use, sets its render state, and forgets
+    /// the uniforms applied with the previous pipeline.
+    pub fn apply_pipeline(&mut self, pipeline: &Rc<Pipeline>) {
+        assert!(self.in_pass, "apply_pipeline outside a pass");
+        self.set_state(pipeline.state());
+        self.pipeline = Some(pipeline.clone());
+        self.uniforms = Uniforms::new();
+    }
+
+    /// Values for the draws that follow with the current pipeline, uploaded after the
+    /// program's defaults and the node's own uniforms (so they win).
+    pub fn apply_uniforms(&mut self, uniforms: &Uniforms) {
+        self.uniforms = uniforms.clone();
+    }
+
+    /// Draws with the current pipeline. Returns whether anything was drawn (a hidden
+    /// node, or one no view sees, is not). Errors only when the program's layered
+    /// variant fails to build.
+    ///
+    /// # Panics
+    /// Outside a pass, or with no pipeline applied.
+    pub fn draw(&mut self, what: Draw) -> Result<bool> {
+        assert!(self.in_pass, "draw outside a pass");
+        let program = self
+            .pipeline
+            .as_ref()
+            .expect("draw before apply_pipeline")
+            .program()
+            .clone();
+        match what {
+            Draw::Node { world, id, views } => self.draw_node(world, id, views, &program),
+            Draw::Vertices { count, views } => {
+                self.draw_vertices(count, views, &program)?;
+                Ok(true)
             }
         }
     }
 
-    /// Restricts drawing to a rectangle `(x, y, w, h)` in pixels, or lifts it.
-    pub fn set_scissor(&mut self, rect: Option<(i32, i32, i32, i32)>) {
-        unsafe {
-            match rect {
-                Some((x, y, w, h)) => {
-                    self.gl.enable(glow::SCISSOR_TEST);
-                    self.gl.scissor(x, y, w, h);
-                }
-                None => self.gl.disable(glow::SCISSOR_TEST),
-            }
-        }
-    }
-
-    /// Applies a render state, changing only what differs from the last one applied.
-    pub fn apply_state(&mut self, s: RenderState) {
-        let old = self.applied;
-        let changed = |f: fn(&RenderState) -> bool| old.is_none_or(|o| f(&o) != f(&s));
-        let gl = &self.gl;
-        unsafe {
-            if changed(|s| s.depth_test) {
-                toggle(gl, glow::DEPTH_TEST, s.depth_test);
-            }
-            if changed(|s| s.depth_write) {
-                gl.depth_mask(s.depth_write);
-            }
-            if old.is_none_or(|o| o.depth_func != s.depth_func) {
-                gl.depth_func(match s.depth_func {
-                    DepthFunc::Nearer => glow::GREATER,
-                    DepthFunc::NearerOrEqual => glow::GEQUAL,
-                    DepthFunc::Always => glow::ALWAYS,
-                });
-            }
-            if old.is_none_or(|o| o.blend != s.blend) {
-                match s.blend {
-                    Blend::None => gl.disable(glow::BLEND),
-                    Blend::Alpha => {
-                        gl.enable(glow::BLEND);
-                        // Alpha of the destination is kept, so HDR targets stay opaque.
-                        gl.blend_func_separate(
-                            glow::SRC_ALPHA,
-                            glow::ONE_MINUS_SRC_ALPHA,
-                            glow::ZERO,
-                            glow::ONE,
-                        );
-                    }
-                    Blend::Additive => {
-                        gl.enable(glow::BLEND);
-                        gl.blend_func(glow::ONE, glow::ONE);
-                    }
-                    Blend::Premultiplied => {
-                        gl.enable(glow::BLEND);
-                        gl.blend_func_separate(
-                            glow::ONE,
-                            glow::ONE_MINUS_SRC_ALPHA,
-                            glow::ZERO,
-                            glow::ONE,
-                        );
-                    }
-                }
-            }
-            if old.is_none_or(|o| o.cull != s.cull) {
-                match s.cull {
-                    Cull::None => gl.disable(glow::CULL_FACE),
-                    Cull::Back => {
-                        gl.enable(glow::CULL_FACE);
-                        gl.cull_face(glow::BACK);
-                    }
-                    Cull::Front => {
-                        gl.enable(glow::CULL_FACE);
-                        gl.cull_face(glow::FRONT);
-                    }
-                }
-            }
-        }
-        self.applied = Some(s);
-    }
-
-    /// Draws geometry node `id` with its program for `pass`, seen from `view`.
-    /// Returns whether it drew (no program for the pass, hidden, or culled: no draw).
-    pub fn render(&mut self, world: &World, view: &CameraView, id: NodeId, pass: &str) -> bool {
-        let Some(program) = world.geometry(id).and_then(|g| g.program(pass)).cloned() else {
-            return false;
-        };
-        self.draw_node(world, view, id, &program, None)
-    }
-
-    /// Draws each of `ids` with `program` instead of their own (e.g. a depth-only pass).
-    pub fn render_with(
-        &mut self,
-        world: &World,
-        view: &CameraView,
-        ids: &[NodeId],
-        program: &ShaderProgram,
-    ) {
-        for &id in ids {
-            self.draw_node(world, view, id, program, None);
-        }
-    }
-
-    /// Like [`Renderer::render`] with an explicit program, render state and extra
-    /// uniforms applied after the geometry's (used e.g. to draw a bubble twice with
-    /// different culling).
-    pub fn render_node_with(
-        &mut self,
-        world: &World,
-        view: &CameraView,
-        id: NodeId,
-        program: &ShaderProgram,
-        state: RenderState,
-        extra: Option<&Uniforms>,
-    ) -> bool {
-        // One view never fails (only building a layered variant can).
-        self.render_node_in(world, Views::One(view), id, program, state, extra)
-            .unwrap_or(false)
-    }
-
-    /// [`Renderer::render_node_with`] for one view or a layered set of views (one
-    /// instanced draw with the program's layered variant, for the views the node is
-    /// visible in). Errors only when the layered variant fails to build.
-    pub fn render_node_in(
-        &mut self,
-        world: &World,
-        views: Views,
-        id: NodeId,
-        program: &ShaderProgram,
-        state: RenderState,
-        extra: Option<&Uniforms>,
-    ) -> Result<bool> {
-        let saved = program.render_state();
-        program.set_render_state(state);
-        let drew = match views {
-            Views::One(view) => Ok(self.draw_node(world, view, id, program, extra)),
-            Views::Layered(views) => self.draw_node_layered(world, views, id, program, extra),
-        };
-        program.set_render_state(saved);
-        drew
-    }
-
-    /// [`Renderer::render_pass`] for one view or a layered set of views.
-    pub fn render_pass_in(
+    /// Every visible geometry node with a pipeline for `pass`, except those in
+    /// `exclude`, drawn with that pipeline from `views` (culled per view).
+    pub fn draw_scene_pass(
         &mut self,
         world: &World,
         views: Views,
         pass: &str,
         exclude: &[NodeId],
     ) -> Result<()> {
-        let Views::Layered(layered) = views else {
-            self.render_pass(world, views.view(0), pass, exclude);
-            return Ok(());
-        };
-        for id in pass_nodes(world, pass, exclude) {
-            let program = world
-                .geometry(id)
-                .and_then(|g| g.program(pass))
-                .cloned()
-                .expect("filtered by pass");
-            self.draw_node_layered(world, layered, id, &program, None)?;
+        for (id, geometry) in world.geometries() {
+            let Some(pipeline) = geometry.pipeline(pass) else {
+                continue;
+            };
+            if exclude.contains(&id) {
+                continue;
+            }
+            self.apply_pipeline(pipeline);
+            self.draw(Draw::node(world, id, views))?;
         }
         Ok(())
     }
 
-    /// Draws every visible geometry node that has a program for `pass`, except those in
-    /// `exclude`, culling against the view frustum by each node's bounding sphere.
-    pub fn render_pass(
-        &mut self,
-        world: &World,
-        view: &CameraView,
-        pass: &str,
-        exclude: &[NodeId],
-    ) {
-        for id in pass_nodes(world, pass, exclude) {
-            self.render(world, view, id, pass);
-        }
+    /// Counts since the last reset.
+    pub fn stats(&self) -> DrawStats {
+        self.stats
+    }
+
+    /// Zeroes the counts.
+    pub fn reset_stats(&mut self) {
+        self.stats = DrawStats::default();
     }
 
     /// The node's world matrix and world-space bounding sphere (`None` when unbounded).
@@ -300,15 +313,12 @@ impl Renderer {
         (model, Some((model.w_axis.truncate(), radius * scale)))
     }
 
-    /// One instanced draw of node `id` with `program`'s layered variant, one instance
-    /// per view in `views` that sees the node's bounding sphere.
-    fn draw_node_layered(
+    fn draw_node(
         &mut self,
         world: &World,
-        views: &LayeredViews,
         id: NodeId,
+        views: Views,
         program: &ShaderProgram,
-        extra: Option<&Uniforms>,
     ) -> Result<bool> {
         let Some(geometry) = world.geometry(id) else {
             return Ok(false);
@@ -317,63 +327,78 @@ impl Renderer {
             return Ok(false);
         }
         let (model, bound) = Self::placed_bound(world, id);
-        let seen;
-        let views = match bound {
-            Some((centre, radius)) => {
-                seen = views.seeing_sphere(centre, radius);
-                &seen
+        match views {
+            Views::One(view) => {
+                if let Some((centre, radius)) = bound {
+                    if !self.frustum_of(view).intersects_sphere(centre, radius) {
+                        self.stats.culled += 1;
+                        return Ok(false);
+                    }
+                }
+                self.use_program(program, Some(&geometry.uniforms));
+                self.set_automatic(program, model, view);
+                geometry.vertex_array.draw(1);
             }
-            None => views,
-        };
-        if views.is_empty() {
-            self.stats.culled += 1;
-            return Ok(false);
+            Views::Layered(all) => {
+                let seen;
+                let layered = match bound {
+                    Some((centre, radius)) => {
+                        seen = all.seeing_sphere(centre, radius);
+                        &seen
+                    }
+                    None => all,
+                };
+                if layered.is_empty() {
+                    self.stats.culled += 1;
+                    return Ok(false);
+                }
+                let variant = program.layered()?;
+                self.use_program(&variant, Some(&geometry.uniforms));
+                self.set_automatic_layered(&variant, model, layered);
+                geometry.vertex_array.draw(layered.len() as u32);
+            }
         }
-        let variant = program.layered()?;
-        self.apply_state(program.render_state());
-        unsafe { self.gl.use_program(Some(variant.raw())) }
-        let mut unit = 0;
-        variant.upload(Some(&geometry.uniforms), &mut unit);
-        if let Some(extra) = extra {
-            variant.upload_only(extra, &mut unit);
-        }
-        self.set_automatic_layered(&variant, model, views);
-        geometry.vertex_array.draw(views.len() as u32);
         self.stats.draw_calls += 1;
         Ok(true)
     }
 
-    fn draw_node(
+    fn draw_vertices(
         &mut self,
-        world: &World,
-        view: &CameraView,
-        id: NodeId,
+        count: i32,
+        views: Option<Views>,
         program: &ShaderProgram,
-        extra: Option<&Uniforms>,
-    ) -> bool {
-        let Some(geometry) = world.geometry(id) else {
-            return false;
+    ) -> Result<()> {
+        let instances = match views {
+            Some(Views::Layered(layered)) => {
+                if layered.is_empty() {
+                    return Ok(());
+                }
+                let variant = program.layered()?;
+                self.use_program(&variant, None);
+                self.set_automatic_layered(&variant, Mat4::IDENTITY, layered);
+                layered.len()
+            }
+            Some(Views::One(view)) => {
+                self.use_program(program, None);
+                self.set_automatic(program, Mat4::IDENTITY, view);
+                1
+            }
+            None => {
+                self.use_program(program, None);
+                1
+            }
         };
-        if !world.is_visible(id) {
-            return false;
-        }
-        let (model, bound) = Self::placed_bound(world, id);
-        if let Some((centre, radius)) = bound {
-            if !self.frustum_of(view).intersects_sphere(centre, radius) {
-                self.stats.culled += 1;
-                return false;
+        unsafe {
+            self.gl.bind_vertex_array(Some(self.empty_vao));
+            if instances > 1 {
+                self.gl
+                    .draw_arrays_instanced(glow::TRIANGLES, 0, count, instances as i32);
+            } else {
+                self.gl.draw_arrays(glow::TRIANGLES, 0, count);
             }
         }
-        self.use_program(program);
-        let mut unit = 0;
-        program.upload(Some(&geometry.uniforms), &mut unit);
-        if let Some(extra) = extra {
-            program.upload_only(extra, &mut unit);
-        }
-        self.set_automatic(program, model, view);
-        geometry.vertex_array.draw(1);
         self.stats.draw_calls += 1;
-        true
+        Ok(())
     }
 
     fn frustum_of(&mut self, view: &CameraView) -> Frustum {
@@ -388,15 +413,64 @@ impl Renderer {
         }
     }
 
-    fn use_program(&mut self, program: &ShaderProgram) {
-        self.apply_state(program.render_state());
+    /// Binds `program` and uploads its defaults, then `own` (a node's uniforms), then
+    /// the applied uniforms; textures take units in that order.
+    fn use_program(&self, program: &ShaderProgram, own: Option<&Uniforms>) {
         unsafe { self.gl.use_program(Some(program.raw())) }
+        let mut unit = 0;
+        match own {
+            Some(own) => {
+                program.upload(Some(own), &mut unit);
+                program.upload_only(&self.uniforms, &mut unit);
+            }
+            None => program.upload(Some(&self.uniforms), &mut unit),
+        }
     }
 
-    fn set_automatic(&self, program: &ShaderProgram, model: glam::Mat4, view: &CameraView) {
+    /// Sets GL state to `s`, changing only what differs from the state set last.
+    fn set_state(&mut self, s: RenderState) {
+        let old = self.applied_state;
+        let changed = |f: fn(&RenderState) -> bool| old.is_none_or(|o| f(&o) != f(&s));
+        let gl = &self.gl;
+        unsafe {
+            if changed(|s| s.depth_test) {
+                toggle(gl, glow::DEPTH_TEST, s.depth_test);
+            }
+            if changed(|s| s.depth_write) {
+                gl.depth_mask(s.depth_write);
+            }
+            if old.is_none_or(|o| o.depth_func != s.depth_func) {
+                gl.depth_func(match s.depth_func {
+                    DepthFunc::Nearer => glow::GREATER,
+                    DepthFunc::NearerOrEqual => glow::GEQUAL,
+                    DepthFunc::Always => glow::ALWAYS,
+                });
+            }
+            if old.is_none_or(|o| o.blend != s.blend) {
+                set_blend(gl, s.blend);
+            }
+            if old.is_none_or(|o| o.cull != s.cull) {
+                match s.cull {
+                    Cull::None => gl.disable(glow::CULL_FACE),
+                    Cull::Back => {
+                        gl.enable(glow::CULL_FACE);
+                        gl.cull_face(glow::BACK);
+                    }
+                    Cull::Front => {
+                        gl.enable(glow::CULL_FACE);
+                        gl.cull_face(glow::FRONT);
+                    }
+                }
+            }
+        }
+        self.applied_state = Some(s);
+    }
+
+    fn set_automatic(&self, program: &ShaderProgram, model: Mat4, view: &CameraView) {
+        let at = view.auto_inputs(model);
         for (auto, location, _) in program.automatic() {
             unsafe {
-                match auto.value(model, view) {
+                match auto.value(&at) {
                     AutoValue::Mat4(m) => self.gl.uniform_matrix_4_f32_slice(
                         Some(location),
                         false,
@@ -420,7 +494,7 @@ impl Renderer {
             flat.clear();
             let mut matrix = false;
             for view in views.views().iter().take(length) {
-                match auto.value(model, view) {
+                match auto.value(&view.auto_inputs(model)) {
                     AutoValue::Mat4(m) => {
                         matrix = true;
                         flat.extend_from_slice(&m.to_cols_array());
@@ -441,101 +515,30 @@ impl Renderer {
             unsafe { self.gl.uniform_1_i32_slice(Some(&location), views.layers()) }
         }
     }
-
-    /// Draws `vertices` vertices made by `program`'s vertex shader from `gl_VertexID`
-    /// (no vertex buffer): a full-screen triangle, a screen rectangle. With layered
-    /// `views`, one instance per view through the program's layered variant. `uniforms`
-    /// are applied after the program's own; automatic uniforms get the views with an
-    /// identity world.
-    pub fn draw_procedural(
-        &mut self,
-        program: &ShaderProgram,
-        uniforms: &Uniforms,
-        views: Option<Views>,
-        vertices: i32,
-    ) -> Result<()> {
-        let Some(Views::Layered(layered)) = views else {
-            self.draw_generated(program, uniforms, views.map(|v| *v.view(0)), vertices);
-            return Ok(());
-        };
-        if layered.is_empty() {
-            return Ok(());
-        }
-        let variant = program.layered()?;
-        self.apply_state(program.render_state());
-        unsafe { self.gl.use_program(Some(variant.raw())) }
-        let mut unit = 0;
-        variant.upload(Some(uniforms), &mut unit);
-        self.set_automatic_layered(&variant, Mat4::IDENTITY, layered);
-        self.draw_empty(vertices, layered.len());
-        Ok(())
-    }
-
-    fn draw_generated(
-        &mut self,
-        program: &ShaderProgram,
-        uniforms: &Uniforms,
-        view: Option<CameraView>,
-        vertices: i32,
-    ) {
-        self.use_program(program);
-        let mut unit = 0;
-        program.upload(Some(uniforms), &mut unit);
-        if let Some(view) = view {
-            self.set_automatic(program, glam::Mat4::IDENTITY, &view);
-        }
-        self.draw_empty(vertices, 1);
-    }
-
-    /// Draws `vertices` vertices `instances` times from the attribute-less VAO.
-    fn draw_empty(&mut self, vertices: i32, instances: usize) {
-        unsafe {
-            self.gl.bind_vertex_array(Some(self.empty_vao));
-            if instances > 1 {
-                self.gl
-                    .draw_arrays_instanced(glow::TRIANGLES, 0, vertices, instances as i32);
-            } else {
-                self.gl.draw_arrays(glow::TRIANGLES, 0, vertices);
-            }
-        }
-        self.stats.draw_calls += 1;
-    }
-
-    /// Draws a full-screen triangle with `program` (its vertex shader makes the corners
-    /// from `gl_VertexID`; see `shaders/common/fullscreen.glsl`), applying `uniforms`
-    /// after the program's own. Automatic uniforms get `view` with an identity world.
-    pub fn draw_fullscreen(
-        &mut self,
-        program: &ShaderProgram,
-        uniforms: &Uniforms,
-        view: Option<&CameraView>,
-    ) {
-        self.draw_generated(program, uniforms, view.copied(), 3);
-    }
-
-    /// Counts since the last reset.
-    pub fn stats(&self) -> DrawStats {
-        self.stats
-    }
-
-    /// Zeroes the counts.
-    pub fn reset_stats(&mut self) {
-        self.stats = DrawStats::default();
-    }
-
-    /// Forgets the cached render state (after GL state was changed behind our back).
-    pub fn invalidate_state(&mut self) {
-        self.applied = None;
-    }
 }
 
-/// The geometry nodes with a program for `pass`, less `exclude`.
-fn pass_nodes(world: &World, pass: &str, exclude: &[NodeId]) -> Vec<NodeId> {
-    world
-        .geometries()
-        .filter(|(id, g)| g.program(pass).is_some() && !exclude.contains(id))
-        .map(|(id, _)| id)
-        .collect()
+unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
+    match blend {
+        Blend::None => gl.disable(glow::BLEND),
+        Blend::Alpha => {
+            gl.enable(glow::BLEND);
+            // Alpha of the destination is kept, so HDR targets stay opaque.
+            gl.blend_func_separate(
+                glow::SRC_ALPHA,
+                glow::ONE_MINUS_SRC_ALPHA,
+                glow::ZERO,
+                glow::ONE,
+            );
+        }
+        Blend::Additive => {
+            gl.enable(glow::BLEND);
+            gl.blend_func(glow::ONE, glow::ONE);
+        }
+        Blend::Premultiplied => {
+            gl.enable(glow::BLEND);
+            gl.blend_func_separate(glow::ONE, glow::ONE_MINUS_SRC_ALPHA, glow::ZERO, glow::ONE);
+        }
+    }
 }
 
 unsafe fn toggle(gl: &glow::Context, cap: u32, on: bool) {

@@ -1,14 +1,15 @@
 //! Shader programs loaded from `shaders/Name.vs` + `shaders/Name.fs` (RenderChimp's
 //! convention), with includes, a `#define` prefix, cached uniform locations, automatic
-//! uniforms and a per-program [`RenderState`].
+//! uniforms. How it draws (depth, blending, culling) is not the program's: that is a
+//! [`super::Pipeline`]'s.
 
 use super::preprocess::{preprocess, PreprocessedSource};
 use super::source_dir::SourceDir;
+use super::AutoUniform;
 use super::{UniformValue, Uniforms, ATTRIBUTES};
-use crate::render::{AutoUniform, RenderState};
 use crate::{Error, Gl, Result};
 use glow::HasContext;
-use std::cell::{Cell, RefCell};
+use std::cell::RefCell;
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
@@ -43,7 +44,6 @@ pub struct ShaderProgram {
     /// Shared with the layered variant, so values set on either apply to both.
     defaults: Rc<RefCell<Uniforms>>,
     warned: RefCell<HashSet<String>>,
-    state: Cell<RenderState>,
     /// The files and prefix it was built from, to build the layered variant.
     source: (ShaderFile, ShaderFile, String),
     /// Whether this is a layered variant.
@@ -91,7 +91,7 @@ impl ShaderProgram {
         if !header.is_empty() && !header.ends_with('\n') {
             header.push('\n');
         }
-        header.push_str(crate::render::depth::shader_define(gl));
+        header.push_str(crate::depth::shader_define(gl));
         if is_layered {
             if !header.is_empty() && !header.ends_with('\n') {
                 header.push('\n');
@@ -152,7 +152,6 @@ impl ShaderProgram {
                 automatic,
                 defaults: Rc::new(RefCell::new(Uniforms::new())),
                 warned: RefCell::new(HashSet::new()),
-                state: Cell::new(RenderState::default()),
                 source: (vs_file.clone(), fs_file.clone(), defines.into()),
                 is_layered,
                 layered: RefCell::new(None),
@@ -197,15 +196,6 @@ impl ShaderProgram {
     /// The GL name.
     pub fn raw(&self) -> glow::Program {
         self.raw
-    }
-
-    /// The render state used whenever this program draws.
-    pub fn render_state(&self) -> RenderState {
-        self.state.get()
-    }
-    /// Replaces the render state.
-    pub fn set_render_state(&self, state: RenderState) {
-        self.state.set(state)
     }
 
     /// Sets a program-level uniform value, uploaded on every draw with this program

@@ -70,13 +70,13 @@ impl Camera {
                 aspect,
                 near,
                 far,
-            } => crate::render::depth::perspective(fov_y, aspect, near, far),
+            } => crate::depth::perspective(fov_y, aspect, near, far),
             Projection::Orthographic {
                 width,
                 height,
                 near,
                 far,
-            } => crate::render::depth::orthographic(width, height, near, far),
+            } => crate::depth::orthographic(width, height, near, far),
         }
     }
 

@@ -1,16 +1,16 @@
-//! Geometry nodes: a vertex array, a program per named pass, and uniforms of its own.
+//! Geometry nodes: a vertex array, a pipeline per named pass, and uniforms of its own.
 
-use crate::resources::{ShaderProgram, Uniforms, VertexArray};
+use crate::resources::{Pipeline, Uniforms, VertexArray};
 use std::collections::HashMap;
 use std::rc::Rc;
 
 /// Drawable geometry. A node is drawn in a pass (e.g. `"gbuffer"`) only if it has a
-/// program for that pass. Its uniforms override the program's on every draw.
+/// pipeline for that pass. Its uniforms override the pipeline's program's on every draw.
 pub struct Geometry {
     /// The mesh.
     pub vertex_array: Rc<VertexArray>,
-    /// Program per pass name.
-    pub programs: HashMap<String, Rc<ShaderProgram>>,
+    /// Pipeline per pass name.
+    pub pipelines: HashMap<String, Rc<Pipeline>>,
     /// Uniform values of this geometry (override the program's).
     pub uniforms: Uniforms,
     /// Local-space bounding sphere radius (for culling and capture).
@@ -18,21 +18,21 @@ pub struct Geometry {
 }
 
 impl Geometry {
-    /// Geometry drawn with `program` in `pass`.
-    pub fn new(vertex_array: Rc<VertexArray>, pass: &str, program: Rc<ShaderProgram>) -> Self {
-        let mut programs = HashMap::new();
-        programs.insert(pass.to_string(), program);
+    /// Geometry drawn with `pipeline` in `pass`.
+    pub fn new(vertex_array: Rc<VertexArray>, pass: &str, pipeline: Rc<Pipeline>) -> Self {
+        let mut pipelines = HashMap::new();
+        pipelines.insert(pass.to_string(), pipeline);
         Geometry {
             vertex_array,
-            programs,
+            pipelines,
             uniforms: Uniforms::new(),
             bound_radius: f32::INFINITY,
         }
     }
 
-    /// Adds or replaces the program for `pass`.
-    pub fn with_program(mut self, pass: &str, program: Rc<ShaderProgram>) -> Self {
-        self.programs.insert(pass.to_string(), program);
+    /// Adds or replaces the pipeline for `pass`.
+    pub fn with_pipeline(mut self, pass: &str, pipeline: Rc<Pipeline>) -> Self {
+        self.pipelines.insert(pass.to_string(), pipeline);
         self
     }
 
@@ -42,8 +42,8 @@ impl Geometry {
         self
     }
 
-    /// The program for `pass`, if any.
-    pub fn program(&self, pass: &str) -> Option<&Rc<ShaderProgram>> {
-        self.programs.get(pass)
+    /// The pipeline for `pass`, if any.
+    pub fn pipeline(&self, pass: &str) -> Option<&Rc<Pipeline>> {
+        self.pipelines.get(pass)
     }
 }

@@ -304,7 +304,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
     }
     let near64 = c.positive(&camera.near, "camera.near", 0.05, 1e6)?;
     let near = near64 as f32;
-    if near64 < framework::render::depth::MIN_NEAR as f64 {
+    if near64 < framework::depth::MIN_NEAR as f64 {
         let at = camera.near.as_ref().map(|s| s.span().start);
         return Err(c.error_at(
             at,
@@ -312,7 +312,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 "camera.near: {} is below {:e}, the nearest plane reversed-Z depth resolves \
                  in f32 (the eye's own precision is lost below it)",
                 short_number(near64),
-                framework::render::depth::MIN_NEAR
+                framework::depth::MIN_NEAR
             ),
         ));
     }

@@ -21,13 +21,21 @@ pub(super) fn new_capture(
     Ok(capture)
 }
 
-/// Draws the bubbles seen from `view`, far to near. Returns the draw calls made.
+/// How the bubbles are drawn: their pipelines and which of them each bubble gets.
+#[derive(Clone, Copy)]
+pub(super) struct BubbleDraw<'a> {
+    pub pipelines: &'a BubblePipelines,
+    pub sidedness: Sidedness,
+}
+
+/// Draws the bubbles seen from `view`, far to near, into the open pass. Returns the
+/// draw calls made.
 pub(super) fn draw_bubbles(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],
     view: &CameraView,
-    sidedness: Sidedness,
+    how: BubbleDraw,
 ) -> Result<u32, Error> {
     draw_bubbles_except(
         r,
@@ -36,7 +44,7 @@ pub(super) fn draw_bubbles(
         Views::One(view),
         &vec![false; bubbles.len()],
         0.0,
-        sidedness,
+        how,
     )
 }
 
@@ -52,7 +60,7 @@ pub(super) fn draw_bubbles_except(
     views: Views,
     skip: &[bool],
     min_angle: f32,
-    sidedness: Sidedness,
+    how: BubbleDraw,
 ) -> Result<u32, Error> {
     let eye = views.position();
     let spheres: Vec<(Vec3, f32)> = bubbles
@@ -60,32 +68,15 @@ pub(super) fn draw_bubbles_except(
         .map(|b| (world.world_position(b.node), b.bound_radius()))
         .collect();
     let mut draws = 0;
+    let pipelines = how.pipelines.draws(how.sidedness);
     for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
         if skip[i] || 2.0 * radius < min_angle * (centre - eye).length() {
             continue;
         }
-        let node = bubbles[i].node;
-        let Some(program) = world
-            .geometry(node)
-            .and_then(|g| g.program(BUBBLE_PASS))
-            .cloned()
-        else {
-            continue;
-        };
-        let passes: &[Cull] = match sidedness {
-            Sidedness::SinglePass => &[Cull::None],
-            Sidedness::TwoPass => &[Cull::Front, Cull::Back],
-        };
-        for &cull in passes {
-            if r.render_node_in(
-                world,
-                views,
-                node,
-                &program,
-                RenderState::translucent(cull),
-                None,
-            )? {
+        for &pipeline in &pipelines {
+            r.apply_pipeline(pipeline);
+            if r.draw(Draw::node(world, bubbles[i].node, views))? {
                 draws += 1;
             }
         }

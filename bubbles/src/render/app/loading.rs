@@ -1,11 +1,14 @@
-//! Loading the bubble's resources: the gradient texture and the bubble program.
+//! Loading the bubble's resources: the gradient texture, the bubble program and its
+//! pipelines.
 
+use super::Sidedness;
 use crate::look::Look;
 use crate::noise::NoiseVariant;
 use crate::{gradient, Error};
 use framework::render::Cull;
-use framework::{RenderState, ShaderProgram, SourceDir, Texture};
+use framework::{Pipeline, RenderState, ShaderProgram, SourceDir, Texture};
 use std::path::Path;
+use std::rc::Rc;
 
 /// Loads the shipped gradient (embedded, or from the asset folder that replaces it).
 pub fn load_shipped_gradient(gl: &framework::Gl) -> Result<Texture, Error> {
@@ -52,7 +55,7 @@ fn bubble_defines(noise: NoiseVariant) -> String {
     )
 }
 
-/// Loads the bubble program for a noise variant, with its render state and look.
+/// Loads the bubble program for a noise variant, with its look.
 pub fn load_bubble_program(
     gl: &framework::Gl,
     dir: &SourceDir,
@@ -60,7 +63,43 @@ pub fn load_bubble_program(
     look: &Look,
 ) -> Result<ShaderProgram, Error> {
     let program = ShaderProgram::load(gl, dir, "bubble", &bubble_defines(noise))?;
-    program.set_render_state(RenderState::translucent(Cull::None));
     look.apply(&program);
     Ok(program)
+}
+
+/// The bubble program's ways of drawing, all translucent (depth test, no depth write,
+/// alpha blending): both sides in one draw, the report's way, or back faces then front
+/// faces, the fix of its far-side defect. Two pipelines from one program, so no draw
+/// changes another's state.
+pub struct BubblePipelines {
+    /// The program they share (its uniforms: mode, gradient, look).
+    pub program: Rc<ShaderProgram>,
+    /// Culling off.
+    pub both_sides: Rc<Pipeline>,
+    /// Front faces culled: the far wall.
+    pub back_faces: Rc<Pipeline>,
+    /// Back faces culled: the near wall.
+    pub front_faces: Rc<Pipeline>,
+}
+
+impl BubblePipelines {
+    /// The three pipelines of `program`.
+    pub fn new(program: Rc<ShaderProgram>) -> Self {
+        let with =
+            |cull, label| Pipeline::new(program.clone(), RenderState::translucent(cull), label);
+        BubblePipelines {
+            both_sides: with(Cull::None, ""),
+            back_faces: with(Cull::Front, "back faces"),
+            front_faces: with(Cull::Back, "front faces"),
+            program,
+        }
+    }
+
+    /// The draws of one bubble, in order.
+    pub fn draws(&self, sidedness: Sidedness) -> Vec<&Rc<Pipeline>> {
+        match sidedness {
+            Sidedness::SinglePass => vec![&self.both_sides],
+            Sidedness::TwoPass => vec![&self.back_faces, &self.front_faces],
+        }
+    }
 }

@@ -23,22 +23,26 @@ use crate::render::schedule::{due_faces, ProbeView};
 use crate::scene::Scene;
 use crate::Error;
 use courtyard::Courtyard;
-use framework::render::{CaptureMode, CubeCapture, Cull, FramePlan, PlanReport, Views};
+use framework::render::{
+    CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, PassTarget, Views,
+};
 use framework::scene::Light;
 use framework::SourceDir;
 use framework::{
     shapes, Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId,
-    RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
+    RenderTarget, Renderer, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
 use std::rc::Rc;
 
+mod captures;
 mod draw;
 mod frame;
 mod loading;
 
-use draw::{draw_bubbles, draw_bubbles_except, new_capture};
-pub use loading::{load_bubble_program, load_gradient, load_shipped_gradient};
+use captures::ProbePlan;
+use draw::{draw_bubbles, draw_bubbles_except, new_capture, BubbleDraw};
+pub use loading::{load_bubble_program, load_gradient, load_shipped_gradient, BubblePipelines};
 
 /// The render pass bubbles are drawn in (they have no G-buffer program).
 pub const BUBBLE_PASS: &str = "bubble";
@@ -99,7 +103,7 @@ pub struct BubblesApp {
     bubbles: Vec<Bubble>,
     renderer: Renderer,
     deferred: DeferredRenderer,
-    program: Rc<ShaderProgram>,
+    bubble: BubblePipelines,
     gradient: Rc<Texture>,
     shader_dir: SourceDir,
     noise: NoiseVariant,
@@ -111,7 +115,7 @@ pub struct BubblesApp {
     size: (u32, u32),
     image: Option<RenderTarget>,
     stats: FrameStats,
-    plan_report: PlanReport,
+    frame_report: FrameReport,
     probes: Vec<Probe>,
     /// The sphere at each tessellation of [`LODS`].
     lods: Vec<Rc<VertexArray>>,
@@ -191,6 +195,7 @@ impl BubblesApp {
         let program = Rc::new(load_bubble_program(gl, &shader_dir, noise, &look)?);
         let gradient = Rc::new(load_shipped_gradient(gl)?);
         program.set_uniform("Gradient", gradient.clone());
+        let bubble = BubblePipelines::new(program);
         let lods = LODS
             .iter()
             .map(|&(seg, rings)| {
@@ -214,7 +219,8 @@ impl BubblesApp {
         }
         let mut bubbles = Vec::new();
         for (i, settings) in scene.bubbles.iter().enumerate() {
-            let mut g = Geometry::new(lods[DEFAULT_LOD].clone(), BUBBLE_PASS, program.clone())
+            let pipeline = bubble.both_sides.clone();
+            let mut g = Geometry::new(lods[DEFAULT_LOD].clone(), BUBBLE_PASS, pipeline)
                 .with_bound_radius(1.5);
             g.uniforms
                 .set("WobbleAmplitude", settings.wobble_amplitude)
@@ -269,7 +275,7 @@ impl BubblesApp {
             bubbles,
             renderer,
             deferred,
-            program,
+            bubble,
             gradient,
             shader_dir,
             noise,
@@ -277,7 +283,7 @@ impl BubblesApp {
             look,
             image: None,
             stats: FrameStats::default(),
-            plan_report: PlanReport::default(),
+            frame_report: FrameReport::default(),
             probes,
             lods,
             frame_index: 0,
@@ -297,7 +303,7 @@ impl BubblesApp {
     /// Switches the render mode.
     pub fn set_mode(&mut self, mode: RenderMode) {
         self.mode = mode;
-        self.program.set_uniform("Mode", mode.shader_value());
+        self.bubble.program.set_uniform("Mode", mode.shader_value());
     }
 
     /// Reloads the bubble program from its files (RenderChimp's `/shader_recompile`).
@@ -312,12 +318,13 @@ impl BubblesApp {
         )?);
         fresh.set_uniform("Mode", self.mode.shader_value());
         fresh.set_uniform("Gradient", self.gradient.clone());
+        self.bubble = BubblePipelines::new(fresh);
         for b in &self.bubbles {
             if let Some(g) = self.world.geometry_mut(b.node) {
-                g.programs.insert(BUBBLE_PASS.into(), fresh.clone());
+                g.pipelines
+                    .insert(BUBBLE_PASS.into(), self.bubble.both_sides.clone());
             }
         }
-        self.program = fresh;
         Ok(())
     }
 
@@ -423,8 +430,8 @@ impl BubblesApp {
     }
 
     /// The frame plan's report of the last frame: which passes ran, which were skipped.
-    pub fn plan_report(&self) -> &PlanReport {
-        &self.plan_report
+    pub fn frame_report(&self) -> &FrameReport {
+        &self.frame_report
     }
 
     /// How cube maps are captured this run (six passes where layering is unsupported).

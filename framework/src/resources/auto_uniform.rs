@@ -6,8 +6,21 @@
 //! `InverseTranspose` (e.g. `WorldInverseTranspose`, the normal matrix); all `mat4`.
 //! Plus `ViewPosition` (`vec3`, the camera's world position).
 
-use super::CameraView;
 use glam::{Mat4, Vec3};
+
+/// What an automatic uniform is computed from: the node's world matrix and the view's
+/// matrices and eye (the renderer fills it from a camera view).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AutoInputs {
+    /// The node's world matrix.
+    pub world: Mat4,
+    /// World → view.
+    pub view: Mat4,
+    /// View → clip.
+    pub projection: Mat4,
+    /// The eye's world position.
+    pub eye: Vec3,
+}
 
 const BASES: [&str; 6] = [
     "World",
@@ -58,18 +71,18 @@ impl AutoUniform {
         &NAMES[self.0 as usize]
     }
 
-    /// The value for a node with world matrix `world`, seen by `view`.
-    pub fn value(self, world: Mat4, view: &CameraView) -> AutoValue {
+    /// The value for a node and view.
+    pub fn value(self, at: &AutoInputs) -> AutoValue {
         if self.0 == 24 {
-            return AutoValue::Vec3(view.position);
+            return AutoValue::Vec3(at.eye);
         }
         let base = match self.0 / 4 {
-            0 => world,
-            1 => view.view,
-            2 => view.projection,
-            3 => view.projection * view.view,
-            4 => view.view * world,
-            _ => view.projection * view.view * world,
+            0 => at.world,
+            1 => at.view,
+            2 => at.projection,
+            3 => at.projection * at.view,
+            4 => at.view * at.world,
+            _ => at.projection * at.view * at.world,
         };
         AutoValue::Mat4(match self.0 % 4 {
             0 => base,
@@ -100,26 +113,26 @@ mod tests {
     #[test]
     fn values_compose_in_the_right_order() {
         let world = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
-        let view = CameraView::look_at(
-            Vec3::new(0.0, 0.0, 10.0),
-            Vec3::ZERO,
-            Vec3::Y,
-            1.0,
-            1.0,
-            0.1,
-            100.0,
-        );
+        let eye = Vec3::new(0.0, 0.0, 10.0);
+        let view = Mat4::look_at_rh(eye, Vec3::ZERO, Vec3::Y);
+        let projection = Mat4::perspective_rh(1.0, 1.0, 100.0, 0.1);
+        let at = AutoInputs {
+            world,
+            view,
+            projection,
+            eye,
+        };
         let find = |n: &str| *AutoUniform::ALL.iter().find(|a| a.name() == n).unwrap();
-        let AutoValue::Mat4(wvp) = find("WorldViewProjection").value(world, &view) else {
+        let AutoValue::Mat4(wvp) = find("WorldViewProjection").value(&at) else {
             panic!()
         };
-        assert!(wvp.abs_diff_eq(view.projection * view.view * world, 1e-6));
-        let AutoValue::Mat4(inv) = find("WorldViewInverse").value(world, &view) else {
+        assert!(wvp.abs_diff_eq(projection * view * world, 1e-6));
+        let AutoValue::Mat4(inv) = find("WorldViewInverse").value(&at) else {
             panic!()
         };
-        assert!((inv * view.view * world).abs_diff_eq(Mat4::IDENTITY, 1e-5));
+        assert!((inv * view * world).abs_diff_eq(Mat4::IDENTITY, 1e-5));
         assert_eq!(
-            find("ViewPosition").value(world, &view),
+            find("ViewPosition").value(&at),
             AutoValue::Vec3(Vec3::new(0.0, 0.0, 10.0))
         );
     }

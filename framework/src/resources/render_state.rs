@@ -1,4 +1,5 @@
-//! The per-program render state: depth test and write, blending, culling.
+//! Render state: depth test and write, blending, culling — the fixed-function half of a
+//! [`super::Pipeline`].
 
 /// How source and destination colours combine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,7 +37,7 @@ pub enum DepthFunc {
     Always,
 }
 
-/// State applied whenever a program draws.
+/// The fixed-function state a pipeline draws with.
 ///
 /// The default is what opaque geometry wants: depth test `Nearer` and depth write on,
 /// no blending, back faces culled.

@@ -14,7 +14,7 @@
 //! clipped — and the shaders are told by `CLIP_ZERO_TO_ONE` (`shaders/common/depth.glsl`).
 //!
 //! So, everywhere: depth is cleared to [`CLEAR_DEPTH`] (0, the far plane), a fragment
-//! is in front when its depth is *greater* ([`super::DepthFunc::Nearer`] maps to
+//! is in front when its depth is *greater* ([`crate::resources::DepthFunc::Nearer`] maps to
 //! `GL_GREATER`), and the projections below map near to 1 and far to 0.
 
 use glam::Mat4;

@@ -1,0 +1,254 @@
+//! The reflections' side of a frame: which probes are captured and how (policy, then
+//! sizes and first fills), capturing a probe, and pointing each bubble at a map.
+
+use super::*;
+
+/// What this frame does with one probe, decided before the frame graph is declared.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ProbePlan {
+    /// Whether any of its bubbles is in view in a mode that samples reflections: the
+    /// main view's bubbles read its map.
+    pub needed: bool,
+    /// The faces to capture (empty: its map is up to date).
+    pub faces: Vec<CubeFace>,
+    /// Whether its empty map is first filled without bubbles (see `plan_reflections`).
+    pub first_fill: bool,
+}
+
+impl BubblesApp {
+    /// Whether nothing the reflections show changes over time: a still courtyard,
+    /// bubbles that neither float nor (when they reflect each other) wobble.
+    pub(super) fn scene_is_static(&self) -> bool {
+        let courtyard_moves = self.scene.courtyard && self.scene.animated;
+        let bubbles_move = self.scene.bubbles.iter().any(|b| {
+            b.drift != Vec3::ZERO
+                || (self.scene.render.reflect_bubbles
+                    && b.wobble_amplitude > 0.0
+                    && b.wobble_speed > 0.0)
+        });
+        !courtyard_moves && !bubbles_move
+    }
+
+    /// Each bubble's (in view, radius on screen in pixels).
+    pub(super) fn screen_sizes(&self, view: &CameraView) -> Vec<(bool, f32)> {
+        let frustum = view.frustum();
+        let (fov, _) = self
+            .world
+            .camera(self.camera)
+            .map_or((1.0, 0.0), |c| match c.projection {
+                framework::Projection::Perspective { fov_y, .. } => (fov_y, 0.0),
+                _ => (1.0, 0.0),
+            });
+        let focal = self.size.1 as f32 / 2.0 / (fov / 2.0).tan();
+        self.bubbles
+            .iter()
+            .map(|b| {
+                let c = self.world.world_position(b.node);
+                let r = b.bound_radius();
+                let d = c.length();
+                let radius_px = if d <= r {
+                    f32::INFINITY
+                } else {
+                    focal * r / (d * d - r * r).sqrt()
+                };
+                (frustum.intersects_sphere(c, r), radius_px)
+            })
+            .collect()
+    }
+
+    /// Asks the schedule which faces are due, then gets each probe that will be
+    /// captured ready: its face size fitted to its bubbles on screen, every face when
+    /// its map is empty (when unlimited, or when nothing can lend a map), and a first
+    /// fill without bubbles when every capture shows bubbles and its map is empty — so
+    /// that no capture shows a bubble whose map is missing.
+    pub(super) fn plan_reflections(
+        &mut self,
+        sizes: &[(bool, f32)],
+    ) -> Result<Vec<ProbePlan>, Error> {
+        let samples = self.mode.samples_reflections();
+        let scene_static = self.scene_is_static();
+        let screen_area = (self.size.0 * self.size.1) as f32;
+        let views: Vec<ProbeView> = self
+            .probes
+            .iter()
+            .map(|probe| ProbeView {
+                needed: samples && probe.members.iter().any(|&i| sizes[i].0),
+                radius_px: probe.largest_radius_px(sizes),
+                coverage: probe
+                    .members
+                    .iter()
+                    .map(|&i| std::f32::consts::PI * sizes[i].1.min(1e4).powi(2) / screen_area)
+                    .sum::<f32>()
+                    .min(1.0),
+                age: CubeFace::ALL.map(|f| probe.age(f, self.frame_index)),
+                current: CubeFace::ALL.map(|f| probe.face_current(f, self.time, scene_static)),
+            })
+            .collect();
+        let chosen = due_faces(&self.scene.reflections, self.frame_index, &views);
+        let mut plans: Vec<ProbePlan> = views
+            .iter()
+            .enumerate()
+            .map(|(p, v)| ProbePlan {
+                needed: v.needed,
+                faces: chosen
+                    .iter()
+                    .filter(|c| c.probe == p)
+                    .map(|c| CubeFace::ALL[c.face])
+                    .collect(),
+                first_fill: false,
+            })
+            .collect();
+        let settings = self.scene.reflections;
+        for (p, plan) in plans.iter_mut().enumerate() {
+            if !plan.needed || plan.faces.is_empty() {
+                continue;
+            }
+            let radius_px = self.probes[p].largest_radius_px(sizes);
+            self.fit_probe_size(p, settings.face_size_for(radius_px))?;
+            if self.probes[p].has_empty_faces()
+                && (settings.budget_faces == 0 || self.probes.iter().all(|q| !q.complete()))
+            {
+                plan.faces = CubeFace::ALL.to_vec();
+            }
+        }
+        self.assign_maps();
+        for (p, plan) in plans.iter_mut().enumerate() {
+            plan.first_fill = plan.needed
+                && !plan.faces.is_empty()
+                && settings.budget_faces == 0
+                && self.scene.render.reflect_bubbles
+                && self.probes[p].has_empty_faces();
+        }
+        Ok(plans)
+    }
+
+    /// Points each bubble's `Reflection` at its own probe's map when that is complete,
+    /// else at the nearest complete probe's (time slicing: a map being filled is not
+    /// shown), and records which bubbles have any complete map.
+    pub(super) fn assign_maps(&mut self) {
+        let centres: Vec<Vec3> = self
+            .probes
+            .iter()
+            .map(|p| {
+                p.member_nodes
+                    .iter()
+                    .map(|&n| self.world.world_position(n))
+                    .sum::<Vec3>()
+                    / p.member_nodes.len() as f32
+            })
+            .collect();
+        self.map_ready = vec![false; self.bubbles.len()];
+        for (i, b) in self.bubbles.iter().enumerate() {
+            let source = if self.probes[b.probe].complete() {
+                Some(b.probe)
+            } else {
+                let here = self.world.world_position(b.node);
+                (0..self.probes.len())
+                    .filter(|&q| self.probes[q].complete())
+                    .min_by(|&a, &c| {
+                        (centres[a] - here)
+                            .length_squared()
+                            .total_cmp(&(centres[c] - here).length_squared())
+                    })
+            };
+            let Some(q) = source else { continue };
+            self.map_ready[i] = true;
+            let cube = self.probes[q].capture.cube_map().clone();
+            if let Some(g) = self.world.geometry_mut(b.node) {
+                g.uniforms.set("Reflection", cube);
+            }
+        }
+    }
+
+    /// Re-creates probe `p`'s cube map when the wanted face size is at least twice
+    /// larger or smaller than the current one (the factor keeps it from flip-flopping).
+    pub(super) fn fit_probe_size(&mut self, p: usize, wanted: u32) -> Result<(), Error> {
+        let current = self.probes[p].size();
+        if wanted == current || (wanted < current * 2 && wanted * 2 > current) {
+            return Ok(());
+        }
+        if wanted > current {
+            let mut sizes: Vec<u32> = self.probes.iter().map(Probe::size).collect();
+            sizes[p] = wanted;
+            let layered = self.scene.reflections.capture == CaptureMode::Layered;
+            let need = MemoryEstimate::with_probes(&self.scene, &sizes, layered).total();
+            if need > self.scene.render.memory_budget {
+                if !self.warned_budget {
+                    self.warned_budget = true;
+                    log::warn!(
+                        "{}: reflections stay smaller than wanted: growing probe {p} to {wanted}² \
+                         would need {} of GPU memory, over the {} budget (--memory-budget)",
+                        self.scene.file.display(),
+                        memory::human(need),
+                        memory::human(self.scene.render.memory_budget)
+                    );
+                }
+                return Ok(());
+            }
+        }
+        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted)?;
+        for &node in &self.probes[p].member_nodes {
+            if let Some(g) = self.world.geometry_mut(node) {
+                g.uniforms.set("Reflection", capture.cube_map().clone());
+            }
+        }
+        self.probes[p].replace_capture(capture);
+        Ok(())
+    }
+
+    /// Captures `faces` of probe `p` at the centre of its bubbles, leaving them out.
+    pub(super) fn capture_probe(
+        &mut self,
+        p: usize,
+        faces: &[CubeFace],
+        reflect_bubbles: bool,
+    ) -> Result<(), Error> {
+        let far = self.scene.camera.far;
+        let probe = &self.probes[p];
+        let eye = probe
+            .member_nodes
+            .iter()
+            .map(|&n| self.world.world_position(n))
+            .sum::<Vec3>()
+            / probe.member_nodes.len() as f32;
+        let mut draws = 0;
+        // Leave out this probe's bubbles, and bubbles with no complete map to show yet.
+        let mut skip: Vec<bool> = (0..self.bubbles.len())
+            .map(|i| !self.map_ready.get(i).copied().unwrap_or(false))
+            .collect();
+        for &m in &probe.members {
+            skip[m] = true;
+        }
+        let texel_angle = std::f32::consts::FRAC_PI_2 / probe.size() as f32;
+        let (world, bubbles, skip) = (&self.world, &self.bubbles, &skip);
+        let how = BubbleDraw {
+            pipelines: &self.bubble,
+            sidedness: self.sidedness,
+        };
+        let mut drawn = Ok(());
+        probe.capture.capture_faces(
+            &mut self.deferred,
+            &mut self.renderer,
+            world,
+            (eye, 0.02, far),
+            &probe.member_nodes,
+            faces,
+            self.scene.reflections.capture,
+            &mut |r, views| {
+                if reflect_bubbles && drawn.is_ok() {
+                    match draw_bubbles_except(r, world, bubbles, views, skip, texel_angle, how) {
+                        Ok(n) => draws += n,
+                        Err(e) => drawn = Err(e),
+                    }
+                }
+            },
+        )?;
+        drawn?;
+        for &face in faces {
+            self.probes[p].mark_captured(face, self.time, self.frame_index);
+        }
+        self.stats.cube_faces += faces.len() as u32;
+        self.stats.bubble_draws += draws;
+        Ok(())
+    }
+}
