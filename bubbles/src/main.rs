@@ -1,6 +1,9 @@
 //! `bubbles`: the desktop demo, and the headless renderer (`render`, `figures`,
 //! `gradient`). Exit status 0 on success, 2 on bad usage or input, with one line
 //! `error: …` that names the file.
+//!
+//! Over 400 lines on purpose: the whole command line — every subcommand's options and
+//! the function that runs it — reads in one file; the work itself is in the library.
 
 use bubbles::app::BubblesApp;
 use bubbles::demo::{Demo, DemoConfig};

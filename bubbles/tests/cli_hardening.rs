@@ -4,6 +4,8 @@
 //! holds the same files afterwards, no temporary left behind, and a device, FIFO or
 //! folder at the output path is still what it was. Then what must work: links,
 //! permissions, long names, a binary moved away from the repository, `--help`.
+//!
+//! Long because it is a list of cases, one function each.
 
 use integration_tests::{image_error, output_dir, repo_root};
 use std::os::unix::fs::{FileTypeExt, PermissionsExt};

@@ -255,20 +255,35 @@ impl XDisplay {
                 .unwrap_or_else(|e| {
                     panic!("cannot start Xvfb ({e}); Debian: apt-get install xvfb")
                 });
+            // Ours once its lock names our child and its socket exists. Two tests
+            // starting servers at once both pick the first free number; the one whose
+            // server lost the lock (and exited) moves on to the next number instead of
+            // borrowing the other's server, which its owner stops when it is done.
+            let mine = child.id().to_string();
+            let mut ready = false;
             for _ in 0..100 {
-                if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-                    return XDisplay {
-                        display,
-                        child: Some(child),
-                    };
+                if child.try_wait().ok().flatten().is_some() {
+                    break;
+                }
+                let lock = std::fs::read_to_string(format!("/tmp/.X{n}-lock"));
+                if lock.is_ok_and(|l| l.trim() == mine)
+                    && Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
+                {
+                    ready = true;
+                    break;
                 }
                 std::thread::sleep(std::time::Duration::from_millis(50));
             }
+            if ready {
+                return XDisplay {
+                    display,
+                    child: Some(child),
+                };
+            }
             let _ = child.kill();
             let _ = child.wait();
-            panic!("Xvfb {display} did not come up within 5 s");
         }
-        panic!("no free X display number in :90..:140");
+        panic!("no X display of :90..:140 was free, or Xvfb did not come up within 5 s on one");
     }
 }
 

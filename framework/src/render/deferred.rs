@@ -18,15 +18,17 @@
 //! six views at once (a whole cube map in one pass per stage) into layered targets; each
 //! stage's shaders are the same files compiled with `LAYERED` (`common/views.glsl`).
 
+pub use super::frame_targets::FrameTargets;
+use super::light_culling::visible_lights;
+pub use super::light_culling::VisibleLight;
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Renderer, Views};
 use crate::resources::{
-    Attachment, Blend, DepthAttachment, Pipeline, RenderState, RenderTarget, RenderTargetDesc,
-    ShaderProgram, Texture, TextureFormat, UniformValue, Uniforms, MAX_VIEWS,
+    Attachment, Blend, Pipeline, RenderState, RenderTarget, ShaderProgram, Texture, UniformValue,
+    Uniforms, MAX_VIEWS,
 };
-use crate::scene::{Light, NodeId, World};
+use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
 use glam::{Vec2, Vec3, Vec4};
-use std::cell::OnceCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -80,189 +82,6 @@ pub enum Destination<'a> {
     Screen,
     /// A render target (8-bit colour).
     Target(&'a RenderTarget),
-}
-
-/// A light that touches at least one view: the light, its position, and each view it
-/// touches with the pixel rectangle that bounds it there.
-pub struct VisibleLight {
-    light: Light,
-    position: Vec3,
-    rects: Vec<(usize, (i32, i32, i32, i32))>,
-}
-
-/// The targets of one resolution. The G-buffer always exists; the light accumulation
-/// and HDR targets are made on first use, so a resolution used only for cube faces
-/// (composited straight into the face) never allocates an HDR target, and a scene
-/// without lights never allocates a light target. Layered targets (for single-pass cube
-/// captures) hold 2D arrays of [`MAX_VIEWS`] layers and have no HDR target: they
-/// composite straight into a layered cube map.
-pub struct FrameTargets {
-    gl: Gl,
-    size: (u32, u32),
-    /// `Some(layers)` for layered targets.
-    layers: Option<u32>,
-    gbuffer: RenderTarget,
-    light: OnceCell<RenderTarget>,
-    hdr: OnceCell<RenderTarget>,
-    /// Layered only: one target per layer of the G-buffer and of the light target, to
-    /// clear just the layers a capture renders (a layered clear clears all of them).
-    /// They attach the same textures, so they allocate no memory.
-    gbuffer_layers: OnceCell<Vec<RenderTarget>>,
-    light_layers: OnceCell<Vec<RenderTarget>>,
-}
-
-const GBUFFER_COLORS: [TextureFormat; 2] = [TextureFormat::Rgba8, TextureFormat::Rgba16F];
-const GBUFFER_DEPTH: TextureFormat = TextureFormat::Depth32F;
-
-impl FrameTargets {
-    fn new(gl: &Gl, width: u32, height: u32, layers: Option<u32>) -> Result<Self> {
-        let gbuffer = match layers {
-            None => RenderTarget::with_textures(
-                gl,
-                &format!("gbuffer {width}x{height}"),
-                width,
-                height,
-                &GBUFFER_COLORS,
-                Some(GBUFFER_DEPTH),
-            )?,
-            Some(n) => RenderTarget::with_arrays(
-                gl,
-                &format!("layered gbuffer {width}x{height}x{n}"),
-                (width, height, n),
-                &GBUFFER_COLORS,
-                Some(GBUFFER_DEPTH),
-            )?,
-        };
-        Ok(FrameTargets {
-            gl: gl.clone(),
-            size: (width, height),
-            layers,
-            gbuffer,
-            light: OnceCell::new(),
-            hdr: OnceCell::new(),
-            gbuffer_layers: OnceCell::new(),
-            light_layers: OnceCell::new(),
-        })
-    }
-
-    /// Begins a pass on `target` that clears to zero (and depth to the far plane if
-    /// `depth`) what `views` will render into: the whole target, or for a layered
-    /// capture of fewer faces than layers just theirs (one short pass per layer first).
-    fn begin_cleared(
-        r: &mut Renderer,
-        target: &RenderTarget,
-        per_layer: &OnceCell<Vec<RenderTarget>>,
-        views: Views,
-        depth: bool,
-    ) -> Result<()> {
-        let clear = if depth {
-            ClearAction::color_and_depth(Vec4::ZERO)
-        } else {
-            ClearAction::color(Vec4::ZERO)
-        };
-        if let Views::Layered(layered) = views {
-            if layered.len() < MAX_VIEWS {
-                let targets = match per_layer.get() {
-                    Some(t) => t,
-                    None => {
-                        let t = (0..MAX_VIEWS as u32)
-                            .map(|i| target.layer(i))
-                            .collect::<Result<Vec<_>>>()?;
-                        per_layer.get_or_init(|| t)
-                    }
-                };
-                for &layer in layered.layers() {
-                    r.begin_pass(&targets[layer as usize], clear);
-                    r.end_pass();
-                }
-                r.begin_pass(target, ClearAction::LOAD);
-                return Ok(());
-            }
-        }
-        r.begin_pass(target, clear);
-        Ok(())
-    }
-
-    fn light(&self) -> Result<&RenderTarget> {
-        if let Some(t) = self.light.get() {
-            return Ok(t);
-        }
-        let (w, h) = self.size;
-        let formats = [TextureFormat::Rgba16F];
-        let t = match self.layers {
-            None => RenderTarget::with_textures(
-                &self.gl,
-                &format!("light accumulation {w}x{h}"),
-                w,
-                h,
-                &formats,
-                None,
-            )?,
-            Some(n) => RenderTarget::with_arrays(
-                &self.gl,
-                &format!("layered light accumulation {w}x{h}x{n}"),
-                (w, h, n),
-                &formats,
-                None,
-            )?,
-        };
-        Ok(self.light.get_or_init(|| t))
-    }
-
-    /// The HDR colour target (its depth is the G-buffer's), made on first use. Layered
-    /// targets have none.
-    pub fn ensure_hdr(&self) -> Result<&RenderTarget> {
-        if let Some(t) = self.hdr.get() {
-            return Ok(t);
-        }
-        if self.layers.is_some() {
-            return Err(crate::Error::Invalid {
-                what: "layered frame targets".into(),
-                reason: "have no HDR target: composite into a layered target".into(),
-            });
-        }
-        let (w, h) = self.size;
-        let colour = Rc::new(Texture::empty(&self.gl, w, h, TextureFormat::Rgba16F)?);
-        let t = RenderTarget::new(
-            &self.gl,
-            RenderTargetDesc {
-                name: format!("hdr {w}x{h}"),
-                colors: vec![Attachment::Texture(colour)],
-                depth: DepthAttachment::Shared(
-                    self.gbuffer.depth().expect("made with depth").clone(),
-                ),
-            },
-        )?;
-        Ok(self.hdr.get_or_init(|| t))
-    }
-
-    /// The HDR colour target (its depth is the G-buffer's). Exists once a scene was
-    /// rendered into it (`render_scene` with no `out`).
-    ///
-    /// # Panics
-    /// If no scene was rendered into this frame's own HDR target yet.
-    pub fn hdr(&self) -> &RenderTarget {
-        self.hdr
-            .get()
-            .expect("render_scene(…, None, …) makes the HDR target first")
-    }
-    /// The G-buffer (albedo+specular, normal+emissive, depth).
-    pub fn gbuffer(&self) -> &RenderTarget {
-        &self.gbuffer
-    }
-    /// The G-buffer's depth attachment (a 2D texture, or a 2D array when layered), to
-    /// share with a target that forward passes draw into.
-    pub fn depth(&self) -> &Attachment {
-        self.gbuffer.depth().expect("made with depth")
-    }
-    /// The pixel size.
-    pub fn size(&self) -> (u32, u32) {
-        self.size
-    }
-    /// How many render targets this resolution has allocated (1 to 3).
-    pub fn allocated(&self) -> usize {
-        1 + self.light.get().is_some() as usize + self.hdr.get().is_some() as usize
-    }
 }
 
 /// The deferred pipeline's programs, targets and lighting parameters.
@@ -553,30 +372,8 @@ impl DeferredRenderer {
         views: Views,
         size: (u32, u32),
     ) -> Vec<VisibleLight> {
-        // Built once per call, not once per light.
-        let frustums: Vec<_> = (0..views.len()).map(|i| views.view(i).frustum()).collect();
-        let mut visible = Vec::new();
-        for (_, light, position) in world.lights() {
-            let mut rects = Vec::new();
-            for (i, frustum) in frustums.iter().enumerate() {
-                let view = views.view(i);
-                let rect = frustum
-                    .intersects_sphere(position, light.radius)
-                    .then(|| scissor_rect(view, position, light.radius, size))
-                    .flatten();
-                match rect {
-                    Some(rect) => rects.push((i, rect)),
-                    None => self.stats.lights_culled += 1,
-                }
-            }
-            if !rects.is_empty() {
-                visible.push(VisibleLight {
-                    light: *light,
-                    position,
-                    rects,
-                });
-            }
-        }
+        let (visible, culled) = visible_lights(world, views, size);
+        self.stats.lights_culled += culled;
         visible
     }
 
@@ -610,71 +407,5 @@ impl DeferredRenderer {
         r.apply_uniforms(&u);
         r.draw(Draw::fullscreen())?;
         Ok(())
-    }
-}
-
-/// The pixel rectangle `(x, y, w, h)` that bounds a sphere on screen, or `None` when the
-/// sphere is entirely behind the eye. A sphere that reaches the near side of the eye
-/// gets the whole screen (its projection is unbounded).
-pub fn scissor_rect(
-    view: &CameraView,
-    center: Vec3,
-    radius: f32,
-    size: (u32, u32),
-) -> Option<(i32, i32, i32, i32)> {
-    let c = view.view.transform_point3(center);
-    if c.z - radius > 0.0 {
-        return None;
-    }
-    let full = Some((0, 0, size.0 as i32, size.1 as i32));
-    if c.z + radius > -1e-3 {
-        return full;
-    }
-    let (mut lo, mut hi) = (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY));
-    for i in 0..8 {
-        let corner = c + Vec3::new(
-            if i & 1 == 0 { -radius } else { radius },
-            if i & 2 == 0 { -radius } else { radius },
-            if i & 4 == 0 { -radius } else { radius },
-        );
-        let clip = view.projection * corner.extend(1.0);
-        let ndc = clip.truncate().truncate() / clip.w;
-        lo = lo.min(ndc);
-        hi = hi.max(ndc);
-    }
-    let lo = ((lo.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5)
-        * Vec2::new(size.0 as f32, size.1 as f32);
-    let hi = ((hi.clamp(Vec2::NEG_ONE, Vec2::ONE) + 1.0) * 0.5)
-        * Vec2::new(size.0 as f32, size.1 as f32);
-    let (x0, y0) = (lo.x.floor() as i32, lo.y.floor() as i32);
-    let (x1, y1) = (hi.x.ceil() as i32, hi.y.ceil() as i32);
-    if x1 <= x0 || y1 <= y0 {
-        return None;
-    }
-    Some((x0, y0, x1 - x0, y1 - y0))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn scissor_bounds_the_projected_sphere() {
-        let view = CameraView::look_at(Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, 1.2, 1.0, 0.1, 100.0);
-        let size = (200, 200);
-        let (x, y, w, h) = scissor_rect(&view, Vec3::new(0.0, 0.0, -10.0), 1.0, size).unwrap();
-        // A centred sphere gives a centred rectangle that excludes most of the screen.
-        assert!((x + w / 2 - 100).abs() <= 1 && (y + h / 2 - 100).abs() <= 1);
-        assert!(w < 60 && w > 10, "{w}");
-        assert_eq!(
-            scissor_rect(&view, Vec3::new(0.0, 0.0, 5.0), 1.0, size),
-            None,
-            "behind"
-        );
-        assert_eq!(
-            scissor_rect(&view, Vec3::new(0.0, 0.0, -0.5), 1.0, size),
-            Some((0, 0, 200, 200)),
-            "around the eye"
-        );
     }
 }

@@ -5,6 +5,10 @@ mod camera_view;
 mod cube_capture;
 mod deferred;
 pub mod frame_graph;
+mod frame_targets;
+mod gl_state;
+mod light_culling;
+mod pass;
 mod renderer;
 mod views;
 
@@ -12,7 +16,8 @@ pub use camera_view::CameraView;
 pub use cube_capture::{CaptureMode, CubeCapture};
 pub use deferred::{DeferredRenderer, DeferredStats, Destination, FrameTargets, Sky, VisibleLight};
 pub use frame_graph::{FrameGraph, FrameReport, Handle, PassBuilder, PassId, SkipReason};
-pub use renderer::{ClearAction, Draw, DrawStats, PassTarget, Renderer};
+pub use pass::{ClearAction, Draw, PassTarget};
+pub use renderer::{DrawStats, Renderer};
 // The pipeline's parts, where drawing code looks for them.
 pub use crate::resources::{Blend, Cull, DepthFunc, Pipeline, RenderState};
 pub use views::{LayeredViews, Views};

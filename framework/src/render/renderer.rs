@@ -14,13 +14,11 @@
 //! [`Renderer::draw_scene_pass`] is the loop "each node with a pipeline for this pass:
 //! apply it, draw the node" that RenderChimp called `render(world)`.
 
-use super::{CameraView, LayeredViews, Views};
-use crate::resources::{
-    AutoValue, Blend, Cull, DepthFunc, Pipeline, RenderState, RenderTarget, ShaderProgram, Uniforms,
-};
+use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Views};
+use crate::resources::{AutoValue, Pipeline, RenderState, ShaderProgram, Uniforms};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
-use glam::{Mat4, Vec4};
+use glam::Mat4;
 use glow::HasContext;
 use std::rc::Rc;
 
@@ -37,99 +35,6 @@ pub struct DrawStats {
     pub draw_calls: u32,
     /// Geometry skipped by frustum culling.
     pub culled: u32,
-}
-
-/// Where a pass draws.
-#[derive(Clone, Copy)]
-pub enum PassTarget<'a> {
-    /// The default framebuffer (the window) of this size.
-    Screen(u32, u32),
-    /// A render target.
-    Target(&'a RenderTarget),
-}
-
-impl<'a> From<&'a RenderTarget> for PassTarget<'a> {
-    fn from(t: &'a RenderTarget) -> Self {
-        PassTarget::Target(t)
-    }
-}
-
-/// What [`Renderer::begin_pass`] does to the target before drawing.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ClearAction {
-    /// Clear the colour attachments to this value (`None`: keep what is there).
-    pub color: Option<Vec4>,
-    /// Clear depth to the far plane ([`crate::depth::CLEAR_DEPTH`]).
-    pub depth: bool,
-}
-
-impl ClearAction {
-    /// Keep colour and depth (draw over what an earlier pass left).
-    pub const LOAD: ClearAction = ClearAction {
-        color: None,
-        depth: false,
-    };
-
-    /// Clear colour, keep depth.
-    pub fn color(c: Vec4) -> Self {
-        ClearAction {
-            color: Some(c),
-            depth: false,
-        }
-    }
-
-    /// Clear colour and depth.
-    pub fn color_and_depth(c: Vec4) -> Self {
-        ClearAction {
-            color: Some(c),
-            depth: true,
-        }
-    }
-}
-
-/// One draw.
-#[derive(Clone, Copy)]
-pub enum Draw<'a> {
-    /// Geometry node `id` of `world`, with its mesh and uniforms, culled against the
-    /// views by its bounding sphere (layered: drawn only for the views that see it).
-    Node {
-        /// The scene.
-        world: &'a World,
-        /// The node.
-        id: NodeId,
-        /// Seen from.
-        views: Views<'a>,
-    },
-    /// `count` vertices made by the vertex shader from `gl_VertexID`, with no vertex
-    /// buffer (a full-screen triangle, a screen rectangle). Automatic uniforms get the
-    /// views with an identity world, when there are views.
-    Vertices {
-        /// How many vertices.
-        count: i32,
-        /// Seen from (`None`: a screen-space pass that needs no camera).
-        views: Option<Views<'a>>,
-    },
-}
-
-impl<'a> Draw<'a> {
-    /// A geometry node seen from `views`.
-    pub fn node(world: &'a World, id: NodeId, views: Views<'a>) -> Self {
-        Draw::Node { world, id, views }
-    }
-    /// A full-screen triangle with no camera (`shaders/common/fullscreen.glsl`).
-    pub fn fullscreen() -> Self {
-        Draw::Vertices {
-            count: 3,
-            views: None,
-        }
-    }
-    /// `count` generated vertices seen from `views`.
-    pub fn vertices(count: i32, views: Views<'a>) -> Self {
-        Draw::Vertices {
-            count,
-            views: Some(views),
-        }
-    }
 }
 
 /// Issues draws. One per context; holds no scene data.
@@ -232,7 +137,11 @@ impl Renderer {
     /// the uniforms applied with the previous pipeline.
     pub fn apply_pipeline(&mut self, pipeline: &Rc<Pipeline>) {
         assert!(self.in_pass, "apply_pipeline outside a pass");
-        self.set_state(pipeline.state());
+        self.applied_state = Some(super::gl_state::apply(
+            &self.gl,
+            self.applied_state,
+            pipeline.state(),
+        ));
         self.pipeline = Some(pipeline.clone());
         self.uniforms = Uniforms::new();
     }
@@ -427,45 +336,6 @@ impl Renderer {
         }
     }
 
-    /// Sets GL state to `s`, changing only what differs from the state set last.
-    fn set_state(&mut self, s: RenderState) {
-        let old = self.applied_state;
-        let changed = |f: fn(&RenderState) -> bool| old.is_none_or(|o| f(&o) != f(&s));
-        let gl = &self.gl;
-        unsafe {
-            if changed(|s| s.depth_test) {
-                toggle(gl, glow::DEPTH_TEST, s.depth_test);
-            }
-            if changed(|s| s.depth_write) {
-                gl.depth_mask(s.depth_write);
-            }
-            if old.is_none_or(|o| o.depth_func != s.depth_func) {
-                gl.depth_func(match s.depth_func {
-                    DepthFunc::Nearer => glow::GREATER,
-                    DepthFunc::NearerOrEqual => glow::GEQUAL,
-                    DepthFunc::Always => glow::ALWAYS,
-                });
-            }
-            if old.is_none_or(|o| o.blend != s.blend) {
-                set_blend(gl, s.blend);
-            }
-            if old.is_none_or(|o| o.cull != s.cull) {
-                match s.cull {
-                    Cull::None => gl.disable(glow::CULL_FACE),
-                    Cull::Back => {
-                        gl.enable(glow::CULL_FACE);
-                        gl.cull_face(glow::BACK);
-                    }
-                    Cull::Front => {
-                        gl.enable(glow::CULL_FACE);
-                        gl.cull_face(glow::FRONT);
-                    }
-                }
-            }
-        }
-        self.applied_state = Some(s);
-    }
-
     fn set_automatic(&self, program: &ShaderProgram, model: Mat4, view: &CameraView) {
         let at = view.auto_inputs(model);
         for (auto, location, _) in program.automatic() {
@@ -514,38 +384,6 @@ impl Renderer {
         if let Some(location) = program.location(LAYERS_UNIFORM) {
             unsafe { self.gl.uniform_1_i32_slice(Some(&location), views.layers()) }
         }
-    }
-}
-
-unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
-    match blend {
-        Blend::None => gl.disable(glow::BLEND),
-        Blend::Alpha => {
-            gl.enable(glow::BLEND);
-            // Alpha of the destination is kept, so HDR targets stay opaque.
-            gl.blend_func_separate(
-                glow::SRC_ALPHA,
-                glow::ONE_MINUS_SRC_ALPHA,
-                glow::ZERO,
-                glow::ONE,
-            );
-        }
-        Blend::Additive => {
-            gl.enable(glow::BLEND);
-            gl.blend_func(glow::ONE, glow::ONE);
-        }
-        Blend::Premultiplied => {
-            gl.enable(glow::BLEND);
-            gl.blend_func_separate(glow::ONE, glow::ONE_MINUS_SRC_ALPHA, glow::ZERO, glow::ONE);
-        }
-    }
-}
-
-unsafe fn toggle(gl: &glow::Context, cap: u32, on: bool) {
-    if on {
-        gl.enable(cap)
-    } else {
-        gl.disable(cap)
     }
 }
 

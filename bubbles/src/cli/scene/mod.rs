@@ -56,6 +56,9 @@
 //! noise_weight = 0.45      # weight of the noise colour against the radial colour
 //! seed = 0                 # noise seed (default: the bubble's index)
 //! ```
+//!
+//! Over 400 lines because the schema above is the file's documentation and the loader
+//! that checks it field by field follows it in the same order (its tests: `tests.rs`).
 
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;

@@ -1,0 +1,141 @@
+//! What the command line, the benchmark and the tests read off a [`BubblesApp`]: the
+//! world, the last frame's counts and report, float targets and cube maps for checks,
+//! and the rendered image; and the helpers that render a run of frames.
+
+use super::*;
+
+impl BubblesApp {
+    /// The world.
+    pub fn world_ref(&self) -> &World {
+        &self.world
+    }
+
+    /// The world (to move the camera, say).
+    pub fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+
+    /// The camera node.
+    pub fn camera(&self) -> NodeId {
+        self.camera
+    }
+
+    /// The bubbles.
+    pub fn bubbles(&self) -> &[Bubble] {
+        &self.bubbles
+    }
+
+    /// What the last frame did.
+    pub fn stats(&self) -> FrameStats {
+        self.stats
+    }
+
+    /// The frame plan's report of the last frame: which passes ran, which were skipped.
+    pub fn frame_report(&self) -> &FrameReport {
+        &self.frame_report
+    }
+
+    /// How cube maps are captured this run (six passes where layering is unsupported).
+    pub fn capture_mode(&self) -> CaptureMode {
+        self.scene.reflections.capture
+    }
+
+    /// The effective reflection settings (the scene's, less what the driver cannot do).
+    pub fn reflections(&self) -> &ReflectionSettings {
+        &self.scene.reflections
+    }
+
+    /// The last frame's HDR colour (RGBA `f32`, bottom row first), for checks.
+    pub fn hdr_pixels(&mut self) -> Result<Vec<f32>, Error> {
+        let (w, h) = self.size;
+        Ok(self.deferred.frame(w, h)?.hdr().read_rgba_f32(0)?)
+    }
+
+    /// Every face of every probe's cube map (RGBA `f32`), for checks.
+    pub fn cube_pixels(&self) -> Result<Vec<f32>, Error> {
+        let mut all = Vec::new();
+        for probe in &self.probes {
+            for face in CubeFace::ALL {
+                all.extend(probe.capture.face_target(face).read_rgba_f32(0)?);
+            }
+        }
+        Ok(all)
+    }
+
+    /// The face size of each probe's cube map now.
+    pub fn probe_sizes(&self) -> Vec<u32> {
+        self.probes.iter().map(Probe::size).collect()
+    }
+
+    /// How many cube maps there are (fewer than bubbles when they share).
+    pub fn probe_count(&self) -> usize {
+        self.probes.len()
+    }
+
+    /// How many bubbles touch the camera's view frustum.
+    pub fn bubbles_in_view(&self) -> usize {
+        let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
+        let frustum = view.frustum();
+        self.bubbles
+            .iter()
+            .filter(|b| {
+                frustum.intersects_sphere(self.world.world_position(b.node), b.bound_radius())
+            })
+            .count()
+    }
+
+    /// Render targets the deferred pipeline holds now (G-buffers, light and HDR targets).
+    pub fn allocated_targets(&self) -> usize {
+        self.deferred.allocated_targets()
+    }
+
+    /// Targets the deferred pipeline has made so far (one set per resolution).
+    pub fn targets_created(&self) -> u32 {
+        self.deferred.targets_created()
+    }
+
+    /// Waits until GL has finished all work (for timing).
+    pub fn finish(&self) {
+        use glow::HasContext;
+        unsafe { self.renderer.gl().finish() }
+    }
+
+    /// Reads back the image target of the last `render(Output::Image)`.
+    pub fn read_image(&self) -> Result<image::RgbaImage, Error> {
+        let image = self
+            .image
+            .as_ref()
+            .ok_or_else(|| Error::Input("no image rendered yet".into()))?;
+        Ok(image.read_rgba8(0)?)
+    }
+
+    /// Renders into the image target and reads it back (top row first).
+    pub fn render_image(&mut self) -> Result<image::RgbaImage, Error> {
+        self.render(Output::Image)?;
+        Ok(self.image.as_ref().expect("rendered").read_rgba8(0)?)
+    }
+
+    /// Simulates `frames` frames 1/60 s apart ending at `end_time` and returns the last.
+    pub fn simulate(&mut self, frames: u32, end_time: f64) -> Result<image::RgbaImage, Error> {
+        self.simulate_with(frames, end_time, || {})
+    }
+
+    /// [`BubblesApp::simulate`], calling `progress` after each frame.
+    pub fn simulate_with(
+        &mut self,
+        frames: u32,
+        end_time: f64,
+        mut progress: impl FnMut(),
+    ) -> Result<image::RgbaImage, Error> {
+        let frames = frames.max(1);
+        for k in 0..frames - 1 {
+            self.set_time(end_time - (frames - 1 - k) as f64 / 60.0);
+            self.render(Output::Image)?;
+            progress();
+        }
+        self.set_time(end_time);
+        let image = self.render_image();
+        progress();
+        image
+    }
+}

@@ -1,0 +1,75 @@
+//! Render state onto GL: the depth, blend and cull calls a [`RenderState`] stands for,
+//! issued only where it differs from the state set before.
+
+use crate::resources::{Blend, Cull, DepthFunc, RenderState};
+use glow::HasContext;
+
+/// Sets GL state to `s`, changing only what differs from `old` (the state set last, if
+/// known). Returns `s`, the state now set.
+pub(super) fn apply(gl: &glow::Context, old: Option<RenderState>, s: RenderState) -> RenderState {
+    let changed = |f: fn(&RenderState) -> bool| old.is_none_or(|o| f(&o) != f(&s));
+    unsafe {
+        if changed(|s| s.depth_test) {
+            toggle(gl, glow::DEPTH_TEST, s.depth_test);
+        }
+        if changed(|s| s.depth_write) {
+            gl.depth_mask(s.depth_write);
+        }
+        if old.is_none_or(|o| o.depth_func != s.depth_func) {
+            gl.depth_func(match s.depth_func {
+                DepthFunc::Nearer => glow::GREATER,
+                DepthFunc::NearerOrEqual => glow::GEQUAL,
+                DepthFunc::Always => glow::ALWAYS,
+            });
+        }
+        if old.is_none_or(|o| o.blend != s.blend) {
+            set_blend(gl, s.blend);
+        }
+        if old.is_none_or(|o| o.cull != s.cull) {
+            match s.cull {
+                Cull::None => gl.disable(glow::CULL_FACE),
+                Cull::Back => {
+                    gl.enable(glow::CULL_FACE);
+                    gl.cull_face(glow::BACK);
+                }
+                Cull::Front => {
+                    gl.enable(glow::CULL_FACE);
+                    gl.cull_face(glow::FRONT);
+                }
+            }
+        }
+    }
+    s
+}
+
+unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
+    match blend {
+        Blend::None => gl.disable(glow::BLEND),
+        Blend::Alpha => {
+            gl.enable(glow::BLEND);
+            // Alpha of the destination is kept, so HDR targets stay opaque.
+            gl.blend_func_separate(
+                glow::SRC_ALPHA,
+                glow::ONE_MINUS_SRC_ALPHA,
+                glow::ZERO,
+                glow::ONE,
+            );
+        }
+        Blend::Additive => {
+            gl.enable(glow::BLEND);
+            gl.blend_func(glow::ONE, glow::ONE);
+        }
+        Blend::Premultiplied => {
+            gl.enable(glow::BLEND);
+            gl.blend_func_separate(glow::ONE, glow::ONE_MINUS_SRC_ALPHA, glow::ZERO, glow::ONE);
+        }
+    }
+}
+
+unsafe fn toggle(gl: &glow::Context, cap: u32, on: bool) {
+    if on {
+        gl.enable(cap)
+    } else {
+        gl.disable(cap)
+    }
+}
