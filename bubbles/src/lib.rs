@@ -34,6 +34,7 @@ pub mod render {
     pub mod memory;
     pub mod mode;
     pub mod ordering;
+    pub mod pass_timer;
     pub mod probe;
     pub mod reflections;
     pub mod schedule;
@@ -51,4 +52,6 @@ pub use bench::plot;
 pub use cli::{assets, demo, scene, settings};
 pub use error::Error;
 pub use physics::{gradient, noise, spectrum, thin_film};
-pub use render::{app, bubble, look, memory, mode, ordering, probe, reflections, schedule};
+pub use render::{
+    app, bubble, look, memory, mode, ordering, pass_timer, probe, reflections, schedule,
+};

@@ -76,12 +76,18 @@ enum Command {
 
 #[derive(Args)]
 struct BenchArgs {
-    /// A small run (smoke test): 4 bubbles, 160x90, 6 frames.
+    /// A small run (smoke test): the seeded scene alone, 4 bubbles, 160x90, 6 frames, 2 repeats.
     #[arg(long)]
     quick: bool,
-    /// Number of bubbles (default 16; 1 ..= 100000).
+    /// Number of bubbles of the seeded scene (default 16; 1 ..= 100000).
     #[arg(long)]
     bubbles: Option<i64>,
+    /// Bench this scene file alone (default: the seeded scene, then assets/scenes/bench-busy.toml; --quick: the seeded one).
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// How many times every row runs, each time in a rotated order (default 3; quick 2; 1 ..= 100).
+    #[arg(long)]
+    repeats: Option<i64>,
     /// Timed frames per configuration (default 120; 1 ..= 100000).
     #[arg(long = "bench-frames")]
     frames: Option<i64>,
@@ -362,8 +368,39 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
         BenchOptions::full()
     };
     if let Some(n) = args.bubbles {
+        if args.scene.is_some() {
+            return Err(Error::Input(
+                "--bubbles sets the seeded scene's count; a --scene file has its own bubbles"
+                    .into(),
+            ));
+        }
         o.bubbles = check_integer(n, (1, 100_000)).map_err(flag("bubbles"))? as usize;
     }
+    if let Some(r) = args.repeats {
+        o.repeats = check_integer(r, (1, 100)).map_err(flag("repeats"))?;
+    }
+    let scenes = match &args.scene {
+        Some(path) => vec![b::BenchScene {
+            name: path
+                .file_stem()
+                .map_or("scene".into(), |s| s.to_string_lossy().into_owned()),
+            scene: scene::load(path)?,
+        }],
+        None => {
+            let mut scenes = vec![b::BenchScene {
+                name: "seeded".into(),
+                scene: b::bench_scene(o.bubbles)?,
+            }];
+            // The smoke test keeps to the seeded scene; `--quick --scene FILE` runs another.
+            if !args.quick {
+                scenes.push(b::BenchScene {
+                    name: "busy".into(),
+                    scene: scene::load_busy()?,
+                });
+            }
+            scenes
+        }
+    };
     if let Some(f) = args.frames {
         o.frames = check_integer(f, limits::FRAMES).map_err(flag("bench-frames"))?;
     }
@@ -398,8 +435,8 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
         plot: png?,
     };
     let context = HeadlessContext::new(args.backend)?;
-    let rows = b::run_suite(&context, &o, &configs, args.scaling, &outputs)?;
-    println!("{}", b::Targets::of(&rows).describe());
+    let rows = b::run_suite(&context, &o, &scenes, &configs, args.scaling, &outputs)?;
+    println!("{}", b::describe_targets(&rows));
     println!(
         "wrote {}/results.csv, report.md, pareto.png",
         args.out_dir.display()

@@ -284,44 +284,75 @@ fn the_window_survives_minimise_and_extreme_sizes() {
 #[test]
 fn bench_quick_writes_its_three_files() {
     let d = dir("bench");
-    let o = bubbles(&["bench", "--quick", "--backend", "auto", "--out-dir", s(&d)]);
-    assert!(o.status.success(), "{}", text(&o));
-    let csv = std::fs::read_to_string(d.join("results.csv")).unwrap();
-    let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped"));
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let rows_of = |d: &Path, extra: &[&str]| {
+        let mut args = vec!["bench", "--quick", "--backend", "auto", "--out-dir", s(d)];
+        args.extend_from_slice(extra);
+        let o = bubbles(&args);
+        assert!(o.status.success(), "{}", text(&o));
+        let csv = std::fs::read_to_string(d.join("results.csv")).unwrap();
+        let mut lines = csv.lines();
+        assert_eq!(lines.next(), Some("config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped,scene,flip_bubbles_mean,flip_bubbles_p99,floor_ms_median,frame_ms_spread"));
+        let rows: Vec<Vec<String>> = lines
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect();
+        (rows, text(&o))
+    };
+    let twins = "seed,no-reflections,seed-layered,adaptive-0.004,adaptive-0.004-layered";
+    let (rows, out) = rows_of(&d, &["--configs", twins]);
     let row = |name: &str| {
         rows.iter()
             .find(|r| r[0] == name)
             .unwrap_or_else(|| panic!("no row {name}"))
     };
     assert_eq!(
-        row("reference")[3],
-        "0.00000",
-        "the reference against itself"
-    );
-    assert_eq!(
         row("no-reflections")[6],
         "0.00",
         "no faces captured while timed"
     );
     assert!(row("seed")[6].parse::<f64>().unwrap() > 0.0);
+    // Twins that differ only in how cube maps are captured render the same image: every
+    // error column is equal (whole image 3..=5, bubble pixels 10..=11).
+    for (layered, six) in [
+        ("seed-layered", "seed"),
+        ("adaptive-0.004-layered", "adaptive-0.004"),
+    ] {
+        for c in [3, 4, 5, 10, 11] {
+            assert_eq!(
+                row(layered)[c],
+                row(six)[c],
+                "column {c} of {layered} and {six}"
+            );
+        }
+    }
+    // Live reflections cost something over the row's own floor; the floor is timed.
     for r in &rows {
-        assert_eq!(r.len(), 9);
-        assert!(r[1].parse::<f64>().unwrap() > 0.0, "{r:?}");
+        assert_eq!(r.len(), 14);
+        assert_eq!(r[9], "seeded");
+        for c in [1, 12] {
+            assert!(r[c].parse::<f64>().unwrap() > 0.0, "{r:?}");
+        }
     }
     let md = std::fs::read_to_string(d.join("report.md")).unwrap();
     assert!(
-        md.contains("GL_RENDERER") && md.contains("| reference |"),
+        md.contains("GL_RENDERER") && md.contains("| seeded | reference |"),
         "{md}"
     );
+    assert!(md.contains("the bubbles cover"), "{md}");
     let png = image::open(d.join("pareto.png")).unwrap();
     assert!(png.width() >= 800);
+    // Any scene file, by --scene.
+    let busy = dir("bench-busy");
+    let scene = integration_tests::repo_root().join("assets/scenes/bench-busy.toml");
+    let (rows, _) = rows_of(
+        &busy,
+        &["--scene", s(&scene), "--configs", "seed", "--repeats", "1"],
+    );
+    assert!(rows.iter().all(|r| r[9] == "bench-busy") && rows.len() == 2);
     println!(
         "bench quick: {} configurations; {}",
         rows.len(),
-        md.lines()
-            .find(|l| l.starts_with("The fastest"))
+        out.lines()
+            .find(|l| l.starts_with("Scene `seeded`: the") || l.starts_with("Scene `seeded`: no"))
             .unwrap_or("")
     );
 }

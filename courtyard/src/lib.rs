@@ -48,6 +48,30 @@ impl Orbit {
     }
 }
 
+/// More moving things than the courtyard's own: a harder scene whose cost is in the
+/// environment (the benchmark's busy scene).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Extras {
+    /// Extra objects (boxes, balls and cones in turn) on seeded orbits around the
+    /// middle, outside the bubbles' space.
+    pub movers: u32,
+    /// Extra coloured point lights on seeded orbits.
+    pub lamps: u32,
+}
+
+/// The most extras of each kind a scene may ask for.
+pub const MAX_EXTRAS: u32 = 256;
+
+/// A well-mixed hash in 0..1, to place extras deterministically.
+fn unit(i: u32, k: u64) -> f32 {
+    let mut x =
+        (i as u64 + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ k.wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x ^= x >> 31;
+    x = x.wrapping_mul(0x94d0_49bb_1331_11eb);
+    x ^= x >> 29;
+    (x >> 40) as f32 / (1u64 << 24) as f32
+}
+
 /// Handles to the demo environment's animated nodes.
 pub struct Courtyard {
     /// The root group of the environment.
@@ -83,6 +107,17 @@ impl Courtyard {
         world: &mut World,
         parent: NodeId,
         shader_dir: &SourceDir,
+    ) -> Result<Self> {
+        Self::build_with(gl, world, parent, shader_dir, Extras::default())
+    }
+
+    /// [`Courtyard::build`] with `extras` moving objects and lamps besides its own.
+    pub fn build_with(
+        gl: &Gl,
+        world: &mut World,
+        parent: NodeId,
+        shader_dir: &SourceDir,
+        extras: Extras,
     ) -> Result<Self> {
         let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
         let program = Pipeline::new(program, RenderState::default(), "");
@@ -190,6 +225,26 @@ impl Courtyard {
             world.transform_mut(id).set_scale(Vec3::splat(scale));
             movers.push((id, path, spin));
         }
+        // The extras circle just outside the bubbles' space (|x|, |z| < 4), inside 6.2
+        // so a camera at the usual 7 or more units out stays clear of them.
+        let shapes = [&cube, &ball, &cone];
+        for i in 0..extras.movers.min(MAX_EXTRAS) {
+            let albedo = Vec3::new(unit(i, 1), unit(i, 2), unit(i, 3)) * 0.8 + 0.1;
+            let path = orbit(
+                [0.0, 0.4 + 2.6 * unit(i, 4), 0.0],
+                4.8 + 1.4 * unit(i, 5),
+                (9.0 + 20.0 * unit(i, 6) as f64) * if i % 2 == 0 { 1.0 } else { -1.0 },
+                unit(i, 7) as f64,
+                0.5 * unit(i, 8),
+            );
+            let mesh = shapes[i as usize % 3];
+            let g = colored(mesh, &program, albedo, 0.5, 1.7);
+            let id = world.add_geometry(&format!("extra mover {i}"), root, g);
+            world
+                .transform_mut(id)
+                .set_scale(Vec3::splat(0.25 + 0.3 * unit(i, 9)));
+            movers.push((id, path, 30.0 + 90.0 * unit(i, 10) as f64));
+        }
 
         // Coloured point lights, each carrying a small glowing bulb.
         let mut lights = Vec::new();
@@ -211,7 +266,18 @@ impl Courtyard {
                 orbit([-3.0, 3.5, -3.0], 3.0, 9.0, 0.75, 0.4),
             ),
         ];
-        for (i, (color, path)) in lamps.into_iter().enumerate() {
+        let extra_lamps = (0..extras.lamps.min(MAX_EXTRAS)).map(|i| {
+            let color = Vec3::new(unit(i, 11), unit(i, 12), unit(i, 13)) * 0.8 + 0.2;
+            let path = orbit(
+                [0.0, 1.0 + 3.0 * unit(i, 14), 0.0],
+                2.5 + 3.5 * unit(i, 15),
+                (5.0 + 15.0 * unit(i, 16) as f64) * if i % 2 == 0 { -1.0 } else { 1.0 },
+                unit(i, 17) as f64,
+                0.6 * unit(i, 18),
+            );
+            (color, path)
+        });
+        for (i, (color, path)) in lamps.into_iter().chain(extra_lamps).enumerate() {
             let light = Light {
                 color,
                 intensity: 14.0,

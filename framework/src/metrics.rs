@@ -55,3 +55,104 @@ pub fn image_error(reference: &image::RgbaImage, test: &image::RgbaImage) -> Ima
         psnr_db,
     }
 }
+
+/// ꟻLIP of `test` against `reference` over the pixels where `mask` is true (row-major,
+/// top row first, as the images): the error of what is judged, not diluted by pixels
+/// that never change.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaskedError {
+    /// Mean ꟻLIP over the masked pixels (0 when there are none).
+    pub flip_mean: f32,
+    /// 99th percentile of ꟻLIP over the masked pixels (nearest rank).
+    pub flip_p99: f32,
+    /// How many pixels the mask holds.
+    pub pixels: usize,
+}
+
+/// [`MaskedError`] of `test` against `reference` over `mask`.
+///
+/// # Panics
+/// If the sizes differ, or the mask is not one entry per pixel.
+pub fn masked_error(
+    reference: &image::RgbaImage,
+    test: &image::RgbaImage,
+    mask: &[bool],
+) -> MaskedError {
+    assert_eq!(
+        reference.dimensions(),
+        test.dimensions(),
+        "image sizes differ"
+    );
+    let (w, h) = reference.dimensions();
+    assert_eq!(mask.len(), (w * h) as usize, "one mask entry per pixel");
+    let a = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(reference));
+    let b = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(test));
+    let error = nv_flip::flip(a, b, nv_flip::DEFAULT_PIXELS_PER_DEGREE).to_vec();
+    let mut values: Vec<f32> = error
+        .iter()
+        .zip(mask)
+        .filter(|(_, &m)| m)
+        .map(|(&e, _)| e)
+        .collect();
+    if values.is_empty() {
+        return MaskedError {
+            flip_mean: 0.0,
+            flip_p99: 0.0,
+            pixels: 0,
+        };
+    }
+    let mean = values.iter().map(|&v| v as f64).sum::<f64>() / values.len() as f64;
+    values.sort_by(f32::total_cmp);
+    let rank = ((values.len() as f64 * 0.99).ceil() as usize).clamp(1, values.len());
+    MaskedError {
+        flip_mean: mean as f32,
+        flip_p99: values[rank - 1],
+        pixels: values.len(),
+    }
+}
+
+/// The pixels where `a` and `b` differ in any colour channel by at least `levels`
+/// (8-bit levels): e.g. what a translucent layer covers, from a render with it and one
+/// without.
+pub fn difference_mask(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) -> Vec<bool> {
+    assert_eq!(a.dimensions(), b.dimensions(), "image sizes differ");
+    a.pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| (0..3).any(|c| p[c].abs_diff(q[c]) >= levels))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn masked_error_sees_only_the_masked_pixels() {
+        let reference = image::RgbaImage::from_pixel(32, 16, image::Rgba([100, 120, 140, 255]));
+        let mut test = reference.clone();
+        // A bright square in the left half only.
+        for y in 4..12 {
+            for x in 4..12 {
+                test.put_pixel(x, y, image::Rgba([250, 250, 250, 255]));
+            }
+        }
+        let left: Vec<bool> = (0..32 * 16).map(|i| i % 32 < 16).collect();
+        let right: Vec<bool> = left.iter().map(|&l| !l).collect();
+        let whole = image_error(&reference, &test);
+        let l = masked_error(&reference, &test, &left);
+        let r = masked_error(&reference, &test, &right);
+        assert_eq!(l.pixels, 256);
+        assert!(l.flip_mean > 1.5 * whole.flip_mean, "{l:?} vs {whole:?}");
+        assert!(r.flip_mean < l.flip_mean / 4.0, "{r:?}");
+        assert!(l.flip_p99 > 0.5 && l.flip_p99 >= l.flip_mean);
+        let none = masked_error(&reference, &test, &vec![false; 512]);
+        assert_eq!(none.pixels, 0);
+        assert_eq!(
+            difference_mask(&reference, &test, 1)
+                .iter()
+                .filter(|&&m| m)
+                .count(),
+            64
+        );
+    }
+}

@@ -19,11 +19,10 @@ fn unit(i: usize, k: u64) -> f32 {
     (x >> 40) as f32 / (1u64 << 24) as f32
 }
 
-/// The benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes shrinking
-/// as their number grows so they fit, the courtyard animated.
-pub fn bench_scene(n: usize, width: u32, height: u32) -> Result<Scene, Error> {
+/// The seeded benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes
+/// shrinking as their number grows so they fit, the courtyard animated.
+pub fn bench_scene(n: usize) -> Result<Scene, Error> {
     let mut s = scene::load_default()?;
-    (s.render.width, s.render.height) = (width, height);
     s.render.mode = RenderMode::Final;
     s.animated = true;
     let template = s.bubbles[0];
@@ -55,6 +54,9 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             name: "reference".into(),
             reflections: ReflectionSettings {
                 face_size: o.reference_face,
+                // The finest sphere mesh, so a row that picks a finer mesh than the
+                // default is not scored as error for it.
+                fine_tessellation: true,
                 ..seed
             },
         },

@@ -1,11 +1,24 @@
 //! `bubbles bench`: frame time against image error for every reflection knob.
 //!
-//! A deterministic animated scene (seeded bubble layout, the moving courtyard) is
-//! rendered for F frames by each configuration. Warm-up frames come first and are not
-//! timed (llvmpipe compiles shaders on first use; the first captures fill the maps).
-//! Frame time is wall time with `glFinish`. Each frame is compared with the same frame
-//! of the `reference` configuration (the report's scheme at 512² faces): mean and 99th
-//! percentile ꟻLIP and PSNR, averaged over the frames.
+//! Each bench scene (the seeded one, the busy one, or a `--scene` file) is rendered for
+//! F frames by each configuration. Warm-up frames come first and are not timed
+//! (llvmpipe compiles shaders on first use; the first captures fill the maps). Frame
+//! time is wall time with `glFinish`.
+//!
+//! Error: each frame against the same frame of `reference` (the report's scheme at 512²
+//! faces with the finest sphere mesh): mean and 99th-percentile ꟻLIP and PSNR over the
+//! whole image, and mean and p99 ꟻLIP over the **bubbles' pixels** — those where the
+//! reference frame differs from the same frame without bubbles (the `tonemap backdrop`
+//! pass, tone mapped before the bubbles are drawn), by at least one 8-bit level — each
+//! averaged over the frames. The whole-image figure dilutes the bubbles' error by the
+//! pixels that never change; the bubble figure is what is judged.
+//!
+//! Time: every configuration also runs as its **floor** — the same settings with
+//! captures stopped after the first frame (policy off, no face budget) — so each row is
+//! compared with what it would cost without live reflections. All rows run `repeats`
+//! times, each time in a rotated order, so drift and background load favour no
+//! position; a row's time is the median over all its timed frames, its spread the
+//! range of its per-repeat medians relative to that median.
 
 mod configs;
 pub mod plot;
@@ -13,7 +26,7 @@ mod report;
 mod suite;
 
 pub use configs::{bench_scene, configs};
-pub use report::{pareto_front, write_outputs, Targets};
+pub use report::{describe_targets, pareto_front, write_outputs, Targets};
 pub use suite::run_suite;
 
 use crate::app::{BubblesApp, Output};
@@ -43,6 +56,8 @@ pub struct BenchOptions {
     pub seed_face: u32,
     /// The GPU memory budget of every configuration, bytes.
     pub memory_budget: u64,
+    /// How many times every row runs, each time in a rotated order.
+    pub repeats: u32,
 }
 
 /// The three files a run writes, checked before it starts.
@@ -82,6 +97,7 @@ impl BenchOptions {
             reference_face: 512,
             seed_face: 128,
             memory_budget: scene::limits::DEFAULT_MEMORY_BUDGET,
+            repeats: 3,
         }
     }
 
@@ -96,6 +112,7 @@ impl BenchOptions {
             reference_face: 128,
             seed_face: 64,
             memory_budget: scene::limits::DEFAULT_MEMORY_BUDGET,
+            repeats: 2,
         }
     }
 }
@@ -107,6 +124,30 @@ pub struct Config {
     pub name: String,
     /// How reflections are captured.
     pub reflections: ReflectionSettings,
+}
+
+/// A scene the benchmark renders.
+#[derive(Clone, Debug)]
+pub struct BenchScene {
+    /// Its name in the `scene` column.
+    pub name: String,
+    /// The scene; its size is replaced by the options'.
+    pub scene: scene::Scene,
+}
+
+impl Config {
+    /// The same configuration with captures stopped after the first frame: what it
+    /// costs without live reflections.
+    pub fn floor(&self) -> Config {
+        Config {
+            name: format!("{}-floor", self.name),
+            reflections: ReflectionSettings {
+                policy: crate::reflections::Policy::Off,
+                budget_faces: 0,
+                ..self.reflections
+            },
+        }
+    }
 }
 
 /// One result row (the columns of `results.csv`).
@@ -130,16 +171,27 @@ pub struct Row {
     pub passes_run: f64,
     /// Frame-plan passes skipped per frame, mean.
     pub passes_skipped: f64,
+    /// The bench scene.
+    pub scene: String,
+    /// Mean ꟻLIP over the bubbles' pixels, averaged over frames.
+    pub flip_bubbles_mean: f64,
+    /// 99th-percentile ꟻLIP over the bubbles' pixels, averaged over frames.
+    pub flip_bubbles_p99: f64,
+    /// The median frame time of the row's floor (captures stopped after frame one).
+    pub floor_ms_median: f64,
+    /// The range of the per-repeat median frame times over the median.
+    pub frame_ms_spread: f64,
 }
 
-/// The CSV header of `results.csv`.
-pub const CSV_HEADER: &str = "config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped";
+/// The CSV header of `results.csv`: the first nine columns as before, then the scene,
+/// the bubble-pixel errors, the floor and the spread.
+pub const CSV_HEADER: &str = "config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped,scene,flip_bubbles_mean,flip_bubbles_p99,floor_ms_median,frame_ms_spread";
 
 impl Row {
     /// The row as CSV.
     pub fn csv(&self) -> String {
         format!(
-            "{},{:.3},{:.3},{:.5},{:.5},{:.2},{:.2},{:.2},{:.2}",
+            "{},{:.3},{:.3},{:.5},{:.5},{:.2},{:.2},{:.2},{:.2},{},{:.5},{:.5},{:.3},{:.3}",
             self.config,
             self.frame_ms_median,
             self.frame_ms_p90,
@@ -148,28 +200,61 @@ impl Row {
             self.psnr_db,
             self.cube_faces_per_frame,
             self.passes_run,
-            self.passes_skipped
+            self.passes_skipped,
+            self.scene,
+            self.flip_bubbles_mean,
+            self.flip_bubbles_p99,
+            self.floor_ms_median,
+            self.frame_ms_spread
         )
     }
 }
 
-fn percentile(sorted: &[f64], q: f64) -> f64 {
+pub(crate) fn percentile(sorted: &[f64], q: f64) -> f64 {
     let i = ((sorted.len() - 1) as f64 * q).round() as usize;
     sorted[i]
 }
 
-/// Renders the frames of one configuration; returns the images and the row's timing
-/// and counts (errors filled in later).
+/// What one run of one configuration measured.
+pub struct Measured {
+    /// Each timed frame (when kept).
+    pub images: Vec<image::RgbaImage>,
+    /// Each timed frame without its bubbles (reference runs only).
+    pub backdrops: Vec<image::RgbaImage>,
+    /// Frame times, ms, in frame order.
+    pub times: Vec<f64>,
+    /// Cube faces, passes run, passes skipped: per-frame means.
+    pub counts: (f64, f64, f64),
+}
+
+/// What a run keeps besides its times.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Keep {
+    /// Times and counts only.
+    Times,
+    /// The frames too.
+    Images,
+    /// The frames and their backdrops (the reference).
+    ImagesAndBackdrops,
+}
+
+/// Renders the frames of one configuration of `scene`.
 pub fn run_config(
     context: &GlContext,
     o: &BenchOptions,
+    scene: &BenchScene,
     config: &Config,
+    keep: Keep,
     mut tick: impl FnMut(),
-) -> Result<(Vec<image::RgbaImage>, Row), Error> {
-    let mut scene = bench_scene(o.bubbles, o.width, o.height)?;
+) -> Result<Measured, Error> {
+    let mut scene = scene.scene.clone();
+    (scene.render.width, scene.render.height) = (o.width, o.height);
     scene.reflections = config.reflections;
     scene.render.memory_budget = o.memory_budget;
     let mut app = BubblesApp::new(context, scene)?;
+    if keep == Keep::ImagesAndBackdrops {
+        app.keep_backdrop()?;
+    }
     let t0 = 2.0;
     for k in 0..o.warmup {
         app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
@@ -177,52 +262,134 @@ pub fn run_config(
         app.finish();
         tick();
     }
-    let (mut times, mut images) = (Vec::new(), Vec::new());
-    let (mut faces, mut run, mut skipped) = (0u64, 0u64, 0u64);
+    let mut m = Measured {
+        images: Vec::new(),
+        backdrops: Vec::new(),
+        times: Vec::new(),
+        counts: (0.0, 0.0, 0.0),
+    };
     for k in 0..o.frames {
         app.set_time(t0 + k as f64 / 60.0);
         let start = Instant::now();
         app.render(Output::Image)?;
         app.finish();
-        times.push(start.elapsed().as_secs_f64() * 1000.0);
+        m.times.push(start.elapsed().as_secs_f64() * 1000.0);
         let s = app.stats();
-        (faces, run, skipped) = (
-            faces + s.cube_faces as u64,
-            run + s.passes_run as u64,
-            skipped + s.passes_skipped as u64,
-        );
-        images.push(app.read_image()?);
+        let n = o.frames as f64;
+        m.counts.0 += s.cube_faces as f64 / n;
+        m.counts.1 += s.passes_run as f64 / n;
+        m.counts.2 += s.passes_skipped as f64 / n;
+        if keep != Keep::Times {
+            m.images.push(app.read_image()?);
+        }
+        if keep == Keep::ImagesAndBackdrops {
+            m.backdrops.push(app.read_backdrop()?);
+        }
         tick();
     }
-    times.sort_by(f64::total_cmp);
-    let n = o.frames as f64;
-    Ok((
-        images,
-        Row {
-            config: config.name.clone(),
-            frame_ms_median: percentile(&times, 0.5),
-            frame_ms_p90: percentile(&times, 0.9),
-            flip_mean: 0.0,
-            flip_p99: 0.0,
-            psnr_db: 0.0,
-            cube_faces_per_frame: faces as f64 / n,
-            passes_run: run as f64 / n,
-            passes_skipped: skipped as f64 / n,
-        },
-    ))
+    Ok(m)
 }
 
-/// Fills in a row's errors against the reference frames.
-pub fn score(row: &mut Row, images: &[image::RgbaImage], reference: &[image::RgbaImage]) {
-    let (mut mean, mut p99, mut psnr) = (0.0, 0.0, 0.0);
-    for (a, b) in reference.iter().zip(images) {
+/// The GPU time per frame of each kind of pass for one configuration, from GL timer
+/// queries over (at most) ten frames after the warm-up.
+pub fn pass_breakdown(
+    context: &GlContext,
+    o: &BenchOptions,
+    scene: &BenchScene,
+    config: &Config,
+) -> Result<Vec<(String, f64)>, Error> {
+    let mut s = scene.scene.clone();
+    (s.render.width, s.render.height) = (o.width, o.height);
+    s.reflections = config.reflections;
+    s.render.memory_budget = o.memory_budget;
+    let mut app = BubblesApp::new(context, s)?;
+    let t0 = 2.0;
+    for k in 0..o.warmup {
+        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
+        app.render(Output::Image)?;
+    }
+    app.time_passes();
+    for k in 0..o.frames.min(10) {
+        app.set_time(t0 + k as f64 / 60.0);
+        app.render(Output::Image)?;
+    }
+    Ok(app.pass_times())
+}
+
+/// The reference frames and, per frame, which pixels are the bubbles'.
+pub struct Reference {
+    /// The reference's frames.
+    pub images: Vec<image::RgbaImage>,
+    /// Per frame: the pixels where the frame differs from its backdrop.
+    pub masks: Vec<Vec<bool>>,
+}
+
+impl Reference {
+    /// From the reference run (kept with [`Keep::ImagesAndBackdrops`]).
+    pub fn of(m: &Measured) -> Reference {
+        let masks = m
+            .images
+            .iter()
+            .zip(&m.backdrops)
+            .map(|(a, b)| framework::metrics::difference_mask(a, b, 1))
+            .collect();
+        Reference {
+            images: m.images.clone(),
+            masks,
+        }
+    }
+
+    /// The mean share of the image that is bubble.
+    pub fn coverage(&self) -> f64 {
+        let n = self.masks.len().max(1) as f64;
+        self.masks
+            .iter()
+            .map(|m| m.iter().filter(|&&b| b).count() as f64 / m.len().max(1) as f64)
+            .sum::<f64>()
+            / n
+    }
+}
+
+/// Fills in a row's errors: `images` against the reference frames, frame by frame.
+/// Refuses a reference that is empty, or of another length, or that has no bubble
+/// pixels at all: a row scored against nothing would read as perfect.
+pub fn score(
+    row: &mut Row,
+    images: &[image::RgbaImage],
+    reference: &Reference,
+) -> Result<(), Error> {
+    if reference.images.is_empty()
+        || reference.images.len() != images.len()
+        || reference.masks.len() != images.len()
+    {
+        return Err(Error::Input(format!(
+            "bench: row {} has {} frames but the reference has {} (and {} masks)",
+            row.config,
+            images.len(),
+            reference.images.len(),
+            reference.masks.len()
+        )));
+    }
+    if reference.masks.iter().all(|m| !m.contains(&true)) {
+        return Err(Error::Input(format!(
+            "bench: no bubble is in view in scene {}: nothing to judge",
+            row.scene
+        )));
+    }
+    let (mut mean, mut p99, mut psnr, mut bmean, mut bp99) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for ((a, b), mask) in reference.images.iter().zip(images).zip(&reference.masks) {
         let e = image_error(a, b);
         mean += e.flip_mean as f64;
         p99 += e.flip_p99 as f64;
         psnr += e.psnr_db.min(100.0);
+        let m = framework::metrics::masked_error(a, b, mask);
+        bmean += m.flip_mean as f64;
+        bp99 += m.flip_p99 as f64;
     }
-    let n = images.len().max(1) as f64;
+    let n = images.len() as f64;
     (row.flip_mean, row.flip_p99, row.psnr_db) = (mean / n, p99 / n, psnr / n);
+    (row.flip_bubbles_mean, row.flip_bubbles_p99) = (bmean / n, bp99 / n);
+    Ok(())
 }
 
 /// The process's peak resident set (`VmHWM`), bytes; 0 where `/proc` lacks it.
@@ -262,7 +429,8 @@ pub fn scaling(
             reflections: ReflectionSettings::preset("adaptive", o.seed_face).expect("preset"),
         };
         reset_peak_rss();
-        let mut scene = bench_scene(n, o.width, o.height)?;
+        let mut scene = bench_scene(n)?;
+        (scene.render.width, scene.render.height) = (o.width, o.height);
         scene.reflections = adaptive.reflections;
         let groups = crate::reflections::share_groups(
             &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
@@ -271,11 +439,16 @@ pub fn scaling(
         let layered = scene.reflections.capture == framework::render::CaptureMode::Layered;
         let estimate =
             crate::memory::MemoryEstimate::first_frame(&scene, groups.len(), layered).total();
-        let (_, row) = run_config(context, &opts, &adaptive, || {})?;
+        let bench = BenchScene {
+            name: "seeded".into(),
+            scene,
+        };
+        let mut m = run_config(context, &opts, &bench, &adaptive, Keep::Times, || {})?;
+        m.times.sort_by(f64::total_cmp);
         out.push(ScalingPoint {
             bubbles: n,
-            median_ms: row.frame_ms_median,
-            faces: row.cube_faces_per_frame,
+            median_ms: percentile(&m.times, 0.5),
+            faces: m.counts.0,
             peak_rss: peak_rss(),
             estimate,
         });
@@ -299,27 +472,63 @@ mod tests {
             cube_faces_per_frame: 0.0,
             passes_run: 0.0,
             passes_skipped: 0.0,
+            scene: "seeded".into(),
+            flip_bubbles_mean: flip,
+            flip_bubbles_p99: flip * 5.0,
+            floor_ms_median: ms * 0.8,
+            frame_ms_spread: 0.0,
         }
     }
 
     #[test]
-    fn targets_are_judged_only_with_their_anchors() {
+    fn targets_judge_bubble_error_and_each_row_against_its_own_floor() {
+        let mut fast = row("fast", 60.0, 0.01);
+        fast.floor_ms_median = 50.0;
+        let mut sloppy = row("sloppy", 10.0, 0.01);
+        sloppy.flip_bubbles_p99 = 0.5; // mean fine, p99 over the bound
         let full = [
             row("seed", 700.0, 0.003),
-            row("no-reflections", 50.0, 0.03),
-            row("fast", 60.0, 0.01),
+            row("no-reflections", 5.0, 0.0),
+            fast,
+            sloppy,
         ];
-        let text = Targets::of(&full).describe();
-        assert!(text.contains("`fast`: 60.00 ms, 11.7x faster"), "{text}");
+        let text = describe_targets(&full);
+        assert!(text.contains("is `fast`: 60.00 ms, 11.7x faster"), "{text}");
         assert!(
-            text.contains("target 5x: met") && text.contains("1.5x: met"),
+            text.contains("target 10x: met") && text.contains("1.20x its own floor"),
             "{text}"
         );
-        let partial = Targets::of(&full[1..]).describe();
+        assert!(text.contains("within 1.5x: met"), "{text}");
+        let partial = describe_targets(&full[1..]);
         assert!(
-            partial.contains("left one out") && !partial.contains("NaN"),
+            partial.contains("left it out") && !partial.contains("NaN"),
             "{partial}"
         );
+        let none = describe_targets(&[row("seed", 700.0, 0.05), row("x", 1.0, 0.5)]);
+        assert!(none.contains("no configuration"), "{none}");
+    }
+
+    #[test]
+    fn an_empty_reference_is_refused_not_scored_as_perfect() {
+        let image = image::RgbaImage::new(4, 4);
+        let mut r = row("x", 1.0, 0.0);
+        let empty = Reference {
+            images: Vec::new(),
+            masks: Vec::new(),
+        };
+        assert!(score(&mut r, std::slice::from_ref(&image), &empty).is_err());
+        let no_bubbles = Reference {
+            images: vec![image.clone()],
+            masks: vec![vec![false; 16]],
+        };
+        let e = score(&mut r, std::slice::from_ref(&image), &no_bubbles).unwrap_err();
+        assert!(e.to_string().contains("no bubble is in view"), "{e}");
+        let fine = Reference {
+            images: vec![image.clone()],
+            masks: vec![vec![true; 16]],
+        };
+        score(&mut r, std::slice::from_ref(&image), &fine).unwrap();
+        assert_eq!((r.flip_mean, r.flip_bubbles_mean), (0.0, 0.0));
     }
 
     #[test]
@@ -369,8 +578,8 @@ mod tests {
 
     #[test]
     fn the_scene_is_deterministic() {
-        let a = bench_scene(16, 64, 36).unwrap();
-        let b = bench_scene(16, 64, 36).unwrap();
+        let a = bench_scene(16).unwrap();
+        let b = bench_scene(16).unwrap();
         assert_eq!(a.bubbles, b.bubbles);
         assert_eq!(a.bubbles.len(), 16);
     }

@@ -1,5 +1,5 @@
-//! The benchmark's Pareto plot: frame time against image error, one point per
-//! configuration, the Pareto front joined by a line.
+//! The benchmark's Pareto plot: frame time against the error over the bubbles' pixels,
+//! one panel per scene, one point per configuration, the Pareto front joined by a line.
 
 use crate::bench::{pareto_front, Row};
 use plotters::prelude::*;
@@ -22,16 +22,49 @@ fn register_font() -> Result<(), String> {
         .clone()
 }
 
-/// The plot's size in pixels.
-const SIZE: (u32, u32) = (1000, 640);
+/// One panel's size in pixels.
+const PANEL: (u32, u32) = (1000, 600);
 
-/// Draws `rows` into an image (the caller writes it, see `framework::output_file`).
+/// The scenes of `rows`, in order of first appearance.
+fn scenes(rows: &[Row]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for r in rows {
+        if !out.contains(&r.scene) {
+            out.push(r.scene.clone());
+        }
+    }
+    out
+}
+
+/// Draws `rows` into an image, one panel per scene (the caller writes it, see
+/// `framework::output_file`).
 pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, String> {
     register_font()?;
-    let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+    let names = scenes(rows);
+    let size = (PANEL.0, PANEL.1 * names.len().max(1) as u32);
+    let mut rgb = vec![0u8; (size.0 * size.1 * 3) as usize];
     let mut draw = || -> Result<(), Box<dyn std::error::Error>> {
-        let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
         root.fill(&WHITE)?;
+        let panels = root.split_evenly((names.len().max(1), 1));
+        for (panel, name) in panels.iter().zip(&names) {
+            let rows: Vec<Row> = rows.iter().filter(|r| &r.scene == name).cloned().collect();
+            draw_panel(panel, &rows, &format!("{title} — scene {name}"))?;
+        }
+        root.present()?;
+        Ok(())
+    };
+    draw().map_err(|e| e.to_string())?;
+    let rgb = image::RgbImage::from_raw(size.0, size.1, rgb).ok_or("plot buffer size")?;
+    Ok(image::DynamicImage::ImageRgb8(rgb).to_rgba8())
+}
+
+fn draw_panel(
+    root: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
+    rows: &[Row],
+    title: &str,
+) -> Result<(), Box<dyn std::error::Error>> {
+    {
         let max_ms = rows.iter().map(|r| r.frame_ms_median).fold(1.0, f64::max) * 1.15;
         let min_ms = rows
             .iter()
@@ -39,8 +72,12 @@ pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, Strin
             .fold(f64::MAX, f64::min)
             .max(0.1)
             * 0.8;
-        let max_err = rows.iter().map(|r| r.flip_mean).fold(0.005, f64::max) * 1.1;
-        let mut chart = ChartBuilder::on(&root)
+        let max_err = rows
+            .iter()
+            .map(|r| r.flip_bubbles_mean)
+            .fold(0.005, f64::max)
+            * 1.1;
+        let mut chart = ChartBuilder::on(root)
             .caption(title, ("sans-serif", 22))
             .margin(16)
             .x_label_area_size(44)
@@ -50,13 +87,13 @@ pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, Strin
             .configure_mesh()
             .x_desc("median frame time, ms (log)")
             .x_labels(8)
-            .y_desc("mean FLIP against the reference")
+            .y_desc("mean FLIP over the bubbles' pixels")
             .label_style(("sans-serif", 14))
             .draw()?;
         let front = pareto_front(rows);
         let mut line: Vec<(f64, f64)> = front
             .iter()
-            .map(|&i| (rows[i].frame_ms_median, rows[i].flip_mean))
+            .map(|&i| (rows[i].frame_ms_median, rows[i].flip_bubbles_mean))
             .collect();
         line.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
@@ -67,13 +104,13 @@ pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, Strin
             let on_front = front.contains(&i);
             let colour = if on_front { RED } else { BLUE };
             chart.draw_series(std::iter::once(Circle::new(
-                (r.frame_ms_median, r.flip_mean),
+                (r.frame_ms_median, r.flip_bubbles_mean),
                 4,
                 colour.filled(),
             )))?;
             chart.draw_series(std::iter::once(Text::new(
                 r.config.clone(),
-                (r.frame_ms_median, r.flip_mean),
+                (r.frame_ms_median, r.flip_bubbles_mean),
                 ("sans-serif", 12).into_font().color(&BLACK),
             )))?;
         }
@@ -83,10 +120,6 @@ pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, Strin
             .border_style(BLACK)
             .label_font(("sans-serif", 14))
             .draw()?;
-        root.present()?;
-        Ok(())
-    };
-    draw().map_err(|e| e.to_string())?;
-    let rgb = image::RgbImage::from_raw(SIZE.0, SIZE.1, rgb).ok_or("plot buffer size")?;
-    Ok(image::DynamicImage::ImageRgb8(rgb).to_rgba8())
+    }
+    Ok(())
 }

@@ -5,76 +5,135 @@ use super::{plot, BenchOptions, Outputs, Row, CSV_HEADER};
 use crate::Error;
 use framework::GlContext;
 
-/// The rows no other row beats in both frame time and error.
+/// The rows no other row beats in both frame time and bubble-pixel error (rows of one
+/// scene).
 pub fn pareto_front(rows: &[Row]) -> Vec<usize> {
     (0..rows.len())
         .filter(|&i| {
             !rows.iter().enumerate().any(|(j, r)| {
                 j != i
+                    && r.scene == rows[i].scene
                     && r.frame_ms_median <= rows[i].frame_ms_median
-                    && r.flip_mean <= rows[i].flip_mean
+                    && r.flip_bubbles_mean <= rows[i].flip_bubbles_mean
                     && (r.frame_ms_median < rows[i].frame_ms_median
-                        || r.flip_mean < rows[i].flip_mean)
+                        || r.flip_bubbles_mean < rows[i].flip_bubbles_mean)
             })
         })
         .collect()
 }
 
-/// What the targets of the issue ask, evaluated on the rows.
+/// The bubble-pixel error a row must stay within to count as accurate.
+pub const MAX_BUBBLE_MEAN: f64 = 0.02;
+/// … and its 99th percentile.
+pub const MAX_BUBBLE_P99: f64 = 0.2;
+/// How much faster than `seed` the fastest accurate row must be.
+pub const MIN_SPEEDUP: f64 = 10.0;
+/// How close to its own floor it must be.
+pub const MAX_OVER_FLOOR: f64 = 1.5;
+/// The row of the demo's default (the `adaptive` preset).
+pub const DEFAULT_ROW: &str = "adaptive-0.004-layered";
+
+/// What the targets ask, evaluated on one scene's rows.
 #[derive(Clone, Debug)]
 pub struct Targets {
-    /// The fastest configuration within mean ꟻLIP 0.02 of the reference, and its time.
-    pub fastest_within: Option<(String, f64)>,
+    /// The scene.
+    pub scene: String,
+    /// The fastest configuration within the bubble-pixel bounds: name, ms, floor ms.
+    pub fastest_within: Option<(String, f64, f64)>,
     /// `seed`'s median frame time.
     pub seed_ms: f64,
-    /// `no-reflections`' median frame time.
-    pub floor_ms: f64,
+    /// The default's row: ms, floor ms, bubble mean, bubble p99.
+    pub default: Option<(f64, f64, f64, f64)>,
 }
 
 impl Targets {
-    /// Evaluates the rows.
-    pub fn of(rows: &[Row]) -> Self {
-        let ms = |name: &str| {
-            rows.iter()
-                .find(|r| r.config == name)
-                .map_or(f64::NAN, |r| r.frame_ms_median)
-        };
-        let fastest_within = rows
-            .iter()
-            .filter(|r| r.flip_mean <= 0.02 && r.config != "no-reflections")
-            .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
-            .map(|r| (r.config.clone(), r.frame_ms_median));
-        Targets {
-            fastest_within,
-            seed_ms: ms("seed"),
-            floor_ms: ms("no-reflections"),
+    /// Evaluates the rows of each scene.
+    pub fn of(rows: &[Row]) -> Vec<Targets> {
+        let mut scenes: Vec<&str> = Vec::new();
+        for r in rows {
+            if !scenes.contains(&r.scene.as_str()) {
+                scenes.push(&r.scene);
+            }
         }
+        scenes
+            .into_iter()
+            .map(|scene| {
+                let rows: Vec<&Row> = rows.iter().filter(|r| r.scene == scene).collect();
+                let seed_ms = rows
+                    .iter()
+                    .find(|r| r.config == "seed")
+                    .map_or(f64::NAN, |r| r.frame_ms_median);
+                let fastest_within = rows
+                    .iter()
+                    .filter(|r| {
+                        r.flip_bubbles_mean <= MAX_BUBBLE_MEAN
+                            && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
+                            && !matches!(r.config.as_str(), "reference" | "no-reflections")
+                    })
+                    .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
+                    .map(|r| (r.config.clone(), r.frame_ms_median, r.floor_ms_median));
+                let default = rows.iter().find(|r| r.config == DEFAULT_ROW).map(|r| {
+                    (
+                        r.frame_ms_median,
+                        r.floor_ms_median,
+                        r.flip_bubbles_mean,
+                        r.flip_bubbles_p99,
+                    )
+                });
+                Targets {
+                    scene: scene.into(),
+                    fastest_within,
+                    seed_ms,
+                    default,
+                }
+            })
+            .collect()
     }
 
     /// The lines of the report about the targets.
     pub fn describe(&self) -> String {
-        if self.seed_ms.is_nan() || self.floor_ms.is_nan() {
-            return "The targets need the `seed` and `no-reflections` rows; this run (--configs) \
-                    left one out."
-                .into();
+        let verdict = |ok: bool| if ok { "met" } else { "missed" };
+        let mut text = format!("Scene `{}`: ", self.scene);
+        if self.seed_ms.is_nan() {
+            text.push_str("the targets need the `seed` row; this run (--configs) left it out.");
+            return text;
         }
         match &self.fastest_within {
-            Some((name, t)) => {
-                let speedup = self.seed_ms / t;
-                let floor = t / self.floor_ms;
-                format!(
-                    "The fastest configuration within mean FLIP 0.02 of `reference` is `{name}`: {t:.2} ms, \
-                     {speedup:.1}x faster than `seed` ({:.2} ms; target 5x: {}) and {floor:.2}x the time of \
-                     `no-reflections` ({:.2} ms; target within 1.5x: {}).",
-                    self.seed_ms,
-                    if speedup >= 5.0 { "met" } else { "missed" },
-                    self.floor_ms,
-                    if floor <= 1.5 { "met" } else { "missed" },
-                )
-            }
-            None => "No configuration is within mean FLIP 0.02 of `reference`.".into(),
+            Some((name, t, floor)) => text.push_str(&format!(
+                "the fastest configuration with bubble-pixel mean FLIP <= {MAX_BUBBLE_MEAN} and p99 <= {MAX_BUBBLE_P99} \
+                 is `{name}`: {t:.2} ms, {:.1}x faster than `seed` ({:.2} ms; target {MIN_SPEEDUP}x: {}) and \
+                 {:.2}x its own floor ({floor:.2} ms; target within {MAX_OVER_FLOOR}x: {}).",
+                self.seed_ms / t,
+                self.seed_ms,
+                verdict(self.seed_ms / t >= MIN_SPEEDUP),
+                t / floor,
+                verdict(t / floor <= MAX_OVER_FLOOR),
+            )),
+            None => text.push_str(&format!(
+                "no configuration has bubble-pixel mean FLIP <= {MAX_BUBBLE_MEAN} and p99 <= {MAX_BUBBLE_P99}."
+            )),
         }
+        if let Some((t, floor, mean, p99)) = self.default {
+            text.push_str(&format!(
+                " The demo's default (`{DEFAULT_ROW}`): {t:.2} ms, {:.1}x faster than `seed`, {:.2}x its floor, \
+                 bubble-pixel mean {mean:.4} (bound {}), p99 {p99:.3} (bound {}).",
+                self.seed_ms / t,
+                t / floor,
+                verdict(mean <= MAX_BUBBLE_MEAN),
+                verdict(p99 <= MAX_BUBBLE_P99),
+            ));
+        }
+        text
     }
+}
+
+/// Every scene's target lines.
+pub fn describe_targets(rows: &[Row]) -> String {
+    Targets::of(rows)
+        .iter()
+        .map(Targets::describe)
+        .collect::<Vec<_>>()
+        .join("\n\n")
 }
 
 /// Writes `results.csv`, `report.md` and `pareto.png` into `dir`.
@@ -98,8 +157,8 @@ pub fn write_outputs(
     let mut md = String::new();
     md.push_str("# Bubbles benchmark\n\n");
     md.push_str(&format!(
-        "{} bubbles, {}x{}, {} timed frames after {} warm-up frames per configuration, final mode, animated courtyard.\n\n",
-        o.bubbles, o.width, o.height, o.frames, o.warmup
+        "{}x{}, {} timed frames after {} warm-up frames per configuration and per floor, each row run {} times in rotated order; final mode, animated courtyard. Errors against `reference` over the whole image and over the bubbles' pixels (see `bubbles/src/bench/mod.rs`).\n\n",
+        o.width, o.height, o.frames, o.warmup, o.repeats
     ));
     md.push_str(&format!(
         "Machine: {} logical CPUs; GL_RENDERER `{}`; GL_VERSION `{}`; LP_NUM_THREADS {}; timer queries {} (frame time is wall time with glFinish).\n\n",
@@ -109,34 +168,35 @@ pub fn write_outputs(
         std::env::var("LP_NUM_THREADS").unwrap_or_else(|_| "unset".into()),
         if caps.timer_query { "available" } else { "unavailable" },
     ));
-    md.push_str("| config | median ms | p90 ms | mean FLIP | p99 FLIP | PSNR dB | faces/frame | passes run | passes skipped | Pareto |\n");
-    md.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
+    md.push_str("| scene | config | median ms | spread | floor ms | x floor | bubble mean FLIP | bubble p99 FLIP | image mean FLIP | image p99 FLIP | PSNR dB | faces/frame | passes run | Pareto |\n");
+    md.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (i, r) in rows.iter().enumerate() {
         md.push_str(&format!(
-            "| {} | {:.2} | {:.2} | {:.4} | {:.4} | {:.1} | {:.1} | {:.1} | {:.1} | {} |\n",
+            "| {} | {} | {:.2} | {:.0} % | {:.2} | {:.2} | {:.4} | {:.3} | {:.4} | {:.4} | {:.1} | {:.1} | {:.1} | {} |\n",
+            r.scene,
             r.config,
             r.frame_ms_median,
-            r.frame_ms_p90,
+            100.0 * r.frame_ms_spread,
+            r.floor_ms_median,
+            r.frame_ms_median / r.floor_ms_median,
+            r.flip_bubbles_mean,
+            r.flip_bubbles_p99,
             r.flip_mean,
             r.flip_p99,
             r.psnr_db,
             r.cube_faces_per_frame,
             r.passes_run,
-            r.passes_skipped,
             if front.contains(&i) { "yes" } else { "" }
         ));
     }
     md.push('\n');
-    md.push_str(&Targets::of(rows).describe());
+    md.push_str(&describe_targets(rows));
     md.push_str("\n\n");
     md.push_str(extra);
     let md = outputs.report.stage(md.as_bytes())?;
     let plot = plot::pareto_image(
         rows,
-        &format!(
-            "{} bubbles, {}x{}: frame time against error",
-            o.bubbles, o.width, o.height
-        ),
+        &format!("{}x{}: frame time against bubble error", o.width, o.height),
     )
     .map_err(|e| Error::Input(format!("{}: {e}", outputs.plot.path().display())))?;
     let plot = outputs.plot.stage_png(&plot)?;

@@ -7,6 +7,9 @@ use std::path::PathBuf;
 /// `assets/scenes/default.toml`.
 pub const DEFAULT_SCENE: &str = include_str!("../../../assets/scenes/default.toml");
 
+/// `assets/scenes/bench-busy.toml`, the benchmark's second scene.
+pub const BUSY_SCENE: &str = include_str!("../../../assets/scenes/bench-busy.toml");
+
 /// `assets/thin_film_gradient.png` (made by `bubbles gradient`).
 pub const GRADIENT_PNG: &[u8] = include_bytes!("../../../assets/thin_film_gradient.png");
 

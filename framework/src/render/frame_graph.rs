@@ -275,7 +275,17 @@ impl<'a, C, E> FrameGraph<'a, C, E> {
 
     /// Runs the kept passes in order. The report lists a pass as run once its execute
     /// returned; the first error stops the frame.
-    pub fn execute(mut self, context: &mut C) -> Result<FrameReport, E> {
+    pub fn execute(self, context: &mut C) -> Result<FrameReport, E> {
+        self.execute_observed(context, &mut NoObserver)
+    }
+
+    /// [`FrameGraph::execute`], telling `observer` when each kept pass starts and ends
+    /// (to time it, say).
+    pub fn execute_observed(
+        mut self,
+        context: &mut C,
+        observer: &mut dyn PassObserver<C>,
+    ) -> Result<FrameReport, E> {
         if !self.compiled {
             self.compile();
         }
@@ -283,7 +293,9 @@ impl<'a, C, E> FrameGraph<'a, C, E> {
         for pass in &mut self.passes {
             if pass.runs {
                 let execute = pass.execute.take().expect("each pass executes once");
+                observer.before(context, &pass.name);
                 execute(context)?;
+                observer.after(context, &pass.name);
                 report.ran.push(std::mem::take(&mut pass.name));
             } else {
                 let why = if pass.up_to_date {
@@ -296,6 +308,21 @@ impl<'a, C, E> FrameGraph<'a, C, E> {
         }
         Ok(report)
     }
+}
+
+/// Told when each executed pass starts and ends.
+pub trait PassObserver<C> {
+    /// Before pass `name` runs.
+    fn before(&mut self, context: &mut C, name: &str);
+    /// After it returned successfully.
+    fn after(&mut self, context: &mut C, name: &str);
+}
+
+struct NoObserver;
+
+impl<C> PassObserver<C> for NoObserver {
+    fn before(&mut self, _: &mut C, _: &str) {}
+    fn after(&mut self, _: &mut C, _: &str) {}
 }
 
 #[cfg(test)]

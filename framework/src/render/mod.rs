@@ -15,7 +15,9 @@ mod views;
 pub use camera_view::CameraView;
 pub use cube_capture::{CaptureMode, CubeCapture};
 pub use deferred::{DeferredRenderer, DeferredStats, Destination, FrameTargets, Sky, VisibleLight};
-pub use frame_graph::{FrameGraph, FrameReport, Handle, PassBuilder, PassId, SkipReason};
+pub use frame_graph::{
+    FrameGraph, FrameReport, Handle, PassBuilder, PassId, PassObserver, SkipReason,
+};
 pub use pass::{ClearAction, Draw, PassTarget};
 pub use renderer::{DrawStats, Renderer};
 // The pipeline's parts, where drawing code looks for them.

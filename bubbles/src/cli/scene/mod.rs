@@ -31,6 +31,8 @@
 //! [environment]
 //! courtyard = true         # the framework's demo environment
 //! animated = true          # its objects and lights move
+//! movers = 0               # extra moving objects in the courtyard (0 ..= 256)
+//! lamps = 0                # extra moving coloured lights (0 ..= 256)
 //!
 //! [camera]
 //! position = [0.0, 1.9, 6.8]
@@ -200,6 +202,8 @@ pub struct Scene {
     pub courtyard: bool,
     /// Whether the courtyard moves.
     pub animated: bool,
+    /// Extra moving objects and lamps in the courtyard.
+    pub extras: courtyard::Extras,
     /// The camera.
     pub camera: CameraSettings,
     /// Extra lights.
@@ -252,6 +256,11 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
             )
         })?,
         None => DEFAULT_MEMORY_BUDGET,
+    };
+    let extras_hi = courtyard::MAX_EXTRAS as i64;
+    let extras = courtyard::Extras {
+        movers: c.integer(&env.movers, "environment.movers", 0, 0, extras_hi)?,
+        lamps: c.integer(&env.lamps, "environment.lamps", 0, 0, extras_hi)?,
     };
     let [size_lo, size_hi] = [IMAGE_SIZE.0, IMAGE_SIZE.1];
     let render = RenderSettings {
@@ -414,6 +423,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         render,
         courtyard: env.courtyard.unwrap_or(true),
         animated: env.animated.unwrap_or(true),
+        extras,
         camera,
         lights,
         bubbles,
@@ -457,6 +467,19 @@ pub fn load_default() -> Result<Scene, SceneError> {
         Some(path) => load(&path),
         None => parse(
             crate::assets::DEFAULT_SCENE,
+            &crate::assets::embedded_name(REL),
+        ),
+    }
+}
+
+/// The benchmark's busy scene, `assets/scenes/bench-busy.toml` (embedded, or the file in
+/// the asset folder that replaces it).
+pub fn load_busy() -> Result<Scene, SceneError> {
+    const REL: &str = "scenes/bench-busy.toml";
+    match crate::assets::on_disk(REL) {
+        Some(path) => load(&path),
+        None => parse(
+            crate::assets::BUSY_SCENE,
             &crate::assets::embedded_name(REL),
         ),
     }

@@ -57,6 +57,8 @@ pub(super) struct ReflectionSpec {
 pub(super) struct EnvironmentSpec {
     pub(super) courtyard: Option<bool>,
     pub(super) animated: Option<bool>,
+    pub(super) movers: Option<S<i64>>,
+    pub(super) lamps: Option<S<i64>>,
 }
 
 #[derive(Deserialize, Default)]

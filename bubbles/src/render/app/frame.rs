@@ -18,6 +18,15 @@ use framework::render::{FrameGraph, Handle};
 /// The bubbles' `Reflection` uniforms, pointed at complete maps.
 struct BoundMaps;
 
+/// Where a tone map writes.
+#[derive(Clone, Copy)]
+enum Destination {
+    /// The frame's output.
+    Output(Output),
+    /// The backdrop image (the frame without bubbles).
+    Backdrop,
+}
+
 impl BubblesApp {
     /// Renders one frame at the current time into `output`.
     pub fn render(&mut self, output: Output) -> Result<(), Error> {
@@ -29,7 +38,15 @@ impl BubblesApp {
         self.choose_tessellation(&sizes);
         let probes = self.plan_reflections(&sizes)?;
         let graph = self.declare_frame(view, output, probes)?;
-        let report = graph.execute(self)?;
+        let report = match self.pass_timer.take() {
+            Some(mut timer) => {
+                let report = graph.execute_observed(self, &mut timer);
+                timer.end_frame();
+                self.pass_timer = Some(timer);
+                report?
+            }
+            None => graph.execute(self)?,
+        };
         self.stats.draw_calls = self.renderer.stats().draw_calls;
         self.stats.passes_run = report.ran.len() as u32;
         self.stats.passes_skipped = report.skipped.len() as u32;
@@ -166,6 +183,20 @@ impl BubblesApp {
                     .composite_pass(&mut app.renderer, views, &f, lit, out)?)
             },
         );
+        if self.backdrop.is_some() {
+            // The frame without bubbles, tone mapped before the bubbles are drawn over
+            // it: the benchmark's mask of the bubbles' pixels.
+            let f = frame.clone();
+            g.add_pass(
+                "tonemap backdrop",
+                |b| {
+                    b.read(hdr);
+                    let image = b.create::<OutputImage>("backdrop");
+                    b.present(image)
+                },
+                move |app: &mut BubblesApp| app.tonemap_into(Destination::Backdrop, &f),
+            );
+        }
         let f = frame.clone();
         let with_bubbles = g.add_pass(
             "bubbles",
@@ -199,7 +230,7 @@ impl BubblesApp {
                 let image = b.create::<OutputImage>("output");
                 b.present(image)
             },
-            move |app: &mut BubblesApp| app.tonemap_into(output, &frame),
+            move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
         );
         Ok(g)
     }
@@ -217,11 +248,16 @@ impl BubblesApp {
         Ok(())
     }
 
-    /// The tone map of `frame`'s HDR image into `output`.
-    fn tonemap_into(&mut self, output: Output, frame: &FrameTargets) -> Result<(), Error> {
-        let target = match output {
-            Output::Screen(w, h) => PassTarget::Screen(w, h),
-            Output::Image => PassTarget::Target(self.image.as_ref().expect("made when declared")),
+    /// The tone map of `frame`'s HDR image into `to`.
+    fn tonemap_into(&mut self, to: Destination, frame: &FrameTargets) -> Result<(), Error> {
+        let target = match to {
+            Destination::Output(Output::Screen(w, h)) => PassTarget::Screen(w, h),
+            Destination::Output(Output::Image) => {
+                PassTarget::Target(self.image.as_ref().expect("made when declared"))
+            }
+            Destination::Backdrop => {
+                PassTarget::Target(self.backdrop.as_ref().expect("made when enabled"))
+            }
         };
         self.renderer.begin_pass(target, ClearAction::LOAD);
         let hdr = frame.hdr().color_texture(0).expect("hdr colour");

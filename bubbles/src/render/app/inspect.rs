@@ -100,6 +100,45 @@ impl BubblesApp {
         unsafe { self.renderer.gl().finish() }
     }
 
+    /// From now on, every frame also tone maps its image without the bubbles (before
+    /// they are drawn) into a backdrop image: [`BubblesApp::read_backdrop`]. The pixels
+    /// where a frame and its backdrop differ are the bubbles' own.
+    pub fn keep_backdrop(&mut self) -> Result<(), Error> {
+        if self.backdrop.is_none() {
+            let (w, h) = self.size;
+            let gl = self.renderer.gl().clone();
+            let formats = [TextureFormat::Rgba8];
+            let target = RenderTarget::with_textures(&gl, "backdrop", w, h, &formats, None)?;
+            self.backdrop = Some(target);
+        }
+        Ok(())
+    }
+
+    /// The last frame without its bubbles (after [`BubblesApp::keep_backdrop`]).
+    pub fn read_backdrop(&self) -> Result<image::RgbaImage, Error> {
+        let backdrop = self
+            .backdrop
+            .as_ref()
+            .ok_or_else(|| Error::Input("keep_backdrop was not called".into()))?;
+        Ok(backdrop.read_rgba8(0)?)
+    }
+
+    /// From now on, time every pass on the GPU (GL timer queries; each frame then waits
+    /// for its queries, so use it for a breakdown, not for frame times).
+    pub fn time_passes(&mut self) {
+        if self.pass_timer.is_none() {
+            self.pass_timer = Some(crate::pass_timer::PassTimer::new(self.renderer.gl()));
+        }
+    }
+
+    /// Mean GPU milliseconds per frame of each kind of pass, since
+    /// [`BubblesApp::time_passes`].
+    pub fn pass_times(&self) -> Vec<(String, f64)> {
+        self.pass_timer
+            .as_ref()
+            .map_or(Vec::new(), |t| t.per_frame())
+    }
+
     /// Reads back the image target of the last `render(Output::Image)`.
     pub fn read_image(&self) -> Result<image::RgbaImage, Error> {
         let image = self

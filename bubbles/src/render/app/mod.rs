@@ -115,8 +115,13 @@ pub struct BubblesApp {
     time: f64,
     size: (u32, u32),
     image: Option<RenderTarget>,
+    /// With [`BubblesApp::keep_backdrop`]: an 8-bit target for each frame without its
+    /// bubbles.
+    backdrop: Option<RenderTarget>,
     stats: FrameStats,
     frame_report: FrameReport,
+    /// With [`BubblesApp::time_passes`]: the GPU time of every pass.
+    pass_timer: Option<crate::pass_timer::PassTimer>,
     probes: Vec<Probe>,
     /// The sphere at each tessellation of [`LODS`].
     lods: Vec<Rc<VertexArray>>,
@@ -157,11 +162,12 @@ impl BubblesApp {
         let offset = DVec3::from_array(scene.render.world_offset);
         let environment_root = world.add_group("courtyard origin", root);
         let environment = if scene.courtyard {
-            Some(Courtyard::build(
+            Some(Courtyard::build_with(
                 gl,
                 &mut world,
                 environment_root,
                 &shader_dir,
+                scene.extras,
             )?)
         } else {
             None
@@ -283,8 +289,10 @@ impl BubblesApp {
             sidedness: Sidedness::TwoPass,
             look,
             image: None,
+            backdrop: None,
             stats: FrameStats::default(),
             frame_report: FrameReport::default(),
+            pass_timer: None,
             probes,
             lods,
             frame_index: 0,
@@ -403,5 +411,10 @@ impl BubblesApp {
         keep.push((width, height));
         self.deferred.retain_frames(&keep);
         self.image = None;
+        if self.backdrop.is_some() {
+            self.backdrop = None;
+            // Re-made at the new size on the next keep_backdrop.
+            log::warn!("resize drops the backdrop image; call keep_backdrop again");
+        }
     }
 }
