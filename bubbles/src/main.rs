@@ -186,7 +186,7 @@ struct RenderArgs {
     /// Output PNG.
     #[arg(long)]
     out: PathBuf,
-    /// Print what the frame plan ran and skipped, cube faces and draw calls.
+    /// Print what the frame graph ran and skipped, cube faces and draw calls.
     #[arg(long)]
     stats: bool,
 }

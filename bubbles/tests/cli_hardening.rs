@@ -282,9 +282,23 @@ fn every_bad_input_exits_2_with_its_reason_and_writes_nothing() {
             &["--world-offset", "1e13"],
         ),
         case(
-            "bench --scene",
+            "bench with a bad scene",
             &["bench", "--quick", "--out-dir", p(&d), "--scene", bs],
-            &["unexpected argument '--scene'"],
+            &["bad.toml:6:10", "bubble[0].radius", "must be > 0"],
+        ),
+        case(
+            "bench --bubbles with --scene",
+            &[
+                "bench",
+                "--quick",
+                "--out-dir",
+                p(&d),
+                "--scene",
+                bs,
+                "--bubbles",
+                "3",
+            ],
+            &["--bubbles sets the seeded scene's count"],
         ),
         case(
             "bench --mode",

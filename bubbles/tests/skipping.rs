@@ -1,4 +1,4 @@
-//! "Skip what a scene doesn't need": the frame plan's counts for each case.
+//! "Skip what a scene doesn't need": the frame graph's counts for each case.
 
 use bubbles::app::BubblesApp;
 use bubbles::mode::RenderMode;

@@ -318,7 +318,7 @@ fn view_and_geometry_extremes_stay_finite_and_plausible() {
 
 #[test]
 fn a_near_plane_of_1e_6_with_far_1e6_renders_like_near_0_05() {
-    // Reversed-Z into a float depth buffer (framework/src/render/depth.rs): with the
+    // Reversed-Z into a float depth buffer (framework/src/depth.rs): with the
     // conventional mapping this near plane loses the floor and the sky.
     for backend in BACKENDS {
         let ctx = context(backend);

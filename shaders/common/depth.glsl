@@ -1,4 +1,4 @@
-// The depth convention (framework/src/render/depth.rs): reversed-Z, near -> 1, far -> 0,
+// The depth convention (framework/src/depth.rs): reversed-Z, near -> 1, far -> 0,
 // cleared to 0. CLIP_ZERO_TO_ONE (set by the loader) says whether window depth is the
 // NDC depth (glClipControl 0..1) or GL's (ndc + 1) / 2.
 

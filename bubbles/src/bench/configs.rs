@@ -158,6 +158,18 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
         r.capture = CaptureMode::SixPasses;
         add(format!("adaptive-{e}"), r);
     }
+    // The sphere mesh alone: the reference draws the finest one; these rows tell how
+    // much of a row's bubble error is the mesh rather than the reflections.
+    add(
+        "seed-fine-mesh".into(),
+        ReflectionSettings {
+            fine_tessellation: true,
+            ..seed
+        },
+    );
+    let mut coarse = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (coarse.fine_tessellation, coarse.capture) = (false, CaptureMode::SixPasses);
+    add("adaptive-0.004-default-mesh".into(), coarse);
     // Single-pass layered capture against six passes: the same image (the error column
     // must equal the six-pass twin's), so what it buys is time alone.
     let twins: Vec<Config> = c

@@ -21,21 +21,22 @@
 //! range of its per-repeat medians relative to that median.
 
 mod configs;
+mod measure;
 pub mod plot;
 mod report;
+mod scoring;
 mod suite;
 
 pub use configs::{bench_scene, configs};
+pub use measure::{pass_breakdown, run_config, Keep, Measured};
 pub use report::{describe_targets, pareto_front, write_outputs, Targets};
+pub use scoring::{score, Reference};
 pub use suite::run_suite;
 
-use crate::app::{BubblesApp, Output};
 use crate::reflections::ReflectionSettings;
 use crate::scene;
 use crate::Error;
-use framework::metrics::image_error;
 use framework::GlContext;
-use std::time::Instant;
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -167,9 +168,9 @@ pub struct Row {
     pub psnr_db: f64,
     /// Cube faces rendered per frame, mean.
     pub cube_faces_per_frame: f64,
-    /// Frame-plan passes run per frame, mean.
+    /// Frame-graph passes run per frame, mean.
     pub passes_run: f64,
-    /// Frame-plan passes skipped per frame, mean.
+    /// Frame-graph passes skipped per frame, mean.
     pub passes_skipped: f64,
     /// The bench scene.
     pub scene: String,
@@ -213,183 +214,6 @@ impl Row {
 pub(crate) fn percentile(sorted: &[f64], q: f64) -> f64 {
     let i = ((sorted.len() - 1) as f64 * q).round() as usize;
     sorted[i]
-}
-
-/// What one run of one configuration measured.
-pub struct Measured {
-    /// Each timed frame (when kept).
-    pub images: Vec<image::RgbaImage>,
-    /// Each timed frame without its bubbles (reference runs only).
-    pub backdrops: Vec<image::RgbaImage>,
-    /// Frame times, ms, in frame order.
-    pub times: Vec<f64>,
-    /// Cube faces, passes run, passes skipped: per-frame means.
-    pub counts: (f64, f64, f64),
-}
-
-/// What a run keeps besides its times.
-#[derive(Clone, Copy, PartialEq, Eq)]
-pub enum Keep {
-    /// Times and counts only.
-    Times,
-    /// The frames too.
-    Images,
-    /// The frames and their backdrops (the reference).
-    ImagesAndBackdrops,
-}
-
-/// Renders the frames of one configuration of `scene`.
-pub fn run_config(
-    context: &GlContext,
-    o: &BenchOptions,
-    scene: &BenchScene,
-    config: &Config,
-    keep: Keep,
-    mut tick: impl FnMut(),
-) -> Result<Measured, Error> {
-    let mut scene = scene.scene.clone();
-    (scene.render.width, scene.render.height) = (o.width, o.height);
-    scene.reflections = config.reflections;
-    scene.render.memory_budget = o.memory_budget;
-    let mut app = BubblesApp::new(context, scene)?;
-    if keep == Keep::ImagesAndBackdrops {
-        app.keep_backdrop()?;
-    }
-    let t0 = 2.0;
-    for k in 0..o.warmup {
-        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
-        app.render(Output::Image)?;
-        app.finish();
-        tick();
-    }
-    let mut m = Measured {
-        images: Vec::new(),
-        backdrops: Vec::new(),
-        times: Vec::new(),
-        counts: (0.0, 0.0, 0.0),
-    };
-    for k in 0..o.frames {
-        app.set_time(t0 + k as f64 / 60.0);
-        let start = Instant::now();
-        app.render(Output::Image)?;
-        app.finish();
-        m.times.push(start.elapsed().as_secs_f64() * 1000.0);
-        let s = app.stats();
-        let n = o.frames as f64;
-        m.counts.0 += s.cube_faces as f64 / n;
-        m.counts.1 += s.passes_run as f64 / n;
-        m.counts.2 += s.passes_skipped as f64 / n;
-        if keep != Keep::Times {
-            m.images.push(app.read_image()?);
-        }
-        if keep == Keep::ImagesAndBackdrops {
-            m.backdrops.push(app.read_backdrop()?);
-        }
-        tick();
-    }
-    Ok(m)
-}
-
-/// The GPU time per frame of each kind of pass for one configuration, from GL timer
-/// queries over (at most) ten frames after the warm-up.
-pub fn pass_breakdown(
-    context: &GlContext,
-    o: &BenchOptions,
-    scene: &BenchScene,
-    config: &Config,
-) -> Result<Vec<(String, f64)>, Error> {
-    let mut s = scene.scene.clone();
-    (s.render.width, s.render.height) = (o.width, o.height);
-    s.reflections = config.reflections;
-    s.render.memory_budget = o.memory_budget;
-    let mut app = BubblesApp::new(context, s)?;
-    let t0 = 2.0;
-    for k in 0..o.warmup {
-        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
-        app.render(Output::Image)?;
-    }
-    app.time_passes();
-    for k in 0..o.frames.min(10) {
-        app.set_time(t0 + k as f64 / 60.0);
-        app.render(Output::Image)?;
-    }
-    Ok(app.pass_times())
-}
-
-/// The reference frames and, per frame, which pixels are the bubbles'.
-pub struct Reference {
-    /// The reference's frames.
-    pub images: Vec<image::RgbaImage>,
-    /// Per frame: the pixels where the frame differs from its backdrop.
-    pub masks: Vec<Vec<bool>>,
-}
-
-impl Reference {
-    /// From the reference run (kept with [`Keep::ImagesAndBackdrops`]).
-    pub fn of(m: &Measured) -> Reference {
-        let masks = m
-            .images
-            .iter()
-            .zip(&m.backdrops)
-            .map(|(a, b)| framework::metrics::difference_mask(a, b, 1))
-            .collect();
-        Reference {
-            images: m.images.clone(),
-            masks,
-        }
-    }
-
-    /// The mean share of the image that is bubble.
-    pub fn coverage(&self) -> f64 {
-        let n = self.masks.len().max(1) as f64;
-        self.masks
-            .iter()
-            .map(|m| m.iter().filter(|&&b| b).count() as f64 / m.len().max(1) as f64)
-            .sum::<f64>()
-            / n
-    }
-}
-
-/// Fills in a row's errors: `images` against the reference frames, frame by frame.
-/// Refuses a reference that is empty, or of another length, or that has no bubble
-/// pixels at all: a row scored against nothing would read as perfect.
-pub fn score(
-    row: &mut Row,
-    images: &[image::RgbaImage],
-    reference: &Reference,
-) -> Result<(), Error> {
-    if reference.images.is_empty()
-        || reference.images.len() != images.len()
-        || reference.masks.len() != images.len()
-    {
-        return Err(Error::Input(format!(
-            "bench: row {} has {} frames but the reference has {} (and {} masks)",
-            row.config,
-            images.len(),
-            reference.images.len(),
-            reference.masks.len()
-        )));
-    }
-    if reference.masks.iter().all(|m| !m.contains(&true)) {
-        return Err(Error::Input(format!(
-            "bench: no bubble is in view in scene {}: nothing to judge",
-            row.scene
-        )));
-    }
-    let (mut mean, mut p99, mut psnr, mut bmean, mut bp99) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for ((a, b), mask) in reference.images.iter().zip(images).zip(&reference.masks) {
-        let e = image_error(a, b);
-        mean += e.flip_mean as f64;
-        p99 += e.flip_p99 as f64;
-        psnr += e.psnr_db.min(100.0);
-        let m = framework::metrics::masked_error(a, b, mask);
-        bmean += m.flip_mean as f64;
-        bp99 += m.flip_p99 as f64;
-    }
-    let n = images.len() as f64;
-    (row.flip_mean, row.flip_p99, row.psnr_db) = (mean / n, p99 / n, psnr / n);
-    (row.flip_bubbles_mean, row.flip_bubbles_p99) = (bmean / n, bp99 / n);
-    Ok(())
 }
 
 /// The process's peak resident set (`VmHWM`), bytes; 0 where `/proc` lacks it.

@@ -124,6 +124,12 @@ impl ReflectionSettings {
                 priority: Priority::ScreenSize,
                 // The same image as six passes, and as fast or faster (`bubbles bench`).
                 capture: CaptureMode::Layered,
+                // The finest sphere mesh: the wobble is sampled per vertex, and on the
+                // bubbles' own pixels the default 48×24 mesh alone costs a mean ꟻLIP of
+                // 0.08–0.10 against the finest (320×180 bench run: adaptive 0.103 →
+                // 0.048 on the seeded scene, 0.081 → 0.044 on the busy one, at 2.4× the
+                // frame time and still 14× faster than `seed`).
+                fine_tessellation: true,
                 ..every
             }),
             other => Err(format!(
@@ -187,6 +193,8 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.lod_by_screen {
             write!(f, ", tessellation by screen size")?;
+        } else if self.fine_tessellation {
+            write!(f, ", finest sphere mesh")?;
         }
         write!(f, ", {} capture", self.capture.name())
     }

@@ -95,7 +95,7 @@ impl GlContext {
     /// global GL state (seamless cube maps).
     ///
     /// `load` finds GL entry points by name (for `glClipControl`, which glow's context
-    /// trait lacks; see `render/depth.rs`).
+    /// trait lacks; see `depth.rs`).
     pub(crate) fn new(
         mut gl: glow::Context,
         backend: Backend,

@@ -25,7 +25,7 @@ pub enum Cull {
     Front,
 }
 
-/// The depth comparison, by meaning: with reversed-Z (`render/depth.rs`) "nearer" is
+/// The depth comparison, by meaning: with reversed-Z (`depth.rs`) "nearer" is
 /// a *greater* depth value, and the renderer maps it so.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DepthFunc {

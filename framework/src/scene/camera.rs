@@ -112,7 +112,7 @@ impl Frustum {
             rows[3] - rows[0],
             rows[3] + rows[1],
             rows[3] - rows[1],
-            // Clip depth is 0..w (reversed-Z, `render/depth.rs`): the far plane is
+            // Clip depth is 0..w (reversed-Z, `depth.rs`): the far plane is
             // z ≥ 0, the near plane z ≤ w.
             rows[2],
             rows[3] - rows[2],
@@ -144,7 +144,7 @@ mod tests {
         let p = c.projection_matrix();
         let near = p.project_point3(Vec3::new(0.0, 0.0, -0.5));
         let far = p.project_point3(Vec3::new(0.0, 0.0, -50.0));
-        // Reversed-Z (render/depth.rs).
+        // Reversed-Z (depth.rs).
         assert!(
             (near.z - 1.0).abs() < 1e-5 && far.z.abs() < 1e-4,
             "{near} {far}"

@@ -38,15 +38,7 @@ impl BubblesApp {
         self.choose_tessellation(&sizes);
         let probes = self.plan_reflections(&sizes)?;
         let graph = self.declare_frame(view, output, probes)?;
-        let report = match self.pass_timer.take() {
-            Some(mut timer) => {
-                let report = graph.execute_observed(self, &mut timer);
-                timer.end_frame();
-                self.pass_timer = Some(timer);
-                report?
-            }
-            None => graph.execute(self)?,
-        };
+        let report = self.execute(graph)?;
         self.stats.draw_calls = self.renderer.stats().draw_calls;
         self.stats.passes_run = report.ran.len() as u32;
         self.stats.passes_skipped = report.skipped.len() as u32;
@@ -233,6 +225,20 @@ impl BubblesApp {
             move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
         );
         Ok(g)
+    }
+
+    /// Runs what the graph kept (timing each pass after [`BubblesApp::time_passes`]).
+    fn execute(
+        &mut self,
+        graph: FrameGraph<'static, BubblesApp, Error>,
+    ) -> Result<FrameReport, Error> {
+        let Some(mut timer) = self.pass_timer.take() else {
+            return graph.execute(self);
+        };
+        let report = graph.execute_observed(self, &mut timer);
+        timer.end_frame();
+        self.pass_timer = Some(timer);
+        report
     }
 
     /// The bubbles far to near over the main view's HDR image.

@@ -30,7 +30,7 @@ impl BubblesApp {
         self.stats
     }
 
-    /// The frame plan's report of the last frame: which passes ran, which were skipped.
+    /// The frame graph's report of the last frame: which passes ran, which were skipped.
     pub fn frame_report(&self) -> &FrameReport {
         &self.frame_report
     }

@@ -9,6 +9,12 @@
 //! 4. draw the bubbles forward, far to near, each as back faces then front faces;
 //! 5. tone map into the window or an image.
 //!
+//! Steps 2–5 are the passes of a frame graph (`frame.rs`), which runs only what the
+//! output needs. The files: `mod.rs` builds the app and places things in time;
+//! `frame.rs` declares and runs a frame; `captures.rs` plans and captures the
+//! reflections; `draw.rs` draws bubbles; `loading.rs` loads the program, its pipelines
+//! and the gradient; `inspect.rs` is what callers read back.
+//!
 //! The window demo and the headless renderer call the same [`BubblesApp::render`].
 
 use crate::bubble::Bubble;
@@ -75,9 +81,9 @@ pub struct FrameStats {
     pub bubble_draws: u32,
     /// All draw calls.
     pub draw_calls: u32,
-    /// Passes the frame plan ran.
+    /// Passes the frame graph ran.
     pub passes_run: u32,
-    /// Passes the frame plan skipped (unread or up to date).
+    /// Passes the frame graph skipped (unread or up to date).
     pub passes_skipped: u32,
 }
 

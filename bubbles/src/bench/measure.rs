@@ -1,0 +1,109 @@
+//! Running one configuration of one scene: warm-up frames, then timed frames (wall time
+//! with `glFinish`), keeping what the caller asks for; and the per-pass GPU breakdown.
+
+use super::{BenchOptions, BenchScene, Config};
+use crate::app::{BubblesApp, Output};
+use crate::Error;
+use framework::GlContext;
+use std::time::Instant;
+
+/// What one run of one configuration measured.
+pub struct Measured {
+    /// Each timed frame (when kept).
+    pub images: Vec<image::RgbaImage>,
+    /// Each timed frame without its bubbles (reference runs only).
+    pub backdrops: Vec<image::RgbaImage>,
+    /// Frame times, ms, in frame order.
+    pub times: Vec<f64>,
+    /// Cube faces, passes run, passes skipped: per-frame means.
+    pub counts: (f64, f64, f64),
+}
+
+/// What a run keeps besides its times.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Keep {
+    /// Times and counts only.
+    Times,
+    /// The frames too.
+    Images,
+    /// The frames and their backdrops (the reference).
+    ImagesAndBackdrops,
+}
+
+/// Renders the frames of one configuration of `scene`.
+pub fn run_config(
+    context: &GlContext,
+    o: &BenchOptions,
+    scene: &BenchScene,
+    config: &Config,
+    keep: Keep,
+    mut tick: impl FnMut(),
+) -> Result<Measured, Error> {
+    let mut scene = scene.scene.clone();
+    (scene.render.width, scene.render.height) = (o.width, o.height);
+    scene.reflections = config.reflections;
+    scene.render.memory_budget = o.memory_budget;
+    let mut app = BubblesApp::new(context, scene)?;
+    if keep == Keep::ImagesAndBackdrops {
+        app.keep_backdrop()?;
+    }
+    let t0 = 2.0;
+    for k in 0..o.warmup {
+        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
+        app.render(Output::Image)?;
+        app.finish();
+        tick();
+    }
+    let mut m = Measured {
+        images: Vec::new(),
+        backdrops: Vec::new(),
+        times: Vec::new(),
+        counts: (0.0, 0.0, 0.0),
+    };
+    for k in 0..o.frames {
+        app.set_time(t0 + k as f64 / 60.0);
+        let start = Instant::now();
+        app.render(Output::Image)?;
+        app.finish();
+        m.times.push(start.elapsed().as_secs_f64() * 1000.0);
+        let s = app.stats();
+        let n = o.frames as f64;
+        m.counts.0 += s.cube_faces as f64 / n;
+        m.counts.1 += s.passes_run as f64 / n;
+        m.counts.2 += s.passes_skipped as f64 / n;
+        if keep != Keep::Times {
+            m.images.push(app.read_image()?);
+        }
+        if keep == Keep::ImagesAndBackdrops {
+            m.backdrops.push(app.read_backdrop()?);
+        }
+        tick();
+    }
+    Ok(m)
+}
+
+/// The GPU time per frame of each kind of pass for one configuration, from GL timer
+/// queries over (at most) ten frames after the warm-up.
+pub fn pass_breakdown(
+    context: &GlContext,
+    o: &BenchOptions,
+    scene: &BenchScene,
+    config: &Config,
+) -> Result<Vec<(String, f64)>, Error> {
+    let mut s = scene.scene.clone();
+    (s.render.width, s.render.height) = (o.width, o.height);
+    s.reflections = config.reflections;
+    s.render.memory_budget = o.memory_budget;
+    let mut app = BubblesApp::new(context, s)?;
+    let t0 = 2.0;
+    for k in 0..o.warmup {
+        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
+        app.render(Output::Image)?;
+    }
+    app.time_passes();
+    for k in 0..o.frames.min(10) {
+        app.set_time(t0 + k as f64 / 60.0);
+        app.render(Output::Image)?;
+    }
+    Ok(app.pass_times())
+}
