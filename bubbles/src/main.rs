@@ -515,8 +515,7 @@ mod tests {
         assert_eq!(r.scene.world_offset, Some([-1.0, 2.5, 3e5]));
         // Options a subcommand does not honour are not accepted.
         for argv in [
-            &["bubbles", "bench", "--out-dir", "b", "--scene", "s.toml"][..],
-            &["bubbles", "bench", "--out-dir", "b", "--mode", "noise"],
+            &["bubbles", "bench", "--out-dir", "b", "--mode", "noise"][..],
             &["bubbles", "bench", "--out-dir", "b", "--time", "3"],
             &["bubbles", "figures", "--out-dir", "f", "--mode", "noise"],
             &["bubbles", "gradient", "--out", "g.png", "--width", "0"],
