@@ -167,9 +167,9 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..seed
         },
     );
-    let mut coarse = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (coarse.fine_tessellation, coarse.capture) = (false, CaptureMode::SixPasses);
-    add("adaptive-0.004-default-mesh".into(), coarse);
+    let mut fine = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (fine.fine_tessellation, fine.capture) = (true, CaptureMode::SixPasses);
+    add("adaptive-0.004-fine-mesh".into(), fine);
     // Single-pass layered capture against six passes: the same image (the error column
     // must equal the six-pass twin's), so what it buys is time alone.
     let twins: Vec<Config> = c

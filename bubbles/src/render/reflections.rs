@@ -124,12 +124,10 @@ impl ReflectionSettings {
                 priority: Priority::ScreenSize,
                 // The same image as six passes, and as fast or faster (`bubbles bench`).
                 capture: CaptureMode::Layered,
-                // The finest sphere mesh: the wobble is sampled per vertex, and on the
-                // bubbles' own pixels the default 48×24 mesh alone costs a mean ꟻLIP of
-                // 0.08–0.10 against the finest (320×180 bench run: adaptive 0.103 →
-                // 0.048 on the seeded scene, 0.081 → 0.044 on the busy one, at 2.4× the
-                // frame time and still 14× faster than `seed`).
-                fine_tessellation: true,
+                // The default 48×24 sphere mesh. The finest one halves the error on the
+                // bubbles' own pixels (bench row `adaptive-0.004-fine-mesh`) but costs
+                // 23× from 16 to 256 bubbles instead of 7.9× (`bench --scaling`): a mesh
+                // chosen by what the wobble needs on screen is the way to both.
                 ..every
             }),
             other => Err(format!(
