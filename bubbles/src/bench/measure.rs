@@ -45,7 +45,7 @@ pub fn run_config(
     scene.render.memory_budget = o.memory_budget;
     let mut app = BubblesApp::new(context, scene)?;
     if keep == Keep::ImagesAndBackdrops {
-        app.keep_backdrop()?;
+        app.keep_backdrop();
     }
     let t0 = 2.0;
     for k in 0..o.warmup {

@@ -74,7 +74,7 @@ pub(super) fn draw_bubbles_except(
         if skip[i] || 2.0 * radius < min_angle * (centre - eye).length() {
             continue;
         }
-        for &pipeline in &pipelines {
+        for pipeline in pipelines {
             r.apply_pipeline(pipeline);
             if r.draw(Draw::node(world, bubbles[i].node, views))? {
                 draws += 1;

@@ -175,7 +175,10 @@ impl BubblesApp {
                     .composite_pass(&mut app.renderer, views, &f, lit, out)?)
             },
         );
-        if self.backdrop.is_some() {
+        if self.wants_backdrop {
+            if self.backdrop.is_none() {
+                self.backdrop = Some(self.rgba8_target("backdrop")?);
+            }
             // The frame without bubbles, tone mapped before the bubbles are drawn over
             // it: the benchmark's mask of the bubbles' pixels.
             let f = frame.clone();
@@ -203,17 +206,7 @@ impl BubblesApp {
             move |app: &mut BubblesApp| app.draw_main_bubbles(&view, f.ensure_hdr()?),
         );
         if matches!(output, Output::Image) && self.image.is_none() {
-            let (w, h) = self.size;
-            let gl = self.renderer.gl().clone();
-            let target = RenderTarget::with_textures(
-                &gl,
-                "bubbles output",
-                w,
-                h,
-                &[TextureFormat::Rgba8],
-                None,
-            )?;
-            self.image = Some(target);
+            self.image = Some(self.rgba8_target("bubbles output")?);
         }
         g.add_pass(
             "tonemap",
@@ -225,6 +218,20 @@ impl BubblesApp {
             move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
         );
         Ok(g)
+    }
+
+    /// An 8-bit colour target of the frame's size, for a tone-mapped image.
+    fn rgba8_target(&self, name: &str) -> Result<RenderTarget, Error> {
+        let (w, h) = self.size;
+        let formats = [TextureFormat::Rgba8];
+        Ok(RenderTarget::with_textures(
+            self.renderer.gl(),
+            name,
+            w,
+            h,
+            &formats,
+            None,
+        )?)
     }
 
     /// Runs what the graph kept (timing each pass after [`BubblesApp::time_passes`]).

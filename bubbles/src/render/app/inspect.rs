@@ -103,15 +103,8 @@ impl BubblesApp {
     /// From now on, every frame also tone maps its image without the bubbles (before
     /// they are drawn) into a backdrop image: [`BubblesApp::read_backdrop`]. The pixels
     /// where a frame and its backdrop differ are the bubbles' own.
-    pub fn keep_backdrop(&mut self) -> Result<(), Error> {
-        if self.backdrop.is_none() {
-            let (w, h) = self.size;
-            let gl = self.renderer.gl().clone();
-            let formats = [TextureFormat::Rgba8];
-            let target = RenderTarget::with_textures(&gl, "backdrop", w, h, &formats, None)?;
-            self.backdrop = Some(target);
-        }
-        Ok(())
+    pub fn keep_backdrop(&mut self) {
+        self.wants_backdrop = true;
     }
 
     /// The last frame without its bubbles (after [`BubblesApp::keep_backdrop`]).
@@ -119,7 +112,7 @@ impl BubblesApp {
         let backdrop = self
             .backdrop
             .as_ref()
-            .ok_or_else(|| Error::Input("keep_backdrop was not called".into()))?;
+            .ok_or_else(|| Error::Input("no backdrop: call keep_backdrop, then render".into()))?;
         Ok(backdrop.read_rgba8(0)?)
     }
 

@@ -74,12 +74,9 @@ pub fn load_bubble_program(
 pub struct BubblePipelines {
     /// The program they share (its uniforms: mode, gradient, look).
     pub program: Rc<ShaderProgram>,
-    /// Culling off.
-    pub both_sides: Rc<Pipeline>,
-    /// Front faces culled: the far wall.
-    pub back_faces: Rc<Pipeline>,
-    /// Back faces culled: the near wall.
-    pub front_faces: Rc<Pipeline>,
+    /// Culling off; then front faces culled (the far wall); then back faces culled (the
+    /// near wall). In this order so each sidedness is one slice of it.
+    pipelines: [Rc<Pipeline>; 3],
 }
 
 impl BubblePipelines {
@@ -88,18 +85,25 @@ impl BubblePipelines {
         let with =
             |cull, label| Pipeline::new(program.clone(), RenderState::translucent(cull), label);
         BubblePipelines {
-            both_sides: with(Cull::None, ""),
-            back_faces: with(Cull::Front, "back faces"),
-            front_faces: with(Cull::Back, "front faces"),
+            pipelines: [
+                with(Cull::None, ""),
+                with(Cull::Front, "back faces"),
+                with(Cull::Back, "front faces"),
+            ],
             program,
         }
     }
 
+    /// Both sides in one draw: the pipeline bubble nodes carry for their pass.
+    pub fn both_sides(&self) -> &Rc<Pipeline> {
+        &self.pipelines[0]
+    }
+
     /// The draws of one bubble, in order.
-    pub fn draws(&self, sidedness: Sidedness) -> Vec<&Rc<Pipeline>> {
+    pub fn draws(&self, sidedness: Sidedness) -> &[Rc<Pipeline>] {
         match sidedness {
-            Sidedness::SinglePass => vec![&self.both_sides],
-            Sidedness::TwoPass => vec![&self.back_faces, &self.front_faces],
+            Sidedness::SinglePass => &self.pipelines[..1],
+            Sidedness::TwoPass => &self.pipelines[1..],
         }
     }
 }

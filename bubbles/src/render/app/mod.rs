@@ -121,8 +121,10 @@ pub struct BubblesApp {
     time: f64,
     size: (u32, u32),
     image: Option<RenderTarget>,
-    /// With [`BubblesApp::keep_backdrop`]: an 8-bit target for each frame without its
-    /// bubbles.
+    /// Whether each frame also keeps its image without bubbles
+    /// ([`BubblesApp::keep_backdrop`]).
+    wants_backdrop: bool,
+    /// That image's 8-bit target, made with the frame (like `image`).
     backdrop: Option<RenderTarget>,
     stats: FrameStats,
     frame_report: FrameReport,
@@ -232,7 +234,7 @@ impl BubblesApp {
         }
         let mut bubbles = Vec::new();
         for (i, settings) in scene.bubbles.iter().enumerate() {
-            let pipeline = bubble.both_sides.clone();
+            let pipeline = bubble.both_sides().clone();
             let mut g = Geometry::new(lods[DEFAULT_LOD].clone(), BUBBLE_PASS, pipeline)
                 .with_bound_radius(1.5);
             g.uniforms
@@ -295,6 +297,7 @@ impl BubblesApp {
             sidedness: Sidedness::TwoPass,
             look,
             image: None,
+            wants_backdrop: false,
             backdrop: None,
             stats: FrameStats::default(),
             frame_report: FrameReport::default(),
@@ -337,7 +340,7 @@ impl BubblesApp {
         for b in &self.bubbles {
             if let Some(g) = self.world.geometry_mut(b.node) {
                 g.pipelines
-                    .insert(BUBBLE_PASS.into(), self.bubble.both_sides.clone());
+                    .insert(BUBBLE_PASS.into(), self.bubble.both_sides().clone());
             }
         }
         Ok(())
@@ -416,11 +419,8 @@ impl BubblesApp {
         let mut keep: Vec<(u32, u32)> = self.probes.iter().map(|p| (p.size(), p.size())).collect();
         keep.push((width, height));
         self.deferred.retain_frames(&keep);
+        // Both re-made at the new size by the next frame.
         self.image = None;
-        if self.backdrop.is_some() {
-            self.backdrop = None;
-            // Re-made at the new size on the next keep_backdrop.
-            log::warn!("resize drops the backdrop image; call keep_backdrop again");
-        }
+        self.backdrop = None;
     }
 }
