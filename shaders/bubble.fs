@@ -13,7 +13,22 @@
 //   is flipped to face the eye, so the inside reflects too.
 // Final (fig. 6): film = mix(radial, noise, NoiseWeight);
 //   rgb = ReflectionWeight * env * mix(1, film, FilmTint) + FilmWeight * film.
-#include "common/simplex_noise.glsl"
+// Normal: the report's is the mesh's, computed per vertex and interpolated; with
+//   PixelNormals it is the wobbled surface's own at this pixel (common/wobble.glsl), so
+//   N.V, the colour and the reflection no longer depend on the mesh's tessellation.
+//
+// Physical (mode 6, not in the report): the film reflects R(d, cos θ) of what it sees
+// and transmits 1 - R of what is behind it, per channel (the reflectance table,
+// common/film_table.glsl), at the thickness d of a draining film
+// (common/film_thickness.glsl). The two outputs go to dual-source blending:
+//   dst = Color + Transmittance * dst.
+// Glints: the sun and the nearest lamps reflected by the same R through a sharp,
+// normalised Blinn-Phong lobe (a nearly perfect mirror). Everything is HDR; the tone
+// map comes after.
+#include "common/wobble.glsl"
+#include "common/film_table.glsl"
+#include "common/film_thickness.glsl"
+#include "common/point_light.glsl"
 #include "common/thin_film.glsl"
 #include "common/views_fragment.glsl"
 
@@ -22,6 +37,7 @@
 #define MODE_CUBEMAP 2
 #define MODE_FINAL 3
 #define MODE_UNDERWATER 4
+#define MODE_PHYSICAL 5
 
 uniform samplerCube Reflection;
 uniform int Mode;
@@ -32,24 +48,71 @@ uniform float AlphaPower;
 uniform vec2 RadialThickness;
 uniform vec2 NoiseThickness;
 uniform float ColourNoiseFrequency;
-uniform vec3 NoiseOffset;
 uniform float NoiseWeight;
 uniform float ReflectionWeight;
 uniform float FilmWeight;
 uniform float FilmTint;
+uniform bool PixelNormals;
+uniform mat4 WorldInverseTranspose; // automatic
 
 in vec3 WorldPosition;
 in vec3 WorldNormal;
 in vec3 LocalPosition;
-layout(location = 0) out vec4 Color;
+uniform vec3 SunDirection;            // toward the sun, world
+uniform vec3 SunIrradiance;           // the sun disc's radiance times its solid angle
+uniform int GlintCount;
+uniform vec3 GlintPosition[MAX_GLINTS];  // lamps, world
+uniform vec3 GlintIntensity[MAX_GLINTS]; // colour * intensity
+uniform float GlintRadius[MAX_GLINTS];
+
+layout(location = 0, index = 0) out vec4 Color;
+layout(location = 0, index = 1) out vec4 Transmittance;
+
+const float GLINT_SHININESS = 3000.0;
+
+// Light of irradiance `e` from direction `l`, reflected by the film toward v.
+vec3 glint(vec3 n, vec3 v, vec3 l, vec3 e, float d)
+{
+    vec3 h = normalize(l + v);
+    float ndl = max(dot(n, l), 0.0);
+    float lobe = (GLINT_SHININESS + 8.0) / (8.0 * 3.14159265) * pow(max(dot(n, h), 0.0), GLINT_SHININESS);
+    return film_reflectance(d, max(dot(h, v), 0.0)) * e * (lobe * ndl);
+}
+
+// The physical film: reflected light (returned) and transmittance (out).
+vec3 physical(vec3 n, vec3 v, vec3 env, out vec3 transmit)
+{
+    float d = film_thickness(normalize(LocalPosition));
+    vec3 r = film_reflectance(d, max(dot(n, v), 0.0));
+    transmit = 1.0 - r;
+    vec3 light = r * env + glint(n, v, SunDirection, SunIrradiance, d);
+    for (int i = 0; i < GlintCount && i < MAX_GLINTS; ++i) {
+        vec3 to_light = GlintPosition[i] - WorldPosition;
+        float dist = length(to_light);
+        vec3 e = GlintIntensity[i] * light_attenuation(dist, GlintRadius[i]);
+        light += glint(n, v, to_light / max(dist, 1e-6), e, d);
+    }
+    return light;
+}
 
 void main()
 {
-    vec3 n = normalize(WorldNormal);
+    vec3 n = PixelNormals
+        ? normalize(mat3(WorldInverseTranspose) * wobbled_normal(normalize(LocalPosition)))
+        : normalize(WorldNormal);
     n = gl_FrontFacing ? n : -n;
     vec3 to_eye = ViewPosition THIS_VIEW - WorldPosition;
     vec3 v = to_eye / max(length(to_eye), 1e-20);
     float ndv = clamp(dot(n, v), 0.0, 1.0);
+
+    // Mipmapped: a small bubble samples a filtered map instead of aliasing.
+    vec3 env = texture(Reflection, reflect(-v, n)).rgb;
+    if (Mode == MODE_PHYSICAL) {
+        vec3 transmit;
+        Color = vec4(physical(n, v, env, transmit), 1.0);
+        Transmittance = vec4(transmit, 1.0);
+        return;
+    }
 
     float facing = pow(ndv, AlphaPower);
     float alpha = AlphaRim - (AlphaRim - AlphaCentre) * facing;
@@ -57,8 +120,6 @@ void main()
     vec3 radial = film_colour(mix(RadialThickness.x, RadialThickness.y, facing));
     float noise = snoise(LocalPosition * ColourNoiseFrequency + NoiseOffset.zxy);
     vec3 noisy = film_colour(mix(NoiseThickness.x, NoiseThickness.y, noise * 0.5 + 0.5));
-    // Mipmapped: a small bubble samples a filtered map instead of aliasing.
-    vec3 env = texture(Reflection, reflect(-v, n)).rgb;
 
     vec3 rgb;
     if (Mode == MODE_RADIAL) {
@@ -75,4 +136,6 @@ void main()
         rgb = ReflectionWeight * env * mix(vec3(1.0), film, FilmTint) + FilmWeight * film;
     }
     Color = vec4(rgb, alpha);
+    // Unused by the report modes' alpha blending; written so every output is defined.
+    Transmittance = vec4(1.0 - alpha);
 }

@@ -20,6 +20,7 @@ mod error;
 
 /// What needs no GL: optics, the gradient, the noise's CPU reference.
 pub mod physics {
+    pub mod film_table;
     pub mod gradient;
     pub mod noise;
     pub mod spectrum;
@@ -30,6 +31,7 @@ pub mod physics {
 pub mod render {
     pub mod app;
     pub mod bubble;
+    pub mod film;
     pub mod look;
     pub mod memory;
     pub mod mode;
@@ -51,7 +53,7 @@ pub mod cli {
 pub use bench::plot;
 pub use cli::{assets, demo, scene, settings};
 pub use error::Error;
-pub use physics::{gradient, noise, spectrum, thin_film};
+pub use physics::{film_table, gradient, noise, spectrum, thin_film};
 pub use render::{
-    app, bubble, look, memory, mode, ordering, pass_timer, probe, reflections, schedule,
+    app, bubble, film, look, memory, mode, ordering, pass_timer, probe, reflections, schedule,
 };

@@ -32,7 +32,7 @@ struct Cli {
     command: Option<Command>,
     #[command(flatten)]
     scene: SceneArgs,
-    /// Render mode: radial, noise, cubemap, final or underwater.
+    /// Render mode: radial, noise, cubemap, final, underwater or physical.
     #[arg(long)]
     mode: Option<RenderMode>,
     /// Close the window after this many frames.
@@ -177,7 +177,7 @@ fn parse_offset(s: &str) -> Result<[f64; 3], String> {
 struct RenderArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Render mode: radial, noise, cubemap, final or underwater.
+    /// Render mode: radial, noise, cubemap, final, underwater or physical.
     #[arg(long)]
     mode: Option<RenderMode>,
     /// GL backend: egl, osmesa or auto.
@@ -205,12 +205,19 @@ struct FiguresArgs {
 
 #[derive(Args)]
 struct GradientArgs {
-    /// Output PNG (exposure-normalised, sRGB).
+    /// Output PNG of the report's 1D gradient (exposure-normalised, sRGB).
     #[arg(long)]
-    out: PathBuf,
-    /// Also write the linear, un-normalised colours as CSV.
-    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Also write the gradient's linear, un-normalised colours as CSV.
+    #[arg(long, requires = "out")]
     csv: Option<PathBuf>,
+    /// Output PNG of the physical mode's 2D reflectance table R(thickness, cos θ)
+    /// (clamped, sRGB; thickness left to right, grazing at the top).
+    #[arg(long)]
+    lut: Option<PathBuf>,
+    /// Also write the table as CSV `thickness_nm,cos_theta,r,g,b` (linear, white-balanced).
+    #[arg(long)]
+    lut_csv: Option<PathBuf>,
 }
 
 impl SceneArgs {
@@ -336,24 +343,58 @@ fn figures(args: &FiguresArgs) -> Result<(), Error> {
 }
 
 fn gradient(args: &GradientArgs) -> Result<(), Error> {
-    let png = OutputFile::check(&args.out)?;
-    let csv = args.csv.as_deref().map(OutputFile::check).transpose()?;
+    use bubbles::film_table::{self, FilmTable};
+    if args.out.is_none() && args.lut.is_none() && args.lut_csv.is_none() {
+        return Err(Error::Input(
+            "nothing to write: give --out (the gradient) and/or --lut / --lut-csv (the table)"
+                .into(),
+        ));
+    }
+    let check = |p: &Option<PathBuf>| p.as_deref().map(OutputFile::check).transpose();
+    let (png, csv, lut, lut_csv) = (
+        check(&args.out)?,
+        check(&args.csv)?,
+        check(&args.lut)?,
+        check(&args.lut_csv)?,
+    );
     let film = thin_film::FilmColour::new();
-    let mut staged = vec![png.stage_png(&gradient::image(&film))?];
+    let mut staged = Vec::new();
+    if let Some(png) = &png {
+        staged.push(png.stage_png(&gradient::image(&film))?);
+    }
     if let Some(csv) = &csv {
         staged.push(csv.stage(gradient::csv_text(&film).as_bytes())?);
     }
+    if lut.is_some() || lut_csv.is_some() {
+        let table = FilmTable::compute(&film);
+        if let Some(lut) = &lut {
+            staged.push(lut.stage_png(&table.image())?);
+        }
+        if let Some(csv) = &lut_csv {
+            staged.push(csv.stage(table.csv_text().as_bytes())?);
+        }
+    }
     commit_all(staged)?;
-    println!(
-        "wrote {} ({}x{}, 0..{} nm, exposure x{:.2})",
-        args.out.display(),
-        gradient::WIDTH,
-        gradient::HEIGHT,
-        gradient::MAX_THICKNESS_NM,
-        gradient::exposure(&gradient::texels(&film))
-    );
-    if let Some(csv) = &csv {
-        println!("wrote {}", csv.path().display());
+    if let Some(png) = &png {
+        println!(
+            "wrote {} ({}x{}, 0..{} nm, exposure x{:.2})",
+            png.path().display(),
+            gradient::WIDTH,
+            gradient::HEIGHT,
+            gradient::MAX_THICKNESS_NM,
+            gradient::exposure(&gradient::texels(&film))
+        );
+    }
+    for out in [&csv, &lut, &lut_csv].into_iter().flatten() {
+        println!("wrote {}", out.path().display());
+    }
+    if lut.is_some() || lut_csv.is_some() {
+        println!(
+            "reflectance table: {}x{} (0..{} nm by cos θ 0..1)",
+            film_table::THICKNESS_TEXELS,
+            film_table::COS_TEXELS,
+            gradient::MAX_THICKNESS_NM
+        );
     }
     Ok(())
 }
@@ -445,8 +486,13 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
 }
 
 fn demo(cli: &Cli) -> Result<(), Error> {
-    // The demo's default: reflections at a fraction of the report's cost.
-    let scene = cli.scene.load(cli.mode, "adaptive")?;
+    // The demo's defaults: reflections at a fraction of the report's cost, and the
+    // physical film (headless rendering keeps the report's `final`, so the figures and
+    // goldens stay the port's).
+    let mut scene = cli.scene.load(cli.mode, "adaptive")?;
+    if cli.mode.is_none() && !scene.mode_from_file {
+        scene.render.mode = RenderMode::Physical;
+    }
     let screenshot = cli
         .screenshot
         .as_deref()

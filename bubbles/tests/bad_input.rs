@@ -47,7 +47,7 @@ const CASES: &[(&str, &str, &str, usize, usize)] = &[
     ("negative time", "[render]\ntime = -1.0\n", "render.time: -1 is out of range", 2, 8),
     ("infinite time", "[render]\ntime = inf\n", "render.time: inf is out of range", 2, 8),
     ("time 1e308", "[render]\ntime = 1e308\n", "render.time: 1e308 is out of range 0 ..= 1000000000", 2, 8),
-    ("unknown mode", "[render]\nmode = \"glossy\"\n", "render.mode: unknown mode 'glossy' (expected radial, noise, cubemap, final or underwater)", 2, 8),
+    ("unknown mode", "[render]\nmode = \"glossy\"\n", "render.mode: unknown mode 'glossy' (expected radial, noise, cubemap, final, underwater, physical)", 2, 8),
     ("unknown noise", "[render]\nnoise = \"perlin\"\n", "render.noise: unknown noise 'perlin' (expected webgl-noise or mcewan2011)", 2, 9),
     ("zero width", "[render]\nwidth = 0\n", "render.width: 0 is out of range 1 ..= 16384", 2, 9),
     ("absurd height", "[render]\nheight = 100000\n", "render.height: 100000 is out of range", 2, 10),

@@ -10,7 +10,8 @@
 // Two variants, chosen by SNOISE_VARIANT (define it before including this file):
 //   0  "webgl-noise" (default): the current upstream constants a = 10, r² = 0.5,
 //      scale 105, which removed the 2011 version's small discontinuities;
-//   1  "mcewan2011": the function the report used, a = 1, r² = 0.6, scale 42.
+//   1  "mcewan2011": the function the report used, a = 1, r² = 0.6, scale 42, and
+//      the 2011 file's own forms of the corner offsets x2 and x3 (below).
 // The CPU reference in bubbles/src/noise.rs follows this file operation by operation
 // in f32; keep the two in step.
 #ifndef SNOISE_VARIANT
@@ -66,8 +67,16 @@ float snoise(vec3 v)
 
     // Offsets from the other three corners.
     vec3 d1 = d0 - o1 + G3;
+#if SNOISE_VARIANT == 1
+    // As the 2011 file forms them: x2 = x0 - i2 + 2.0 * C.xxx, x3 = x0 - 1. + 3.0 * C.xxx
+    // (a subtraction of 1 then an addition of 0.5: one more rounding than d0 - 0.5).
+    vec3 d2 = d0 - o2 + 2.0 * G3;
+    vec3 d3 = d0 - 1.0 + 3.0 * G3;
+#else
+    // As upstream forms them now: x2 = x0 - i2 + C.yyy, x3 = x0 - D.yyy.
     vec3 d2 = d0 - o2 + F3; // 2 * G3
     vec3 d3 = d0 - 0.5; // d0 - 1 + 3 * G3
+#endif
 
     // Hash the four corners' lattice points.
     cell = snoise_mod289(cell);

@@ -54,9 +54,11 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             name: "reference".into(),
             reflections: ReflectionSettings {
                 face_size: o.reference_face,
-                // The finest sphere mesh, so a row that picks a finer mesh than the
-                // default is not scored as error for it.
+                // The finest sphere mesh shaded with per-pixel normals (the closest
+                // to the true surface), so a row that picks a finer mesh or better
+                // normals than the default is not scored as error for it.
                 fine_tessellation: true,
+                pixel_normals: true,
                 ..seed
             },
         },
@@ -158,8 +160,9 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
         r.capture = CaptureMode::SixPasses;
         add(format!("adaptive-{e}"), r);
     }
-    // The sphere mesh alone: the reference draws the finest one; these rows tell how
-    // much of a row's bubble error is the mesh rather than the reflections.
+    // The surface alone: the reference draws the finest mesh with per-pixel normals;
+    // these rows tell how much of a row's bubble error is the mesh and its normals
+    // rather than the reflections.
     add(
         "seed-fine-mesh".into(),
         ReflectionSettings {
@@ -167,6 +170,16 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..seed
         },
     );
+    add(
+        "seed-pixel-normals".into(),
+        ReflectionSettings {
+            pixel_normals: true,
+            ..seed
+        },
+    );
+    let mut vertex = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (vertex.pixel_normals, vertex.capture) = (false, CaptureMode::SixPasses);
+    add("adaptive-0.004-vertex-normals".into(), vertex);
     let mut fine = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
     (fine.fine_tessellation, fine.capture) = (true, CaptureMode::SixPasses);
     add("adaptive-0.004-fine-mesh".into(), fine);

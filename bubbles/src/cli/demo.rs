@@ -1,7 +1,7 @@
 //! The desktop demo: the scene in a window with the course's fly camera.
 //!
 //! Keys: WASD + Q/E fly, drag with a mouse button to look, Shift runs; 1–5 switch the
-//! five render modes (the report's figures 3–7); F5 writes a screenshot; F6 reloads the
+//! report's five render modes (figures 3–7), 6 the physical film (where it starts); F5 writes a screenshot; F6 reloads the
 //! bubble shader (a broken shader keeps the last good one running and prints the
 //! error); Esc quits.
 
@@ -81,7 +81,7 @@ impl WindowApp for Demo {
                 }
             })?;
         let fly = FlyCamera::new(app.world_ref(), app.camera());
-        println!("bubbles: WASD/QE fly, drag to look, 1-5 modes, F5 screenshot, F6 reload shaders, Esc quits");
+        println!("bubbles: WASD/QE fly, drag to look, 1-5 report modes, 6 physical, F5 screenshot, F6 reload shaders, Esc quits");
         Ok(Demo {
             app,
             fly,
@@ -104,6 +104,7 @@ impl WindowApp for Demo {
             KeyCode::Digit3,
             KeyCode::Digit4,
             KeyCode::Digit5,
+            KeyCode::Digit6,
         ];
         for (key, mode) in keys.into_iter().zip(RenderMode::ALL) {
             if input.was_pressed(key) {

@@ -42,7 +42,8 @@ pub fn exposure(texels: &[Vec3]) -> f32 {
     1.0 / peak
 }
 
-fn srgb_encode(c: f32) -> u8 {
+/// Clamps a linear value to [0, 1] and sRGB-encodes it into 8 bits.
+pub fn srgb_encode(c: f32) -> u8 {
     let c = c.clamp(0.0, 1.0);
     let e = if c <= 0.003_130_8 {
         12.92 * c

@@ -116,8 +116,18 @@ pub fn snoise(v: V3, variant: NoiseVariant) -> f32 {
     let o2: V3 = std::array::from_fn(|k| ge[k].max(lt_zxy[k]));
 
     let d1: V3 = std::array::from_fn(|k| d0[k] - o1[k] + G3);
-    let d2: V3 = std::array::from_fn(|k| d0[k] - o2[k] + F3);
-    let d3: V3 = d0.map(|c| c - 0.5);
+    let (d2, d3): (V3, V3) = match variant {
+        // The 2011 file: x2 = x0 - i2 + 2.0 * C.xxx; x3 = x0 - 1. + 3.0 * C.xxx.
+        NoiseVariant::McEwan2011 => (
+            std::array::from_fn(|k| d0[k] - o2[k] + 2.0 * G3),
+            d0.map(|c| c - 1.0 + 3.0 * G3),
+        ),
+        // Upstream now: x2 = x0 - i2 + C.yyy; x3 = x0 - D.yyy.
+        NoiseVariant::WebglNoise => (
+            std::array::from_fn(|k| d0[k] - o2[k] + F3),
+            d0.map(|c| c - 0.5),
+        ),
+    };
 
     let cell = cell.map(mod289);
     let corner = |k: usize| -> V4 { [0.0, o1[k], o2[k], 1.0] };

@@ -22,6 +22,18 @@ pub const FILM_INDEX: f64 = 1.33;
 /// Airy reflectance of a film of `index` and `thickness_nm` in air, at wavelength
 /// `wavelength_nm` and incidence angle with cosine `cos_incidence`, unpolarised.
 pub fn reflectance(thickness_nm: f64, wavelength_nm: f64, cos_incidence: f64, index: f64) -> f64 {
+    let [rs, rp] = polarised_reflectance(thickness_nm, wavelength_nm, cos_incidence, index);
+    0.5 * (rs + rp)
+}
+
+/// The Airy reflectance for s and p polarisation, `[Rs, Rp]` (the closed form of the
+/// sum over all internal reflections, not its first terms).
+pub fn polarised_reflectance(
+    thickness_nm: f64,
+    wavelength_nm: f64,
+    cos_incidence: f64,
+    index: f64,
+) -> [f64; 2] {
     // Exactly grazing light (cos 0) is the limit R → 1; keep clear of the 0/0 there.
     let cos0 = cos_incidence.clamp(1e-6, 1.0);
     let sin0 = (1.0 - cos0 * cos0).sqrt();
@@ -37,7 +49,7 @@ pub fn reflectance(thickness_nm: f64, wavelength_nm: f64, cos_incidence: f64, in
         let c = 2.0 * r01 * r12 * delta.cos();
         (r01 * r01 + r12 * r12 + c) / (1.0 + r01 * r01 * r12 * r12 + c)
     };
-    0.5 * (airy(rs) + airy(rp))
+    [airy(rs), airy(rp)]
 }
 
 /// Integrates the film's reflectance spectrum into linear sRGB.
@@ -68,6 +80,17 @@ impl FilmColour {
             let r = reflectance(thickness_nm, s.wavelength, cos_incidence, FILM_INDEX);
             for (k, v) in xyz.iter_mut().enumerate() {
                 *v += r * s.d65 * s.cmf[k];
+            }
+        }
+        xyz.map(|v| v / self.white_y)
+    }
+
+    /// CIE XYZ of a perfect reflector (R = 1 at every wavelength) under D65 (Y = 1).
+    pub fn white_xyz(&self) -> [f64; 3] {
+        let mut xyz = [0.0; 3];
+        for s in &self.samples {
+            for (k, v) in xyz.iter_mut().enumerate() {
+                *v += s.d65 * s.cmf[k];
             }
         }
         xyz.map(|v| v / self.white_y)

@@ -104,6 +104,7 @@ mod tests {
             drift: Vec3::new(0.2, 0.3, 0.2),
             noise_weight: 0.4,
             seed,
+            film: Default::default(),
         };
         Bubble::new(settings, framework::World::new().root(), 0)
     }

@@ -1,4 +1,4 @@
-//! The render modes: the report's figures 3–7.
+//! The render modes: the report's figures 3–7, and the physical soap film (figure 8).
 
 use std::fmt;
 use std::str::FromStr;
@@ -20,16 +20,20 @@ pub enum RenderMode {
     Final,
     /// Figure 7: the cube map with the varying alpha ("underwater bubbles").
     Underwater,
+    /// Figure 8, not in the report: a free soap film as physics says — reflectance and
+    /// tinted transmission from thickness and angle, a draining film (`shaders/bubble.fs`).
+    Physical,
 }
 
 impl RenderMode {
-    /// All five, in figure order.
-    pub const ALL: [RenderMode; 5] = [
+    /// All six, in figure order: the report's five, then physical.
+    pub const ALL: [RenderMode; 6] = [
         RenderMode::Radial,
         RenderMode::Noise,
         RenderMode::Cubemap,
         RenderMode::Final,
         RenderMode::Underwater,
+        RenderMode::Physical,
     ];
 
     /// The name on the command line and in scene files.
@@ -40,10 +44,11 @@ impl RenderMode {
             RenderMode::Cubemap => "cubemap",
             RenderMode::Final => "final",
             RenderMode::Underwater => "underwater",
+            RenderMode::Physical => "physical",
         }
     }
 
-    /// The report's figure number.
+    /// The figure number (3–7: the report's; 8: physical).
     pub fn figure(self) -> u32 {
         3 + self as u32
     }
@@ -57,7 +62,7 @@ impl RenderMode {
     pub fn samples_reflections(self) -> bool {
         matches!(
             self,
-            RenderMode::Cubemap | RenderMode::Final | RenderMode::Underwater
+            RenderMode::Cubemap | RenderMode::Final | RenderMode::Underwater | RenderMode::Physical
         )
     }
 }
@@ -82,9 +87,11 @@ impl FromStr for RenderMode {
             .into_iter()
             .find(|m| m.name() == s)
             .ok_or_else(|| {
+                let names: Vec<&str> = RenderMode::ALL.iter().map(|m| m.name()).collect();
                 format!(
-                    "unknown mode '{}' (expected radial, noise, cubemap, final or underwater)",
-                    framework::input_file::excerpt(s)
+                    "unknown mode '{}' (expected {})",
+                    framework::input_file::excerpt(s),
+                    names.join(", ")
                 )
             })
     }
@@ -95,7 +102,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn names_round_trip_and_figures_are_3_to_7() {
+    fn names_round_trip_and_figures_are_3_to_8() {
         for (i, m) in RenderMode::ALL.into_iter().enumerate() {
             assert_eq!(m.name().parse::<RenderMode>().unwrap(), m);
             assert_eq!(m.figure(), 3 + i as u32);

@@ -62,6 +62,10 @@ pub struct ReflectionSettings {
     pub lod_by_screen: bool,
     /// Draw every bubble with the finest tessellation (the reference's quality).
     pub fine_tessellation: bool,
+    /// Compute the wobbled surface's normal at each pixel instead of interpolating the
+    /// mesh's vertex normals (the report's way): shading then no longer depends on the
+    /// tessellation, only the silhouette does.
+    pub pixel_normals: bool,
     /// Six passes a cube map, or one layered pass (the same image; where the driver
     /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
     pub capture: CaptureMode,
@@ -79,6 +83,7 @@ impl Default for ReflectionSettings {
             share_distance: 0.0,
             lod_by_screen: false,
             fine_tessellation: false,
+            pixel_normals: false,
             capture: CaptureMode::SixPasses,
         }
     }
@@ -108,6 +113,7 @@ impl ReflectionSettings {
             "every-frame" => Ok(every),
             "reference" => Ok(ReflectionSettings {
                 face_size: 512,
+                pixel_normals: true,
                 ..every
             }),
             "off" => Ok(ReflectionSettings {
@@ -124,10 +130,10 @@ impl ReflectionSettings {
                 priority: Priority::ScreenSize,
                 // The same image as six passes, and as fast or faster (`bubbles bench`).
                 capture: CaptureMode::Layered,
-                // The default 48×24 sphere mesh. The finest one halves the error on the
-                // bubbles' own pixels (bench row `adaptive-0.004-fine-mesh`) but costs
-                // 23× from 16 to 256 bubbles instead of 7.9× (`bench --scaling`): a mesh
-                // chosen by what the wobble needs on screen is the way to both.
+                // The default 48×24 sphere mesh, shaded with the surface's own normal
+                // at each pixel: the mesh then shapes only the silhouette. The finest
+                // mesh instead costs 23× from 16 to 256 bubbles (`bench --scaling`).
+                pixel_normals: true,
                 ..every
             }),
             other => Err(format!(
@@ -188,6 +194,9 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.share_distance > 0.0 {
             write!(f, ", shared within {}", self.share_distance)?;
+        }
+        if self.pixel_normals {
+            write!(f, ", normals per pixel")?;
         }
         if self.lod_by_screen {
             write!(f, ", tessellation by screen size")?;

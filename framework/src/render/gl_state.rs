@@ -44,7 +44,12 @@ pub(super) fn apply(gl: &glow::Context, old: Option<RenderState>, s: RenderState
 
 unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
     match blend {
-        Blend::None => gl.disable(glow::BLEND),
+        Blend::None => {
+            gl.disable(glow::BLEND);
+            // Mesa validates dual-source factors against the draw buffers even with
+            // blending off: a G-buffer pass after a `Transmit` draw would fail.
+            gl.blend_func(glow::ONE, glow::ZERO);
+        }
         Blend::Alpha => {
             gl.enable(glow::BLEND);
             // Alpha of the destination is kept, so HDR targets stay opaque.
@@ -62,6 +67,10 @@ unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
         Blend::Premultiplied => {
             gl.enable(glow::BLEND);
             gl.blend_func_separate(glow::ONE, glow::ONE_MINUS_SRC_ALPHA, glow::ZERO, glow::ONE);
+        }
+        Blend::Transmit => {
+            gl.enable(glow::BLEND);
+            gl.blend_func_separate(glow::ONE, glow::SRC1_COLOR, glow::ZERO, glow::ONE);
         }
     }
 }

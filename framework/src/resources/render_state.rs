@@ -12,6 +12,11 @@ pub enum Blend {
     Additive,
     /// `RGB_d = RGB_s + (1 − A_s)·RGB_d` (premultiplied alpha).
     Premultiplied,
+    /// `RGB_d = RGB_s0 + RGB_s1 ⊙ RGB_d`: dual-source blending (core since GL 3.3), the
+    /// shader's second output (`layout(location = 0, index = 1)`) a per-channel
+    /// transmittance — a coloured filter, which scalar alpha cannot express. Needs a
+    /// target with one colour attachment.
+    Transmit,
 }
 
 /// Which faces are discarded.

@@ -76,6 +76,9 @@ from_value!(Mat4, Mat4);
 from_value!(Rc<Texture>, Texture2D);
 from_value!(Rc<CubeMap>, CubeMap);
 from_value!(Rc<TextureArray>, TextureArray);
+from_value!(Vec<f32>, FloatArray);
+from_value!(Vec<Vec3>, Vec3Array);
+from_value!(Vec<Vec4>, Vec4Array);
 
 impl From<bool> for UniformValue {
     fn from(b: bool) -> Self {

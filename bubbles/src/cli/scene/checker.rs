@@ -1,8 +1,9 @@
 //! Turns spanned values into checked settings, and spans into line and column.
 
 use super::checks::{check_integer, check_number, short_number};
-use super::spec::{ReflectionSpec, S};
+use super::spec::{FilmSpec, ReflectionSpec, S};
 use super::{limits, SceneError};
+use crate::film::FilmSettings;
 use crate::reflections::{Policy, Priority, ReflectionSettings};
 use framework::render::CaptureMode;
 use glam::Vec3;
@@ -151,6 +152,9 @@ pub(super) fn reflection_settings(
     if let Some(v) = r.lod_by_screen {
         s.lod_by_screen = v;
     }
+    if let Some(v) = r.pixel_normals {
+        s.pixel_normals = v;
+    }
     if let Some(mode) = &r.capture {
         s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
             c.error_at(Some(mode.span().start), format!("reflections.capture: {m}"))
@@ -169,4 +173,27 @@ pub(super) fn reflection_settings(
         }
     }
     Ok(s)
+}
+
+/// The `film = { … }` of a bubble, each field defaulted and range-checked.
+pub(super) fn film_settings(
+    c: &Checker,
+    f: Option<&FilmSpec>,
+    field: &str,
+) -> Result<FilmSettings, SceneError> {
+    let d = FilmSettings::default();
+    let Some(f) = f else { return Ok(d) };
+    let name = |n: &str| format!("{field}.{n}");
+    Ok(FilmSettings {
+        top_nm: c.number(&f.top_nm, &name("top_nm"), d.top_nm as f64, 0.0, 1500.0)? as f32,
+        bottom_nm: c.number(
+            &f.bottom_nm,
+            &name("bottom_nm"),
+            d.bottom_nm as f64,
+            0.0,
+            1500.0,
+        )? as f32,
+        swirl: c.number(&f.swirl, &name("swirl"), d.swirl as f64, 0.0, 1.0)? as f32,
+        drain_s: c.positive(&f.drain_s, &name("drain_s"), d.drain_s as f64, 1e9)? as f32,
+    })
 }

@@ -6,7 +6,7 @@
 //! [render]
 //! width = 640              # pixels, 1 ..= 16384
 //! height = 360
-//! mode = "final"           # radial | noise | cubemap | final | underwater
+//! mode = "final"           # radial | noise | cubemap | final | underwater | physical
 //! time = 4.0               # seconds; the last rendered frame is at this time
 //! frames = 1               # frames simulated (1/60 s apart), ending at `time`
 //! noise = "webgl-noise"    # webgl-noise | mcewan2011
@@ -25,6 +25,7 @@
 //! priority = "round-robin" # round-robin | screen-size
 //! share_distance = 0.0     # bubbles closer than this share one cube map
 //! lod_by_screen = false    # sphere tessellation from size on screen
+//! pixel_normals = false    # the wobbled surface's normal per pixel (adaptive's default)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error from stale reflections
 //!
@@ -57,11 +58,16 @@
 //! drift = [0.15, 0.25, 0.15]  # amplitude of the floating motion, scene units
 //! noise_weight = 0.45      # weight of the noise colour against the radial colour
 //! seed = 0                 # noise seed (default: the bubble's index)
+//! film = { top_nm = 180, bottom_nm = 900, swirl = 0.35, drain_s = 120 }
+//!                          # the physical mode's draining film (render/film.rs): new
+//!                          # thickness at top and bottom (0 ..= 1500 nm), swirl depth
+//!                          # (0 ..= 1), drainage time scale (s, > 0); each optional
 //! ```
 //!
 //! Over 400 lines because the schema above is the file's documentation and the loader
 //! that checks it field by field follows it in the same order (its tests: `tests.rs`).
 
+use crate::film::FilmSettings;
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::reflections::ReflectionSettings;
@@ -77,7 +83,7 @@ mod checks;
 mod messages;
 mod spec;
 
-use checker::{reflection_settings, Checker};
+use checker::{film_settings, reflection_settings, Checker};
 pub use checks::{check_integer, check_number, limits, parse_memory_size, short_number};
 use messages::{field_at, shorten_quoted, table_at, with_suggestion};
 use spec::FileSpec;
@@ -189,6 +195,8 @@ pub struct BubbleSettings {
     pub noise_weight: f32,
     /// Noise seed.
     pub seed: u32,
+    /// The physical mode's film.
+    pub film: FilmSettings,
 }
 
 /// A whole validated scene.
@@ -215,6 +223,9 @@ pub struct Scene {
     /// Whether the file had a `[reflections]` table (else the program picks: the demo
     /// uses the adaptive policy, headless rendering the report's scheme).
     pub reflections_from_file: bool,
+    /// Whether the file set `render.mode` (else the program picks: the window demo
+    /// starts in `physical`, headless rendering in `final`).
+    pub mode_from_file: bool,
 }
 
 /// Positions and sizes beyond this are refused (far beyond any useful scene).
@@ -244,6 +255,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         c.error_at(at, message)
     })?;
     let render = spec.render.unwrap_or_default();
+    let render_mode_set = render.mode.is_some();
     let camera = spec.camera.unwrap_or_default();
     let env = spec.environment.unwrap_or_default();
 
@@ -408,17 +420,20 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 noise_weight: c.number(&b.noise_weight, &field("noise_weight"), 0.45, 0.0, 1.0)?
                     as f32,
                 seed: c.integer(&b.seed, &field("seed"), i as u32, 0, u32::MAX as i64)?,
+                film: film_settings(&c, b.film.as_ref(), &field("film"))?,
             })
         })
         .collect::<Result<Vec<_>, SceneError>>()?;
 
     let reflections_from_file = spec.reflections.is_some();
+    let mode_from_file = render_mode_set;
     let reflections =
         reflection_settings(&c, spec.reflections.unwrap_or_default(), render.cube_size)?;
 
     Ok(Scene {
         reflections,
         reflections_from_file,
+        mode_from_file,
         file: file.to_path_buf(),
         render,
         courtyard: env.courtyard.unwrap_or(true),

@@ -48,6 +48,7 @@ pub(super) struct ReflectionSpec {
     pub(super) priority: Option<S<String>>,
     pub(super) share_distance: Option<S<f64>>,
     pub(super) lod_by_screen: Option<bool>,
+    pub(super) pixel_normals: Option<bool>,
     pub(super) error_budget: Option<S<f64>>,
     pub(super) capture: Option<S<String>>,
 }
@@ -91,4 +92,14 @@ pub(super) struct BubbleSpec {
     pub(super) drift: Option<S<Vec<f64>>>,
     pub(super) noise_weight: Option<S<f64>>,
     pub(super) seed: Option<S<i64>>,
+    pub(super) film: Option<FilmSpec>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct FilmSpec {
+    pub(super) top_nm: Option<S<f64>>,
+    pub(super) bottom_nm: Option<S<f64>>,
+    pub(super) swirl: Option<S<f64>>,
+    pub(super) drain_s: Option<S<f64>>,
 }

@@ -3,9 +3,10 @@
 
 use super::Sidedness;
 use crate::look::Look;
+use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
-use crate::{gradient, Error};
-use framework::render::Cull;
+use crate::{film_table, gradient, thin_film, Error};
+use framework::render::{Blend, Cull};
 use framework::{Pipeline, RenderState, ShaderProgram, SourceDir, Texture};
 use std::path::Path;
 use std::rc::Rc;
@@ -47,12 +48,31 @@ fn checked_gradient(texture: Texture, path: &Path) -> Result<Texture, Error> {
 fn bubble_defines(noise: NoiseVariant) -> String {
     format!(
         "#define SNOISE_VARIANT {}\n#define FILM_MAX_NM {:.1}\n#define FILM_TEXELS {:.1}\n\
-         #define MAX_WOBBLE {:?}\n",
+         #define MAX_WOBBLE {:?}\n#define FILM_TABLE_W {:.1}\n#define FILM_TABLE_H {:.1}\n\
+         #define MAX_GLINTS {}\n",
         noise.define(),
         gradient::MAX_THICKNESS_NM,
         gradient::WIDTH as f64,
-        crate::bubble::MAX_WOBBLE
+        crate::bubble::MAX_WOBBLE,
+        film_table::THICKNESS_TEXELS as f64,
+        film_table::COS_TEXELS as f64,
+        super::MAX_GLINTS,
     )
+}
+
+/// The physical mode's reflectance table as an RGBA32F texture (linear filtering,
+/// clamped), integrated on the CPU at start-up (`physics/film_table.rs`).
+pub fn film_table_texture(gl: &framework::Gl) -> Result<Texture, Error> {
+    let table = film_table::FilmTable::compute(&thin_film::FilmColour::new());
+    let texels = table.rgba_f32();
+    let bytes: Vec<u8> = texels.iter().flat_map(|v| v.to_ne_bytes()).collect();
+    Ok(Texture::with_data(
+        gl,
+        film_table::THICKNESS_TEXELS,
+        film_table::COS_TEXELS,
+        framework::TextureFormat::Rgba32F,
+        Some(&bytes),
+    )?)
 }
 
 /// Loads the bubble program for a noise variant, with its look.
@@ -67,10 +87,11 @@ pub fn load_bubble_program(
     Ok(program)
 }
 
-/// The bubble program's ways of drawing, all translucent (depth test, no depth write,
-/// alpha blending): both sides in one draw, the report's way, or back faces then front
-/// faces, the fix of its far-side defect. Two pipelines from one program, so no draw
-/// changes another's state.
+/// The bubble program's ways of drawing, all translucent (depth test, no depth write):
+/// both sides in one draw, the report's way, or back faces then front faces, the fix
+/// of its far-side defect. Pipelines of one program, so no draw changes another's
+/// state. The blending is the mode's: alpha for the report's modes, a per-channel
+/// transmittance (dual-source) for the physical film.
 pub struct BubblePipelines {
     /// The program they share (its uniforms: mode, gradient, look).
     pub program: Rc<ShaderProgram>,
@@ -80,10 +101,13 @@ pub struct BubblePipelines {
 }
 
 impl BubblePipelines {
-    /// The three pipelines of `program`.
-    pub fn new(program: Rc<ShaderProgram>) -> Self {
-        let with =
-            |cull, label| Pipeline::new(program.clone(), RenderState::translucent(cull), label);
+    /// The three pipelines of `program` for `mode`.
+    pub fn new(program: Rc<ShaderProgram>, mode: RenderMode) -> Self {
+        let blend = Self::blend_for(mode);
+        let with = |cull, label| {
+            let state = RenderState::translucent(cull).with_blend(blend);
+            Pipeline::new(program.clone(), state, label)
+        };
         BubblePipelines {
             pipelines: [
                 with(Cull::None, ""),
@@ -92,6 +116,21 @@ impl BubblePipelines {
             ],
             program,
         }
+    }
+
+    /// How `mode` blends: alpha for the report's modes, a per-channel transmittance
+    /// for the physical film.
+    pub fn blend_for(mode: RenderMode) -> Blend {
+        if mode == RenderMode::Physical {
+            Blend::Transmit
+        } else {
+            Blend::Alpha
+        }
+    }
+
+    /// The blending of these pipelines.
+    pub fn blend(&self) -> Blend {
+        self.pipelines[0].state().blend
     }
 
     /// Both sides in one draw: the pipeline bubble nodes carry for their pass.

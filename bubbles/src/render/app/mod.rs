@@ -36,7 +36,7 @@ use framework::scene::Light;
 use framework::SourceDir;
 use framework::{
     shapes, Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId,
-    RenderTarget, Renderer, Texture, TextureFormat, VertexArray, World,
+    RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
 use std::rc::Rc;
@@ -46,10 +46,14 @@ mod draw;
 mod frame;
 mod inspect;
 mod loading;
+mod physical;
 
 use captures::ProbePlan;
 use draw::{draw_bubbles, draw_bubbles_except, new_capture, BubbleDraw};
-pub use loading::{load_bubble_program, load_gradient, load_shipped_gradient, BubblePipelines};
+pub use loading::{
+    film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient, BubblePipelines,
+};
+pub use physical::MAX_GLINTS;
 
 /// The render pass bubbles are drawn in (they have no G-buffer program).
 pub const BUBBLE_PASS: &str = "bubble";
@@ -112,6 +116,8 @@ pub struct BubblesApp {
     deferred: DeferredRenderer,
     bubble: BubblePipelines,
     gradient: Rc<Texture>,
+    /// The physical mode's reflectance table.
+    film_table: Rc<Texture>,
     shader_dir: SourceDir,
     noise: NoiseVariant,
     mode: RenderMode,
@@ -209,8 +215,11 @@ impl BubblesApp {
         let noise = scene.render.noise;
         let program = Rc::new(load_bubble_program(gl, &shader_dir, noise, &look)?);
         let gradient = Rc::new(load_shipped_gradient(gl)?);
+        let film_table = Rc::new(film_table_texture(gl)?);
         program.set_uniform("Gradient", gradient.clone());
-        let bubble = BubblePipelines::new(program);
+        program.set_uniform("FilmTable", film_table.clone());
+        program.set_uniform("PixelNormals", scene.reflections.pixel_normals);
+        let bubble = BubblePipelines::new(program, scene.render.mode);
         let lods = LODS
             .iter()
             .map(|&(seg, rings)| {
@@ -292,6 +301,7 @@ impl BubblesApp {
             deferred,
             bubble,
             gradient,
+            film_table,
             shader_dir,
             noise,
             sidedness: Sidedness::TwoPass,
@@ -318,10 +328,13 @@ impl BubblesApp {
         self.mode
     }
 
-    /// Switches the render mode.
+    /// Switches the render mode (and the bubbles' blending with it, when it changes).
     pub fn set_mode(&mut self, mode: RenderMode) {
         self.mode = mode;
         self.bubble.program.set_uniform("Mode", mode.shader_value());
+        if BubblePipelines::blend_for(mode) != self.bubble.blend() {
+            self.install_bubble_program(self.bubble.program.clone());
+        }
     }
 
     /// Reloads the bubble program from its files (RenderChimp's `/shader_recompile`).
@@ -336,14 +349,22 @@ impl BubblesApp {
         )?);
         fresh.set_uniform("Mode", self.mode.shader_value());
         fresh.set_uniform("Gradient", self.gradient.clone());
-        self.bubble = BubblePipelines::new(fresh);
+        fresh.set_uniform("FilmTable", self.film_table.clone());
+        fresh.set_uniform("PixelNormals", self.scene.reflections.pixel_normals);
+        self.install_bubble_program(fresh);
+        self.place_glints();
+        Ok(())
+    }
+
+    /// Makes `program`'s pipelines for the current mode the bubbles' own.
+    fn install_bubble_program(&mut self, program: Rc<ShaderProgram>) {
+        self.bubble = BubblePipelines::new(program, self.mode);
         for b in &self.bubbles {
             if let Some(g) = self.world.geometry_mut(b.node) {
                 g.pipelines
                     .insert(BUBBLE_PASS.into(), self.bubble.both_sides().clone());
             }
         }
-        Ok(())
     }
 
     /// The simulated time, seconds.
@@ -407,6 +428,8 @@ impl BubblesApp {
                     .set("NoiseOffset", offset);
             }
         }
+        self.place_films(time);
+        self.place_glints();
     }
 
     /// The output size changed (window resize).

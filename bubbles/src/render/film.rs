@@ -1,0 +1,81 @@
+//! The physical mode's draining soap film: its parameters (per bubble, from the scene
+//! file) and the parts of it that depend on time, reduced in f64 on the CPU so the
+//! shader only sees bounded values (the profile itself: `shaders/common/film_thickness.glsl`).
+
+use std::f64::consts::TAU;
+
+/// How a bubble's film is shaped and drains.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FilmSettings {
+    /// Thickness at the top when the bubble is new, nm.
+    pub top_nm: f32,
+    /// Thickness at the bottom when the bubble is new, nm.
+    pub bottom_nm: f32,
+    /// Relative depth of the swirling bands, 0 ..= 1.
+    pub swirl: f32,
+    /// Drainage time scale, seconds: the film is 1/√2 as thick after `drain_s`.
+    pub drain_s: f32,
+}
+
+impl Default for FilmSettings {
+    /// A young bubble: first-order colours at the top, pastel high orders at the bottom,
+    /// turning black from the top after several minutes.
+    fn default() -> Self {
+        FilmSettings {
+            top_nm: 180.0,
+            bottom_nm: 900.0,
+            swirl: 0.35,
+            drain_s: 120.0,
+        }
+    }
+}
+
+/// The swirl fields' turning rates, radians per second (near the bottom, near the top).
+pub const SWIRL_RATES: [f64; 2] = [0.07, 0.19];
+
+impl FilmSettings {
+    /// The factor the whole film has thinned by at `time` seconds: 1 / √(1 + t / drain_s),
+    /// the t^(−1/2) law of a draining vertical film (1 at t = 0, → 0, never negative).
+    pub fn thinning(&self, time: f64) -> f32 {
+        let t = time.max(0.0) / (self.drain_s as f64).max(1e-6);
+        (1.0 / (1.0 + t).sqrt()) as f32
+    }
+
+    /// The swirl fields' angles at `time`, each reduced to [0, 2π) in f64 (a rotation by
+    /// a reduced angle is the same rotation, so the pattern moves continuously).
+    pub fn swirl_angles(&self, time: f64, seed: u32) -> [f32; 2] {
+        // Bubbles turn their films at slightly different rates.
+        let k = 1.0 + 0.1 * ((seed % 7) as f64 - 3.0) / 3.0;
+        SWIRL_RATES.map(|w| (w * k * time).rem_euclid(TAU) as f32)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thinning_follows_the_drainage_law_and_stays_bounded() {
+        let f = FilmSettings::default();
+        assert_eq!(f.thinning(0.0), 1.0);
+        assert!((f.thinning(f.drain_s as f64) - 0.5f32.sqrt()).abs() < 1e-6);
+        assert!((f.thinning(3.0 * f.drain_s as f64) - 0.5).abs() < 1e-6);
+        for t in [1e9, 1e15, f64::MAX] {
+            let k = f.thinning(t);
+            assert!(k.is_finite() && (0.0..1e-3).contains(&k), "{t}: {k}");
+        }
+    }
+
+    #[test]
+    fn swirl_angles_are_reduced_and_continuous() {
+        let f = FilmSettings::default();
+        for t in [0.0, 1.0, 1e3, 1e6, 1e9] {
+            let [a, b] = f.swirl_angles(t, 3);
+            assert!((0.0..TAU as f32).contains(&a) && (0.0..TAU as f32).contains(&b));
+            // One frame later the rotation has moved by a tiny angle (modulo 2π).
+            let [a2, _] = f.swirl_angles(t + 1.0 / 60.0, 3);
+            let step = ((a2 - a) as f64).rem_euclid(TAU);
+            assert!(step < 0.01, "{t}: {a} -> {a2}");
+        }
+    }
+}
