@@ -1,5 +1,5 @@
-//! The bubbles rendered on llvmpipe, on both backends: golden images of the five render
-//! modes (the report's figures 3–7), EGL against OSMesa, the within-bubble ordering
+//! The bubbles rendered on llvmpipe, on both backends: golden images of the six render
+//! modes (the report's figures 3–7 and the physical film), EGL against OSMesa, the within-bubble ordering
 //! defect of the report and its fix, and which passes each mode runs.
 
 use bubbles::app::{BubblesApp, Sidedness};
@@ -17,7 +17,7 @@ fn small_scene() -> Scene {
 }
 
 #[test]
-fn five_modes_match_their_golden_images_on_both_backends() {
+fn six_modes_match_their_golden_images_on_both_backends() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
@@ -33,7 +33,7 @@ fn five_modes_match_their_golden_images_on_both_backends() {
             );
             images.push(image);
         }
-        // The five figures are clearly different from each other.
+        // The six figures are clearly different from each other.
         for i in 0..images.len() {
             for j in i + 1..images.len() {
                 let e = image_error(&images[i], &images[j]);

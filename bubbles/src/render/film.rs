@@ -2,6 +2,8 @@
 //! file) and the parts of it that depend on time, reduced in f64 on the CPU so the
 //! shader only sees bounded values (the profile itself: `shaders/common/film_thickness.glsl`).
 
+use crate::noise::{snoise, NoiseVariant};
+use glam::Vec3;
 use std::f64::consts::TAU;
 
 /// How a bubble's film is shaped and drains.
@@ -32,6 +34,12 @@ impl Default for FilmSettings {
 
 /// The swirl fields' turning rates, radians per second (near the bottom, near the top).
 pub const SWIRL_RATES: [f64; 2] = [0.07, 0.19];
+/// Below this a film turns black (the shader's `BLACK_FILM_NM`).
+pub const BLACK_FILM_NM: f32 = 30.0;
+/// The black film's thickness (`NEWTON_BLACK_NM`).
+pub const NEWTON_BLACK_NM: f32 = 6.0;
+/// The swirl noise's frequency on the unit sphere (`SWIRL_FREQUENCY`).
+pub const SWIRL_FREQUENCY: f32 = 1.7;
 
 impl FilmSettings {
     /// The factor the whole film has thinned by at `time` seconds: 1 / √(1 + t / drain_s),
@@ -50,6 +58,35 @@ impl FilmSettings {
     }
 }
 
+/// The thickness the shader computes at the bubble-local unit point `q`
+/// (`shaders/common/film_thickness.glsl`, operation by operation in f32; the tests
+/// compare the two), given this frame's thinning and swirl angles.
+pub fn thickness_nm(
+    f: &FilmSettings,
+    q: Vec3,
+    thinning: f32,
+    angles: [f32; 2],
+    offset: Vec3,
+    variant: NoiseVariant,
+) -> f32 {
+    let turned = |q: Vec3, a: f32| {
+        let (s, c) = a.sin_cos();
+        Vec3::new(c * q.x + s * q.z, q.y, -s * q.x + c * q.z)
+    };
+    let h = (q.y * 0.5 + 0.5).clamp(0.0, 1.0);
+    let (top, bottom) = (f.top_nm.max(1.0), f.bottom_nm.max(1.0));
+    let mut d = bottom * (top / bottom).powf(h);
+    let noise = |p: Vec3| snoise(p.to_array(), variant);
+    let low = noise(turned(q, angles[0]) * SWIRL_FREQUENCY + offset);
+    let high =
+        noise(turned(q, angles[1]) * SWIRL_FREQUENCY + Vec3::new(offset.y, offset.z, offset.x));
+    d *= (1.0 + f.swirl * (low + (high - low) * h)).max(0.0);
+    d *= thinning;
+    let t = ((d - (BLACK_FILM_NM - 4.0)) / 4.0).clamp(0.0, 1.0);
+    let step = t * t * (3.0 - 2.0 * t);
+    NEWTON_BLACK_NM + (d - NEWTON_BLACK_NM) * step
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -64,6 +101,31 @@ mod tests {
             let k = f.thinning(t);
             assert!(k.is_finite() && (0.0..1e-3).contains(&k), "{t}: {k}");
         }
+    }
+
+    #[test]
+    fn the_film_is_thin_at_the_top_thick_at_the_bottom_and_turns_black() {
+        let f = FilmSettings {
+            swirl: 0.0,
+            ..Default::default()
+        };
+        let at = |y: f32, thinning| {
+            let q = Vec3::new((1.0 - y * y).sqrt(), y, 0.0);
+            thickness_nm(
+                &f,
+                q,
+                thinning,
+                [0.0; 2],
+                Vec3::ZERO,
+                NoiseVariant::WebglNoise,
+            )
+        };
+        assert!((at(1.0, 1.0) - f.top_nm).abs() < 1e-3);
+        assert!((at(-1.0, 1.0) - f.bottom_nm).abs() < 1e-2);
+        assert!(at(0.5, 1.0) < at(0.0, 1.0) && at(0.0, 1.0) < at(-0.5, 1.0));
+        // Drained to a tenth: the top (18 nm) is black film, the bottom is not.
+        assert_eq!(at(1.0, 0.1), NEWTON_BLACK_NM);
+        assert!(at(-1.0, 0.1) > 80.0);
     }
 
     #[test]
