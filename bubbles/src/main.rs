@@ -14,7 +14,7 @@ use bubbles::settings::{self, Overrides};
 use bubbles::{gradient, thin_film, Error};
 use clap::{Args, Parser, Subcommand};
 use framework::output_file::{commit_all, OutputFile};
-use framework::render::CaptureMode;
+use framework::render::{Antialias, CaptureMode};
 use framework::{BackendChoice, HeadlessContext, SourceDir};
 use std::path::{Path, PathBuf};
 
@@ -142,6 +142,9 @@ struct SceneArgs {
     /// Cube-map capture: six-passes or layered (one pass for all faces; the same image).
     #[arg(long)]
     capture: Option<CaptureMode>,
+    /// Anti-aliasing of the output: none or fxaa (default: fxaa in the window, none headless).
+    #[arg(long)]
+    antialias: Option<Antialias>,
     /// Move the whole scene by X,Y,Z (precision far from the origin).
     #[arg(long, value_parser = parse_offset, allow_hyphen_values = true)]
     world_offset: Option<[f64; 3]>,
@@ -232,6 +235,7 @@ impl SceneArgs {
             noise: self.noise,
             reflections: self.reflections.clone(),
             capture: self.capture,
+            antialias: self.antialias,
             world_offset: self.world_offset,
             memory_budget: self.memory_budget.clone(),
         };
@@ -493,6 +497,7 @@ fn demo(cli: &Cli) -> Result<(), Error> {
     if cli.mode.is_none() && !scene.mode_from_file {
         scene.render.mode = RenderMode::Physical;
     }
+    scene.render.antialias.get_or_insert(Antialias::Fxaa);
     let screenshot = cli
         .screenshot
         .as_deref()

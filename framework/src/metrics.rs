@@ -1,5 +1,5 @@
 //! Image error metrics: ꟻLIP (the `nv-flip` crate, mean and 99th percentile), PSNR and
-//! the largest channel difference. Used by the golden-image tests and the benchmark.
+//! the largest channel difference; masks of what is judged; supersampled references. Used by the golden-image tests and the benchmark.
 
 /// Error statistics of one image against another.
 #[derive(Clone, Copy, Debug)]
@@ -120,6 +120,106 @@ pub fn difference_mask(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) -
         .zip(b.pixels())
         .map(|(p, q)| (0..3).any(|c| p[c].abs_diff(q[c]) >= levels))
         .collect()
+}
+
+/// The mean absolute difference over RGB, in 8-bit levels, of `test` against
+/// `reference` over the pixels where `mask` is true (0 when there are none).
+pub fn masked_mean_abs(
+    reference: &image::RgbaImage,
+    test: &image::RgbaImage,
+    mask: &[bool],
+) -> f64 {
+    assert_eq!(
+        reference.dimensions(),
+        test.dimensions(),
+        "image sizes differ"
+    );
+    assert_eq!(
+        mask.len(),
+        reference.pixels().len(),
+        "one mask entry per pixel"
+    );
+    let (mut sum, mut n) = (0.0f64, 0usize);
+    for ((p, q), &m) in reference.pixels().zip(test.pixels()).zip(mask) {
+        if m {
+            sum += (0..3).map(|c| p[c].abs_diff(q[c]) as f64).sum::<f64>() / 3.0;
+            n += 1;
+        }
+    }
+    if n == 0 {
+        0.0
+    } else {
+        sum / n as f64
+    }
+}
+
+fn srgb_to_linear(v: u8) -> f32 {
+    let c = v as f32 / 255.0;
+    if c <= 0.040_45 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+fn linear_to_srgb(c: f32) -> u8 {
+    let c = c.clamp(0.0, 1.0);
+    let e = if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    };
+    (e * 255.0).round() as u8
+}
+
+/// A supersampled reference: each `factor`×`factor` block of the sRGB-encoded `image`
+/// averaged in linear light (a box filter, as a display would integrate it).
+///
+/// # Panics
+/// If the size is not a multiple of `factor`.
+pub fn downsample(image: &image::RgbaImage, factor: u32) -> image::RgbaImage {
+    let (w, h) = image.dimensions();
+    assert!(
+        factor > 0 && w % factor == 0 && h % factor == 0,
+        "size not a multiple of {factor}"
+    );
+    let n = (factor * factor) as f32;
+    image::RgbaImage::from_fn(w / factor, h / factor, |x, y| {
+        let mut sum = [0.0f32; 3];
+        for dy in 0..factor {
+            for dx in 0..factor {
+                let p = image.get_pixel(x * factor + dx, y * factor + dy);
+                for (c, s) in sum.iter_mut().enumerate() {
+                    *s += srgb_to_linear(p[c]);
+                }
+            }
+        }
+        let [r, g, b] = sum.map(|s| linear_to_srgb(s / n));
+        image::Rgba([r, g, b, 255])
+    })
+}
+
+/// The pixels of the downsampled image whose `factor`×`factor` block in `supersampled`
+/// spans at least `levels` of 8-bit luma: the edges, where anti-aliasing acts.
+pub fn edge_mask(supersampled: &image::RgbaImage, factor: u32, levels: u8) -> Vec<bool> {
+    let (w, h) = supersampled.dimensions();
+    let (w, h) = (w / factor, h / factor);
+    let luma =
+        |p: &image::Rgba<u8>| 0.299 * p[0] as f32 + 0.587 * p[1] as f32 + 0.114 * p[2] as f32;
+    let mut mask = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let (mut lo, mut hi) = (f32::MAX, f32::MIN);
+            for dy in 0..factor {
+                for dx in 0..factor {
+                    let l = luma(supersampled.get_pixel(x * factor + dx, y * factor + dy));
+                    (lo, hi) = (lo.min(l), hi.max(l));
+                }
+            }
+            mask.push(hi - lo >= levels as f32);
+        }
+    }
+    mask
 }
 
 #[cfg(test)]

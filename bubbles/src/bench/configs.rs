@@ -6,7 +6,7 @@ use crate::mode::RenderMode;
 use crate::reflections::{Policy, Priority, ReflectionSettings};
 use crate::scene::{self, BubbleSettings, Scene};
 use crate::Error;
-use framework::render::CaptureMode;
+use framework::render::{Antialias, CaptureMode};
 use glam::Vec3;
 
 /// A well-mixed hash to place bubbles deterministically.
@@ -50,9 +50,9 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
         ..Default::default()
     };
     let mut c = vec![
-        Config {
-            name: "reference".into(),
-            reflections: ReflectionSettings {
+        Config::new(
+            "reference",
+            ReflectionSettings {
                 face_size: o.reference_face,
                 // The finest sphere mesh shaded with per-pixel normals (the closest
                 // to the true surface), so a row that picks a finer mesh or better
@@ -61,25 +61,17 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
                 pixel_normals: true,
                 ..seed
             },
-        },
-        Config {
-            name: "seed".into(),
-            reflections: seed,
-        },
-        Config {
-            name: "no-reflections".into(),
-            reflections: ReflectionSettings {
+        ),
+        Config::new("seed", seed),
+        Config::new(
+            "no-reflections",
+            ReflectionSettings {
                 policy: Policy::Off,
                 ..seed
             },
-        },
+        ),
     ];
-    let mut add = |name: String, r: ReflectionSettings| {
-        c.push(Config {
-            name,
-            reflections: r,
-        })
-    };
+    let mut add = |name: String, r: ReflectionSettings| c.push(Config::new(name, r));
     for face in [16, 32, 64, 256] {
         if face != o.seed_face {
             add(
@@ -197,8 +189,20 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
                 capture: CaptureMode::Layered,
                 ..t.reflections
             },
+            ..t
         });
     }
+    // Cost rows: the default's reflections with the physical film, and with FXAA. They
+    // change the look, so their error columns are not scored (`Config::scored`).
+    let default = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    c.push(Config {
+        mode: RenderMode::Physical,
+        ..Config::new("adaptive-0.004-layered-physical", default)
+    });
+    c.push(Config {
+        antialias: Antialias::Fxaa,
+        ..Config::new("adaptive-0.004-layered-fxaa", default)
+    });
     c
 }
 

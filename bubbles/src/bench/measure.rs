@@ -42,6 +42,8 @@ pub fn run_config(
     let mut scene = scene.scene.clone();
     (scene.render.width, scene.render.height) = (o.width, o.height);
     scene.reflections = config.reflections;
+    scene.render.mode = config.mode;
+    scene.render.antialias = Some(config.antialias);
     scene.render.memory_budget = o.memory_budget;
     let mut app = BubblesApp::new(context, scene)?;
     if keep == Keep::ImagesAndBackdrops {
@@ -93,6 +95,8 @@ pub fn pass_breakdown(
     let mut s = scene.scene.clone();
     (s.render.width, s.render.height) = (o.width, o.height);
     s.reflections = config.reflections;
+    s.render.mode = config.mode;
+    s.render.antialias = Some(config.antialias);
     s.render.memory_budget = o.memory_budget;
     let mut app = BubblesApp::new(context, s)?;
     let t0 = 2.0;

@@ -125,6 +125,10 @@ pub struct Config {
     pub name: String,
     /// How reflections are captured.
     pub reflections: ReflectionSettings,
+    /// The render mode (the reference's, `final`, except in cost rows).
+    pub mode: crate::mode::RenderMode,
+    /// The output's anti-aliasing (none, as the reference, except in cost rows).
+    pub antialias: framework::render::Antialias,
 }
 
 /// A scene the benchmark renders.
@@ -137,6 +141,23 @@ pub struct BenchScene {
 }
 
 impl Config {
+    /// A row of the reference's look (`final`, no anti-aliasing) with `reflections`.
+    pub fn new(name: impl Into<String>, reflections: ReflectionSettings) -> Config {
+        Config {
+            name: name.into(),
+            reflections,
+            mode: crate::mode::RenderMode::Final,
+            antialias: framework::render::Antialias::None,
+        }
+    }
+
+    /// Whether the row draws the reference's look, so that its error columns measure
+    /// error (cost rows that change the look are timed, and their error is the look's).
+    pub fn scored(&self) -> bool {
+        self.mode == crate::mode::RenderMode::Final
+            && self.antialias == framework::render::Antialias::None
+    }
+
     /// The same configuration with captures stopped after the first frame: what it
     /// costs without live reflections.
     pub fn floor(&self) -> Config {
@@ -147,6 +168,7 @@ impl Config {
                 budget_faces: 0,
                 ..self.reflections
             },
+            ..self.clone()
         }
     }
 }
@@ -248,10 +270,10 @@ pub fn scaling(
             frames,
             ..o.clone()
         };
-        let adaptive = Config {
-            name: format!("adaptive N={n}"),
-            reflections: ReflectionSettings::preset("adaptive", o.seed_face).expect("preset"),
-        };
+        let adaptive = Config::new(
+            format!("adaptive N={n}"),
+            ReflectionSettings::preset("adaptive", o.seed_face).expect("preset"),
+        );
         reset_peak_rss();
         let mut scene = bench_scene(n)?;
         (scene.render.width, scene.render.height) = (o.width, o.height);
@@ -374,8 +396,17 @@ mod tests {
         for anchor in ["reference", "seed", "no-reflections"] {
             assert!(names.contains(anchor));
         }
-        // Only the `-layered` rows change the capture; each has its six-pass twin.
+        // Only the `-layered` rows (and the cost rows made from the layered default)
+        // change the capture; each has its six-pass twin.
         for config in &c {
+            if !config.scored() {
+                assert!(
+                    config.name.starts_with(report::DEFAULT_ROW),
+                    "{}",
+                    config.name
+                );
+                continue;
+            }
             let layered = config.reflections.capture == CaptureMode::Layered;
             assert_eq!(
                 layered,

@@ -48,7 +48,12 @@ pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, Strin
         root.fill(&WHITE)?;
         let panels = root.split_evenly((names.len().max(1), 1));
         for (panel, name) in panels.iter().zip(&names) {
-            let rows: Vec<Row> = rows.iter().filter(|r| &r.scene == name).cloned().collect();
+            // Cost rows (error not scored) have no place on an error axis.
+            let rows: Vec<Row> = rows
+                .iter()
+                .filter(|r| &r.scene == name && r.flip_bubbles_mean.is_finite())
+                .cloned()
+                .collect();
             draw_panel(panel, &rows, &format!("{title} — scene {name}"))?;
         }
         root.present()?;

@@ -6,9 +6,10 @@ use crate::Error;
 use framework::GlContext;
 
 /// The rows no other row beats in both frame time and bubble-pixel error (rows of one
-/// scene).
+/// scene; cost rows, whose error is not scored, take no part).
 pub fn pareto_front(rows: &[Row]) -> Vec<usize> {
     (0..rows.len())
+        .filter(|&i| rows[i].flip_bubbles_mean.is_finite())
         .filter(|&i| {
             !rows.iter().enumerate().any(|(j, r)| {
                 j != i
@@ -127,13 +128,41 @@ impl Targets {
     }
 }
 
-/// Every scene's target lines.
+/// Every scene's target lines, and what the cost rows cost against the default.
 pub fn describe_targets(rows: &[Row]) -> String {
-    Targets::of(rows)
-        .iter()
-        .map(Targets::describe)
-        .collect::<Vec<_>>()
-        .join("\n\n")
+    let mut lines: Vec<String> = Targets::of(rows).iter().map(Targets::describe).collect();
+    lines.extend(look_costs(rows));
+    lines.join("\n\n")
+}
+
+/// The cost rows against the default row of the same scene, as ratios of one run.
+pub fn look_costs(rows: &[Row]) -> Vec<String> {
+    let mut out = Vec::new();
+    for (suffix, what, bound) in [
+        ("-physical", "the physical film", 1.2),
+        ("-fxaa", "FXAA", 1.15),
+    ] {
+        for r in rows
+            .iter()
+            .filter(|r| r.config == format!("{DEFAULT_ROW}{suffix}"))
+        {
+            let Some(base) = rows
+                .iter()
+                .find(|b| b.scene == r.scene && b.config == DEFAULT_ROW)
+            else {
+                continue;
+            };
+            let ratio = r.frame_ms_median / base.frame_ms_median;
+            out.push(format!(
+                "Scene {}: {what} costs {ratio:.2}x the default's frame ({:.2} ms against {:.2} ms; bound {bound}x: {}).",
+                r.scene,
+                r.frame_ms_median,
+                base.frame_ms_median,
+                if ratio <= bound { "met" } else { "missed" }
+            ));
+        }
+    }
+    out
 }
 
 /// Writes `results.csv`, `report.md` and `pareto.png` into `dir`.

@@ -127,7 +127,17 @@ fn run_scene(
                     frame_ms_spread: 0.0,
                 };
                 let reference = reference.as_ref().expect("the reference runs first");
-                score(&mut row, &m.images, reference)?;
+                if job.config.scored() {
+                    score(&mut row, &m.images, reference)?;
+                } else {
+                    // A cost row draws another look: its difference from the reference
+                    // is not error, and is not reported as such.
+                    row.flip_mean = f64::NAN;
+                    row.flip_p99 = f64::NAN;
+                    row.psnr_db = f64::NAN;
+                    row.flip_bubbles_mean = f64::NAN;
+                    row.flip_bubbles_p99 = f64::NAN;
+                }
                 job.row = Some(row);
             }
             job.times.push(m.times);

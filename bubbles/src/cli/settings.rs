@@ -11,7 +11,7 @@ use crate::noise::NoiseVariant;
 use crate::reflections::ReflectionSettings;
 use crate::scene::{self, check_integer, check_number, limits, Scene};
 use crate::Error;
-use framework::render::CaptureMode;
+use framework::render::{Antialias, CaptureMode};
 use std::path::Path;
 
 /// Values given on the command line; `None` keeps the scene file's value.
@@ -33,6 +33,8 @@ pub struct Overrides {
     pub reflections: Option<String>,
     /// `--capture`.
     pub capture: Option<CaptureMode>,
+    /// `--antialias`.
+    pub antialias: Option<Antialias>,
     /// `--world-offset`.
     pub world_offset: Option<[f64; 3]>,
     /// `--memory-budget`, as written (`2GiB`).
@@ -110,6 +112,9 @@ pub fn resolve(
     }
     if let Some(c) = overrides.capture {
         s.reflections.capture = c;
+    }
+    if let Some(a) = overrides.antialias {
+        s.render.antialias = Some(a);
     }
     Ok(s)
 }

@@ -1,6 +1,7 @@
 //! Drawing: the [`Renderer`]'s pass vocabulary, views, the deferred pipeline, cube-map
-//! capture and the frame graph. Builds on [`crate::resources`] and [`crate::scene`].
+//! capture, post-process anti-aliasing and the frame graph. Builds on [`crate::resources`] and [`crate::scene`].
 
+mod antialias;
 mod camera_view;
 mod cube_capture;
 mod deferred;
@@ -12,6 +13,7 @@ mod pass;
 mod renderer;
 mod views;
 
+pub use antialias::{Antialias, Fxaa};
 pub use camera_view::CameraView;
 pub use cube_capture::{CaptureMode, CubeCapture};
 pub use deferred::{DeferredRenderer, DeferredStats, Destination, FrameTargets, Sky, VisibleLight};

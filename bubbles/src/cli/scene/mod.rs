@@ -15,6 +15,7 @@
 //! reflect_bubbles = true   # whether captures include the other bubbles
 //! world_offset = [0, 0, 0] # moves the whole scene (tests precision far from the origin)
 //! memory_budget = "2GiB"   # GPU memory the frame may plan to use (KiB, MiB or GiB)
+//! antialias = "fxaa"       # none | fxaa (default: fxaa in the window, none headless)
 //!
 //! [reflections]            # how the cube maps are kept up to date (reflections.rs)
 //! preset = "every-frame"   # every-frame | reference | off | adaptive
@@ -71,6 +72,7 @@ use crate::film::FilmSettings;
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::reflections::ReflectionSettings;
+use framework::render::Antialias;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
@@ -146,6 +148,10 @@ pub struct RenderSettings {
     /// The GPU memory, bytes, that the frame may plan to allocate (checked before any
     /// allocation; see `crate::memory`).
     pub memory_budget: u64,
+    /// Anti-aliasing of the output; `None` when the file leaves it to the program (the
+    /// window demo uses FXAA, headless rendering none, so figures and goldens are the
+    /// port's).
+    pub antialias: Option<Antialias>,
 }
 
 /// Validated camera settings.
@@ -275,33 +281,40 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         lamps: c.integer(&env.lamps, "environment.lamps", 0, 0, extras_hi)?,
     };
     let [size_lo, size_hi] = [IMAGE_SIZE.0, IMAGE_SIZE.1];
-    let render = RenderSettings {
-        width: c.integer(&render.width, "render.width", 640, size_lo, size_hi)?,
-        height: c.integer(&render.height, "render.height", 360, size_lo, size_hi)?,
-        mode: render.mode.unwrap_or_default(),
-        time: c.number(&render.time, "render.time", 4.0, TIME.0, TIME.1)?,
-        frames: c.integer(&render.frames, "render.frames", 1, FRAMES.0, FRAMES.1)?,
-        noise: render.noise.unwrap_or_default(),
-        cube_size: c.integer(
-            &render.cube_size,
-            "render.cube_size",
-            128,
-            CUBE_SIZE.0,
-            CUBE_SIZE.1,
-        )?,
-        exposure: c.positive(&render.exposure, "render.exposure", 1.0, 1e4)? as f32,
-        reflect_bubbles: render.reflect_bubbles.unwrap_or(true),
-        world_offset: c
-            .vector(
-                &render.world_offset,
-                "render.world_offset",
-                Vec3::ZERO,
-                WORLD_OFFSET,
-            )?
-            .to_array()
-            .map(f64::from),
-        memory_budget,
-    };
+    let render =
+        RenderSettings {
+            width: c.integer(&render.width, "render.width", 640, size_lo, size_hi)?,
+            height: c.integer(&render.height, "render.height", 360, size_lo, size_hi)?,
+            mode: render.mode.unwrap_or_default(),
+            time: c.number(&render.time, "render.time", 4.0, TIME.0, TIME.1)?,
+            frames: c.integer(&render.frames, "render.frames", 1, FRAMES.0, FRAMES.1)?,
+            noise: render.noise.unwrap_or_default(),
+            cube_size: c.integer(
+                &render.cube_size,
+                "render.cube_size",
+                128,
+                CUBE_SIZE.0,
+                CUBE_SIZE.1,
+            )?,
+            exposure: c.positive(&render.exposure, "render.exposure", 1.0, 1e4)? as f32,
+            reflect_bubbles: render.reflect_bubbles.unwrap_or(true),
+            world_offset: c
+                .vector(
+                    &render.world_offset,
+                    "render.world_offset",
+                    Vec3::ZERO,
+                    WORLD_OFFSET,
+                )?
+                .to_array()
+                .map(f64::from),
+            memory_budget,
+            antialias: match &render.antialias {
+                Some(a) => Some(a.get_ref().parse::<Antialias>().map_err(|m| {
+                    c.error_at(Some(a.span().start), format!("render.antialias: {m}"))
+                })?),
+                None => None,
+            },
+        };
 
     let position = c.vector(
         &camera.position,

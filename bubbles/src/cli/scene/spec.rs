@@ -35,6 +35,7 @@ pub(super) struct RenderSpec {
     pub(super) reflect_bubbles: Option<bool>,
     pub(super) world_offset: Option<S<Vec<f64>>>,
     pub(super) memory_budget: Option<S<String>>,
+    pub(super) antialias: Option<S<String>>,
 }
 
 #[derive(Deserialize, Default)]

@@ -7,13 +7,14 @@
 //! bind reflections ───┤
 //! capture probe p ────┼─ bind reflections ─┐              (due faces; others up to date)
 //! gbuffer ── lights ── composite ──────────┴─ bubbles ── tonemap ──▶ output
+//!                                              (with FXAA: tonemap ── antialias ──▶ output)
 //! ```
 
 use super::*;
 use framework::render::frame_graph::kinds::{
     GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
 };
-use framework::render::{FrameGraph, Handle};
+use framework::render::{Antialias, FrameGraph, Fxaa, Handle};
 
 /// The bubbles' `Reflection` uniforms, pointed at complete maps.
 struct BoundMaps;
@@ -25,6 +26,8 @@ enum Destination {
     Output(Output),
     /// The backdrop image (the frame without bubbles).
     Backdrop,
+    /// The image the anti-aliasing pass reads.
+    Tonemapped,
 }
 
 impl BubblesApp {
@@ -208,14 +211,40 @@ impl BubblesApp {
         if matches!(output, Output::Image) && self.image.is_none() {
             self.image = Some(self.rgba8_target("bubbles output")?);
         }
-        g.add_pass(
+        if self.antialias() == Antialias::None {
+            g.add_pass(
+                "tonemap",
+                |b| {
+                    b.read(with_bubbles);
+                    let image = b.create::<OutputImage>("output");
+                    b.present(image)
+                },
+                move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
+            );
+            return Ok(g);
+        }
+        if self.fxaa.is_none() {
+            self.fxaa = Some(Fxaa::new(self.renderer.gl(), &self.shader_dir)?);
+        }
+        if self.tonemapped.is_none() {
+            self.tonemapped = Some(self.rgba8_target("tone-mapped image")?);
+        }
+        let tonemapped = g.add_pass(
             "tonemap",
             |b| {
                 b.read(with_bubbles);
+                b.create::<OutputImage>("tone-mapped")
+            },
+            move |app: &mut BubblesApp| app.tonemap_into(Destination::Tonemapped, &frame),
+        );
+        g.add_pass(
+            "antialias",
+            |b| {
+                b.read(tonemapped);
                 let image = b.create::<OutputImage>("output");
                 b.present(image)
             },
-            move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
+            move |app: &mut BubblesApp| app.antialias_into(output),
         );
         Ok(g)
     }
@@ -271,10 +300,30 @@ impl BubblesApp {
             Destination::Backdrop => {
                 PassTarget::Target(self.backdrop.as_ref().expect("made when enabled"))
             }
+            Destination::Tonemapped => {
+                PassTarget::Target(self.tonemapped.as_ref().expect("made when declared"))
+            }
         };
         self.renderer.begin_pass(target, ClearAction::LOAD);
         let hdr = frame.hdr().color_texture(0).expect("hdr colour");
         self.deferred.tonemap(&mut self.renderer, hdr)?;
+        self.renderer.end_pass();
+        Ok(())
+    }
+}
+
+impl BubblesApp {
+    /// FXAA of the tone-mapped image into `output`.
+    fn antialias_into(&mut self, output: Output) -> Result<(), Error> {
+        let target = match output {
+            Output::Screen(w, h) => PassTarget::Screen(w, h),
+            Output::Image => PassTarget::Target(self.image.as_ref().expect("made when declared")),
+        };
+        let source = self.tonemapped.as_ref().expect("made when declared");
+        let ldr = source.color_texture(0).expect("colour").clone();
+        self.renderer.begin_pass(target, ClearAction::LOAD);
+        let fxaa = self.fxaa.as_ref().expect("loaded when declared");
+        fxaa.apply(&mut self.renderer, &ldr)?;
         self.renderer.end_pass();
         Ok(())
     }

@@ -132,6 +132,9 @@ pub struct BubblesApp {
     wants_backdrop: bool,
     /// That image's 8-bit target, made with the frame (like `image`).
     backdrop: Option<RenderTarget>,
+    /// With anti-aliasing: the tone-mapped image it reads, and its pass.
+    tonemapped: Option<RenderTarget>,
+    fxaa: Option<framework::render::Fxaa>,
     stats: FrameStats,
     frame_report: FrameReport,
     /// With [`BubblesApp::time_passes`]: the GPU time of every pass.
@@ -309,6 +312,8 @@ impl BubblesApp {
             image: None,
             wants_backdrop: false,
             backdrop: None,
+            tonemapped: None,
+            fxaa: None,
             stats: FrameStats::default(),
             frame_report: FrameReport::default(),
             pass_timer: None,
@@ -365,6 +370,16 @@ impl BubblesApp {
                     .insert(BUBBLE_PASS.into(), self.bubble.both_sides().clone());
             }
         }
+    }
+
+    /// The output's anti-aliasing (the scene's, `none` when it leaves it open).
+    pub fn antialias(&self) -> framework::render::Antialias {
+        self.scene.render.antialias.unwrap_or_default()
+    }
+
+    /// Sets the output's anti-aliasing.
+    pub fn set_antialias(&mut self, antialias: framework::render::Antialias) {
+        self.scene.render.antialias = Some(antialias);
     }
 
     /// The simulated time, seconds.
@@ -445,5 +460,6 @@ impl BubblesApp {
         // Both re-made at the new size by the next frame.
         self.image = None;
         self.backdrop = None;
+        self.tonemapped = None;
     }
 }
