@@ -29,6 +29,55 @@ pub fn decode_png(bytes: Vec<u8>, path: &Path) -> Result<image::RgbaImage> {
     Ok(image.to_rgba8())
 }
 
+/// Radiance `.hdr` files larger than this are refused before decoding.
+pub const MAX_HDR_BYTES: u64 = 512 << 20;
+/// The largest panorama width accepted (8k: 8192×4096, 400 MB of f32 RGB).
+pub const MAX_HDR_SIDE: u32 = 8192;
+
+/// A linear HDR image: RGB floats, rows top first.
+#[derive(Clone, Debug)]
+pub struct HdrImage {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// `width × height` RGB triples, every component finite and ≥ 0.
+    pub rgb: Vec<[f32; 3]>,
+}
+
+/// Loads a Radiance RGBE `.hdr` file as an equirectangular panorama: 2:1 (±1 texel),
+/// at least 8×4 and at most [`MAX_HDR_SIDE`] wide, checked from the header before the
+/// pixels are decoded; a corrupt or truncated file is an error naming it.
+pub fn load_hdr_panorama(path: &Path) -> Result<HdrImage> {
+    use image::ImageDecoder;
+    let bytes = crate::input_file::read_bounded(path, MAX_HDR_BYTES, "HDR files")?;
+    let bad = |reason: String| Error::Image {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let decoder = image::codecs::hdr::HdrDecoder::new(std::io::Cursor::new(bytes))
+        .map_err(|e| bad(format!("not a readable Radiance HDR file: {e}")))?;
+    let (width, height) = decoder.dimensions();
+    if !(8..=MAX_HDR_SIDE).contains(&width) || width.abs_diff(2 * height) > 1 {
+        return Err(bad(format!(
+            "{width}x{height} is not an equirectangular panorama (2:1, 8 ..= {MAX_HDR_SIDE} texels wide)"
+        )));
+    }
+    let mut data = vec![0u8; decoder.total_bytes() as usize];
+    decoder
+        .read_image(&mut data)
+        .map_err(|e| bad(format!("corrupt or truncated pixel data: {e}")))?;
+    let rgb: Vec<[f32; 3]> = data
+        .chunks_exact(12)
+        .map(|c| {
+            let f = |i: usize| f32::from_ne_bytes([c[i], c[i + 1], c[i + 2], c[i + 3]]);
+            // RGBE cannot hold a NaN or a negative value; keep it that way for any input.
+            [f(0), f(4), f(8)].map(|v| if v.is_finite() { v.max(0.0) } else { 0.0 })
+        })
+        .collect();
+    Ok(HdrImage { width, height, rgb })
+}
+
 /// Checks `path` and writes `image` there as PNG (for one-output programs and tests;
 /// programs with several outputs check them all first, see [`crate::output_file`]).
 pub fn save_png(path: &Path, image: &image::RgbaImage) -> Result<()> {

@@ -1,5 +1,11 @@
-// The procedural sky: ground below the horizon, a horizon-to-zenith gradient above, and
-// a sun with a soft halo. Also the colour of the ambient light.
+// The sky: the procedural one (ground below the horizon, a horizon-to-zenith gradient
+// above, and a sun with a soft halo) or, with SkyFromMap, an environment cube map made
+// from an HDR panorama (framework/src/render/environment.rs). Also the colour of the
+// ambient light: for the map, one of its small mips (a crude image-based diffuse term:
+// the average radiance of the hemisphere's neighbourhood around n).
+uniform int SkyFromMap;
+uniform samplerCube SkyMap;
+uniform float SkyAmbientLod;
 uniform vec3 SkyZenith;
 uniform vec3 SkyHorizon;
 uniform vec3 SkyGround;
@@ -8,6 +14,9 @@ uniform vec3 SunColor;
 
 vec3 sky_radiance(vec3 dir)
 {
+    if (SkyFromMap != 0) {
+        return textureLod(SkyMap, dir, 0.0).rgb;
+    }
     float y = dir.y;
     vec3 sky = y >= 0.0
         ? mix(SkyHorizon, SkyZenith, sqrt(clamp(y, 0.0, 1.0)))
@@ -21,5 +30,8 @@ vec3 sky_radiance(vec3 dir)
 // Ambient light arriving at a surface with normal n: the sky above, the ground below.
 vec3 sky_ambient(vec3 n)
 {
+    if (SkyFromMap != 0) {
+        return textureLod(SkyMap, n, SkyAmbientLod).rgb;
+    }
     return mix(SkyGround, mix(SkyHorizon, SkyZenith, 0.5), n.y * 0.5 + 0.5);
 }

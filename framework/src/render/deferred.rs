@@ -23,8 +23,8 @@ use super::light_culling::visible_lights;
 pub use super::light_culling::VisibleLight;
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Renderer, Views};
 use crate::resources::{
-    Attachment, Blend, Pipeline, RenderState, RenderTarget, ShaderProgram, Texture, UniformValue,
-    Uniforms, MAX_VIEWS,
+    Attachment, Blend, CubeMap, Pipeline, RenderState, RenderTarget, ShaderProgram, Texture,
+    UniformValue, Uniforms, MAX_VIEWS,
 };
 use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
@@ -99,6 +99,11 @@ pub struct DeferredRenderer {
     pub ambient: f32,
     /// Exposure applied before tone mapping.
     pub exposure: f32,
+    /// An environment cube map that replaces the procedural sky (`environment.rs`).
+    pub environment: Option<Rc<CubeMap>>,
+    /// Bound to `SkyMap` when there is no environment: a sampler must always see a
+    /// texture of its own type.
+    blank_cube: Rc<CubeMap>,
     stats: DeferredStats,
 }
 
@@ -121,6 +126,8 @@ impl DeferredRenderer {
             sky: Sky::default(),
             ambient: 0.35,
             exposure: 1.0,
+            environment: None,
+            blank_cube: Rc::new(CubeMap::from_rgba8(gl, 1, [&[0, 0, 0, 255]; 6])?),
             stats: DeferredStats::default(),
         })
     }
@@ -361,6 +368,20 @@ impl DeferredRenderer {
         u.set("SkyGround", self.sky.ground);
         u.set("SunDirection", self.sky.sun_direction.normalize());
         u.set("SunColor", self.sky.sun_color);
+        match &self.environment {
+            Some(map) => {
+                // The 4×4 mip: each texel averages about 22° of sky.
+                let lod = (map.size() as f32).log2() - 2.0;
+                u.set("SkyFromMap", 1)
+                    .set("SkyMap", map.clone())
+                    .set("SkyAmbientLod", lod.max(0.0));
+            }
+            None => {
+                u.set("SkyFromMap", 0)
+                    .set("SkyMap", self.blank_cube.clone())
+                    .set("SkyAmbientLod", 0.0f32);
+            }
+        }
     }
 
     /// The lights whose sphere touches at least one of the views (of pixel size `size`),

@@ -5,6 +5,7 @@ mod antialias;
 mod camera_view;
 mod cube_capture;
 mod deferred;
+pub mod environment;
 pub mod frame_graph;
 mod frame_targets;
 mod gl_state;

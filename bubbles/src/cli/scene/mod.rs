@@ -35,6 +35,11 @@
 //! animated = true          # its objects and lights move
 //! movers = 0               # extra moving objects in the courtyard (0 ..= 256)
 //! lamps = 0                # extra moving coloured lights (0 ..= 256)
+//! hdri = "sky.hdr"         # an equirectangular Radiance HDR panorama as the sky, relative
+//!                          # to this file (none: the procedural sky)
+//! rotation_deg = 0.0       # the panorama turned about +Y
+//! exposure = 0.0           # its radiance × 2^exposure (−20 ..= 20)
+//! intensity = 1.0          # … × intensity (> 0)
 //!
 //! [camera]
 //! position = [0.0, 1.9, 6.8]
@@ -72,6 +77,7 @@ use crate::film::FilmSettings;
 use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::reflections::ReflectionSettings;
+use framework::render::environment::EnvironmentSettings;
 use framework::render::Antialias;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -205,6 +211,15 @@ pub struct BubbleSettings {
     pub film: FilmSettings,
 }
 
+/// An HDR panorama environment (`[environment] hdri = …`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hdri {
+    /// The `.hdr` file, resolved against the scene file's folder.
+    pub path: PathBuf,
+    /// Rotation, exposure, intensity.
+    pub settings: EnvironmentSettings,
+}
+
 /// A whole validated scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -218,6 +233,8 @@ pub struct Scene {
     pub animated: bool,
     /// Extra moving objects and lamps in the courtyard.
     pub extras: courtyard::Extras,
+    /// An HDR panorama for the sky, and how it is placed.
+    pub hdri: Option<Hdri>,
     /// The camera.
     pub camera: CameraSettings,
     /// Extra lights.
@@ -449,6 +466,50 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         mode_from_file,
         file: file.to_path_buf(),
         render,
+        hdri: match &env.hdri {
+            None => {
+                let placed = [&env.rotation_deg, &env.exposure, &env.intensity];
+                if let Some(v) = placed.into_iter().flatten().next() {
+                    return Err(c.error_at(
+                        Some(v.span().start),
+                        "environment: rotation_deg, exposure and intensity place an hdri; \
+                         there is none"
+                            .into(),
+                    ));
+                }
+                None
+            }
+            Some(name) => {
+                let path = file.parent().unwrap_or(Path::new(".")).join(name.get_ref());
+                if !path.is_file() {
+                    return Err(c.error_at(
+                        Some(name.span().start),
+                        format!("environment.hdri: {} is not a file", path.display()),
+                    ));
+                }
+                Some(Hdri {
+                    path,
+                    settings: EnvironmentSettings {
+                        rotation_deg: c.number(
+                            &env.rotation_deg,
+                            "environment.rotation_deg",
+                            0.0,
+                            -360.0,
+                            360.0,
+                        )? as f32,
+                        exposure: c.number(
+                            &env.exposure,
+                            "environment.exposure",
+                            0.0,
+                            -20.0,
+                            20.0,
+                        )? as f32,
+                        intensity: c.positive(&env.intensity, "environment.intensity", 1.0, 1e6)?
+                            as f32,
+                    },
+                })
+            }
+        },
         courtyard: env.courtyard.unwrap_or(true),
         animated: env.animated.unwrap_or(true),
         extras,

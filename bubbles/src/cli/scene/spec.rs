@@ -61,6 +61,10 @@ pub(super) struct EnvironmentSpec {
     pub(super) animated: Option<bool>,
     pub(super) movers: Option<S<i64>>,
     pub(super) lamps: Option<S<i64>>,
+    pub(super) hdri: Option<S<String>>,
+    pub(super) rotation_deg: Option<S<f64>>,
+    pub(super) exposure: Option<S<f64>>,
+    pub(super) intensity: Option<S<f64>>,
 }
 
 #[derive(Deserialize, Default)]

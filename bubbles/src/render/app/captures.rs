@@ -15,6 +15,17 @@ pub(super) struct ProbePlan {
     pub first_fill: bool,
 }
 
+impl ProbePlan {
+    /// Nothing to do.
+    fn idle() -> Self {
+        ProbePlan {
+            needed: false,
+            faces: Vec::new(),
+            first_fill: false,
+        }
+    }
+}
+
 impl BubblesApp {
     /// Whether nothing the reflections show changes over time: a still courtyard,
     /// bubbles that neither float nor (when they reflect each other) wobble.
@@ -27,6 +38,16 @@ impl BubblesApp {
                     && b.wobble_speed > 0.0)
         });
         !courtyard_moves && !bubbles_move
+    }
+
+    /// The environment map, when a reflection could show nothing else: an HDR
+    /// panorama, no courtyard, and no other bubble to reflect.
+    pub(super) fn environment_only_map(&self) -> Option<Rc<framework::CubeMap>> {
+        let alone = self.bubbles.len() <= 1 || !self.scene.render.reflect_bubbles;
+        match &self.deferred.environment {
+            Some(map) if !self.scene.courtyard && alone => Some(map.clone()),
+            _ => None,
+        }
     }
 
     /// Each bubble's (in view, radius on screen in pixels).
@@ -65,6 +86,17 @@ impl BubblesApp {
         &mut self,
         sizes: &[(bool, f32)],
     ) -> Result<Vec<ProbePlan>, Error> {
+        if let Some(map) = self.environment_only_map() {
+            // Every reflection would be the environment alone, which is at infinity:
+            // one map serves every point, so nothing is captured.
+            for b in &self.bubbles {
+                if let Some(g) = self.world.geometry_mut(b.node) {
+                    g.uniforms.set("Reflection", map.clone());
+                }
+            }
+            self.map_ready = vec![true; self.bubbles.len()];
+            return Ok(self.probes.iter().map(|_| ProbePlan::idle()).collect());
+        }
         let samples = self.mode.samples_reflections();
         let scene_static = self.scene_is_static();
         let screen_area = (self.size.0 * self.size.1) as f32;

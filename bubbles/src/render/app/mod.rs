@@ -233,6 +233,19 @@ impl BubblesApp {
         let mut renderer = Renderer::new(context)?;
         let mut deferred = DeferredRenderer::new(gl, &shader_dir)?;
         deferred.exposure = scene.render.exposure;
+        if let Some(hdri) = &scene.hdri {
+            use framework::render::environment;
+            let image = framework::image_io::load_hdr_panorama(&hdri.path)?;
+            let panorama = Rc::new(environment::panorama_texture(gl, &image)?);
+            let size = environment::face_size_for(image.width);
+            deferred.environment = Some(environment::environment_cube(
+                &mut renderer,
+                &shader_dir,
+                &panorama,
+                size,
+                hdri.settings,
+            )?);
+        }
         let reflections = scene.reflections;
         let groups = share_groups(
             &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
