@@ -25,8 +25,16 @@ layout(location = 0) out vec4 Color;
 const float EDGE_THRESHOLD = 0.125;
 const float EDGE_THRESHOLD_MIN = 0.0312;
 const float SUBPIXEL_QUALITY = 0.75;
-const int SEARCH_STEPS = 12;
-const float STEP_SIZE[SEARCH_STEPS] = float[](1.0, 1.0, 1.0, 1.0, 1.0, 1.5, 2.0, 2.0, 2.0, 2.0, 4.0, 8.0);
+// The search along the edge: a first step of one texel each way, then growing ones
+// (the whitepaper's medium preset: 5 steps, reaching 20.5 texels each way). More
+// steps find the ends of longer, shallower edges; on llvmpipe each costs two fetches
+// for the whole SIMD group, so the count is what the frame pays for.
+const int SEARCH_STEPS = 5;
+
+float step_size(int i)
+{
+    return i == 1 ? 1.5 : i == 2 ? 2.0 : i == 3 ? 4.0 : 12.0;
+}
 
 float luma(vec3 c)
 {
@@ -96,12 +104,12 @@ void main()
     bool done2 = abs(end2) >= threshold;
     for (int i = 1; i < SEARCH_STEPS && !(done1 && done2); ++i) {
         if (!done1) {
-            uv1 -= along * STEP_SIZE[i];
+            uv1 -= along * step_size(i);
             end1 = luma_at(uv1) - edge_luma;
             done1 = abs(end1) >= threshold;
         }
         if (!done2) {
-            uv2 += along * STEP_SIZE[i];
+            uv2 += along * step_size(i);
             end2 = luma_at(uv2) - edge_luma;
             done2 = abs(end2) >= threshold;
         }

@@ -49,8 +49,13 @@ pub struct HdrImage {
 /// at least 8×4 and at most [`MAX_HDR_SIDE`] wide, checked from the header before the
 /// pixels are decoded; a corrupt or truncated file is an error naming it.
 pub fn load_hdr_panorama(path: &Path) -> Result<HdrImage> {
-    use image::ImageDecoder;
     let bytes = crate::input_file::read_bounded(path, MAX_HDR_BYTES, "HDR files")?;
+    decode_hdr_panorama(bytes, path)
+}
+
+/// [`load_hdr_panorama`] of bytes already read; `path` names them in messages.
+pub fn decode_hdr_panorama(bytes: Vec<u8>, path: &Path) -> Result<HdrImage> {
+    use image::ImageDecoder;
     let bad = |reason: String| Error::Image {
         path: path.to_path_buf(),
         reason,

@@ -36,6 +36,7 @@ pub mod image_io;
 pub mod input_file;
 #[cfg(feature = "metrics")]
 pub mod metrics;
+pub mod obj;
 pub mod output_file;
 pub mod render;
 pub mod resources;

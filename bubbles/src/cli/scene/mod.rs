@@ -54,6 +54,13 @@
 //! intensity = 10.0
 //! radius = 10.0
 //!
+//! [[model]]                # a Wavefront OBJ in the scene (any number)
+//! path = "ogre.obj"        # relative to this file
+//! position = [0.0, 0.0, 0.0]
+//! rotation_deg = [0.0, 0.0, 0.0]  # about x, then y, then z
+//! scale = 1.0              # > 0
+//! color = [0.8, 0.8, 0.8]  # where the file's material gives none
+//!
 //! [[bubble]]
 //! center = [0.0, 1.6, 0.0]
 //! radius = 0.7             # scene units, > 0
@@ -211,6 +218,21 @@ pub struct BubbleSettings {
     pub film: FilmSettings,
 }
 
+/// A model in the scene (`[[model]]`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelSettings {
+    /// The `.obj` file, resolved against the scene file's folder.
+    pub path: PathBuf,
+    /// Where its origin goes.
+    pub position: Vec3,
+    /// Euler angles, degrees, applied x then y then z.
+    pub rotation_deg: Vec3,
+    /// Uniform scale.
+    pub scale: f32,
+    /// Diffuse colour of parts without a material colour.
+    pub color: Vec3,
+}
+
 /// An HDR panorama environment (`[environment] hdri = …`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hdri {
@@ -235,6 +257,8 @@ pub struct Scene {
     pub extras: courtyard::Extras,
     /// An HDR panorama for the sky, and how it is placed.
     pub hdri: Option<Hdri>,
+    /// Models placed in the scene.
+    pub models: Vec<ModelSettings>,
     /// The camera.
     pub camera: CameraSettings,
     /// Extra lights.
@@ -455,6 +479,44 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         })
         .collect::<Result<Vec<_>, SceneError>>()?;
 
+    let folder = file.parent().unwrap_or(Path::new("."));
+    let models = spec
+        .model
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let field = |f: &str| format!("model[{i}].{f}");
+            let path = folder.join(m.path.get_ref());
+            if !path.is_file() {
+                return Err(c.error_at(
+                    Some(m.path.span().start),
+                    format!("{}: {} is not a file", field("path"), path.display()),
+                ));
+            }
+            let color = c.vector(&m.color, &field("color"), Vec3::splat(0.8), 1e3)?;
+            if color.min_element() < 0.0 {
+                let at = m.color.as_ref().map(|s| s.span().start);
+                return Err(c.error_at(at, format!("{}: components must be ≥ 0", field("color"))));
+            }
+            Ok(ModelSettings {
+                path,
+                position: c.vector(
+                    &m.position,
+                    &field("position"),
+                    Vec3::ZERO,
+                    COORDINATE_LIMIT,
+                )?,
+                rotation_deg: c.vector(
+                    &m.rotation_deg,
+                    &field("rotation_deg"),
+                    Vec3::ZERO,
+                    360.0,
+                )?,
+                scale: c.positive(&m.scale, &field("scale"), 1.0, 1e6)? as f32,
+                color,
+            })
+        })
+        .collect::<Result<Vec<_>, SceneError>>()?;
     let reflections_from_file = spec.reflections.is_some();
     let mode_from_file = render_mode_set;
     let reflections =
@@ -510,6 +572,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 })
             }
         },
+        models,
         courtyard: env.courtyard.unwrap_or(true),
         animated: env.animated.unwrap_or(true),
         extras,

@@ -19,6 +19,18 @@ pub(super) struct FileSpec {
     pub(super) light: Vec<LightSpec>,
     #[serde(default)]
     pub(super) bubble: Vec<BubbleSpec>,
+    #[serde(default)]
+    pub(super) model: Vec<ModelSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ModelSpec {
+    pub(super) path: S<String>,
+    pub(super) position: Option<S<Vec<f64>>>,
+    pub(super) rotation_deg: Option<S<Vec<f64>>>,
+    pub(super) scale: Option<S<f64>>,
+    pub(super) color: Option<S<Vec<f64>>>,
 }
 
 #[derive(Deserialize, Default)]

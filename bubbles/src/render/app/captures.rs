@@ -41,11 +41,12 @@ impl BubblesApp {
     }
 
     /// The environment map, when a reflection could show nothing else: an HDR
-    /// panorama, no courtyard, and no other bubble to reflect.
+    /// panorama, no courtyard, no model, and no other bubble to reflect.
     pub(super) fn environment_only_map(&self) -> Option<Rc<framework::CubeMap>> {
         let alone = self.bubbles.len() <= 1 || !self.scene.render.reflect_bubbles;
+        let nothing_else = !self.scene.courtyard && self.scene.models.is_empty();
         match &self.deferred.environment {
-            Some(map) if !self.scene.courtyard && alone => Some(map.clone()),
+            Some(map) if nothing_else && alone => Some(map.clone()),
             _ => None,
         }
     }

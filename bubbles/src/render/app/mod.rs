@@ -46,6 +46,7 @@ mod draw;
 mod frame;
 mod inspect;
 mod loading;
+mod models;
 mod physical;
 
 use captures::ProbePlan;
@@ -189,6 +190,14 @@ impl BubblesApp {
         } else {
             None
         };
+        models::add_models(
+            gl,
+            &mut world,
+            environment_root,
+            &shader_dir,
+            &scene.models,
+            scene.render.memory_budget,
+        )?;
         let mut lights = Vec::new();
         for (i, l) in scene.lights.iter().enumerate() {
             let light = Light {

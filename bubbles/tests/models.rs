@@ -1,0 +1,65 @@
+//! OBJ models in the scene graph: RenderChimp's ogre loaded (its triangle count and
+//! bounds as the file states them), and a scene with it, the HDR panorama and a bubble
+//! rendered on both backends against a golden image.
+
+use bubbles::app::BubblesApp;
+use bubbles::scene;
+use framework::obj::load_obj;
+use glam::Vec3;
+use integration_tests::{
+    backend_name, check_golden, context, output_dir, repo_root, BACKENDS, SAME_RENDERER,
+};
+
+#[test]
+fn the_ogre_loads_with_the_files_counts_and_bounds() {
+    let model = load_obj(&repo_root().join("assets/models/ogre.obj"), 1_000_000).unwrap();
+    // `grep -c '^f'` counts 582 faces, all triangles; the `v` lines span these bounds.
+    assert_eq!(model.triangles(), 582);
+    let (lo, hi) = model.bounds();
+    let close = |a: Vec3, b: Vec3| (a - b).abs().max_element() < 1e-4;
+    assert!(close(lo, Vec3::new(-1.3494, -1.2304, -2.2276)), "{lo}");
+    assert!(close(hi, Vec3::new(1.3921, 3.1053, 1.4478)), "{hi}");
+    for part in &model.parts {
+        let n = part.mesh.positions.len();
+        assert_eq!(part.mesh.normals.len(), n);
+        assert!(part
+            .mesh
+            .normals
+            .iter()
+            .all(|v| (v.length() - 1.0).abs() < 1e-4));
+        assert!(part.mesh.indices.iter().all(|&i| (i as usize) < n));
+    }
+}
+
+#[test]
+fn a_scene_with_the_ogre_and_the_panorama_matches_its_golden_image() {
+    let text = format!(
+        "[render]\nwidth = 192\nheight = 108\ncube_size = 32\nexposure = 1.0\n\
+         [environment]\ncourtyard = false\nhdri = \"{hdri}\"\n\
+         [camera]\nposition = [0.0, 1.4, 3.2]\ntarget = [0.0, 1.2, 0.0]\nfov_y_deg = 50.0\n\
+         [[model]]\npath = \"{ogre}\"\nposition = [-0.4, 1.0, -0.5]\nrotation_deg = [0.0, 20.0, 0.0]\n\
+         scale = 0.4\ncolor = [0.55, 0.62, 0.35]\n\
+         [[light]]\nposition = [2.0, 4.0, 3.0]\nintensity = 30.0\nradius = 20.0\n\
+         [[bubble]]\ncenter = [0.6, 1.3, 0.3]\nradius = 0.45\n",
+        hdri = repo_root().join("assets/hdri/royal_esplanade_1k.hdr").display(),
+        ogre = repo_root().join("assets/models/ogre.obj").display(),
+    );
+    let file = output_dir().join("ogre_scene.toml");
+    std::fs::write(&file, text).unwrap();
+    let s = scene::load(&file).unwrap();
+    assert_eq!(s.models.len(), 1);
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, s.clone()).unwrap();
+        let image = app.simulate(2, 1.0).unwrap();
+        // The bubble reflects the ogre: captures run (the scene is not the panorama alone).
+        assert!(app.stats().cube_faces > 0, "{backend:?}");
+        check_golden(
+            "model_ogre_hdri",
+            backend_name(backend),
+            &image,
+            SAME_RENDERER,
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

@@ -1,0 +1,228 @@
+//! Wavefront OBJ models (RenderChimp loaded these into its scene graph), through the
+//! `tobj` crate: polygons triangulated, vertices de-duplicated per (position, texcoord,
+//! normal) triple (an OBJ indexes each attribute separately), normals generated when
+//! the file has none, the `.mtl` diffuse colour when there is one.
+//!
+//! Everything is checked before any GPU memory is asked for: the file size, the vertex
+//! count against a budget, every index, every coordinate finite.
+
+use crate::input_file::read_bounded;
+use crate::resources::Mesh;
+use crate::{Error, Result};
+use glam::{Vec2, Vec3};
+use std::io::Cursor;
+use std::path::Path;
+
+/// OBJ files larger than this are refused before parsing.
+pub const MAX_OBJ_BYTES: u64 = 256 << 20;
+/// `.mtl` files larger than this are refused.
+pub const MAX_MTL_BYTES: u64 = 16 << 20;
+
+/// One part of a model: a mesh and its material's diffuse colour.
+#[derive(Clone, Debug)]
+pub struct ObjPart {
+    /// The object or group name in the file.
+    pub name: String,
+    /// Triangles with per-vertex normals and texture coordinates.
+    pub mesh: Mesh,
+    /// The `.mtl` diffuse colour (`Kd`), if the part has a material with one.
+    pub diffuse: Option<Vec3>,
+}
+
+/// A loaded model.
+#[derive(Clone, Debug)]
+pub struct ObjModel {
+    /// Its parts, in file order.
+    pub parts: Vec<ObjPart>,
+}
+
+impl ObjModel {
+    /// Triangles in all parts.
+    pub fn triangles(&self) -> usize {
+        self.parts.iter().map(|p| p.mesh.indices.len() / 3).sum()
+    }
+
+    /// The axis-aligned bounds of all positions (min, max).
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        let mut lo = Vec3::splat(f32::MAX);
+        let mut hi = Vec3::splat(f32::MIN);
+        for p in self.parts.iter().flat_map(|p| &p.mesh.positions) {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+        (lo, hi)
+    }
+}
+
+/// Loads `path`, refusing models of more than `max_vertices` vertices (after
+/// de-duplication, summed over parts).
+pub fn load_obj(path: &Path, max_vertices: usize) -> Result<ObjModel> {
+    let bytes = read_bounded(path, MAX_OBJ_BYTES, "OBJ files")?;
+    parse_obj(bytes, path, max_vertices)
+}
+
+/// [`load_obj`] of bytes already read; `path` names them in messages and its folder is
+/// where `.mtl` files are looked for.
+pub fn parse_obj(bytes: Vec<u8>, path: &Path, max_vertices: usize) -> Result<ObjModel> {
+    let bad = |reason: String| Error::Input {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let options = tobj::LoadOptions {
+        single_index: true,
+        triangulate: true,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    let folder = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+    let (models, materials) = tobj::load_obj_buf(&mut Cursor::new(bytes), &options, |mtl| {
+        let file = folder.join(mtl);
+        let bytes = read_bounded(&file, MAX_MTL_BYTES, "MTL files")
+            .map_err(|_| tobj::LoadError::OpenFileFailed)?;
+        tobj::load_mtl_buf(&mut Cursor::new(bytes))
+    })
+    .map_err(|e| bad(format!("not a readable OBJ file: {e}")))?;
+    // A missing or broken .mtl leaves the parts uncoloured rather than failing the model.
+    let materials = materials.unwrap_or_else(|e| {
+        log::warn!("{}: its materials are not used: {e}", path.display());
+        Vec::new()
+    });
+    let vertices: usize = models.iter().map(|m| m.mesh.positions.len() / 3).sum();
+    if vertices > max_vertices {
+        return Err(bad(format!(
+            "{vertices} vertices is more than the {max_vertices} allowed"
+        )));
+    }
+    if models.iter().all(|m| m.mesh.indices.is_empty()) {
+        return Err(bad("no faces".into()));
+    }
+    let mut parts = Vec::new();
+    for m in models {
+        let t = &m.mesh;
+        let n = t.positions.len() / 3;
+        let positions: Vec<Vec3> = t
+            .positions
+            .chunks_exact(3)
+            .map(|p| Vec3::new(p[0], p[1], p[2]))
+            .collect();
+        if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
+            return Err(bad(format!("{}: vertex {} is not finite", m.name, i + 1)));
+        }
+        if let Some(&i) = t.indices.iter().find(|&&i| i as usize >= n) {
+            return Err(bad(format!(
+                "{}: index {} is past the {n} vertices",
+                m.name,
+                i as u64 + 1
+            )));
+        }
+        let texcoords = if t.texcoords.len() == 2 * n {
+            t.texcoords
+                .chunks_exact(2)
+                .map(|c| Vec2::new(c[0], c[1]))
+                .collect()
+        } else {
+            vec![Vec2::ZERO; n]
+        };
+        let normals = if t.normals.len() == 3 * n {
+            t.normals
+                .chunks_exact(3)
+                .map(|c| Vec3::new(c[0], c[1], c[2]).normalize_or(Vec3::Y))
+                .collect()
+        } else {
+            generated_normals(&positions, &t.indices)
+        };
+        let mesh = Mesh {
+            positions,
+            normals,
+            texcoords,
+            indices: t.indices.clone(),
+        };
+        mesh.validate()?;
+        let diffuse = t
+            .material_id
+            .and_then(|k| materials.get(k))
+            .and_then(|mat| mat.diffuse)
+            .map(Vec3::from)
+            .filter(|c| c.is_finite());
+        parts.push(ObjPart {
+            name: m.name,
+            mesh,
+            diffuse,
+        });
+    }
+    Ok(ObjModel { parts })
+}
+
+/// Area-weighted vertex normals of a triangle list (a vertex with no area around it
+/// gets +Y rather than a NaN).
+pub fn generated_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
+    let mut sum = vec![Vec3::ZERO; positions.len()];
+    for t in indices.chunks_exact(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions[i as usize]);
+        // The cross product's length is twice the area: the weight comes with it.
+        let n = (b - a).cross(c - a);
+        for &i in t {
+            sum[i as usize] += n;
+        }
+    }
+    sum.into_iter().map(|n| n.normalize_or(Vec3::Y)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("framework-obj-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let p = d.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    #[test]
+    fn a_quad_is_triangulated_deduplicated_and_given_normals() {
+        let p = write(
+            "quad.obj",
+            "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n\
+             f 1/1 2/2 3/3 4/4\n",
+        );
+        let m = load_obj(&p, 1000).unwrap();
+        assert_eq!(m.triangles(), 2);
+        let mesh = &m.parts[0].mesh;
+        assert_eq!(mesh.positions.len(), 4);
+        for n in &mesh.normals {
+            assert!((*n - Vec3::Z).length() < 1e-6, "{n}");
+        }
+        assert_eq!(m.bounds(), (Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)));
+    }
+
+    #[test]
+    fn bad_models_are_refused_by_name() {
+        for (name, text, reason) in [
+            (
+                "range.obj",
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+                "not a readable OBJ",
+            ),
+            (
+                "zero.obj",
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
+                "not a readable OBJ",
+            ),
+            (
+                "nan.obj",
+                "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+                "not finite",
+            ),
+            ("empty.obj", "v 0 0 0\n", "no faces"),
+        ] {
+            let p = write(name, text);
+            let e = load_obj(&p, 1000).unwrap_err().to_string();
+            assert!(e.contains(name) && e.contains(reason), "{name}: {e}");
+        }
+        let p = write("big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        let e = load_obj(&p, 2).unwrap_err().to_string();
+        assert!(e.contains("3 vertices is more than the 2 allowed"), "{e}");
+    }
+}
