@@ -54,14 +54,7 @@ fn lookup(p: &HdrImage, dir: Vec3) -> Vec3 {
 fn tonemap(c: Vec3) -> [u8; 3] {
     let x = c * 0.6;
     let t = ((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14)).clamp(Vec3::ZERO, Vec3::ONE);
-    t.to_array().map(|c| {
-        let e = if c <= 0.003_130_8 {
-            12.92 * c
-        } else {
-            1.055 * c.powf(1.0 / 2.4) - 0.055
-        };
-        (e * 255.0).round() as u8
-    })
+    t.to_array().map(framework::srgb::encode8)
 }
 
 #[test]

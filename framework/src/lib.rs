@@ -42,6 +42,7 @@ pub mod render;
 pub mod resources;
 pub mod scene;
 pub mod shapes;
+pub mod srgb;
 #[cfg(feature = "window")]
 pub mod window;
 

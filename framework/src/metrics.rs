@@ -153,25 +153,6 @@ pub fn masked_mean_abs(
     }
 }
 
-fn srgb_to_linear(v: u8) -> f32 {
-    let c = v as f32 / 255.0;
-    if c <= 0.040_45 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-fn linear_to_srgb(c: f32) -> u8 {
-    let c = c.clamp(0.0, 1.0);
-    let e = if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    };
-    (e * 255.0).round() as u8
-}
-
 /// A supersampled reference: each `factor`×`factor` block of the sRGB-encoded `image`
 /// averaged in linear light (a box filter, as a display would integrate it).
 ///
@@ -190,11 +171,11 @@ pub fn downsample(image: &image::RgbaImage, factor: u32) -> image::RgbaImage {
             for dx in 0..factor {
                 let p = image.get_pixel(x * factor + dx, y * factor + dy);
                 for (c, s) in sum.iter_mut().enumerate() {
-                    *s += srgb_to_linear(p[c]);
+                    *s += crate::srgb::decode8(p[c]);
                 }
             }
         }
-        let [r, g, b] = sum.map(|s| linear_to_srgb(s / n));
+        let [r, g, b] = sum.map(|s| crate::srgb::encode8(s / n));
         image::Rgba([r, g, b, 255])
     })
 }

@@ -93,8 +93,8 @@ impl FilmTable {
     /// grazing (cos θ = 0) at the top.
     pub fn image(&self) -> image::RgbaImage {
         image::RgbaImage::from_fn(THICKNESS_TEXELS, COS_TEXELS, |x, y| {
-            let c = self.texel(x, COS_TEXELS - 1 - y);
-            let e = crate::gradient::srgb_encode;
+            let c = self.texel(x, y);
+            let e = framework::srgb::encode8;
             image::Rgba([e(c.x), e(c.y), e(c.z), 255])
         })
     }

@@ -12,6 +12,7 @@
 //! `shaders/bubble.fs`.
 
 use crate::thin_film::FilmColour;
+use framework::srgb::encode8;
 use glam::Vec3;
 
 /// The thickness at u = 1.
@@ -42,24 +43,13 @@ pub fn exposure(texels: &[Vec3]) -> f32 {
     1.0 / peak
 }
 
-/// Clamps a linear value to [0, 1] and sRGB-encodes it into 8 bits.
-pub fn srgb_encode(c: f32) -> u8 {
-    let c = c.clamp(0.0, 1.0);
-    let e = if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    };
-    (e * 255.0).round() as u8
-}
-
 /// The PNG image: exposure-normalised, clamped, sRGB-encoded.
 pub fn image(film: &FilmColour) -> image::RgbaImage {
     let t = texels(film);
     let k = exposure(&t);
     image::RgbaImage::from_fn(WIDTH, HEIGHT, |x, _| {
         let c = t[x as usize] * k;
-        image::Rgba([srgb_encode(c.x), srgb_encode(c.y), srgb_encode(c.z), 255])
+        image::Rgba([encode8(c.x), encode8(c.y), encode8(c.z), 255])
     })
 }
 

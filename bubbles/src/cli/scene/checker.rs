@@ -35,6 +35,24 @@ impl Checker<'_> {
     }
 
     /// A number in `range` (inclusive), or the default.
+    /// The file `name` names, relative to the scene file's folder; it must exist.
+    pub(super) fn existing_file(
+        &self,
+        name: &S<String>,
+        field: &str,
+    ) -> Result<std::path::PathBuf, SceneError> {
+        let folder = self.file.parent().unwrap_or(Path::new("."));
+        let path = folder.join(name.get_ref());
+        if path.is_file() {
+            Ok(path)
+        } else {
+            Err(self.error_at(
+                Some(name.span().start),
+                format!("{field}: {} is not a file", path.display()),
+            ))
+        }
+    }
+
     pub(super) fn number(
         &self,
         v: &Option<S<f64>>,

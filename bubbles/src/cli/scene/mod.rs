@@ -479,20 +479,13 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         })
         .collect::<Result<Vec<_>, SceneError>>()?;
 
-    let folder = file.parent().unwrap_or(Path::new("."));
     let models = spec
         .model
         .iter()
         .enumerate()
         .map(|(i, m)| {
             let field = |f: &str| format!("model[{i}].{f}");
-            let path = folder.join(m.path.get_ref());
-            if !path.is_file() {
-                return Err(c.error_at(
-                    Some(m.path.span().start),
-                    format!("{}: {} is not a file", field("path"), path.display()),
-                ));
-            }
+            let path = c.existing_file(&m.path, &field("path"))?;
             let color = c.vector(&m.color, &field("color"), Vec3::splat(0.8), 1e3)?;
             if color.min_element() < 0.0 {
                 let at = m.color.as_ref().map(|s| s.span().start);
@@ -542,13 +535,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 None
             }
             Some(name) => {
-                let path = file.parent().unwrap_or(Path::new(".")).join(name.get_ref());
-                if !path.is_file() {
-                    return Err(c.error_at(
-                        Some(name.span().start),
-                        format!("environment.hdri: {} is not a file", path.display()),
-                    ));
-                }
+                let path = c.existing_file(name, "environment.hdri")?;
                 Some(Hdri {
                     path,
                     settings: EnvironmentSettings {
