@@ -7,10 +7,17 @@ use bubbles::app::BubblesApp;
 use bubbles::mode::RenderMode;
 use bubbles::scene::{self, BubbleSettings, Scene};
 use glam::{DVec3, Vec3};
-use integration_tests::{context, image_error, BACKENDS};
+use integration_tests::{context, image_error, repo_root, BACKENDS};
 
 fn small_scene() -> Scene {
     let mut s = scene::load_default().unwrap();
+    (s.render.width, s.render.height, s.render.cube_size) = (192, 108, 16);
+    s
+}
+
+/// Real content: the shipped esplanade scene (HDR panorama, OBJ model, bubbles), small.
+fn small_esplanade() -> Scene {
+    let mut s = scene::load(&repo_root().join("assets/scenes/esplanade.toml")).unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (192, 108, 16);
     s
 }
@@ -27,15 +34,32 @@ fn mean_abs_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> f64 {
 
 #[test]
 fn late_times_change_frames_like_early_ones() {
+    late_times(small_scene(), "courtyard", [10.0, 17.0, 23.0, 31.0]);
+}
+
+#[test]
+fn late_times_change_frames_like_early_ones_on_real_content() {
+    // Spread wider: here only the bubbles move, so the figure depends more on where
+    // their slow drift has taken them (over the ogre or over the sky).
+    late_times(
+        small_esplanade(),
+        "esplanade",
+        [10.0, 170.0, 1300.0, 3100.0],
+    );
+}
+
+/// The early `times` give the natural spread of the change between frames; 1e6 s and
+/// 1e8 s must fall within it.
+fn late_times(scene: Scene, label: &str, early: [f64; 4]) {
     let ctx = context(BACKENDS[0]);
-    let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
+    let mut app = BubblesApp::new(&ctx, scene).unwrap();
     let mut changes = Vec::new();
     // Eight steps of 1/60 s at each time: the mean change between frames, which is what
     // the eye sees as motion (a single pair depends too much on where the bubbles are).
     const STEPS: usize = 6;
     // Four early times give the natural spread of that figure (it depends on where the
     // bubbles and the courtyard's objects happen to be); the late ones must lie in it.
-    let times = [10.0, 17.0, 23.0, 31.0, 1e6, 1e8];
+    let times = [early[0], early[1], early[2], early[3], 1e6, 1e8];
     for t in times {
         app.set_time(t);
         let mut previous = app.render_image().unwrap();
@@ -51,7 +75,7 @@ fn late_times_change_frames_like_early_ones() {
             values.extend(app.cube_pixels().unwrap());
             non_finite += values.iter().filter(|v| !v.is_finite()).count();
         }
-        println!("stress time t = {t:>9.0e} s: mean change over 1/60 s = {change:.3} levels ({STEPS} steps), {in_view} of {} bubbles in view, {non_finite} non-finite HDR/cube values", app.bubbles().len());
+        println!("stress {label} time t = {t:>9.0e} s: mean change over 1/60 s = {change:.3} levels ({STEPS} steps), {in_view} of {} bubbles in view, {non_finite} non-finite HDR/cube values", app.bubbles().len());
         assert_eq!(non_finite, 0, "t = {t}: NaN or Inf in a float target");
         assert_eq!(ctx.gl_error_count(), 0, "t = {t}");
         assert!(change > 0.02, "t = {t}: frozen ({change})");
@@ -64,7 +88,7 @@ fn late_times_change_frames_like_early_ones() {
     let (early, late) = changes.split_at(4);
     let lo = early.iter().copied().fold(f64::INFINITY, f64::min) / 1.25;
     let hi = early.iter().copied().fold(0.0, f64::max) * 1.25;
-    println!("stress time: early changes {early:.3?} give the band {lo:.3} ..= {hi:.3} (their range ±25 %); late {late:.3?}");
+    println!("stress {label} time: early changes {early:.3?} give the band {lo:.3} ..= {hi:.3} (their range ±25 %); late {late:.3?}");
     assert!(
         late.iter().all(|c| c.is_finite() && (lo..=hi).contains(c)),
         "late frames change unlike early ones: {changes:?}"
@@ -73,9 +97,18 @@ fn late_times_change_frames_like_early_ones() {
 
 #[test]
 fn far_from_the_origin_matches_the_origin() {
+    far_from_the_origin(small_scene(), "courtyard");
+}
+
+#[test]
+fn far_from_the_origin_matches_the_origin_on_real_content() {
+    far_from_the_origin(small_esplanade(), "esplanade");
+}
+
+fn far_from_the_origin(scene: Scene, label: &str) {
     let ctx = context(BACKENDS[0]);
     let render = |offset: [f64; 3]| {
-        let mut s = small_scene();
+        let mut s = scene.clone();
         s.render.world_offset = offset;
         let mut app = BubblesApp::new(&ctx, s).unwrap();
         let image = app.simulate(2, 3.0).unwrap();
@@ -89,7 +122,7 @@ fn far_from_the_origin_matches_the_origin() {
     for offset in [[1e4, 0.0, 1e4], [1e5, 0.0, 1e5], [1e7, -1e6, 3e6]] {
         let e = image_error(&origin, &render(offset));
         println!(
-            "stress offset {offset:?}: max diff {} levels, flip mean {:.5} (reflections included)",
+            "stress {label} offset {offset:?}: max diff {} levels, flip mean {:.5} (reflections included)",
             e.max_diff, e.flip_mean
         );
         assert!(e.max_diff <= 1 && e.flip_mean < 1e-3, "{offset:?}: {e:?}");
