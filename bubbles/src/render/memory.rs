@@ -90,6 +90,9 @@ impl MemoryEstimate {
             format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
+        if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
+            e.add(format!("anti-aliasing input {w}x{h}"), w * h * 4);
+        }
         if probes > 0 {
             e.add(
                 format!("{probes} cube maps at {first}² with mip levels"),
@@ -101,6 +104,17 @@ impl MemoryEstimate {
             );
         }
         e
+    }
+
+    /// Adds an environment made from a `width`×`height` panorama: the RGBA32F panorama
+    /// and its mipmapped RGBA16F cube map (`framework::render::environment`).
+    pub fn with_environment(mut self, width: u32, height: u32) -> Self {
+        let face = framework::render::environment::face_size_for(width);
+        self.add(
+            format!("HDR panorama {width}x{height} and its {face}² cube map"),
+            width as u64 * height as u64 * 16 + cube_map_bytes(face),
+        );
+        self
     }
 
     /// What the app holds when its probes have these face sizes (each distinct size
@@ -207,6 +221,20 @@ mod tests {
             MemoryEstimate::first_frame(&crate::scene::load_default().unwrap(), 6, false)
                 .check(2 << 30, &s.file)
                 .is_ok()
+        );
+    }
+
+    #[test]
+    fn the_environment_and_the_antialiasing_input_are_counted() {
+        let mut s = crate::scene::load_default().unwrap();
+        let plain = MemoryEstimate::first_frame(&s, 0, false).total();
+        s.render.antialias = Some(framework::render::Antialias::Fxaa);
+        let aa = MemoryEstimate::first_frame(&s, 0, false);
+        assert_eq!(aa.total() - plain, 640 * 360 * 4);
+        let env = aa.clone().with_environment(1024, 512);
+        assert_eq!(
+            env.total() - aa.total(),
+            1024 * 512 * 16 + cube_map_bytes(256)
         );
     }
 }

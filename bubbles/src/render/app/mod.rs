@@ -173,8 +173,16 @@ impl BubblesApp {
         )
         .len();
         let layered = scene.reflections.capture == CaptureMode::Layered;
-        MemoryEstimate::first_frame(&scene, probe_count, layered)
-            .check(scene.render.memory_budget, &scene.file)?;
+        // The panorama is decoded on the CPU first: its size is part of the estimate.
+        let panorama = match &scene.hdri {
+            Some(hdri) => Some(framework::image_io::load_hdr_panorama(&hdri.path)?),
+            None => None,
+        };
+        let mut estimate = MemoryEstimate::first_frame(&scene, probe_count, layered);
+        if let Some(p) = &panorama {
+            estimate = estimate.with_environment(p.width, p.height);
+        }
+        estimate.check(scene.render.memory_budget, &scene.file)?;
         let mut world = World::new();
         let root = world.root();
         let offset = DVec3::from_array(scene.render.world_offset);
@@ -242,10 +250,9 @@ impl BubblesApp {
         let mut renderer = Renderer::new(context)?;
         let mut deferred = DeferredRenderer::new(gl, &shader_dir)?;
         deferred.exposure = scene.render.exposure;
-        if let Some(hdri) = &scene.hdri {
+        if let (Some(hdri), Some(image)) = (&scene.hdri, &panorama) {
             use framework::render::environment;
-            let image = framework::image_io::load_hdr_panorama(&hdri.path)?;
-            let panorama = Rc::new(environment::panorama_texture(gl, &image)?);
+            let panorama = Rc::new(environment::panorama_texture(gl, image)?);
             let size = environment::face_size_for(image.width);
             deferred.environment = Some(environment::environment_cube(
                 &mut renderer,
