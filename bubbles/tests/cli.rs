@@ -2,7 +2,7 @@
 //! exits with status 2 and one `error:` line naming the file, writing nothing; the
 //! window demo renders frames under Xvfb.
 
-use integration_tests::{image_error, output_dir, XDisplay};
+use integration_tests::{image_error, output_dir, repo_root, XDisplay};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -248,6 +248,25 @@ fn the_window_demo_renders_frames_under_xvfb() {
         "a real picture, not a clear colour: {} colours",
         distinct.len()
     );
+}
+
+#[test]
+fn the_window_demo_opens_a_scene_of_real_content() {
+    let scene = repo_root().join("assets/scenes/esplanade.toml");
+    let (o, shot) = demo_under_xvfb(
+        "demo-esplanade",
+        &["--exit-after", "3", "--scene", s(&scene)],
+    );
+    let out = text(&o);
+    assert!(o.status.success(), "{out}");
+    assert!(
+        out.contains("rendered 3 frames") && out.contains("0 GL errors"),
+        "{out}"
+    );
+    // A real picture: the photograph's many colours, not a clear colour.
+    let img = image::open(&shot).unwrap().to_rgba8();
+    let distinct: std::collections::HashSet<_> = img.pixels().map(|p| p.0).collect();
+    assert!(distinct.len() > 500, "{} colours", distinct.len());
 }
 
 #[test]
