@@ -7,6 +7,11 @@ uniform float Emissive;    // added as albedo * Emissive in the composite
 // stay exact when a scene is far from the origin or rendered camera-relative.
 uniform int Pattern;       // 0 plain, 1 XZ checker, 2 horizontal bands, 3 texcoord tiles
 uniform float PatternScale;
+// A base colour texture (sRGB, sampled as linear) multiplying the albedo, for loaded
+// models; glTF's texture coordinates start at the image's top, the texture's at its
+// bottom (Texture::from_image), hence the flip.
+uniform sampler2D BaseColorMap;
+uniform int UseBaseColorMap;
 
 in vec3 ObjectOffset;
 in vec3 WorldNormal;
@@ -28,6 +33,9 @@ void main()
         t = mod(c.x + c.y, 2.0);
     }
     vec3 albedo = mix(Albedo, Albedo2, t);
+    if (UseBaseColorMap != 0) {
+        albedo *= texture(BaseColorMap, vec2(Uv.x, 1.0 - Uv.y)).rgb;
+    }
     AlbedoSpecular = vec4(albedo, Specular);
     NormalEmissive = vec4(normalize(WorldNormal), Emissive);
 }

@@ -63,3 +63,58 @@ fn a_scene_with_the_ogre_and_the_panorama_matches_its_golden_image() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// The glTF shoe (its node tree, textures and `KHR_materials_variants`) under the panorama.
+fn shoe_scene(variant: &str) -> scene::Scene {
+    let text = format!(
+        "[render]\nwidth = 192\nheight = 108\ncube_size = 32\n\
+         [environment]\ncourtyard = false\nhdri = \"{hdri}\"\n\
+         [camera]\nposition = [0.0, 0.35, 1.0]\ntarget = [0.0, 0.1, 0.0]\nfov_y_deg = 40.0\n\
+         [[model]]\npath = \"{shoe}\"\nrotation_deg = [0.0, -30.0, 0.0]\nscale = 1.5\nvariant = \"{variant}\"\n\
+         [[light]]\nposition = [1.0, 2.0, 2.0]\nintensity = 20.0\nradius = 20.0\n",
+        hdri = repo_root().join("assets/hdri/royal_esplanade_1k.hdr").display(),
+        shoe = repo_root()
+            .join("assets/models/shoe/MaterialsVariantsShoe.gltf")
+            .display(),
+    );
+    let file = output_dir().join(format!("shoe_{variant}.toml"));
+    std::fs::write(&file, text).unwrap();
+    scene::load(&file).unwrap()
+}
+
+#[test]
+fn the_gltf_shoe_matches_its_golden_image_and_variants_switch_its_texture() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut beach = BubblesApp::new(&ctx, shoe_scene("beach")).unwrap();
+        let beach = beach.render_image().unwrap();
+        check_golden(
+            "model_gltf_shoe_beach",
+            backend_name(backend),
+            &beach,
+            SAME_RENDERER,
+        );
+        let mut midnight = BubblesApp::new(&ctx, shoe_scene("midnight")).unwrap();
+        let midnight = midnight.render_image().unwrap();
+        midnight
+            .save(output_dir().join(format!("shoe_midnight_{backend:?}.png")))
+            .unwrap();
+        let e = integration_tests::image_error(&beach, &midnight);
+        eprintln!("{backend:?}: shoe, beach against midnight: {e:?}");
+        assert!(
+            e.flip_mean > 0.01 && e.max_diff > 60,
+            "{backend:?}: variants look alike: {e:?}"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+    // A variant the file does not have is refused with the ones it has.
+    let ctx = context(BACKENDS[0]);
+    let e = BubblesApp::new(&ctx, shoe_scene("disco"))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("no material variant 'disco'") && e.contains("midnight, beach, street"),
+        "{e}"
+    );
+}

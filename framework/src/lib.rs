@@ -32,6 +32,7 @@ pub mod context;
 pub mod depth;
 mod error;
 pub mod fly_camera;
+pub mod gltf_model;
 pub mod image_io;
 pub mod input_file;
 #[cfg(feature = "metrics")]

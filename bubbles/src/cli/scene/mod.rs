@@ -54,12 +54,13 @@
 //! intensity = 10.0
 //! radius = 10.0
 //!
-//! [[model]]                # a Wavefront OBJ in the scene (any number)
+//! [[model]]                # an OBJ or glTF 2.0 (.gltf, .glb) model (any number)
 //! path = "ogre.obj"        # relative to this file
 //! position = [0.0, 0.0, 0.0]
 //! rotation_deg = [0.0, 0.0, 0.0]  # about x, then y, then z
 //! scale = 1.0              # > 0
 //! color = [0.8, 0.8, 0.8]  # where the file's material gives none
+//! variant = "beach"        # glTF: a KHR_materials_variants variant
 //!
 //! [[bubble]]
 //! center = [0.0, 1.6, 0.0]
@@ -231,6 +232,8 @@ pub struct ModelSettings {
     pub scale: f32,
     /// Diffuse colour of parts without a material colour.
     pub color: Vec3,
+    /// A glTF `KHR_materials_variants` variant to draw.
+    pub variant: Option<String>,
 }
 
 /// An HDR panorama environment (`[environment] hdri = …`).
@@ -507,6 +510,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 )?,
                 scale: c.positive(&m.scale, &field("scale"), 1.0, 1e6)? as f32,
                 color,
+                variant: m.variant.as_ref().map(|v| v.get_ref().clone()),
             })
         })
         .collect::<Result<Vec<_>, SceneError>>()?;

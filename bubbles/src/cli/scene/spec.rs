@@ -31,6 +31,7 @@ pub(super) struct ModelSpec {
     pub(super) rotation_deg: Option<S<Vec<f64>>>,
     pub(super) scale: Option<S<f64>>,
     pub(super) color: Option<S<Vec<f64>>>,
+    pub(super) variant: Option<S<String>>,
 }
 
 #[derive(Deserialize, Default)]

@@ -1,12 +1,22 @@
-//! The scene's models (`[[model]]`): OBJ files loaded into the world as G-buffer
-//! geometry under the environment's root, so they are placed relative to the eye like
-//! the courtyard, drawn into the main view and every capture, and lit by the deferred
-//! lights. One node per model, one child per part of the file.
+//! The scene's models (`[[model]]`): OBJ and glTF 2.0 files loaded into the world as
+//! G-buffer geometry under the environment's root, so they are placed relative to the
+//! eye like the courtyard, drawn into the main view and every capture, and lit by the
+//! deferred lights. One node per model; below it one child per OBJ part, or the glTF
+//! file's own node tree. Textures are cached by file and image, as RenderChimp's
+//! `createTexture(file)` did: a file placed twice shares them.
+//!
+//! glTF materials in a G-buffer of albedo and one specular weight (documented in the
+//! README): albedo = base colour factor × base colour texture × (1 − 0.5 · metallic)
+//! (metal has little diffuse), specular weight = (1 − roughness)² · (0.25 + 0.75 ·
+//! metallic), emissive = the emissive factor's luminance over the albedo's.
 
 use super::*;
 use crate::scene::ModelSettings;
+use framework::gltf_model::GltfModel;
 use framework::{Pipeline, RenderState, ShaderProgram};
 use glam::{EulerRot, Quat};
+use std::collections::HashMap;
+use std::path::PathBuf;
 
 /// Bytes a model vertex may cost on the GPU and while loading (position, normal and
 /// texcoord, its share of the indices, and the loader's copies): the vertex budget is the
@@ -26,12 +36,17 @@ pub(super) fn add_models(
         return Ok(0);
     }
     let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
+    let white = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
+    program.set_uniform(
+        "BaseColorMap",
+        Rc::new(Texture::from_image(gl, &white, true)?),
+    );
+    program.set_uniform("UseBaseColorMap", 0);
     let pipeline = Pipeline::new(program, RenderState::default(), "model");
     let max_vertices = (memory_budget / BYTES_PER_VERTEX) as usize;
     let mut triangles = 0;
+    let mut textures: HashMap<(PathBuf, usize), Rc<Texture>> = HashMap::new();
     for (i, m) in models.iter().enumerate() {
-        let model = framework::obj::load_obj(&m.path, max_vertices)?;
-        triangles += model.triangles();
         let node = world.add_group(&format!("model {i}"), parent);
         let r = m.rotation_deg.to_array().map(f32::to_radians);
         world
@@ -39,6 +54,40 @@ pub(super) fn add_models(
             .set_translation(m.position)
             .set_rotation(Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]))
             .set_scale(Vec3::splat(m.scale));
+        let is_gltf = m
+            .path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
+        if is_gltf {
+            let model = framework::gltf_model::load_gltf(&m.path, max_vertices)?;
+            let variant = match &m.variant {
+                None => None,
+                Some(name) => Some(model.variant(name).ok_or_else(|| {
+                    Error::Input(format!(
+                        "{}: no material variant '{name}' (it has: {})",
+                        m.path.display(),
+                        model.variants.join(", ")
+                    ))
+                })?),
+            };
+            triangles += model.triangles();
+            let mut cache = |image: usize| -> Result<Rc<Texture>, Error> {
+                let key = (m.path.clone(), image);
+                if let Some(t) = textures.get(&key) {
+                    return Ok(t.clone());
+                }
+                let pixels = model.images[image].as_ref().expect("decoded when used");
+                let t = Rc::new(Texture::from_image(gl, pixels, true)?);
+                textures.insert(key, t.clone());
+                Ok(t)
+            };
+            add_gltf_nodes(
+                gl, world, node, &model, variant, &pipeline, &mut cache, m.color,
+            )?;
+            continue;
+        }
+        let model = framework::obj::load_obj(&m.path, max_vertices)?;
+        triangles += model.triangles();
         for part in model.parts {
             let reach = part
                 .mesh
@@ -59,4 +108,80 @@ pub(super) fn add_models(
         }
     }
     Ok(triangles)
+}
+
+/// The glTF file's node tree under `root`, drawing each primitive with its material
+/// (or, with `variant`, the variant's).
+#[allow(clippy::too_many_arguments)]
+fn add_gltf_nodes(
+    gl: &framework::Gl,
+    world: &mut World,
+    root: NodeId,
+    model: &GltfModel,
+    variant: Option<usize>,
+    pipeline: &Rc<Pipeline>,
+    texture: &mut dyn FnMut(usize) -> Result<Rc<Texture>, Error>,
+    fallback: Vec3,
+) -> Result<(), Error> {
+    let mut ids: Vec<NodeId> = Vec::with_capacity(model.nodes.len());
+    for n in &model.nodes {
+        let parent = n.parent.map_or(root, |p| ids[p]);
+        let id = world.add_group(&n.name, parent);
+        world
+            .transform_mut(id)
+            .set_translation(n.translation)
+            .set_rotation(n.rotation)
+            .set_scale(n.scale);
+        ids.push(id);
+        if let Some(l) = n.light {
+            let light = Light {
+                color: l.color,
+                intensity: l.intensity,
+                radius: l.range.unwrap_or(20.0),
+            };
+            world.add_light(&format!("{} light", n.name), id, light);
+        }
+        for (k, p) in n
+            .mesh
+            .iter()
+            .flat_map(|&m| model.meshes[m].iter())
+            .enumerate()
+        {
+            let material = variant
+                .and_then(|v| p.variants.iter().find(|(pv, _)| *pv == v).map(|(_, m)| *m))
+                .or(p.material)
+                .and_then(|m| model.materials.get(m));
+            let reach = p
+                .mesh
+                .positions
+                .iter()
+                .fold(0.0f32, |a, v| a.max(v.length()));
+            let va = Rc::new(VertexArray::from_mesh(gl, &p.mesh)?);
+            let mut g = Geometry::new(va, "gbuffer", pipeline.clone()).with_bound_radius(reach);
+            let (albedo, specular, emissive) = match material {
+                Some(m) => {
+                    let base = m.base_color.truncate() * (1.0 - 0.5 * m.metallic);
+                    let luminance = |c: Vec3| c.dot(Vec3::new(0.2126, 0.7152, 0.0722));
+                    let emissive = luminance(m.emissive) / luminance(base).max(1e-3);
+                    let specular = (1.0 - m.roughness).powi(2) * (0.25 + 0.75 * m.metallic);
+                    (base, specular, emissive)
+                }
+                None => (fallback, 0.2, 0.0),
+            };
+            g.uniforms
+                .set("Albedo", albedo)
+                .set("Albedo2", albedo)
+                .set("Specular", specular.clamp(0.0, 1.0))
+                .set("Emissive", emissive.clamp(0.0, 100.0))
+                .set("Pattern", 0)
+                .set("PatternScale", 1.0f32);
+            if let Some(image) = material.and_then(|m| m.base_color_image) {
+                g.uniforms
+                    .set("BaseColorMap", texture(image)?)
+                    .set("UseBaseColorMap", 1);
+            }
+            world.add_geometry(&format!("{} primitive {k}", n.name), id, g);
+        }
+    }
+    Ok(())
 }
