@@ -12,13 +12,41 @@ uniform float PatternScale;
 // bottom (Texture::from_image), hence the flip.
 uniform sampler2D BaseColorMap;
 uniform int UseBaseColorMap;
+// A tangent-space normal map (linear RGB, +Y up) for loaded models. The tangent frame
+// comes from screen-space derivatives of the position and the texture coordinates (the
+// "cotangent frame", Schüler 2013), so meshes need no stored tangents.
+uniform sampler2D NormalMap;
+uniform int UseNormalMap;
+uniform float NormalScale;
 
+in vec3 WorldPosition;
 in vec3 ObjectOffset;
 in vec3 WorldNormal;
 in vec2 Uv;
 
 layout(location = 0) out vec4 AlbedoSpecular;
 layout(location = 1) out vec4 NormalEmissive;
+
+vec3 normal_mapped(vec3 n, vec2 uv)
+{
+    vec3 m = texture(NormalMap, uv).xyz * 2.0 - 1.0; // in uniform control flow
+    vec3 dp1 = dFdx(WorldPosition);
+    vec3 dp2 = dFdy(WorldPosition);
+    vec2 duv1 = dFdx(uv);
+    vec2 duv2 = dFdy(uv);
+    vec3 dp2perp = cross(dp2, n);
+    vec3 dp1perp = cross(n, dp1);
+    vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
+    vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
+    float scale = max(dot(t, t), dot(b, b));
+    if (!(scale > 1e-30)) {
+        return n; // no texture-coordinate change across the pixel: no frame to map in
+    }
+    mat3 tbn = mat3(t * inversesqrt(scale), b * inversesqrt(scale), n);
+    m.xy *= NormalScale;
+    vec3 mapped = tbn * m;
+    return dot(mapped, mapped) > 0.0 ? normalize(mapped) : n;
+}
 
 void main()
 {
@@ -33,9 +61,14 @@ void main()
         t = mod(c.x + c.y, 2.0);
     }
     vec3 albedo = mix(Albedo, Albedo2, t);
+    vec2 uv = vec2(Uv.x, 1.0 - Uv.y);
     if (UseBaseColorMap != 0) {
-        albedo *= texture(BaseColorMap, vec2(Uv.x, 1.0 - Uv.y)).rgb;
+        albedo *= texture(BaseColorMap, uv).rgb;
     }
     AlbedoSpecular = vec4(albedo, Specular);
-    NormalEmissive = vec4(normalize(WorldNormal), Emissive);
+    vec3 n = normalize(WorldNormal);
+    if (UseNormalMap != 0) {
+        n = normal_mapped(n, uv);
+    }
+    NormalEmissive = vec4(n, Emissive);
 }

@@ -8,9 +8,9 @@
 //! view past its buffer, a buffer shorter than declared), the vertex count against a
 //! budget before any vertex is read, every index against the vertex count, every
 //! position for being finite, and the node tree for cycles; an extension the file
-//! *requires* and this loader does not know is refused by name. Not read: normal,
-//! occlusion and metallic-roughness textures, skins, morph targets, animations,
-//! cameras, sparse accessors (refused).
+//! *requires* and this loader does not know is refused by name. Not read: occlusion
+//! and metallic-roughness textures (their factors are), skins, morph targets,
+//! animations, cameras, sparse accessors (refused).
 
 use crate::input_file::read_bounded;
 use crate::obj::generated_normals;
@@ -81,6 +81,10 @@ pub struct GltfMaterial {
     pub roughness: f32,
     /// Emissive factor (linear RGB).
     pub emissive: Vec3,
+    /// The image of the tangent-space normal map (linear), and its scale.
+    pub normal_image: Option<usize>,
+    /// …
+    pub normal_scale: f32,
 }
 
 /// A loaded model.
@@ -92,7 +96,7 @@ pub struct GltfModel {
     pub meshes: Vec<Vec<GltfPrimitive>>,
     /// Materials.
     pub materials: Vec<GltfMaterial>,
-    /// Decoded images: those used as base colour (others `None`).
+    /// Decoded images: those used as base colour or normal map (others `None`).
     pub images: Vec<Option<image::RgbaImage>>,
     /// `KHR_materials_variants` names.
     pub variants: Vec<String>,
@@ -355,16 +359,20 @@ pub fn parse_gltf(bytes: &[u8], path: &Path, max_vertices: usize) -> Result<Gltf
                 metallic: pbr.metallic_factor(),
                 roughness: pbr.roughness_factor(),
                 emissive: Vec3::from(m.emissive_factor()),
+                normal_image: m.normal_texture().map(|t| t.texture().source().index()),
+                normal_scale: m.normal_texture().map_or(1.0, |t| t.scale()),
             }
         })
         .collect();
 
-    // Decode each image used as a base colour, once.
+    // Decode each image used as a base colour or normal map, once.
     let mut images: Vec<Option<image::RgbaImage>> = vec![None; gltf.images().count()];
-    for m in &materials {
-        let Some(i) = m.base_color_image else {
-            continue;
-        };
+    let used: Vec<usize> = materials
+        .iter()
+        .flat_map(|m| [m.base_color_image, m.normal_image])
+        .flatten()
+        .collect();
+    for i in used {
         if images[i].is_some() {
             continue;
         }
@@ -579,6 +587,11 @@ mod tests {
         for i in images {
             assert!(m.images[i].as_ref().is_some_and(|img| img.width() > 0));
         }
+        // Every material shares the one normal map, decoded too.
+        for mat in &m.materials {
+            assert_eq!((mat.normal_image, mat.normal_scale), (Some(2), 1.0));
+        }
+        assert!(m.images[2].is_some());
     }
 
     #[test]

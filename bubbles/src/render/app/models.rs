@@ -42,10 +42,16 @@ pub(super) fn add_models(
         Rc::new(Texture::from_image(gl, &white, true)?),
     );
     program.set_uniform("UseBaseColorMap", 0);
+    // The normal map's sampler needs a texture of its own unit too: a flat one.
+    let flat = image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 255, 255]));
+    program.set_uniform("NormalMap", Rc::new(Texture::from_image(gl, &flat, false)?));
+    program.set_uniform("UseNormalMap", 0);
+    program.set_uniform("NormalScale", 1.0f32);
     let pipeline = Pipeline::new(program, RenderState::default(), "model");
     let max_vertices = (memory_budget / BYTES_PER_VERTEX) as usize;
     let mut triangles = 0;
-    let mut textures: HashMap<(PathBuf, usize), Rc<Texture>> = HashMap::new();
+    // By file, image and encoding (colour textures are sRGB, normal maps linear).
+    let mut textures: HashMap<(PathBuf, usize, bool), Rc<Texture>> = HashMap::new();
     for (i, m) in models.iter().enumerate() {
         let node = world.add_group(&format!("model {i}"), parent);
         let r = m.rotation_deg.to_array().map(f32::to_radians);
@@ -71,13 +77,13 @@ pub(super) fn add_models(
                 })?),
             };
             triangles += model.triangles();
-            let mut cache = |image: usize| -> Result<Rc<Texture>, Error> {
-                let key = (m.path.clone(), image);
+            let mut cache = |image: usize, srgb: bool| -> Result<Rc<Texture>, Error> {
+                let key = (m.path.clone(), image, srgb);
                 if let Some(t) = textures.get(&key) {
                     return Ok(t.clone());
                 }
                 let pixels = model.images[image].as_ref().expect("decoded when used");
-                let t = Rc::new(Texture::from_image(gl, pixels, true)?);
+                let t = Rc::new(Texture::from_image(gl, pixels, srgb)?);
                 textures.insert(key, t.clone());
                 Ok(t)
             };
@@ -120,7 +126,7 @@ fn add_gltf_nodes(
     model: &GltfModel,
     variant: Option<usize>,
     pipeline: &Rc<Pipeline>,
-    texture: &mut dyn FnMut(usize) -> Result<Rc<Texture>, Error>,
+    texture: &mut dyn FnMut(usize, bool) -> Result<Rc<Texture>, Error>,
     fallback: Vec3,
 ) -> Result<(), Error> {
     let mut ids: Vec<NodeId> = Vec::with_capacity(model.nodes.len());
@@ -177,8 +183,15 @@ fn add_gltf_nodes(
                 .set("PatternScale", 1.0f32);
             if let Some(image) = material.and_then(|m| m.base_color_image) {
                 g.uniforms
-                    .set("BaseColorMap", texture(image)?)
+                    .set("BaseColorMap", texture(image, true)?)
                     .set("UseBaseColorMap", 1);
+            }
+            if let Some(m) = material.filter(|m| m.normal_image.is_some()) {
+                let image = m.normal_image.expect("filtered");
+                g.uniforms
+                    .set("NormalMap", texture(image, false)?)
+                    .set("UseNormalMap", 1)
+                    .set("NormalScale", m.normal_scale);
             }
             world.add_geometry(&format!("{} primitive {k}", n.name), id, g);
         }
