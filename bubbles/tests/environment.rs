@@ -193,3 +193,63 @@ fn bad_hdr_files_are_refused_with_their_name() {
         "{e}"
     );
 }
+
+/// A flat (not run-length encoded) RGBE panorama of `w`×`h` sky of radiance 0.5 with one
+/// texel of `sun` (RGBE holds up to about 1.7e38).
+fn panorama_with_a_sun(w: u32, h: u32, sun: f32) -> Vec<u8> {
+    let rgbe = |v: f32| -> [u8; 4] {
+        let e = v.log2().floor() as i32 + 1;
+        let m = (v / 2f32.powi(e) * 256.0) as u8;
+        [m, m, m, (e + 128) as u8]
+    };
+    let mut bytes = format!("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {h} +X {w}\n").into_bytes();
+    for y in 0..h {
+        for x in 0..w {
+            let v = if (x, y) == (w / 2, h / 4) { sun } else { 0.5 };
+            bytes.extend(rgbe(v));
+        }
+    }
+    bytes
+}
+
+#[test]
+fn a_sun_past_half_floats_range_leaves_every_target_finite() {
+    // 1e6: past half-float's 65504 (real suns reach 1e5 and more).
+    let d = output_dir().join("hot_hdr");
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join("sun.hdr"), panorama_with_a_sun(64, 32, 1e6)).unwrap();
+    let loaded = load_hdr_panorama(&d.join("sun.hdr")).unwrap();
+    let hottest = loaded.rgb.iter().flatten().fold(0.0f32, |a, &b| a.max(b));
+    assert!(
+        hottest > 65504.0,
+        "the test panorama holds its sun: {hottest}"
+    );
+    let scene_file = d.join("sun.toml");
+    std::fs::write(
+        &scene_file,
+        "[render]\nwidth = 96\nheight = 54\ncube_size = 16\n[environment]\ncourtyard = false\n\
+         hdri = \"sun.hdr\"\n[camera]\nposition = [0.0, 0.0, 2.0]\ntarget = [0.0, 0.7, -1.0]\n\
+         [[bubble]]\ncenter = [0.0, 0.3, 0.0]\nradius = 0.5\n[[bubble]]\ncenter = [0.8, 0.3, 0.0]\nradius = 0.3\n",
+    )
+    .unwrap();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, scene::load(&scene_file).unwrap()).unwrap();
+        app.set_mode(bubbles::mode::RenderMode::Physical);
+        let image = app.render_image().unwrap();
+        let mut values = app.hdr_pixels().unwrap();
+        values.extend(app.cube_pixels().unwrap());
+        let bad = values.iter().filter(|v| !v.is_finite()).count();
+        assert_eq!(
+            bad, 0,
+            "{backend:?}: {bad} non-finite values in the HDR target and cube maps"
+        );
+        // The sun is in view and saturates the tone map to white, not to a NaN's black.
+        let white = image
+            .pixels()
+            .filter(|p| p[0] == 255 && p[1] == 255 && p[2] == 255)
+            .count();
+        assert!(white > 0, "{backend:?}: the sun is not white");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

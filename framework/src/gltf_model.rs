@@ -595,6 +595,29 @@ mod tests {
     }
 
     #[test]
+    fn punctual_lights_come_with_their_nodes() {
+        let mut v = triangle(GOOD, [0, 1, 2]);
+        v["extensionsUsed"] = json!(["KHR_lights_punctual"]);
+        v["extensions"] = json!({"KHR_lights_punctual": {"lights": [
+            {"type": "point", "color": [1.0, 0.5, 0.25], "intensity": 40.0, "range": 6.0},
+            {"type": "directional"}
+        ]}});
+        v["scenes"] = json!([{"nodes": [0, 1, 2]}]);
+        v["nodes"] = json!([
+            {"mesh": 0},
+            {"translation": [0, 2, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+            {"extensions": {"KHR_lights_punctual": {"light": 1}}}
+        ]);
+        let m = parse(&v, 100).unwrap();
+        let lights: Vec<_> = m.nodes.iter().filter_map(|n| n.light).collect();
+        // The point light, at its node; the directional one is left out.
+        assert_eq!(lights.len(), 1);
+        assert_eq!(lights[0].color, Vec3::new(1.0, 0.5, 0.25));
+        assert_eq!((lights[0].intensity, lights[0].range), (40.0, Some(6.0)));
+        assert_eq!(m.nodes[1].translation, Vec3::new(0.0, 2.0, 0.0));
+    }
+
+    #[test]
     fn a_data_uri_triangle_loads() {
         let m = parse(&triangle(GOOD, [0, 1, 2]), 100).unwrap();
         assert_eq!(m.triangles(), 1);
