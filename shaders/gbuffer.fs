@@ -8,10 +8,11 @@ uniform float Emissive;    // added as albedo * Emissive in the composite
 uniform int Pattern;       // 0 plain, 1 XZ checker, 2 horizontal bands, 3 texcoord tiles
 uniform float PatternScale;
 // A base colour texture (sRGB, sampled as linear) multiplying the albedo, for loaded
-// models; glTF's texture coordinates start at the image's top, the texture's at its
-// bottom (Texture::from_image), hence the flip.
+// models. A texture's v = 0 is the image's bottom row (Texture::from_image), as in
+// OBJ files; glTF's v = 0 is the top row, so glTF models set TexcoordsFromTop.
 uniform sampler2D BaseColorMap;
 uniform int UseBaseColorMap;
+uniform int TexcoordsFromTop;
 // A tangent-space normal map (linear RGB, +Y up) for loaded models. The tangent frame
 // comes from screen-space derivatives of the position and the texture coordinates (the
 // "cotangent frame", Schüler 2013), so meshes need no stored tangents.
@@ -61,7 +62,7 @@ void main()
         t = mod(c.x + c.y, 2.0);
     }
     vec3 albedo = mix(Albedo, Albedo2, t);
-    vec2 uv = vec2(Uv.x, 1.0 - Uv.y);
+    vec2 uv = TexcoordsFromTop != 0 ? vec2(Uv.x, 1.0 - Uv.y) : Uv;
     if (UseBaseColorMap != 0) {
         albedo *= texture(BaseColorMap, uv).rgb;
     }

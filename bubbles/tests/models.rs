@@ -118,3 +118,67 @@ fn the_gltf_shoe_matches_its_golden_image_and_variants_switch_its_texture() {
         "{e}"
     );
 }
+
+/// An OBJ square with a `.mtl` texture of four coloured texels: each corner of the
+/// square shows the texel the OBJ's texture coordinates (v up) put there.
+#[test]
+fn an_obj_textures_its_faces_the_right_way_up() {
+    let d = output_dir().join("obj_texture");
+    std::fs::create_dir_all(&d).unwrap();
+    // Rows top first: red, green / blue, white.
+    let texels = [[255, 0, 0], [0, 255, 0], [0, 0, 255], [255, 255, 255]];
+    let image = image::RgbaImage::from_fn(2, 2, |x, y| {
+        let [r, g, b] = texels[(y * 2 + x) as usize];
+        image::Rgba([r, g, b, 255])
+    });
+    image.save(d.join("four.png")).unwrap();
+    std::fs::write(
+        d.join("square.mtl"),
+        "newmtl four\nKd 1 1 1\nmap_Kd four.png\n",
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("square.obj"),
+        "mtllib square.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n\
+         vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl four\nf 1/1/1 2/2/1 3/3/1 4/4/1\n",
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("square.toml"),
+        "[render]\nwidth = 96\nheight = 96\n[environment]\ncourtyard = false\n\
+         [camera]\nposition = [0.0, 0.0, 2.0]\ntarget = [0.0, 0.0, 0.0]\nfov_y_deg = 55.0\n\
+         [[model]]\npath = \"square.obj\"\n\
+         [[light]]\nposition = [0.0, 0.0, 3.0]\nintensity = 30.0\nradius = 30.0\n",
+    )
+    .unwrap();
+    let s = scene::load(&d.join("square.toml")).unwrap();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, s.clone()).unwrap();
+        let img = app.render_image().unwrap();
+        img.save(d.join(format!("square_{backend:?}.png"))).unwrap();
+        // (image x, image y) of each quadrant's centre, and the channel that must win.
+        for (x, y, name, channel) in [
+            (24, 24, "red", 0),
+            (72, 24, "green", 1),
+            (24, 72, "blue", 2),
+        ] {
+            let p = img.get_pixel(x, y);
+            let others = (0..3)
+                .filter(|&c| c != channel)
+                .map(|c| p[c])
+                .max()
+                .unwrap();
+            assert!(
+                p[channel] > others + 40,
+                "{backend:?}: {name} quadrant is {p:?}"
+            );
+        }
+        let w = img.get_pixel(72, 72);
+        assert!(
+            w[0].min(w[1]).min(w[2]) > 120,
+            "{backend:?}: white quadrant is {w:?}"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

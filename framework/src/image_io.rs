@@ -16,6 +16,23 @@ pub fn load_rgba(path: &Path) -> Result<image::RgbaImage> {
     decode_png(bytes, path)
 }
 
+/// Loads a PNG or JPEG texture as 8-bit RGBA (a model's material image).
+pub fn load_texture_image(path: &Path) -> Result<image::RgbaImage> {
+    let bytes = crate::input_file::read_bounded(path, MAX_PNG_BYTES, "texture images")?;
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| Error::Image {
+            path: path.to_path_buf(),
+            reason: format!("cannot read: {e}"),
+        })?;
+    reader.limits(image::Limits::default());
+    let image = reader.decode().map_err(|e| Error::Image {
+        path: path.to_path_buf(),
+        reason: format!("not a readable PNG or JPEG image: {e}"),
+    })?;
+    Ok(image.to_rgba8())
+}
+
 /// Decodes PNG `bytes` as 8-bit RGBA; `path` names them in messages.
 pub fn decode_png(bytes: Vec<u8>, path: &Path) -> Result<image::RgbaImage> {
     let mut reader =

@@ -1,7 +1,7 @@
 //! Wavefront OBJ models (RenderChimp loaded these into its scene graph), through the
 //! `tobj` crate: polygons triangulated, vertices de-duplicated per (position, texcoord,
 //! normal) triple (an OBJ indexes each attribute separately), normals generated when
-//! the file has none, the `.mtl` diffuse colour when there is one.
+//! the file has none, the `.mtl` diffuse colour and texture when there are.
 //!
 //! Everything is checked before any GPU memory is asked for: the file size, the vertex
 //! count against a budget, every index, every coordinate finite.
@@ -27,6 +27,8 @@ pub struct ObjPart {
     pub mesh: Mesh,
     /// The `.mtl` diffuse colour (`Kd`), if the part has a material with one.
     pub diffuse: Option<Vec3>,
+    /// The `.mtl` diffuse texture (`map_Kd`), resolved against the OBJ's folder.
+    pub diffuse_texture: Option<std::path::PathBuf>,
 }
 
 /// A loaded model.
@@ -138,16 +140,19 @@ pub fn parse_obj(bytes: Vec<u8>, path: &Path, max_vertices: usize) -> Result<Obj
             indices: t.indices.clone(),
         };
         mesh.validate()?;
-        let diffuse = t
-            .material_id
-            .and_then(|k| materials.get(k))
+        let material = t.material_id.and_then(|k| materials.get(k));
+        let diffuse = material
             .and_then(|mat| mat.diffuse)
             .map(Vec3::from)
             .filter(|c| c.is_finite());
+        let diffuse_texture = material
+            .and_then(|mat| mat.diffuse_texture.as_ref())
+            .map(|name| folder.join(name));
         parts.push(ObjPart {
             name: m.name,
             mesh,
             diffuse,
+            diffuse_texture,
         });
     }
     Ok(ObjModel { parts })
@@ -195,6 +200,24 @@ mod tests {
             assert!((*n - Vec3::Z).length() < 1e-6, "{n}");
         }
         assert_eq!(m.bounds(), (Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)));
+    }
+
+    #[test]
+    fn the_mtl_gives_colour_and_texture() {
+        write(
+            "tex.mtl",
+            "newmtl red\nKd 0.9 0.1 0.1\nmap_Kd checker.png\n",
+        );
+        let p = write(
+            "tex.obj",
+            "mtllib tex.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl red\nf 1/1 2/2 3/3\n",
+        );
+        let m = load_obj(&p, 100).unwrap();
+        assert_eq!(m.parts[0].diffuse, Some(Vec3::new(0.9, 0.1, 0.1)));
+        assert_eq!(
+            m.parts[0].diffuse_texture.as_deref(),
+            Some(p.parent().unwrap().join("checker.png").as_path())
+        );
     }
 
     #[test]

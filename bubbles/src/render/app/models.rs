@@ -42,6 +42,7 @@ pub(super) fn add_models(
         Rc::new(Texture::from_image(gl, &white, true)?),
     );
     program.set_uniform("UseBaseColorMap", 0);
+    program.set_uniform("TexcoordsFromTop", 0);
     // The normal map's sampler needs a texture of its own unit too: a flat one.
     let flat = image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 255, 255]));
     program.set_uniform("NormalMap", Rc::new(Texture::from_image(gl, &flat, false)?));
@@ -50,7 +51,8 @@ pub(super) fn add_models(
     let pipeline = Pipeline::new(program, RenderState::default(), "model");
     let max_vertices = (memory_budget / BYTES_PER_VERTEX) as usize;
     let mut triangles = 0;
-    // By file, image and encoding (colour textures are sRGB, normal maps linear).
+    // By file, image and encoding (colour textures are sRGB, normal maps linear); an
+    // OBJ's texture is image 0 of its own file.
     let mut textures: HashMap<(PathBuf, usize, bool), Rc<Texture>> = HashMap::new();
     for (i, m) in models.iter().enumerate() {
         let node = world.add_group(&format!("model {i}"), parent);
@@ -110,6 +112,21 @@ pub(super) fn add_models(
                 .set("Emissive", 0.0f32)
                 .set("Pattern", 0)
                 .set("PatternScale", 1.0f32);
+            if let Some(file) = &part.diffuse_texture {
+                let key = (file.clone(), 0, true);
+                let texture = match textures.get(&key) {
+                    Some(t) => t.clone(),
+                    None => {
+                        let pixels = framework::image_io::load_texture_image(file)?;
+                        let t = Rc::new(Texture::from_image(gl, &pixels, true)?);
+                        textures.insert(key, t.clone());
+                        t
+                    }
+                };
+                g.uniforms
+                    .set("BaseColorMap", texture)
+                    .set("UseBaseColorMap", 1);
+            }
             world.add_geometry(&format!("model {i} {}", part.name), node, g);
         }
     }
@@ -180,7 +197,8 @@ fn add_gltf_nodes(
                 .set("Specular", specular.clamp(0.0, 1.0))
                 .set("Emissive", emissive.clamp(0.0, 100.0))
                 .set("Pattern", 0)
-                .set("PatternScale", 1.0f32);
+                .set("PatternScale", 1.0f32)
+                .set("TexcoordsFromTop", 1);
             if let Some(image) = material.and_then(|m| m.base_color_image) {
                 g.uniforms
                     .set("BaseColorMap", texture(image, true)?)
