@@ -182,3 +182,66 @@ fn an_obj_textures_its_faces_the_right_way_up() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// Bad model files through the command line: exit status 2, the file named with what is
+/// wrong, no panic, nothing written.
+#[test]
+fn bad_model_files_are_refused_by_the_command_line() {
+    let d = output_dir().join("bad_models");
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let cases: [(&str, &[u8], &str); 5] = [
+        (
+            "zero.obj",
+            b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
+            "not a readable OBJ",
+        ),
+        (
+            "range.obj",
+            b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+            "not a readable OBJ",
+        ),
+        (
+            "notgltf.gltf",
+            br#"{"hello": "world"}"#,
+            "not a readable glTF 2.0 file",
+        ),
+        (
+            "truncated.glb",
+            b"glTF\x02\x00\x00\x00\xff\x00\x00\x00",
+            "not a readable glTF 2.0 file",
+        ),
+        (
+            "nobin.gltf",
+            br#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"gone.bin"}]}"#,
+            "gone.bin",
+        ),
+    ];
+    for (name, bytes, reason) in cases {
+        std::fs::write(d.join(name), bytes).unwrap();
+        let scene = d.join(format!("{name}.toml"));
+        std::fs::write(&scene, format!("[[model]]\npath = \"{name}\"\n")).unwrap();
+        let out = d.join(format!("{name}.png"));
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_bubbles"))
+            .args([
+                "render",
+                "--backend",
+                "egl",
+                "--width",
+                "32",
+                "--height",
+                "18",
+                "--scene",
+            ])
+            .arg(&scene)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(name) && err.contains(reason), "{name}: {err}");
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert!(!out.exists(), "{name}: an output was written");
+    }
+}
