@@ -7,9 +7,10 @@ use bubbles::app::BubblesApp;
 use bubbles::scene::{self, Scene};
 use framework::image_io::{load_hdr_panorama, HdrImage};
 use glam::Vec3;
-use integration_tests::{context, image_error, output_dir, repo_root, BACKENDS};
+use integration_tests::{
+    assert_render_refused, context, image_error, output_dir, repo_root, BACKENDS,
+};
 use std::path::PathBuf;
-use std::process::Command;
 
 fn esplanade() -> PathBuf {
     repo_root().join("assets/hdri/royal_esplanade_1k.hdr")
@@ -161,28 +162,7 @@ fn bad_hdr_files_are_refused_with_their_name() {
             format!("[environment]\ncourtyard = false\nhdri = \"{name}\"\n"),
         )
         .unwrap();
-        let out = d.join(format!("{name}.png"));
-        let o = Command::new(env!("CARGO_BIN_EXE_bubbles"))
-            .args([
-                "render",
-                "--backend",
-                "egl",
-                "--width",
-                "32",
-                "--height",
-                "18",
-                "--scene",
-            ])
-            .arg(&scene)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
-        assert!(err.contains(name) && err.contains(reason), "{name}: {err}");
-        assert!(!err.contains("panicked"), "{name}: {err}");
-        assert!(!out.exists(), "{name}: an output was written");
+        assert_render_refused(env!("CARGO_BIN_EXE_bubbles"), &scene, &[name, reason]);
     }
     // A missing file is refused when the scene is read, at its line and column.
     let scene = d.join("missing.toml");

@@ -221,27 +221,10 @@ fn bad_model_files_are_refused_by_the_command_line() {
         std::fs::write(d.join(name), bytes).unwrap();
         let scene = d.join(format!("{name}.toml"));
         std::fs::write(&scene, format!("[[model]]\npath = \"{name}\"\n")).unwrap();
-        let out = d.join(format!("{name}.png"));
-        let o = std::process::Command::new(env!("CARGO_BIN_EXE_bubbles"))
-            .args([
-                "render",
-                "--backend",
-                "egl",
-                "--width",
-                "32",
-                "--height",
-                "18",
-                "--scene",
-            ])
-            .arg(&scene)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
-        assert!(err.contains(name) && err.contains(reason), "{name}: {err}");
-        assert!(!err.contains("panicked"), "{name}: {err}");
-        assert!(!out.exists(), "{name}: an output was written");
+        integration_tests::assert_render_refused(
+            env!("CARGO_BIN_EXE_bubbles"),
+            &scene,
+            &[name, reason],
+        );
     }
 }

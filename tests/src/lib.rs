@@ -315,3 +315,34 @@ impl Drop for XDisplay {
         }
     }
 }
+
+/// Runs `bin render --scene scene` (EGL, 32×18) and checks that it was refused: exit
+/// status 2, a message naming every one of `mentions`, no panic, and no image written.
+/// `bin` is the crate's `env!("CARGO_BIN_EXE_bubbles")`.
+pub fn assert_render_refused(bin: &str, scene: &Path, mentions: &[&str]) {
+    let out = scene.with_extension("png");
+    let o = std::process::Command::new(bin)
+        .args([
+            "render",
+            "--backend",
+            "egl",
+            "--width",
+            "32",
+            "--height",
+            "18",
+            "--scene",
+        ])
+        .arg(scene)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("run the program");
+    let err = String::from_utf8_lossy(&o.stderr);
+    let what = scene.display();
+    assert_eq!(o.status.code(), Some(2), "{what}: {err}");
+    for m in mentions {
+        assert!(err.contains(m), "{what}: expected '{m}' in: {err}");
+    }
+    assert!(!err.contains("panicked"), "{what}: {err}");
+    assert!(!out.exists(), "{what}: an output was written");
+}
