@@ -517,7 +517,20 @@ fn a_binary_moved_away_from_the_repository_renders_the_same_image() {
             cmd.env("FRAMEWORK_SHADERS", repo_root().join("shaders"))
                 .env("FRAMEWORK_ASSETS", repo_root().join("assets"));
         }
-        let o = cmd.output().unwrap();
+        // A copy just written can be "busy" for a moment: another test thread that
+        // spawned a process while the copy's file was open for writing passed the open
+        // descriptor to its child (fork), and exec refuses a file open for writing.
+        // Waiting for that child is the known remedy (rust-lang/rust#114554).
+        let mut tries = 0;
+        let o = loop {
+            match cmd.output() {
+                Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy && tries < 100 => {
+                    tries += 1;
+                    std::thread::sleep(std::time::Duration::from_millis(50));
+                }
+                other => break other.unwrap(),
+            }
+        };
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         image::open(cwd.join(out)).unwrap().to_rgba8()
     };
