@@ -169,6 +169,11 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..seed
         },
     );
+    // With per-pixel normals the mesh shapes only the silhouette: tessellation by
+    // screen size then refines the large bubbles' outlines and coarsens the small ones.
+    let mut lod = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (lod.lod_by_screen, lod.capture) = (true, CaptureMode::SixPasses);
+    add("adaptive-0.004-lod-by-screen".into(), lod);
     let mut vertex = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
     (vertex.pixel_normals, vertex.capture) = (false, CaptureMode::SixPasses);
     add("adaptive-0.004-vertex-normals".into(), vertex);
