@@ -30,6 +30,18 @@ pub enum Keep {
     ImagesAndBackdrops,
 }
 
+/// `scene` as `config` and the options render it: size, reflections, mode,
+/// anti-aliasing, memory budget.
+fn configured(scene: &BenchScene, o: &BenchOptions, config: &Config) -> crate::scene::Scene {
+    let mut s = scene.scene.clone();
+    (s.render.width, s.render.height) = (o.width, o.height);
+    s.reflections = config.reflections;
+    s.render.mode = config.mode;
+    s.render.antialias = Some(config.antialias);
+    s.render.memory_budget = o.memory_budget;
+    s
+}
+
 /// Renders the frames of one configuration of `scene`.
 pub fn run_config(
     context: &GlContext,
@@ -39,13 +51,7 @@ pub fn run_config(
     keep: Keep,
     mut tick: impl FnMut(),
 ) -> Result<Measured, Error> {
-    let mut scene = scene.scene.clone();
-    (scene.render.width, scene.render.height) = (o.width, o.height);
-    scene.reflections = config.reflections;
-    scene.render.mode = config.mode;
-    scene.render.antialias = Some(config.antialias);
-    scene.render.memory_budget = o.memory_budget;
-    let mut app = BubblesApp::new(context, scene)?;
+    let mut app = BubblesApp::new(context, configured(scene, o, config))?;
     if keep == Keep::ImagesAndBackdrops {
         app.keep_backdrop();
     }
@@ -92,13 +98,7 @@ pub fn pass_breakdown(
     scene: &BenchScene,
     config: &Config,
 ) -> Result<Vec<(String, f64)>, Error> {
-    let mut s = scene.scene.clone();
-    (s.render.width, s.render.height) = (o.width, o.height);
-    s.reflections = config.reflections;
-    s.render.mode = config.mode;
-    s.render.antialias = Some(config.antialias);
-    s.render.memory_budget = o.memory_budget;
-    let mut app = BubblesApp::new(context, s)?;
+    let mut app = BubblesApp::new(context, configured(scene, o, config))?;
     let t0 = 2.0;
     for k in 0..o.warmup {
         app.set_time(t0 - (o.warmup - k) as f64 / 60.0);

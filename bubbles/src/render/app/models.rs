@@ -15,6 +15,7 @@ use crate::scene::ModelSettings;
 use framework::gltf_model::GltfModel;
 use framework::{Pipeline, RenderState, ShaderProgram};
 use glam::{EulerRot, Quat};
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::PathBuf;
 
@@ -51,9 +52,7 @@ pub(super) fn add_models(
     let pipeline = Pipeline::new(program, RenderState::default(), "model");
     let max_vertices = (memory_budget / BYTES_PER_VERTEX) as usize;
     let mut triangles = 0;
-    // By file, image and encoding (colour textures are sRGB, normal maps linear); an
-    // OBJ's texture is image 0 of its own file.
-    let mut textures: HashMap<(PathBuf, usize, bool), Rc<Texture>> = HashMap::new();
+    let mut textures = TextureCache::default();
     for (i, m) in models.iter().enumerate() {
         let node = world.add_group(&format!("model {i}"), parent);
         let r = m.rotation_deg.to_array().map(f32::to_radians);
@@ -79,15 +78,11 @@ pub(super) fn add_models(
                 })?),
             };
             triangles += model.triangles();
-            let mut cache = |image: usize, srgb: bool| -> Result<Rc<Texture>, Error> {
-                let key = (m.path.clone(), image, srgb);
-                if let Some(t) = textures.get(&key) {
-                    return Ok(t.clone());
-                }
-                let pixels = model.images[image].as_ref().expect("decoded when used");
-                let t = Rc::new(Texture::from_image(gl, pixels, srgb)?);
-                textures.insert(key, t.clone());
-                Ok(t)
+            let mut cache = |image: usize, srgb: bool| {
+                textures.get(gl, (m.path.clone(), image, srgb), || {
+                    let decoded = model.images[image].as_ref().expect("decoded when used");
+                    Ok(Cow::Borrowed(decoded))
+                })
             };
             add_gltf_nodes(
                 gl, world, node, &model, variant, &pipeline, &mut cache, m.color,
@@ -97,32 +92,12 @@ pub(super) fn add_models(
         let model = framework::obj::load_obj(&m.path, max_vertices)?;
         triangles += model.triangles();
         for part in model.parts {
-            let reach = part
-                .mesh
-                .positions
-                .iter()
-                .fold(0.0f32, |a, p| a.max(p.length()));
-            let va = Rc::new(VertexArray::from_mesh(gl, &part.mesh)?);
-            let mut g = Geometry::new(va, "gbuffer", pipeline.clone()).with_bound_radius(reach);
             let albedo = part.diffuse.unwrap_or(m.color);
-            g.uniforms
-                .set("Albedo", albedo)
-                .set("Albedo2", albedo)
-                .set("Specular", 0.2f32)
-                .set("Emissive", 0.0f32)
-                .set("Pattern", 0)
-                .set("PatternScale", 1.0f32);
+            let mut g = model_geometry(gl, &part.mesh, &pipeline, albedo, 0.2, 0.0)?;
             if let Some(file) = &part.diffuse_texture {
-                let key = (file.clone(), 0, true);
-                let texture = match textures.get(&key) {
-                    Some(t) => t.clone(),
-                    None => {
-                        let pixels = framework::image_io::load_texture_image(file)?;
-                        let t = Rc::new(Texture::from_image(gl, &pixels, true)?);
-                        textures.insert(key, t.clone());
-                        t
-                    }
-                };
+                let texture = textures.get(gl, (file.clone(), 0, true), || {
+                    Ok(Cow::Owned(framework::image_io::load_texture_image(file)?))
+                })?;
                 g.uniforms
                     .set("BaseColorMap", texture)
                     .set("UseBaseColorMap", 1);
@@ -174,13 +149,6 @@ fn add_gltf_nodes(
                 .and_then(|v| p.variants.iter().find(|(pv, _)| *pv == v).map(|(_, m)| *m))
                 .or(p.material)
                 .and_then(|m| model.materials.get(m));
-            let reach = p
-                .mesh
-                .positions
-                .iter()
-                .fold(0.0f32, |a, v| a.max(v.length()));
-            let va = Rc::new(VertexArray::from_mesh(gl, &p.mesh)?);
-            let mut g = Geometry::new(va, "gbuffer", pipeline.clone()).with_bound_radius(reach);
             let (albedo, specular, emissive) = match material {
                 Some(m) => {
                     let base = m.base_color.truncate() * (1.0 - 0.5 * m.metallic);
@@ -191,14 +159,8 @@ fn add_gltf_nodes(
                 }
                 None => (fallback, 0.2, 0.0),
             };
-            g.uniforms
-                .set("Albedo", albedo)
-                .set("Albedo2", albedo)
-                .set("Specular", specular.clamp(0.0, 1.0))
-                .set("Emissive", emissive.clamp(0.0, 100.0))
-                .set("Pattern", 0)
-                .set("PatternScale", 1.0f32)
-                .set("TexcoordsFromTop", 1);
+            let mut g = model_geometry(gl, &p.mesh, pipeline, albedo, specular, emissive)?;
+            g.uniforms.set("TexcoordsFromTop", 1);
             if let Some(image) = material.and_then(|m| m.base_color_image) {
                 g.uniforms
                     .set("BaseColorMap", texture(image, true)?)
@@ -215,4 +177,49 @@ fn add_gltf_nodes(
         }
     }
     Ok(())
+}
+
+/// A model's mesh as G-buffer geometry with a plain material (the uniforms every model
+/// geometry sets; textures are added by the caller).
+fn model_geometry(
+    gl: &framework::Gl,
+    mesh: &framework::resources::Mesh,
+    pipeline: &Rc<Pipeline>,
+    albedo: Vec3,
+    specular: f32,
+    emissive: f32,
+) -> Result<Geometry, Error> {
+    let reach = mesh.positions.iter().fold(0.0f32, |a, v| a.max(v.length()));
+    let va = Rc::new(VertexArray::from_mesh(gl, mesh)?);
+    let mut g = Geometry::new(va, "gbuffer", pipeline.clone()).with_bound_radius(reach);
+    g.uniforms
+        .set("Albedo", albedo)
+        .set("Albedo2", albedo)
+        .set("Specular", specular.clamp(0.0, 1.0))
+        .set("Emissive", emissive.clamp(0.0, 100.0))
+        .set("Pattern", 0)
+        .set("PatternScale", 1.0f32);
+    Ok(g)
+}
+
+/// Textures uploaded once per (file, image index, sRGB or linear): colour textures
+/// are sRGB, normal maps linear; an OBJ's texture is image 0 of its own file.
+#[derive(Default)]
+struct TextureCache(HashMap<(PathBuf, usize, bool), Rc<Texture>>);
+
+impl TextureCache {
+    /// The texture for `key`, uploading `pixels()` the first time.
+    fn get<'a>(
+        &mut self,
+        gl: &framework::Gl,
+        key: (PathBuf, usize, bool),
+        pixels: impl FnOnce() -> Result<Cow<'a, image::RgbaImage>, Error>,
+    ) -> Result<Rc<Texture>, Error> {
+        if let Some(t) = self.0.get(&key) {
+            return Ok(t.clone());
+        }
+        let t = Rc::new(Texture::from_image(gl, &*pixels()?, key.2)?);
+        self.0.insert(key, t.clone());
+        Ok(t)
+    }
 }
