@@ -16,6 +16,9 @@
 // Normal: the report's is the mesh's, computed per vertex and interpolated; with
 //   PixelNormals it is the wobbled surface's own at this pixel (common/wobble.glsl), so
 //   N.V, the colour and the reflection no longer depend on the mesh's tessellation.
+// Surface: the report's is the mesh's; with ExactSurface the mesh is a shell and each
+//   pixel finds where its ray meets the true surface (common/surface_hit.glsl), which
+//   then gives the position, the normal, the colour noise and the film thickness.
 //
 // Physical (mode 6, not in the report): the film reflects R(d, cos θ) of what it sees
 // and transmits 1 - R of what is behind it, per channel (the reflectance table,
@@ -26,6 +29,7 @@
 // normalised Blinn-Phong lobe (a nearly perfect mirror). Everything is HDR; the tone
 // map comes after.
 #include "common/wobble.glsl"
+#include "common/surface_hit.glsl"
 #include "common/film_table.glsl"
 #include "common/film_thickness.glsl"
 #include "common/point_light.glsl"
@@ -53,6 +57,7 @@ uniform float ReflectionWeight;
 uniform float FilmWeight;
 uniform float FilmTint;
 uniform bool PixelNormals;
+uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
 
 in vec3 WorldPosition;
@@ -80,14 +85,14 @@ vec3 glint(vec3 n, vec3 v, vec3 l, vec3 e, float d)
 }
 
 // The physical film: reflected light (returned) and transmittance (out).
-vec3 physical(vec3 n, vec3 v, vec3 env, out vec3 transmit)
+vec3 physical(vec3 n, vec3 v, vec3 env, vec3 q, vec3 position, out vec3 transmit)
 {
-    float d = film_thickness(normalize(LocalPosition));
+    float d = film_thickness(q);
     vec3 r = film_reflectance(d, max(dot(n, v), 0.0));
     transmit = 1.0 - r;
     vec3 light = r * env + glint(n, v, SunDirection, SunIrradiance, d);
     for (int i = 0; i < GlintCount && i < MAX_GLINTS; ++i) {
-        vec3 to_light = GlintPosition[i] - WorldPosition;
+        vec3 to_light = GlintPosition[i] - position;
         float dist = length(to_light);
         vec3 e = GlintIntensity[i] * light_attenuation(dist, GlintRadius[i]);
         light += glint(n, v, to_light / max(dist, 1e-6), e, d);
@@ -97,11 +102,23 @@ vec3 physical(vec3 n, vec3 v, vec3 env, out vec3 transmit)
 
 void main()
 {
-    vec3 n = PixelNormals
-        ? normalize(mat3(WorldInverseTranspose) * wobbled_normal(normalize(LocalPosition)))
+    // The surface point: q its direction from the centre (bubble-local), position in
+    // the world.
+    vec3 q = normalize(LocalPosition);
+    vec3 position = WorldPosition;
+    if (ExactSurface) {
+        vec3 hit;
+        if (!surface_hit(ViewPosition THIS_VIEW, WorldPosition, gl_FrontFacing, hit)) {
+            discard;
+        }
+        q = normalize(hit);
+        position = (World * vec4(hit, 1.0)).xyz;
+    }
+    vec3 n = PixelNormals || ExactSurface
+        ? normalize(mat3(WorldInverseTranspose) * wobbled_normal(q))
         : normalize(WorldNormal);
     n = gl_FrontFacing ? n : -n;
-    vec3 to_eye = ViewPosition THIS_VIEW - WorldPosition;
+    vec3 to_eye = ViewPosition THIS_VIEW - position;
     vec3 v = to_eye / max(length(to_eye), 1e-20);
     float ndv = clamp(dot(n, v), 0.0, 1.0);
 
@@ -109,7 +126,7 @@ void main()
     vec3 env = texture(Reflection, reflect(-v, n)).rgb;
     if (Mode == MODE_PHYSICAL) {
         vec3 transmit;
-        Color = vec4(physical(n, v, env, transmit), 1.0);
+        Color = vec4(physical(n, v, env, q, position, transmit), 1.0);
         Transmittance = vec4(transmit, 1.0);
         return;
     }
@@ -118,7 +135,9 @@ void main()
     float alpha = AlphaRim - (AlphaRim - AlphaCentre) * facing;
 
     vec3 radial = film_colour(mix(RadialThickness.x, RadialThickness.y, facing));
-    float noise = snoise(LocalPosition * ColourNoiseFrequency + NoiseOffset.zxy);
+    // The report's point is the mesh's (slightly inside the sphere between vertices).
+    vec3 colour_point = ExactSurface ? q : LocalPosition;
+    float noise = snoise(colour_point * ColourNoiseFrequency + NoiseOffset.zxy);
     vec3 noisy = film_colour(mix(NoiseThickness.x, NoiseThickness.y, noise * 0.5 + 0.5));
 
     vec3 rgb;

@@ -32,6 +32,7 @@ pub mod render {
     pub mod app;
     pub mod bubble;
     pub mod film;
+    pub mod invalidation;
     pub mod look;
     pub mod memory;
     pub mod mode;
@@ -55,5 +56,6 @@ pub use cli::{assets, demo, scene, settings};
 pub use error::Error;
 pub use physics::{film_table, gradient, noise, spectrum, thin_film};
 pub use render::{
-    app, bubble, film, look, memory, mode, ordering, pass_timer, probe, reflections, schedule,
+    app, bubble, film, invalidation, look, memory, mode, ordering, pass_timer, probe, reflections,
+    schedule,
 };

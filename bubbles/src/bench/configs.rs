@@ -54,11 +54,12 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             "reference",
             ReflectionSettings {
                 face_size: o.reference_face,
-                // The finest sphere mesh shaded with per-pixel normals (the closest
-                // to the true surface), so a row that picks a finer mesh or better
-                // normals than the default is not scored as error for it.
+                // The true surface found per pixel (the finest mesh as its shell), so
+                // a row that picks a finer mesh, better normals or the exact surface
+                // is not scored as error for it.
                 fine_tessellation: true,
                 pixel_normals: true,
+                exact_surface: true,
                 ..seed
             },
         ),
@@ -169,13 +170,42 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..seed
         },
     );
+    // Each differs from the reference in one thing: the face size, or the mesh.
+    add(
+        "seed-pixel-normals-fine-mesh".into(),
+        ReflectionSettings {
+            pixel_normals: true,
+            fine_tessellation: true,
+            ..seed
+        },
+    );
+    add(
+        "seed-pixel-normals-face-512".into(),
+        ReflectionSettings {
+            pixel_normals: true,
+            face_size: o.reference_face,
+            ..seed
+        },
+    );
+    // The true surface found per pixel: the mesh is then only a shell.
+    add(
+        "seed-exact-surface".into(),
+        ReflectionSettings {
+            exact_surface: true,
+            ..seed
+        },
+    );
+    let mut mesh = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (mesh.exact_surface, mesh.capture) = (false, CaptureMode::SixPasses);
+    add("adaptive-0.004-mesh-surface".into(), mesh);
     // With per-pixel normals the mesh shapes only the silhouette: tessellation by
     // screen size then refines the large bubbles' outlines and coarsens the small ones.
     let mut lod = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
     (lod.lod_by_screen, lod.capture) = (true, CaptureMode::SixPasses);
     add("adaptive-0.004-lod-by-screen".into(), lod);
     let mut vertex = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (vertex.pixel_normals, vertex.capture) = (false, CaptureMode::SixPasses);
+    (vertex.pixel_normals, vertex.exact_surface) = (false, false);
+    vertex.capture = CaptureMode::SixPasses;
     add("adaptive-0.004-vertex-normals".into(), vertex);
     let mut fine = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
     (fine.fine_tessellation, fine.capture) = (true, CaptureMode::SixPasses);

@@ -89,10 +89,97 @@ impl Bubble {
     }
 }
 
+/// The radius, in radii, of the shell drawn for a bubble whose surface the fragment
+/// stage finds itself (`exact_surface`, `shaders/common/surface_hit.glsl`): the sphere
+/// mesh of `segments` × `rings` scaled so that every flat triangle lies outside the
+/// wobble's reach, 1 + `wobble_amplitude` (clamped as the shader clamps it).
+///
+/// A triangle's nearest point to the centre is at least its plane's distance, which is
+/// the vertex radius times the cosine of the triangle's angular circumradius; a half
+/// quad's circumradius is half its diagonal, and 0.58 of the diagonal (over 1/√3 of the
+/// longest side, the equilateral case) bounds every triangle of the mesh.
+pub fn shell_radius(segments: u32, rings: u32, wobble_amplitude: f32) -> f32 {
+    use std::f32::consts::{PI, TAU};
+    let d_phi = TAU / segments.max(3) as f32;
+    let d_theta = PI / rings.max(2) as f32;
+    let circumradius = (0.58 * d_phi.hypot(d_theta)).min(1.2);
+    (1.0 + wobble_amplitude.clamp(0.0, MAX_WOBBLE)) / circumradius.cos()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::scene::BubbleSettings;
+
+    /// Why the exact surface: the wobble `a·sin(3·snoise(f·q + o) + φ)` ripples, and a
+    /// flat triangle between wobbled vertices misses it. The largest radial gap over six
+    /// noise offsets and phases, at the default amplitude and frequency, in radii.
+    #[test]
+    fn the_mesh_misses_the_rippled_surface_by_percents_of_the_radius() {
+        use crate::noise::{snoise, NoiseVariant};
+        use std::f32::consts::{PI, TAU};
+        let (a, f) = (0.04f32, 1.3f32);
+        let gap = |seg: u32, rings: u32| {
+            let mut worst = 0.0f32;
+            for k in 0..6 {
+                let o = Vec3::new(7.1, 3.3, 5.7) * k as f32 + Vec3::new(0.0, 1.0, 2.0);
+                let w = |q: Vec3| {
+                    let n = snoise((q * f + o).to_array(), NoiseVariant::WebglNoise);
+                    a * (3.0 * n + 1.1 * k as f32).sin()
+                };
+                let vertex = |i: u32, j: u32| {
+                    let (th, ph) = (PI * j as f32 / rings as f32, TAU * i as f32 / seg as f32);
+                    let q = Vec3::new(th.sin() * ph.cos(), th.cos(), th.sin() * ph.sin());
+                    q * (1.0 + w(q))
+                };
+                for (i, j) in (0..seg).flat_map(|i| (0..rings).map(move |j| (i, j))) {
+                    let [p00, p10, p01, p11] =
+                        [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)].map(|(i, j)| vertex(i, j));
+                    for [t0, t1, t2] in [[p00, p10, p11], [p00, p11, p01]] {
+                        for (u, v) in [(1.0 / 3.0, 1.0 / 3.0), (0.5, 0.5), (0.5, 0.0), (0.0, 0.5)] {
+                            let p = t0 * (1.0 - u - v) + t1 * u + t2 * v;
+                            worst = worst.max(1.0 + w(p.normalize()) - p.length());
+                        }
+                    }
+                }
+            }
+            worst
+        };
+        let (default, finest) = (gap(48, 24), gap(96, 48));
+        println!("the surface outside the mesh by up to {default:.4} (48×24), {finest:.4} (96×48)");
+        assert!(default > 0.03 && finest > 0.01, "{default} {finest}");
+    }
+
+    #[test]
+    fn the_shell_encloses_the_wobbles_reach_at_every_tessellation() {
+        for (seg, rings) in [(12, 6), (24, 12), (48, 24), (96, 48), (3, 2)] {
+            for a in [0.0, 0.04, 0.5, 3.0] {
+                let shell = shell_radius(seg, rings, a);
+                let reach = 1.0 + a.min(MAX_WOBBLE);
+                let m = framework::shapes::sphere(shell, seg, rings);
+                let mut nearest = f32::INFINITY;
+                for t in m.indices.chunks(3) {
+                    let [p0, p1, p2] = [0, 1, 2].map(|k| m.positions[t[k] as usize]);
+                    let n = (p1 - p0).cross(p2 - p0);
+                    if n.length() < 1e-9 {
+                        continue; // a pole's degenerate triangle
+                    }
+                    nearest = nearest.min(n.normalize().dot(p0).abs());
+                }
+                assert!(
+                    nearest >= reach * (1.0 - 1e-5),
+                    "{seg}×{rings}, a {a}: nearest plane {nearest} inside the reach {reach}"
+                );
+                if seg >= 12 {
+                    let wide = shell / reach;
+                    assert!(
+                        wide < 1.12,
+                        "{seg}×{rings}: a needlessly wide shell, {wide}×"
+                    );
+                }
+            }
+        }
+    }
 
     fn bubble(seed: u32) -> Bubble {
         let settings = BubbleSettings {

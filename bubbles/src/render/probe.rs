@@ -1,8 +1,24 @@
 //! A reflection probe: one cube map at the centre of one bubble (or of a group of
-//! bubbles that share it), with the time and frame each face was last captured.
+//! bubbles that share it), with the time, frame and place each face was last captured,
+//! and whether it is still valid (nothing it sees changed since: `invalidation.rs`).
 
+use super::invalidation::ChangedRegion;
 use framework::render::CubeCapture;
-use framework::{CubeFace, NodeId};
+use framework::{CameraView, CubeFace, NodeId};
+use glam::{DVec3, Vec3};
+
+/// One face's last capture.
+#[derive(Clone, Copy, Debug)]
+struct FaceRecord {
+    /// Simulated time of the capture.
+    time: f64,
+    /// Frame number of the capture.
+    frame: u64,
+    /// The probe's absolute position then.
+    eye: DVec3,
+    /// Whether nothing it sees has changed since.
+    valid: bool,
+}
 
 /// One cube map and the bubbles that sample it.
 pub struct Probe {
@@ -12,8 +28,8 @@ pub struct Probe {
     pub member_nodes: Vec<NodeId>,
     /// The cube map and its face targets.
     pub capture: CubeCapture,
-    /// For each face: the simulated time and frame number of its last capture.
-    captured: [Option<(f64, u64)>; 6],
+    /// For each face: its last capture.
+    captured: [Option<FaceRecord>; 6],
 }
 
 impl Probe {
@@ -47,7 +63,7 @@ impl Probe {
     /// Frames since `face` was captured, or `u32::MAX` if never.
     pub fn age(&self, face: CubeFace, frame: u64) -> u32 {
         match self.captured[face.index()] {
-            Some((_, f)) => frame.saturating_sub(f).min(u32::MAX as u64 - 1) as u32,
+            Some(r) => frame.saturating_sub(r.frame).min(u32::MAX as u64 - 1) as u32,
             None => u32::MAX,
         }
     }
@@ -56,7 +72,7 @@ impl Probe {
     /// captured at all when the scene does not change over time.
     pub fn face_current(&self, face: CubeFace, time: f64, scene_static: bool) -> bool {
         match self.captured[face.index()] {
-            Some((t, _)) => scene_static || t == time,
+            Some(r) => scene_static || r.time == time,
             None => false,
         }
     }
@@ -71,8 +87,48 @@ impl Probe {
         self.captured.iter().any(Option::is_none)
     }
 
-    /// Records a capture of `face`.
-    pub fn mark_captured(&mut self, face: CubeFace, time: f64, frame: u64) {
-        self.captured[face.index()] = Some((time, frame));
+    /// Whether `face` holds a capture that nothing has invalidated.
+    pub fn face_valid(&self, face: CubeFace) -> bool {
+        self.captured[face.index()].is_some_and(|r| r.valid)
+    }
+
+    /// Records a capture of `face` made at `time`, frame `frame`, from the absolute
+    /// position `eye`.
+    pub fn mark_captured(&mut self, face: CubeFace, time: f64, frame: u64, eye: DVec3) {
+        self.captured[face.index()] = Some(FaceRecord {
+            time,
+            frame,
+            eye,
+            valid: true,
+        });
+    }
+
+    /// Invalidates every face (something every capture shows changed: the render
+    /// mode, the shaders).
+    pub fn invalidate_all(&mut self) {
+        for r in self.captured.iter_mut().flatten() {
+            r.valid = false;
+        }
+    }
+
+    /// Invalidates the faces that `changes` reach, and every face when the probe moved.
+    /// `eye` is the absolute position of the world's origin, `at` the probe's position
+    /// in the world now, `far` the capture's far plane.
+    pub fn invalidate(&mut self, changes: &[ChangedRegion], eye: DVec3, at: Vec3, far: f32) {
+        let here = eye + at.as_dvec3();
+        for (f, record) in self.captured.iter_mut().enumerate() {
+            let Some(r) = record.as_mut().filter(|r| r.valid) else {
+                continue;
+            };
+            if (r.eye - here).length() > 1e-5 * (1.0 + here.length()) {
+                r.valid = false;
+                continue;
+            }
+            let frustum = CameraView::cube_face(at, CubeFace::ALL[f], 0.02, far).frustum();
+            r.valid = !changes.iter().any(|c| {
+                !self.member_nodes.contains(&c.node)
+                    && frustum.intersects_sphere(c.relative_center(eye), c.radius)
+            });
+        }
     }
 }

@@ -66,6 +66,15 @@ pub struct ReflectionSettings {
     /// mesh's vertex normals (the report's way): shading then no longer depends on the
     /// tessellation, only the silhouette does.
     pub pixel_normals: bool,
+    /// Find the true wobbled surface at each pixel (a ray cast from a shell mesh around
+    /// it, `shaders/common/surface_hit.glsl`) instead of drawing the mesh as the
+    /// surface: the outline, the rim and the normals are then those of the surface at
+    /// any tessellation. Implies per-pixel normals.
+    pub exact_surface: bool,
+    /// Keep a captured face until something it sees changes (a node's bounds or a
+    /// light's range entering its frustum, or its probe moving), instead of treating
+    /// every face as out of date once the scene is animated (`invalidation.rs`).
+    pub invalidation: bool,
     /// Six passes a cube map, or one layered pass (the same image; where the driver
     /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
     pub capture: CaptureMode,
@@ -84,6 +93,8 @@ impl Default for ReflectionSettings {
             lod_by_screen: false,
             fine_tessellation: false,
             pixel_normals: false,
+            exact_surface: false,
+            invalidation: false,
             capture: CaptureMode::SixPasses,
         }
     }
@@ -114,6 +125,7 @@ impl ReflectionSettings {
             "reference" => Ok(ReflectionSettings {
                 face_size: 512,
                 pixel_normals: true,
+                exact_surface: true,
                 ..every
             }),
             "off" => Ok(ReflectionSettings {
@@ -130,10 +142,14 @@ impl ReflectionSettings {
                 priority: Priority::ScreenSize,
                 // The same image as six passes, and as fast or faster (`bubbles bench`).
                 capture: CaptureMode::Layered,
-                // The default 48×24 sphere mesh, shaded with the surface's own normal
-                // at each pixel: the mesh then shapes only the silhouette. The finest
-                // mesh instead costs 23× from 16 to 256 bubbles (`bench --scaling`).
+                // The true surface found at each pixel from a shell of the default
+                // 48×24 mesh: even the finest mesh drawn as the surface misses the
+                // wobble's ripples by 2 % of the radius (`bubbles bench`, rows
+                // `seed-exact-surface` and `adaptive-0.004-mesh-surface`).
                 pixel_normals: true,
+                exact_surface: true,
+                // A face nothing changed in is not captured again (`invalidation.rs`).
+                invalidation: true,
                 ..every
             }),
             other => Err(format!(
@@ -195,7 +211,12 @@ impl fmt::Display for ReflectionSettings {
         if self.share_distance > 0.0 {
             write!(f, ", shared within {}", self.share_distance)?;
         }
-        if self.pixel_normals {
+        if self.invalidation {
+            write!(f, ", invalidation")?;
+        }
+        if self.exact_surface {
+            write!(f, ", exact surface per pixel")?;
+        } else if self.pixel_normals {
             write!(f, ", normals per pixel")?;
         }
         if self.lod_by_screen {

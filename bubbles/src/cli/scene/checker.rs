@@ -173,6 +173,12 @@ pub(super) fn reflection_settings(
     if let Some(v) = r.pixel_normals {
         s.pixel_normals = v;
     }
+    if let Some(v) = r.exact_surface {
+        s.exact_surface = v;
+    }
+    if let Some(v) = r.invalidation {
+        s.invalidation = v;
+    }
     if let Some(mode) = &r.capture {
         s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
             c.error_at(Some(mode.span().start), format!("reflections.capture: {m}"))

@@ -26,7 +26,9 @@
 //! priority = "round-robin" # round-robin | screen-size
 //! share_distance = 0.0     # bubbles closer than this share one cube map
 //! lod_by_screen = false    # sphere tessellation from size on screen
-//! pixel_normals = false    # the wobbled surface's normal per pixel (adaptive's default)
+//! pixel_normals = false    # the wobbled surface's normal per pixel
+//! exact_surface = false    # the true wobbled surface per pixel, a ray cast (adaptive's default)
+//! invalidation = false     # re-capture a face only when what it sees changed (adaptive's default)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error from stale reflections
 //!

@@ -63,6 +63,8 @@ pub(super) struct ReflectionSpec {
     pub(super) share_distance: Option<S<f64>>,
     pub(super) lod_by_screen: Option<bool>,
     pub(super) pixel_normals: Option<bool>,
+    pub(super) exact_surface: Option<bool>,
+    pub(super) invalidation: Option<bool>,
     pub(super) error_budget: Option<S<f64>>,
     pub(super) capture: Option<S<String>>,
 }

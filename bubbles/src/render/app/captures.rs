@@ -3,6 +3,9 @@
 
 use super::*;
 
+/// Above this many changed regions in a frame, faces are invalidated wholesale.
+const MAX_TRACKED_CHANGES: usize = 4096;
+
 /// What this frame does with one probe, decided before the frame graph is declared.
 #[derive(Clone, Debug, Default)]
 pub(super) struct ProbePlan {
@@ -49,6 +52,44 @@ impl BubblesApp {
             Some(map) if nothing_else && alone => Some(map.clone()),
             _ => None,
         }
+    }
+
+    /// Compares the world with the last frame's and invalidates the faces that see a
+    /// change (`invalidation.rs`). Bubbles are changed every frame (their noise drifts)
+    /// when they reflect each other, and are in no capture otherwise.
+    pub(super) fn invalidate_faces(&mut self) {
+        let bubble_nodes: Vec<NodeId> = self.bubbles.iter().map(|b| b.node).collect();
+        let reflect_bubbles = self.scene.render.reflect_bubbles;
+        let always = if reflect_bubbles {
+            &bubble_nodes[..]
+        } else {
+            &[]
+        };
+        let mut changes = self.changes.changes(&self.world, self.eye, always);
+        if !reflect_bubbles {
+            changes.retain(|c| !bubble_nodes.contains(&c.node));
+        }
+        let far = self.scene.camera.far;
+        for p in 0..self.probes.len() {
+            let at = self.probe_center(p);
+            let probe = &mut self.probes[p];
+            if changes.len() > MAX_TRACKED_CHANGES {
+                // Testing each face against this many is slower than capturing.
+                probe.invalidate_all();
+            } else {
+                probe.invalidate(&changes, self.eye, at, far);
+            }
+        }
+    }
+
+    /// The centre of probe `p`'s bubbles, in the world (relative to the eye).
+    pub(super) fn probe_center(&self, p: usize) -> Vec3 {
+        let nodes = &self.probes[p].member_nodes;
+        nodes
+            .iter()
+            .map(|&n| self.world.world_position(n))
+            .sum::<Vec3>()
+            / nodes.len() as f32
     }
 
     /// Each bubble's (in view, radius on screen in pixels).
@@ -100,6 +141,7 @@ impl BubblesApp {
         }
         let samples = self.mode.samples_reflections();
         let scene_static = self.scene_is_static();
+        let invalidation = self.scene.reflections.invalidation;
         let screen_area = (self.size.0 * self.size.1) as f32;
         let views: Vec<ProbeView> = self
             .probes
@@ -114,7 +156,13 @@ impl BubblesApp {
                     .sum::<f32>()
                     .min(1.0),
                 age: CubeFace::ALL.map(|f| probe.age(f, self.frame_index)),
-                current: CubeFace::ALL.map(|f| probe.face_current(f, self.time, scene_static)),
+                current: CubeFace::ALL.map(|f| {
+                    if invalidation {
+                        probe.face_valid(f)
+                    } else {
+                        probe.face_current(f, self.time, scene_static)
+                    }
+                }),
             })
             .collect();
         let chosen = due_faces(&self.scene.reflections, self.frame_index, &views);
@@ -159,16 +207,8 @@ impl BubblesApp {
     /// else at the nearest complete probe's (time slicing: a map being filled is not
     /// shown), and records which bubbles have any complete map.
     pub(super) fn assign_maps(&mut self) {
-        let centres: Vec<Vec3> = self
-            .probes
-            .iter()
-            .map(|p| {
-                p.member_nodes
-                    .iter()
-                    .map(|&n| self.world.world_position(n))
-                    .sum::<Vec3>()
-                    / p.member_nodes.len() as f32
-            })
+        let centres: Vec<Vec3> = (0..self.probes.len())
+            .map(|p| self.probe_center(p))
             .collect();
         self.map_ready = vec![false; self.bubbles.len()];
         for (i, b) in self.bubbles.iter().enumerate() {
@@ -237,13 +277,8 @@ impl BubblesApp {
         reflect_bubbles: bool,
     ) -> Result<(), Error> {
         let far = self.scene.camera.far;
+        let eye = self.probe_center(p);
         let probe = &self.probes[p];
-        let eye = probe
-            .member_nodes
-            .iter()
-            .map(|&n| self.world.world_position(n))
-            .sum::<Vec3>()
-            / probe.member_nodes.len() as f32;
         let mut draws = 0;
         // Leave out this probe's bubbles, and bubbles with no complete map to show yet.
         let mut skip: Vec<bool> = (0..self.bubbles.len())
@@ -277,8 +312,9 @@ impl BubblesApp {
             },
         )?;
         drawn?;
+        let at = self.eye + eye.as_dvec3();
         for &face in faces {
-            self.probes[p].mark_captured(face, self.time, self.frame_index);
+            self.probes[p].mark_captured(face, self.time, self.frame_index, at);
         }
         self.stats.cube_faces += faces.len() as u32;
         self.stats.bubble_draws += draws;

@@ -39,6 +39,9 @@ impl BubblesApp {
         let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
         let sizes = self.screen_sizes(&view);
         self.choose_tessellation(&sizes);
+        if self.scene.reflections.invalidation {
+            self.invalidate_faces();
+        }
         let probes = self.plan_reflections(&sizes)?;
         let graph = self.declare_frame(view, output, probes)?;
         let report = self.execute(graph)?;
@@ -64,8 +67,11 @@ impl BubblesApp {
             } else {
                 DEFAULT_LOD
             };
+            let (segments, rings) = LODS[lod];
+            let shell = crate::bubble::shell_radius(segments, rings, b.settings.wobble_amplitude);
             if let Some(g) = self.world.geometry_mut(b.node) {
                 g.vertex_array = self.lods[lod].clone();
+                g.uniforms.set("ShellRadius", shell);
             }
         }
     }

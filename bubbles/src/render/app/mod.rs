@@ -102,6 +102,8 @@ pub struct BubblesApp {
     /// The scene as loaded (size, camera, bubbles…).
     pub scene: Scene,
     world: World,
+    /// The world as it was last frame, for invalidating cube faces.
+    changes: crate::invalidation::ChangeTracker,
     environment: Option<Courtyard>,
     /// The group the courtyard hangs from, placed relative to the eye.
     environment_root: NodeId,
@@ -239,6 +241,7 @@ impl BubblesApp {
         program.set_uniform("Gradient", gradient.clone());
         program.set_uniform("FilmTable", film_table.clone());
         program.set_uniform("PixelNormals", scene.reflections.pixel_normals);
+        program.set_uniform("ExactSurface", scene.reflections.exact_surface);
         let bubble = BubblePipelines::new(program, scene.render.mode);
         let lods = LODS
             .iter()
@@ -349,6 +352,7 @@ impl BubblesApp {
             probes,
             lods,
             frame_index: 0,
+            changes: Default::default(),
             map_ready: Vec::new(),
             warned_budget: false,
         };
@@ -364,6 +368,10 @@ impl BubblesApp {
 
     /// Switches the render mode (and the bubbles' blending with it, when it changes).
     pub fn set_mode(&mut self, mode: RenderMode) {
+        if mode != self.mode {
+            // The captures draw the other bubbles in the mode.
+            self.probes.iter_mut().for_each(Probe::invalidate_all);
+        }
         self.mode = mode;
         self.bubble.program.set_uniform("Mode", mode.shader_value());
         if BubblePipelines::blend_for(mode) != self.bubble.blend() {
@@ -385,8 +393,10 @@ impl BubblesApp {
         fresh.set_uniform("Gradient", self.gradient.clone());
         fresh.set_uniform("FilmTable", self.film_table.clone());
         fresh.set_uniform("PixelNormals", self.scene.reflections.pixel_normals);
+        fresh.set_uniform("ExactSurface", self.scene.reflections.exact_surface);
         self.install_bubble_program(fresh);
         self.place_glints();
+        self.probes.iter_mut().for_each(Probe::invalidate_all);
         Ok(())
     }
 

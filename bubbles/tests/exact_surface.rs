@@ -1,0 +1,86 @@
+//! The exact surface (`[reflections] exact_surface`): each pixel finds the wobbled
+//! surface along its ray, so the image no longer depends on the sphere mesh, which is
+//! only a shell around the surface. Against the mesh drawn as the surface (with the
+//! surface's own normals per pixel), where the outline and the rim follow the mesh.
+
+use bubbles::app::BubblesApp;
+use bubbles::mode::RenderMode;
+use bubbles::reflections::ReflectionSettings;
+use bubbles::scene::{self, Scene};
+use integration_tests::{backend_name, context, image_error, output_dir, BACKENDS};
+
+fn scene(exact_surface: bool, fine_tessellation: bool) -> Scene {
+    let mut s = scene::load_default().unwrap();
+    (s.render.width, s.render.height) = (224, 126);
+    s.render.mode = RenderMode::Final;
+    s.reflections = ReflectionSettings {
+        face_size: 32,
+        pixel_normals: true,
+        exact_surface,
+        fine_tessellation,
+        ..Default::default()
+    };
+    s
+}
+
+/// Pixels whose colour differs by more than 4 levels in any channel.
+fn differing(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
+    a.pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| (0..3).any(|k| p[k].abs_diff(q[k]) > 4))
+        .count()
+}
+
+fn render(ctx: &framework::HeadlessContext, s: Scene) -> image::RgbaImage {
+    let mut app = BubblesApp::new(ctx, s).unwrap();
+    app.set_time(3.0);
+    app.render_image().unwrap()
+}
+
+#[test]
+fn the_exact_surface_is_the_same_on_the_48x24_and_the_96x48_mesh() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let (coarse, fine) = (
+            render(&ctx, scene(true, false)),
+            render(&ctx, scene(true, true)),
+        );
+        let dir = output_dir();
+        let name = backend_name(backend);
+        coarse
+            .save(dir.join(format!("exact_surface_48x24_{name}.png")))
+            .unwrap();
+        fine.save(dir.join(format!("exact_surface_96x48_{name}.png")))
+            .unwrap();
+        let exact = image_error(&coarse, &fine);
+        let (coarse_mesh, fine_mesh) = (
+            render(&ctx, scene(false, false)),
+            render(&ctx, scene(false, true)),
+        );
+        let mesh = image_error(&coarse_mesh, &fine_mesh);
+        let (moved_exact, moved_mesh) = (
+            differing(&coarse, &fine),
+            differing(&coarse_mesh, &fine_mesh),
+        );
+        println!(
+            "{backend:?}: 48×24 against 96×48 — exact surface: {moved_exact} px differ by more \
+             than 4 levels, FLIP mean {:.5}; the mesh as the surface: {moved_mesh} px, FLIP \
+             mean {:.5} ({} px in all)",
+            exact.flip_mean,
+            mesh.flip_mean,
+            coarse.width() * coarse.height()
+        );
+        // The shell's triangles only decide which pixels run the ray cast: what is left
+        // are rays that graze a ripple, where rounding of the ray's direction (from the
+        // interpolated shell point) decides between two crossings.
+        assert!(
+            moved_exact <= 64 && moved_exact * 10 <= moved_mesh,
+            "{backend:?}: the mesh still shows: {moved_exact} px against {moved_mesh}"
+        );
+        assert!(
+            exact.flip_mean * 4.0 <= mesh.flip_mean,
+            "{backend:?}: {exact:?} against {mesh:?}"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

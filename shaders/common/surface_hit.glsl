@@ -1,0 +1,123 @@
+// Where the view ray meets the bubble's true, wobbling surface, found per pixel
+// (ExactSurface; not in the report).
+//
+// Why: the wobble (common/wobble.glsl) ripples: its slope reaches about 1 and a flat
+// triangle of the 48×24 mesh misses the surface by up to 5 % of the radius, even the
+// 96×48 mesh by 2 % (`exact_surface` in the README). The outline and the rim, where
+// the bubble is brightest, are then a few pixels off. With ExactSurface the mesh is not
+// the surface but a shell around it: a sphere of radius ShellRadius, just outside the
+// wobble's reach, so it covers every pixel the surface can cover. Each fragment of the
+// shell walks its ray to the surface
+//   g(t) = |o + t d| - (1 + wobble(normalize(o + t d))) = 0     (bubble-local, unit radius)
+// and a ray that never gets inside is discarded.
+//
+// The surface lies between the spheres of radius 1 - a and 1 + a (a the wobble's
+// amplitude). A ray that misses the outer one is discarded at once. Otherwise the ray
+// marches a few steps from the outer sphere (g >= 0; not from the shell, so the result
+// does not depend on the mesh) toward a point surely past the crossing it
+// looks for: for a ray through the inner sphere (which lies inside the surface), where
+// it enters that sphere (a front face) or leaves it (a back face); for a ray that passes
+// between the spheres (the outer rim of the disc), its closest approach to the centre,
+// and it misses when g stays positive. Marching finds the first crossing from the
+// shell even where a ripple meets the ray twice near the outline; regula falsi (the
+// Illinois variant: it keeps the bracket and still converges fast) then refines it.
+#include "wobble.glsl"
+
+uniform bool ExactSurface;
+uniform mat4 WorldInverse; // automatic
+
+const int SURFACE_MARCH = 4;
+const int SURFACE_REFINE = 4;
+
+float surface_gap(vec3 o, vec3 d, float t)
+{
+    vec3 p = o + t * d;
+    float r = length(p);
+    return r - (1.0 + wobble(p / max(r, 1e-20)));
+}
+
+// Regula falsi (Illinois) on g between a (g = ga > 0) and b (g = gb <= 0).
+float surface_refine(vec3 o, vec3 d, float a, float ga, float b, float gb)
+{
+    float t = b;
+    int kept = 0; // which end the last two steps kept (Illinois halving)
+    for (int i = 0; i < SURFACE_REFINE; ++i) {
+        t = (a * gb - b * ga) / (gb - ga);
+        float gt = surface_gap(o, d, t);
+        if (gt > 0.0) {
+            a = t;
+            ga = gt;
+            if (kept == 1) gb *= 0.5;
+            kept = 1;
+        } else {
+            b = t;
+            gb = gt;
+            if (kept == -1) ga *= 0.5;
+            kept = -1;
+        }
+    }
+    return t;
+}
+
+// The first crossing of g marching from `outside` (g > 0) toward `inside`; false when g
+// stays positive (the ray misses the surface).
+bool surface_march(vec3 o, vec3 d, float outside, float inside, out float t)
+{
+    float a = outside;
+    float ga = surface_gap(o, d, a);
+    for (int i = 1; i <= SURFACE_MARCH; ++i) {
+        float b = mix(outside, inside, float(i) / float(SURFACE_MARCH));
+        float gb = surface_gap(o, d, b);
+        if (gb <= 0.0) {
+            t = surface_refine(o, d, a, ga, b, gb);
+            return true;
+        }
+        a = b;
+        ga = gb;
+    }
+    t = a;
+    return false;
+}
+
+// The hit, bubble-local, for the shell fragment at world position `shell_world` seen
+// from `eye_world`; false on a miss.
+bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
+{
+    vec3 o = (WorldInverse * vec4(eye_world, 1.0)).xyz;
+    vec3 s = (WorldInverse * vec4(shell_world, 1.0)).xyz;
+    vec3 to_shell = s - o;
+    float t_shell = length(to_shell);
+    vec3 d = to_shell / max(t_shell, 1e-20);
+    hit = s;
+    float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
+    // The ray's closest approach to the centre: at t = closest, at distance sqrt(miss2).
+    float closest = -dot(o, d);
+    float miss2 = max(dot(o, o) - closest * closest, 0.0);
+    if (miss2 >= (1.0 + a) * (1.0 + a)) {
+        return false; // past the outer sphere: the wobble never reaches this far
+    }
+    // Through the inner sphere, which lies inside the surface, the crossing comes
+    // before the ray enters it (front) or after it leaves it (back); between the spheres
+    // (the outer rim of the disc) before the closest approach, if at all.
+    float inner2 = (1.0 - a) * (1.0 - a) - miss2;
+    float inside;
+    if (inner2 > 0.0) {
+        float half_chord = sqrt(inner2);
+        inside = max(front ? closest - half_chord : closest + half_chord, 0.0);
+    } else {
+        inside = max(closest, 0.0);
+    }
+    // Where the ray enters (front) or leaves (back) the outer sphere: outside the
+    // surface, and the same whatever the shell's tessellation.
+    float half_outer = sqrt((1.0 + a) * (1.0 + a) - miss2);
+    float outside = max(front ? closest - half_outer : closest + half_outer, 0.0);
+    if (front && inside <= outside) {
+        return false;
+    }
+    float t;
+    if (!surface_march(o, d, outside, inside, t)) {
+        return false;
+    }
+    hit = o + t * d;
+    return true;
+}
