@@ -20,6 +20,9 @@
 //   pixel finds where its ray meets the true surface (common/surface_hit.glsl), which
 //   then gives the position, the normal, the colour noise and the film thickness.
 //
+// Parallax: a map captured at another centre (stale, or lent) is looked up through
+//   common/parallax.glsl.
+//
 // Physical (mode 6, not in the report): the film reflects R(d, cos θ) of what it sees
 // and transmits 1 - R of what is behind it, per channel (the reflectance table,
 // common/film_table.glsl), at the thickness d of a draining film
@@ -30,6 +33,7 @@
 // map comes after.
 #include "common/wobble.glsl"
 #include "common/surface_hit.glsl"
+#include "common/parallax.glsl"
 #include "common/film_table.glsl"
 #include "common/film_thickness.glsl"
 #include "common/point_light.glsl"
@@ -123,7 +127,7 @@ void main()
     float ndv = clamp(dot(n, v), 0.0, 1.0);
 
     // Mipmapped: a small bubble samples a filtered map instead of aliasing.
-    vec3 env = texture(Reflection, reflect(-v, n)).rgb;
+    vec3 env = texture(Reflection, parallax_corrected(reflect(-v, n), World[3].xyz)).rgb;
     if (Mode == MODE_PHYSICAL) {
         vec3 transmit;
         Color = vec4(physical(n, v, env, q, position, transmit), 1.0);

@@ -72,6 +72,11 @@ fn unit(i: u32, k: u64) -> f32 {
     (x >> 40) as f32 / (1u64 << 24) as f32
 }
 
+/// The walled interior of the courtyard, in its own coordinates: the floor at y = 0 up
+/// to the walls' tops, between the walls' inner faces (centred at ±10, 0.5 thick). A
+/// reflection proxy for parallax correction (bubbles' `parallax_correction`).
+pub const INTERIOR: (Vec3, Vec3) = (Vec3::new(-9.75, 0.0, -9.75), Vec3::new(9.75, 4.0, 9.75));
+
 /// Handles to the demo environment's animated nodes.
 pub struct Courtyard {
     /// The root group of the environment.

@@ -198,6 +198,15 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     let mut mesh = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
     (mesh.exact_surface, mesh.capture) = (false, CaptureMode::SixPasses);
     add("adaptive-0.004-mesh-surface".into(), mesh);
+    // Smaller faces by screen size (one texel per pixel of radius instead of two):
+    // cheaper captures, but measured no faster here and less accurate.
+    let mut small = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (small.face_texels_per_radius, small.capture) = (1.0, CaptureMode::SixPasses);
+    add("adaptive-0.004-face-1r".into(), small);
+    // Expiry alone, as before invalidation: every face out of date once anything moves.
+    let mut expiry = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (expiry.invalidation, expiry.capture) = (false, CaptureMode::SixPasses);
+    add("adaptive-0.004-expiry".into(), expiry);
     // With per-pixel normals the mesh shapes only the silhouette: tessellation by
     // screen size then refines the large bubbles' outlines and coarsens the small ones.
     let mut lod = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");

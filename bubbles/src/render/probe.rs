@@ -87,6 +87,13 @@ impl Probe {
         self.captured.iter().any(Option::is_none)
     }
 
+    /// Where its map was captured: the mean absolute position of its faces' captures
+    /// (they may come from different frames), `None` before the first.
+    pub fn capture_center(&self) -> Option<DVec3> {
+        let eyes: Vec<DVec3> = self.captured.iter().flatten().map(|r| r.eye).collect();
+        (!eyes.is_empty()).then(|| eyes.iter().sum::<DVec3>() / eyes.len() as f64)
+    }
+
     /// Whether `face` holds a capture that nothing has invalidated.
     pub fn face_valid(&self, face: CubeFace) -> bool {
         self.captured[face.index()].is_some_and(|r| r.valid)

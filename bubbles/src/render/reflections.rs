@@ -50,6 +50,13 @@ pub struct ReflectionSettings {
     pub face_size: u32,
     /// Choose each probe's face size from its size on screen.
     pub face_by_screen: bool,
+    /// With `face_by_screen`: face texels per pixel of the bubble's radius on screen.
+    /// A mirror sphere of radius r pixels turns its reflection by 2/r radians per pixel
+    /// at its centre (least, toward the rim more), and a face of n texels spans π/2, so
+    /// π/4 ≈ 0.79 texels per pixel of radius already give a texel per pixel. The report
+    /// had no such rule; 2 (a texel per pixel across the diameter) was this project's
+    /// first.
+    pub face_texels_per_radius: f32,
     /// Capture each probe every n-th frame (`Fixed`).
     pub interval: u32,
     /// At most this many faces per frame (0: no limit).
@@ -75,6 +82,13 @@ pub struct ReflectionSettings {
     /// light's range entering its frustum, or its probe moving), instead of treating
     /// every face as out of date once the scene is animated (`invalidation.rs`).
     pub invalidation: bool,
+    /// Correct a map captured somewhere else — a stale map of a bubble that has moved
+    /// since, or a neighbour's map lent while its own fills — for the parallax between
+    /// the two centres, against a box proxy of the environment (Lagarde & Zanuttini
+    /// 2012; `shaders/common/parallax.glsl`). The proxy is the courtyard's walled
+    /// interior; without the courtyard everything reflected is at infinity or small
+    /// and nothing is corrected.
+    pub parallax_correction: bool,
     /// Six passes a cube map, or one layered pass (the same image; where the driver
     /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
     pub capture: CaptureMode,
@@ -86,6 +100,7 @@ impl Default for ReflectionSettings {
             policy: Policy::Fixed,
             face_size: 128,
             face_by_screen: false,
+            face_texels_per_radius: 2.0,
             interval: 1,
             budget_faces: 0,
             priority: Priority::RoundRobin,
@@ -95,6 +110,7 @@ impl Default for ReflectionSettings {
             pixel_normals: false,
             exact_surface: false,
             invalidation: false,
+            parallax_correction: false,
             capture: CaptureMode::SixPasses,
         }
     }
@@ -150,6 +166,7 @@ impl ReflectionSettings {
                 exact_surface: true,
                 // A face nothing changed in is not captured again (`invalidation.rs`).
                 invalidation: true,
+                parallax_correction: true,
                 ..every
             }),
             other => Err(format!(
@@ -165,9 +182,11 @@ impl ReflectionSettings {
         if !self.face_by_screen {
             return self.face_size;
         }
-        // About one texel per pixel across the bubble's diameter, rounded up to a
-        // power of two.
-        let wanted = (2.0 * radius_px).clamp(1.0, 1e6).ceil() as u32;
+        // `face_texels_per_radius` texels per pixel of radius, rounded up to a power
+        // of two.
+        let wanted = (self.face_texels_per_radius * radius_px)
+            .clamp(1.0, 1e6)
+            .ceil() as u32;
         wanted
             .next_power_of_two()
             .clamp(MIN_FACE, self.face_size.max(MIN_FACE))
@@ -213,6 +232,9 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.invalidation {
             write!(f, ", invalidation")?;
+        }
+        if self.parallax_correction {
+            write!(f, ", parallax-corrected")?;
         }
         if self.exact_surface {
             write!(f, ", exact surface per pixel")?;

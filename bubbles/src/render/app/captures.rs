@@ -6,6 +6,22 @@ use super::*;
 /// Above this many changed regions in a frame, faces are invalidated wholesale.
 const MAX_TRACKED_CHANGES: usize = 4096;
 
+/// The height of the parallax proxy's missing lid: far enough that the correction of a
+/// ray into the sky vanishes.
+const PROXY_SKY: f32 = 1e6;
+
+/// The offset of a bubble at `here` from the centre its map was captured at (both in
+/// the frame's coordinates), zero below rounding so that a fresh map is sampled
+/// exactly as without correction.
+fn probe_offset(here: Vec3, captured: Vec3) -> Vec3 {
+    let offset = here - captured;
+    if offset.length() <= 1e-6 * (1.0 + here.length()) {
+        Vec3::ZERO
+    } else {
+        offset
+    }
+}
+
 /// What this frame does with one probe, decided before the frame graph is declared.
 #[derive(Clone, Debug, Default)]
 pub(super) struct ProbePlan {
@@ -211,6 +227,7 @@ impl BubblesApp {
             .map(|p| self.probe_center(p))
             .collect();
         self.map_ready = vec![false; self.bubbles.len()];
+        let correct = self.place_parallax_proxy();
         for (i, b) in self.bubbles.iter().enumerate() {
             let source = if self.probes[b.probe].complete() {
                 Some(b.probe)
@@ -227,10 +244,36 @@ impl BubblesApp {
             let Some(q) = source else { continue };
             self.map_ready[i] = true;
             let cube = self.probes[q].capture.cube_map().clone();
+            let offset = if correct {
+                let here = self.world.world_position(b.node);
+                let captured = self.probes[q].capture_center().unwrap_or(self.eye);
+                probe_offset(here, (captured - self.eye).as_vec3())
+            } else {
+                Vec3::ZERO
+            };
             if let Some(g) = self.world.geometry_mut(b.node) {
-                g.uniforms.set("Reflection", cube);
+                g.uniforms
+                    .set("Reflection", cube)
+                    .set("ProbeOffset", offset);
             }
         }
+    }
+
+    /// Gives the bubble program the parallax proxy (the courtyard's interior, relative
+    /// to the eye, open to the sky above the walls); whether maps are corrected at all.
+    fn place_parallax_proxy(&self) -> bool {
+        let correct = self.scene.reflections.parallax_correction && self.scene.courtyard;
+        let p = &self.bubble.program;
+        p.set_uniform("ParallaxCorrection", correct);
+        if correct {
+            let origin = self.world.world_position(self.environment_root);
+            let (low, high) = courtyard::INTERIOR;
+            // Above the walls is the sky, at infinity: the box has no lid.
+            let high = Vec3::new(high.x, PROXY_SKY, high.z);
+            p.set_uniform("ParallaxBoxMin", origin + low);
+            p.set_uniform("ParallaxBoxMax", origin + high);
+        }
+        correct
     }
 
     /// Re-creates probe `p`'s cube map when the wanted face size is at least twice

@@ -1,0 +1,31 @@
+// Parallax correction of a reflection map captured somewhere else (Lagarde & Zanuttini
+// 2012, "Local image-based lighting with parallax-corrected cubemaps"; not in the report).
+//
+// A bubble's map is captured at its centre; a face captured a few frames ago was
+// captured where the bubble was then, and a map lent by a neighbour (while the bubble's
+// own fills) at the neighbour's centre. Looking the map up along the reflected direction
+// r then shows what r sees from that other centre. Instead: follow r from the bubble's
+// centre now to a proxy of the environment — the courtyard's walled interior as a box,
+// open to the sky above — and look up the direction from the capture's centre to that
+// point. Where the map is fresh (ProbeOffset = 0) the lookup is r itself, bit for bit.
+
+uniform bool ParallaxCorrection;
+uniform vec3 ParallaxBoxMin;  // world (relative to the eye, as everything)
+uniform vec3 ParallaxBoxMax;
+uniform vec3 ProbeOffset;     // the bubble's centre now minus its map's capture centre
+
+vec3 parallax_corrected(vec3 r, vec3 centre)
+{
+    if (!ParallaxCorrection || ProbeOffset == vec3(0.0)) {
+        return r;
+    }
+    // The far side of the box along r from the centre (the centre is inside it).
+    vec3 safe = mix(r, vec3(1e-12), lessThan(abs(r), vec3(1e-12)));
+    vec3 far_side = max((ParallaxBoxMax - centre) / safe, (ParallaxBoxMin - centre) / safe);
+    float t = min(min(far_side.x, far_side.y), far_side.z);
+    if (!(t > 0.0)) {
+        return r; // the centre is outside the proxy: nothing to correct against
+    }
+    // From the capture's centre (centre - ProbeOffset) to the proxy's point (centre + t·r).
+    return t * r + ProbeOffset;
+}
