@@ -101,6 +101,20 @@ fn a_moved_bubbles_stale_map_is_nearer_a_fresh_one_when_corrected() {
             "{backend:?}: the correction should bring the stale map nearer the fresh one: \
              {before:?} → {after:?}"
         );
+        // A few frames of staleness, the adaptive policy's usual: small offsets, where a
+        // lookup direction that is not unit length once picked wrong mip levels.
+        let t_short = t0 + 16.0 / 60.0;
+        let fresh = frame(&ctx, None, false, t_short);
+        let stale = image_error(&fresh, &frame(&ctx, Some(t0), false, t_short));
+        let corrected = image_error(&fresh, &frame(&ctx, Some(t0), true, t_short));
+        println!(
+            "parallax {backend:?}, 16 frames stale: FLIP mean {:.5} stale, {:.5} corrected",
+            stale.flip_mean, corrected.flip_mean
+        );
+        assert!(
+            corrected.flip_mean < stale.flip_mean,
+            "{backend:?}: {stale:?} → {corrected:?}"
+        );
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }

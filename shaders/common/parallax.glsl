@@ -7,16 +7,33 @@
 // r then shows what r sees from that other centre. Instead: follow r from the bubble's
 // centre now to a proxy of the environment — the courtyard's walled interior as a box,
 // open to the sky above — and look up the direction from the capture's centre to that
-// point. Where the map is fresh (ProbeOffset = 0) the lookup is r itself, bit for bit.
+// point. Where the face is fresh (its offset is 0) the lookup is r itself, bit for bit.
 
 uniform bool ParallaxCorrection;
 uniform vec3 ParallaxBoxMin;  // world (relative to the eye, as everything)
 uniform vec3 ParallaxBoxMax;
-uniform vec3 ProbeOffset;     // the bubble's centre now minus its map's capture centre
+// Per face (GL order +x, -x, +y, -y, +z, -z): the bubble's centre now minus the centre
+// that face was captured at (a map's faces may be captured in different frames).
+uniform vec3 ProbeOffset[6];
+
+// The face a direction falls on, as the cube map's own selection (largest component).
+int cube_face(vec3 r)
+{
+    vec3 a = abs(r);
+    if (a.x >= a.y && a.x >= a.z) return r.x >= 0.0 ? 0 : 1;
+    if (a.y >= a.z) return r.y >= 0.0 ? 2 : 3;
+    return r.z >= 0.0 ? 4 : 5;
+}
 
 vec3 parallax_corrected(vec3 r, vec3 centre)
 {
-    if (!ParallaxCorrection || ProbeOffset == vec3(0.0)) {
+    if (!ParallaxCorrection) {
+        return r;
+    }
+    // The offset of the face the ray falls on uncorrected: near a face's edge the
+    // corrected ray may land on the neighbour, captured elsewhere, a small error.
+    vec3 offset = ProbeOffset[cube_face(r)];
+    if (offset == vec3(0.0)) {
         return r;
     }
     // The far side of the box along r from the centre (the centre is inside it).
@@ -26,6 +43,9 @@ vec3 parallax_corrected(vec3 r, vec3 centre)
     if (!(t > 0.0)) {
         return r; // the centre is outside the proxy: nothing to correct against
     }
-    // From the capture's centre (centre - ProbeOffset) to the proxy's point (centre + t·r).
-    return t * r + ProbeOffset;
+    // From the capture's centre (centre - offset) to the proxy's point (centre + t·r).
+    // Unit length: llvmpipe's cube-map level of detail is not invariant to the lookup
+    // vector's scale, and an unnormalised one (length t, up to the box's size) picked
+    // wrong mip levels — worse than no correction for a few frames' staleness.
+    return normalize(t * r + offset);
 }

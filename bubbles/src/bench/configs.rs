@@ -196,7 +196,8 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
         },
     );
     let mut mesh = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (mesh.exact_surface, mesh.capture) = (false, CaptureMode::SixPasses);
+    (mesh.exact_surface, mesh.lod_by_screen) = (false, false);
+    mesh.capture = CaptureMode::SixPasses;
     add("adaptive-0.004-mesh-surface".into(), mesh);
     // Smaller faces by screen size (one texel per pixel of radius instead of two):
     // cheaper captures, but measured no faster here and less accurate.
@@ -207,17 +208,27 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     let mut expiry = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
     (expiry.invalidation, expiry.capture) = (false, CaptureMode::SixPasses);
     add("adaptive-0.004-expiry".into(), expiry);
-    // With per-pixel normals the mesh shapes only the silhouette: tessellation by
-    // screen size then refines the large bubbles' outlines and coarsens the small ones.
-    let mut lod = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (lod.lod_by_screen, lod.capture) = (true, CaptureMode::SixPasses);
-    add("adaptive-0.004-lod-by-screen".into(), lod);
+    let mut uncorrected = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (uncorrected.parallax_correction, uncorrected.capture) = (false, CaptureMode::SixPasses);
+    add("adaptive-0.004-no-parallax".into(), uncorrected);
+    // With the exact surface the mesh is a shell and tessellation by screen size only
+    // saves vertices; this row keeps one 48×24 shell for every bubble.
+    let mut one = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    (one.lod_by_screen, one.capture) = (false, CaptureMode::SixPasses);
+    add("adaptive-0.004-one-mesh".into(), one);
+    // The mesh as the surface, as the report drew it: interpolated vertex normals, the
+    // 48×24 mesh.
     let mut vertex = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (vertex.pixel_normals, vertex.exact_surface) = (false, false);
+    (
+        vertex.pixel_normals,
+        vertex.exact_surface,
+        vertex.lod_by_screen,
+    ) = (false, false, false);
     vertex.capture = CaptureMode::SixPasses;
     add("adaptive-0.004-vertex-normals".into(), vertex);
     let mut fine = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (fine.fine_tessellation, fine.capture) = (true, CaptureMode::SixPasses);
+    (fine.fine_tessellation, fine.lod_by_screen) = (true, false);
+    (fine.exact_surface, fine.capture) = (false, CaptureMode::SixPasses);
     add("adaptive-0.004-fine-mesh".into(), fine);
     // Single-pass layered capture against six passes: the same image (the error column
     // must equal the six-pass twin's), so what it buys is time alone.

@@ -87,11 +87,10 @@ impl Probe {
         self.captured.iter().any(Option::is_none)
     }
 
-    /// Where its map was captured: the mean absolute position of its faces' captures
-    /// (they may come from different frames), `None` before the first.
-    pub fn capture_center(&self) -> Option<DVec3> {
-        let eyes: Vec<DVec3> = self.captured.iter().flatten().map(|r| r.eye).collect();
-        (!eyes.is_empty()).then(|| eyes.iter().sum::<DVec3>() / eyes.len() as f64)
+    /// Where each face was captured (absolute; faces may come from different frames),
+    /// `None` for a face never captured.
+    pub fn capture_eyes(&self) -> [Option<DVec3>; 6] {
+        self.captured.map(|r| r.map(|r| r.eye))
     }
 
     /// Whether `face` holds a capture that nothing has invalidated.

@@ -158,12 +158,15 @@ impl ReflectionSettings {
                 priority: Priority::ScreenSize,
                 // The same image as six passes, and as fast or faster (`bubbles bench`).
                 capture: CaptureMode::Layered,
-                // The true surface found at each pixel from a shell of the default
-                // 48×24 mesh: even the finest mesh drawn as the surface misses the
+                // The true surface found at each pixel from a shell around it: even
+                // the finest mesh drawn as the surface misses the
                 // wobble's ripples by 2 % of the radius (`bubbles bench`, rows
                 // `seed-exact-surface` and `adaptive-0.004-mesh-surface`).
                 pixel_normals: true,
                 exact_surface: true,
+                // The shell's tessellation no longer shows: coarse shells for small
+                // bubbles save vertices (`adaptive-0.004-one-mesh`).
+                lod_by_screen: true,
                 // A face nothing changed in is not captured again (`invalidation.rs`).
                 invalidation: true,
                 parallax_correction: true,

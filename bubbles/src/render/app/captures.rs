@@ -244,17 +244,19 @@ impl BubblesApp {
             let Some(q) = source else { continue };
             self.map_ready[i] = true;
             let cube = self.probes[q].capture.cube_map().clone();
-            let offset = if correct {
-                let here = self.world.world_position(b.node);
-                let captured = self.probes[q].capture_center().unwrap_or(self.eye);
-                probe_offset(here, (captured - self.eye).as_vec3())
-            } else {
-                Vec3::ZERO
-            };
+            let here = self.world.world_position(b.node);
+            let offsets: Vec<Vec3> = self.probes[q]
+                .capture_eyes()
+                .iter()
+                .map(|eye| match eye {
+                    Some(at) if correct => probe_offset(here, (*at - self.eye).as_vec3()),
+                    _ => Vec3::ZERO,
+                })
+                .collect();
             if let Some(g) = self.world.geometry_mut(b.node) {
                 g.uniforms
                     .set("Reflection", cube)
-                    .set("ProbeOffset", offset);
+                    .set("ProbeOffset", offsets);
             }
         }
     }
