@@ -16,7 +16,7 @@
 
 use framework::{NodeId, World};
 use glam::{DVec3, Vec3};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// A sphere in absolute coordinates whose look changed, and the node it belongs to.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,6 +104,7 @@ impl ChangeTracker {
             now.insert(id, state);
         }
         let first = self.last.is_empty();
+        let always: HashSet<NodeId> = always.iter().copied().collect();
         let mut changed = Vec::new();
         for (&id, &state) in &now {
             match self.last.get(&id) {

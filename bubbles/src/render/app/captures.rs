@@ -83,7 +83,8 @@ impl BubblesApp {
         };
         let mut changes = self.changes.changes(&self.world, self.eye, always);
         if !reflect_bubbles {
-            changes.retain(|c| !bubble_nodes.contains(&c.node));
+            let bubbles: std::collections::HashSet<NodeId> = bubble_nodes.into_iter().collect();
+            changes.retain(|c| !bubbles.contains(&c.node));
         }
         let far = self.scene.camera.far;
         for p in 0..self.probes.len() {
