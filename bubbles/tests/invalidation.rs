@@ -107,3 +107,49 @@ fn a_still_scene_captures_each_face_once_and_a_changed_mode_captures_again() {
         );
     }
 }
+
+#[test]
+fn a_light_invalidates_the_faces_its_range_reaches_and_nothing_else() {
+    use framework::scene::Light;
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, still_scene(true)).unwrap();
+        let lamp = {
+            let world = app.world_mut();
+            let root = world.root();
+            let light = Light {
+                color: Vec3::new(1.0, 0.8, 0.6),
+                intensity: 4.0,
+                radius: 1.0,
+            };
+            world.add_light("test lamp", root, light)
+        };
+        // Six units from the bubble, range 1: inside one face's frustum only.
+        let place = |app: &mut BubblesApp, offset: Vec3, intensity: f32| {
+            let world = app.world_mut();
+            let at = world.world_position(world.find("bubble 0").unwrap()) + offset;
+            world.transform_mut(lamp).set_translation(at);
+            world.light_mut(lamp).unwrap().intensity = intensity;
+        };
+        let (east, north) = (Vec3::new(6.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -6.0));
+        let mut faces = Vec::new();
+        for (offset, intensity) in [
+            (east, 4.0),
+            (east, 4.0),
+            (north, 4.0),
+            (north, 9.0),
+            (north, 9.0),
+        ] {
+            app.set_time(3.0);
+            place(&mut app, offset, intensity);
+            app.render_image().unwrap();
+            faces.push(app.stats().cube_faces);
+        }
+        println!("invalidation by a light {backend:?}: faces per frame {faces:?}");
+        assert_eq!(
+            faces,
+            vec![12, 0, 2, 1, 0],
+            "{backend:?}: moved from +x to -z: those two faces; brighter at -z: that face"
+        );
+    }
+}
