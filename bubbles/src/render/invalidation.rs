@@ -86,14 +86,12 @@ impl ChangeTracker {
     pub fn changes(&mut self, world: &World, eye: DVec3, always: &[NodeId]) -> Vec<ChangedRegion> {
         let mut now = HashMap::new();
         for (id, g) in world.geometries() {
-            let (model, radius) = (world.world_matrix(id), g.bound_radius);
-            let scale = model
-                .x_axis
-                .length()
-                .max(model.y_axis.length())
-                .max(model.z_axis.length());
-            let center = eye + model.w_axis.truncate().as_dvec3();
-            now.insert(id, NodeState::Bound(center, radius * scale));
+            let model = world.world_matrix(id);
+            // An unbounded node (no culling radius) reaches every face.
+            let (center, radius) = g
+                .world_bound(&model)
+                .unwrap_or((model.w_axis.truncate(), f32::INFINITY));
+            now.insert(id, NodeState::Bound(eye + center.as_dvec3(), radius));
         }
         for (id, light, position) in world.lights() {
             let state = NodeState::Light(

@@ -210,16 +210,8 @@ impl Renderer {
     /// The node's world matrix and world-space bounding sphere (`None` when unbounded).
     fn placed_bound(world: &World, id: NodeId) -> (Mat4, Option<(glam::Vec3, f32)>) {
         let model = world.world_matrix(id);
-        let radius = world.geometry(id).map_or(f32::INFINITY, |g| g.bound_radius);
-        if !radius.is_finite() {
-            return (model, None);
-        }
-        let scale = model
-            .x_axis
-            .length()
-            .max(model.y_axis.length())
-            .max(model.z_axis.length());
-        (model, Some((model.w_axis.truncate(), radius * scale)))
+        let bound = world.geometry(id).and_then(|g| g.world_bound(&model));
+        (model, bound)
     }
 
     fn draw_node(

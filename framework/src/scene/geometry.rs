@@ -42,6 +42,20 @@ impl Geometry {
         self
     }
 
+    /// The world-space bounding sphere (centre, radius) under the world matrix
+    /// `model`, scaled by its largest axis; `None` when unbounded.
+    pub fn world_bound(&self, model: &glam::Mat4) -> Option<(glam::Vec3, f32)> {
+        if !self.bound_radius.is_finite() {
+            return None;
+        }
+        let scale = model
+            .x_axis
+            .length()
+            .max(model.y_axis.length())
+            .max(model.z_axis.length());
+        Some((model.w_axis.truncate(), self.bound_radius * scale))
+    }
+
     /// The pipeline for `pass`, if any.
     pub fn pipeline(&self, pass: &str) -> Option<&Rc<Pipeline>> {
         self.pipelines.get(pass)
