@@ -41,6 +41,7 @@ pub mod render {
     pub mod probe;
     pub mod reflections;
     pub mod schedule;
+    pub mod tessellation;
 }
 
 /// The program around the renderer: scene files, settings, the window demo, assets.
@@ -57,5 +58,5 @@ pub use error::Error;
 pub use physics::{film_table, gradient, noise, spectrum, thin_film};
 pub use render::{
     app, bubble, film, invalidation, look, memory, mode, ordering, pass_timer, probe, reflections,
-    schedule,
+    schedule, tessellation,
 };

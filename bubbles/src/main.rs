@@ -301,6 +301,12 @@ fn render(args: &RenderArgs) -> Result<(), Error> {
             .collect();
         println!("passes skipped ({}): {}", skipped.len(), skipped.join(", "));
         println!("cube faces rendered: {}", s.cube_faces);
+        if s.faces_relit + s.faces_recomposited > 0 {
+            println!(
+                "  on kept G-buffers: {} re-lit, {} re-composited ({} with a G-buffer pass)",
+                s.faces_relit, s.faces_recomposited, s.faces_geometry
+            );
+        }
         println!(
             "draw calls: {} ({} of bubbles)",
             s.draw_calls, s.bubble_draws

@@ -250,6 +250,16 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     // Cost rows: the default's reflections with the physical film, and with FXAA. They
     // change the look, so their error columns are not scored (`Config::scored`).
     let default = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
+    // Kept G-buffers against capturing every due face in full, both layered: the same
+    // image (re-lighting is exact), so what it buys is time — where a face's geometry
+    // stays still while lights or other bubbles change.
+    c.push(Config::new(
+        "adaptive-0.004-layered-no-relight",
+        ReflectionSettings {
+            relight: false,
+            ..default
+        },
+    ));
     c.push(Config {
         mode: RenderMode::Physical,
         ..Config::new("adaptive-0.004-layered-physical", default)

@@ -396,8 +396,8 @@ mod tests {
         for anchor in ["reference", "seed", "no-reflections"] {
             assert!(names.contains(anchor));
         }
-        // Only the `-layered` rows (and the cost rows made from the layered default)
-        // change the capture; each has its six-pass twin.
+        // Only the `-layered` rows (and the rows made from the layered default, named
+        // `…-layered-…`) change the capture; each `-layered` row has its six-pass twin.
         for config in &c {
             if !config.scored() {
                 assert!(
@@ -408,12 +408,9 @@ mod tests {
                 continue;
             }
             let layered = config.reflections.capture == CaptureMode::Layered;
-            assert_eq!(
-                layered,
-                config.name.ends_with("-layered"),
-                "{}",
-                config.name
-            );
+            let named_layered =
+                config.name.ends_with("-layered") || config.name.contains("-layered-");
+            assert_eq!(layered, named_layered, "{}", config.name);
             if let Some(twin) = config.name.strip_suffix("-layered") {
                 let six = c.iter().find(|t| t.name == twin).expect("a twin");
                 assert_eq!(

@@ -12,17 +12,46 @@
 //! A captured face stays valid until a changed region enters its frustum or its probe
 //! moves; a valid face shows what a capture now would show, bit for bit, because the
 //! renderer draws only what is in a face's frustum and lights only what a light's range
-//! reaches there.
+//! reaches there. What changed also says how much of the face must be redone
+//! ([`ChangeKind::refresh`]): a light's change leaves its G-buffer as it was, a
+//! bubble's (drawn after the composite) its lighting too.
 
+use framework::render::Refresh;
 use framework::{NodeId, World};
 use glam::{DVec3, Vec3};
 use std::collections::{HashMap, HashSet};
+
+/// What kind of thing changed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChangeKind {
+    /// A node drawn into the G-buffer.
+    Geometry,
+    /// A light.
+    Light,
+    /// A node drawn after the composite (a bubble).
+    Forward,
+}
+
+impl ChangeKind {
+    /// How much of a face this change reaches must be captured again, on a probe that
+    /// keeps its G-buffer.
+    pub fn refresh(self) -> Refresh {
+        match self {
+            ChangeKind::Geometry => Refresh::Full,
+            ChangeKind::Light => Refresh::Relight,
+            ChangeKind::Forward => Refresh::Composite,
+        }
+    }
+}
 
 /// A sphere in absolute coordinates whose look changed, and the node it belongs to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChangedRegion {
     /// The node (a probe leaves its own bubbles' changes out: they are not in its faces).
     pub node: NodeId,
+    /// What the node is (the tracker knows geometry from lights; the app marks the
+    /// nodes it draws after the composite as [`ChangeKind::Forward`]).
+    pub kind: ChangeKind,
     /// Centre, absolute.
     pub center: DVec3,
     /// Radius.
@@ -48,11 +77,13 @@ enum NodeState {
 impl NodeState {
     /// The sphere this state occupies or affects.
     fn region(self, node: NodeId) -> ChangedRegion {
-        let (center, radius) = match self {
-            NodeState::Bound(c, r) | NodeState::Light(c, _, r) => (c, r),
+        let (center, radius, kind) = match self {
+            NodeState::Bound(c, r) => (c, r, ChangeKind::Geometry),
+            NodeState::Light(c, _, r) => (c, r, ChangeKind::Light),
         };
         ChangedRegion {
             node,
+            kind,
             center,
             radius,
         }
@@ -153,6 +184,7 @@ mod tests {
         assert_eq!(c.len(), 2, "the lamp before and after: {c:?}");
         assert_eq!((c[0].center, c[1].center), (DVec3::ZERO, DVec3::X));
         assert_eq!(c[0].radius, Light::default().radius);
+        assert_eq!(c[0].kind, ChangeKind::Light);
         // The eye moved, and the world moved back by as much: nothing changed.
         world.transform_mut(lamp).set_translation(Vec3::ZERO);
         assert!(tracker.changes(&world, DVec3::X, &[]).is_empty());

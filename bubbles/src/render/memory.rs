@@ -46,6 +46,15 @@ pub fn capture_targets_bytes(size: u32, layered: bool) -> u64 {
     layers * (size as u64).pow(2) * VIEW_BYTES_PER_PIXEL
 }
 
+/// Bytes per texel of a relightable probe's own targets: G-buffer RGBA8 + RGBA16F + 32-bit
+/// float depth, light accumulation RGBA16F — six layers, kept with the probe.
+pub const KEPT_BYTES_PER_TEXEL: u64 = 4 + 8 + 4 + 8;
+
+/// A relightable probe's kept G-buffer and light accumulation at `size`² (six layers).
+pub fn kept_targets_bytes(size: u32) -> u64 {
+    6 * (size as u64).pow(2) * KEPT_BYTES_PER_TEXEL
+}
+
 /// A list of what a frame will allocate, with the budget it must fit.
 #[derive(Clone, Debug, Default)]
 pub struct MemoryEstimate {
@@ -98,10 +107,17 @@ impl MemoryEstimate {
                 format!("{probes} cube maps at {first}² with mip levels"),
                 probes as u64 * cube_map_bytes(first),
             );
-            e.add(
-                format!("capture targets at {first}²"),
-                capture_targets_bytes(first, layered),
-            );
+            if r.relights() {
+                e.add(
+                    format!("{probes} kept G-buffers at {first}² (relight)"),
+                    probes as u64 * kept_targets_bytes(first),
+                );
+            } else {
+                e.add(
+                    format!("capture targets at {first}²"),
+                    capture_targets_bytes(first, layered),
+                );
+            }
         }
         e
     }
@@ -123,6 +139,11 @@ impl MemoryEstimate {
         let mut e = Self::first_frame(scene, 0, layered);
         let cubes: u64 = sizes.iter().map(|&s| cube_map_bytes(s)).sum();
         e.add(format!("{} cube maps", sizes.len()), cubes);
+        if scene.reflections.relights() {
+            let kept: u64 = sizes.iter().map(|&s| kept_targets_bytes(s)).sum();
+            e.add(format!("{} kept G-buffers (relight)", sizes.len()), kept);
+            return e;
+        }
         let mut distinct = sizes.to_vec();
         distinct.sort_unstable();
         distinct.dedup();

@@ -1,9 +1,10 @@
 //! A reflection probe: one cube map at the centre of one bubble (or of a group of
 //! bubbles that share it), with the time, frame and place each face was last captured,
-//! and whether it is still valid (nothing it sees changed since: `invalidation.rs`).
+//! and whether it is still valid (nothing it sees changed since: `invalidation.rs`) or
+//! what it needs redone.
 
 use super::invalidation::ChangedRegion;
-use framework::render::CubeCapture;
+use framework::render::{CubeCapture, Refresh};
 use framework::{CameraView, CubeFace, NodeId};
 use glam::{DVec3, Vec3};
 
@@ -16,8 +17,9 @@ struct FaceRecord {
     frame: u64,
     /// The probe's absolute position then.
     eye: DVec3,
-    /// Whether nothing it sees has changed since.
-    valid: bool,
+    /// What a capture now must redo to show the world as it is (`None`: nothing, the
+    /// face is valid).
+    stale: Option<Refresh>,
 }
 
 /// One cube map and the bubbles that sample it.
@@ -95,7 +97,17 @@ impl Probe {
 
     /// Whether `face` holds a capture that nothing has invalidated.
     pub fn face_valid(&self, face: CubeFace) -> bool {
-        self.captured[face.index()].is_some_and(|r| r.valid)
+        self.captured[face.index()].is_some_and(|r| r.stale.is_none())
+    }
+
+    /// What capturing `face` now must redo on a relightable capture: everything for a
+    /// face never captured, else what invalidated it, else (a valid face captured
+    /// again, e.g. with bubbles after a first fill) the composite.
+    pub fn refresh(&self, face: CubeFace) -> Refresh {
+        match self.captured[face.index()] {
+            None => Refresh::Full,
+            Some(r) => r.stale.unwrap_or(Refresh::Composite),
+        }
     }
 
     /// Records a capture of `face` made at `time`, frame `frame`, from the absolute
@@ -105,7 +117,7 @@ impl Probe {
             time,
             frame,
             eye,
-            valid: true,
+            stale: None,
         });
     }
 
@@ -113,28 +125,37 @@ impl Probe {
     /// mode, the shaders).
     pub fn invalidate_all(&mut self) {
         for r in self.captured.iter_mut().flatten() {
-            r.valid = false;
+            r.stale = Some(Refresh::Full);
         }
     }
 
-    /// Invalidates the faces that `changes` reach, and every face when the probe moved.
+    /// Invalidates the faces that `changes` reach, each as much as the worst change
+    /// in it asks (`ChangeKind::refresh`), and every face wholly when the probe moved.
     /// `eye` is the absolute position of the world's origin, `at` the probe's position
     /// in the world now, `far` the capture's far plane.
     pub fn invalidate(&mut self, changes: &[ChangedRegion], eye: DVec3, at: Vec3, far: f32) {
         let here = eye + at.as_dvec3();
         for (f, record) in self.captured.iter_mut().enumerate() {
-            let Some(r) = record.as_mut().filter(|r| r.valid) else {
+            let Some(r) = record.as_mut() else {
                 continue;
             };
+            if r.stale == Some(Refresh::Full) {
+                continue;
+            }
             if (r.eye - here).length() > 1e-5 * (1.0 + here.length()) {
-                r.valid = false;
+                r.stale = Some(Refresh::Full);
                 continue;
             }
             let frustum = CameraView::cube_face(at, CubeFace::ALL[f], 0.02, far).frustum();
-            r.valid = !changes.iter().any(|c| {
-                !self.member_nodes.contains(&c.node)
-                    && frustum.intersects_sphere(c.relative_center(eye), c.radius)
-            });
+            let reached = changes
+                .iter()
+                .filter(|c| {
+                    !self.member_nodes.contains(&c.node)
+                        && frustum.intersects_sphere(c.relative_center(eye), c.radius)
+                })
+                .map(|c| c.kind.refresh())
+                .max();
+            r.stale = r.stale.max(reached);
         }
     }
 }

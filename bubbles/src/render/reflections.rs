@@ -89,6 +89,11 @@ pub struct ReflectionSettings {
     /// interior; without the courtyard everything reflected is at infinity or small
     /// and nothing is corrected.
     pub parallax_correction: bool,
+    /// With invalidation and layered capture: each probe keeps its G-buffer and light
+    /// accumulation, and a face whose geometry did not change is re-lit (a light that
+    /// reaches it changed) or only re-composited (only the bubbles drawn after the
+    /// composite changed) instead of rendered again (`CubeCapture::relightable`).
+    pub relight: bool,
     /// Six passes a cube map, or one layered pass (the same image; where the driver
     /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
     pub capture: CaptureMode,
@@ -111,6 +116,7 @@ impl Default for ReflectionSettings {
             exact_surface: false,
             invalidation: false,
             parallax_correction: false,
+            relight: false,
             capture: CaptureMode::SixPasses,
         }
     }
@@ -170,6 +176,8 @@ impl ReflectionSettings {
                 // A face nothing changed in is not captured again (`invalidation.rs`).
                 invalidation: true,
                 parallax_correction: true,
+                // A face whose geometry did not change keeps its G-buffer.
+                relight: true,
                 ..every
             }),
             other => Err(format!(
@@ -178,6 +186,12 @@ impl ReflectionSettings {
                 PRESETS.join(", ")
             )),
         }
+    }
+
+    /// Whether probes keep their G-buffers and re-light (`relight` needs invalidation to
+    /// know what changed, and layered capture: the kept G-buffer is a layered one).
+    pub fn relights(&self) -> bool {
+        self.relight && self.invalidation && self.capture == CaptureMode::Layered
     }
 
     /// The face size for a probe whose largest bubble has `radius_px` on screen.
@@ -238,6 +252,9 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.parallax_correction {
             write!(f, ", parallax-corrected")?;
+        }
+        if self.relights() {
+            write!(f, ", re-lit on kept G-buffers")?;
         }
         if self.exact_surface {
             write!(f, ", exact surface per pixel")?;

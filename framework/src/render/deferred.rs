@@ -73,6 +73,26 @@ pub struct DeferredStats {
     pub lights_drawn: u32,
     /// Lights skipped because their sphere is outside the view.
     pub lights_culled: u32,
+    /// Views re-lit on their kept G-buffer (no G-buffer pass for them):
+    /// [`DeferredRenderer::render_layered_stages`].
+    pub relit: u32,
+    /// Views only re-composited on their kept G-buffer and light accumulation.
+    pub recomposited: u32,
+}
+
+/// Which views of a layered render redo which stage, on targets kept from earlier renders
+/// ([`DeferredRenderer::kept_layered_frame`], e.g. one reflection probe's): a view
+/// whose geometry is unchanged keeps its G-buffer layer and redoes the light pass and
+/// the composite (re-lit), or only the composite (its lights unchanged too: what is
+/// drawn after the composite changed). Each set should contain the one before.
+#[derive(Clone, Copy)]
+pub struct LayeredStages<'a> {
+    /// Views that redo everything, G-buffer first.
+    pub geometry: &'a LayeredViews,
+    /// Views whose light accumulation is redone (the re-lit ones and `geometry`).
+    pub lighting: &'a LayeredViews,
+    /// Views composited (all of them).
+    pub composite: &'a LayeredViews,
 }
 
 /// Where [`DeferredRenderer::render_view`] puts the tone-mapped image.
@@ -160,6 +180,15 @@ impl DeferredRenderer {
         Ok(f)
     }
 
+    /// Layered targets ([`MAX_VIEWS`] layers) of their own for the caller to keep, not
+    /// shared with other renders of that size: [`DeferredRenderer::render_layered_stages`]
+    /// then finds each layer's G-buffer and light accumulation as the last render left
+    /// them.
+    pub fn kept_layered_frame(&mut self, width: u32, height: u32) -> Result<FrameTargets> {
+        self.targets_created += 1;
+        FrameTargets::new(&self.gl, width, height, Some(MAX_VIEWS as u32))
+    }
+
     /// Drops the targets of every resolution but `keep` (after a window resize).
     pub fn retain_frames(&mut self, keep: &[(u32, u32)]) {
         self.frames.retain(|size, _| keep.contains(size));
@@ -234,6 +263,44 @@ impl DeferredRenderer {
         let frame = self.layered_frame(out.width(), out.height())?;
         self.render_into(r, world, Views::Layered(views), exclude, &frame, out)?;
         Ok(frame)
+    }
+
+    /// The stages each view needs, on targets kept from earlier renders (`frame`, from
+    /// [`DeferredRenderer::kept_layered_frame`]), into `out` (a layered HDR target with
+    /// `frame`'s depth). Gives each view the image [`DeferredRenderer::render_scene_layered`]
+    /// would, provided what a view skips is unchanged since its last render: its
+    /// geometry for a re-lit view, its geometry and lights for a re-composited one.
+    ///
+    /// A view's light accumulation is always written when it is re-lit — cleared to
+    /// zero where no light reaches it — so the composite can always add it.
+    pub fn render_layered_stages(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        stages: LayeredStages,
+        exclude: &[NodeId],
+        frame: &FrameTargets,
+        out: &RenderTarget,
+    ) -> Result<()> {
+        if !stages.geometry.is_empty() {
+            self.gbuffer_pass(r, world, Views::Layered(stages.geometry), exclude, frame)?;
+        }
+        if !stages.lighting.is_empty() {
+            let views = Views::Layered(stages.lighting);
+            let lights = self.visible_lights(world, views, frame.size);
+            if lights.is_empty() {
+                FrameTargets::begin_cleared(r, frame.light()?, &frame.light_layers, views, false)?;
+                r.end_pass();
+            } else {
+                self.light_pass(r, views, &lights, frame)?;
+            }
+            self.stats.relit += (stages.lighting.len() - stages.geometry.len()) as u32;
+        }
+        if !stages.composite.is_empty() {
+            self.composite_pass(r, Views::Layered(stages.composite), frame, true, out)?;
+            self.stats.recomposited += (stages.composite.len() - stages.lighting.len()) as u32;
+        }
+        Ok(())
     }
 
     /// G-buffer, lights and composite for `views` with `frame`'s targets, into `out`.

@@ -16,8 +16,10 @@ mod views;
 
 pub use antialias::{Antialias, Fxaa};
 pub use camera_view::CameraView;
-pub use cube_capture::{CaptureMode, CubeCapture};
-pub use deferred::{DeferredRenderer, DeferredStats, Destination, FrameTargets, Sky, VisibleLight};
+pub use cube_capture::{CaptureMode, CubeCapture, Refresh};
+pub use deferred::{
+    DeferredRenderer, DeferredStats, Destination, FrameTargets, LayeredStages, Sky, VisibleLight,
+};
 pub use frame_graph::{
     FrameGraph, FrameReport, Handle, PassBuilder, PassId, PassObserver, SkipReason,
 };

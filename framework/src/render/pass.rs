@@ -2,7 +2,7 @@
 //! first ([`ClearAction`]) and what one draw draws ([`Draw`]).
 
 use super::Views;
-use crate::resources::RenderTarget;
+use crate::resources::{RenderTarget, VertexArray};
 use crate::scene::{NodeId, World};
 use glam::Vec4;
 
@@ -66,6 +66,9 @@ pub enum Draw<'a> {
         id: NodeId,
         /// Seen from.
         views: Views<'a>,
+        /// Drawn with this mesh instead of the node's own (a level of detail chosen for
+        /// where it is drawn); `None`: the node's.
+        mesh: Option<&'a VertexArray>,
     },
     /// `count` vertices made by the vertex shader from `gl_VertexID`, with no vertex
     /// buffer (a full-screen triangle, a screen rectangle). Automatic uniforms get the
@@ -81,7 +84,22 @@ pub enum Draw<'a> {
 impl<'a> Draw<'a> {
     /// A geometry node seen from `views`.
     pub fn node(world: &'a World, id: NodeId, views: Views<'a>) -> Self {
-        Draw::Node { world, id, views }
+        Draw::Node {
+            world,
+            id,
+            views,
+            mesh: None,
+        }
+    }
+    /// A geometry node seen from `views`, drawn with `mesh` in place of its own (same
+    /// uniforms, placement and culling): another tessellation of the same shape.
+    pub fn node_as(world: &'a World, id: NodeId, mesh: &'a VertexArray, views: Views<'a>) -> Self {
+        Draw::Node {
+            world,
+            id,
+            views,
+            mesh: Some(mesh),
+        }
     }
     /// A full-screen triangle with no camera (`shaders/common/fullscreen.glsl`).
     pub fn fullscreen() -> Self {

@@ -15,7 +15,7 @@
 //! apply it, draw the node" that RenderChimp called `render(world)`.
 
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Views};
-use crate::resources::{AutoValue, Pipeline, RenderState, ShaderProgram, Uniforms};
+use crate::resources::{AutoValue, Pipeline, RenderState, ShaderProgram, Uniforms, VertexArray};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
 use glam::Mat4;
@@ -167,7 +167,12 @@ impl Renderer {
             .program()
             .clone();
         match what {
-            Draw::Node { world, id, views } => self.draw_node(world, id, views, &program),
+            Draw::Node {
+                world,
+                id,
+                views,
+                mesh,
+            } => self.draw_node(world, id, views, mesh, &program),
             Draw::Vertices { count, views } => {
                 self.draw_vertices(count, views, &program)?;
                 Ok(true)
@@ -219,11 +224,13 @@ impl Renderer {
         world: &World,
         id: NodeId,
         views: Views,
+        mesh: Option<&VertexArray>,
         program: &ShaderProgram,
     ) -> Result<bool> {
         let Some(geometry) = world.geometry(id) else {
             return Ok(false);
         };
+        let mesh = mesh.unwrap_or(&*geometry.vertex_array);
         if !world.is_visible(id) {
             return Ok(false);
         }
@@ -238,7 +245,7 @@ impl Renderer {
                 }
                 self.use_program(program, Some(&geometry.uniforms));
                 self.set_automatic(program, model, view);
-                geometry.vertex_array.draw(1);
+                mesh.draw(1);
             }
             Views::Layered(all) => {
                 let seen;
@@ -256,7 +263,7 @@ impl Renderer {
                 let variant = program.layered()?;
                 self.use_program(&variant, Some(&geometry.uniforms));
                 self.set_automatic_layered(&variant, model, layered);
-                geometry.vertex_array.draw(layered.len() as u32);
+                mesh.draw(layered.len() as u32);
             }
         }
         self.stats.draw_calls += 1;

@@ -22,6 +22,7 @@ use super::TextureFormat;
 use crate::{Error, Gl, Result};
 use glam::Vec3;
 use glow::HasContext;
+use std::cell::OnceCell;
 
 /// One face of a cube map, in GL's order (`GL_TEXTURE_CUBE_MAP_POSITIVE_X + index`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -94,6 +95,9 @@ pub struct CubeMap {
     raw: glow::Texture,
     size: u32,
     format: TextureFormat,
+    /// Read and draw framebuffers for [`CubeMap::generate_face_mipmaps`], made on first
+    /// use.
+    blit_framebuffers: OnceCell<(glow::Framebuffer, glow::Framebuffer)>,
 }
 
 impl CubeMap {
@@ -154,6 +158,71 @@ impl CubeMap {
             self.gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
             self.gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
         }
+    }
+
+    /// Rebuilds the mip chain of `faces` alone from their level 0, each level a linear
+    /// 2:1 blit of the one above (the box filter `glGenerateMipmap` applies: each texel
+    /// the mean of the four below it). `glGenerateMipmap` has no way to name faces and
+    /// rebuilds all six; on llvmpipe each face and level is a pass of its own, so for
+    /// the one or two faces a time-sliced capture renders this is several times
+    /// cheaper. All six faces go to `glGenerateMipmap`.
+    pub fn generate_face_mipmaps(&self, faces: &[CubeFace]) -> Result<()> {
+        if faces.len() >= CubeFace::ALL.len() {
+            self.generate_mipmaps();
+            return Ok(());
+        }
+        let gl = &self.gl;
+        let (read, draw) = match self.blit_framebuffers.get() {
+            Some(&pair) => pair,
+            None => {
+                let pair = unsafe {
+                    (
+                        gl.create_framebuffer().map_err(Error::Gl)?,
+                        gl.create_framebuffer().map_err(Error::Gl)?,
+                    )
+                };
+                *self.blit_framebuffers.get_or_init(|| pair)
+            }
+        };
+        let levels = 32 - self.size.leading_zeros();
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(read));
+            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(draw));
+            gl.disable(glow::SCISSOR_TEST);
+            for &face in faces {
+                for level in 1..levels {
+                    let attach = |target, level: u32| {
+                        gl.framebuffer_texture_2d(
+                            target,
+                            glow::COLOR_ATTACHMENT0,
+                            face.gl_target(),
+                            Some(self.raw),
+                            level as i32,
+                        )
+                    };
+                    attach(glow::READ_FRAMEBUFFER, level - 1);
+                    attach(glow::DRAW_FRAMEBUFFER, level);
+                    let (from, to) = (
+                        (self.size >> (level - 1)).max(1),
+                        (self.size >> level).max(1),
+                    );
+                    gl.blit_framebuffer(
+                        0,
+                        0,
+                        from as i32,
+                        from as i32,
+                        0,
+                        0,
+                        to as i32,
+                        to as i32,
+                        glow::COLOR_BUFFER_BIT,
+                        glow::LINEAR,
+                    );
+                }
+            }
+            gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        }
+        Ok(())
     }
 
     /// A cube map from six RGBA8 images of `size`×`size` each, in [`CubeFace::ALL`]
@@ -246,6 +315,7 @@ impl CubeMap {
                 raw,
                 size,
                 format,
+                blit_framebuffers: OnceCell::new(),
             })
         }
     }
@@ -266,6 +336,12 @@ impl CubeMap {
 
 impl Drop for CubeMap {
     fn drop(&mut self) {
-        unsafe { self.gl.delete_texture(self.raw) }
+        unsafe {
+            if let Some(&(read, draw)) = self.blit_framebuffers.get() {
+                self.gl.delete_framebuffer(read);
+                self.gl.delete_framebuffer(draw);
+            }
+            self.gl.delete_texture(self.raw)
+        }
     }
 }

@@ -66,6 +66,7 @@ pub(super) struct ReflectionSpec {
     pub(super) exact_surface: Option<bool>,
     pub(super) invalidation: Option<bool>,
     pub(super) parallax_correction: Option<bool>,
+    pub(super) relight: Option<bool>,
     pub(super) error_budget: Option<S<f64>>,
     pub(super) capture: Option<S<String>>,
 }

@@ -2,6 +2,8 @@
 //! sizes and first fills), capturing a probe, and pointing each bubble at a map.
 
 use super::*;
+use crate::invalidation::ChangeKind;
+use crate::tessellation::projected_radius;
 
 /// Above this many changed regions in a frame, faces are invalidated wholesale.
 const MAX_TRACKED_CHANGES: usize = 4096;
@@ -72,7 +74,9 @@ impl BubblesApp {
 
     /// Compares the world with the last frame's and invalidates the faces that see a
     /// change (`invalidation.rs`). Bubbles are changed every frame (their noise drifts)
-    /// when they reflect each other, and are in no capture otherwise.
+    /// when they reflect each other, and are in no capture otherwise; they are drawn
+    /// after the composite, so their changes leave a kept G-buffer and its lighting
+    /// valid.
     pub(super) fn invalidate_faces(&mut self) {
         let bubble_nodes: Vec<NodeId> = self.bubbles.iter().map(|b| b.node).collect();
         let reflect_bubbles = self.scene.render.reflect_bubbles;
@@ -82,8 +86,12 @@ impl BubblesApp {
             &[]
         };
         let mut changes = self.changes.changes(&self.world, self.eye, always);
-        if !reflect_bubbles {
-            let bubbles: std::collections::HashSet<NodeId> = bubble_nodes.into_iter().collect();
+        let bubbles: std::collections::HashSet<NodeId> = bubble_nodes.iter().copied().collect();
+        if reflect_bubbles {
+            for c in changes.iter_mut().filter(|c| bubbles.contains(&c.node)) {
+                c.kind = ChangeKind::Forward;
+            }
+        } else {
             changes.retain(|c| !bubbles.contains(&c.node));
         }
         let far = self.scene.camera.far;
@@ -125,12 +133,7 @@ impl BubblesApp {
             .map(|b| {
                 let c = self.world.world_position(b.node);
                 let r = b.bound_radius();
-                let d = c.length();
-                let radius_px = if d <= r {
-                    f32::INFINITY
-                } else {
-                    focal * r / (d * d - r * r).sqrt()
-                };
+                let radius_px = projected_radius(focal, r, c.length());
                 (frustum.intersects_sphere(c, r), radius_px)
             })
             .collect()
@@ -305,7 +308,8 @@ impl BubblesApp {
                 return Ok(());
             }
         }
-        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted)?;
+        let relightable = self.scene.reflections.relights();
+        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted, relightable)?;
         for &node in &self.probes[p].member_nodes {
             if let Some(g) = self.world.geometry_mut(node) {
                 g.uniforms.set("Reflection", capture.cube_map().clone());
@@ -333,36 +337,53 @@ impl BubblesApp {
         for &m in &probe.members {
             skip[m] = true;
         }
-        let texel_angle = std::f32::consts::FRAC_PI_2 / probe.size() as f32;
+        let face = FaceDetail {
+            size: probe.size(),
+            meshes: self.scene.reflections.lod_by_screen.then_some(&self.meshes),
+        };
         let (world, bubbles, skip) = (&self.world, &self.bubbles, &skip);
         let how = BubbleDraw {
             pipelines: &self.bubble,
             sidedness: self.sidedness,
         };
+        let before = self.deferred.stats();
         let mut drawn = Ok(());
-        probe.capture.capture_faces(
-            &mut self.deferred,
-            &mut self.renderer,
-            world,
-            (eye, 0.02, far),
-            &probe.member_nodes,
-            faces,
-            self.scene.reflections.capture,
-            &mut |r, views| {
-                if reflect_bubbles && drawn.is_ok() {
-                    match draw_bubbles_except(r, world, bubbles, views, skip, texel_angle, how) {
-                        Ok(n) => draws += n,
-                        Err(e) => drawn = Err(e),
-                    }
+        let mut after = |r: &mut Renderer, views: Views| {
+            if reflect_bubbles && drawn.is_ok() {
+                match draw_bubbles_except(r, world, bubbles, views, skip, Some(face), how) {
+                    Ok(n) => draws += n,
+                    Err(e) => drawn = Err(e),
                 }
-            },
-        )?;
+            }
+        };
+        let frustum = (eye, 0.02, far);
+        let exclude = &probe.member_nodes;
+        if probe.capture.is_relightable() {
+            // Each face redoes what invalidated it; what it skips is as it was.
+            let staged: Vec<(CubeFace, Refresh)> =
+                faces.iter().map(|&f| (f, probe.refresh(f))).collect();
+            let d = &mut self.deferred;
+            let r = &mut self.renderer;
+            probe
+                .capture
+                .capture_stages(d, r, world, frustum, exclude, &staged, &mut after)?;
+        } else {
+            let mode = self.scene.reflections.capture;
+            let (d, r) = (&mut self.deferred, &mut self.renderer);
+            probe
+                .capture
+                .capture_faces(d, r, world, frustum, exclude, faces, mode, &mut after)?;
+        }
         drawn?;
         let at = self.eye + eye.as_dvec3();
         for &face in faces {
             self.probes[p].mark_captured(face, self.time, self.frame_index, at);
         }
+        let done = self.deferred.stats();
         self.stats.cube_faces += faces.len() as u32;
+        self.stats.faces_geometry += done.scenes - before.scenes;
+        self.stats.faces_relit += done.relit - before.relit;
+        self.stats.faces_recomposited += done.recomposited - before.recomposited;
         self.stats.bubble_draws += draws;
         Ok(())
     }

@@ -1,14 +1,23 @@
 //! Drawing bubbles far to near, two passes each, and making a probe's capture.
 
 use super::*;
+use crate::tessellation::{lod_for_radius, projected_radius};
+use framework::resources::Uniforms;
 
-/// A cube map of `size`² faces whose targets share the deferred G-buffer depth of that
-/// size, cleared to black.
+/// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its
+/// own kept between captures; otherwise its targets share the deferred G-buffer depth
+/// of that size.
 pub(super) fn new_capture(
     deferred: &mut DeferredRenderer,
     renderer: &mut Renderer,
     size: u32,
+    relightable: bool,
 ) -> Result<CubeCapture, Error> {
+    if relightable {
+        let capture = CubeCapture::relightable(deferred, size, TextureFormat::Rgba16F)?;
+        capture.clear(renderer, Vec4::ZERO);
+        return Ok(capture);
+    }
     let gl = renderer.gl().clone();
     let depth = deferred
         .frame(size, size)?
@@ -28,6 +37,16 @@ pub(super) struct BubbleDraw<'a> {
     pub sidedness: Sidedness,
 }
 
+/// Drawing bubbles into a cube face of `size`² texels: bubbles under a texel are left
+/// out (drawing every bubble into every face is N²), and with `meshes` each is drawn
+/// with the mesh its size in the face calls for (`tessellation.rs`) instead of the one
+/// chosen for the main view.
+#[derive(Clone, Copy)]
+pub(super) struct FaceDetail<'a> {
+    pub size: u32,
+    pub meshes: Option<&'a Tessellations>,
+}
+
 /// Draws the bubbles seen from `view`, far to near, into the open pass. Returns the
 /// draw calls made.
 pub(super) fn draw_bubbles(
@@ -43,23 +62,21 @@ pub(super) fn draw_bubbles(
         bubbles,
         Views::One(view),
         &vec![false; bubbles.len()],
-        0.0,
+        None,
         how,
     )
 }
 
 /// Draws the bubbles seen from `views` (one view, or the faces of a layered capture:
 /// they share the eye, so one back-to-front order serves them all), far to near, leaving
-/// out those marked in `skip` and bubbles that subtend less than `min_angle` radians
-/// (smaller than a texel of a cube face: they would not show, and drawing every bubble
-/// into every face is N²).
+/// out those marked in `skip`; into a cube face, as `face` says.
 pub(super) fn draw_bubbles_except(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],
     views: Views,
     skip: &[bool],
-    min_angle: f32,
+    face: Option<FaceDetail>,
     how: BubbleDraw,
 ) -> Result<u32, Error> {
     let eye = views.position();
@@ -67,16 +84,37 @@ pub(super) fn draw_bubbles_except(
         .iter()
         .map(|b| (world.world_position(b.node), b.bound_radius()))
         .collect();
+    // A 90° face of `size` texels has a focal length of size / 2 texels.
+    let texel_angle = face.map_or(0.0, |f| std::f32::consts::FRAC_PI_2 / f.size as f32);
     let mut draws = 0;
     let pipelines = how.pipelines.draws(how.sidedness);
     for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
-        if skip[i] || 2.0 * radius < min_angle * (centre - eye).length() {
+        let distance = (centre - eye).length();
+        if skip[i] || 2.0 * radius < texel_angle * distance {
             continue;
+        }
+        let node = bubbles[i].node;
+        let level = face.and_then(|f| {
+            let meshes = f.meshes?;
+            let texels = projected_radius(f.size as f32 / 2.0, radius, distance);
+            Some((meshes, lod_for_radius(texels)))
+        });
+        let mut shell = Uniforms::new();
+        if let Some((_, lod)) = level {
+            let amplitude = bubbles[i].settings.wobble_amplitude;
+            shell.set("ShellRadius", Tessellations::shell(lod, amplitude));
         }
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);
-            if r.draw(Draw::node(world, bubbles[i].node, views))? {
+            let draw = match level {
+                Some((meshes, lod)) => {
+                    r.apply_uniforms(&shell);
+                    Draw::node_as(world, node, meshes.mesh(lod), views)
+                }
+                None => Draw::node(world, node, views),
+            };
+            if r.draw(draw)? {
                 draws += 1;
             }
         }

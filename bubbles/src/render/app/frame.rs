@@ -11,6 +11,7 @@
 //! ```
 
 use super::*;
+use crate::tessellation::{lod_for_radius, FINEST_LOD};
 use framework::render::frame_graph::kinds::{
     GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
 };
@@ -52,25 +53,20 @@ impl BubblesApp {
         Ok(())
     }
 
-    /// Gives each bubble its sphere mesh: by its size on screen, or one for all.
+    /// Gives each bubble its sphere mesh for the main view: by its size on screen, or
+    /// one for all (captures choose again by size in the face: `draw.rs`).
     fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) {
         for (b, &(_, radius_px)) in self.bubbles.iter().zip(sizes) {
             let lod = if self.scene.reflections.lod_by_screen {
-                // Silhouette error of n segments ≈ r·π²/(2n²) pixels: n ≥ 2π√r keeps it
-                // under an eighth of a pixel (the wobble and shading need the margin).
-                let wanted = std::f32::consts::TAU * radius_px.min(1e6).sqrt();
-                LODS.iter()
-                    .position(|&(seg, _)| seg as f32 >= wanted)
-                    .unwrap_or(LODS.len() - 1)
+                lod_for_radius(radius_px)
             } else if self.scene.reflections.fine_tessellation {
-                LODS.len() - 1
+                FINEST_LOD
             } else {
                 DEFAULT_LOD
             };
-            let (segments, rings) = LODS[lod];
-            let shell = crate::bubble::shell_radius(segments, rings, b.settings.wobble_amplitude);
+            let shell = Tessellations::shell(lod, b.settings.wobble_amplitude);
             if let Some(g) = self.world.geometry_mut(b.node) {
-                g.vertex_array = self.lods[lod].clone();
+                g.vertex_array = self.meshes.mesh(lod).clone();
                 g.uniforms.set("ShellRadius", shell);
             }
         }

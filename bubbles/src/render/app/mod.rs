@@ -27,16 +27,18 @@ use crate::probe::Probe;
 use crate::reflections::{share_groups, ReflectionSettings};
 use crate::render::schedule::{due_faces, ProbeView};
 use crate::scene::Scene;
+use crate::tessellation::{Tessellations, DEFAULT_LOD};
 use crate::Error;
 use courtyard::Courtyard;
 use framework::render::{
-    CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, PassTarget, Views,
+    CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, PassTarget, Refresh,
+    Views,
 };
 use framework::scene::Light;
 use framework::SourceDir;
 use framework::{
-    shapes, Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId,
-    RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
+    Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId, RenderTarget,
+    Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
 use std::rc::Rc;
@@ -50,7 +52,7 @@ mod models;
 mod physical;
 
 use captures::ProbePlan;
-use draw::{draw_bubbles, draw_bubbles_except, new_capture, BubbleDraw};
+use draw::{draw_bubbles, draw_bubbles_except, new_capture, BubbleDraw, FaceDetail};
 pub use loading::{
     film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient, BubblePipelines,
 };
@@ -82,6 +84,13 @@ pub enum Sidedness {
 pub struct FrameStats {
     /// Cube-map faces rendered.
     pub cube_faces: u32,
+    /// Of those, faces whose G-buffer was rendered (the rest were re-lit or
+    /// re-composited on a kept G-buffer: `[reflections] relight`).
+    pub faces_geometry: u32,
+    /// Faces re-lit on their kept G-buffer (light pass and composite only).
+    pub faces_relit: u32,
+    /// Faces only re-composited (their geometry and lights unchanged, bubbles redrawn).
+    pub faces_recomposited: u32,
     /// Bubble draw calls (main view and reflections).
     pub bubble_draws: u32,
     /// All draw calls.
@@ -91,11 +100,6 @@ pub struct FrameStats {
     /// Passes the frame graph skipped (unread or up to date).
     pub passes_skipped: u32,
 }
-
-/// Tessellations of the bubble sphere: (segments around, rings).
-const LODS: [(u32, u32); 4] = [(12, 6), (24, 12), (48, 24), (96, 48)];
-/// The tessellation used when it is not chosen by screen size.
-const DEFAULT_LOD: usize = 2;
 
 /// The bubbles program's state and GL resources.
 pub struct BubblesApp {
@@ -143,8 +147,8 @@ pub struct BubblesApp {
     /// With [`BubblesApp::time_passes`]: the GPU time of every pass.
     pass_timer: Option<crate::pass_timer::PassTimer>,
     probes: Vec<Probe>,
-    /// The sphere at each tessellation of [`LODS`].
-    lods: Vec<Rc<VertexArray>>,
+    /// The bubble sphere at every tessellation.
+    meshes: Tessellations,
     frame_index: u64,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
@@ -243,12 +247,7 @@ impl BubblesApp {
         program.set_uniform("PixelNormals", scene.reflections.pixel_normals);
         program.set_uniform("ExactSurface", scene.reflections.exact_surface);
         let bubble = BubblePipelines::new(program, scene.render.mode);
-        let lods = LODS
-            .iter()
-            .map(|&(seg, rings)| {
-                VertexArray::from_mesh(gl, &shapes::sphere(1.0, seg, rings)).map(Rc::new)
-            })
-            .collect::<framework::Result<Vec<_>>>()?;
+        let meshes = Tessellations::new(gl)?;
 
         let mut renderer = Renderer::new(context)?;
         let mut deferred = DeferredRenderer::new(gl, &shader_dir)?;
@@ -279,7 +278,7 @@ impl BubblesApp {
         let mut bubbles = Vec::new();
         for (i, settings) in scene.bubbles.iter().enumerate() {
             let pipeline = bubble.both_sides().clone();
-            let mut g = Geometry::new(lods[DEFAULT_LOD].clone(), BUBBLE_PASS, pipeline)
+            let mut g = Geometry::new(meshes.mesh(DEFAULT_LOD).clone(), BUBBLE_PASS, pipeline)
                 .with_bound_radius(1.5);
             g.uniforms
                 .set("WobbleAmplitude", settings.wobble_amplitude)
@@ -290,23 +289,6 @@ impl BubblesApp {
                 .transform_mut(node)
                 .set_scale(Vec3::splat(settings.radius));
             bubbles.push(Bubble::new(*settings, node, probe_of[i]));
-        }
-        let mut probes = Vec::new();
-        for members in groups {
-            // Sized by screen: start small, and grow on first capture if needed.
-            let first_size = if reflections.face_by_screen {
-                crate::reflections::MIN_FACE
-            } else {
-                reflections.face_size
-            };
-            let capture = new_capture(&mut deferred, &mut renderer, first_size)?;
-            let nodes = members.iter().map(|&i| bubbles[i].node).collect();
-            for &i in &members {
-                if let Some(g) = world.geometry_mut(bubbles[i].node) {
-                    g.uniforms.set("Reflection", capture.cube_map().clone());
-                }
-            }
-            probes.push(Probe::new(members, nodes, capture));
         }
         let mut scene = scene;
         if scene.reflections.capture == CaptureMode::Layered && !context.caps().viewport_layer_array
@@ -319,6 +301,24 @@ impl BubblesApp {
             );
             // The app keeps only the effective settings: what it reports is what runs.
             scene.reflections.capture = CaptureMode::SixPasses;
+        }
+        let relightable = scene.reflections.relights();
+        let mut probes = Vec::new();
+        for members in groups {
+            // Sized by screen: start small, and grow on first capture if needed.
+            let first_size = if reflections.face_by_screen {
+                crate::reflections::MIN_FACE
+            } else {
+                reflections.face_size
+            };
+            let capture = new_capture(&mut deferred, &mut renderer, first_size, relightable)?;
+            let nodes = members.iter().map(|&i| bubbles[i].node).collect();
+            for &i in &members {
+                if let Some(g) = world.geometry_mut(bubbles[i].node) {
+                    g.uniforms.set("Reflection", capture.cube_map().clone());
+                }
+            }
+            probes.push(Probe::new(members, nodes, capture));
         }
         let mut app = BubblesApp {
             mode: scene.render.mode,
@@ -350,7 +350,7 @@ impl BubblesApp {
             frame_report: FrameReport::default(),
             pass_timer: None,
             probes,
-            lods,
+            meshes,
             frame_index: 0,
             changes: Default::default(),
             map_ready: Vec::new(),

@@ -1,0 +1,110 @@
+//! The bubble's sphere meshes, and which one a bubble gets where it is drawn.
+//!
+//! A bubble is drawn into the main view and into the cube faces of every other bubble's
+//! probe; in a 64² face it may be four texels across while it fills a fifth of the main
+//! view. With `lod_by_screen` each draw gets the coarsest mesh whose silhouette stays
+//! within an eighth of a pixel *of that image*: the main view's for the main view, the
+//! face's for a face. On llvmpipe a capture's time went mostly to the other bubbles'
+//! triangles (the main view's 96×48 mesh drawn into six faces, twice), so this is what
+//! makes drawing bubbles into each other's reflections affordable.
+
+use crate::bubble::shell_radius;
+use framework::{shapes, Gl, VertexArray};
+use std::rc::Rc;
+
+/// Tessellations of the bubble sphere, coarse to fine: (segments around, rings).
+pub const LODS: [(u32, u32); 4] = [(12, 6), (24, 12), (48, 24), (96, 48)];
+/// The tessellation used when it is not chosen by size (the report's mesh).
+pub const DEFAULT_LOD: usize = 2;
+/// The finest.
+pub const FINEST_LOD: usize = LODS.len() - 1;
+
+/// The coarsest level whose silhouette error stays under an eighth of a pixel for a
+/// sphere `radius_px` pixels across (radius) in the image it is drawn into.
+///
+/// A circle of radius r drawn with n segments is off by r·(1 − cos(π/n)) ≈ r·π²/(2n²):
+/// n ≥ 2π√r keeps that at r·π²/(2·4π²·r) = 1/8 px. The wobble and the shading need the
+/// margin.
+pub fn lod_for_radius(radius_px: f32) -> usize {
+    if radius_px.is_nan() || radius_px <= 0.0 {
+        return 0;
+    }
+    let wanted = std::f32::consts::TAU * radius_px.min(1e6).sqrt();
+    LODS.iter()
+        .position(|&(segments, _)| segments as f32 >= wanted)
+        .unwrap_or(FINEST_LOD)
+}
+
+/// The radius in pixels of a sphere of radius `r` whose centre is `d` from the eye, in
+/// an image of focal length `focal` pixels (its silhouette cone's tangent, times the
+/// focal length); infinite when the eye is inside it.
+pub fn projected_radius(focal: f32, r: f32, d: f32) -> f32 {
+    if d <= r {
+        f32::INFINITY
+    } else {
+        focal * r / (d * d - r * r).sqrt()
+    }
+}
+
+/// The sphere at every level of [`LODS`], made once.
+pub struct Tessellations {
+    meshes: Vec<Rc<VertexArray>>,
+}
+
+impl Tessellations {
+    /// Uploads every level.
+    pub fn new(gl: &Gl) -> framework::Result<Self> {
+        let meshes = LODS
+            .iter()
+            .map(|&(segments, rings)| {
+                VertexArray::from_mesh(gl, &shapes::sphere(1.0, segments, rings)).map(Rc::new)
+            })
+            .collect::<framework::Result<Vec<_>>>()?;
+        Ok(Tessellations { meshes })
+    }
+
+    /// The mesh of `lod`.
+    pub fn mesh(&self, lod: usize) -> &Rc<VertexArray> {
+        &self.meshes[lod.min(FINEST_LOD)]
+    }
+
+    /// The exact surface's shell radius (in radii) for `lod` and a wobble amplitude.
+    pub fn shell(lod: usize, wobble_amplitude: f32) -> f32 {
+        let (segments, rings) = LODS[lod.min(FINEST_LOD)];
+        shell_radius(segments, rings, wobble_amplitude)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_level_grows_with_size_and_stays_in_range() {
+        assert_eq!(lod_for_radius(0.0), 0);
+        assert_eq!(lod_for_radius(f32::NAN), 0, "NaN is no size");
+        assert_eq!(lod_for_radius(f32::INFINITY), FINEST_LOD);
+        let mut last = 0;
+        for r in [0.5, 2.0, 4.0, 10.0, 30.0, 100.0, 1000.0] {
+            let lod = lod_for_radius(r);
+            assert!(lod >= last, "{r} px: {lod} < {last}");
+            // The eighth-of-a-pixel bound holds wherever a level is fine enough for it.
+            let n = LODS[lod].0 as f32;
+            let error = r * (1.0 - (std::f32::consts::PI / n).cos());
+            assert!(
+                error <= 0.126 || lod == FINEST_LOD,
+                "{r} px: {error} px off"
+            );
+            last = lod;
+        }
+        // A bubble four texels across in a face gets the coarsest mesh.
+        assert_eq!(lod_for_radius(2.0), 0);
+    }
+
+    #[test]
+    fn projected_radius_is_the_silhouette_cone() {
+        let r = projected_radius(100.0, 1.0, 2.0);
+        assert!((r - 100.0 / 3f32.sqrt()).abs() < 1e-4, "{r}");
+        assert_eq!(projected_radius(100.0, 1.0, 0.5), f32::INFINITY);
+    }
+}
