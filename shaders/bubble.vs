@@ -1,11 +1,13 @@
 // A bubble: a unit sphere (scaled by the node to its radius) whose vertices wobble along
 // the normal (common/wobble.glsl, report section 2.2). With ExactSurface the mesh is
 // only a shell around the surface (radius ShellRadius, no wobble): the fragment stage
-// finds the surface itself (common/surface_hit.glsl).
+// finds the surface itself (common/surface_hit.glsl). With PreWobbled the mesh was
+// wobbled once this frame (bubble_wobble.vs): Vertex and Normal are the wobbled ones.
 #include "common/wobble.glsl"
 #include "common/views_vertex.glsl"
 
 layout(location = 0) in vec3 Vertex;
+layout(location = 1) in vec3 Normal; // with PreWobbled: the wobbled normal
 
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
@@ -13,6 +15,7 @@ uniform mat4 WorldViewProjection PER_VIEW; // automatic (per view when layered)
 uniform bool PixelNormals;          // the fragment stage computes the normal: skip it here
 uniform bool ExactSurface;          // the fragment stage finds the surface: draw the shell
 uniform float ShellRadius;          // in radii: just outside the wobble's reach (CPU, per mesh)
+uniform bool PreWobbled;            // the mesh is already wobbled (transform feedback, per frame)
 
 out vec3 WorldPosition;
 out vec3 WorldNormal;
@@ -20,11 +23,23 @@ out vec3 LocalPosition;
 
 void main()
 {
-    vec3 q = normalize(Vertex);
-    vec3 p = ExactSurface ? q * ShellRadius : wobbled(q);
+    vec3 q = normalize(Vertex); // the wobble is radial: a wobbled vertex keeps its direction
+    vec3 p;
+    vec3 n = vec3(0.0);
+    // Branches, not selects: the noise must not be evaluated where it is not used.
+    if (ExactSurface) {
+        p = q * ShellRadius;
+    } else if (PreWobbled) {
+        p = Vertex;
+        n = Normal;
+    } else {
+        p = wobbled(q);
+        if (!PixelNormals)
+            n = wobbled_normal(q);
+    }
     LocalPosition = q;
     WorldPosition = (World * vec4(p, 1.0)).xyz;
-    WorldNormal = PixelNormals || ExactSurface ? vec3(0.0) : mat3(WorldInverseTranspose) * wobbled_normal(q);
+    WorldNormal = PixelNormals || ExactSurface ? vec3(0.0) : mat3(WorldInverseTranspose) * n;
     gl_Position = WorldViewProjection THIS_VIEW * vec4(p, 1.0);
     select_view_layer();
 }

@@ -187,6 +187,15 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..seed
         },
     );
+    // The report's scheme with each mesh wobbled once a frame (transform feedback)
+    // instead of in every draw: the same image, so what it buys is time.
+    add(
+        "seed-wobble-once".into(),
+        ReflectionSettings {
+            wobble_once: true,
+            ..seed
+        },
+    );
     // The true surface found per pixel: the mesh is then only a shell.
     add(
         "seed-exact-surface".into(),

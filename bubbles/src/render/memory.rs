@@ -99,6 +99,14 @@ impl MemoryEstimate {
             format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
+        if r.wobbles_once() {
+            // Each bubble's wobbled copy of its mesh: position and normal per vertex, at
+            // most the finest level's (segments + 1) × (rings + 1) vertices.
+            let (segments, rings) = crate::tessellation::LODS[crate::tessellation::FINEST_LOD];
+            let vertices = ((segments + 1) * (rings + 1)) as u64;
+            let n = scene.bubbles.len() as u64;
+            e.add(format!("{n} wobbled meshes"), n * vertices * 24);
+        }
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
             e.add(format!("anti-aliasing input {w}x{h}"), w * h * 4);
         }

@@ -78,6 +78,11 @@ pub struct ReflectionSettings {
     /// surface: the outline, the rim and the normals are then those of the surface at
     /// any tessellation. Implies per-pixel normals.
     pub exact_surface: bool,
+    /// With the mesh as the surface (no `exact_surface`): wobble each bubble's mesh once
+    /// a frame into a buffer (transform feedback, `shaders/bubble_wobble.vs`) and draw
+    /// that in the main view and every cube face, instead of evaluating the noise per
+    /// vertex in every draw. The same image.
+    pub wobble_once: bool,
     /// Keep a captured face until something it sees changes (a node's bounds or a
     /// light's range entering its frustum, or its probe moving), instead of treating
     /// every face as out of date once the scene is animated (`invalidation.rs`).
@@ -114,6 +119,7 @@ impl Default for ReflectionSettings {
             fine_tessellation: false,
             pixel_normals: false,
             exact_surface: false,
+            wobble_once: false,
             invalidation: false,
             parallax_correction: false,
             relight: false,
@@ -188,6 +194,12 @@ impl ReflectionSettings {
         }
     }
 
+    /// Whether the meshes are wobbled once a frame (`wobble_once`; with the exact
+    /// surface the vertex stage computes no wobble to share).
+    pub fn wobbles_once(&self) -> bool {
+        self.wobble_once && !self.exact_surface
+    }
+
     /// Whether probes keep their G-buffers and re-light (`relight` needs invalidation to
     /// know what changed, and layered capture: the kept G-buffer is a layered one).
     pub fn relights(&self) -> bool {
@@ -255,6 +267,9 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.relights() {
             write!(f, ", re-lit on kept G-buffers")?;
+        }
+        if self.wobbles_once() {
+            write!(f, ", wobbled once per frame")?;
         }
         if self.exact_surface {
             write!(f, ", exact surface per pixel")?;

@@ -49,18 +49,37 @@ pub fn projected_radius(focal: f32, r: f32, d: f32) -> f32 {
 /// The sphere at every level of [`LODS`], made once.
 pub struct Tessellations {
     meshes: Vec<Rc<VertexArray>>,
+    /// Each level's triangle indices (a wobbled copy is drawn with them).
+    indices: Vec<Vec<u32>>,
 }
 
 impl Tessellations {
     /// Uploads every level.
     pub fn new(gl: &Gl) -> framework::Result<Self> {
-        let meshes = LODS
+        let spheres: Vec<_> = LODS
             .iter()
-            .map(|&(segments, rings)| {
-                VertexArray::from_mesh(gl, &shapes::sphere(1.0, segments, rings)).map(Rc::new)
-            })
+            .map(|&(segments, rings)| shapes::sphere(1.0, segments, rings))
+            .collect();
+        let meshes = spheres
+            .iter()
+            .map(|m| VertexArray::from_mesh(gl, m).map(Rc::new))
             .collect::<framework::Result<Vec<_>>>()?;
-        Ok(Tessellations { meshes })
+        let indices = spheres.into_iter().map(|m| m.indices).collect();
+        Ok(Tessellations { meshes, indices })
+    }
+
+    /// An empty vertex array for a wobbled copy of `lod` (position and normal per
+    /// vertex, the level's triangles), for `Renderer::transform_vertices` to fill.
+    pub fn wobble_target(&self, gl: &Gl, lod: usize) -> framework::Result<VertexArray> {
+        let lod = lod.min(FINEST_LOD);
+        let vertices = self.meshes[lod].vertex_count() as usize;
+        VertexArray::for_feedback(
+            gl,
+            &[3, 3],
+            vertices,
+            &self.indices[lod],
+            framework::resources::Primitive::Triangles,
+        )
     }
 
     /// The mesh of `lod`.

@@ -202,6 +202,54 @@ impl Renderer {
         Ok(())
     }
 
+    /// Runs `program`'s vertex stage once over every vertex of `source` (as points, no
+    /// rasterisation) with the program's defaults and then `uniforms`, and writes its
+    /// transform-feedback outputs into `into`'s vertex buffer, vertex for vertex: work
+    /// done per vertex once, to draw `into` many times after. The program is one made by
+    /// `ShaderProgram::load_feedback` whose outputs fill `into`'s layout. Outside a pass.
+    ///
+    /// # Panics
+    /// Inside a pass.
+    pub fn transform_vertices(
+        &mut self,
+        program: &ShaderProgram,
+        uniforms: &Uniforms,
+        source: &VertexArray,
+        into: &VertexArray,
+    ) -> Result<()> {
+        assert!(!self.in_pass, "transform_vertices inside a pass");
+        if into.vertex_count() != source.vertex_count() {
+            return Err(Error::Invalid {
+                what: "transform feedback".into(),
+                reason: format!(
+                    "{} source vertices into a buffer of {}",
+                    source.vertex_count(),
+                    into.vertex_count()
+                ),
+            });
+        }
+        let gl = &self.gl;
+        unsafe {
+            gl.use_program(Some(program.raw()));
+            let mut unit = 0;
+            program.upload(Some(uniforms), &mut unit);
+            gl.enable(glow::RASTERIZER_DISCARD);
+            gl.bind_buffer_base(
+                glow::TRANSFORM_FEEDBACK_BUFFER,
+                0,
+                Some(into.vertex_buffer()),
+            );
+            gl.begin_transform_feedback(glow::POINTS);
+            gl.bind_vertex_array(Some(source.raw()));
+            gl.draw_arrays(glow::POINTS, 0, source.vertex_count() as i32);
+            gl.end_transform_feedback();
+            gl.bind_buffer_base(glow::TRANSFORM_FEEDBACK_BUFFER, 0, None);
+            gl.disable(glow::RASTERIZER_DISCARD);
+        }
+        self.stats.draw_calls += 1;
+        Ok(())
+    }
+
     /// Counts since the last reset.
     pub fn stats(&self) -> DrawStats {
         self.stats

@@ -67,7 +67,24 @@ impl ShaderProgram {
             dir: dir.clone(),
             rel: PathBuf::from(format!("{name}.{ext}")),
         };
-        Self::build(gl, name, &file("vs"), &file("fs"), defines, false)
+        Self::build(gl, name, &file("vs"), &file("fs"), defines, false, &[])
+    }
+
+    /// Like [`ShaderProgram::load`], for a program whose vertex outputs `varyings` are
+    /// written, interleaved in that order, into a buffer by transform feedback
+    /// (`Renderer::transform_vertices`); its fragment stage never runs.
+    pub fn load_feedback(
+        gl: &Gl,
+        dir: &SourceDir,
+        name: &str,
+        defines: &str,
+        varyings: &[&str],
+    ) -> Result<Self> {
+        let file = |ext: &str| ShaderFile {
+            dir: dir.clone(),
+            rel: PathBuf::from(format!("{name}.{ext}")),
+        };
+        Self::build(gl, name, &file("vs"), &file("fs"), defines, false, varyings)
     }
 
     /// Loads a program from two explicit files on disk.
@@ -76,7 +93,7 @@ impl ShaderProgram {
             dir: SourceDir::disk(p.parent().unwrap_or(Path::new("."))),
             rel: PathBuf::from(p.file_name().unwrap_or_default()),
         };
-        Self::build(gl, name, &file(vs), &file(fs), defines, false)
+        Self::build(gl, name, &file(vs), &file(fs), defines, false, &[])
     }
 
     fn build(
@@ -86,6 +103,7 @@ impl ShaderProgram {
         fs_file: &ShaderFile,
         defines: &str,
         is_layered: bool,
+        varyings: &[&str],
     ) -> Result<Self> {
         let mut header = defines.to_string();
         if !header.is_empty() && !header.ends_with('\n') {
@@ -121,6 +139,9 @@ impl ShaderProgram {
             }
             for (location, attribute) in ATTRIBUTES.iter().enumerate() {
                 gl.bind_attrib_location(raw, location as u32, attribute);
+            }
+            if !varyings.is_empty() {
+                gl.transform_feedback_varyings(raw, varyings, glow::INTERLEAVED_ATTRIBS);
             }
             gl.link_program(raw);
             for s in shaders {
@@ -182,6 +203,7 @@ impl ShaderProgram {
             fs,
             defines,
             true,
+            &[],
         )?;
         variant.defaults = self.defaults.clone();
         let variant = Rc::new(variant);

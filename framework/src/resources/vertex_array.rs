@@ -69,6 +69,10 @@ pub struct VertexArray {
     vbo: glow::Buffer,
     ibo: glow::Buffer,
     count: i32,
+    /// Vertices in the vertex buffer.
+    vertices: i32,
+    /// Floats per vertex.
+    floats_per_vertex: i32,
     primitive: Primitive,
 }
 
@@ -94,7 +98,8 @@ impl VertexArray {
         indices: &[u32],
         primitive: Primitive,
     ) -> Result<Self> {
-        let stride: i32 = components.iter().sum::<i32>() * 4;
+        let floats_per_vertex: i32 = components.iter().sum();
+        let stride = floats_per_vertex * 4;
         if components.len() > ATTRIBUTES.len() || stride == 0 {
             return Err(Error::Invalid {
                 what: "vertex array".into(),
@@ -134,6 +139,8 @@ impl VertexArray {
                 vbo,
                 ibo,
                 count: indices.len() as i32,
+                vertices: (data.len() / floats_per_vertex as usize) as i32,
+                floats_per_vertex,
                 primitive,
             })
         }
@@ -166,6 +173,40 @@ impl VertexArray {
     /// The number of indices.
     pub fn index_count(&self) -> u32 {
         self.count as u32
+    }
+
+    /// The number of vertices.
+    pub fn vertex_count(&self) -> u32 {
+        self.vertices as u32
+    }
+
+    /// Floats per vertex (the sum of the layout's components).
+    pub fn floats_per_vertex(&self) -> u32 {
+        self.floats_per_vertex as u32
+    }
+
+    /// A vertex array of `vertices` zeroed vertices in the layout `components`, drawn
+    /// with `indices`: the target of `Renderer::transform_vertices`, which fills it.
+    pub fn for_feedback(
+        gl: &Gl,
+        components: &[i32],
+        vertices: usize,
+        indices: &[u32],
+        primitive: Primitive,
+    ) -> Result<Self> {
+        let floats: i32 = components.iter().sum();
+        let zeros = vec![0.0f32; vertices * floats.max(0) as usize];
+        Self::new(gl, components, &zeros, indices, primitive)
+    }
+
+    /// The vertex buffer (what transform feedback writes into).
+    pub(crate) fn vertex_buffer(&self) -> glow::Buffer {
+        self.vbo
+    }
+
+    /// The VAO.
+    pub(crate) fn raw(&self) -> glow::VertexArray {
+        self.vao
     }
 }
 

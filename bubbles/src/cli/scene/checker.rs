@@ -185,6 +185,9 @@ pub(super) fn reflection_settings(
     if let Some(v) = r.relight {
         s.relight = v;
     }
+    if let Some(v) = r.wobble_once {
+        s.wobble_once = v;
+    }
     if let Some(mode) = &r.capture {
         s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
             c.error_at(Some(mode.span().start), format!("reflections.capture: {m}"))

@@ -67,6 +67,7 @@ pub(super) struct ReflectionSpec {
     pub(super) invalidation: Option<bool>,
     pub(super) parallax_correction: Option<bool>,
     pub(super) relight: Option<bool>,
+    pub(super) wobble_once: Option<bool>,
     pub(super) error_budget: Option<S<f64>>,
     pub(super) capture: Option<S<String>>,
 }

@@ -103,7 +103,10 @@ pub(super) fn draw_bubbles_except(
         let mut shell = Uniforms::new();
         if let Some((_, lod)) = level {
             let amplitude = bubbles[i].settings.wobble_amplitude;
-            shell.set("ShellRadius", Tessellations::shell(lod, amplitude));
+            // A plain sphere of another level: wobbled in this draw.
+            shell
+                .set("ShellRadius", Tessellations::shell(lod, amplitude))
+                .set("PreWobbled", false);
         }
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);

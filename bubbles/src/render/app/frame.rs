@@ -39,7 +39,7 @@ impl BubblesApp {
         self.stats = FrameStats::default();
         let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
         let sizes = self.screen_sizes(&view);
-        self.choose_tessellation(&sizes);
+        self.choose_tessellation(&sizes)?;
         if self.scene.reflections.invalidation {
             self.invalidate_faces();
         }
@@ -54,9 +54,11 @@ impl BubblesApp {
     }
 
     /// Gives each bubble its sphere mesh for the main view: by its size on screen, or
-    /// one for all (captures choose again by size in the face: `draw.rs`).
-    fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) {
-        for (b, &(_, radius_px)) in self.bubbles.iter().zip(sizes) {
+    /// one for all (captures choose again by size in the face: `draw.rs`); with
+    /// `wobble_once`, that mesh wobbled for this frame.
+    fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) -> Result<(), Error> {
+        self.wobbled.resize(self.bubbles.len(), None);
+        for (i, (b, &(_, radius_px))) in self.bubbles.iter().zip(sizes).enumerate() {
             let lod = if self.scene.reflections.lod_by_screen {
                 lod_for_radius(radius_px)
             } else if self.scene.reflections.fine_tessellation {
@@ -65,11 +67,30 @@ impl BubblesApp {
                 DEFAULT_LOD
             };
             let shell = Tessellations::shell(lod, b.settings.wobble_amplitude);
-            if let Some(g) = self.world.geometry_mut(b.node) {
+            let Some(g) = self.world.geometry_mut(b.node) else {
+                continue;
+            };
+            g.uniforms.set("ShellRadius", shell);
+            let Some(program) = &self.wobble else {
                 g.vertex_array = self.meshes.mesh(lod).clone();
-                g.uniforms.set("ShellRadius", shell);
-            }
+                continue;
+            };
+            let target = match &self.wobbled[i] {
+                Some((level, mesh)) if *level == lod => mesh.clone(),
+                _ => {
+                    let mesh = Rc::new(self.meshes.wobble_target(self.renderer.gl(), lod)?);
+                    self.wobbled[i] = Some((lod, mesh.clone()));
+                    mesh
+                }
+            };
+            let uniforms = wobble_uniforms(&g.uniforms);
+            let source = self.meshes.mesh(lod);
+            self.renderer
+                .transform_vertices(program, &uniforms, source, &target)?;
+            g.vertex_array = target;
+            g.uniforms.set("PreWobbled", true);
         }
+        Ok(())
     }
 
     /// The frame's passes. Each pass's execute captures what it needs by value; the

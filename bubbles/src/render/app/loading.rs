@@ -87,6 +87,40 @@ pub fn load_bubble_program(
     Ok(program)
 }
 
+/// Loads the program that wobbles a bubble's mesh once a frame by transform feedback
+/// (`shaders/bubble_wobble.vs`), with the bubble program's defines so that its noise
+/// and clamp are the same.
+pub fn load_wobble_program(
+    gl: &framework::Gl,
+    dir: &SourceDir,
+    noise: NoiseVariant,
+) -> Result<ShaderProgram, Error> {
+    let varyings = ["WobbledVertex", "WobbledNormal"];
+    Ok(ShaderProgram::load_feedback(
+        gl,
+        dir,
+        "bubble_wobble",
+        &bubble_defines(noise),
+        &varyings,
+    )?)
+}
+
+/// The uniforms of a bubble node that the wobble reads, copied out of its own.
+pub fn wobble_uniforms(node: &framework::resources::Uniforms) -> framework::resources::Uniforms {
+    let mut u = framework::resources::Uniforms::new();
+    for name in [
+        "WobbleAmplitude",
+        "WobbleFrequency",
+        "WobblePhase",
+        "NoiseOffset",
+    ] {
+        if let Some(v) = node.get(name) {
+            u.set(name, v.clone());
+        }
+    }
+    u
+}
+
 /// The bubble program's ways of drawing, all translucent (depth test, no depth write):
 /// both sides in one draw, the report's way, or back faces then front faces, the fix
 /// of its far-side defect. Pipelines of one program, so no draw changes another's

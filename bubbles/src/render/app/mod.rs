@@ -54,7 +54,8 @@ mod physical;
 use captures::ProbePlan;
 use draw::{draw_bubbles, draw_bubbles_except, new_capture, BubbleDraw, FaceDetail};
 pub use loading::{
-    film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient, BubblePipelines,
+    film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient,
+    load_wobble_program, wobble_uniforms, BubblePipelines,
 };
 pub use physical::MAX_GLINTS;
 
@@ -149,6 +150,10 @@ pub struct BubblesApp {
     probes: Vec<Probe>,
     /// The bubble sphere at every tessellation.
     meshes: Tessellations,
+    /// With `wobble_once`: the program that wobbles a mesh by transform feedback, and
+    /// per bubble its wobbled mesh (with the level it copies).
+    wobble: Option<Rc<ShaderProgram>>,
+    wobbled: Vec<Option<(usize, Rc<VertexArray>)>>,
     frame_index: u64,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
@@ -246,6 +251,12 @@ impl BubblesApp {
         program.set_uniform("FilmTable", film_table.clone());
         program.set_uniform("PixelNormals", scene.reflections.pixel_normals);
         program.set_uniform("ExactSurface", scene.reflections.exact_surface);
+        program.set_uniform("PreWobbled", false);
+        let wobble = if scene.reflections.wobbles_once() {
+            Some(Rc::new(load_wobble_program(gl, &shader_dir, noise)?))
+        } else {
+            None
+        };
         let bubble = BubblePipelines::new(program, scene.render.mode);
         let meshes = Tessellations::new(gl)?;
 
@@ -351,6 +362,8 @@ impl BubblesApp {
             pass_timer: None,
             probes,
             meshes,
+            wobble,
+            wobbled: Vec::new(),
             frame_index: 0,
             changes: Default::default(),
             map_ready: Vec::new(),
@@ -394,6 +407,11 @@ impl BubblesApp {
         fresh.set_uniform("FilmTable", self.film_table.clone());
         fresh.set_uniform("PixelNormals", self.scene.reflections.pixel_normals);
         fresh.set_uniform("ExactSurface", self.scene.reflections.exact_surface);
+        fresh.set_uniform("PreWobbled", false);
+        if self.wobble.is_some() {
+            let wobble = load_wobble_program(&gl, &self.shader_dir, self.noise)?;
+            self.wobble = Some(Rc::new(wobble));
+        }
         self.install_bubble_program(fresh);
         self.place_glints();
         self.probes.iter_mut().for_each(Probe::invalidate_all);
