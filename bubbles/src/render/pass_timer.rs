@@ -4,6 +4,14 @@
 //! One query per executed pass, begun before the pass and ended after it (passes do not
 //! nest, so neither do the queries), read back once the frame is done. Times are summed
 //! by kind: the probe number is dropped, so `capture probe 3` counts as `capture probe`.
+//!
+//! Each query is bracketed by `glFinish`. llvmpipe bins a pass's draws and rasterises
+//! them when something forces it — typically the next pass binding another target or
+//! sampling this one's — so without the finish a pass's work was counted in the next
+//! pass's query: the first breakdowns had the main view's composite, a full-screen
+//! triangle, at 40–56 ms of a 320×180 frame, which was the G-buffer's rasterisation.
+//! The finishes serialise the frame, so a timed frame is a little slower than an untimed
+//! one; the bench times frames in runs without this timer.
 
 use crate::app::BubblesApp;
 use framework::render::PassObserver;
@@ -67,6 +75,8 @@ impl PassTimer {
 impl PassObserver<BubblesApp> for PassTimer {
     fn before(&mut self, _: &mut BubblesApp, name: &str) {
         unsafe {
+            // Finish what earlier passes queued, so this query times this pass alone.
+            self.gl.finish();
             // A query that cannot be made leaves the pass untimed rather than failing it.
             if let Ok(query) = self.gl.create_query() {
                 self.gl.begin_query(glow::TIME_ELAPSED, query);
@@ -77,7 +87,11 @@ impl PassObserver<BubblesApp> for PassTimer {
 
     fn after(&mut self, _: &mut BubblesApp, name: &str) {
         if self.running.last().is_some_and(|(n, _)| n == name) {
-            unsafe { self.gl.end_query(glow::TIME_ELAPSED) }
+            unsafe {
+                // Make the driver do this pass's binned work inside its own query.
+                self.gl.finish();
+                self.gl.end_query(glow::TIME_ELAPSED)
+            }
         }
     }
 }
