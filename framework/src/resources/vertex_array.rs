@@ -71,8 +71,6 @@ pub struct VertexArray {
     count: i32,
     /// Vertices in the vertex buffer.
     vertices: i32,
-    /// Floats per vertex.
-    floats_per_vertex: i32,
     primitive: Primitive,
 }
 
@@ -140,7 +138,6 @@ impl VertexArray {
                 ibo,
                 count: indices.len() as i32,
                 vertices: (data.len() / floats_per_vertex as usize) as i32,
-                floats_per_vertex,
                 primitive,
             })
         }
@@ -178,11 +175,6 @@ impl VertexArray {
     /// The number of vertices.
     pub fn vertex_count(&self) -> u32 {
         self.vertices as u32
-    }
-
-    /// Floats per vertex (the sum of the layout's components).
-    pub fn floats_per_vertex(&self) -> u32 {
-        self.floats_per_vertex as u32
     }
 
     /// A vertex array of `vertices` zeroed vertices in the layout `components`, drawn
