@@ -167,26 +167,19 @@ pub(super) fn reflection_settings(
         0.0,
         1e6,
     )? as f32;
-    if let Some(v) = r.lod_by_screen {
-        s.lod_by_screen = v;
-    }
-    if let Some(v) = r.pixel_normals {
-        s.pixel_normals = v;
-    }
-    if let Some(v) = r.exact_surface {
-        s.exact_surface = v;
-    }
-    if let Some(v) = r.invalidation {
-        s.invalidation = v;
-    }
-    if let Some(v) = r.parallax_correction {
-        s.parallax_correction = v;
-    }
-    if let Some(v) = r.relight {
-        s.relight = v;
-    }
-    if let Some(v) = r.wobble_once {
-        s.wobble_once = v;
+    // The on/off knobs: a key left out keeps the preset's value.
+    for (key, knob) in [
+        (r.lod_by_screen, &mut s.lod_by_screen),
+        (r.pixel_normals, &mut s.pixel_normals),
+        (r.exact_surface, &mut s.exact_surface),
+        (r.invalidation, &mut s.invalidation),
+        (r.parallax_correction, &mut s.parallax_correction),
+        (r.relight, &mut s.relight),
+        (r.wobble_once, &mut s.wobble_once),
+    ] {
+        if let Some(v) = key {
+            *knob = v;
+        }
     }
     if let Some(mode) = &r.capture {
         s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
