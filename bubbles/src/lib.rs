@@ -31,6 +31,7 @@ pub mod physics {
 pub mod render {
     pub mod app;
     pub mod bubble;
+    pub mod capture_cost;
     pub mod film;
     pub mod invalidation;
     pub mod look;
@@ -57,6 +58,6 @@ pub use cli::{assets, demo, scene, settings};
 pub use error::Error;
 pub use physics::{film_table, gradient, noise, spectrum, thin_film};
 pub use render::{
-    app, bubble, film, invalidation, look, memory, mode, ordering, pass_timer, probe, reflections,
-    schedule, tessellation,
+    app, bubble, capture_cost, film, invalidation, look, memory, mode, ordering, pass_timer, probe,
+    reflections, schedule, tessellation,
 };

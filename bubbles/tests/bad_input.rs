@@ -72,6 +72,8 @@ const CASES: &[(&str, &str, &str, usize, usize)] = &[
     ("negative budget", "[reflections]\nbudget_faces = -1\n", "reflections.budget_faces: -1 is out of range", 2, 16),
     ("zero interval", "[reflections]\ninterval = 0\n", "reflections.interval: 0 is out of range 1 ..= 1000", 2, 12),
     ("budget without adaptive", "[reflections]\nerror_budget = 0.01\n", "reflections.error_budget: only the adaptive preset", 2, 16),
+    ("capture budget without adaptive", "[reflections]\nbudget_share = 0.5\n", "reflections.budget_share: only the adaptive preset", 2, 16),
+    ("negative capture budget", "[reflections]\npreset = \"adaptive\"\nbudget_share = -1\n", "reflections.budget_share: -1 is out of range", 3, 16),
     ("a megabyte value", "[render]\nmode = \"{MB}\"\n", "render.mode: unknown mode 'xxxxxxxx", 2, 8),
 ];
 

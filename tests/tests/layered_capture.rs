@@ -49,7 +49,7 @@ fn layered_capture_gives_the_six_pass_image() {
         let layered =
             CubeCapture::mipmapped_with_depth(gl, SIZE, TextureFormat::Rgba16F, depth).unwrap();
 
-        // Captures `faces` from `eye` into `capture`; returns (draw calls, `after` calls
+        // Captures `faces` from `eye` into `capture`; returns (the draw counts, `after` calls
         // with the number of views each saw).
         let mut capture_with = |capture: &CubeCapture, mode, eye: Vec3, faces: &[CubeFace]| {
             r.reset_stats();
@@ -71,14 +71,15 @@ fn layered_capture_gives_the_six_pass_image() {
                 deferred.stats().lights_drawn > 0,
                 "{backend:?}: the courtyard's lights reach the capture"
             );
-            (r.stats().draw_calls, after)
+            (r.stats(), after)
         };
 
         let eye = Vec3::new(0.3, 1.6, 0.4);
-        let (six_calls, six_after) =
+        let (six_stats, six_after) =
             capture_with(&six, CaptureMode::SixPasses, eye, &CubeFace::ALL);
-        let (layered_calls, layered_after) =
+        let (layered_stats, layered_after) =
             capture_with(&layered, CaptureMode::Layered, eye, &CubeFace::ALL);
+        let (six_calls, layered_calls) = (six_stats.draw_calls, layered_stats.draw_calls);
         assert_eq!(six_after, vec![1; 6]);
         assert_eq!(layered_after, vec![6], "one forward pass for all six faces");
         let (a, b) = (faces(&six), faces(&layered));
@@ -105,6 +106,13 @@ fn layered_capture_gives_the_six_pass_image() {
             layered_calls * 2 < six_calls,
             "{layered_calls} vs {six_calls}"
         );
+        // The work counted per view (what the adaptive schedule's cost model reads)
+        // is the same in both modes: one layered draw seen by k faces counts k.
+        assert_eq!(
+            six_stats.view_draws, layered_stats.view_draws,
+            "{backend:?}: views drawn"
+        );
+        assert!(six_stats.view_draws >= six_calls, "{six_stats:?}");
 
         // Three faces from elsewhere: those change identically, the other three keep
         // the first capture (a layered clear must not wipe them).

@@ -3,7 +3,7 @@
 
 use super::{BenchOptions, Config};
 use crate::mode::RenderMode;
-use crate::reflections::{Policy, Priority, ReflectionSettings};
+use crate::reflections::{Policy, Priority, ReflectionSettings, ADAPTIVE_BUDGET_SHARE};
 use crate::scene::{self, BubbleSettings, Scene};
 use crate::Error;
 use framework::render::{Antialias, CaptureMode};
@@ -144,7 +144,7 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..seed
         },
     );
-    for e in [0.0005, 0.001, 0.002, 0.004, 0.01] {
+    for e in [0.001, 0.004, 0.016] {
         let mut r = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
         r.policy = Policy::Adaptive { error_budget: e };
         // Every sweep captures in six passes, as `seed` does; the `-layered` rows below
@@ -269,6 +269,17 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..default
         },
     ));
+    // The frame's capture budget, the knob that trades time for staleness: half and
+    // twice the default's.
+    for share in [ADAPTIVE_BUDGET_SHARE / 2.0, ADAPTIVE_BUDGET_SHARE * 2.0] {
+        c.push(Config::new(
+            format!("adaptive-0.004-layered-budget-{share}"),
+            ReflectionSettings {
+                budget_share: share,
+                ..default
+            },
+        ));
+    }
     c.push(Config {
         mode: RenderMode::Physical,
         ..Config::new("adaptive-0.004-layered-physical", default)

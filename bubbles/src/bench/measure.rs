@@ -90,8 +90,15 @@ pub fn run_config(
     Ok(m)
 }
 
+/// The breakdown's row for the captures' estimated cost.
+pub const ESTIMATED_CAPTURES: &str = "capture probe (estimated)";
+/// The breakdown's row for the main view's estimated cost.
+pub const ESTIMATED_MAIN_VIEW: &str = "main view (estimated)";
+
 /// The GPU time per frame of each kind of pass for one configuration, from GL timer
-/// queries over (at most) ten frames after the warm-up.
+/// queries over (at most) ten frames after the warm-up; then what the adaptive
+/// schedule's cost model (`capture_cost.rs`) estimates from the same frames' counts for
+/// the captures and for the main view, per frame, named `… (estimated)`.
 pub fn pass_breakdown(
     context: &GlContext,
     o: &BenchOptions,
@@ -105,9 +112,19 @@ pub fn pass_breakdown(
         app.render(Output::Image)?;
     }
     app.time_passes();
-    for k in 0..o.frames.min(10) {
+    let frames = o.frames.min(10);
+    let (mut captures, mut main) = (0.0, 0.0);
+    for k in 0..frames {
         app.set_time(t0 + k as f64 / 60.0);
         app.render(Output::Image)?;
+        captures += app.stats().capture_ms_estimated as f64;
+        main += app.stats().main_view_ms_estimated as f64;
     }
-    Ok(app.pass_times())
+    let mut times = app.pass_times();
+    if main > 0.0 {
+        let n = frames.max(1) as f64;
+        times.push((ESTIMATED_CAPTURES.into(), captures / n));
+        times.push((ESTIMATED_MAIN_VIEW.into(), main / n));
+    }
+    Ok(times)
 }

@@ -166,6 +166,7 @@ impl Config {
             reflections: ReflectionSettings {
                 policy: crate::reflections::Policy::Off,
                 budget_faces: 0,
+                budget_share: 0.0,
                 ..self.reflections
             },
             ..self.clone()

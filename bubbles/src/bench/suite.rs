@@ -207,7 +207,9 @@ fn breakdown(
                 .iter()
                 .find(|(k, _)| k == kind)
                 .map_or(0.0, |(_, ms)| *ms);
-            totals[i] += ms;
+            if !kind.ends_with("(estimated)") {
+                totals[i] += ms;
+            }
             md.push_str(&format!(" {ms:.2} |"));
         }
         md.push('\n');
@@ -216,7 +218,12 @@ fn breakdown(
     for t in totals {
         md.push_str(&format!(" **{t:.2}** |"));
     }
-    md.push_str("\n\n");
+    md.push_str(
+        "\n\nRows marked *(estimated)* are the adaptive schedule's cost model \
+         (`capture_cost.rs`), from the same frames' counts, next to the measured passes: \
+         `capture probe` against its estimate, the other passes' sum against the main view's; \
+         not in the total.\n\n",
+    );
     Ok(md)
 }
 

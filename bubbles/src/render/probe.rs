@@ -32,6 +32,9 @@ pub struct Probe {
     pub capture: CubeCapture,
     /// For each face: its last capture.
     captured: [Option<FaceRecord>; 6],
+    /// Views drawn per face in its last capture (`DrawStats::view_draws`): what the
+    /// schedule's cost model reads (`capture_cost.rs`); 0 before the first.
+    pub view_draws_per_face: f32,
 }
 
 impl Probe {
@@ -42,6 +45,7 @@ impl Probe {
             member_nodes,
             capture,
             captured: [None; 6],
+            view_draws_per_face: 0.0,
         }
     }
 

@@ -4,12 +4,13 @@
 //! section 4 proposes updating every n-th frame, updating only a few per frame, and
 //! sharing one map between bubbles close together. Each is a knob here, plus face size
 //! and tessellation chosen by the bubble's size on screen, and an `adaptive` policy that
-//! picks per bubble from an error budget. The benchmark (`bubbles bench`) measures what
-//! each costs and buys.
+//! spends a per-frame capture budget where it cuts the most error over the bubbles'
+//! pixels (`schedule.rs`). The benchmark (`bubbles bench`) measures what each costs and
+//! buys.
 //!
 //! A *probe* is one cube map and the bubbles that sample it (one bubble, or several
 //! when shared). Each face remembers when it was last captured; a face is *due* when the
-//! policy says so, and the per-frame budget takes the most overdue faces first.
+//! policy says so, and the per-frame budget chooses among the due faces.
 
 use framework::render::CaptureMode;
 use glam::Vec3;
@@ -23,16 +24,20 @@ pub enum Policy {
     Off,
     /// Every probe every `interval`-th frame (staggered), within the face budget.
     Fixed,
-    /// Per probe, from an error budget: a probe that covers a fraction `c` of the screen
-    /// may be `error_budget / (c · STALENESS_ERROR)` frames stale; face size follows its
-    /// size on screen.
+    /// From an error budget: each frame the probes whose stale faces cost the most
+    /// error over time per unit of capture cost are captured (`schedule.rs`), until the
+    /// expected error left is within the budget or the frame's capture budget
+    /// (`budget_share`) is spent; face size follows the bubbles' size on screen.
     Adaptive {
-        /// The allowed mean image error from stale reflections (ꟻLIP units).
+        /// The allowed mean error from stale reflections over the bubbles' pixels
+        /// (ꟻLIP units, the bench's `flip_bubbles_mean`), as the staleness model
+        /// ([`BUBBLE_STALENESS_ERROR`]) expects it.
         error_budget: f32,
     },
 }
 
-/// Which due faces the budget takes first.
+/// Which due faces the face budget of the fixed policy takes first (the adaptive policy
+/// ranks by expected error per cost instead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Priority {
     /// The least recently captured face first.
@@ -61,6 +66,9 @@ pub struct ReflectionSettings {
     pub interval: u32,
     /// At most this many faces per frame (0: no limit).
     pub budget_faces: u32,
+    /// Adaptive: the captures of a frame may cost at most this share of its main view,
+    /// both as the cost model estimates them (`capture_cost.rs`; 0: no limit).
+    pub budget_share: f32,
     /// Which faces the budget takes first.
     pub priority: Priority,
     /// Bubbles whose centres are closer than this share one cube map (0: no sharing).
@@ -113,6 +121,7 @@ impl Default for ReflectionSettings {
             face_texels_per_radius: 2.0,
             interval: 1,
             budget_faces: 0,
+            budget_share: 0.0,
             priority: Priority::RoundRobin,
             share_distance: 0.0,
             lod_by_screen: false,
@@ -128,10 +137,16 @@ impl Default for ReflectionSettings {
     }
 }
 
-/// Mean image error (ꟻLIP) one frame of staleness adds for a bubble covering the whole
-/// screen in the animated courtyard, from `bubbles bench`'s interval sweep: 16 bubbles
-/// covering about 15 % of the image gain about 0.0007 per frame of mean staleness.
-pub const STALENESS_ERROR: f32 = 0.005;
+/// Mean ꟻLIP over the bubbles' pixels that one frame of staleness of their maps adds,
+/// in the animated courtyard: a diagnostic `bubbles bench` run on the default scene
+/// (maps captured only in the warm-up, 7.5 frames old on average) measured 0.0035 a
+/// frame from the moving courtyard and 0.0022 from the other bubbles' wobble and drift.
+/// (The policy's first model, 0.005 of *whole-image* error a frame for a bubble filling
+/// the screen, was fitted to the whole image, where the other pixels dilute it.)
+pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
+/// The adaptive preset's capture budget: a share of the estimated cost of the main
+/// view (the bound is 1.5× the frame without live captures).
+pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
 
@@ -166,8 +181,9 @@ impl ReflectionSettings {
                 },
                 face_size: face_size.max(128),
                 face_by_screen: true,
-                budget_faces: 12,
-                priority: Priority::ScreenSize,
+                // Captures at most about this share of the frame without them
+                // (`capture_cost.rs`), faces ranked by error over time per cost.
+                budget_share: ADAPTIVE_BUDGET_SHARE,
                 // The same image as six passes, and as fast or faster (`bubbles bench`).
                 capture: CaptureMode::Layered,
                 // The true surface found at each pixel from a shell around it: even
@@ -221,16 +237,10 @@ impl ReflectionSettings {
             .clamp(MIN_FACE, self.face_size.max(MIN_FACE))
     }
 
-    /// How many frames a probe covering `coverage` of the screen may go stale.
-    pub fn allowed_staleness(&self, coverage: f32) -> u32 {
-        match self.policy {
-            Policy::Off => u32::MAX,
-            Policy::Fixed => self.interval.max(1),
-            Policy::Adaptive { error_budget } => {
-                let frames = error_budget / (coverage.max(1e-6) * STALENESS_ERROR);
-                frames.clamp(1.0, 120.0) as u32
-            }
-        }
+    /// Whether a budget limits the faces of a frame (then empty maps fill over frames,
+    /// their bubbles borrowing a neighbour's map meanwhile).
+    pub fn limits_faces(&self) -> bool {
+        self.budget_faces > 0 || (self.budget_share > 0.0 && self.policy != Policy::Fixed)
     }
 }
 
@@ -255,6 +265,13 @@ impl fmt::Display for ReflectionSettings {
         )?;
         if self.budget_faces > 0 {
             write!(f, ", ≤ {} faces/frame", self.budget_faces)?;
+        }
+        if self.budget_share > 0.0 && matches!(self.policy, Policy::Adaptive { .. }) {
+            write!(
+                f,
+                ", captures ≤ {}× the main view (estimated)",
+                self.budget_share
+            )?;
         }
         if self.share_distance > 0.0 {
             write!(f, ", shared within {}", self.share_distance)?;
@@ -391,19 +408,24 @@ mod tests {
     }
 
     #[test]
-    fn staleness_grows_as_coverage_shrinks() {
-        let s = ReflectionSettings::preset("adaptive", 128).unwrap();
-        let big = s.allowed_staleness(0.2);
-        let small = s.allowed_staleness(0.002);
-        assert!(big >= 1 && small > big, "{big} {small}");
-        assert_eq!(
-            ReflectionSettings {
-                interval: 4,
-                ..Default::default()
-            }
-            .allowed_staleness(0.5),
-            4
+    fn only_budgets_limit_the_faces_of_a_frame() {
+        assert!(ReflectionSettings::preset("adaptive", 128)
+            .unwrap()
+            .limits_faces());
+        assert!(!ReflectionSettings::default().limits_faces());
+        let fixed_ms = ReflectionSettings {
+            budget_share: 0.5,
+            ..Default::default()
+        };
+        assert!(
+            !fixed_ms.limits_faces(),
+            "the fixed policy has no cost budget"
         );
+        let faces = ReflectionSettings {
+            budget_faces: 3,
+            ..Default::default()
+        };
+        assert!(faces.limits_faces());
     }
 
     #[test]

@@ -4,8 +4,28 @@
 //! are seen and sample reflections, how large they are on screen, each face's age and
 //! whether it already shows the current scene); [`due_faces`] answers with the faces
 //! to capture, after the per-frame budget. No GL, no world: unit-tested below.
+//!
+//! The adaptive policy ranks stale faces by what they cost the frame's error over time.
+//! A face of a probe whose bubbles cover a share `w` of all the bubbles' pixels on
+//! screen adds about `w / 6 · BUBBLE_STALENESS_ERROR · age` to the mean error over those
+//! pixels (a sphere's reflection spreads its pixels over the six faces about evenly).
+//! Refreshing a face every `P` frames at cost `c` keeps it `P / 2` frames stale on
+//! average for `c / P` a frame; the refresh periods that give the least total error
+//! for a given cost per frame are `P ∝ √(c / w)` (minimise `Σ w P / 2` with
+//! `Σ c / P` fixed). A schedule reaches them by capturing, each frame, the faces
+//! highest in `age · √(w / c)`: a face comes up when its age reaches a common multiple
+//! of its own `√(c / w)`. (Capturing by the error a face removes this frame,
+//! `w · age / c`, would refresh in proportion to `w / c` and over-serve the large
+//! bubbles; with equal costs this index is the screen-size priority's radius × age.)
+//! A probe's stale faces go together (a layered capture draws them in one pass), ranked
+//! by the same index over them; probes are taken in that order while the expected
+//! error left is over the error budget and the frame's capture budget lasts
+//! (`budget_share` of the main view's estimated cost, `capture_cost.rs`).
 
-use super::reflections::{choose_faces, FaceCandidate, Policy, ReflectionSettings};
+use super::capture_cost::capture_ms;
+use super::reflections::{
+    choose_faces, FaceCandidate, Policy, ReflectionSettings, BUBBLE_STALENESS_ERROR,
+};
 
 /// One probe as the schedule sees it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,65 +36,153 @@ pub struct ProbeView {
     pub radius_px: f32,
     /// The fraction of the screen its bubbles cover (0..1).
     pub coverage: f32,
+    /// The face size it will be captured at.
+    pub face_size: u32,
+    /// Views drawn per face in its last capture (`Probe::view_draws_per_face`).
+    pub view_draws_per_face: f32,
     /// Frames since each face was captured (`u32::MAX`: never).
     pub age: [u32; 6],
     /// Whether each face already shows the scene as it is now.
     pub current: [bool; 6],
 }
 
-/// The faces to capture this frame (frame number `frame_index`), in capture order.
+/// The faces to capture this frame (frame number `frame_index`; `main_view_ms`, the
+/// estimated cost of its main view, `capture_cost::main_view_ms`), in capture order.
 ///
-/// A face never captured is always due. Otherwise a face that is not current is due
-/// when the policy says: every `interval`-th frame for the fixed policy (staggered by
-/// probe, so probes take turns), never when reflections are off, and when it is older
-/// than the staleness the adaptive policy allows for its probe's screen coverage.
-/// Only probes that are needed count; the budget then picks among the due faces.
+/// A face never captured is always due (first, within the budget). Otherwise only a
+/// face that is not current can be due: every `interval`-th frame for the fixed policy
+/// (staggered by probe, so probes take turns; its face budget then picks by
+/// `priority`), never when reflections are off, and by expected error per cost for the
+/// adaptive policy. Only probes that are needed count.
 pub fn due_faces(
     settings: &ReflectionSettings,
     frame_index: u64,
     probes: &[ProbeView],
+    main_view_ms: f32,
 ) -> Vec<FaceCandidate> {
+    if let Policy::Adaptive { error_budget } = settings.policy {
+        let budget_ms = if settings.budget_share > 0.0 {
+            settings.budget_share * main_view_ms
+        } else {
+            f32::INFINITY
+        };
+        return by_error_per_cost(settings, error_budget, budget_ms, probes);
+    }
     let mut due = Vec::new();
     for (p, probe) in probes.iter().enumerate() {
         if !probe.needed {
             continue;
         }
-        let allowed = settings.allowed_staleness(probe.coverage);
-        let interval_due = match settings.policy {
-            Policy::Fixed => {
-                (frame_index + p as u64).is_multiple_of(settings.interval.max(1) as u64)
-            }
-            Policy::Off => false,
-            Policy::Adaptive { .. } => true,
-        };
+        let interval_due = settings.policy == Policy::Fixed
+            && (frame_index + p as u64).is_multiple_of(settings.interval.max(1) as u64);
         for face in 0..6 {
             let age = probe.age[face];
-            let stale_enough = match settings.policy {
-                Policy::Adaptive { .. } => age >= allowed,
-                _ => interval_due,
-            };
-            if age == u32::MAX || (!probe.current[face] && stale_enough) {
-                due.push(FaceCandidate {
-                    probe: p,
-                    face,
-                    age,
-                    radius_px: probe.radius_px,
-                });
+            if age == u32::MAX || (!probe.current[face] && interval_due) {
+                due.push(candidate(p, face, probe));
             }
         }
     }
     choose_faces(due, settings.budget_faces, settings.priority)
 }
 
+fn candidate(p: usize, face: usize, probe: &ProbeView) -> FaceCandidate {
+    FaceCandidate {
+        probe: p,
+        face,
+        age: probe.age[face],
+        radius_px: probe.radius_px,
+    }
+}
+
+/// The adaptive policy (see the module's comment), probe by probe: a probe's stale
+/// faces are captured together (one layered pass draws them all, so a face more costs
+/// less than a capture more), or its oldest ones where the budget has room for no
+/// more. Probes with never-captured faces first, then by `√(error · age / cost)` over
+/// their stale faces.
+fn by_error_per_cost(
+    settings: &ReflectionSettings,
+    error_budget: f32,
+    budget_ms: f32,
+    probes: &[ProbeView],
+) -> Vec<FaceCandidate> {
+    let needed = || probes.iter().enumerate().filter(|(_, v)| v.needed);
+    let covered: f32 = needed().map(|(_, v)| v.coverage.max(0.0)).sum();
+    let (mut spent, mut left) = (0.0, 0.0);
+    let mut chosen = Vec::new();
+    let mut stale = Vec::new();
+    for (p, probe) in needed() {
+        let share = if covered > 0.0 {
+            probe.coverage.max(0.0) / covered
+        } else {
+            0.0
+        };
+        let cost = |n| capture_ms(probe.face_size, probe.view_draws_per_face, n);
+        let mut faces: Vec<FaceCandidate> = (0..6)
+            .filter(|&f| probe.age[f] == u32::MAX || (!probe.current[f] && probe.age[f] > 0))
+            .map(|f| candidate(p, f, probe))
+            .collect();
+        if faces.is_empty() {
+            continue;
+        }
+        if faces.iter().any(|f| f.age == u32::MAX) {
+            spent += cost(faces.len());
+            chosen.extend(faces);
+            continue;
+        }
+        // Oldest first, for when only some of them fit.
+        faces.sort_by(|a, b| b.age.cmp(&a.age).then(a.face.cmp(&b.face)));
+        let errors: Vec<f32> = faces
+            .iter()
+            .map(|f| share / 6.0 * BUBBLE_STALENESS_ERROR * f.age.min(1 << 20) as f32)
+            .collect();
+        let error: f32 = errors.iter().sum();
+        let mean_age =
+            faces.iter().map(|f| f.age.min(1 << 20) as f32).sum::<f32>() / faces.len() as f32;
+        left += error;
+        let index = (error * mean_age / cost(faces.len())).sqrt();
+        stale.push((faces, errors, index, probe));
+    }
+    // Highest index first; ties by probe, so a frame is reproducible.
+    stale.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0[0].probe.cmp(&b.0[0].probe)));
+    for (faces, errors, _, probe) in stale {
+        if left <= error_budget {
+            break;
+        }
+        // As many of its faces as the budget has room for; a probe whose one face is
+        // over the whole budget still gets it when nothing else was taken, so none
+        // waits for ever; a cheaper probe further down may still fit.
+        let cost = |n| capture_ms(probe.face_size, probe.view_draws_per_face, n);
+        let fits = (1..=faces.len())
+            .rev()
+            .find(|&n| spent + cost(n) <= budget_ms)
+            .unwrap_or(usize::from(spent == 0.0));
+        if fits == 0 {
+            continue;
+        }
+        spent += cost(fits);
+        left -= errors[..fits].iter().sum::<f32>();
+        chosen.extend_from_slice(&faces[..fits]);
+    }
+    if settings.budget_faces > 0 {
+        chosen.truncate(settings.budget_faces as usize);
+    }
+    chosen
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A main view estimated at 50 ms: the adaptive preset's budget is a share of it.
+    const MAIN_MS: f32 = 50.0;
 
     fn probe(age: u32, current: bool) -> ProbeView {
         ProbeView {
             needed: true,
             radius_px: 40.0,
             coverage: 0.05,
+            face_size: 32,
+            view_draws_per_face: 20.0,
             age: [age; 6],
             current: [current; 6],
         }
@@ -87,14 +195,17 @@ mod tests {
     #[test]
     fn never_captured_faces_are_due_and_current_ones_are_not() {
         let s = every_frame();
-        assert_eq!(due_faces(&s, 1, &[probe(u32::MAX, false)]).len(), 6);
         assert_eq!(
-            due_faces(&s, 2, &[probe(1, false)]).len(),
+            due_faces(&s, 1, &[probe(u32::MAX, false)], MAIN_MS).len(),
+            6
+        );
+        assert_eq!(
+            due_faces(&s, 2, &[probe(1, false)], MAIN_MS).len(),
             6,
             "stale, every frame"
         );
         assert!(
-            due_faces(&s, 2, &[probe(1, true)]).is_empty(),
+            due_faces(&s, 2, &[probe(1, true)], MAIN_MS).is_empty(),
             "a static scene: nothing"
         );
         let hidden = ProbeView {
@@ -102,7 +213,7 @@ mod tests {
             ..probe(u32::MAX, false)
         };
         assert!(
-            due_faces(&s, 1, &[hidden]).is_empty(),
+            due_faces(&s, 1, &[hidden], MAIN_MS).is_empty(),
             "unseen probes capture nothing"
         );
     }
@@ -115,33 +226,83 @@ mod tests {
         };
         let probes = [probe(2, false); 4];
         for frame in 0..8u64 {
-            let due = due_faces(&s, frame, &probes);
+            let due = due_faces(&s, frame, &probes, MAIN_MS);
             assert_eq!(due.len(), 6, "one probe of four each frame");
             assert_eq!(due[0].probe as u64, (4 - frame % 4) % 4);
         }
         let off = ReflectionSettings::preset("off", 64).unwrap();
-        assert_eq!(due_faces(&off, 5, &[probe(u32::MAX, false)]).len(), 6);
-        assert!(due_faces(&off, 5, &[probe(3, false)]).is_empty());
+        assert_eq!(
+            due_faces(&off, 5, &[probe(u32::MAX, false)], MAIN_MS).len(),
+            6
+        );
+        assert!(due_faces(&off, 5, &[probe(3, false)], MAIN_MS).is_empty());
     }
 
     #[test]
-    fn adaptive_waits_by_coverage_and_the_budget_caps_the_frame() {
+    fn adaptive_takes_the_most_error_per_cost_within_the_budgets() {
         let s = ReflectionSettings::preset("adaptive", 128).unwrap();
-        let big = ProbeView {
-            coverage: 1.0,
-            ..probe(1, false)
+        let view = |coverage, face_size, age| ProbeView {
+            coverage,
+            face_size,
+            ..probe(age, false)
         };
-        let small = ProbeView {
-            coverage: 1e-4,
-            ..probe(1, false)
-        };
-        let allowed_small = s.allowed_staleness(1e-4);
-        assert!(allowed_small > 1);
+        // Equal cost and age: the probe with more of the bubble pixels first, its six
+        // stale faces together; the budget caps the frame.
+        let (big, small) = (view(0.2, 32, 3), view(0.02, 32, 3));
+        let due = due_faces(&s, 9, &[small, big], MAIN_MS);
+        assert_eq!(due.len(), 6, "{due:?}");
+        assert!(due.iter().all(|c| c.probe == 1), "{due:?}");
+        let (capture, budget) = (capture_ms(32, 20.0, 6), s.budget_share * MAIN_MS);
         assert!(
-            due_faces(&s, 9, &[small]).is_empty(),
-            "a small bubble may go stale longer"
+            capture <= budget && 2.0 * capture > budget,
+            "{capture} of {budget}"
         );
-        let due = due_faces(&s, 9, &[big, big, big]);
-        assert_eq!(due.len(), s.budget_faces as usize, "at most the budget");
+        // Faces of one probe go together, even of different ages (oldest first).
+        let mut mixed = view(0.2, 32, 3);
+        mixed.age[4] = 9;
+        mixed.current[2] = true;
+        let due = due_faces(&s, 9, &[mixed], MAIN_MS);
+        assert_eq!(
+            due.iter().map(|c| c.face).collect::<Vec<_>>(),
+            [4, 0, 1, 3, 5]
+        );
+        let due = due_faces(&s, 9, &[view(0.1, 32, 2), view(0.1, 32, 8)], MAIN_MS);
+        assert_eq!(due[0].probe, 1, "older first: {due:?}");
+        // The same share at four times the texels: its faces wait for the cheap ones.
+        let due = due_faces(&s, 9, &[view(0.1, 64, 4), view(0.1, 16, 4)], MAIN_MS);
+        assert_eq!(due[0].probe, 1, "cheaper first: {due:?}");
+        // A hundred times the pixels at the same cost weighs ten times the age, not a
+        // hundred: a small bubble 11 frames stale before a large one 1 frame stale.
+        let due = due_faces(&s, 9, &[view(0.5, 32, 1), view(0.005, 32, 11)], MAIN_MS);
+        assert_eq!(due[0].probe, 1, "√ of the share: {due:?}");
+        // A probe whose capture is over the budget gets its oldest faces that fit, or
+        // one when nothing else was taken: none waits for ever.
+        let mut huge = view(0.6, 128, 4);
+        huge.age[3] = 7;
+        let due = due_faces(&s, 9, &[huge], MAIN_MS);
+        assert!(capture_ms(128, 20.0, 1) > s.budget_share * MAIN_MS);
+        assert_eq!((due.len(), due[0].face), (1, 3), "{due:?}");
+        // Within the error budget nothing is captured: one frame of staleness of a
+        // probe with a hundredth of the bubble pixels.
+        let nearly = [view(0.001, 32, 1), view(0.099, 32, 0)];
+        let mut current = nearly;
+        current[1].current = [true; 6];
+        assert!(
+            due_faces(&s, 9, &current, MAIN_MS).is_empty(),
+            "within the budget"
+        );
+        // Never-captured faces come first, whatever the budget.
+        let fresh = [view(0.1, 32, u32::MAX), view(0.5, 32, 30)];
+        let due = due_faces(&s, 9, &fresh, MAIN_MS);
+        assert!(due.iter().take(6).all(|c| c.probe == 0), "{due:?}");
+        let capped = ReflectionSettings {
+            budget_faces: 2,
+            ..s
+        };
+        assert_eq!(
+            due_faces(&capped, 9, &fresh, MAIN_MS).len(),
+            2,
+            "the face budget caps it"
+        );
     }
 }

@@ -33,6 +33,10 @@ pub struct DrawStats {
     pub passes: u32,
     /// Draw calls issued.
     pub draw_calls: u32,
+    /// Views drawn into: a draw counts once per view it reaches, so one layered draw
+    /// seen by four faces counts four, as four six-pass draws would — a measure of
+    /// work that does not depend on the capture mode.
+    pub view_draws: u32,
     /// Geometry skipped by frustum culling.
     pub culled: u32,
 }
@@ -247,6 +251,7 @@ impl Renderer {
             gl.disable(glow::RASTERIZER_DISCARD);
         }
         self.stats.draw_calls += 1;
+        self.stats.view_draws += 1;
         Ok(())
     }
 
@@ -294,6 +299,7 @@ impl Renderer {
                 self.use_program(program, Some(&geometry.uniforms));
                 self.set_automatic(program, model, view);
                 mesh.draw(1);
+                self.stats.view_draws += 1;
             }
             Views::Layered(all) => {
                 let seen;
@@ -312,6 +318,7 @@ impl Renderer {
                 self.use_program(&variant, Some(&geometry.uniforms));
                 self.set_automatic_layered(&variant, model, layered);
                 mesh.draw(layered.len() as u32);
+                self.stats.view_draws += layered.len() as u32;
             }
         }
         self.stats.draw_calls += 1;
@@ -344,6 +351,7 @@ impl Renderer {
                 1
             }
         };
+        self.stats.view_draws += instances as u32;
         unsafe {
             self.gl.bind_vertex_array(Some(self.empty_vao));
             if instances > 1 {

@@ -154,6 +154,16 @@ pub(super) fn reflection_settings(
         0,
         1_000_000,
     )?;
+    if let Some(b) = &r.budget_share {
+        if !matches!(s.policy, Policy::Adaptive { .. }) {
+            return Err(c.error_at(
+                Some(b.span().start),
+                "reflections.budget_share: only the adaptive preset has a capture budget".into(),
+            ));
+        }
+        let share = c.number(&r.budget_share, "reflections.budget_share", 0.0, 0.0, 100.0)?;
+        s.budget_share = share as f32;
+    }
     if let Some(p) = &r.priority {
         s.priority = p
             .get_ref()

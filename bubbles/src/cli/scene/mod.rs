@@ -23,7 +23,7 @@
 //! face_by_screen = false   # face size from the bubble's size on screen
 //! interval = 1             # capture each cube map every n-th frame
 //! budget_faces = 0         # at most this many faces per frame (0: no limit)
-//! priority = "round-robin" # round-robin | screen-size
+//! priority = "round-robin" # round-robin | screen-size (the fixed policy's face budget)
 //! share_distance = 0.0     # bubbles closer than this share one cube map
 //! lod_by_screen = false    # sphere tessellation from size on screen
 //! pixel_normals = false    # the wobbled surface's normal per pixel
@@ -33,7 +33,8 @@
 //! wobble_once = false      # with the mesh as the surface: wobble each mesh once a frame (transform feedback), the same image
 //! relight = false          # with invalidation, layered: re-light or re-composite a face on its kept G-buffer when its geometry did not change (adaptive's default)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
-//! error_budget = 0.004     # adaptive only: allowed mean error from stale reflections
+//! error_budget = 0.004     # adaptive only: allowed mean error over the bubbles' pixels from stale maps
+//! budget_share = 0.3       # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit)
 //!
 //! [environment]
 //! courtyard = true         # the framework's demo environment

@@ -59,6 +59,7 @@ pub(super) struct ReflectionSpec {
     pub(super) face_by_screen: Option<bool>,
     pub(super) interval: Option<S<i64>>,
     pub(super) budget_faces: Option<S<i64>>,
+    pub(super) budget_share: Option<S<f64>>,
     pub(super) priority: Option<S<String>>,
     pub(super) share_distance: Option<S<f64>>,
     pub(super) lod_by_screen: Option<bool>,

@@ -38,7 +38,7 @@ fn a_full_file_parses() {
 fn the_reflections_table_sets_every_knob() {
     let s = parse(
         "[reflections]\npreset = \"adaptive\"\nface_size = 64\nbudget_faces = 5\n\
-         error_budget = 0.01\ncapture = \"layered\"\nshare_distance = 0.5\n",
+         error_budget = 0.01\ncapture = \"layered\"\nshare_distance = 0.5\nbudget_share = 0.25\n",
         Path::new("f.toml"),
     )
     .unwrap();
@@ -50,6 +50,7 @@ fn the_reflections_table_sets_every_knob() {
     );
     assert_eq!(r.policy, Policy::Adaptive { error_budget: 0.01 });
     assert_eq!(r.capture, CaptureMode::Layered);
+    assert_eq!(r.budget_share, 0.25);
     assert_eq!(
         parse("", Path::new("f.toml")).unwrap().reflections.capture,
         CaptureMode::SixPasses

@@ -2,6 +2,7 @@
 //! sizes and first fills), capturing a probe, and pointing each bubble at a map.
 
 use super::*;
+use crate::capture_cost::{capture_ms, main_view_ms};
 use crate::invalidation::ChangeKind;
 use crate::tessellation::projected_radius;
 
@@ -169,6 +170,11 @@ impl BubblesApp {
             .map(|probe| ProbeView {
                 needed: samples && probe.members.iter().any(|&i| sizes[i].0),
                 radius_px: probe.largest_radius_px(sizes),
+                face_size: self
+                    .scene
+                    .reflections
+                    .face_size_for(probe.largest_radius_px(sizes)),
+                view_draws_per_face: probe.view_draws_per_face,
                 coverage: probe
                     .members
                     .iter()
@@ -185,7 +191,10 @@ impl BubblesApp {
                 }),
             })
             .collect();
-        let chosen = due_faces(&self.scene.reflections, self.frame_index, &views);
+        let covered: f32 = views.iter().map(|v| v.coverage).sum();
+        let main_ms = main_view_ms(self.size.0 * self.size.1, self.main_view_draws, covered);
+        self.stats.main_view_ms_estimated = main_ms;
+        let chosen = due_faces(&self.scene.reflections, self.frame_index, &views, main_ms);
         let mut plans: Vec<ProbePlan> = views
             .iter()
             .enumerate()
@@ -207,7 +216,7 @@ impl BubblesApp {
             let radius_px = self.probes[p].largest_radius_px(sizes);
             self.fit_probe_size(p, settings.face_size_for(radius_px))?;
             if self.probes[p].has_empty_faces()
-                && (settings.budget_faces == 0 || self.probes.iter().all(|q| !q.complete()))
+                && (!settings.limits_faces() || self.probes.iter().all(|q| !q.complete()))
             {
                 plan.faces = CubeFace::ALL.to_vec();
             }
@@ -216,7 +225,7 @@ impl BubblesApp {
         for (p, plan) in plans.iter_mut().enumerate() {
             plan.first_fill = plan.needed
                 && !plan.faces.is_empty()
-                && settings.budget_faces == 0
+                && !settings.limits_faces()
                 && self.scene.render.reflect_bubbles
                 && self.probes[p].has_empty_faces();
         }
@@ -347,6 +356,7 @@ impl BubblesApp {
             sidedness: self.sidedness,
         };
         let before = self.deferred.stats();
+        let views_before = self.renderer.stats().view_draws;
         let mut drawn = Ok(());
         let mut after = |r: &mut Renderer, views: Views| {
             if reflect_bubbles && drawn.is_ok() {
@@ -379,6 +389,12 @@ impl BubblesApp {
         for &face in faces {
             self.probes[p].mark_captured(face, self.time, self.frame_index, at);
         }
+        let views_drawn = self.renderer.stats().view_draws - views_before;
+        let per_face = views_drawn as f32 / faces.len().max(1) as f32;
+        self.probes[p].view_draws_per_face = per_face;
+        let size = self.probes[p].size();
+        self.stats.capture_ms_estimated += capture_ms(size, per_face, faces.len());
+        self.stats.capture_view_draws += views_drawn;
         let done = self.deferred.stats();
         self.stats.cube_faces += faces.len() as u32;
         self.stats.faces_geometry += done.scenes - before.scenes;

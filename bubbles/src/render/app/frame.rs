@@ -47,6 +47,9 @@ impl BubblesApp {
         let graph = self.declare_frame(view, output, probes)?;
         let report = self.execute(graph)?;
         self.stats.draw_calls = self.renderer.stats().draw_calls;
+        self.stats.view_draws = self.renderer.stats().view_draws;
+        // What the next frame's capture budget is a share of (`capture_cost.rs`).
+        self.main_view_draws = self.stats.view_draws - self.stats.capture_view_draws;
         self.stats.passes_run = report.ran.len() as u32;
         self.stats.passes_skipped = report.skipped.len() as u32;
         self.frame_report = report;

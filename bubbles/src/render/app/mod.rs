@@ -81,7 +81,7 @@ pub enum Sidedness {
 }
 
 /// Counts of the last frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameStats {
     /// Cube-map faces rendered.
     pub cube_faces: u32,
@@ -96,6 +96,15 @@ pub struct FrameStats {
     pub bubble_draws: u32,
     /// All draw calls.
     pub draw_calls: u32,
+    /// Views drawn into (`DrawStats::view_draws`), all of them.
+    pub view_draws: u32,
+    /// Of those, in the cube-map captures.
+    pub capture_view_draws: u32,
+    /// The captures' cost as `capture_cost.rs` estimates it from their counts, ms.
+    pub capture_ms_estimated: f32,
+    /// The main view's estimated cost the adaptive budget was a share of, ms (from
+    /// last frame's counts; 0 when the schedule did not run).
+    pub main_view_ms_estimated: f32,
     /// Passes the frame graph ran.
     pub passes_run: u32,
     /// Passes the frame graph skipped (unread or up to date).
@@ -147,6 +156,9 @@ pub struct BubblesApp {
     frame_report: FrameReport,
     /// With [`BubblesApp::time_passes`]: the GPU time of every pass.
     pass_timer: Option<crate::pass_timer::PassTimer>,
+    /// Views drawn last frame outside the captures: the main view's work, of which the
+    /// adaptive captures may spend a share (`capture_cost.rs`).
+    main_view_draws: u32,
     probes: Vec<Probe>,
     /// The bubble sphere at every tessellation.
     meshes: Tessellations,
@@ -360,6 +372,7 @@ impl BubblesApp {
             stats: FrameStats::default(),
             frame_report: FrameReport::default(),
             pass_timer: None,
+            main_view_draws: 0,
             probes,
             meshes,
             wobble,

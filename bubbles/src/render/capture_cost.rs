@@ -1,0 +1,80 @@
+//! What capturing a cube face costs, and what the main view costs, as the adaptive
+//! schedule estimates them.
+//!
+//! The schedule spends a per-frame budget — a share of the main view's cost — on the
+//! faces that cut the most error per unit of cost (`schedule.rs`), so it needs both
+//! costs before anything is drawn. Timing each capture and feeding the time back would
+//! make the set of faces depend on the machine's load, and two runs of the same scene
+//! would differ; a model over counts keeps every frame reproducible (the bench's twin
+//! rows and the re-light test compare images bit for bit). The counts are the views
+//! drawn into (`DrawStats::view_draws`: a node, light or bubble drawn into one face
+//! counts one, the same in six-pass and layered capture), texels and pixels.
+//!
+//! The unit is a millisecond of llvmpipe on this project's 2-core machine. The
+//! constants are least-squares fits to one profiling run (each capture and the rest of
+//! each frame bracketed by `glFinish`; the seeded and busy bench scenes and the
+//! `default` and `esplanade` scenes at 320×180 and 160×90, the adaptive preset; 407
+//! captures, 128 frames after 3 of warm-up). Per scene the fits land within 30 % of the
+//! measured totals; `bubbles bench` prints the estimate next to the GL-timer-query
+//! measurement in its per-pass breakdown, so each run checks them. On a desktop GPU
+//! every figure is some hundred times smaller; the schedule uses only their ratios.
+
+/// The fixed part of one probe's capture (its passes' set-up, the mip levels), shared
+/// by the faces captured with it.
+pub const CAPTURE_MS: f32 = 3.2 * CAPTURE_SCALE;
+/// One view drawn into a face.
+pub const VIEW_DRAW_MS: f32 = 0.057 * CAPTURE_SCALE;
+/// One texel of a face through the passes.
+pub const TEXEL_MS: f32 = 0.00074 * CAPTURE_SCALE;
+/// The profiling run's fit of the captures was 1.3–1.4× under what the bench's GL timer
+/// queries measured for the captures of its frames (24.4 against 18.6 ms a frame
+/// seeded, 26.5 against 18.8 busy): the captures' constants are scaled up to them.
+const CAPTURE_SCALE: f32 = 1.35;
+/// One view drawn into the main view (larger than a face's: a draw there covers more).
+pub const MAIN_VIEW_DRAW_MS: f32 = 0.27;
+/// One pixel of the main view through the passes.
+pub const PIXEL_MS: f32 = 0.00036;
+/// One pixel more for each bubble layer over it (the ray cast and the film).
+pub const BUBBLE_PIXEL_MS: f32 = 0.002;
+
+/// The estimated cost of capturing `faces` faces of one probe, `size`² texels each,
+/// with `view_draws` views drawn into each.
+pub fn capture_ms(size: u32, view_draws: f32, faces: usize) -> f32 {
+    let texels = (size as f32).powi(2);
+    CAPTURE_MS + faces as f32 * (VIEW_DRAW_MS * view_draws + TEXEL_MS * texels)
+}
+
+/// The estimated cost of the main view: `view_draws` views drawn into a frame of
+/// `pixels`, of which the bubbles cover the fraction `bubble_coverage` (summed over
+/// bubbles, so overlaps count twice as they are drawn twice).
+pub fn main_view_ms(pixels: u32, view_draws: u32, bubble_coverage: f32) -> f32 {
+    let pixels = pixels as f32;
+    MAIN_VIEW_DRAW_MS * view_draws as f32
+        + PIXEL_MS * pixels
+        + BUBBLE_PIXEL_MS * pixels * bubble_coverage.clamp(0.0, 4.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_model_grows_with_its_counts_and_fits_the_profiled_captures() {
+        let ms = capture_ms;
+        assert!(ms(16, 20.0, 6) < ms(32, 20.0, 6) && ms(32, 20.0, 6) < ms(64, 20.0, 6));
+        assert!(ms(32, 10.0, 6) < ms(32, 40.0, 6));
+        assert!(ms(32, 20.0, 1) < ms(32, 20.0, 2) && ms(32, 20.0, 2) < 2.0 * ms(32, 20.0, 1));
+        // The commonest profiled capture, six 32² faces with 160 views drawn: 11.3 ms
+        // median, 8.8–19.3 between the quartiles (103 captures), in the profile's
+        // scale.
+        let six = capture_ms(32, 160.0 / 6.0, 6) / CAPTURE_SCALE;
+        assert!((8.8..19.3).contains(&six), "{six}");
+        // The seeded scene's main view: 49 views, 320×180, bubbles over 15 %: 62 ms.
+        let main = main_view_ms(320 * 180, 49, 0.154);
+        assert!((45.0..75.0).contains(&main), "{main}");
+        assert!(
+            main_view_ms(320 * 180, 49, 0.3) > main,
+            "bubbles cost pixels"
+        );
+    }
+}
