@@ -146,7 +146,7 @@ impl Default for ReflectionSettings {
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
 /// view (the bound is 1.5× the frame without live captures).
-pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
+pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.4;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
 

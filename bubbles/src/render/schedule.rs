@@ -240,7 +240,11 @@ mod tests {
 
     #[test]
     fn adaptive_takes_the_most_error_per_cost_within_the_budgets() {
-        let s = ReflectionSettings::preset("adaptive", 128).unwrap();
+        // A 20 ms budget: one probe of six 32² faces fits, two do not.
+        let s = ReflectionSettings {
+            budget_share: 0.4,
+            ..ReflectionSettings::preset("adaptive", 128).unwrap()
+        };
         let view = |coverage, face_size, age| ProbeView {
             coverage,
             face_size,
