@@ -167,13 +167,11 @@ impl BubblesApp {
         let views: Vec<ProbeView> = self
             .probes
             .iter()
-            .map(|probe| ProbeView {
+            .map(|probe| (probe, probe.largest_radius_px(sizes)))
+            .map(|(probe, radius_px)| ProbeView {
                 needed: samples && probe.members.iter().any(|&i| sizes[i].0),
-                radius_px: probe.largest_radius_px(sizes),
-                face_size: self
-                    .scene
-                    .reflections
-                    .face_size_for(probe.largest_radius_px(sizes)),
+                radius_px,
+                face_size: self.scene.reflections.face_size_for(radius_px),
                 view_draws_per_face: probe.view_draws_per_face,
                 coverage: probe
                     .members
