@@ -32,9 +32,51 @@ pub struct Probe {
     pub capture: CubeCapture,
     /// For each face: its last capture.
     captured: [Option<FaceRecord>; 6],
-    /// Views drawn per face in its last capture (`DrawStats::view_draws`): what the
-    /// schedule's cost model reads (`capture_cost.rs`); 0 before the first.
-    pub view_draws_per_face: f32,
+    /// What its last capture drew: what the schedule's cost model predicts the next
+    /// one from (`capture_cost.rs`).
+    last_draws: CaptureDraws,
+}
+
+/// The views drawn per face in a probe's capture (`DrawStats::view_draws`), split into
+/// the scene's and the other bubbles', and how many bubbles it could draw.
+///
+/// The split is there because the bubbles a capture may draw change: a first capture
+/// draws none (no bubble has a map to show yet), and a prediction from its count alone
+/// would make every later capture look cheap — with 5000 bubbles, 100 times too cheap.
+#[derive(Clone, Copy, Debug, Default)]
+struct CaptureDraws {
+    scene_views_per_face: f32,
+    bubble_views_per_face: f32,
+    drawable_bubbles: usize,
+}
+
+/// The views per face a bubble adds before a capture has drawn any: the six faces
+/// share the directions, so a small bubble lands in one of them, a sixth a face on
+/// average (more for bubbles over the faces' edges, fewer for those too small to draw;
+/// the probe's own ratio replaces it after its first capture with bubbles).
+const BUBBLE_VIEWS_PER_FACE: f32 = 1.0 / 6.0;
+
+impl CaptureDraws {
+    fn new(scene_views: u32, bubble_views: u32, faces: usize, drawable_bubbles: usize) -> Self {
+        let faces = faces.max(1) as f32;
+        CaptureDraws {
+            scene_views_per_face: scene_views as f32 / faces,
+            bubble_views_per_face: bubble_views as f32 / faces,
+            drawable_bubbles,
+        }
+    }
+
+    /// The views per face of a capture with `drawable_bubbles` other bubbles to draw:
+    /// the scene's as last time, the bubbles' scaled by how many there are now against
+    /// then (or a sixth of each before any was drawn).
+    fn predicted(&self, drawable_bubbles: usize) -> f32 {
+        let per_bubble = if self.drawable_bubbles > 0 {
+            self.bubble_views_per_face / self.drawable_bubbles as f32
+        } else {
+            BUBBLE_VIEWS_PER_FACE
+        };
+        self.scene_views_per_face + per_bubble * drawable_bubbles as f32
+    }
 }
 
 impl Probe {
@@ -45,8 +87,26 @@ impl Probe {
             member_nodes,
             capture,
             captured: [None; 6],
-            view_draws_per_face: 0.0,
+            last_draws: CaptureDraws::default(),
         }
+    }
+
+    /// Records what a capture drew: `scene_views` and `bubble_views` views over `faces`
+    /// faces, with `drawable_bubbles` other bubbles it could have drawn.
+    pub fn record_draws(
+        &mut self,
+        scene_views: u32,
+        bubble_views: u32,
+        faces: usize,
+        drawable_bubbles: usize,
+    ) {
+        self.last_draws = CaptureDraws::new(scene_views, bubble_views, faces, drawable_bubbles);
+    }
+
+    /// The views per face its next capture will draw when `drawable_bubbles` other
+    /// bubbles can be drawn (`CaptureDraws::predicted`).
+    pub fn predicted_views_per_face(&self, drawable_bubbles: usize) -> f32 {
+        self.last_draws.predicted(drawable_bubbles)
     }
 
     /// The face size.
@@ -161,5 +221,25 @@ impl Probe {
                 .max();
             r.stale = r.stale.max(reached);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_first_capture_without_bubbles_does_not_make_the_next_look_cheap() {
+        // The first capture drew 60 scene views over 6 faces and no bubble (none had a
+        // map yet); 4999 others can be drawn now: a sixth of each a face, not none.
+        let first = CaptureDraws::new(60, 0, 6, 0);
+        assert_eq!(first.predicted(0), 10.0);
+        assert!((first.predicted(4999) - (10.0 + 4999.0 / 6.0)).abs() < 1e-3);
+        // Once it has drawn bubbles, its own ratio: 30 views of 90 bubbles over 6 faces,
+        // then 180 bubbles draw twice as many.
+        let drawn = CaptureDraws::new(60, 30, 6, 90);
+        assert_eq!(drawn.predicted(90), 15.0);
+        assert_eq!(drawn.predicted(180), 20.0);
+        assert_eq!(CaptureDraws::new(0, 0, 0, 0).predicted(0), 0.0, "no faces: no NaN");
     }
 }

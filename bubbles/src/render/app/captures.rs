@@ -140,6 +140,21 @@ impl BubblesApp {
             .collect()
     }
 
+    /// For each probe, how many other bubbles its capture would draw now: those with a
+    /// map to show (as of the last frame), less its own; none when captures leave the
+    /// bubbles out.
+    fn drawable_bubbles(&self) -> Vec<usize> {
+        let ready = |i: &usize| self.map_ready.get(*i).copied().unwrap_or(false);
+        let all = (0..self.bubbles.len()).filter(ready).count();
+        self.probes
+            .iter()
+            .map(|probe| match self.scene.render.reflect_bubbles {
+                true => all - probe.members.iter().filter(|i| ready(i)).count(),
+                false => 0,
+            })
+            .collect()
+    }
+
     /// Asks the schedule which faces are due, then gets each probe that will be
     /// captured ready: its face size fitted to its bubbles on screen, every face when
     /// its map is empty (when unlimited, or when nothing can lend a map), and a first
@@ -164,15 +179,17 @@ impl BubblesApp {
         let scene_static = self.scene_is_static();
         let invalidation = self.scene.reflections.invalidation;
         let screen_area = (self.size.0 * self.size.1) as f32;
+        let drawable = self.drawable_bubbles();
         let views: Vec<ProbeView> = self
             .probes
             .iter()
-            .map(|probe| (probe, probe.largest_radius_px(sizes)))
-            .map(|(probe, radius_px)| ProbeView {
+            .zip(drawable)
+            .map(|(probe, drawable)| (probe, drawable, probe.largest_radius_px(sizes)))
+            .map(|(probe, drawable, radius_px)| ProbeView {
                 needed: samples && probe.members.iter().any(|&i| sizes[i].0),
                 radius_px,
                 face_size: self.scene.reflections.face_size_for(radius_px),
-                view_draws_per_face: probe.view_draws_per_face,
+                view_draws_per_face: probe.predicted_views_per_face(drawable),
                 coverage: probe
                     .members
                     .iter()
@@ -355,14 +372,21 @@ impl BubblesApp {
         };
         let before = self.deferred.stats();
         let views_before = self.renderer.stats().view_draws;
-        let mut drawn = Ok(());
+        let (mut drawn, mut bubble_views) = (Ok(()), 0);
         let mut after = |r: &mut Renderer, views: Views| {
             if reflect_bubbles && drawn.is_ok() {
+                let start = r.stats().view_draws;
                 match draw_bubbles_except(r, world, bubbles, views, skip, Some(face), how) {
                     Ok(n) => draws += n,
                     Err(e) => drawn = Err(e),
                 }
+                bubble_views += r.stats().view_draws - start;
             }
+        };
+        let drawable = if reflect_bubbles {
+            skip.iter().filter(|&&s| !s).count()
+        } else {
+            0
         };
         let frustum = (eye, 0.02, far);
         let exclude = &probe.member_nodes;
@@ -389,7 +413,8 @@ impl BubblesApp {
         }
         let views_drawn = self.renderer.stats().view_draws - views_before;
         let per_face = views_drawn as f32 / faces.len().max(1) as f32;
-        self.probes[p].view_draws_per_face = per_face;
+        let scene_views = views_drawn - bubble_views;
+        self.probes[p].record_draws(scene_views, bubble_views, faces.len(), drawable);
         let size = self.probes[p].size();
         self.stats.capture_ms_estimated += capture_ms(size, per_face, faces.len());
         self.stats.capture_view_draws += views_drawn;
