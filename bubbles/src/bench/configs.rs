@@ -3,7 +3,7 @@
 
 use super::{BenchOptions, Config};
 use crate::mode::RenderMode;
-use crate::reflections::{Policy, Priority, ReflectionSettings, ADAPTIVE_BUDGET_SHARE};
+use crate::reflections::{Policy, Priority, ReflectionSettings};
 use crate::scene::{self, BubbleSettings, Scene};
 use crate::Error;
 use framework::render::{Antialias, CaptureMode};
@@ -269,9 +269,9 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..default
         },
     ));
-    // The frame's capture budget, the knob that trades time for staleness: half and
-    // twice the default's.
-    for share in [ADAPTIVE_BUDGET_SHARE / 2.0, ADAPTIVE_BUDGET_SHARE * 2.0] {
+    // The frame's capture budget, the knob that trades time for staleness: on both
+    // sides of the default's.
+    for share in [0.2, 0.4, 0.8] {
         c.push(Config::new(
             format!("adaptive-0.004-layered-budget-{share}"),
             ReflectionSettings {
@@ -280,6 +280,17 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             },
         ));
     }
+    // No budget at all: every face that is out of date, every frame, at the default's
+    // face sizes and meshes — the staleness gone, what is left is the default's own
+    // resolution and surface error, and the cost of live reflections.
+    c.push(Config::new(
+        "adaptive-0-layered-unlimited",
+        ReflectionSettings {
+            policy: Policy::Adaptive { error_budget: 0.0 },
+            budget_share: 0.0,
+            ..default
+        },
+    ));
     c.push(Config {
         mode: RenderMode::Physical,
         ..Config::new("adaptive-0.004-layered-physical", default)

@@ -240,6 +240,10 @@ mod tests {
         let drawn = CaptureDraws::new(60, 30, 6, 90);
         assert_eq!(drawn.predicted(90), 15.0);
         assert_eq!(drawn.predicted(180), 20.0);
-        assert_eq!(CaptureDraws::new(0, 0, 0, 0).predicted(0), 0.0, "no faces: no NaN");
+        assert_eq!(
+            CaptureDraws::new(0, 0, 0, 0).predicted(0),
+            0.0,
+            "no faces: no NaN"
+        );
     }
 }

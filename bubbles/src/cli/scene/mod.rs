@@ -34,7 +34,7 @@
 //! relight = false          # with invalidation, layered: re-light or re-composite a face on its kept G-buffer when its geometry did not change (adaptive's default)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error over the bubbles' pixels from stale maps
-//! budget_share = 0.4       # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit)
+//! budget_share = 0.3       # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit)
 //!
 //! [environment]
 //! courtyard = true         # the framework's demo environment

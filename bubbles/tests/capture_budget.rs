@@ -1,0 +1,95 @@
+//! The adaptive schedule keeps to its capture budget, on both backends.
+//!
+//! The schedule picks faces by what it predicts their captures will draw; the frame
+//! then counts what they did draw (`FrameStats::capture_ms_estimated`, the same cost
+//! model over the real counts). A probe's first capture draws no other bubble (none has
+//! a map yet), and predicting later captures from that count made them look cheap: with
+//! 5000 bubbles the frames spent ten times their budget. After the first frame, which
+//! fills every map, the captures a frame made must cost no more than its budget
+//! (`budget_share` of the main view's estimate, `FrameStats::main_view_ms_estimated`)
+//! within a stated tolerance — or be a single probe, which may go over (none waits for
+//! ever).
+
+use bubbles::app::BubblesApp;
+use bubbles::reflections::ReflectionSettings;
+use bubbles::scene;
+use glam::Vec3;
+use integration_tests::{context, BACKENDS};
+
+/// How far over its budget a frame's captures may come: the prediction takes a sixth
+/// of the other bubbles a face before a probe has drawn any, and bubbles over a face's
+/// edges are drawn into two or three.
+const TOLERANCE: f32 = 1.3;
+
+const BUBBLES: usize = 64;
+
+#[test]
+fn adaptive_captures_stay_within_their_budget_once_the_maps_are_filled() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut s = scene::load_default().unwrap();
+        (s.render.width, s.render.height) = (192, 108);
+        // A budget for several probes a frame, so that a frame that takes too many can
+        // be told from one that takes a single probe over it.
+        s.reflections = ReflectionSettings {
+            budget_share: 1.5,
+            ..ReflectionSettings::preset("adaptive", 32).unwrap()
+        };
+        s.render.reflect_bubbles = true;
+        // 64 small bubbles on a grid inside the courtyard, each with its own probe: most
+        // of what a face draws is other bubbles.
+        let template = s.bubbles[0];
+        s.bubbles = (0..BUBBLES)
+            .map(|i| {
+                let mut b = template;
+                let (x, z) = ((i % 8) as f32, (i / 8) as f32);
+                b.center = Vec3::new(x * 0.8 - 2.8, 0.8 + 0.3 * (i % 3) as f32, z * 0.75 - 2.6);
+                b.radius = 0.18;
+                b.seed = i as u32;
+                b
+            })
+            .collect();
+        let share = s.reflections.budget_share;
+        let mut app = BubblesApp::new(&ctx, s).unwrap();
+        let (mut faces, mut worst, mut several) = (0, 0.0f32, 0);
+        for k in 0..8 {
+            app.set_time(3.0 + k as f64 / 60.0);
+            app.render_image().unwrap();
+            let st = app.stats();
+            if k == 0 {
+                assert_eq!(
+                    st.cube_faces as usize,
+                    BUBBLES * 6,
+                    "{backend:?}: the first frame fills every map"
+                );
+                continue;
+            }
+            let budget = share * st.main_view_ms_estimated;
+            let ratio = st.capture_ms_estimated / budget;
+            println!(
+                "capture budget {backend:?} frame {k}: {} faces, {:.1} ms of captures by the \
+                 model over their draws, budget {budget:.1} ms ({ratio:.2}×)",
+                st.cube_faces, st.capture_ms_estimated
+            );
+            assert!(
+                ratio <= TOLERANCE || st.cube_faces <= 6,
+                "{backend:?} frame {k}: captures {:.1} ms against a budget of {budget:.1} ms",
+                st.capture_ms_estimated
+            );
+            faces += st.cube_faces;
+            if st.cube_faces > 6 {
+                several += 1;
+                worst = worst.max(ratio);
+            }
+        }
+        assert!(
+            several >= 4,
+            "{backend:?}: only {several} of 7 frames captured more than one probe's faces"
+        );
+        println!(
+            "capture budget {backend:?}: {faces} faces in 7 frames, worst {worst:.2}× the budget \
+             over the {several} frames of more than six faces"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
