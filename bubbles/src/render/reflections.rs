@@ -145,10 +145,10 @@ impl Default for ReflectionSettings {
 /// the screen, was fitted to the whole image, where the other pixels dilute it.)
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
-/// view. The bound is 1.5× the frame without live captures; in wall time the
-/// captures cost about 1.2× their estimate (their CPU side is outside the GL timer
-/// queries the model was scaled to) and the busy scene's main view about 0.86× its
-/// estimate, so 0.4 landed at 1.35–1.72× the floor there and 0.3 leaves the margin.
+/// view. The bound is 1.5× the frame without live captures; with the estimates'
+/// errors (in two bench runs a capture's wall time was 0.6–1.4× its estimate, a main
+/// view's 0.7–1.1×) and the machine's noise, 0.4 landed at 1.35–1.72× the floor on the
+/// busy scene and 0.3 at 1.24–1.29× (README, *The current run*).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
