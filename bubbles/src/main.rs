@@ -91,6 +91,10 @@ struct BenchArgs {
     /// Timed frames per configuration (default 120; 1 ..= 100000).
     #[arg(long = "bench-frames")]
     frames: Option<i64>,
+    /// Untimed frames before them (default 4; quick 2; 0 ..= 100000): 120 or so measures
+    /// the steady state of schedules that keep maps from frame to frame.
+    #[arg(long = "warmup-frames")]
+    warmup: Option<i64>,
     /// Image width (default 640).
     #[arg(long)]
     width: Option<i64>,
@@ -454,6 +458,9 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
     };
     if let Some(f) = args.frames {
         o.frames = check_integer(f, limits::FRAMES).map_err(flag("bench-frames"))?;
+    }
+    if let Some(w) = args.warmup {
+        o.warmup = check_integer(w, (0, limits::FRAMES.1)).map_err(flag("warmup-frames"))?;
     }
     if let Some(w) = args.width {
         o.width = check_integer(w, limits::IMAGE_SIZE).map_err(flag("width"))?;

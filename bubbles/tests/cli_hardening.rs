@@ -335,6 +335,18 @@ fn every_bad_input_exits_2_with_its_reason_and_writes_nothing() {
             &["--bench-frames: 0 is out of range"],
         ),
         case(
+            "bench warm-up out of range",
+            &[
+                "bench",
+                "--quick",
+                "--out-dir",
+                p(&d),
+                "--warmup-frames",
+                "100001",
+            ],
+            &["--warmup-frames: 100001 is out of range"],
+        ),
+        case(
             "bench with an unknown configuration",
             &[
                 "bench",

@@ -55,9 +55,9 @@ pub fn run_config(
     if keep == Keep::ImagesAndBackdrops {
         app.keep_backdrop();
     }
-    let t0 = 2.0;
-    for k in 0..o.warmup {
-        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
+    let (t0, warmup) = (o.first_timed_frame(), o.warmup_for(config));
+    for k in 0..warmup {
+        app.set_time(t0 - (warmup - k) as f64 / 60.0);
         app.render(Output::Image)?;
         app.finish();
         tick();
@@ -106,9 +106,9 @@ pub fn pass_breakdown(
     config: &Config,
 ) -> Result<Vec<(String, f64)>, Error> {
     let mut app = BubblesApp::new(context, configured(scene, o, config))?;
-    let t0 = 2.0;
-    for k in 0..o.warmup {
-        app.set_time(t0 - (o.warmup - k) as f64 / 60.0);
+    let (t0, warmup) = (o.first_timed_frame(), o.warmup_for(config));
+    for k in 0..warmup {
+        app.set_time(t0 - (warmup - k) as f64 / 60.0);
         app.render(Output::Image)?;
     }
     app.time_passes();

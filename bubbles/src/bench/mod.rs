@@ -45,7 +45,8 @@ pub struct BenchOptions {
     pub bubbles: usize,
     /// Timed frames per configuration.
     pub frames: u32,
-    /// Untimed warm-up frames per configuration.
+    /// Untimed warm-up frames per configuration (at most [`NO_HISTORY_WARMUP`] for
+    /// one without history, `Config::has_history`).
     pub warmup: u32,
     /// Image size.
     pub width: u32,
@@ -86,7 +87,29 @@ pub struct ScalingPoint {
     pub estimate: u64,
 }
 
+/// The warm-up of a configuration that captures every face every frame: its frames
+/// depend on the time alone, after the first frames' captures of the other bubbles.
+pub const NO_HISTORY_WARMUP: u32 = 4;
+
 impl BenchOptions {
+    /// The warm-up frames of `config`: all of `warmup` where its frames depend on
+    /// earlier captures, else at most [`NO_HISTORY_WARMUP`] (a steady-state run of 120
+    /// warm-up frames would otherwise spend 20 minutes on the reference alone).
+    pub fn warmup_for(&self, config: &Config) -> u32 {
+        if config.has_history() {
+            self.warmup
+        } else {
+            self.warmup.min(NO_HISTORY_WARMUP)
+        }
+    }
+
+    /// The time of the first timed frame, seconds: 2 s, or later where the warm-up
+    /// would start before time 0. The same for every configuration, so the timed frames
+    /// of every row show the same instants.
+    pub fn first_timed_frame(&self) -> f64 {
+        (self.warmup as f64 / 60.0).max(2.0)
+    }
+
     /// The full benchmark: 16 bubbles, 640×360, 120 frames.
     pub fn full() -> Self {
         BenchOptions {
@@ -156,6 +179,14 @@ impl Config {
     pub fn scored(&self) -> bool {
         self.mode == crate::mode::RenderMode::Final
             && self.antialias == framework::render::Antialias::None
+    }
+
+    /// Whether a frame of it depends on earlier frames' captures: false only where
+    /// every face of every map is captured every frame (the reference, `seed` and its
+    /// variants), whose frames need no more warm-up than the first captures.
+    pub fn has_history(&self) -> bool {
+        let r = &self.reflections;
+        !(r.policy == crate::reflections::Policy::Fixed && r.interval <= 1 && r.budget_faces == 0)
     }
 
     /// The same configuration with captures stopped after the first frame: what it
@@ -387,6 +418,37 @@ mod tests {
             row("d", 1.0, 0.1),
         ];
         assert_eq!(pareto_front(&rows), vec![0, 1, 3]);
+    }
+
+    #[test]
+    fn only_rows_that_capture_everything_every_frame_skip_the_long_warm_up() {
+        let o = BenchOptions {
+            warmup: 120,
+            ..BenchOptions::full()
+        };
+        let c = configs(&o);
+        let row = |name: &str| c.iter().find(|c| c.name == name).expect(name);
+        for name in ["reference", "seed", "seed-exact-surface", "seed-layered"] {
+            assert!(!row(name).has_history(), "{name}");
+            assert_eq!(o.warmup_for(row(name)), NO_HISTORY_WARMUP, "{name}");
+        }
+        for name in [
+            "no-reflections",
+            "interval-4",
+            "budget-6-screen-priority",
+            "adaptive-0.004-layered",
+        ] {
+            assert!(row(name).has_history(), "{name}");
+            assert_eq!(o.warmup_for(row(name)), 120, "{name}");
+            assert!(row(name).floor().has_history(), "{name}'s floor");
+        }
+        // Every row's timed frames start at one instant, after its whole warm-up.
+        assert_eq!(o.first_timed_frame(), 2.0);
+        let long = BenchOptions {
+            warmup: 300,
+            ..BenchOptions::full()
+        };
+        assert_eq!(long.first_timed_frame(), 5.0, "no frame before time 0");
     }
 
     #[test]

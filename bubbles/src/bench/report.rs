@@ -186,8 +186,8 @@ pub fn write_outputs(
     let mut md = String::new();
     md.push_str("# Bubbles benchmark\n\n");
     md.push_str(&format!(
-        "{}x{}, {} timed frames after {} warm-up frames per configuration and per floor, each row run {} times in rotated order; final mode, animated courtyard. Errors against `reference` over the whole image and over the bubbles' pixels (see `bubbles/src/bench/mod.rs`).\n\n",
-        o.width, o.height, o.frames, o.warmup, o.repeats
+        "{}x{}, {} timed frames from t = {:.2} s after {} warm-up frames per configuration and per floor ({} for those that capture every face every frame, whose frames have no history), each row run {} times in rotated order; final mode, animated courtyard. Errors against `reference` over the whole image and over the bubbles' pixels (see `bubbles/src/bench/mod.rs`).\n\n",
+        o.width, o.height, o.frames, o.first_timed_frame(), o.warmup, o.warmup.min(super::NO_HISTORY_WARMUP), o.repeats
     ));
     md.push_str(&format!(
         "Machine: {} logical CPUs; GL_RENDERER `{}`; GL_VERSION `{}`; LP_NUM_THREADS {}; timer queries {} (frame time is wall time with glFinish).\n\n",
