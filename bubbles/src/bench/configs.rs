@@ -271,7 +271,7 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     ));
     // The frame's capture budget, the knob that trades time for staleness: on both
     // sides of the default's.
-    for share in [0.2, 0.4, 0.8] {
+    for share in [0.2, 0.4, 0.6, 0.8] {
         c.push(Config::new(
             format!("adaptive-0.004-layered-budget-{share}"),
             ReflectionSettings {

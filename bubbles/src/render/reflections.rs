@@ -145,10 +145,12 @@ impl Default for ReflectionSettings {
 /// the screen, was fitted to the whole image, where the other pixels dilute it.)
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
-/// view. The bound is 1.5× the frame without live captures; with the estimates'
-/// errors (in two bench runs a capture's wall time was 0.6–1.4× its estimate, a main
-/// view's 0.7–1.1×) and the machine's noise, 0.4 landed at 1.35–1.72× the floor on the
-/// busy scene and 0.3 at 1.24–1.29× (README, *The current run*).
+/// view. The bound is 1.5× the frame without live captures. Measured with the
+/// capture-cost prediction as it is now, in three runs (README, *Steady state*): 0.3
+/// ran at 1.23–1.29× the floor seeded and 1.21–1.36× busy; 0.4 at 1.29–1.41× and
+/// 1.11–1.59×, over the bound in one run of three, for a steady-state bubble-pixel
+/// p99 of 0.215 / 0.131 against 0.3's 0.258 / 0.144 (the bound 0.2: neither meets it
+/// on the seeded scene).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;

@@ -144,14 +144,14 @@ impl BubblesApp {
     /// map to show (as of the last frame), less its own; none when captures leave the
     /// bubbles out.
     fn drawable_bubbles(&self) -> Vec<usize> {
+        if !self.scene.render.reflect_bubbles {
+            return vec![0; self.probes.len()];
+        }
         let ready = |i: &usize| self.map_ready.get(*i).copied().unwrap_or(false);
         let all = (0..self.bubbles.len()).filter(ready).count();
         self.probes
             .iter()
-            .map(|probe| match self.scene.render.reflect_bubbles {
-                true => all - probe.members.iter().filter(|i| ready(i)).count(),
-                false => 0,
-            })
+            .map(|probe| all - probe.members.iter().filter(|i| ready(i)).count())
             .collect()
     }
 
