@@ -42,7 +42,8 @@ pub struct Probe {
 ///
 /// The split is there because the bubbles a capture may draw change: a first capture
 /// draws none (no bubble has a map to show yet), and a prediction from its count alone
-/// would make every later capture look cheap — with 5000 bubbles, 100 times too cheap.
+/// would make every later capture look cheap — with 5000 bubbles, the frames spent ten
+/// times their capture budget.
 #[derive(Clone, Copy, Debug, Default)]
 struct CaptureDraws {
     scene_views_per_face: f32,

@@ -38,7 +38,7 @@ pub struct ProbeView {
     pub coverage: f32,
     /// The face size it will be captured at.
     pub face_size: u32,
-    /// Views drawn per face in its last capture (`Probe::view_draws_per_face`).
+    /// Views its capture will draw per face (`Probe::predicted_views_per_face`).
     pub view_draws_per_face: f32,
     /// Frames since each face was captured (`u32::MAX`: never).
     pub age: [u32; 6],
