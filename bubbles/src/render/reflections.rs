@@ -146,8 +146,8 @@ impl Default for ReflectionSettings {
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
 /// view. The bound is 1.5× the frame without live captures. Measured with the
-/// capture-cost prediction as it is now, in three runs (README, *Steady state*): 0.3
-/// ran at 1.23–1.29× the floor seeded and 1.21–1.36× busy; 0.4 at 1.29–1.41× and
+/// capture-cost prediction as it is now (README, *Steady state*): 0.3 ran at
+/// 1.23–1.39× the floor seeded and 1.17–1.36× busy in four runs; 0.4 at 1.29–1.41× and
 /// 1.11–1.59×, over the bound in one run of three, for a steady-state bubble-pixel
 /// p99 of 0.215 / 0.131 against 0.3's 0.258 / 0.144 (the bound 0.2: neither meets it
 /// on the seeded scene).
