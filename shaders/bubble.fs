@@ -33,6 +33,7 @@
 // map comes after.
 #include "common/wobble.glsl"
 #include "common/surface_hit.glsl"
+#include "common/bubble_variant.glsl"
 #include "common/parallax.glsl"
 #include "common/film_table.glsl"
 #include "common/film_thickness.glsl"
@@ -48,7 +49,6 @@
 #define MODE_PHYSICAL 5
 
 uniform samplerCube Reflection;
-uniform int Mode;
 uniform vec3 ViewPosition PER_VIEW; // automatic
 uniform float AlphaRim;
 uniform float AlphaCentre;
@@ -60,7 +60,6 @@ uniform float NoiseWeight;
 uniform float ReflectionWeight;
 uniform float FilmWeight;
 uniform float FilmTint;
-uniform bool PixelNormals;
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
 

@@ -4,6 +4,7 @@
 // finds the surface itself (common/surface_hit.glsl). With PreWobbled the mesh was
 // wobbled once this frame (bubble_wobble.vs): Vertex and Normal are the wobbled ones.
 #include "common/wobble.glsl"
+#include "common/bubble_variant.glsl"
 #include "common/views_vertex.glsl"
 
 layout(location = 0) in vec3 Vertex;
@@ -12,10 +13,10 @@ layout(location = 1) in vec3 Normal; // with PreWobbled: the wobbled normal
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
 uniform mat4 WorldViewProjection PER_VIEW; // automatic (per view when layered)
-uniform bool PixelNormals;          // the fragment stage computes the normal: skip it here
-uniform bool ExactSurface;          // the fragment stage finds the surface: draw the shell
+// PixelNormals: the fragment stage computes the normal, skip it here; ExactSurface: the
+// fragment stage finds the surface, draw the shell; PreWobbled: the mesh is already
+// wobbled (common/bubble_variant.glsl).
 uniform float ShellRadius;          // in radii: just outside the wobble's reach (CPU, per mesh)
-uniform bool PreWobbled;            // the mesh is already wobbled (transform feedback, per frame)
 
 out vec3 WorldPosition;
 out vec3 WorldNormal;

@@ -23,7 +23,6 @@
 // Illinois variant: it keeps the bracket and still converges fast) then refines it.
 #include "wobble.glsl"
 
-uniform bool ExactSurface;
 uniform mat4 WorldInverse; // automatic
 
 const int SURFACE_MARCH = 4;

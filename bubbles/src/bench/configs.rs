@@ -269,6 +269,15 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..default
         },
     ));
+    // The other bubbles drawn into faces as the main view draws them (the exact
+    // surface, the program's uniform branches), as before `face_bubbles_as_mesh`.
+    c.push(Config::new(
+        "adaptive-0.004-layered-exact-in-faces",
+        ReflectionSettings {
+            face_bubbles_as_mesh: false,
+            ..default
+        },
+    ));
     // The frame's capture budget, the knob that trades time for staleness: on both
     // sides of the default's.
     for share in [0.2, 0.4, 0.6, 0.8] {

@@ -11,24 +11,33 @@
 //! counts one, the same in six-pass and layered capture), texels and pixels.
 //!
 //! The unit is a millisecond of llvmpipe on this project's 2-core machine. The
-//! constants are least-squares fits to one profiling run (each capture and the rest of
-//! each frame bracketed by `glFinish`; the seeded and busy bench scenes and the
-//! `default` and `esplanade` scenes at 320×180 and 160×90, the adaptive preset; 407
-//! captures, 128 frames after 3 of warm-up). Per scene the fits land within 30 % of the
-//! measured totals; `bubbles bench` prints the estimate next to the GL-timer-query
-//! measurement in its per-pass breakdown, so each run checks them. On a desktop GPU
-//! every figure is some hundred times smaller; the schedule uses only their ratios.
+//! captures' constants are least-squares fits to one profiling run of the adaptive
+//! preset as it is now, with the other bubbles drawn into faces as wobbled meshes
+//! (`face_bubbles_as_mesh`): each stage of each capture bracketed by `glFinish`; the
+//! seeded bench scene, the busy one and the `default` and `esplanade` scenes at
+//! 320×180 and 160×90, 64 frames each; 582 captures. Per scene the fit lands within
+//! 25 % of the measured total (0.77–1.24×). The main view's are from an earlier run of
+//! the same kind (407 captures and their frames). `bubbles bench` prints the estimate
+//! next to the GL-timer-query measurement in its per-pass breakdown, so each run
+//! checks them. On a desktop GPU every figure is some hundred times smaller; the
+//! schedule uses only their ratios.
+//!
+//! The first fit, with the bubbles drawn into faces as the main view draws them (the
+//! exact surface), had 3.2 ms a capture, 0.057 a view and 0.00074 a texel: a capture
+//! cost about twice what it does now, and the difference was the bubbles' shading
+//! (`shaders/common/bubble_variant.glsl`).
 
 /// The fixed part of one probe's capture (its passes' set-up, the mip levels), shared
 /// by the faces captured with it.
-pub const CAPTURE_MS: f32 = 3.2 * CAPTURE_SCALE;
+pub const CAPTURE_MS: f32 = 1.17 * CAPTURE_SCALE;
 /// One view drawn into a face.
-pub const VIEW_DRAW_MS: f32 = 0.057 * CAPTURE_SCALE;
+pub const VIEW_DRAW_MS: f32 = 0.032 * CAPTURE_SCALE;
 /// One texel of a face through the passes.
-pub const TEXEL_MS: f32 = 0.00074 * CAPTURE_SCALE;
-/// The profiling run's fit of the captures was 1.3–1.4× under what the bench's GL timer
-/// queries measured for the captures of its frames (24.4 against 18.6 ms a frame
-/// seeded, 26.5 against 18.8 busy): the captures' constants are scaled up to them.
+pub const TEXEL_MS: f32 = 0.00038 * CAPTURE_SCALE;
+/// The first profiling run's fit of the captures was 1.3–1.4× under what the bench's
+/// GL timer queries measured for the captures of its frames (24.4 against 18.6 ms a
+/// frame seeded, 26.5 against 18.8 busy): the captures' constants are scaled up by as
+/// much.
 const CAPTURE_SCALE: f32 = 1.35;
 /// One view drawn into the main view (larger than a face's: a draw there covers more).
 pub const MAIN_VIEW_DRAW_MS: f32 = 0.27;
@@ -64,11 +73,10 @@ mod tests {
         assert!(ms(16, 20.0, 6) < ms(32, 20.0, 6) && ms(32, 20.0, 6) < ms(64, 20.0, 6));
         assert!(ms(32, 10.0, 6) < ms(32, 40.0, 6));
         assert!(ms(32, 20.0, 1) < ms(32, 20.0, 2) && ms(32, 20.0, 2) < 2.0 * ms(32, 20.0, 1));
-        // The commonest profiled capture, six 32² faces with 160 views drawn: 11.3 ms
-        // median, 8.8–19.3 between the quartiles (103 captures), in the profile's
-        // scale.
-        let six = capture_ms(32, 160.0 / 6.0, 6) / CAPTURE_SCALE;
-        assert!((8.8..19.3).contains(&six), "{six}");
+        // A full capture in the profile, six 32² faces with 81 views drawn: 5.9 ms
+        // median, 4.6–7.3 between the quartiles (42 captures), in the profile's scale.
+        let six = capture_ms(32, 81.0 / 6.0, 6) / CAPTURE_SCALE;
+        assert!((4.6..7.3).contains(&six), "{six}");
         // The seeded scene's main view: 49 views, 320×180, bubbles over 15 %: 62 ms.
         let main = main_view_ms(320 * 180, 49, 0.154);
         assert!((45.0..75.0).contains(&main), "{main}");

@@ -99,12 +99,14 @@ impl MemoryEstimate {
             format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
-        if r.wobbles_once() {
-            // Each bubble's wobbled copy of its mesh: position and normal per vertex, at
-            // most the finest level's (segments + 1) × (rings + 1) vertices.
+        // Each bubble's wobbled copy of its mesh (for the main view, and one for the cube
+        // faces): position and normal per vertex, at most the finest level's
+        // (segments + 1) × (rings + 1) vertices.
+        let copies = r.wobbles_once() as u64 + r.face_bubbles_as_mesh as u64;
+        if copies > 0 {
             let (segments, rings) = crate::tessellation::LODS[crate::tessellation::FINEST_LOD];
             let vertices = ((segments + 1) * (rings + 1)) as u64;
-            let n = scene.bubbles.len() as u64;
+            let n = scene.bubbles.len() as u64 * copies;
             e.add(format!("{n} wobbled meshes"), n * vertices * 24);
         }
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {

@@ -91,6 +91,13 @@ pub struct ReflectionSettings {
     /// that in the main view and every cube face, instead of evaluating the noise per
     /// vertex in every draw. The same image.
     pub wobble_once: bool,
+    /// In cube faces, draw the other bubbles as their mesh wobbled once a frame
+    /// (transform feedback) and shaded with its vertex normals, instead of as the main
+    /// view draws them (the exact surface, found per pixel). A bubble seen in another's
+    /// reflection is a few texels across and is seen through a film that reflects a
+    /// few per cent; the noise then leaves the per-draw vertex and fragment stages of
+    /// every capture, where llvmpipe spent 70 % of a capture on it (`capture_cost.rs`).
+    pub face_bubbles_as_mesh: bool,
     /// Keep a captured face until something it sees changes (a node's bounds or a
     /// light's range entering its frustum, or its probe moving), instead of treating
     /// every face as out of date once the scene is animated (`invalidation.rs`).
@@ -129,6 +136,7 @@ impl Default for ReflectionSettings {
             pixel_normals: false,
             exact_surface: false,
             wobble_once: false,
+            face_bubbles_as_mesh: false,
             invalidation: false,
             parallax_correction: false,
             relight: false,
@@ -200,6 +208,9 @@ impl ReflectionSettings {
                 // The shell's tessellation no longer shows: coarse shells for small
                 // bubbles save vertices (`adaptive-0.004-one-mesh`).
                 lod_by_screen: true,
+                // Bubbles in a reflection need not be exact
+                // (`adaptive-0.004-layered-exact-in-faces`).
+                face_bubbles_as_mesh: true,
                 // A face nothing changed in is not captured again (`invalidation.rs`).
                 invalidation: true,
                 parallax_correction: true,
@@ -292,6 +303,9 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.wobbles_once() {
             write!(f, ", wobbled once per frame")?;
+        }
+        if self.face_bubbles_as_mesh {
+            write!(f, ", bubbles in faces as wobbled meshes")?;
         }
         if self.exact_surface {
             write!(f, ", exact surface per pixel")?;

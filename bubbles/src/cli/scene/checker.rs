@@ -186,6 +186,7 @@ pub(super) fn reflection_settings(
         (r.parallax_correction, &mut s.parallax_correction),
         (r.relight, &mut s.relight),
         (r.wobble_once, &mut s.wobble_once),
+        (r.face_bubbles_as_mesh, &mut s.face_bubbles_as_mesh),
     ] {
         if let Some(v) = key {
             *knob = v;

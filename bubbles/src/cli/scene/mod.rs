@@ -31,6 +31,7 @@
 //! invalidation = false     # re-capture a face only when what it sees changed (adaptive's default)
 //! parallax_correction = false  # correct moved or lent maps against the courtyard (adaptive's default)
 //! wobble_once = false      # with the mesh as the surface: wobble each mesh once a frame (transform feedback), the same image
+//! face_bubbles_as_mesh = false  # in cube faces, other bubbles as meshes wobbled once a frame, not the exact surface (adaptive's default)
 //! relight = false          # with invalidation, layered: re-light or re-composite a face on its kept G-buffer when its geometry did not change (adaptive's default)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error over the bubbles' pixels from stale maps

@@ -69,6 +69,7 @@ pub(super) struct ReflectionSpec {
     pub(super) parallax_correction: Option<bool>,
     pub(super) relight: Option<bool>,
     pub(super) wobble_once: Option<bool>,
+    pub(super) face_bubbles_as_mesh: Option<bool>,
     pub(super) error_budget: Option<S<f64>>,
     pub(super) capture: Option<S<String>>,
 }

@@ -364,10 +364,16 @@ impl BubblesApp {
         let face = FaceDetail {
             size: probe.size(),
             meshes: self.scene.reflections.lod_by_screen.then_some(&self.meshes),
+            wobbled: self
+                .scene
+                .reflections
+                .face_bubbles_as_mesh
+                .then_some(&self.face_wobbled[..]),
         };
         let (world, bubbles, skip) = (&self.world, &self.bubbles, &skip);
         let how = BubbleDraw {
             pipelines: &self.bubble,
+            face_pipelines: self.face_bubble.as_ref(),
             sidedness: self.sidedness,
         };
         let before = self.deferred.stats();

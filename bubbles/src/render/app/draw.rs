@@ -34,17 +34,23 @@ pub(super) fn new_capture(
 #[derive(Clone, Copy)]
 pub(super) struct BubbleDraw<'a> {
     pub pipelines: &'a BubblePipelines,
+    /// For bubbles drawn into a face as a wobbled mesh (`face_bubbles_as_mesh`): the
+    /// bubble program specialised for it.
+    pub face_pipelines: Option<&'a BubblePipelines>,
     pub sidedness: Sidedness,
 }
 
 /// Drawing bubbles into a cube face of `size`² texels: bubbles under a texel are left
-/// out (drawing every bubble into every face is N²), and with `meshes` each is drawn
-/// with the mesh its size in the face calls for (`tessellation.rs`) instead of the one
-/// chosen for the main view.
+/// out (drawing every bubble into every face is N²). With `wobbled` (per bubble, the
+/// mesh wobbled for this frame's faces: `face_bubbles_as_mesh`) a bubble that has one
+/// is drawn as that mesh, shaded with its vertex normals; otherwise, with `meshes`,
+/// each is drawn with the mesh its size in the face calls for (`tessellation.rs`)
+/// instead of the one chosen for the main view.
 #[derive(Clone, Copy)]
 pub(super) struct FaceDetail<'a> {
     pub size: u32,
     pub meshes: Option<&'a Tessellations>,
+    pub wobbled: Option<&'a [Option<LevelMesh>]>,
 }
 
 /// Draws the bubbles seen from `view`, far to near, into the open pass. Returns the
@@ -87,7 +93,12 @@ pub(super) fn draw_bubbles_except(
     // A 90° face of `size` texels has a focal length of size / 2 texels.
     let texel_angle = face.map_or(0.0, |f| std::f32::consts::FRAC_PI_2 / f.size as f32);
     let mut draws = 0;
-    let pipelines = how.pipelines.draws(how.sidedness);
+    let main = how.pipelines.draws(how.sidedness);
+    // The program specialised for wobbled meshes (`common/bubble_variant.glsl`).
+    let as_mesh = how
+        .face_pipelines
+        .unwrap_or(how.pipelines)
+        .draws(how.sidedness);
     for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
         let distance = (centre - eye).length();
@@ -95,25 +106,45 @@ pub(super) fn draw_bubbles_except(
             continue;
         }
         let node = bubbles[i].node;
-        let level = face.and_then(|f| {
-            let meshes = f.meshes?;
-            let texels = projected_radius(f.size as f32 / 2.0, radius, distance);
-            Some((meshes, lod_for_radius(texels)))
-        });
-        let mut shell = Uniforms::new();
-        if let Some((_, lod)) = level {
-            let amplitude = bubbles[i].settings.wobble_amplitude;
-            // A plain sphere of another level: wobbled in this draw.
-            shell
-                .set("ShellRadius", Tessellations::shell(lod, amplitude))
-                .set("PreWobbled", false);
-        }
+        let wobbled = face.and_then(|f| f.wobbled?.get(i)?.as_ref());
+        // Another mesh than the node's, with the uniforms that say how to draw it (in
+        // the specialised program, constants).
+        let mesh = match (face, wobbled) {
+            (_, Some((_, mesh))) => {
+                // Wobbled for this frame: the mesh is the surface.
+                let mut u = Uniforms::new();
+                u.set("ExactSurface", false)
+                    .set("PixelNormals", false)
+                    .set("PreWobbled", true);
+                Some((mesh, u))
+            }
+            (
+                Some(FaceDetail {
+                    size,
+                    meshes: Some(meshes),
+                    ..
+                }),
+                None,
+            ) => {
+                let texels = projected_radius(size as f32 / 2.0, radius, distance);
+                let lod = lod_for_radius(texels);
+                let amplitude = bubbles[i].settings.wobble_amplitude;
+                // A plain sphere of another level: wobbled (or, with the exact surface,
+                // its shell) in this draw.
+                let mut u = Uniforms::new();
+                u.set("ShellRadius", Tessellations::shell(lod, amplitude))
+                    .set("PreWobbled", false);
+                Some((meshes.mesh(lod), u))
+            }
+            _ => None,
+        };
+        let pipelines = if wobbled.is_some() { as_mesh } else { main };
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);
-            let draw = match level {
-                Some((meshes, lod)) => {
-                    r.apply_uniforms(&shell);
-                    Draw::node_as(world, node, meshes.mesh(lod), views)
+            let draw = match &mesh {
+                Some((mesh, u)) => {
+                    r.apply_uniforms(u);
+                    Draw::node_as(world, node, mesh, views)
                 }
                 None => Draw::node(world, node, views),
             };

@@ -11,7 +11,7 @@
 //! ```
 
 use super::*;
-use crate::tessellation::{lod_for_radius, FINEST_LOD};
+use crate::tessellation::{lod_for_radius, projected_radius, FINEST_LOD};
 use framework::render::frame_graph::kinds::{
     GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
 };
@@ -44,6 +44,7 @@ impl BubblesApp {
             self.invalidate_faces();
         }
         let probes = self.plan_reflections(&sizes)?;
+        self.wobble_for_faces(&probes)?;
         let graph = self.declare_frame(view, output, probes)?;
         let report = self.execute(graph)?;
         self.stats.draw_calls = self.renderer.stats().draw_calls;
@@ -74,7 +75,11 @@ impl BubblesApp {
                 continue;
             };
             g.uniforms.set("ShellRadius", shell);
-            let Some(program) = &self.wobble else {
+            let program = self
+                .wobble
+                .as_ref()
+                .filter(|_| self.scene.reflections.wobbles_once());
+            let Some(program) = program else {
                 g.vertex_array = self.meshes.mesh(lod).clone();
                 continue;
             };
@@ -92,6 +97,63 @@ impl BubblesApp {
                 .transform_vertices(program, &uniforms, source, &target)?;
             g.vertex_array = target;
             g.uniforms.set("PreWobbled", true);
+        }
+        Ok(())
+    }
+
+    /// With `face_bubbles_as_mesh`: wobbles, for this frame, the mesh each bubble is
+    /// drawn with into the cube faces about to be captured — one for all of them, at
+    /// the level its largest size in any of those faces calls for. A bubble no such
+    /// face draws keeps last frame's (unused).
+    fn wobble_for_faces(&mut self, plans: &[ProbePlan]) -> Result<(), Error> {
+        self.face_wobbled.resize(self.bubbles.len(), None);
+        let as_mesh = self.scene.reflections.face_bubbles_as_mesh;
+        let Some(program) = self.wobble.clone().filter(|_| as_mesh) else {
+            return Ok(());
+        };
+        if !self.scene.render.reflect_bubbles || plans.iter().all(|p| p.faces.is_empty()) {
+            return Ok(());
+        }
+        // Cached per mode by the program (a mode switch or a shader reload makes another).
+        self.face_bubble = Some(face_mesh_pipelines(&self.bubble.program, self.mode)?);
+        // The probes that capture with bubbles this frame: centre, face size, members.
+        let capturing: Vec<(Vec3, u32, &[usize])> = (0..plans.len())
+            .filter(|&p| !plans[p].faces.is_empty())
+            .map(|p| {
+                let probe = &self.probes[p];
+                (self.probe_center(p), probe.size(), &probe.members[..])
+            })
+            .collect();
+        let mut levels = Vec::with_capacity(self.bubbles.len());
+        for (i, b) in self.bubbles.iter().enumerate() {
+            let (centre, radius) = (self.world.world_position(b.node), b.bound_radius());
+            let texels = capturing
+                .iter()
+                .filter(|(_, _, members)| !members.contains(&i))
+                .map(|&(eye, size, _)| {
+                    projected_radius(size as f32 / 2.0, radius, (centre - eye).length())
+                })
+                .fold(0.0, f32::max);
+            levels.push((texels > 0.0).then(|| lod_for_radius(texels)));
+        }
+        for (i, level) in levels.into_iter().enumerate() {
+            let Some(lod) = level else { continue };
+            let node = self.bubbles[i].node;
+            let target = match &self.face_wobbled[i] {
+                Some((level, mesh)) if *level == lod => mesh.clone(),
+                _ => {
+                    let mesh = Rc::new(self.meshes.wobble_target(self.renderer.gl(), lod)?);
+                    self.face_wobbled[i] = Some((lod, mesh.clone()));
+                    mesh
+                }
+            };
+            let Some(g) = self.world.geometry(node) else {
+                continue;
+            };
+            let uniforms = wobble_uniforms(&g.uniforms);
+            let source = self.meshes.mesh(lod);
+            self.renderer
+                .transform_vertices(&program, &uniforms, source, &target)?;
         }
         Ok(())
     }
@@ -307,6 +369,7 @@ impl BubblesApp {
     fn draw_main_bubbles(&mut self, view: &CameraView, hdr: &RenderTarget) -> Result<(), Error> {
         let how = BubbleDraw {
             pipelines: &self.bubble,
+            face_pipelines: self.face_bubble.as_ref(),
             sidedness: self.sidedness,
         };
         self.renderer.begin_pass(hdr, ClearAction::LOAD);

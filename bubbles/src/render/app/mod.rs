@@ -54,10 +54,13 @@ mod physical;
 use captures::ProbePlan;
 use draw::{draw_bubbles, draw_bubbles_except, new_capture, BubbleDraw, FaceDetail};
 pub use loading::{
-    film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient,
-    load_wobble_program, wobble_uniforms, BubblePipelines,
+    face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
+    load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
 };
 pub use physical::MAX_GLINTS;
+
+/// A bubble's mesh wobbled for this frame, with the tessellation level it copies.
+type LevelMesh = (usize, Rc<VertexArray>);
 
 /// The render pass bubbles are drawn in (they have no G-buffer program).
 pub const BUBBLE_PASS: &str = "bubble";
@@ -162,10 +165,16 @@ pub struct BubblesApp {
     probes: Vec<Probe>,
     /// The bubble sphere at every tessellation.
     meshes: Tessellations,
-    /// With `wobble_once`: the program that wobbles a mesh by transform feedback, and
-    /// per bubble its wobbled mesh (with the level it copies).
+    /// With `wobble_once` or `face_bubbles_as_mesh`: the program that wobbles a mesh by
+    /// transform feedback. With `wobble_once`, per bubble its wobbled mesh for the main
+    /// view (with the level it copies); with `face_bubbles_as_mesh`, the one the cube
+    /// faces draw this frame.
     wobble: Option<Rc<ShaderProgram>>,
-    wobbled: Vec<Option<(usize, Rc<VertexArray>)>>,
+    wobbled: Vec<Option<LevelMesh>>,
+    face_wobbled: Vec<Option<LevelMesh>>,
+    /// With `face_bubbles_as_mesh`: the pipelines of the bubble program specialised
+    /// for drawing those meshes in the current mode (made when a capture needs them).
+    face_bubble: Option<BubblePipelines>,
     frame_index: u64,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
@@ -264,7 +273,7 @@ impl BubblesApp {
         program.set_uniform("PixelNormals", scene.reflections.pixel_normals);
         program.set_uniform("ExactSurface", scene.reflections.exact_surface);
         program.set_uniform("PreWobbled", false);
-        let wobble = if scene.reflections.wobbles_once() {
+        let wobble = if scene.reflections.wobbles_once() || scene.reflections.face_bubbles_as_mesh {
             Some(Rc::new(load_wobble_program(gl, &shader_dir, noise)?))
         } else {
             None
@@ -377,6 +386,8 @@ impl BubblesApp {
             meshes,
             wobble,
             wobbled: Vec::new(),
+            face_wobbled: Vec::new(),
+            face_bubble: None,
             frame_index: 0,
             changes: Default::default(),
             map_ready: Vec::new(),
