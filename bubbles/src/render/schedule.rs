@@ -240,9 +240,9 @@ mod tests {
 
     #[test]
     fn adaptive_takes_the_most_error_per_cost_within_the_budgets() {
-        // A 20 ms budget: one probe of six 32² faces fits, two do not.
+        // A 12.5 ms budget: one probe of six 32² faces fits, two do not.
         let s = ReflectionSettings {
-            budget_share: 0.4,
+            budget_share: 0.25,
             ..ReflectionSettings::preset("adaptive", 128).unwrap()
         };
         let view = |coverage, face_size, age| ProbeView {
@@ -281,10 +281,10 @@ mod tests {
         assert_eq!(due[0].probe, 1, "√ of the share: {due:?}");
         // A probe whose capture is over the budget gets its oldest faces that fit, or
         // one when nothing else was taken: none waits for ever.
-        let mut huge = view(0.6, 128, 4);
+        let mut huge = view(0.6, 256, 4);
         huge.age[3] = 7;
         let due = due_faces(&s, 9, &[huge], MAIN_MS);
-        assert!(capture_ms(128, 20.0, 1) > s.budget_share * MAIN_MS);
+        assert!(capture_ms(256, 20.0, 1) > s.budget_share * MAIN_MS);
         assert_eq!((due.len(), due[0].face), (1, 3), "{due:?}");
         // Within the error budget nothing is captured: one frame of staleness of a
         // probe with a hundredth of the bubble pixels.
