@@ -1,0 +1,87 @@
+//! The other bubbles drawn into cube faces as meshes wobbled once a frame, by the bubble
+//! program specialised for it (`[reflections] face_bubbles_as_mesh`), against drawing
+//! them there as the main view does (the exact surface), on both backends.
+
+use bubbles::app::BubblesApp;
+use bubbles::mode::RenderMode;
+use bubbles::reflections::ReflectionSettings;
+use bubbles::scene::{self, Scene};
+use integration_tests::{context, BACKENDS};
+
+/// The default scene, every face of every map every frame (so both runs capture the
+/// same faces), 32² faces, the exact surface in the main view.
+fn scene(as_mesh: bool, mode: RenderMode) -> Scene {
+    let mut s = scene::load_default().unwrap();
+    (s.render.width, s.render.height) = (192, 108);
+    s.render.mode = mode;
+    s.render.reflect_bubbles = true;
+    s.reflections = ReflectionSettings {
+        face_size: 32,
+        pixel_normals: true,
+        exact_surface: true,
+        face_bubbles_as_mesh: as_mesh,
+        ..Default::default()
+    };
+    s
+}
+
+/// Three frames ending at t = 3 s; the image and the cube faces.
+fn render(ctx: &framework::HeadlessContext, s: Scene) -> (image::RgbaImage, Vec<f32>) {
+    let mut app = BubblesApp::new(ctx, s).unwrap();
+    let image = app.simulate(3, 3.0).unwrap();
+    (image, app.cube_pixels().unwrap())
+}
+
+/// Pixels differing by more than `levels` in any channel, and the largest difference.
+fn differing(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) -> (usize, u8) {
+    let mut count = 0;
+    let mut worst = 0;
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap();
+        worst = worst.max(d);
+        count += (d > levels) as usize;
+    }
+    (count, worst)
+}
+
+#[test]
+fn bubbles_in_faces_as_meshes_change_the_faces_and_barely_the_image() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        for mode in [RenderMode::Final, RenderMode::Physical] {
+            let (exact, cube_exact) = render(&ctx, scene(false, mode));
+            let (mesh, cube_mesh) = render(&ctx, scene(true, mode));
+            assert_eq!(cube_exact.len(), cube_mesh.len());
+            // What the knob changes: the other bubbles in the faces.
+            let texels = cube_exact
+                .iter()
+                .zip(&cube_mesh)
+                .filter(|(a, b)| (*a - *b).abs() > 1e-3 * a.abs().max(1.0))
+                .count();
+            let finite = cube_mesh.iter().all(|v| v.is_finite());
+            let pixels = (exact.width() * exact.height()) as usize;
+            let (off, worst) = differing(&exact, &mesh, 4);
+            println!(
+                "bubbles in faces as meshes {backend:?} {mode:?}: {texels} of {} cube values \
+                 change; the image {off} of {pixels} px more than 4 levels off (largest {worst})",
+                cube_exact.len()
+            );
+            assert!(
+                finite,
+                "{backend:?} {mode:?}: a NaN or infinity in a cube face"
+            );
+            assert!(
+                texels > cube_exact.len() / 1000,
+                "{backend:?} {mode:?}: the faces must show the other bubbles differently \
+                 ({texels} values change)"
+            );
+            // Seen in a reflection through a film that reflects a few per cent, the
+            // difference between the wobbled mesh and the exact surface stays small.
+            assert!(
+                off <= pixels / 500 && worst <= 32,
+                "{backend:?} {mode:?}: {off} px off (largest {worst})"
+            );
+            assert_eq!(ctx.gl_error_count(), 0, "{backend:?} {mode:?}");
+        }
+    }
+}
