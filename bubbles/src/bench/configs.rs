@@ -300,6 +300,24 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..default
         },
     ));
+    // Twice the face size by screen size (four texels per pixel of radius): what the
+    // faces' resolution costs and buys, with the default's budget and with none.
+    c.push(Config::new(
+        "adaptive-0.004-layered-face-4r",
+        ReflectionSettings {
+            face_texels_per_radius: 4.0,
+            ..default
+        },
+    ));
+    c.push(Config::new(
+        "adaptive-0-layered-unlimited-face-4r",
+        ReflectionSettings {
+            policy: Policy::Adaptive { error_budget: 0.0 },
+            budget_share: 0.0,
+            face_texels_per_radius: 4.0,
+            ..default
+        },
+    ));
     c.push(Config {
         mode: RenderMode::Physical,
         ..Config::new("adaptive-0.004-layered-physical", default)
