@@ -436,6 +436,10 @@ impl BubblesApp {
             let wobble = load_wobble_program(&gl, &self.shader_dir, self.noise)?;
             self.wobble = Some(Rc::new(wobble));
         }
+        if self.scene.reflections.face_bubbles_as_mesh {
+            // Built now so that an error in its path keeps the last good program too.
+            self.face_bubble = Some(face_mesh_pipelines(&fresh, self.mode)?);
+        }
         self.install_bubble_program(fresh);
         self.place_glints();
         self.probes.iter_mut().for_each(Probe::invalidate_all);

@@ -1,0 +1,97 @@
+//! `ShaderProgram::specialised`, on both backends: the same files with more defines,
+//! which turn a uniform into a constant; built once per set of defines; the program's
+//! uniform values shared with it; a layered variant cannot be specialised.
+
+use framework::render::{ClearAction, Draw};
+use framework::{
+    Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, SourceDir, TextureFormat,
+};
+use glam::{Vec3, Vec4};
+use integration_tests::{context, output_dir, BACKENDS};
+use std::rc::Rc;
+
+/// A full-screen triangle whose colour is `Tint × Gain`; with `FIXED_TINT`, `Tint` is
+/// the constant red.
+const FS: &str = "#ifdef FIXED_TINT
+const vec3 Tint = vec3(1.0, 0.0, 0.0);
+#else
+uniform vec3 Tint;
+#endif
+uniform float Gain;
+out vec4 Colour;
+void main() { Colour = vec4(Tint * Gain, 1.0); }
+";
+const VS: &str = "void main()
+{
+    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+";
+
+/// The colour `program` draws over a 4×4 target.
+fn drawn(r: &mut Renderer, target: &RenderTarget, program: &Rc<ShaderProgram>) -> Vec4 {
+    let pipeline = Pipeline::new(program.clone(), RenderState::fullscreen(), "tint");
+    r.begin_pass(target, ClearAction::color(Vec4::ZERO));
+    r.apply_pipeline(&pipeline);
+    r.draw(Draw::fullscreen()).unwrap();
+    r.end_pass();
+    let px = target.read_rgba_f32(0).unwrap();
+    Vec4::new(px[0], px[1], px[2], px[3])
+}
+
+#[test]
+fn a_specialised_program_fixes_its_constants_and_shares_the_rest() {
+    let dir = output_dir().join("specialised_programs");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("tint.vs"), VS).unwrap();
+    std::fs::write(dir.join("tint.fs"), FS).unwrap();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let mut r = Renderer::new(&ctx).unwrap();
+        let target =
+            RenderTarget::with_textures(gl, "tint", 4, 4, &[TextureFormat::Rgba16F], None).unwrap();
+        let base = Rc::new(ShaderProgram::load(gl, &SourceDir::disk(&dir), "tint", "").unwrap());
+        base.set_uniform("Tint", Vec3::new(0.0, 0.0, 1.0));
+        base.set_uniform("Gain", 0.5f32);
+        let fixed = base
+            .specialised("#define FIXED_TINT 1\n", &["Tint"])
+            .unwrap();
+        let again = base
+            .specialised("#define FIXED_TINT 1\n", &["Tint"])
+            .unwrap();
+        assert!(
+            Rc::ptr_eq(&fixed, &again),
+            "{backend:?}: built once per defines"
+        );
+        assert!(base.has_uniform("Tint") && !fixed.has_uniform("Tint"));
+
+        let (b, f) = (
+            drawn(&mut r, &target, &base),
+            drawn(&mut r, &target, &fixed),
+        );
+        println!("specialised {backend:?}: the program draws {b}, its variant {f}");
+        assert_eq!(b, Vec4::new(0.0, 0.0, 0.5, 1.0), "{backend:?}: the uniform");
+        assert_eq!(
+            f,
+            Vec4::new(0.5, 0.0, 0.0, 1.0),
+            "{backend:?}: the constant"
+        );
+        // A value set on the program after the variant was made reaches the variant.
+        base.set_uniform("Gain", 2.0f32);
+        let f = drawn(&mut r, &target, &fixed);
+        assert_eq!(
+            f,
+            Vec4::new(2.0, 0.0, 0.0, 1.0),
+            "{backend:?}: shared values"
+        );
+
+        let layered = base.layered().unwrap();
+        let refused = layered.specialised("#define FIXED_TINT 1\n", &["Tint"]);
+        assert!(
+            refused.is_err(),
+            "{backend:?}: a layered variant is not specialised"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
