@@ -7,7 +7,9 @@ use bubbles::app::BubblesApp;
 use bubbles::mode::RenderMode;
 use bubbles::reflections::ReflectionSettings;
 use bubbles::scene::{self, Scene};
-use integration_tests::{backend_name, context, image_error, output_dir, BACKENDS};
+use integration_tests::{
+    backend_name, context, differing_pixels, image_error, output_dir, BACKENDS,
+};
 
 fn scene(exact_surface: bool, fine_tessellation: bool) -> Scene {
     let mut s = scene::load_default().unwrap();
@@ -25,10 +27,7 @@ fn scene(exact_surface: bool, fine_tessellation: bool) -> Scene {
 
 /// Pixels whose colour differs by more than 4 levels in any channel.
 fn differing(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
-    a.pixels()
-        .zip(b.pixels())
-        .filter(|(p, q)| (0..3).any(|k| p[k].abs_diff(q[k]) > 4))
-        .count()
+    differing_pixels(a, b, 4).0
 }
 
 fn render(ctx: &framework::HeadlessContext, s: Scene) -> image::RgbaImage {

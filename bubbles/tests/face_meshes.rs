@@ -6,7 +6,7 @@ use bubbles::app::BubblesApp;
 use bubbles::mode::RenderMode;
 use bubbles::reflections::ReflectionSettings;
 use bubbles::scene::{self, Scene};
-use integration_tests::{context, BACKENDS};
+use integration_tests::{context, differing_pixels as differing, BACKENDS};
 
 /// The default scene, every face of every map every frame (so both runs capture the
 /// same faces), 32² faces, the exact surface in the main view.
@@ -30,18 +30,6 @@ fn render(ctx: &framework::HeadlessContext, s: Scene) -> (image::RgbaImage, Vec<
     let mut app = BubblesApp::new(ctx, s).unwrap();
     let image = app.simulate(3, 3.0).unwrap();
     (image, app.cube_pixels().unwrap())
-}
-
-/// Pixels differing by more than `levels` in any channel, and the largest difference.
-fn differing(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) -> (usize, u8) {
-    let mut count = 0;
-    let mut worst = 0;
-    for (p, q) in a.pixels().zip(b.pixels()) {
-        let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap();
-        worst = worst.max(d);
-        count += (d > levels) as usize;
-    }
-    (count, worst)
 }
 
 #[test]

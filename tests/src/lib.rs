@@ -11,6 +11,19 @@
 use framework::{BackendChoice, HeadlessContext};
 use std::path::{Path, PathBuf};
 
+/// The pixels of `a` and `b` (the same size) that differ by more than `levels` in any
+/// colour channel, and the largest difference in any.
+pub fn differing_pixels(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) -> (usize, u8) {
+    let mut count = 0;
+    let mut worst = 0;
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap_or(0);
+        worst = worst.max(d);
+        count += (d > levels) as usize;
+    }
+    (count, worst)
+}
+
 /// Both headless backends; GL tests run on each.
 pub const BACKENDS: [BackendChoice; 2] = [BackendChoice::Egl, BackendChoice::Osmesa];
 

@@ -31,6 +31,24 @@ enum Destination {
     Tonemapped,
 }
 
+/// The buffer kept in `slot` for a wobbled copy of level `lod`, made anew when the
+/// slot is empty or holds another level.
+fn wobble_buffer(
+    meshes: &Tessellations,
+    gl: &framework::Gl,
+    slot: &mut Option<LevelMesh>,
+    lod: usize,
+) -> Result<Rc<VertexArray>, Error> {
+    match slot {
+        Some((level, mesh)) if *level == lod => Ok(mesh.clone()),
+        _ => {
+            let mesh = Rc::new(meshes.wobble_target(gl, lod)?);
+            *slot = Some((lod, mesh.clone()));
+            Ok(mesh)
+        }
+    }
+}
+
 impl BubblesApp {
     /// Renders one frame at the current time into `output`.
     pub fn render(&mut self, output: Output) -> Result<(), Error> {
@@ -83,14 +101,8 @@ impl BubblesApp {
                 g.vertex_array = self.meshes.mesh(lod).clone();
                 continue;
             };
-            let target = match &self.wobbled[i] {
-                Some((level, mesh)) if *level == lod => mesh.clone(),
-                _ => {
-                    let mesh = Rc::new(self.meshes.wobble_target(self.renderer.gl(), lod)?);
-                    self.wobbled[i] = Some((lod, mesh.clone()));
-                    mesh
-                }
-            };
+            let gl = self.renderer.gl();
+            let target = wobble_buffer(&self.meshes, gl, &mut self.wobbled[i], lod)?;
             let uniforms = wobble_uniforms(&g.uniforms);
             let source = self.meshes.mesh(lod);
             self.renderer
@@ -139,14 +151,8 @@ impl BubblesApp {
         for (i, level) in levels.into_iter().enumerate() {
             let Some(lod) = level else { continue };
             let node = self.bubbles[i].node;
-            let target = match &self.face_wobbled[i] {
-                Some((level, mesh)) if *level == lod => mesh.clone(),
-                _ => {
-                    let mesh = Rc::new(self.meshes.wobble_target(self.renderer.gl(), lod)?);
-                    self.face_wobbled[i] = Some((lod, mesh.clone()));
-                    mesh
-                }
-            };
+            let gl = self.renderer.gl();
+            let target = wobble_buffer(&self.meshes, gl, &mut self.face_wobbled[i], lod)?;
             let Some(g) = self.world.geometry(node) else {
                 continue;
             };
