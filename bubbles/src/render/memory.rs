@@ -99,15 +99,23 @@ impl MemoryEstimate {
             format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
-        // Each bubble's wobbled copy of its mesh (for the main view, and one for the cube
-        // faces): position and normal per vertex, at most the finest level's
-        // (segments + 1) × (rings + 1) vertices.
-        let copies = r.wobbles_once() as u64 + r.face_bubbles_as_mesh as u64;
-        if copies > 0 {
-            let (segments, rings) = crate::tessellation::LODS[crate::tessellation::FINEST_LOD];
-            let vertices = ((segments + 1) * (rings + 1)) as u64;
-            let n = scene.bubbles.len() as u64 * copies;
-            e.add(format!("{n} wobbled meshes"), n * vertices * 24);
+        // Each bubble's wobbled copies of its mesh: position and normal per vertex,
+        // (segments + 1) × (rings + 1) vertices. The main view's is at most the finest
+        // level; the cube faces' is at the level of the bubble's size in a face, finer
+        // than the default 48×24 only where it spans over 58 texels of radius (a few
+        // bubbles next to a large probe), so the default level is counted for it.
+        let vertices = |lod: usize| {
+            let (segments, rings) = crate::tessellation::LODS[lod];
+            ((segments + 1) * (rings + 1)) as u64
+        };
+        let n = scene.bubbles.len() as u64;
+        if r.wobbles_once() {
+            let bytes = n * vertices(crate::tessellation::FINEST_LOD) * 24;
+            e.add(format!("{n} wobbled meshes"), bytes);
+        }
+        if r.face_bubbles_as_mesh {
+            let bytes = n * vertices(crate::tessellation::DEFAULT_LOD) * 24;
+            e.add(format!("{n} wobbled meshes for the cube faces"), bytes);
         }
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
             e.add(format!("anti-aliasing input {w}x{h}"), w * h * 4);

@@ -53,6 +53,14 @@ pub(super) struct FaceDetail<'a> {
     pub wobbled: Option<&'a [Option<LevelMesh>]>,
 }
 
+/// Whether a bubble of `radius` at `distance` from a face's eye is drawn into a face of
+/// `size`² texels: not when it is narrower than a texel there (drawing every bubble into
+/// every face is N²).
+pub(super) fn drawn_in_face(radius: f32, distance: f32, size: u32) -> bool {
+    // A 90° face of `size` texels: a texel spans about (π/2) / size radians.
+    2.0 * radius >= std::f32::consts::FRAC_PI_2 / size as f32 * distance
+}
+
 /// Draws the bubbles seen from `view`, far to near, into the open pass. Returns the
 /// draw calls made.
 pub(super) fn draw_bubbles(
@@ -90,8 +98,6 @@ pub(super) fn draw_bubbles_except(
         .iter()
         .map(|b| (world.world_position(b.node), b.bound_radius()))
         .collect();
-    // A 90° face of `size` texels has a focal length of size / 2 texels.
-    let texel_angle = face.map_or(0.0, |f| std::f32::consts::FRAC_PI_2 / f.size as f32);
     let mut draws = 0;
     let main = how.pipelines.draws(how.sidedness);
     // The program specialised for wobbled meshes (`common/bubble_variant.glsl`).
@@ -102,7 +108,7 @@ pub(super) fn draw_bubbles_except(
     for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
         let distance = (centre - eye).length();
-        if skip[i] || 2.0 * radius < texel_angle * distance {
+        if skip[i] || face.is_some_and(|f| !drawn_in_face(radius, distance, f.size)) {
             continue;
         }
         let node = bubbles[i].node;

@@ -138,13 +138,18 @@ impl BubblesApp {
             .collect();
         let mut levels = Vec::with_capacity(self.bubbles.len());
         for (i, b) in self.bubbles.iter().enumerate() {
+            // A bubble with no map to show is left out of every capture.
+            if !self.map_ready.get(i).copied().unwrap_or(false) {
+                levels.push(None);
+                continue;
+            }
             let (centre, radius) = (self.world.world_position(b.node), b.bound_radius());
             let texels = capturing
                 .iter()
                 .filter(|(_, _, members)| !members.contains(&i))
-                .map(|&(eye, size, _)| {
-                    projected_radius(size as f32 / 2.0, radius, (centre - eye).length())
-                })
+                .map(|&(eye, size, _)| (size, (centre - eye).length()))
+                .filter(|&(size, distance)| drawn_in_face(radius, distance, size))
+                .map(|(size, distance)| projected_radius(size as f32 / 2.0, radius, distance))
                 .fold(0.0, f32::max);
             levels.push((texels > 0.0).then(|| lod_for_radius(texels)));
         }
