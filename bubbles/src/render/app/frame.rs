@@ -115,8 +115,10 @@ impl BubblesApp {
 
     /// With `face_bubbles_as_mesh`: wobbles, for this frame, the mesh each bubble is
     /// drawn with into the cube faces about to be captured — one for all of them, at
-    /// the level its largest size in any of those faces calls for. A bubble no such
-    /// face draws keeps last frame's (unused).
+    /// the level its largest size in any of those faces calls for. The bubbles are
+    /// chosen by the rule the draws use (a map to show, `map_ready`, and a texel's span
+    /// in the face, `drawn_in_face`), so every bubble a face draws this frame was
+    /// wobbled this frame; one that no such face draws keeps last frame's, unused.
     fn wobble_for_faces(&mut self, plans: &[ProbePlan]) -> Result<(), Error> {
         self.face_wobbled.resize(self.bubbles.len(), None);
         let as_mesh = self.scene.reflections.face_bubbles_as_mesh;
