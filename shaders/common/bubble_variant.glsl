@@ -5,8 +5,8 @@
 // Why constants: llvmpipe runs a branch on a uniform for every pixel even when none
 // takes it (both sides are executed under a lane mask), so the exact surface's ray
 // cast and the physical mode's glints cost every draw that does not use them. With
-// them compiled out, a capture of the seeded bench scene spent 1.24 instead of 2.43 ms
-// a face drawing the other bubbles (README, "Bubbles in a reflection").
+// them compiled out, a run of captures alone spent 1.24 instead of 2.43 ms a face
+// drawing the other bubbles (README, "Bubbles in a reflection").
 #ifdef FACE_MESH
 const bool ExactSurface = false;
 const bool PixelNormals = false;
