@@ -373,7 +373,7 @@ impl BubblesApp {
         let (world, bubbles, skip) = (&self.world, &self.bubbles, &skip);
         let how = BubbleDraw {
             pipelines: &self.bubble,
-            face_pipelines: self.face_bubble.as_ref(),
+            face_pipelines: self.face_bubble.as_ref().map(|(_, p)| p),
             sidedness: self.sidedness,
         };
         let before = self.deferred.stats();

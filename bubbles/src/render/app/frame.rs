@@ -128,8 +128,10 @@ impl BubblesApp {
         if !self.scene.render.reflect_bubbles || plans.iter().all(|p| p.faces.is_empty()) {
             return Ok(());
         }
-        // Cached per mode by the program (a mode switch or a shader reload makes another).
-        self.face_bubble = Some(face_mesh_pipelines(&self.bubble.program, self.mode)?);
+        if self.face_bubble.as_ref().map(|(mode, _)| *mode) != Some(self.mode) {
+            let pipelines = face_mesh_pipelines(&self.bubble.program, self.mode)?;
+            self.face_bubble = Some((self.mode, pipelines));
+        }
         // The probes that capture with bubbles this frame: centre, face size, members.
         let capturing: Vec<(Vec3, u32, &[usize])> = (0..plans.len())
             .filter(|&p| !plans[p].faces.is_empty())
@@ -382,7 +384,7 @@ impl BubblesApp {
     fn draw_main_bubbles(&mut self, view: &CameraView, hdr: &RenderTarget) -> Result<(), Error> {
         let how = BubbleDraw {
             pipelines: &self.bubble,
-            face_pipelines: self.face_bubble.as_ref(),
+            face_pipelines: self.face_bubble.as_ref().map(|(_, p)| p),
             sidedness: self.sidedness,
         };
         self.renderer.begin_pass(hdr, ClearAction::LOAD);

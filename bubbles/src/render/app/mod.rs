@@ -173,8 +173,9 @@ pub struct BubblesApp {
     wobbled: Vec<Option<LevelMesh>>,
     face_wobbled: Vec<Option<LevelMesh>>,
     /// With `face_bubbles_as_mesh`: the pipelines of the bubble program specialised
-    /// for drawing those meshes in the current mode (made when a capture needs them).
-    face_bubble: Option<BubblePipelines>,
+    /// for drawing those meshes, and the mode they were made for (made when a capture
+    /// needs them; a mode switch or a new bubble program makes them again).
+    face_bubble: Option<(RenderMode, BubblePipelines)>,
     frame_index: u64,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
@@ -436,11 +437,14 @@ impl BubblesApp {
             let wobble = load_wobble_program(&gl, &self.shader_dir, self.noise)?;
             self.wobble = Some(Rc::new(wobble));
         }
-        if self.scene.reflections.face_bubbles_as_mesh {
-            // Built now so that an error in its path keeps the last good program too.
-            self.face_bubble = Some(face_mesh_pipelines(&fresh, self.mode)?);
-        }
+        // Built now so that an error in its path keeps the last good program too.
+        let face = if self.scene.reflections.face_bubbles_as_mesh {
+            Some((self.mode, face_mesh_pipelines(&fresh, self.mode)?))
+        } else {
+            None
+        };
         self.install_bubble_program(fresh);
+        self.face_bubble = face;
         self.place_glints();
         self.probes.iter_mut().for_each(Probe::invalidate_all);
         Ok(())
@@ -449,6 +453,8 @@ impl BubblesApp {
     /// Makes `program`'s pipelines for the current mode the bubbles' own.
     fn install_bubble_program(&mut self, program: Rc<ShaderProgram>) {
         self.bubble = BubblePipelines::new(program, self.mode);
+        // Made again from this program when a capture needs it.
+        self.face_bubble = None;
         for b in &self.bubbles {
             if let Some(g) = self.world.geometry_mut(b.node) {
                 g.pipelines
