@@ -73,3 +73,35 @@ fn bubbles_in_faces_as_meshes_change_the_faces_and_barely_the_image() {
         }
     }
 }
+
+#[test]
+fn a_mode_switch_gives_the_faces_a_program_for_the_new_mode() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        // Three frames in the final mode, then three in the physical one…
+        let mut switched = BubblesApp::new(&ctx, scene(true, RenderMode::Final)).unwrap();
+        let before = switched.simulate(3, 2.95).unwrap();
+        switched.set_mode(RenderMode::Physical);
+        let after = switched.simulate(3, 3.0).unwrap();
+        // … against three frames in the physical mode from the start.
+        let (fresh, _) = render(&ctx, scene(true, RenderMode::Physical));
+        let pixels = (fresh.width() * fresh.height()) as usize;
+        let (off, worst) = differing(&fresh, &after, 4);
+        let (modes_differ, _) = differing(&before, &after, 4);
+        println!(
+            "mode switch {backend:?}: {off} of {pixels} px more than 4 levels off a fresh \
+             physical run (largest {worst}); the final mode's image differs in {modes_differ}"
+        );
+        assert!(
+            modes_differ > pixels / 50,
+            "{backend:?}: the modes must differ"
+        );
+        // Only what the other bubbles' maps kept from the final mode's frames (seen
+        // through two or more films) may differ.
+        assert!(
+            off <= pixels / 500 && worst <= 32,
+            "{backend:?}: {off} px off (largest {worst})"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
