@@ -54,12 +54,8 @@ fn a_specialised_program_fixes_its_constants_and_shares_the_rest() {
         let base = Rc::new(ShaderProgram::load(gl, &SourceDir::disk(&dir), "tint", "").unwrap());
         base.set_uniform("Tint", Vec3::new(0.0, 0.0, 1.0));
         base.set_uniform("Gain", 0.5f32);
-        let fixed = base
-            .specialised("#define FIXED_TINT 1\n", &["Tint"])
-            .unwrap();
-        let again = base
-            .specialised("#define FIXED_TINT 1\n", &["Tint"])
-            .unwrap();
+        let fixed = base.specialised("#define FIXED_TINT 1\n").unwrap();
+        let again = base.specialised("#define FIXED_TINT 1\n").unwrap();
         assert!(
             Rc::ptr_eq(&fixed, &again),
             "{backend:?}: built once per defines"
@@ -87,7 +83,7 @@ fn a_specialised_program_fixes_its_constants_and_shares_the_rest() {
         );
 
         let layered = base.layered().unwrap();
-        let refused = layered.specialised("#define FIXED_TINT 1\n", &["Tint"]);
+        let refused = layered.specialised("#define FIXED_TINT 1\n");
         assert!(
             refused.is_err(),
             "{backend:?}: a layered variant is not specialised"

@@ -50,12 +50,10 @@ pub struct ShaderProgram {
     is_layered: bool,
     /// The layered variant, built on first use.
     layered: RefCell<Option<Rc<ShaderProgram>>>,
-    /// Default uniforms this variant has as compile-time constants: skipped on upload
-    /// without a warning (`ShaderProgram::specialised`).
-    constants: Rc<HashSet<String>>,
-    /// Whether its defaults are those of the program it was specialised from: a value
-    /// (a default, or a node's) that the variant's choices optimised away is then
-    /// skipped without a warning.
+    /// Whether its defaults are those of the program it was specialised from
+    /// (`ShaderProgram::specialised`): a value (a default, or a node's) for a uniform the
+    /// variant lacks — made a constant, or optimised away by its choices — is then
+    /// skipped without a warning (the program it came from still warns of misspellings).
     inherits_defaults: bool,
     /// The specialised variants built so far, by their extra defines.
     specialised: RefCell<Vec<(String, Rc<ShaderProgram>)>>,
@@ -185,7 +183,6 @@ impl ShaderProgram {
                 source: (vs_file.clone(), fs_file.clone(), defines.into()),
                 is_layered,
                 layered: RefCell::new(None),
-                constants: Rc::new(HashSet::new()),
                 inherits_defaults: false,
                 specialised: RefCell::new(Vec::new()),
             })
@@ -218,7 +215,6 @@ impl ShaderProgram {
             &[],
         )?;
         variant.defaults = self.defaults.clone();
-        variant.constants = self.constants.clone();
         variant.inherits_defaults = self.inherits_defaults;
         let variant = Rc::new(variant);
         *self.layered.borrow_mut() = Some(variant.clone());
@@ -229,12 +225,11 @@ impl ShaderProgram {
     /// uniforms into constants under a define (`#ifdef X const bool B = false; #else
     /// uniform bool B; #endif`): a draw that always takes one path then pays for no
     /// other. Worth it where branches are not free — llvmpipe runs both sides of a
-    /// branch on a uniform. `constants` names the uniforms the defines turn into
-    /// constants: the shared defaults still hold values for them, which this variant
-    /// skips without a warning, as it does any default its choices optimised away.
-    /// Built on first use and kept, per `defines`; it shares this program's default
-    /// uniform values, and has a layered variant of its own.
-    pub fn specialised(&self, defines: &str, constants: &[&str]) -> Result<Rc<ShaderProgram>> {
+    /// branch on a uniform. Built on first use and kept, per `defines`; it shares this
+    /// program's default uniform values (those of uniforms it lacks, such as the ones
+    /// its defines made constants, it skips without a warning), and has a layered
+    /// variant of its own.
+    pub fn specialised(&self, defines: &str) -> Result<Rc<ShaderProgram>> {
         if self.is_layered {
             return Err(Error::Invalid {
                 what: format!("program '{}'", self.name),
@@ -253,9 +248,6 @@ impl ShaderProgram {
         let name = format!("{} ({})", self.name, defines.trim().replace('\n', ", "));
         let mut variant = Self::build(&self.gl, &name, vs, fs, &all, false, &[])?;
         variant.defaults = self.defaults.clone();
-        let mut fixed: HashSet<String> = constants.iter().map(|c| c.to_string()).collect();
-        fixed.extend(self.constants.iter().cloned());
-        variant.constants = Rc::new(fixed);
         variant.inherits_defaults = true;
         let variant = Rc::new(variant);
         self.specialised
@@ -297,10 +289,8 @@ impl ShaderProgram {
     pub(crate) fn upload(&self, overrides: Option<&Uniforms>, unit: &mut u32) {
         let defaults = self.defaults.borrow();
         for (name, value) in defaults.iter() {
-            if overrides.is_some_and(|o| o.get(name).is_some()) || self.constants.contains(name) {
-                continue;
-            }
-            if self.inherits_defaults && !self.uniforms.contains_key(name) {
+            let lacked = self.inherits_defaults && !self.uniforms.contains_key(name);
+            if lacked || overrides.is_some_and(|o| o.get(name).is_some()) {
                 continue;
             }
             self.upload_one(name, value, unit);
@@ -313,9 +303,7 @@ impl ShaderProgram {
     /// Uploads exactly `values` (no program defaults).
     pub(crate) fn upload_only(&self, values: &Uniforms, unit: &mut u32) {
         for (name, value) in values.iter() {
-            if self.constants.contains(name)
-                || (self.inherits_defaults && !self.uniforms.contains_key(name))
-            {
+            if self.inherits_defaults && !self.uniforms.contains_key(name) {
                 continue;
             }
             self.upload_one(name, value, unit);

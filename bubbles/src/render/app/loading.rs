@@ -87,13 +87,10 @@ pub fn load_bubble_program(
     Ok(program)
 }
 
-/// The uniforms that the bubble program's `FACE_MESH` variant has as constants
-/// (`shaders/common/bubble_variant.glsl`).
-pub const FACE_MESH_CONSTANTS: [&str; 4] = ["ExactSurface", "PixelNormals", "PreWobbled", "Mode"];
-
 /// The pipelines that draw a bubble into a cube face as its mesh wobbled this frame, in
-/// `mode`: `program` specialised with those choices as constants, so that llvmpipe
-/// does not pay for the paths they rule out.
+/// `mode`: `program` specialised with those choices as constants
+/// (`shaders/common/bubble_variant.glsl`), so that llvmpipe does not pay for the paths
+/// they rule out.
 pub fn face_mesh_pipelines(
     program: &ShaderProgram,
     mode: crate::mode::RenderMode,
@@ -102,7 +99,7 @@ pub fn face_mesh_pipelines(
         "#define FACE_MESH 1\n#define FACE_MESH_MODE {}\n",
         mode.shader_value()
     );
-    let variant = program.specialised(&defines, &FACE_MESH_CONSTANTS)?;
+    let variant = program.specialised(&defines)?;
     Ok(BubblePipelines::new(variant, mode))
 }
 
