@@ -365,15 +365,16 @@ impl BubblesApp {
             size: probe.size(),
             meshes: self.scene.reflections.lod_by_screen.then_some(&self.meshes),
             wobbled: self
-                .scene
-                .reflections
-                .face_bubbles_as_mesh
-                .then_some(&self.face_wobbled[..]),
+                .face_bubble
+                .as_ref()
+                .map(|(_, pipelines)| WobbledFaces {
+                    meshes: &self.face_wobbled,
+                    pipelines,
+                }),
         };
         let (world, bubbles, skip) = (&self.world, &self.bubbles, &skip);
         let how = BubbleDraw {
             pipelines: &self.bubble,
-            face_pipelines: self.face_bubble.as_ref().map(|(_, p)| p),
             sidedness: self.sidedness,
         };
         let before = self.deferred.stats();

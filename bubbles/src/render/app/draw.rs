@@ -34,23 +34,29 @@ pub(super) fn new_capture(
 #[derive(Clone, Copy)]
 pub(super) struct BubbleDraw<'a> {
     pub pipelines: &'a BubblePipelines,
-    /// For bubbles drawn into a face as a wobbled mesh (`face_bubbles_as_mesh`): the
-    /// bubble program specialised for it.
-    pub face_pipelines: Option<&'a BubblePipelines>,
     pub sidedness: Sidedness,
 }
 
 /// Drawing bubbles into a cube face of `size`² texels: bubbles under a texel are left
-/// out (drawing every bubble into every face is N²). With `wobbled` (per bubble, the
-/// mesh wobbled for this frame's faces: `face_bubbles_as_mesh`) a bubble that has one
-/// is drawn as that mesh, shaded with its vertex normals; otherwise, with `meshes`,
-/// each is drawn with the mesh its size in the face calls for (`tessellation.rs`)
-/// instead of the one chosen for the main view.
+/// out (drawing every bubble into every face is N²). With `wobbled`
+/// (`face_bubbles_as_mesh`) a bubble that has a mesh wobbled for this frame's faces is
+/// drawn as that mesh, shaded with its vertex normals; otherwise, with `meshes`, each
+/// is drawn with the mesh its size in the face calls for (`tessellation.rs`) instead
+/// of the one chosen for the main view.
 #[derive(Clone, Copy)]
 pub(super) struct FaceDetail<'a> {
     pub size: u32,
     pub meshes: Option<&'a Tessellations>,
-    pub wobbled: Option<&'a [Option<LevelMesh>]>,
+    pub wobbled: Option<WobbledFaces<'a>>,
+}
+
+/// Per bubble, its mesh wobbled for this frame's faces, and the pipelines of the bubble
+/// program specialised to draw such meshes (`common/bubble_variant.glsl`: its choices
+/// are constants, so no uniform says them).
+#[derive(Clone, Copy)]
+pub(super) struct WobbledFaces<'a> {
+    pub meshes: &'a [Option<LevelMesh>],
+    pub pipelines: &'a BubblePipelines,
 }
 
 /// Whether a bubble of `radius` at `distance` from a face's eye is drawn into a face of
@@ -100,11 +106,6 @@ pub(super) fn draw_bubbles_except(
         .collect();
     let mut draws = 0;
     let main = how.pipelines.draws(how.sidedness);
-    // The program specialised for wobbled meshes (`common/bubble_variant.glsl`).
-    let as_mesh = how
-        .face_pipelines
-        .unwrap_or(how.pipelines)
-        .draws(how.sidedness);
     for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
         let distance = (centre - eye).length();
@@ -112,18 +113,13 @@ pub(super) fn draw_bubbles_except(
             continue;
         }
         let node = bubbles[i].node;
-        let wobbled = face.and_then(|f| f.wobbled?.get(i)?.as_ref());
-        // Another mesh than the node's, with the uniforms that say how to draw it (in
-        // the specialised program, constants).
+        let wobbled = face.and_then(|f| {
+            let w = f.wobbled?;
+            Some((w.meshes.get(i)?.as_ref()?, w.pipelines))
+        });
+        // Another mesh than the node's, with the uniforms that say how to draw it.
         let mesh = match (face, wobbled) {
-            (_, Some((_, mesh))) => {
-                // Wobbled for this frame: the mesh is the surface.
-                let mut u = Uniforms::new();
-                u.set("ExactSurface", false)
-                    .set("PixelNormals", false)
-                    .set("PreWobbled", true);
-                Some((mesh, u))
-            }
+            (_, Some(((_, mesh), _))) => Some((mesh, Uniforms::new())),
             (
                 Some(FaceDetail {
                     size,
@@ -144,7 +140,10 @@ pub(super) fn draw_bubbles_except(
             }
             _ => None,
         };
-        let pipelines = if wobbled.is_some() { as_mesh } else { main };
+        let pipelines = match wobbled {
+            Some((_, specialised)) => specialised.draws(how.sidedness),
+            None => main,
+        };
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);
             let draw = match &mesh {

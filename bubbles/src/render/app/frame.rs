@@ -384,7 +384,6 @@ impl BubblesApp {
     fn draw_main_bubbles(&mut self, view: &CameraView, hdr: &RenderTarget) -> Result<(), Error> {
         let how = BubbleDraw {
             pipelines: &self.bubble,
-            face_pipelines: self.face_bubble.as_ref().map(|(_, p)| p),
             sidedness: self.sidedness,
         };
         self.renderer.begin_pass(hdr, ClearAction::LOAD);

@@ -52,7 +52,10 @@ mod models;
 mod physical;
 
 use captures::ProbePlan;
-use draw::{draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, BubbleDraw, FaceDetail};
+use draw::{
+    draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, BubbleDraw, FaceDetail,
+    WobbledFaces,
+};
 pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
     load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
