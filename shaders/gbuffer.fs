@@ -5,7 +5,8 @@ uniform float Specular;    // 0..1
 uniform float Emissive;    // added as albedo * Emissive in the composite
 // Patterns are laid in the node's own frame (not absolute world coordinates), so they
 // stay exact when a scene is far from the origin or rendered camera-relative.
-uniform int Pattern;       // 0 plain, 1 XZ checker, 2 horizontal bands, 3 texcoord tiles
+uniform int Pattern;       // 0 plain, 1 XZ checker, 2 horizontal bands, 3 texcoord tiles,
+                           // each box-filtered over the pixel
 uniform float PatternScale;
 // A base colour texture (sRGB, sampled as linear) multiplying the albedo, for loaded
 // models. A texture's v = 0 is the image's bottom row (Texture::from_image), as in
@@ -19,6 +20,8 @@ uniform int TexcoordsFromTop;
 uniform sampler2D NormalMap;
 uniform int UseNormalMap;
 uniform float NormalScale;
+
+#include "common/filtered_patterns.glsl"
 
 in vec3 WorldPosition;
 in vec3 ObjectOffset;
@@ -51,15 +54,15 @@ vec3 normal_mapped(vec3 n, vec2 uv)
 
 void main()
 {
+    // Each pattern averaged over the pixel (filtered_patterns.glsl); `Pattern` is a
+    // uniform, so the derivatives inside the branches are in uniform control flow.
     float t = 0.0;
     if (Pattern == 1) {
-        vec2 c = floor(ObjectOffset.xz * PatternScale);
-        t = mod(c.x + c.y, 2.0);
+        t = filtered_checker(ObjectOffset.xz * PatternScale);
     } else if (Pattern == 2) {
-        t = step(0.5, fract(ObjectOffset.y * PatternScale));
+        t = filtered_bands(ObjectOffset.y * PatternScale);
     } else if (Pattern == 3) {
-        vec2 c = floor(Uv * PatternScale);
-        t = mod(c.x + c.y, 2.0);
+        t = filtered_checker(Uv * PatternScale);
     }
     vec3 albedo = mix(Albedo, Albedo2, t);
     vec2 uv = TexcoordsFromTop != 0 ? vec2(Uv.x, 1.0 - Uv.y) : Uv;
