@@ -109,11 +109,12 @@ void main()
     // the world.
     vec3 q = normalize(LocalPosition);
     vec3 position = WorldPosition;
+    // A ray that misses the exact surface is discarded after the reflection's lookup,
+    // not before: its neighbours' mip level needs its direction (surface_hit.glsl).
+    bool missed = false;
     if (ExactSurface) {
         vec3 hit;
-        if (!surface_hit(ViewPosition THIS_VIEW, WorldPosition, gl_FrontFacing, hit)) {
-            discard;
-        }
+        missed = !surface_hit(ViewPosition THIS_VIEW, WorldPosition, gl_FrontFacing, hit);
         q = normalize(hit);
         position = (World * vec4(hit, 1.0)).xyz;
     }
@@ -127,6 +128,9 @@ void main()
 
     // Mipmapped: a small bubble samples a filtered map instead of aliasing.
     vec3 env = texture(Reflection, parallax_corrected(reflect(-v, n), World[3].xyz)).rgb;
+    if (missed) {
+        discard;
+    }
     if (Mode == MODE_PHYSICAL) {
         vec3 transmit;
         Color = vec4(physical(n, v, env, q, position, transmit), 1.0);

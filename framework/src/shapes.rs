@@ -23,8 +23,8 @@ pub fn sphere(radius: f32, segments: u32, rings: u32) -> Mesh {
         };
         for s in 0..=segments {
             let u = s as f32 / segments as f32;
-            let phi = TAU * u;
-            let n = Vec3::new(sin_t * phi.cos(), cos_t, -sin_t * phi.sin());
+            let (sin_p, cos_p) = around(s, segments);
+            let n = Vec3::new(sin_t * cos_p, cos_t, -sin_t * sin_p);
             m.positions.push(n * radius);
             m.normals.push(n);
             m.texcoords.push(Vec2::new(u, v));
@@ -39,6 +39,18 @@ pub fn sphere(radius: f32, segments: u32, rings: u32) -> Mesh {
         }
     }
     m
+}
+
+/// The sine and cosine of step `s` of `segments` around a circle, with the last step
+/// the first one again bit for bit: sin(TAU) in f32 is 1.7e-7, not 0, and a seam whose
+/// two copies of an edge differ even that little leaves pixels that neither of its
+/// triangles covers (a pinhole through the mesh, seen where the seam faces the camera).
+fn around(s: u32, segments: u32) -> (f32, f32) {
+    if s % segments == 0 {
+        (0.0, 1.0)
+    } else {
+        (TAU * s as f32 / segments as f32).sin_cos()
+    }
 }
 
 /// The number of triangles of [`sphere`] with these parameters.
@@ -104,7 +116,7 @@ fn frustum_of_cone(bottom: f32, top: f32, height: f32, segments: u32) -> Mesh {
     let slope = (bottom - top) / height.max(1e-6);
     for s in 0..=segments {
         let u = s as f32 / segments as f32;
-        let (sin, cos) = (TAU * u).sin_cos();
+        let (sin, cos) = around(s, segments);
         let dir = Vec3::new(cos, 0.0, -sin);
         let n = (dir + Vec3::Y * slope).normalize();
         for (r, y, v) in [(bottom, 0.0, 0.0), (top, height, 1.0)] {
@@ -127,7 +139,7 @@ fn frustum_of_cone(bottom: f32, top: f32, height: f32, segments: u32) -> Mesh {
         m.normals.push(n);
         m.texcoords.push(Vec2::splat(0.5));
         for s in 0..=segments {
-            let (sin, cos) = (TAU * s as f32 / segments as f32).sin_cos();
+            let (sin, cos) = around(s, segments);
             m.positions.push(Vec3::new(cos * r, y, -sin * r));
             m.normals.push(n);
             m.texcoords
@@ -179,6 +191,28 @@ mod tests {
             sphere(1.0, 1, 1).indices.len() as u32 / 3,
             sphere_triangles(3, 2)
         );
+    }
+
+    /// Vertices that are meant to coincide (a seam's two columns, a pole's fan) do so
+    /// bit for bit: two that lie within 1e-4 of each other but differ leave pinholes
+    /// between their triangles when rasterised.
+    #[test]
+    fn seams_close_exactly() {
+        let meshes = [
+            sphere(1.0, 6, 3),
+            sphere(2.0, 16, 8),
+            sphere(1.0, 96, 48),
+            cylinder(0.5, 4.5, 20),
+            cone(0.7, 1.6, 20),
+        ];
+        for m in &meshes {
+            for (i, a) in m.positions.iter().enumerate() {
+                for b in &m.positions[i + 1..] {
+                    let near = a.distance(*b) < 1e-4;
+                    assert!(!near || a == b, "{a} and {b} nearly coincide");
+                }
+            }
+        }
     }
 
     #[test]

@@ -80,6 +80,14 @@ bool surface_march(vec3 o, vec3 d, float outside, float inside, out float t)
 
 // The hit, bubble-local, for the shell fragment at world position `shell_world` seen
 // from `eye_world`; false on a miss.
+//
+// On a miss `hit` is still a point of the surface: the one under the ray's closest
+// approach to the centre, which for a ray just past the outline is next to where its
+// neighbours hit. The caller discards a miss only after its texture lookups, because
+// the GPU takes a lookup's mip level from the differences between the 2×2 pixels
+// around it: a miss that carried the shell's own point (up to 10 % outside the
+// surface on a coarse shell) gave its hit neighbours on the outline a reflection
+// direction far off theirs, and so a needlessly blurred, wrongly coloured lookup.
 bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
 {
     vec3 o = (WorldInverse * vec4(eye_world, 1.0)).xyz;
@@ -87,18 +95,28 @@ bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
     vec3 to_shell = s - o;
     float t_shell = length(to_shell);
     vec3 d = to_shell / max(t_shell, 1e-20);
-    hit = s;
     float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
     // The ray's closest approach to the centre: at t = closest, at distance sqrt(miss2).
     float closest = -dot(o, d);
     float miss2 = max(dot(o, o) - closest * closest, 0.0);
-    if (miss2 >= (1.0 + a) * (1.0 + a)) {
+    vec3 nearest = o + max(closest, 0.0) * d;
+    float nearest_r = length(nearest);
+    vec3 rim = nearest_r > 1e-20 ? nearest / nearest_r : d;
+    hit = rim * (1.0 + wobble(rim));
+    // The spheres that bound the surface, each a thousandth of a radius further out of
+    // its way: where the wobble's trough touches the inner sphere (sin = -1 in
+    // wobble.glsl, on whole curves of the surface) g at the inner end of the march is 0
+    // up to rounding, and a rounding to +0 made that ray miss, a pinhole through an
+    // opaque-looking film that moved with the shell's tessellation.
+    float inner_r = 1.0 - a - 1e-3;
+    float outer_r = 1.0 + a + 1e-3;
+    if (miss2 >= outer_r * outer_r) {
         return false; // past the outer sphere: the wobble never reaches this far
     }
     // Through the inner sphere, which lies inside the surface, the crossing comes
     // before the ray enters it (front) or after it leaves it (back); between the spheres
     // (the outer rim of the disc) before the closest approach, if at all.
-    float inner2 = (1.0 - a) * (1.0 - a) - miss2;
+    float inner2 = inner_r * inner_r - miss2;
     float inside;
     if (inner2 > 0.0) {
         float half_chord = sqrt(inner2);
@@ -108,7 +126,7 @@ bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
     }
     // Where the ray enters (front) or leaves (back) the outer sphere: outside the
     // surface, and the same whatever the shell's tessellation.
-    float half_outer = sqrt((1.0 + a) * (1.0 + a) - miss2);
+    float half_outer = sqrt(outer_r * outer_r - miss2);
     float outside = max(front ? closest - half_outer : closest + half_outer, 0.0);
     if (front && inside <= outside) {
         return false;
