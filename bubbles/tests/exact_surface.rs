@@ -12,6 +12,12 @@ use integration_tests::{
 };
 
 fn scene(exact_surface: bool, fine_tessellation: bool) -> Scene {
+    scene_with(exact_surface, fine_tessellation, false)
+}
+
+/// With `lod_by_screen`, each bubble's shell by its size on screen: the coarsest levels
+/// for the small ones.
+fn scene_with(exact_surface: bool, fine_tessellation: bool, lod_by_screen: bool) -> Scene {
     let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height) = (224, 126);
     s.render.mode = RenderMode::Final;
@@ -20,6 +26,7 @@ fn scene(exact_surface: bool, fine_tessellation: bool) -> Scene {
         pixel_normals: true,
         exact_surface,
         fine_tessellation,
+        lod_by_screen,
         ..Default::default()
     };
     s
@@ -37,7 +44,7 @@ fn render(ctx: &framework::HeadlessContext, s: Scene) -> image::RgbaImage {
 }
 
 #[test]
-fn the_exact_surface_is_the_same_on_the_48x24_and_the_96x48_mesh() {
+fn the_exact_surface_is_the_same_on_every_shell_tessellation() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let (coarse, fine) = (
@@ -69,12 +76,21 @@ fn the_exact_surface_is_the_same_on_the_48x24_and_the_96x48_mesh() {
             mesh.flip_mean,
             coarse.width() * coarse.height()
         );
-        // The shell's triangles only decide which pixels run the ray cast: what is left
-        // are rays that graze a ripple, where rounding of the ray's direction (from the
-        // interpolated shell point) decides between two crossings.
+        // The shell's triangles only decide which pixels run the ray cast. This bound
+        // was 64 px while the march's ends could round to a miss where a wobble trough
+        // touches the inner sphere (pinholes that moved with the shell) and a missed
+        // pixel's shell point set its neighbours' mip level on the outline: 25 px here
+        // between the two meshes, 55 with shells by screen size, FLIP mean 0.00121.
+        let by_screen = render(&ctx, scene_with(true, false, true));
+        let moved_by_screen = differing(&by_screen, &fine);
+        println!(
+            "{backend:?}: shells by size on screen against 96×48: {moved_by_screen} px differ \
+             by more than 4 levels"
+        );
         assert!(
-            moved_exact <= 64 && moved_exact * 10 <= moved_mesh,
-            "{backend:?}: the mesh still shows: {moved_exact} px against {moved_mesh}"
+            moved_exact == 0 && moved_by_screen == 0 && moved_mesh >= 100,
+            "{backend:?}: the mesh still shows: {moved_exact} px (by screen size: \
+             {moved_by_screen}) against {moved_mesh}"
         );
         assert!(
             exact.flip_mean * 4.0 <= mesh.flip_mean,
