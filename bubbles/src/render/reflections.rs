@@ -153,12 +153,12 @@ impl Default for ReflectionSettings {
 /// the screen, was fitted to the whole image, where the other pixels dilute it.)
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
-/// view. The bound is 1.5× the frame without live captures. Measured with the
-/// capture-cost prediction as it is now (README, *Steady state*): 0.3 ran at
-/// 1.23–1.39× the floor seeded and 1.17–1.36× busy in four runs; 0.4 at 1.29–1.41× and
-/// 1.11–1.59×, over the bound in one run of three, for a steady-state bubble-pixel
-/// p99 of 0.215 / 0.131 against 0.3's 0.258 / 0.144 (the bound 0.2: neither meets it
-/// on the seeded scene).
+/// view. The bound is 1.5× the frame without live captures. In the three
+/// steady-state bench runs since the other bubbles are drawn into faces as meshes
+/// (README, *Steady state*): 0.3 ran at 1.20–1.29× the floor seeded and 1.31–1.44×
+/// busy; 0.4 at 1.37–1.47× and 1.29–1.54×, over the bound on the busy scene in two
+/// of the three, for a bubble-pixel mean of 0.0253 / 0.0232 against 0.3's
+/// 0.0299 / 0.0300 in the last (both over the 0.02 bound; the p99s within 0.2).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
