@@ -46,7 +46,7 @@ pub fn sphere(radius: f32, segments: u32, rings: u32) -> Mesh {
 /// two copies of an edge differ even that little leaves pixels that neither of its
 /// triangles covers (a pinhole through the mesh, seen where the seam faces the camera).
 fn around(s: u32, segments: u32) -> (f32, f32) {
-    if s % segments == 0 {
+    if s.is_multiple_of(segments) {
         (0.0, 1.0)
     } else {
         (TAU * s as f32 / segments as f32).sin_cos()

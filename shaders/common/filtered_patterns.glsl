@@ -22,6 +22,9 @@ float square_wave_integral(float x)
 // limit; the clamp only keeps the division finite.
 float filtered_square_wave(float x, float w)
 {
+    // The wave repeats every 2, so its mean does too: start within the first period, or
+    // far from 0 the two integrals below are large and their difference is rounding.
+    x -= 2.0 * floor(0.5 * x);
     w = max(w, 1e-5);
     return (square_wave_integral(x + 0.5 * w) - square_wave_integral(x - 0.5 * w)) / w;
 }

@@ -78,6 +78,16 @@ bool surface_march(vec3 o, vec3 d, float outside, float inside, out float t)
     return false;
 }
 
+// The surface point in the direction of the ray's closest approach to the centre (at
+// t = closest): what a missed ray reports (below).
+vec3 surface_under(vec3 o, vec3 d, float closest)
+{
+    vec3 nearest = o + max(closest, 0.0) * d;
+    float r = length(nearest);
+    vec3 q = r > 1e-20 ? nearest / r : d;
+    return q * (1.0 + wobble(q));
+}
+
 // The hit, bubble-local, for the shell fragment at world position `shell_world` seen
 // from `eye_world`; false on a miss.
 //
@@ -99,10 +109,6 @@ bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
     // The ray's closest approach to the centre: at t = closest, at distance sqrt(miss2).
     float closest = -dot(o, d);
     float miss2 = max(dot(o, o) - closest * closest, 0.0);
-    vec3 nearest = o + max(closest, 0.0) * d;
-    float nearest_r = length(nearest);
-    vec3 rim = nearest_r > 1e-20 ? nearest / nearest_r : d;
-    hit = rim * (1.0 + wobble(rim));
     // The spheres that bound the surface, each a thousandth of a radius further out of
     // its way: where the wobble's trough touches the inner sphere (sin = -1 in
     // wobble.glsl, on whole curves of the surface) g at the inner end of the march is 0
@@ -111,6 +117,7 @@ bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
     float inner_r = 1.0 - a - 1e-3;
     float outer_r = 1.0 + a + 1e-3;
     if (miss2 >= outer_r * outer_r) {
+        hit = surface_under(o, d, closest);
         return false; // past the outer sphere: the wobble never reaches this far
     }
     // Through the inner sphere, which lies inside the surface, the crossing comes
@@ -129,10 +136,12 @@ bool surface_hit(vec3 eye_world, vec3 shell_world, bool front, out vec3 hit)
     float half_outer = sqrt(outer_r * outer_r - miss2);
     float outside = max(front ? closest - half_outer : closest + half_outer, 0.0);
     if (front && inside <= outside) {
+        hit = surface_under(o, d, closest);
         return false;
     }
     float t;
     if (!surface_march(o, d, outside, inside, t)) {
+        hit = surface_under(o, d, closest);
         return false;
     }
     hit = o + t * d;
