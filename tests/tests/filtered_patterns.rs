@@ -7,6 +7,7 @@
 
 use framework::render::Destination;
 use framework::scene::Light;
+use framework::srgb;
 use framework::{
     shapes, CameraView, DeferredRenderer, Geometry, GlContext, Pipeline, RenderState, RenderTarget,
     Renderer, ShaderProgram, TextureFormat, VertexArray, World,
@@ -71,59 +72,37 @@ fn floor_image(ctx: &GlContext, scale: u32) -> image::RgbaImage {
     out.read_rgba8(0).unwrap()
 }
 
-/// sRGB-encoded level to linear light, and back.
-fn to_linear(v: u8) -> f64 {
-    let c = v as f64 / 255.0;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-fn to_srgb(l: f64) -> f64 {
-    let c = if l <= 0.0031308 {
-        l * 12.92
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    };
-    c * 255.0
-}
-
 /// Each `n`×`n` block of `big` averaged in linear light: what the small image's pixels
 /// would show with `n`² samples each.
-fn box_down(big: &image::RgbaImage, n: u32) -> Vec<[f64; 3]> {
+fn box_down(big: &image::RgbaImage, n: u32) -> Vec<[u8; 3]> {
     let (w, h) = (big.width() / n, big.height() / n);
     let mut out = Vec::with_capacity((w * h) as usize);
     for y in 0..h {
         for x in 0..w {
-            let mut sum = [0.0; 3];
+            let mut sum = [0.0f32; 3];
             for dy in 0..n {
                 for dx in 0..n {
                     let p = big.get_pixel(x * n + dx, y * n + dy);
                     for c in 0..3 {
-                        sum[c] += to_linear(p[c]);
+                        sum[c] += srgb::decode8(p[c]);
                     }
                 }
             }
-            out.push(sum.map(|s| to_srgb(s / (n * n) as f64)));
+            out.push(sum.map(|s| srgb::encode8(s / (n * n) as f32)));
         }
     }
     out
 }
 
 /// Mean absolute difference, in levels, over the rows `rows` of the small image.
-fn mean_levels(
-    small: &image::RgbaImage,
-    reference: &[[f64; 3]],
-    rows: std::ops::Range<u32>,
-) -> f64 {
+fn mean_levels(small: &image::RgbaImage, reference: &[[u8; 3]], rows: std::ops::Range<u32>) -> f64 {
     let (mut sum, mut n) = (0.0, 0usize);
     for y in rows {
         for x in 0..W {
             let p = small.get_pixel(x, y);
             let q = reference[(y * W + x) as usize];
             for c in 0..3 {
-                sum += (p[c] as f64 - q[c]).abs();
+                sum += (p[c] as f64 - q[c] as f64).abs();
                 n += 1;
             }
         }
@@ -172,7 +151,7 @@ fn checker_floor_matches_a_supersampled_render_far_and_near() {
 
 /// Bounds in 8-bit levels, mean over the rows' pixels and channels. Measured on
 /// llvmpipe: 8.4 toward the horizon and 1.3 near the camera; the point-sampled checker
-/// this replaced, 43.5 and 9.0. What is left toward the horizon is the filter's
+/// this replaced, 43.4 and 8.9. What is left toward the horizon is the filter's
 /// subject: the albedo is averaged, then lit and tone mapped, while the reference
 /// averages the tone-mapped pixels.
 const FAR_BOUND: f64 = 12.0;

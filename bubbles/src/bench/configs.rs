@@ -292,14 +292,12 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     // No budget at all: every face that is out of date, every frame, at the default's
     // face sizes and meshes — the staleness gone, what is left is the default's own
     // resolution and surface error, and the cost of live reflections.
-    c.push(Config::new(
-        "adaptive-0-layered-unlimited",
-        ReflectionSettings {
-            policy: Policy::Adaptive { error_budget: 0.0 },
-            budget_share: 0.0,
-            ..default
-        },
-    ));
+    let unlimited = ReflectionSettings {
+        policy: Policy::Adaptive { error_budget: 0.0 },
+        budget_share: 0.0,
+        ..default
+    };
+    c.push(Config::new("adaptive-0-layered-unlimited", unlimited));
     // Twice the face size by screen size (four texels per pixel of radius): what the
     // faces' resolution costs and buys, with the default's budget and with none.
     c.push(Config::new(
@@ -312,10 +310,8 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     c.push(Config::new(
         "adaptive-0-layered-unlimited-face-4r",
         ReflectionSettings {
-            policy: Policy::Adaptive { error_budget: 0.0 },
-            budget_share: 0.0,
             face_texels_per_radius: 4.0,
-            ..default
+            ..unlimited
         },
     ));
     c.push(Config {
