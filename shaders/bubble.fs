@@ -22,6 +22,8 @@
 //
 // Parallax: a map captured at another centre (stale, or lent) is looked up through
 //   common/parallax.glsl.
+// Lamp correction (LAMP_CORRECTION, not in the report): a face captured some frames
+//   ago is corrected for how its lamps changed since (common/lamp_correction.glsl).
 //
 // Physical (mode 6, not in the report): the film reflects R(d, cos θ) of what it sees
 // and transmits 1 - R of what is behind it, per channel (the reflectance table,
@@ -40,6 +42,10 @@
 #include "common/point_light.glsl"
 #include "common/thin_film.glsl"
 #include "common/views_fragment.glsl"
+#ifdef LAMP_CORRECTION
+#include "common/lamp_correction.glsl"
+uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's alone)
+#endif
 
 #define MODE_RADIAL 0
 #define MODE_NOISE 1
@@ -127,14 +133,23 @@ void main()
     float ndv = clamp(dot(n, v), 0.0, 1.0);
 
     // Mipmapped: a small bubble samples a filtered map instead of aliasing.
-    vec3 env = texture(Reflection, parallax_corrected(reflect(-v, n), World[3].xyz)).rgb;
+    vec3 dir = parallax_corrected(reflect(-v, n), World[3].xyz);
+    vec4 radiance = texture(Reflection, dir);
+    vec3 env = radiance.rgb;
+#ifdef LAMP_CORRECTION
+    if (CorrectLamps) {
+        // max: a correction must not take a map below black.
+        env = max(env + radiance.a * lamp_change(dir, cube_face(dir)), vec3(0.0));
+    }
+#endif
     if (missed) {
         discard;
     }
     if (Mode == MODE_PHYSICAL) {
         vec3 transmit;
         Color = vec4(physical(n, v, env, q, position, transmit), 1.0);
-        Transmittance = vec4(transmit, 1.0);
+        // Its alpha: the mean, what a probe's map keeps of what shows through.
+        Transmittance = vec4(transmit, dot(transmit, vec3(1.0 / 3.0)));
         return;
     }
 

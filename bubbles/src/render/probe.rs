@@ -160,6 +160,11 @@ impl Probe {
         self.captured.map(|r| r.map(|r| r.eye))
     }
 
+    /// The frame each face was captured in, `None` for a face never captured.
+    pub fn capture_frames(&self) -> [Option<u64>; 6] {
+        self.captured.map(|r| r.map(|r| r.frame))
+    }
+
     /// Whether `face` holds a capture that nothing has invalidated.
     pub fn face_valid(&self, face: CubeFace) -> bool {
         self.captured[face.index()].is_some_and(|r| r.stale.is_none())

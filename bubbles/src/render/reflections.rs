@@ -114,6 +114,13 @@ pub struct ReflectionSettings {
     /// reaches it changed) or only re-composited (only the bubbles drawn after the
     /// composite changed) instead of rendered again (`CubeCapture::relightable`).
     pub relight: bool,
+    /// Correct a face captured some frames ago for how the lamps changed since: each
+    /// capture keeps the surface its lamps lit (`CubeCapture::with_lookup_maps`), and
+    /// the bubble lights it with the lamps of now and of the capture's frame and adds
+    /// the difference (`shaders/common/lamp_correction.glsl`). A fresh face is the map
+    /// itself. Needs the world's lights to fit the shader's table
+    /// ([`MAX_CORRECTED_LAMPS`]); with more, the app leaves it off (and says so).
+    pub lamp_correction: bool,
     /// Six passes a cube map, or one layered pass (the same image; where the driver
     /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
     pub capture: CaptureMode,
@@ -140,6 +147,7 @@ impl Default for ReflectionSettings {
             invalidation: false,
             parallax_correction: false,
             relight: false,
+            lamp_correction: false,
             capture: CaptureMode::SixPasses,
         }
     }
@@ -160,6 +168,9 @@ pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// of the three, for a bubble-pixel mean of 0.0253 / 0.0232 against 0.3's
 /// 0.0299 / 0.0300 in the last (both over the 0.02 bound; the p99s within 0.2).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
+/// The most lights the lamp correction takes (its table's width:
+/// `app/lamp_history.rs`).
+pub const MAX_CORRECTED_LAMPS: usize = 16;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
 
@@ -216,6 +227,9 @@ impl ReflectionSettings {
                 parallax_correction: true,
                 // A face whose geometry did not change keeps its G-buffer.
                 relight: true,
+                // A stale face corrected for the lamps' motion since its capture
+                // (`adaptive-0.004-layered-no-lamp-correction`).
+                lamp_correction: true,
                 ..every
             }),
             other => Err(format!(
@@ -300,6 +314,9 @@ impl fmt::Display for ReflectionSettings {
         }
         if self.relights() {
             write!(f, ", re-lit on kept G-buffers")?;
+        }
+        if self.lamp_correction {
+            write!(f, ", lamp-corrected")?;
         }
         if self.wobbles_once() {
             write!(f, ", wobbled once per frame")?;

@@ -8,6 +8,10 @@
 //! G-buffer and light accumulation between captures, so that a face whose geometry did
 //! not change is re-lit, or only re-composited, instead of rendered again
 //! ([`CubeCapture::capture_stages`]; relightable probes, as several engines ship them).
+//! One with lookup maps ([`CubeCapture::with_lookup_maps`]) also keeps, in three more
+//! cube maps, the surface its lights lit ([`LookupMaps`]), so that whoever samples the
+//! map can light that surface again with the lights as they are now and correct a stale
+//! face for their change since its capture.
 
 use super::deferred::LayeredStages;
 use super::{
@@ -74,6 +78,26 @@ pub enum Refresh {
     Full,
 }
 
+/// The surface a capture's point lights lit, one cube map each, mipmapped with the
+/// capture (`shaders/deferred_composite.fs`, `LOOKUP_MAPS`). Sky texels are zero in all
+/// three, so a mip level averages the surface alone.
+pub struct LookupMaps {
+    /// RGBA8: albedo, and specular strength in alpha.
+    pub albedo: Rc<CubeMap>,
+    /// RGBA16F: the world normal, and a coverage of 1 in alpha.
+    pub normal: Rc<CubeMap>,
+    /// R32F: the distance from the capture's centre times the coverage.
+    pub distance: Rc<CubeMap>,
+}
+
+/// The lookup maps and the targets that composite into the radiance and them: one per
+/// face (six passes) and one layered.
+struct Lookup {
+    maps: LookupMaps,
+    faces: Vec<RenderTarget>,
+    layered: RenderTarget,
+}
+
 /// A renderable cube map and one render target per face.
 pub struct CubeCapture {
     cube: Rc<CubeMap>,
@@ -81,6 +105,8 @@ pub struct CubeCapture {
     mipmapped: bool,
     /// A relightable capture's own layered G-buffer and light accumulation.
     kept: Option<FrameTargets>,
+    /// Its lookup maps ([`CubeCapture::with_lookup_maps`]).
+    lookup: Option<Lookup>,
     /// The whole cube map with the layered G-buffer depth of its size, made on the first
     /// layered capture (and again if the deferred renderer replaced that depth).
     layered: RefCell<Option<RenderTarget>>,
@@ -149,6 +175,7 @@ impl CubeCapture {
             faces,
             mipmapped,
             kept: None,
+            lookup: None,
             layered: RefCell::new(None),
         })
     }
@@ -177,6 +204,62 @@ impl CubeCapture {
         capture.kept = Some(kept);
         *capture.layered.borrow_mut() = Some(target);
         Ok(capture)
+    }
+
+    /// This capture with [`LookupMaps`] (any kind of capture: six passes, layered,
+    /// relightable): every capture also writes the surface its lights lit. Costs 16
+    /// bytes a texel more (and their mip levels); mipmapped like the radiance.
+    pub fn with_lookup_maps(mut self, gl: &Gl) -> Result<Self> {
+        let size = self.cube.size();
+        let map = |format| {
+            if self.mipmapped {
+                CubeMap::empty_mipmapped(gl, size, format).map(Rc::new)
+            } else {
+                CubeMap::empty(gl, size, format).map(Rc::new)
+            }
+        };
+        let maps = LookupMaps {
+            albedo: map(TextureFormat::Rgba8)?,
+            normal: map(TextureFormat::Rgba16F)?,
+            distance: map(TextureFormat::R32F)?,
+        };
+        // The composite is a full-screen pass: its targets need no depth.
+        let all = [&self.cube, &maps.albedo, &maps.normal, &maps.distance];
+        let faces = CubeFace::ALL
+            .iter()
+            .map(|&face| {
+                RenderTarget::new(
+                    gl,
+                    RenderTargetDesc {
+                        name: format!("cube {size} face {} and lookup maps", face.label()),
+                        colors: all
+                            .iter()
+                            .map(|&c| Attachment::CubeFace(c.clone(), face))
+                            .collect(),
+                        depth: DepthAttachment::None,
+                    },
+                )
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let layered = RenderTarget::new(
+            gl,
+            RenderTargetDesc {
+                name: format!("cube {size} layered and lookup maps"),
+                colors: all.iter().map(|&c| Attachment::CubeLayered(c.clone())).collect(),
+                depth: DepthAttachment::None,
+            },
+        )?;
+        self.lookup = Some(Lookup {
+            maps,
+            faces,
+            layered,
+        });
+        Ok(self)
+    }
+
+    /// The lookup maps, if it has them ([`CubeCapture::with_lookup_maps`]).
+    pub fn lookup_maps(&self) -> Option<&LookupMaps> {
+        self.lookup.as_ref().map(|l| &l.maps)
     }
 
     /// Whether this capture keeps its G-buffer ([`CubeCapture::relightable`]).
@@ -234,7 +317,16 @@ impl CubeCapture {
                 for &face in faces {
                     let view = CameraView::cube_face(eye, face, near, far);
                     let target = &self.faces[face.index()];
-                    deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
+                    match &self.lookup {
+                        Some(l) => {
+                            let views = Views::One(&view);
+                            let out = &l.faces[face.index()];
+                            deferred.render_scene_with_lookup_maps(r, world, views, exclude, out)?;
+                        }
+                        None => {
+                            deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
+                        }
+                    }
                     r.begin_pass(target, ClearAction::LOAD);
                     after(r, Views::One(&view));
                     r.end_pass();
@@ -245,7 +337,15 @@ impl CubeCapture {
                 self.ensure_layered_target(deferred)?;
                 let target = self.layered.borrow();
                 let target = target.as_ref().expect("made above");
-                deferred.render_scene_layered(r, world, &views, exclude, target)?;
+                match &self.lookup {
+                    Some(l) => {
+                        let layered = Views::Layered(&views);
+                        deferred.render_scene_with_lookup_maps(r, world, layered, exclude, &l.layered)?;
+                    }
+                    None => {
+                        deferred.render_scene_layered(r, world, &views, exclude, target)?;
+                    }
+                }
                 r.begin_pass(target, ClearAction::LOAD);
                 after(r, Views::Layered(&views));
                 r.end_pass();
@@ -253,7 +353,18 @@ impl CubeCapture {
             CaptureMode::Layered => {}
         }
         if self.mipmapped && !faces.is_empty() {
-            self.cube.generate_face_mipmaps(faces)?;
+            self.generate_face_mipmaps(faces)?;
+        }
+        Ok(())
+    }
+
+    /// Rebuilds the mip levels of `faces`, of the radiance and of any lookup maps.
+    fn generate_face_mipmaps(&self, faces: &[CubeFace]) -> Result<()> {
+        self.cube.generate_face_mipmaps(faces)?;
+        if let Some(l) = &self.lookup {
+            for map in [&l.maps.albedo, &l.maps.normal, &l.maps.distance] {
+                map.generate_face_mipmaps(faces)?;
+            }
         }
         Ok(())
     }
@@ -304,13 +415,16 @@ impl CubeCapture {
             geometry: &geometry,
             lighting: &lighting,
             composite: &composite,
+            lookup: self.lookup.as_ref().map(|l| &l.layered),
         };
         deferred.render_layered_stages(r, world, stages, exclude, kept, target)?;
+        // The forward passes into the radiance alone (dual-source blending allows one
+        // draw buffer).
         r.begin_pass(target, ClearAction::LOAD);
         after(r, Views::Layered(&composite));
         r.end_pass();
         let captured: Vec<CubeFace> = faces.iter().map(|&(f, _)| f).collect();
-        self.cube.generate_face_mipmaps(&captured)
+        self.generate_face_mipmaps(&captured)
     }
 
     /// Makes the layered target (the cube map + the layered G-buffer depth of its size)

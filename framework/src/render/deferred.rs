@@ -93,6 +93,10 @@ pub struct LayeredStages<'a> {
     pub lighting: &'a LayeredViews,
     /// Views composited (all of them).
     pub composite: &'a LayeredViews,
+    /// `Some(target)`: the composite writes `target` instead of `out`: the HDR colour
+    /// and then a probe's three lookup maps ([`super::LookupMaps`],
+    /// `shaders/deferred_composite.fs` with `LOOKUP_MAPS`).
+    pub lookup: Option<&'a RenderTarget>,
 }
 
 /// Where [`DeferredRenderer::render_view`] puts the tone-mapped image.
@@ -109,6 +113,9 @@ pub struct DeferredRenderer {
     gl: Gl,
     light: Rc<Pipeline>,
     composite: Rc<Pipeline>,
+    /// The composite that also writes a reflection probe's lookup maps (`LOOKUP_MAPS`:
+    /// [`super::LookupMaps`]).
+    composite_with_lookup: Rc<Pipeline>,
     tonemap: Rc<Pipeline>,
     frames: HashMap<(u32, u32), Rc<FrameTargets>>,
     layered_frames: HashMap<(u32, u32), Rc<FrameTargets>>,
@@ -134,11 +141,22 @@ impl DeferredRenderer {
         let additive = RenderState::fullscreen().with_blend(Blend::Additive);
         let light = Pipeline::new(load("deferred_light")?, additive, "");
         let composite = Pipeline::new(load("deferred_composite")?, RenderState::fullscreen(), "");
+        let composite_with_lookup = Pipeline::new(
+            Rc::new(ShaderProgram::load(
+                gl,
+                shader_dir,
+                "deferred_composite",
+                "#define LOOKUP_MAPS",
+            )?),
+            RenderState::fullscreen(),
+            "lookup maps",
+        );
         let tonemap = Pipeline::new(load("tonemap")?, RenderState::fullscreen(), "");
         Ok(DeferredRenderer {
             gl: gl.clone(),
             light,
             composite,
+            composite_with_lookup,
             tonemap,
             frames: HashMap::new(),
             layered_frames: HashMap::new(),
@@ -297,10 +315,39 @@ impl DeferredRenderer {
             self.stats.relit += (stages.lighting.len() - stages.geometry.len()) as u32;
         }
         if !stages.composite.is_empty() {
-            self.composite_pass(r, Views::Layered(stages.composite), frame, true, out)?;
+            let views = Views::Layered(stages.composite);
+            match stages.lookup {
+                Some(lookup) => self.composite_with_lookup_pass(r, views, frame, true, lookup)?,
+                None => self.composite_pass(r, views, frame, true, out)?,
+            }
             self.stats.recomposited += (stages.composite.len() - stages.lighting.len()) as u32;
         }
         Ok(())
+    }
+
+    /// Renders the lit scene seen from `views` into `out`, whose attachments are the HDR
+    /// colour and then a reflection probe's three lookup maps ([`super::LookupMaps`]),
+    /// all of the views' size (layered for [`Views::Layered`]): the same image as
+    /// [`DeferredRenderer::render_scene`], and the surface its lights lit.
+    pub fn render_scene_with_lookup_maps(
+        &mut self,
+        r: &mut Renderer,
+        world: &World,
+        views: Views,
+        exclude: &[NodeId],
+        out: &RenderTarget,
+    ) -> Result<()> {
+        let frame = match views {
+            Views::One(_) => self.frame(out.width(), out.height())?,
+            Views::Layered(_) => self.layered_frame(out.width(), out.height())?,
+        };
+        self.gbuffer_pass(r, world, views, exclude, &frame)?;
+        let lights = self.visible_lights(world, views, frame.size);
+        let lit = !lights.is_empty();
+        if lit {
+            self.light_pass(r, views, &lights, &frame)?;
+        }
+        self.composite_with_lookup_pass(r, views, &frame, lit, out)
     }
 
     /// G-buffer, lights and composite for `views` with `frame`'s targets, into `out`.
@@ -392,6 +439,33 @@ impl DeferredRenderer {
         lit: bool,
         out: &RenderTarget,
     ) -> Result<()> {
+        let pipeline = self.composite.clone();
+        self.composite_with(r, views, frame, lit, out, &pipeline)
+    }
+
+    /// [`DeferredRenderer::composite_pass`] that also writes the lookup maps attached
+    /// to `out` after its HDR colour.
+    fn composite_with_lookup_pass(
+        &mut self,
+        r: &mut Renderer,
+        views: Views,
+        frame: &FrameTargets,
+        lit: bool,
+        out: &RenderTarget,
+    ) -> Result<()> {
+        let pipeline = self.composite_with_lookup.clone();
+        self.composite_with(r, views, frame, lit, out, &pipeline)
+    }
+
+    fn composite_with(
+        &mut self,
+        r: &mut Renderer,
+        views: Views,
+        frame: &FrameTargets,
+        lit: bool,
+        out: &RenderTarget,
+        pipeline: &Rc<Pipeline>,
+    ) -> Result<()> {
         let mut u = self.gbuffer_uniforms(frame, frame.size);
         if lit {
             let light = frame.light()?;
@@ -407,7 +481,7 @@ impl DeferredRenderer {
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
         r.begin_pass(out, ClearAction::LOAD);
-        r.apply_pipeline(&self.composite);
+        r.apply_pipeline(pipeline);
         r.apply_uniforms(&u);
         r.draw(Draw::vertices(3, views))?;
         r.end_pass();

@@ -52,12 +52,14 @@ unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
         }
         Blend::Alpha => {
             gl.enable(glow::BLEND);
-            // Alpha of the destination is kept, so HDR targets stay opaque.
+            // The destination's alpha becomes what still shows through of what was
+            // there (an opaque composite starts it at 1): a reflection probe's sampler
+            // scales its correction of the lamps' light behind bubbles by it.
             gl.blend_func_separate(
                 glow::SRC_ALPHA,
                 glow::ONE_MINUS_SRC_ALPHA,
                 glow::ZERO,
-                glow::ONE,
+                glow::ONE_MINUS_SRC_ALPHA,
             );
         }
         Blend::Additive => {
@@ -70,7 +72,8 @@ unsafe fn set_blend(gl: &glow::Context, blend: Blend) {
         }
         Blend::Transmit => {
             gl.enable(glow::BLEND);
-            gl.blend_func_separate(glow::ONE, glow::SRC1_COLOR, glow::ZERO, glow::ONE);
+            // Alpha as for `Alpha`: the second output's alpha is its mean transmittance.
+            gl.blend_func_separate(glow::ONE, glow::SRC1_COLOR, glow::ZERO, glow::SRC1_ALPHA);
         }
     }
 }

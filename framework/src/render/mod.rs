@@ -16,7 +16,7 @@ mod views;
 
 pub use antialias::{Antialias, Fxaa};
 pub use camera_view::CameraView;
-pub use cube_capture::{CaptureMode, CubeCapture, Refresh};
+pub use cube_capture::{CaptureMode, CubeCapture, LookupMaps, Refresh};
 pub use deferred::{
     DeferredRenderer, DeferredStats, Destination, FrameTargets, LayeredStages, Sky, VisibleLight,
 };

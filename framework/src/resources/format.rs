@@ -58,6 +58,19 @@ impl TextureFormat {
         (i as i32, f, t)
     }
 
+    /// Bytes a texel takes in the data [`TextureFormat::gl`]'s pixel format and type
+    /// describe (what an upload passes, not what the driver stores).
+    pub fn bytes_per_texel(self) -> usize {
+        match self {
+            TextureFormat::Rgba8 | TextureFormat::Srgb8Alpha8 => 4,
+            TextureFormat::Rgba16F => 8,
+            TextureFormat::Rgba32F => 16,
+            TextureFormat::Rg16F | TextureFormat::R32F => 4,
+            TextureFormat::R11fG11fB10f => 12,
+            TextureFormat::Depth24 | TextureFormat::Depth32F | TextureFormat::Depth24Stencil8 => 4,
+        }
+    }
+
     /// Whether this is a depth (or depth-stencil) format.
     pub fn is_depth(self) -> bool {
         matches!(

@@ -6,7 +6,8 @@
 pub enum Blend {
     /// No blending: the fragment replaces the destination.
     None,
-    /// `RGB_d = A_s·RGB_s + (1 − A_s)·RGB_d` — the report's equation (1).
+    /// `RGB_d = A_s·RGB_s + (1 − A_s)·RGB_d` — the report's equation (1);
+    /// `A_d = (1 − A_s)·A_d`, what still shows through of what was there.
     Alpha,
     /// `RGB_d = RGB_s + RGB_d` (light accumulation).
     Additive,
@@ -14,8 +15,9 @@ pub enum Blend {
     Premultiplied,
     /// `RGB_d = RGB_s0 + RGB_s1 ⊙ RGB_d`: dual-source blending (core since GL 3.3), the
     /// shader's second output (`layout(location = 0, index = 1)`) a per-channel
-    /// transmittance — a coloured filter, which scalar alpha cannot express. Needs a
-    /// target with one colour attachment.
+    /// transmittance — a coloured filter, which scalar alpha cannot express;
+    /// `A_d = A_s1·A_d`, its alpha the mean transmittance. Needs a target with one
+    /// colour attachment.
     Transmit,
 }
 

@@ -92,6 +92,41 @@ impl Texture {
         }
     }
 
+    /// Replaces the whole level 0 with `data` (laid out as for [`Texture::with_data`]):
+    /// a small table that changes every frame, without a new texture each time.
+    pub fn write(&self, data: &[u8]) -> Result<()> {
+        let texel = self.format.bytes_per_texel();
+        let expected = self.width as usize * self.height as usize * texel;
+        if data.len() != expected {
+            return Err(Error::Invalid {
+                what: "texture write".into(),
+                reason: format!(
+                    "{} bytes for a {}x{} texture of {texel} bytes a texel ({expected})",
+                    data.len(),
+                    self.width,
+                    self.height
+                ),
+            });
+        }
+        let (_, pixel_format, pixel_type) = self.format.gl();
+        unsafe {
+            self.gl.bind_texture(glow::TEXTURE_2D, Some(self.raw));
+            self.gl.tex_sub_image_2d(
+                glow::TEXTURE_2D,
+                0,
+                0,
+                0,
+                self.width as i32,
+                self.height as i32,
+                pixel_format,
+                pixel_type,
+                glow::PixelUnpackData::Slice(Some(data)),
+            );
+            self.gl.bind_texture(glow::TEXTURE_2D, None);
+        }
+        Ok(())
+    }
+
     /// Loads a PNG (RGBA8 or converted to it). `srgb` picks `Srgb8Alpha8`, so that
     /// sampling returns linear values; use it for colour images, not for data.
     /// Rows are flipped so texture coordinate (0,0) is the image's bottom-left.

@@ -185,6 +185,7 @@ pub(super) fn reflection_settings(
         (r.invalidation, &mut s.invalidation),
         (r.parallax_correction, &mut s.parallax_correction),
         (r.relight, &mut s.relight),
+        (r.lamp_correction, &mut s.lamp_correction),
         (r.wobble_once, &mut s.wobble_once),
         (r.face_bubbles_as_mesh, &mut s.face_bubbles_as_mesh),
     ] {

@@ -33,6 +33,7 @@
 //! wobble_once = false      # with the mesh as the surface: wobble each mesh once a frame (transform feedback), the same image
 //! face_bubbles_as_mesh = false  # in cube faces, other bubbles as meshes wobbled once a frame, not the exact surface (adaptive's default)
 //! relight = false          # with invalidation, layered: re-light or re-composite a face on its kept G-buffer when its geometry did not change (adaptive's default)
+//! lamp_correction = false  # correct a stale map for the lamps' change since its capture (adaptive's default; at most 16 lights)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error over the bubbles' pixels from stale maps
 //! budget_share = 0.3       # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit)

@@ -68,6 +68,7 @@ pub(super) struct ReflectionSpec {
     pub(super) invalidation: Option<bool>,
     pub(super) parallax_correction: Option<bool>,
     pub(super) relight: Option<bool>,
+    pub(super) lamp_correction: Option<bool>,
     pub(super) wobble_once: Option<bool>,
     pub(super) face_bubbles_as_mesh: Option<bool>,
     pub(super) error_budget: Option<S<f64>>,

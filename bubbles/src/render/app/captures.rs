@@ -164,12 +164,15 @@ impl BubblesApp {
         &mut self,
         sizes: &[(bool, f32)],
     ) -> Result<Vec<ProbePlan>, Error> {
+        let correct_lamps = self.scene.reflections.lamp_correction;
         if let Some(map) = self.environment_only_map() {
             // Every reflection would be the environment alone, which is at infinity:
             // one map serves every point, so nothing is captured.
             for b in &self.bubbles {
                 if let Some(g) = self.world.geometry_mut(b.node) {
                     g.uniforms.set("Reflection", map.clone());
+                    // No lookup maps: the sky's map holds everything.
+                    set_lookup_maps(&mut g.uniforms, (&map, None), &NO_FACES, correct_lamps);
                 }
             }
             self.map_ready = vec![true; self.bubbles.len()];
@@ -256,6 +259,7 @@ impl BubblesApp {
             .collect();
         self.map_ready = vec![false; self.bubbles.len()];
         let correct = self.place_parallax_proxy();
+        let correct_lamps = self.scene.reflections.lamp_correction;
         for (i, b) in self.bubbles.iter().enumerate() {
             let source = if self.probes[b.probe].complete() {
                 Some(b.probe)
@@ -272,6 +276,7 @@ impl BubblesApp {
             let Some(q) = source else { continue };
             self.map_ready[i] = true;
             let cube = self.probes[q].capture.cube_map().clone();
+            let faces = self.captured_faces(q);
             let here = self.world.world_position(b.node);
             let offsets: Vec<Vec3> = self.probes[q]
                 .capture_eyes()
@@ -281,7 +286,9 @@ impl BubblesApp {
                     _ => Vec3::ZERO,
                 })
                 .collect();
+            let lookup = self.probes[q].capture.lookup_maps();
             if let Some(g) = self.world.geometry_mut(b.node) {
+                set_lookup_maps(&mut g.uniforms, (&cube, lookup), &faces, correct_lamps);
                 g.uniforms
                     .set("Reflection", cube)
                     .set("ProbeOffset", offsets);
@@ -332,11 +339,14 @@ impl BubblesApp {
                 return Ok(());
             }
         }
-        let relightable = self.scene.reflections.relights();
-        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted, relightable)?;
+        let settings = &self.scene.reflections;
+        let kind = (settings.relights(), settings.lamp_correction);
+        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted, kind)?;
         for &node in &self.probes[p].member_nodes {
             if let Some(g) = self.world.geometry_mut(node) {
                 g.uniforms.set("Reflection", capture.cube_map().clone());
+                let maps = (capture.cube_map(), capture.lookup_maps());
+                set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
             }
         }
         self.probes[p].replace_capture(capture);

@@ -2,32 +2,67 @@
 
 use super::*;
 use crate::tessellation::{lod_for_radius, projected_radius};
-use framework::resources::Uniforms;
+use framework::resources::{CubeMap, Uniforms};
 
 /// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its
 /// own kept between captures; otherwise its targets share the deferred G-buffer depth
-/// of that size.
+/// of that size. `lookup_maps`: keeping the surface its lamps lit too (for the lamp
+/// correction).
 pub(super) fn new_capture(
     deferred: &mut DeferredRenderer,
     renderer: &mut Renderer,
     size: u32,
-    relightable: bool,
+    (relightable, lookup_maps): (bool, bool),
 ) -> Result<CubeCapture, Error> {
-    if relightable {
-        let capture = CubeCapture::relightable(deferred, size, TextureFormat::Rgba16F)?;
-        capture.clear(renderer, Vec4::ZERO);
-        return Ok(capture);
-    }
     let gl = renderer.gl().clone();
-    let depth = deferred
-        .frame(size, size)?
-        .gbuffer()
-        .depth()
-        .expect("G-buffer has depth")
-        .clone();
-    let capture = CubeCapture::mipmapped_with_depth(&gl, size, TextureFormat::Rgba16F, depth)?;
+    let mut capture = if relightable {
+        CubeCapture::relightable(deferred, size, TextureFormat::Rgba16F)?
+    } else {
+        let depth = deferred
+            .frame(size, size)?
+            .gbuffer()
+            .depth()
+            .expect("G-buffer has depth")
+            .clone();
+        CubeCapture::mipmapped_with_depth(&gl, size, TextureFormat::Rgba16F, depth)?
+    };
+    if lookup_maps {
+        capture = capture.with_lookup_maps(&gl)?;
+    }
     capture.clear(renderer, Vec4::ZERO);
     Ok(capture)
+}
+
+/// One face's capture as the lamp correction needs it: where (relative to the eye) and
+/// its row in the lamp history (`None`: older than the history).
+pub(super) type CapturedFace = Option<(Vec3, Option<u32>)>;
+/// No face captured.
+pub(super) const NO_FACES: [CapturedFace; 6] = [None; 6];
+
+/// With `correct_lamps` (the program has the lamp correction), points a bubble's lamp
+/// correction at `maps` (`None`: its map has none, and `map`, any cube map, fills the
+/// samplers so each sees a texture of its type), with each face's capture.
+pub(super) fn set_lookup_maps(
+    u: &mut Uniforms,
+    (map, maps): (&Rc<CubeMap>, Option<&LookupMaps>),
+    faces: &[CapturedFace; 6],
+    correct_lamps: bool,
+) {
+    if !correct_lamps {
+        return;
+    }
+    let (albedo, normal, distance) = match maps {
+        Some(m) => (&m.albedo, &m.normal, &m.distance),
+        None => (map, map, map),
+    };
+    let eyes = faces.map(|f| f.map_or(Vec3::ZERO, |(eye, _)| eye));
+    let rows = faces.map(|f| f.and_then(|(_, row)| row).map_or(-1.0, |r| r as f32));
+    u.set("CorrectLamps", maps.is_some())
+        .set("LookupAlbedo", albedo.clone())
+        .set("LookupNormal", normal.clone())
+        .set("LookupDistance", distance.clone())
+        .set("ProbeEye", eyes.to_vec())
+        .set("CaptureRow", rows.to_vec());
 }
 
 /// How the bubbles are drawn: their pipelines and which of them each bubble gets.

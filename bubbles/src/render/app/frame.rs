@@ -61,6 +61,7 @@ impl BubblesApp {
         if self.scene.reflections.invalidation {
             self.invalidate_faces();
         }
+        self.record_lamps()?;
         let probes = self.plan_reflections(&sizes)?;
         self.wobble_for_faces(&probes)?;
         let graph = self.declare_frame(view, output, probes)?;

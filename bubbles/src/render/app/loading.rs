@@ -75,14 +75,21 @@ pub fn film_table_texture(gl: &framework::Gl) -> Result<Texture, Error> {
     )?)
 }
 
-/// Loads the bubble program for a noise variant, with its look.
+/// Loads the bubble program for a noise variant, with its look; `lamp_correction`: with
+/// stale maps corrected for their lamps (`common/lamp_correction.glsl`), compiled in
+/// only then, since llvmpipe pays for a branch on a uniform even when none takes it.
 pub fn load_bubble_program(
     gl: &framework::Gl,
     dir: &SourceDir,
     noise: NoiseVariant,
     look: &Look,
+    lamp_correction: bool,
 ) -> Result<ShaderProgram, Error> {
-    let program = ShaderProgram::load(gl, dir, "bubble", &bubble_defines(noise))?;
+    let mut defines = bubble_defines(noise);
+    if lamp_correction {
+        defines.push_str("#define LAMP_CORRECTION 1\n");
+    }
+    let program = ShaderProgram::load(gl, dir, "bubble", &defines)?;
     look.apply(&program);
     Ok(program)
 }

@@ -24,15 +24,15 @@ use crate::mode::RenderMode;
 use crate::noise::NoiseVariant;
 use crate::ordering::back_to_front;
 use crate::probe::Probe;
-use crate::reflections::{share_groups, ReflectionSettings};
+use crate::reflections::{share_groups, ReflectionSettings, MAX_CORRECTED_LAMPS};
 use crate::render::schedule::{due_faces, ProbeView};
 use crate::scene::Scene;
 use crate::tessellation::{Tessellations, DEFAULT_LOD};
 use crate::Error;
 use courtyard::Courtyard;
 use framework::render::{
-    CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, PassTarget, Refresh,
-    Views,
+    CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, LookupMaps, PassTarget,
+    Refresh, Views,
 };
 use framework::scene::Light;
 use framework::SourceDir;
@@ -48,13 +48,15 @@ mod draw;
 mod frame;
 mod inspect;
 mod loading;
+mod lamp_history;
+use lamp_history::LampHistory;
 mod models;
 mod physical;
 
 use captures::ProbePlan;
 use draw::{
-    draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, BubbleDraw, FaceDetail,
-    WobbledFaces,
+    draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, set_lookup_maps, BubbleDraw,
+    FaceDetail, WobbledFaces, NO_FACES,
 };
 pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
@@ -180,6 +182,8 @@ pub struct BubblesApp {
     /// needs them; a mode switch or a new bubble program makes them again).
     face_bubble: Option<(RenderMode, BubblePipelines)>,
     frame_index: u64,
+    /// With the lamp correction: the lamps of the last frames (`lamp_history.rs`).
+    lamp_history: Option<LampHistory>,
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
     map_ready: Vec<bool>,
@@ -196,7 +200,7 @@ impl BubblesApp {
     /// Like [`BubblesApp::new`], loading (and reloading) shaders from `shader_dir`.
     pub fn with_shader_dir(
         context: &GlContext,
-        scene: Scene,
+        mut scene: Scene,
         shader_dir: SourceDir,
     ) -> Result<Self, Error> {
         let gl = context.gl();
@@ -267,9 +271,26 @@ impl BubblesApp {
             .look_at(c.target - c.position, up);
         let eye = offset + c.position.as_dvec3();
 
+        let lights_in_world = world.lights().count();
+        if scene.reflections.lamp_correction && lights_in_world > MAX_CORRECTED_LAMPS {
+            log::warn!(
+                "{}: {lights_in_world} lights, more than the {MAX_CORRECTED_LAMPS} the lamp \
+                 correction takes: stale maps are not corrected for them",
+                scene.file.display()
+            );
+            // The app keeps only the effective settings: what it reports is what runs.
+            scene.reflections.lamp_correction = false;
+        }
         let look = Look::default();
         let noise = scene.render.noise;
-        let program = Rc::new(load_bubble_program(gl, &shader_dir, noise, &look)?);
+        let lamp_correction = scene.reflections.lamp_correction;
+        let program = Rc::new(load_bubble_program(
+            gl,
+            &shader_dir,
+            noise,
+            &look,
+            lamp_correction,
+        )?);
         let gradient = Rc::new(load_shipped_gradient(gl)?);
         let film_table = Rc::new(film_table_texture(gl)?);
         program.set_uniform("Gradient", gradient.clone());
@@ -326,7 +347,6 @@ impl BubblesApp {
                 .set_scale(Vec3::splat(settings.radius));
             bubbles.push(Bubble::new(*settings, node, probe_of[i]));
         }
-        let mut scene = scene;
         if scene.reflections.capture == CaptureMode::Layered && !context.caps().viewport_layer_array
         {
             log::warn!(
@@ -338,7 +358,11 @@ impl BubblesApp {
             // The app keeps only the effective settings: what it reports is what runs.
             scene.reflections.capture = CaptureMode::SixPasses;
         }
-        let relightable = scene.reflections.relights();
+        let kind = (scene.reflections.relights(), scene.reflections.lamp_correction);
+        let lamp_history = match kind.1 {
+            true => Some(LampHistory::new(gl)?),
+            false => None,
+        };
         let mut probes = Vec::new();
         for members in groups {
             // Sized by screen: start small, and grow on first capture if needed.
@@ -347,11 +371,14 @@ impl BubblesApp {
             } else {
                 reflections.face_size
             };
-            let capture = new_capture(&mut deferred, &mut renderer, first_size, relightable)?;
+            let capture = new_capture(&mut deferred, &mut renderer, first_size, kind)?;
             let nodes = members.iter().map(|&i| bubbles[i].node).collect();
             for &i in &members {
                 if let Some(g) = world.geometry_mut(bubbles[i].node) {
-                    g.uniforms.set("Reflection", capture.cube_map().clone());
+                    let map = capture.cube_map();
+                    g.uniforms.set("Reflection", map.clone());
+                    let maps = (map, capture.lookup_maps());
+                    set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
                 }
             }
             probes.push(Probe::new(members, nodes, capture));
@@ -393,6 +420,7 @@ impl BubblesApp {
             face_wobbled: Vec::new(),
             face_bubble: None,
             frame_index: 0,
+            lamp_history,
             changes: Default::default(),
             map_ready: Vec::new(),
             warned_budget: false,
@@ -429,6 +457,7 @@ impl BubblesApp {
             &self.shader_dir,
             self.noise,
             &self.look,
+            self.scene.reflections.lamp_correction,
         )?);
         fresh.set_uniform("Mode", self.mode.shader_value());
         fresh.set_uniform("Gradient", self.gradient.clone());

@@ -1,0 +1,106 @@
+//! The lamps of the last frames, for the lamp correction
+//! (`shaders/common/lamp_correction.glsl`): a face captured k frames ago is corrected
+//! by lighting its surface with the lamps of now and of then, so the shader needs the
+//! lamps as they were in every frame a face still in use was captured in.
+//!
+//! A ring of [`HISTORY`] frames, one row each, kept on the CPU in absolute coordinates
+//! (the world is stored relative to the eye, which moves) and uploaded each frame
+//! relative to the eye of now, as one RGBA32F texture: 2 × [`MAX_CORRECTED_LAMPS`]
+//! texels a row (position and range; colour × intensity), 128 KiB in all. A face older
+//! than the ring is not corrected (its row is gone); the schedule captures a face in
+//! use long before (in the bench's steady state a face's age is some ten frames).
+
+use super::*;
+use framework::TextureFormat;
+use glam::DVec3;
+
+/// Frames the table remembers.
+pub const HISTORY: u32 = 256;
+
+/// One lamp in one frame: absolute position, colour × intensity, range.
+type LampState = (DVec3, Vec3, f32);
+
+/// The lamps of the last [`HISTORY`] frames and the texture that holds them.
+pub struct LampHistory {
+    rows: Vec<Vec<LampState>>,
+    texture: Rc<Texture>,
+}
+
+impl LampHistory {
+    /// An empty history (every row without lamps).
+    pub fn new(gl: &framework::Gl) -> Result<Self, Error> {
+        let width = 2 * MAX_CORRECTED_LAMPS as u32;
+        let texture = Texture::empty(gl, width, HISTORY, TextureFormat::Rgba32F)?;
+        texture.set_filter(framework::resources::Filter::Nearest);
+        Ok(LampHistory {
+            rows: vec![Vec::new(); HISTORY as usize],
+            texture: Rc::new(texture),
+        })
+    }
+
+    /// The row of frame `frame`.
+    pub fn row(frame: u64) -> u32 {
+        (frame % HISTORY as u64) as u32
+    }
+
+    /// The row of a face captured in `captured` as seen in frame `now`, `None` when it
+    /// has been overwritten since.
+    pub fn row_of_capture(captured: u64, now: u64) -> Option<u32> {
+        (now.saturating_sub(captured) < HISTORY as u64).then(|| Self::row(captured))
+    }
+
+    /// Records the lamps of frame `frame` and uploads the table relative to `eye`.
+    fn record(&mut self, frame: u64, lamps: Vec<LampState>, eye: DVec3) -> Result<(), Error> {
+        self.rows[Self::row(frame) as usize] = lamps;
+        let width = 2 * MAX_CORRECTED_LAMPS;
+        let mut texels = vec![0.0f32; width * 4 * HISTORY as usize];
+        for (r, row) in self.rows.iter().enumerate() {
+            for (i, &(at, color, radius)) in row.iter().take(MAX_CORRECTED_LAMPS).enumerate() {
+                let at = (at - eye).as_vec3();
+                let base = (r * width + 2 * i) * 4;
+                texels[base..base + 8].copy_from_slice(&[
+                    at.x, at.y, at.z, radius, color.x, color.y, color.z, 0.0,
+                ]);
+            }
+        }
+        let bytes: Vec<u8> = texels.iter().flat_map(|v| v.to_ne_bytes()).collect();
+        self.texture.write(&bytes)?;
+        Ok(())
+    }
+}
+
+impl BubblesApp {
+    /// With the lamp correction: records this frame's lamps and gives the bubble
+    /// program the table, this frame's row and the number of lamps (the app checked at
+    /// start-up that they fit).
+    pub(super) fn record_lamps(&mut self) -> Result<(), Error> {
+        let Some(history) = self.lamp_history.as_mut() else {
+            return Ok(());
+        };
+        let lamps: Vec<LampState> = self
+            .world
+            .lights()
+            .map(|(_, l, at)| (self.eye + at.as_dvec3(), l.color * l.intensity, l.radius))
+            .collect();
+        let count = lamps.len().min(MAX_CORRECTED_LAMPS);
+        history.record(self.frame_index, lamps, self.eye)?;
+        let p = &self.bubble.program;
+        p.set_uniform("LampHistory", history.texture.clone());
+        p.set_uniform("LampCount", count as i32);
+        p.set_uniform("LampRowNow", LampHistory::row(self.frame_index) as i32);
+        Ok(())
+    }
+
+    /// Probe `p`'s faces as the lamp correction needs them: where each was captured
+    /// (relative to the eye) and its row in the history.
+    pub(super) fn captured_faces(&self, p: usize) -> [draw::CapturedFace; 6] {
+        let probe = &self.probes[p];
+        let frames = probe.capture_frames();
+        let eyes = probe.capture_eyes();
+        std::array::from_fn(|f| {
+            let eye = eyes[f]?;
+            let row = frames[f].and_then(|c| LampHistory::row_of_capture(c, self.frame_index));
+            Some(((eye - self.eye).as_vec3(), row))
+        })
+    }
+}

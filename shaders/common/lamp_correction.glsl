@@ -1,0 +1,70 @@
+// Correcting a stale reflection map for its lamps' change since the capture (not in
+// the report; the counterpart for light of common/parallax.glsl's for position).
+//
+// A lamp that moves changes the light on everything a probe's faces see, so every face
+// is out of date as soon as any lamp moves, and re-lighting a face costs most of a
+// capture. Each capture also keeps the surface its lamps lit, in three lookup maps
+// (framework `CubeCapture::with_lookup_maps`, shaders/deferred_composite.fs):
+// albedo and specular; normal and coverage; distance from the capture's centre times
+// coverage. The sampler lights that surface twice, with the lamps as they are now and
+// as they were when the face was captured (a table of the last frames' lamps,
+// LampHistory), and adds the difference to the map:
+//
+//   env = map + T * (lamps_now(surface) - lamps_then(surface))
+//
+// where T is what still shows through the bubbles drawn over the face (the map's
+// alpha, framework Blend::Alpha / Transmit). A face captured this frame gets exactly
+// the map (the two terms are the same numbers). Why a correction and not lamps lit
+// at lookup alone (a map without lamps, lit where sampled): the lookup maps are mip
+// filtered like the map, so the lamps then light an averaged surface where the map
+// averages the lit one, and at the rim and the ripples, where the coarse levels are
+// read, that cost three times the error of a fresh baked map (README, "Lamps
+// corrected at lookup"). The correction carries that filtering error only for the
+// change, which is small while the face is young.
+#include "blinn_phong.glsl"
+
+uniform samplerCube LookupAlbedo;   // rgb albedo, a specular strength
+uniform samplerCube LookupNormal;   // xyz normal, a coverage
+uniform samplerCube LookupDistance; // r: distance from the capture's centre × coverage
+// Per face (GL order): where it was captured (world, relative to the eye), and the
+// LampHistory row of its capture (-1: older than the table, not corrected).
+uniform vec3 ProbeEye[6];
+uniform float CaptureRow[6];
+// Row r, texels 2i and 2i + 1: lamp i as it was in that frame — position (relative to
+// the eye now) and range; colour × intensity. Unused lamps are black.
+uniform sampler2D LampHistory;
+uniform int LampCount;
+uniform int LampRowNow;
+
+// The light the lamps of history row `row` leave on the surface at p toward `eye`.
+vec3 lamps_of_row(int row, vec3 n, vec3 p, vec3 eye, vec4 albedo_spec)
+{
+    vec3 lit = vec3(0.0);
+    for (int i = 0; i < LampCount; ++i) {
+        vec4 at_range = texelFetch(LampHistory, ivec2(2 * i, row), 0);
+        vec3 color = texelFetch(LampHistory, ivec2(2 * i + 1, row), 0).rgb;
+        lit += point_light(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_range.xyz, color, at_range.w);
+    }
+    return lit;
+}
+
+// What the lamps' change since the capture of the face `face` adds along `dir` (the
+// lookup direction from that face's centre), sampled with the radiance's derivatives.
+vec3 lamp_change(vec3 dir, int face)
+{
+    // All three sampled before any branch: implicit derivatives need the whole quad.
+    vec4 normal_coverage = texture(LookupNormal, dir);
+    vec4 albedo_spec = texture(LookupAlbedo, dir);
+    float distance_coverage = texture(LookupDistance, dir).r;
+    float coverage = normal_coverage.a;
+    int then = int(CaptureRow[face]);
+    if (!(coverage > 1e-4) || then < 0 || then == LampRowNow) {
+        return vec3(0.0); // sky, a face too old to know, or one captured this frame
+    }
+    float distance = distance_coverage / coverage;
+    float len = length(normal_coverage.xyz);
+    vec3 n = len > 1e-6 ? normal_coverage.xyz / len : vec3(0.0);
+    vec3 eye = ProbeEye[face];
+    vec3 p = eye + normalize(dir) * distance;
+    return lamps_of_row(LampRowNow, n, p, eye, albedo_spec) - lamps_of_row(then, n, p, eye, albedo_spec);
+}
