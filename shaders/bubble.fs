@@ -138,8 +138,7 @@ void main()
     vec3 env = radiance.rgb;
 #ifdef LAMP_CORRECTION
     if (CorrectLamps) {
-        // max: a correction must not take a map below black.
-        env = max(env + radiance.a * lamp_change(dir, cube_face(dir)), vec3(0.0));
+        env = lamp_corrected(radiance, dir, cube_face(dir));
     }
 #endif
     if (missed) {

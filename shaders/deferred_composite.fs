@@ -4,8 +4,9 @@
 // With LOOKUP_MAPS (a reflection probe whose sampler corrects its map for the lamps'
 // change since the capture, common/lamp_correction.glsl) the surface the lamps light is
 // also written to three more targets, the probe's lookup maps: albedo and specular
-// strength; the normal and a coverage of 1; the distance from the probe's centre times
-// that coverage. The sky writes zeros to all three, so that their mip levels average
+// strength; the normal and a coverage of 1; the radiance without the point lights and
+// the distance from the probe's centre times that coverage. The sky writes zeros to the
+// surface's channels (its radiance to the unlit one), so that their mip levels average
 // the surface alone: the normal by its direction, the distance divided by the averaged
 // coverage.
 #include "common/gbuffer_read.glsl"
@@ -20,7 +21,7 @@ layout(location = 0) out vec4 Color;
 #ifdef LOOKUP_MAPS
 layout(location = 1) out vec4 LookupAlbedo;
 layout(location = 2) out vec4 LookupNormal;
-layout(location = 3) out vec4 LookupDistance;
+layout(location = 3) out vec4 LookupUnlit;
 #endif
 
 void main()
@@ -30,23 +31,26 @@ void main()
 #ifdef LOOKUP_MAPS
     LookupAlbedo = vec4(0.0);
     LookupNormal = vec4(0.0);
-    LookupDistance = vec4(0.0);
+    LookupUnlit = vec4(0.0);
 #endif
     if (depth_is_background(depth)) {
         vec3 dir = normalize(world_position(gl_FragCoord.xy, NDC_FAR) - ViewPosition THIS_VIEW);
         Color = vec4(sky_radiance(dir), 1.0);
+#ifdef LOOKUP_MAPS
+        LookupUnlit = vec4(Color.rgb, 0.0);
+#endif
         return;
     }
     vec4 albedo_spec = gbuffer_fetch(AlbedoSpecular, texel);
     vec4 normal_emissive = gbuffer_fetch(NormalEmissive, texel);
     vec3 n = normalize(normal_emissive.xyz);
     vec3 lit = HasLights != 0 ? gbuffer_fetch(LightAccumulation, texel).rgb : vec3(0.0);
-    vec3 color = albedo_spec.rgb * (AmbientScale * sky_ambient(n) + normal_emissive.w) + lit;
-    Color = vec4(color, 1.0);
+    vec3 unlit = albedo_spec.rgb * (AmbientScale * sky_ambient(n) + normal_emissive.w);
+    Color = vec4(unlit + lit, 1.0);
 #ifdef LOOKUP_MAPS
     vec3 p = world_position(gl_FragCoord.xy, depth_to_ndc(depth));
     LookupAlbedo = albedo_spec;
     LookupNormal = vec4(n, 1.0);
-    LookupDistance = vec4(length(p - ViewPosition THIS_VIEW), 0.0, 0.0, 0.0);
+    LookupUnlit = vec4(unlit, length(p - ViewPosition THIS_VIEW));
 #endif
 }

@@ -5,16 +5,19 @@
 // is out of date as soon as any lamp moves, and re-lighting a face costs most of a
 // capture. Each capture also keeps the surface its lamps lit, in three lookup maps
 // (framework `CubeCapture::with_lookup_maps`, shaders/deferred_composite.fs):
-// albedo and specular; normal and coverage; distance from the capture's centre times
-// coverage. The sampler lights that surface twice, with the lamps as they are now and
-// as they were when the face was captured (a table of the last frames' lamps,
-// LampHistory), and adds the difference to the map:
+// albedo and specular; normal and coverage; the radiance without the lamps, and the
+// distance from the capture's centre times coverage. The sampler lights that surface
+// twice, with the lamps as they are now and as they were when the face was captured (a
+// table of the last frames' lamps, LampHistory), and adds the difference to the map:
 //
-//   env = map + T * (lamps_now(surface) - lamps_then(surface))
+//   env = max(map + T * (lamps_now(surface) - lamps_then(surface)), T * unlit)
 //
 // where T is what still shows through the bubbles drawn over the face (the map's
 // alpha, framework Blend::Alpha / Transmit). A face captured this frame gets exactly
-// the map (the two terms are the same numbers). Why a correction and not lamps lit
+// the map (the two terms are the same numbers). The floor: whatever the lamps do, the
+// face shows at least what it shows without them; the lamps lit at an averaged surface
+// can overshoot what the map averaged (a lamp close to a wall, its spot's peak), and
+// the correction would then take the map below black. Why a correction and not lamps lit
 // at lookup alone (a map without lamps, lit where sampled): the lookup maps are mip
 // filtered like the map, so the lamps then light an averaged surface where the map
 // averages the lit one, and at the rim and the ripples, where the coarse levels are
@@ -25,7 +28,7 @@
 
 uniform samplerCube LookupAlbedo;   // rgb albedo, a specular strength
 uniform samplerCube LookupNormal;   // xyz normal, a coverage
-uniform samplerCube LookupDistance; // r: distance from the capture's centre × coverage
+uniform samplerCube LookupUnlit;    // rgb the radiance without lamps, a distance × coverage
 // Per face (GL order): where it was captured (world, relative to the eye), and the
 // LampHistory row of its capture (-1: older than the table, not corrected).
 uniform vec3 ProbeEye[6];
@@ -36,35 +39,48 @@ uniform sampler2D LampHistory;
 uniform int LampCount;
 uniform int LampRowNow;
 
-// The light the lamps of history row `row` leave on the surface at p toward `eye`.
-vec3 lamps_of_row(int row, vec3 n, vec3 p, vec3 eye, vec4 albedo_spec)
+// The light the lamps of history row `row` leave on the surface patch of radius
+// `patch` at p toward `eye`.
+vec3 lamps_of_row(int row, vec3 n, vec3 p, float patch, vec3 eye, vec4 albedo_spec)
 {
     vec3 lit = vec3(0.0);
     for (int i = 0; i < LampCount; ++i) {
         vec4 at_range = texelFetch(LampHistory, ivec2(2 * i, row), 0);
         vec3 color = texelFetch(LampHistory, ivec2(2 * i + 1, row), 0).rgb;
-        lit += point_light(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_range.xyz, color, at_range.w);
+        lit += point_light_over(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_range.xyz, color, at_range.w, patch);
     }
     return lit;
 }
 
-// What the lamps' change since the capture of the face `face` adds along `dir` (the
-// lookup direction from that face's centre), sampled with the radiance's derivatives.
-vec3 lamp_change(vec3 dir, int face)
+// `radiance` (the map along `dir`, the lookup direction from the centre of the face
+// `face`) corrected for the lamps' change since that face's capture; the lookup maps
+// are sampled with the radiance's derivatives.
+vec3 lamp_corrected(vec4 radiance, vec3 dir, int face)
 {
-    // All three sampled before any branch: implicit derivatives need the whole quad.
+    // All three sampled, and the footprint's angle taken, before any branch:
+    // derivatives need the whole quad.
+    vec3 u = normalize(dir);
+    float angle = max(length(dFdx(u)), length(dFdy(u)));
     vec4 normal_coverage = texture(LookupNormal, dir);
     vec4 albedo_spec = texture(LookupAlbedo, dir);
-    float distance_coverage = texture(LookupDistance, dir).r;
+    vec4 unlit_distance = texture(LookupUnlit, dir);
     float coverage = normal_coverage.a;
     int then = int(CaptureRow[face]);
     if (!(coverage > 1e-4) || then < 0 || then == LampRowNow) {
-        return vec3(0.0); // sky, a face too old to know, or one captured this frame
+        return radiance.rgb; // sky, a face too old to know, or one captured this frame
     }
-    float distance = distance_coverage / coverage;
+    float distance = unlit_distance.a / coverage;
     float len = length(normal_coverage.xyz);
     vec3 n = len > 1e-6 ? normal_coverage.xyz / len : vec3(0.0);
     vec3 eye = ProbeEye[face];
-    vec3 p = eye + normalize(dir) * distance;
-    return lamps_of_row(LampRowNow, n, p, eye, albedo_spec) - lamps_of_row(then, n, p, eye, albedo_spec);
+    vec3 p = eye + u * distance;
+    // The surface the filtered lookup averages: the pixel's footprint (its angle seen
+    // from the centre), at least a texel of level 0 (2 / size across at a face's
+    // middle); its half is the patch's radius.
+    float texel = 2.0 / float(textureSize(LookupNormal, 0).x);
+    float patch = 0.5 * distance * max(angle, texel);
+    vec3 change = lamps_of_row(LampRowNow, n, p, patch, eye, albedo_spec)
+        - lamps_of_row(then, n, p, patch, eye, albedo_spec);
+    float t = radiance.a;
+    return max(radiance.rgb + t * change, t * unlit_distance.rgb);
 }

@@ -269,6 +269,15 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
             ..default
         },
     ));
+    // Stale faces not corrected for the lamps' change since their capture: the lamps
+    // baked into the maps as they were.
+    c.push(Config::new(
+        "adaptive-0.004-layered-no-lamp-correction",
+        ReflectionSettings {
+            lamp_correction: false,
+            ..default
+        },
+    ));
     // The other bubbles drawn into faces as the main view draws them (the exact
     // surface, the program's uniform branches), as before `face_bubbles_as_mesh`.
     c.push(Config::new(

@@ -86,8 +86,9 @@ pub struct LookupMaps {
     pub albedo: Rc<CubeMap>,
     /// RGBA16F: the world normal, and a coverage of 1 in alpha.
     pub normal: Rc<CubeMap>,
-    /// R32F: the distance from the capture's centre times the coverage.
-    pub distance: Rc<CubeMap>,
+    /// RGBA16F: the radiance without the point lights (ambient, emissive, sky), and in
+    /// alpha the distance from the capture's centre times the coverage.
+    pub unlit: Rc<CubeMap>,
 }
 
 /// The lookup maps and the targets that composite into the radiance and them: one per
@@ -207,7 +208,7 @@ impl CubeCapture {
     }
 
     /// This capture with [`LookupMaps`] (any kind of capture: six passes, layered,
-    /// relightable): every capture also writes the surface its lights lit. Costs 16
+    /// relightable): every capture also writes the surface its lights lit. Costs 20
     /// bytes a texel more (and their mip levels); mipmapped like the radiance.
     pub fn with_lookup_maps(mut self, gl: &Gl) -> Result<Self> {
         let size = self.cube.size();
@@ -221,10 +222,10 @@ impl CubeCapture {
         let maps = LookupMaps {
             albedo: map(TextureFormat::Rgba8)?,
             normal: map(TextureFormat::Rgba16F)?,
-            distance: map(TextureFormat::R32F)?,
+            unlit: map(TextureFormat::Rgba16F)?,
         };
         // The composite is a full-screen pass: its targets need no depth.
-        let all = [&self.cube, &maps.albedo, &maps.normal, &maps.distance];
+        let all = [&self.cube, &maps.albedo, &maps.normal, &maps.unlit];
         let faces = CubeFace::ALL
             .iter()
             .map(|&face| {
@@ -362,7 +363,7 @@ impl CubeCapture {
     fn generate_face_mipmaps(&self, faces: &[CubeFace]) -> Result<()> {
         self.cube.generate_face_mipmaps(faces)?;
         if let Some(l) = &self.lookup {
-            for map in [&l.maps.albedo, &l.maps.normal, &l.maps.distance] {
+            for map in [&l.maps.albedo, &l.maps.normal, &l.maps.unlit] {
                 map.generate_face_mipmaps(faces)?;
             }
         }

@@ -51,8 +51,8 @@ pub(super) fn set_lookup_maps(
     if !correct_lamps {
         return;
     }
-    let (albedo, normal, distance) = match maps {
-        Some(m) => (&m.albedo, &m.normal, &m.distance),
+    let (albedo, normal, unlit) = match maps {
+        Some(m) => (&m.albedo, &m.normal, &m.unlit),
         None => (map, map, map),
     };
     let eyes = faces.map(|f| f.map_or(Vec3::ZERO, |(eye, _)| eye));
@@ -60,7 +60,7 @@ pub(super) fn set_lookup_maps(
     u.set("CorrectLamps", maps.is_some())
         .set("LookupAlbedo", albedo.clone())
         .set("LookupNormal", normal.clone())
-        .set("LookupDistance", distance.clone())
+        .set("LookupUnlit", unlit.clone())
         .set("ProbeEye", eyes.to_vec())
         .set("CaptureRow", rows.to_vec());
 }

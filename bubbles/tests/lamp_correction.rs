@@ -1,0 +1,139 @@
+//! Lamp correction (`[reflections] lamp_correction`): a map captured before a lamp
+//! moved is corrected, where the bubble samples it, by the lamp's change since — its
+//! surface (kept in lookup maps at capture) lit with the lamp of now minus the lamp of
+//! then. Measured against a fresh capture with the lamp where it is now, with and
+//! without the correction, on both backends; a fresh map is the map itself, bit for bit.
+
+use bubbles::app::BubblesApp;
+use bubbles::mode::RenderMode;
+use bubbles::reflections::ReflectionSettings;
+use bubbles::scene::{self, Scene};
+use framework::scene::Light;
+use framework::HeadlessContext;
+use glam::Vec3;
+use integration_tests::{backend_name, context, image_error, output_dir, BACKENDS};
+
+/// The largest bubble, still, in the still courtyard, its map captured once (`off`) or
+/// every frame, shown as the reflection alone (figure 5's mode).
+fn still(capture_once: bool, lamp_correction: bool) -> Scene {
+    let mut s = scene::load_default().unwrap();
+    (s.render.width, s.render.height) = (192, 108);
+    s.render.mode = RenderMode::Cubemap;
+    s.animated = false;
+    s.bubbles.truncate(1);
+    s.bubbles[0].drift = Vec3::ZERO;
+    let policy = if capture_once { "off" } else { "every-frame" };
+    s.reflections = ReflectionSettings {
+        lamp_correction,
+        ..ReflectionSettings::preset(policy, 64).unwrap()
+    };
+    s
+}
+
+/// A warm lamp of range 4, 1.2 above the floor (as high as the courtyard's lowest),
+/// `offset` from the bubble (x, z).
+fn place_lamp(app: &mut BubblesApp, lamp: framework::NodeId, offset: Vec3) {
+    let world = app.world_mut();
+    let centre = world.world_position(world.find("bubble 0").unwrap());
+    let floor = world.world_position(world.find("floor").expect("the courtyard's floor"));
+    let at = Vec3::new(centre.x + offset.x, floor.y + 1.2, centre.z + offset.z);
+    world.transform_mut(lamp).set_translation(at);
+}
+
+/// The frame with the lamp at `now`, its map captured with the lamp at `captured_at`
+/// (`None`: fresh, captured this frame).
+fn frame(
+    ctx: &HeadlessContext,
+    captured_at: Option<Vec3>,
+    correct: bool,
+    now: Vec3,
+) -> image::RgbaImage {
+    let mut app = BubblesApp::new(ctx, still(captured_at.is_some(), correct)).unwrap();
+    app.set_time(3.0);
+    let root = app.world_mut().root();
+    let light = Light {
+        color: Vec3::new(1.0, 0.75, 0.45),
+        intensity: 8.0,
+        radius: 4.0,
+    };
+    let lamp = app.world_mut().add_light("test lamp", root, light);
+    if let Some(then) = captured_at {
+        place_lamp(&mut app, lamp, then);
+        app.render_image().unwrap();
+    }
+    place_lamp(&mut app, lamp, now);
+    let image = app.render_image().unwrap();
+    let faces = app.stats().cube_faces;
+    match captured_at {
+        Some(_) => assert_eq!(faces, 0, "a stale map stays stale"),
+        None => assert!(faces >= 6, "a fresh map is captured: {faces} faces"),
+    }
+    image
+}
+
+/// Pixels where `a` and `b` differ by more than a level, and their mean difference
+/// there (levels, over RGB): the error where the lamp's change shows, not diluted.
+fn changed(a: &image::RgbaImage, b: &image::RgbaImage) -> (usize, f64) {
+    let mut n = 0;
+    let mut sum = 0.0;
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d: Vec<f64> = (0..3).map(|c| (p[c] as f64 - q[c] as f64).abs()).collect();
+        if d.iter().any(|&d| d > 1.0) {
+            n += 1;
+            sum += d.iter().sum::<f64>() / 3.0;
+        }
+    }
+    (n, if n > 0 { sum / n as f64 } else { 0.0 })
+}
+
+#[test]
+fn a_stale_map_is_corrected_for_a_moved_lamp_and_a_fresh_one_is_not_touched() {
+    // The lamp two units east of the bubble when captured, then two units north.
+    let (then, now) = (Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -2.0));
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let fresh = frame(&ctx, None, false, now);
+        assert!(
+            fresh == frame(&ctx, None, true, now),
+            "{backend:?}: a map captured this frame is not corrected"
+        );
+        let stale = frame(&ctx, Some(then), false, now);
+        let corrected = frame(&ctx, Some(then), true, now);
+        let name = backend_name(backend);
+        let dir = output_dir();
+        for (what, image) in [
+            ("fresh", &fresh),
+            ("stale", &stale),
+            ("corrected", &corrected),
+        ] {
+            image
+                .save(dir.join(format!("lamp_correction_{what}_{name}.png")))
+                .unwrap();
+        }
+        let (before, after) = (image_error(&fresh, &stale), image_error(&fresh, &corrected));
+        let (moved_px, before_levels) = changed(&fresh, &stale);
+        let (left_px, after_levels) = changed(&fresh, &corrected);
+        println!(
+            "lamp correction {backend:?}: the lamp moved from {then} to {now} (range 4); \
+             against a fresh map, {moved_px} px differ stale by {before_levels:.2} levels on \
+             average, {left_px} px corrected by {after_levels:.2}; FLIP mean {:.5} stale, \
+             {:.5} corrected (p99 {:.3} → {:.3})",
+            before.flip_mean, after.flip_mean, before.flip_p99, after.flip_p99
+        );
+        assert!(
+            moved_px > 200,
+            "{backend:?}: the lamp's move must show in the stale reflection: {moved_px} px"
+        );
+        assert!(
+            after.flip_mean < 0.6 * before.flip_mean,
+            "{backend:?}: the correction should take half the lamp's staleness away: \
+             {before:?} → {after:?}"
+        );
+        assert!(
+            (left_px as f64) * after_levels < 0.5 * (moved_px as f64) * before_levels,
+            "{backend:?}: summed over the pixels the move changed, most of the difference \
+             must go: {moved_px} px × {before_levels:.2} → {left_px} px × {after_levels:.2}"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
