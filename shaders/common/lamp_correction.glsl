@@ -79,8 +79,9 @@ vec3 lamp_corrected(vec4 radiance, vec3 dir, int face)
     // middle); its half is the patch's radius.
     float texel = 2.0 / float(textureSize(LookupNormal, 0).x);
     float patch = 0.5 * distance * max(angle, texel);
-    vec3 change = lamps_of_row(LampRowNow, n, p, patch, eye, albedo_spec)
-        - lamps_of_row(then, n, p, patch, eye, albedo_spec);
+    vec3 now = lamps_of_row(LampRowNow, n, p, patch, eye, albedo_spec);
+    vec3 was = lamps_of_row(then, n, p, patch, eye, albedo_spec);
     float t = radiance.a;
-    return max(radiance.rgb + t * change, t * unlit_distance.rgb);
+    vec3 unlit = t * unlit_distance.rgb;
+    return max(radiance.rgb + t * (now - was), unlit);
 }

@@ -23,6 +23,15 @@ pub const OUTPUT_BYTES_PER_PIXEL: u64 = 4 + 4;
 /// Bytes per texel of a reflection cube map (RGBA16F).
 pub const CUBE_BYTES_PER_TEXEL: u64 = 8;
 
+/// Bytes per texel of a probe's lookup maps for the lamp correction, mipmapped like
+/// its cube map: albedo RGBA8, normal RGBA16F, unlit radiance and distance RGBA16F.
+pub const LOOKUP_BYTES_PER_TEXEL: u64 = 4 + 8 + 8;
+
+/// A probe's lookup maps at `size`² with their mip levels.
+pub fn lookup_maps_bytes(size: u32) -> u64 {
+    6 * mip_chain_texels(size) * LOOKUP_BYTES_PER_TEXEL
+}
+
 /// Texels of one face with its whole mip chain.
 pub fn mip_chain_texels(size: u32) -> u64 {
     let mut s = size as u64;
@@ -120,11 +129,23 @@ impl MemoryEstimate {
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
             e.add(format!("anti-aliasing input {w}x{h}"), w * h * 4);
         }
+        if r.lamp_correction {
+            // `app/lamp_history.rs`: RGBA32F, two texels a lamp, a row a frame.
+            use crate::reflections::{LAMP_HISTORY_FRAMES, MAX_CORRECTED_LAMPS};
+            let (lamps, rows) = (MAX_CORRECTED_LAMPS as u64, LAMP_HISTORY_FRAMES as u64);
+            e.add("the lamps of the last frames".into(), 2 * lamps * rows * 16);
+        }
         if probes > 0 {
             e.add(
                 format!("{probes} cube maps at {first}² with mip levels"),
                 probes as u64 * cube_map_bytes(first),
             );
+            if r.lamp_correction {
+                e.add(
+                    format!("{probes} lookup maps at {first}² (lamp correction)"),
+                    probes as u64 * lookup_maps_bytes(first),
+                );
+            }
             if r.relights() {
                 e.add(
                     format!("{probes} kept G-buffers at {first}² (relight)"),
@@ -157,6 +178,10 @@ impl MemoryEstimate {
         let mut e = Self::first_frame(scene, 0, layered);
         let cubes: u64 = sizes.iter().map(|&s| cube_map_bytes(s)).sum();
         e.add(format!("{} cube maps", sizes.len()), cubes);
+        if scene.reflections.lamp_correction {
+            let lookup: u64 = sizes.iter().map(|&s| lookup_maps_bytes(s)).sum();
+            e.add(format!("{} lookup maps (lamp correction)", sizes.len()), lookup);
+        }
         if scene.reflections.relights() {
             let kept: u64 = sizes.iter().map(|&s| kept_targets_bytes(s)).sum();
             e.add(format!("{} kept G-buffers (relight)", sizes.len()), kept);
@@ -238,6 +263,8 @@ mod tests {
             capture_targets_bytes(16, true),
             6 * capture_targets_bytes(16, false)
         );
+        // The lamp correction's three maps: 20 bytes a texel against the cube's 8.
+        assert_eq!(lookup_maps_bytes(32) * 8, cube_map_bytes(32) * 20);
     }
 
     #[test]

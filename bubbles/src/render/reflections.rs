@@ -171,6 +171,9 @@ pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// The most lights the lamp correction takes (its table's width:
 /// `app/lamp_history.rs`).
 pub const MAX_CORRECTED_LAMPS: usize = 16;
+/// The frames of lamps the lamp correction remembers: a face older than this is not
+/// corrected (`app/lamp_history.rs`).
+pub const LAMP_HISTORY_FRAMES: u32 = 256;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
 

@@ -3,7 +3,7 @@
 //! by lighting its surface with the lamps of now and of then, so the shader needs the
 //! lamps as they were in every frame a face still in use was captured in.
 //!
-//! A ring of [`HISTORY`] frames, one row each, kept on the CPU in absolute coordinates
+//! A ring of [`HISTORY`] (`LAMP_HISTORY_FRAMES`) frames, one row each, kept on the CPU in absolute coordinates
 //! (the world is stored relative to the eye, which moves) and uploaded each frame
 //! relative to the eye of now, as one RGBA32F texture: 2 × [`MAX_CORRECTED_LAMPS`]
 //! texels a row (position and range; colour × intensity), 128 KiB in all. A face older
@@ -15,7 +15,7 @@ use framework::TextureFormat;
 use glam::DVec3;
 
 /// Frames the table remembers.
-pub const HISTORY: u32 = 256;
+const HISTORY: u32 = crate::reflections::LAMP_HISTORY_FRAMES;
 
 /// One lamp in one frame: absolute position, colour × intensity, range.
 type LampState = (DVec3, Vec3, f32);
