@@ -42,7 +42,11 @@
 #include "common/point_light.glsl"
 #include "common/thin_film.glsl"
 #include "common/views_fragment.glsl"
-#ifdef LAMP_CORRECTION
+// Not for a bubble drawn into a cube face (FACE_MESH): a few texels seen through a film
+// that reflects a few per cent, where the correction's lookups and lamps cost every
+// capture (README, "Lamp correction").
+#if defined(LAMP_CORRECTION) && !defined(FACE_MESH)
+#define CORRECTS_LAMPS
 #include "common/lamp_correction.glsl"
 uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's alone)
 #endif
@@ -136,7 +140,7 @@ void main()
     vec3 dir = parallax_corrected(reflect(-v, n), World[3].xyz);
     vec4 radiance = texture(Reflection, dir);
     vec3 env = radiance.rgb;
-#ifdef LAMP_CORRECTION
+#ifdef CORRECTS_LAMPS
     if (CorrectLamps) {
         env = lamp_corrected(radiance, dir, cube_face(dir));
     }

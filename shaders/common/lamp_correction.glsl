@@ -39,17 +39,24 @@ uniform sampler2D LampHistory;
 uniform int LampCount;
 uniform int LampRowNow;
 
-// The light the lamps of history row `row` leave on the surface patch of radius
-// `patch` at p toward `eye`.
-vec3 lamps_of_row(int row, vec3 n, vec3 p, float patch, vec3 eye, vec4 albedo_spec)
+// How the light of the lamps on the surface patch of radius `patch` at p toward `eye`
+// changed from history row `then` to row `now`. A lamp that did not change adds
+// nothing and is not shaded (the same numbers in both rows).
+vec3 lamps_change(int now, int then, vec3 n, vec3 p, float patch, vec3 eye, vec4 albedo_spec)
 {
-    vec3 lit = vec3(0.0);
+    vec3 change = vec3(0.0);
     for (int i = 0; i < LampCount; ++i) {
-        vec4 at_range = texelFetch(LampHistory, ivec2(2 * i, row), 0);
-        vec3 color = texelFetch(LampHistory, ivec2(2 * i + 1, row), 0).rgb;
-        lit += point_light_over(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_range.xyz, color, at_range.w, patch);
+        vec4 at_now = texelFetch(LampHistory, ivec2(2 * i, now), 0);
+        vec4 at_then = texelFetch(LampHistory, ivec2(2 * i, then), 0);
+        vec3 color_now = texelFetch(LampHistory, ivec2(2 * i + 1, now), 0).rgb;
+        vec3 color_then = texelFetch(LampHistory, ivec2(2 * i + 1, then), 0).rgb;
+        if (at_now == at_then && color_now == color_then) {
+            continue;
+        }
+        change += point_light_over(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_now.xyz, color_now, at_now.w, patch)
+            - point_light_over(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_then.xyz, color_then, at_then.w, patch);
     }
-    return lit;
+    return change;
 }
 
 // `radiance` (the map along `dir`, the lookup direction from the centre of the face
@@ -79,9 +86,7 @@ vec3 lamp_corrected(vec4 radiance, vec3 dir, int face)
     // middle); its half is the patch's radius.
     float texel = 2.0 / float(textureSize(LookupNormal, 0).x);
     float patch = 0.5 * distance * max(angle, texel);
-    vec3 now = lamps_of_row(LampRowNow, n, p, patch, eye, albedo_spec);
-    vec3 was = lamps_of_row(then, n, p, patch, eye, albedo_spec);
+    vec3 change = lamps_change(LampRowNow, then, n, p, patch, eye, albedo_spec);
     float t = radiance.a;
-    vec3 unlit = t * unlit_distance.rgb;
-    return max(radiance.rgb + t * (now - was), unlit);
+    return max(radiance.rgb + t * change, t * unlit_distance.rgb);
 }

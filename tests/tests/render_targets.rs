@@ -65,6 +65,30 @@ fn float_targets_keep_values_above_one() {
 }
 
 #[test]
+fn a_texture_written_again_holds_the_new_values_and_a_wrong_length_is_refused() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let t = Rc::new(Texture::empty(ctx.gl(), 3, 2, TextureFormat::Rgba32F).unwrap());
+        let values: Vec<f32> = (0..3 * 2 * 4).map(|i| i as f32 * 0.5 - 3.0).collect();
+        let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_ne_bytes()).collect();
+        t.write(&bytes).unwrap();
+        let target = RenderTarget::new(
+            ctx.gl(),
+            RenderTargetDesc {
+                name: "written".into(),
+                colors: vec![Attachment::Texture(t.clone())],
+                depth: DepthAttachment::None,
+            },
+        )
+        .unwrap();
+        assert_eq!(target.read_rgba_f32(0).unwrap(), values, "{backend:?}");
+        let e = t.write(&bytes[..bytes.len() - 4]).unwrap_err().to_string();
+        assert!(e.contains("texture write") && e.contains("3x2"), "{backend:?}: {e}");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+#[test]
 fn every_depth_format_is_complete_sampleable_and_shareable() {
     for backend in BACKENDS {
         let ctx = context(backend);
