@@ -123,3 +123,64 @@ fn rebuilding_some_faces_matches_rebuilding_the_whole_map() {
         }
     }
 }
+
+#[test]
+fn three_maps_downsampled_in_one_pass_match_glgeneratemipmap() {
+    use framework::render::{CubeDownsample, DownsampleTargets};
+    use std::rc::Rc;
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let mut r = framework::Renderer::new(&ctx).unwrap();
+        let pass = CubeDownsample::new(gl, &framework::shader_dir()).unwrap();
+        let size = 32;
+        let count = (32 - u32::leading_zeros(size)) as usize;
+        // The lookup maps' formats: RGBA8 and two RGBA16F.
+        let formats = [TextureFormat::Rgba8, TextureFormat::Rgba16F, TextureFormat::Rgba16F];
+        let make = |k: usize| Rc::new(CubeMap::empty_mipmapped(gl, size, formats[k]).unwrap());
+        let maps = [make(0), make(1), make(2)];
+        let expected: Vec<Rc<CubeMap>> = (0..3).map(make).collect();
+        for (m, (a, b)) in maps.iter().zip(&expected).enumerate() {
+            for face in CubeFace::ALL {
+                // In 0..1, so that RGBA8 holds it.
+                let data: Vec<f32> = pattern(size, 10 * m as u32 + face.index() as u32)
+                    .iter()
+                    .map(|x| x / 8.0)
+                    .collect();
+                upload(gl, a, face, &data);
+                upload(gl, b, face, &data);
+            }
+            b.generate_mipmaps();
+        }
+        let targets = DownsampleTargets::new(gl, maps.clone()).unwrap();
+        pass.run(&mut r, &targets, &CubeFace::ALL).unwrap();
+        // Per map, the largest difference from glGenerateMipmap over every face and level.
+        let worst: Vec<f32> = maps
+            .iter()
+            .zip(&expected)
+            .map(|(a, b)| {
+                let (got, want) = (levels(gl, a), levels(gl, b));
+                got.iter()
+                    .flatten()
+                    .zip(want.iter().flatten())
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f32::max)
+            })
+            .collect();
+        println!(
+            "{backend:?} {size}²: three maps' mip chains in one pass a face and level; largest \
+             difference from glGenerateMipmap: RGBA8 {:.4} ({:.1} levels of 255), RGBA16F {:.1e} \
+             and {:.1e}",
+            worst[0],
+            worst[0] * 255.0,
+            worst[1],
+            worst[2]
+        );
+        // The half floats exactly (a bilinear sample at the corner of four texels is their
+        // mean); the 8-bit map within 4 levels: llvmpipe filters it in 8-bit fixed
+        // point, a rounding a level, compounded down the chain.
+        assert!(worst[1] == 0.0 && worst[2] == 0.0, "{backend:?}: {worst:?}");
+        assert!(worst[0] <= 4.0 / 255.0, "{backend:?}: {worst:?}");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

@@ -14,6 +14,7 @@
 //! face for their change since its capture.
 
 use super::deferred::LayeredStages;
+use super::DownsampleTargets;
 use super::{
     CameraView, ClearAction, DeferredRenderer, FrameTargets, LayeredViews, Renderer, Views,
 };
@@ -97,6 +98,8 @@ struct Lookup {
     maps: LookupMaps,
     faces: Vec<RenderTarget>,
     layered: RenderTarget,
+    /// Their mip levels' targets (mipmapped captures).
+    levels: Option<DownsampleTargets>,
 }
 
 /// A renderable cube map and one render target per face.
@@ -250,10 +253,18 @@ impl CubeCapture {
                 depth: DepthAttachment::None,
             },
         )?;
+        let levels = match self.mipmapped {
+            true => Some(DownsampleTargets::new(
+                gl,
+                [maps.albedo.clone(), maps.normal.clone(), maps.unlit.clone()],
+            )?),
+            false => None,
+        };
         self.lookup = Some(Lookup {
             maps,
             faces,
             layered,
+            levels,
         });
         Ok(self)
     }
@@ -354,18 +365,22 @@ impl CubeCapture {
             CaptureMode::Layered => {}
         }
         if self.mipmapped && !faces.is_empty() {
-            self.generate_face_mipmaps(faces)?;
+            self.generate_face_mipmaps(deferred, r, faces)?;
         }
         Ok(())
     }
 
-    /// Rebuilds the mip levels of `faces`, of the radiance and of any lookup maps.
-    fn generate_face_mipmaps(&self, faces: &[CubeFace]) -> Result<()> {
+    /// Rebuilds the mip levels of `faces`, of the radiance and of any lookup maps (those
+    /// three in one pass a face and level).
+    fn generate_face_mipmaps(
+        &self,
+        deferred: &DeferredRenderer,
+        r: &mut Renderer,
+        faces: &[CubeFace],
+    ) -> Result<()> {
         self.cube.generate_face_mipmaps(faces)?;
-        if let Some(l) = &self.lookup {
-            for map in [&l.maps.albedo, &l.maps.normal, &l.maps.unlit] {
-                map.generate_face_mipmaps(faces)?;
-            }
+        if let Some(levels) = self.lookup.as_ref().and_then(|l| l.levels.as_ref()) {
+            deferred.cube_downsample().run(r, levels, faces)?;
         }
         Ok(())
     }
@@ -425,7 +440,7 @@ impl CubeCapture {
         after(r, Views::Layered(&composite));
         r.end_pass();
         let captured: Vec<CubeFace> = faces.iter().map(|&(f, _)| f).collect();
-        self.generate_face_mipmaps(&captured)
+        self.generate_face_mipmaps(deferred, r, &captured)
     }
 
     /// Makes the layered target (the cube map + the layered G-buffer depth of its size)

@@ -116,6 +116,8 @@ pub struct DeferredRenderer {
     /// The composite that also writes a reflection probe's lookup maps (`LOOKUP_MAPS`:
     /// [`super::LookupMaps`]).
     composite_with_lookup: Rc<Pipeline>,
+    /// Mip levels of a probe's lookup maps, three maps a draw.
+    cube_downsample: super::CubeDownsample,
     tonemap: Rc<Pipeline>,
     frames: HashMap<(u32, u32), Rc<FrameTargets>>,
     layered_frames: HashMap<(u32, u32), Rc<FrameTargets>>,
@@ -157,6 +159,7 @@ impl DeferredRenderer {
             light,
             composite,
             composite_with_lookup,
+            cube_downsample: super::CubeDownsample::new(gl, shader_dir)?,
             tonemap,
             frames: HashMap::new(),
             layered_frames: HashMap::new(),
@@ -168,6 +171,11 @@ impl DeferredRenderer {
             blank_cube: Rc::new(CubeMap::from_rgba8(gl, 1, [&[0, 0, 0, 255]; 6])?),
             stats: DeferredStats::default(),
         })
+    }
+
+    /// The pass that rebuilds the mip levels of three cube maps at once.
+    pub fn cube_downsample(&self) -> &super::CubeDownsample {
+        &self.cube_downsample
     }
 
     /// The GL function table.

@@ -4,6 +4,7 @@
 mod antialias;
 mod camera_view;
 mod cube_capture;
+mod cube_downsample;
 mod deferred;
 pub mod environment;
 pub mod frame_graph;
@@ -17,6 +18,7 @@ mod views;
 pub use antialias::{Antialias, Fxaa};
 pub use camera_view::CameraView;
 pub use cube_capture::{CaptureMode, CubeCapture, LookupMaps, Refresh};
+pub use cube_downsample::{CubeDownsample, DownsampleTargets};
 pub use deferred::{
     DeferredRenderer, DeferredStats, Destination, FrameTargets, LayeredStages, Sky, VisibleLight,
 };

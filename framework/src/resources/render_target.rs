@@ -18,6 +18,8 @@ pub enum Attachment {
     Texture(Rc<Texture>),
     /// One face of a cube map.
     CubeFace(Rc<CubeMap>, CubeFace),
+    /// One face of a cube map at a mip level (to write a level from the one above).
+    CubeFaceLevel(Rc<CubeMap>, CubeFace, u32),
     /// All six faces; a shader picks one with `gl_Layer` (layered rendering).
     CubeLayered(Rc<CubeMap>),
     /// Every layer of a 2D array texture; a shader picks one with `gl_Layer`.
@@ -31,6 +33,10 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => (t.width(), t.height()),
             Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => (c.size(), c.size()),
+            Attachment::CubeFaceLevel(c, _, level) => {
+                let s = (c.size() >> level).max(1);
+                (s, s)
+            }
             Attachment::ArrayLayered(a) | Attachment::ArrayLayer(a, _) => (a.width(), a.height()),
         }
     }
@@ -38,7 +44,9 @@ impl Attachment {
     fn format(&self) -> TextureFormat {
         match self {
             Attachment::Texture(t) => t.format(),
-            Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => c.format(),
+            Attachment::CubeFace(c, _)
+            | Attachment::CubeFaceLevel(c, _, _)
+            | Attachment::CubeLayered(c) => c.format(),
             Attachment::ArrayLayered(a) | Attachment::ArrayLayer(a, _) => a.format(),
         }
     }
@@ -49,9 +57,10 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => Some(UniformValue::Texture2D(t.clone())),
             Attachment::ArrayLayered(a) => Some(UniformValue::TextureArray(a.clone())),
-            Attachment::CubeFace(..) | Attachment::CubeLayered(_) | Attachment::ArrayLayer(..) => {
-                None
-            }
+            Attachment::CubeFace(..)
+            | Attachment::CubeFaceLevel(..)
+            | Attachment::CubeLayered(_)
+            | Attachment::ArrayLayer(..) => None,
         }
     }
 
@@ -70,6 +79,13 @@ impl Attachment {
                 face.gl_target(),
                 Some(c.raw()),
                 0,
+            ),
+            Attachment::CubeFaceLevel(c, face, level) => gl.framebuffer_texture_2d(
+                glow::FRAMEBUFFER,
+                point,
+                face.gl_target(),
+                Some(c.raw()),
+                *level as i32,
             ),
             Attachment::CubeLayered(c) => {
                 gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(c.raw()), 0)
