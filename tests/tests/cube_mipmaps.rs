@@ -136,7 +136,11 @@ fn three_maps_downsampled_in_one_pass_match_glgeneratemipmap() {
         let size = 32;
         let count = (32 - u32::leading_zeros(size)) as usize;
         // The lookup maps' formats: RGBA8 and two RGBA16F.
-        let formats = [TextureFormat::Rgba8, TextureFormat::Rgba16F, TextureFormat::Rgba16F];
+        let formats = [
+            TextureFormat::Rgba8,
+            TextureFormat::Rgba16F,
+            TextureFormat::Rgba16F,
+        ];
         let make = |k: usize| Rc::new(CubeMap::empty_mipmapped(gl, size, formats[k]).unwrap());
         let maps = [make(0), make(1), make(2)];
         let expected: Vec<Rc<CubeMap>> = (0..3).map(make).collect();

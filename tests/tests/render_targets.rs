@@ -83,7 +83,10 @@ fn a_texture_written_again_holds_the_new_values_and_a_wrong_length_is_refused() 
         .unwrap();
         assert_eq!(target.read_rgba_f32(0).unwrap(), values, "{backend:?}");
         let e = t.write(&bytes[..bytes.len() - 4]).unwrap_err().to_string();
-        assert!(e.contains("texture write") && e.contains("3x2"), "{backend:?}: {e}");
+        assert!(
+            e.contains("texture write") && e.contains("3x2"),
+            "{backend:?}: {e}"
+        );
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }

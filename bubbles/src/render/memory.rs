@@ -180,7 +180,10 @@ impl MemoryEstimate {
         e.add(format!("{} cube maps", sizes.len()), cubes);
         if scene.reflections.lamp_correction {
             let lookup: u64 = sizes.iter().map(|&s| lookup_maps_bytes(s)).sum();
-            e.add(format!("{} lookup maps (lamp correction)", sizes.len()), lookup);
+            e.add(
+                format!("{} lookup maps (lamp correction)", sizes.len()),
+                lookup,
+            );
         }
         if scene.reflections.relights() {
             let kept: u64 = sizes.iter().map(|&s| kept_targets_bytes(s)).sum();

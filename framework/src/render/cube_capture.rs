@@ -249,7 +249,10 @@ impl CubeCapture {
             gl,
             RenderTargetDesc {
                 name: format!("cube {size} layered and lookup maps"),
-                colors: all.iter().map(|&c| Attachment::CubeLayered(c.clone())).collect(),
+                colors: all
+                    .iter()
+                    .map(|&c| Attachment::CubeLayered(c.clone()))
+                    .collect(),
                 depth: DepthAttachment::None,
             },
         )?;
@@ -333,10 +336,18 @@ impl CubeCapture {
                         Some(l) => {
                             let views = Views::One(&view);
                             let out = &l.faces[face.index()];
-                            deferred.render_scene_with_lookup_maps(r, world, views, exclude, out)?;
+                            deferred
+                                .render_scene_with_lookup_maps(r, world, views, exclude, out)?;
                         }
                         None => {
-                            deferred.render_scene(r, world, &view, exclude, Some(target), (0, 0))?;
+                            deferred.render_scene(
+                                r,
+                                world,
+                                &view,
+                                exclude,
+                                Some(target),
+                                (0, 0),
+                            )?;
                         }
                     }
                     r.begin_pass(target, ClearAction::LOAD);
@@ -352,7 +363,9 @@ impl CubeCapture {
                 match &self.lookup {
                     Some(l) => {
                         let layered = Views::Layered(&views);
-                        deferred.render_scene_with_lookup_maps(r, world, layered, exclude, &l.layered)?;
+                        deferred.render_scene_with_lookup_maps(
+                            r, world, layered, exclude, &l.layered,
+                        )?;
                     }
                     None => {
                         deferred.render_scene_layered(r, world, &views, exclude, target)?;

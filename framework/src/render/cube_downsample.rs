@@ -65,7 +65,12 @@ impl CubeDownsample {
     }
 
     /// Rebuilds levels 1.. of `faces` of the three maps of `targets` from their level 0.
-    pub fn run(&self, r: &mut Renderer, targets: &DownsampleTargets, faces: &[CubeFace]) -> Result<()> {
+    pub fn run(
+        &self,
+        r: &mut Renderer,
+        targets: &DownsampleTargets,
+        faces: &[CubeFace],
+    ) -> Result<()> {
         let levels = targets.maps[0].levels();
         for level in 1..levels {
             let mut u = Uniforms::new();
@@ -76,7 +81,10 @@ impl CubeDownsample {
                 .set("Size", (targets.maps[0].size() >> level).max(1) as f32);
             for &face in faces {
                 u.set("Face", face.index() as i32);
-                r.begin_pass(&targets.levels[face.index()][level as usize - 1], ClearAction::LOAD);
+                r.begin_pass(
+                    &targets.levels[face.index()][level as usize - 1],
+                    ClearAction::LOAD,
+                );
                 r.apply_pipeline(&self.pipeline);
                 r.apply_uniforms(&u);
                 r.draw(Draw::fullscreen())?;

@@ -156,21 +156,6 @@ impl CubeMap {
         32 - self.size.leading_zeros()
     }
 
-    /// Lets sampling see levels `base..=max` only: while one level is rendered from the
-    /// one above, the texture must not be able to read the level it writes (a feedback
-    /// loop otherwise). [`CubeMap::levels`] − 1 as `max` with 0 as `base` restores it.
-    pub fn set_level_range(&self, base: u32, max: u32) {
-        unsafe {
-            self.gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(self.raw));
-            let target = glow::TEXTURE_CUBE_MAP;
-            self.gl
-                .tex_parameter_i32(target, glow::TEXTURE_BASE_LEVEL, base as i32);
-            self.gl
-                .tex_parameter_i32(target, glow::TEXTURE_MAX_LEVEL, max as i32);
-            self.gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-        }
-    }
-
     /// Rebuilds the mip chain from level 0 (after rendering into it).
     pub fn generate_mipmaps(&self) {
         unsafe {

@@ -58,9 +58,8 @@ impl LampHistory {
             for (i, &(at, color, radius)) in row.iter().take(MAX_CORRECTED_LAMPS).enumerate() {
                 let at = (at - eye).as_vec3();
                 let base = (r * width + 2 * i) * 4;
-                texels[base..base + 8].copy_from_slice(&[
-                    at.x, at.y, at.z, radius, color.x, color.y, color.z, 0.0,
-                ]);
+                texels[base..base + 8]
+                    .copy_from_slice(&[at.x, at.y, at.z, radius, color.x, color.y, color.z, 0.0]);
             }
         }
         let bytes: Vec<u8> = texels.iter().flat_map(|v| v.to_ne_bytes()).collect();

@@ -47,8 +47,8 @@ mod captures;
 mod draw;
 mod frame;
 mod inspect;
-mod loading;
 mod lamp_history;
+mod loading;
 use lamp_history::LampHistory;
 mod models;
 mod physical;
@@ -358,7 +358,10 @@ impl BubblesApp {
             // The app keeps only the effective settings: what it reports is what runs.
             scene.reflections.capture = CaptureMode::SixPasses;
         }
-        let kind = (scene.reflections.relights(), scene.reflections.lamp_correction);
+        let kind = (
+            scene.reflections.relights(),
+            scene.reflections.lamp_correction,
+        );
         let lamp_history = match kind.1 {
             true => Some(LampHistory::new(gl)?),
             false => None,
