@@ -42,12 +42,14 @@
 #include "common/point_light.glsl"
 #include "common/thin_film.glsl"
 #include "common/views_fragment.glsl"
+// Included whatever the defines: an #include inside an inactive #if would take the
+// #line that follows it along, and the compiler's line numbers after it would be wrong.
+#include "common/lamp_correction.glsl"
 // Not for a bubble drawn into a cube face (FACE_MESH): a few texels seen through a film
 // that reflects a few per cent, where the correction's lookups and lamps cost every
 // capture (README, "Lamp correction").
 #if defined(LAMP_CORRECTION) && !defined(FACE_MESH)
 #define CORRECTS_LAMPS
-#include "common/lamp_correction.glsl"
 uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's alone)
 #endif
 
