@@ -134,7 +134,6 @@ fn three_maps_downsampled_in_one_pass_match_glgeneratemipmap() {
         let mut r = framework::Renderer::new(&ctx).unwrap();
         let pass = CubeDownsample::new(gl, &framework::shader_dir()).unwrap();
         let size = 32;
-        let count = (32 - u32::leading_zeros(size)) as usize;
         // The lookup maps' formats: RGBA8 and two RGBA16F.
         let formats = [
             TextureFormat::Rgba8,

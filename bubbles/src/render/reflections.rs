@@ -161,12 +161,12 @@ impl Default for ReflectionSettings {
 /// the screen, was fitted to the whole image, where the other pixels dilute it.)
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
-/// view. The bound is 1.5× the frame without live captures. In the three
-/// steady-state bench runs since the other bubbles are drawn into faces as meshes
-/// (README, *Steady state*): 0.3 ran at 1.20–1.29× the floor seeded and 1.31–1.44×
-/// busy; 0.4 at 1.37–1.47× and 1.29–1.54×, over the bound on the busy scene in two
-/// of the three, for a bubble-pixel mean of 0.0253 / 0.0232 against 0.3's
-/// 0.0299 / 0.0300 in the last (both over the 0.02 bound; the p99s within 0.2).
+/// view. The bound is 1.5× the frame without live captures. In the steady-state
+/// bench run of the lamp correction (README, *Steady state*): 0.3 ran at 1.14× the floor
+/// seeded and 1.35× busy for a bubble-pixel mean of 0.0220 / 0.0236; 0.4 at 1.32× and
+/// 1.56× for 0.0179 / 0.0217 — within every bound on the seeded scene, over both on the
+/// busy one; 0.2 at 1.18× / 1.37× for 0.0269 / 0.0274. In the runs before the
+/// correction 0.4 was over the speed bound on the busy scene in two of three.
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// The most lights the lamp correction takes (its table's width:
 /// `app/lamp_history.rs`).
