@@ -325,7 +325,7 @@ impl DeferredRenderer {
         if !stages.composite.is_empty() {
             let views = Views::Layered(stages.composite);
             match stages.lookup {
-                Some(lookup) => self.composite_with_lookup_pass(r, views, frame, true, lookup)?,
+                Some(lookup) => self.composite_with(r, views, frame, true, lookup, true)?,
                 None => self.composite_pass(r, views, frame, true, out)?,
             }
             self.stats.recomposited += (stages.composite.len() - stages.lighting.len()) as u32;
@@ -355,7 +355,7 @@ impl DeferredRenderer {
         if lit {
             self.light_pass(r, views, &lights, &frame)?;
         }
-        self.composite_with_lookup_pass(r, views, &frame, lit, out)
+        self.composite_with(r, views, &frame, lit, out, true)
     }
 
     /// G-buffer, lights and composite for `views` with `frame`'s targets, into `out`.
@@ -447,24 +447,11 @@ impl DeferredRenderer {
         lit: bool,
         out: &RenderTarget,
     ) -> Result<()> {
-        let pipeline = self.composite.clone();
-        self.composite_with(r, views, frame, lit, out, &pipeline)
+        self.composite_with(r, views, frame, lit, out, false)
     }
 
-    /// [`DeferredRenderer::composite_pass`] that also writes the lookup maps attached
-    /// to `out` after its HDR colour.
-    fn composite_with_lookup_pass(
-        &mut self,
-        r: &mut Renderer,
-        views: Views,
-        frame: &FrameTargets,
-        lit: bool,
-        out: &RenderTarget,
-    ) -> Result<()> {
-        let pipeline = self.composite_with_lookup.clone();
-        self.composite_with(r, views, frame, lit, out, &pipeline)
-    }
-
+    /// [`DeferredRenderer::composite_pass`]; with `lookup_maps`, also into the lookup
+    /// maps attached to `out` after its HDR colour.
     fn composite_with(
         &mut self,
         r: &mut Renderer,
@@ -472,7 +459,7 @@ impl DeferredRenderer {
         frame: &FrameTargets,
         lit: bool,
         out: &RenderTarget,
-        pipeline: &Rc<Pipeline>,
+        lookup_maps: bool,
     ) -> Result<()> {
         let mut u = self.gbuffer_uniforms(frame, frame.size);
         if lit {
@@ -488,8 +475,12 @@ impl DeferredRenderer {
         }
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
+        let pipeline = match lookup_maps {
+            true => self.composite_with_lookup.clone(),
+            false => self.composite.clone(),
+        };
         r.begin_pass(out, ClearAction::LOAD);
-        r.apply_pipeline(pipeline);
+        r.apply_pipeline(&pipeline);
         r.apply_uniforms(&u);
         r.draw(Draw::vertices(3, views))?;
         r.end_pass();
