@@ -24,6 +24,8 @@ type LampState = (DVec3, Vec3, f32);
 pub struct LampHistory {
     rows: Vec<Vec<LampState>>,
     texture: Rc<Texture>,
+    /// The table's bytes, kept so a frame's upload allocates nothing.
+    bytes: Vec<u8>,
 }
 
 impl LampHistory {
@@ -35,6 +37,7 @@ impl LampHistory {
         Ok(LampHistory {
             rows: vec![Vec::new(); HISTORY as usize],
             texture: Rc::new(texture),
+            bytes: Vec::new(),
         })
     }
 
@@ -52,18 +55,22 @@ impl LampHistory {
     /// Records the lamps of frame `frame` and uploads the table relative to `eye`.
     fn record(&mut self, frame: u64, lamps: Vec<LampState>, eye: DVec3) -> Result<(), Error> {
         self.rows[Self::row(frame) as usize] = lamps;
-        let width = 2 * MAX_CORRECTED_LAMPS;
-        let mut texels = vec![0.0f32; width * 4 * HISTORY as usize];
-        for (r, row) in self.rows.iter().enumerate() {
-            for (i, &(at, color, radius)) in row.iter().take(MAX_CORRECTED_LAMPS).enumerate() {
-                let at = (at - eye).as_vec3();
-                let base = (r * width + 2 * i) * 4;
-                texels[base..base + 8]
-                    .copy_from_slice(&[at.x, at.y, at.z, radius, color.x, color.y, color.z, 0.0]);
+        self.bytes.clear();
+        for row in &self.rows {
+            for i in 0..MAX_CORRECTED_LAMPS {
+                // An unused slot is a black lamp (it adds nothing).
+                let texels = match row.get(i) {
+                    Some(&(at, color, radius)) => {
+                        let at = (at - eye).as_vec3();
+                        [at.x, at.y, at.z, radius, color.x, color.y, color.z, 0.0]
+                    }
+                    None => [0.0; 8],
+                };
+                self.bytes
+                    .extend(texels.iter().flat_map(|v| v.to_ne_bytes()));
             }
         }
-        let bytes: Vec<u8> = texels.iter().flat_map(|v| v.to_ne_bytes()).collect();
-        self.texture.write(&bytes)?;
+        self.texture.write(&self.bytes)?;
         Ok(())
     }
 }
