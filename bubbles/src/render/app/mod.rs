@@ -49,7 +49,6 @@ mod frame;
 mod inspect;
 mod lamp_history;
 mod loading;
-use lamp_history::LampHistory;
 mod models;
 mod physical;
 
@@ -58,6 +57,7 @@ use draw::{
     draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, set_lookup_maps, BubbleDraw,
     FaceDetail, WobbledFaces, NO_FACES,
 };
+use lamp_history::LampHistory;
 pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
     load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
