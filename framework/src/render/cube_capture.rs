@@ -102,6 +102,33 @@ struct Lookup {
     levels: Option<DownsampleTargets>,
 }
 
+/// One render target per face attaching that face of each of `maps` (of one size), with
+/// `depth`; `label` ends each target's name.
+fn face_targets(
+    gl: &Gl,
+    maps: &[&Rc<CubeMap>],
+    depth: DepthAttachment,
+    label: &str,
+) -> Result<Vec<RenderTarget>> {
+    let size = maps[0].size();
+    CubeFace::ALL
+        .iter()
+        .map(|&face| {
+            RenderTarget::new(
+                gl,
+                RenderTargetDesc {
+                    name: format!("cube {size} face {}{label}", face.label()),
+                    colors: maps
+                        .iter()
+                        .map(|&c| Attachment::CubeFace(c.clone(), face))
+                        .collect(),
+                    depth: depth.clone(),
+                },
+            )
+        })
+        .collect()
+}
+
 /// A renderable cube map and one render target per face.
 pub struct CubeCapture {
     cube: Rc<CubeMap>,
@@ -158,22 +185,8 @@ impl CubeCapture {
         depth: Option<Attachment>,
         mipmapped: bool,
     ) -> Result<Self> {
-        let size = cube.size();
-        let faces = CubeFace::ALL
-            .iter()
-            .map(|&face| {
-                RenderTarget::new(
-                    gl,
-                    RenderTargetDesc {
-                        name: format!("cube {size} face {}", face.label()),
-                        colors: vec![Attachment::CubeFace(cube.clone(), face)],
-                        depth: depth
-                            .clone()
-                            .map_or(DepthAttachment::None, DepthAttachment::Shared),
-                    },
-                )
-            })
-            .collect::<Result<Vec<_>>>()?;
+        let depth = depth.map_or(DepthAttachment::None, DepthAttachment::Shared);
+        let faces = face_targets(gl, &[&cube], depth, "")?;
         Ok(CubeCapture {
             cube,
             faces,
@@ -229,22 +242,7 @@ impl CubeCapture {
         };
         // The composite is a full-screen pass: its targets need no depth.
         let all = [&self.cube, &maps.albedo, &maps.normal, &maps.unlit];
-        let faces = CubeFace::ALL
-            .iter()
-            .map(|&face| {
-                RenderTarget::new(
-                    gl,
-                    RenderTargetDesc {
-                        name: format!("cube {size} face {} and lookup maps", face.label()),
-                        colors: all
-                            .iter()
-                            .map(|&c| Attachment::CubeFace(c.clone(), face))
-                            .collect(),
-                        depth: DepthAttachment::None,
-                    },
-                )
-            })
-            .collect::<Result<Vec<_>>>()?;
+        let faces = face_targets(gl, &all, DepthAttachment::None, " and lookup maps")?;
         let layered = RenderTarget::new(
             gl,
             RenderTargetDesc {
