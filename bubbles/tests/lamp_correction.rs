@@ -11,7 +11,7 @@ use bubbles::scene::{self, Scene};
 use framework::scene::Light;
 use framework::HeadlessContext;
 use glam::Vec3;
-use integration_tests::{backend_name, context, image_error, output_dir, BACKENDS};
+use integration_tests::{context, stale_and_corrected, BACKENDS};
 
 /// The largest bubble, still, in the still courtyard, its map captured once (`off`) or
 /// every frame, shown as the reflection alone (figure 5's mode).
@@ -99,18 +99,8 @@ fn a_stale_map_is_corrected_for_a_moved_lamp_and_a_fresh_one_is_not_touched() {
         );
         let stale = frame(&ctx, Some(then), false, now);
         let corrected = frame(&ctx, Some(then), true, now);
-        let name = backend_name(backend);
-        let dir = output_dir();
-        for (what, image) in [
-            ("fresh", &fresh),
-            ("stale", &stale),
-            ("corrected", &corrected),
-        ] {
-            image
-                .save(dir.join(format!("lamp_correction_{what}_{name}.png")))
-                .unwrap();
-        }
-        let (before, after) = (image_error(&fresh, &stale), image_error(&fresh, &corrected));
+        let (before, after) =
+            stale_and_corrected("lamp_correction", backend, &fresh, &stale, &corrected);
         let (moved_px, before_levels) = changed(&fresh, &stale);
         let (left_px, after_levels) = changed(&fresh, &corrected);
         println!(

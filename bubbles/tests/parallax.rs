@@ -9,7 +9,7 @@ use bubbles::reflections::ReflectionSettings;
 use bubbles::scene::{self, Scene};
 use framework::HeadlessContext;
 use glam::Vec3;
-use integration_tests::{backend_name, context, image_error, output_dir, BACKENDS};
+use integration_tests::{context, image_error, stale_and_corrected, BACKENDS};
 
 /// One bubble drifting widely in the still courtyard, the map captured once (`off`)
 /// or every frame, shown as the reflection alone (figure 5's mode).
@@ -78,18 +78,7 @@ fn a_moved_bubbles_stale_map_is_nearer_a_fresh_one_when_corrected() {
         );
         let stale = frame(&ctx, Some(t0), false, t1);
         let corrected = frame(&ctx, Some(t0), true, t1);
-        let name = backend_name(backend);
-        let dir = output_dir();
-        for (what, image) in [
-            ("fresh", &fresh),
-            ("stale", &stale),
-            ("corrected", &corrected),
-        ] {
-            image
-                .save(dir.join(format!("parallax_{what}_{name}.png")))
-                .unwrap();
-        }
-        let (before, after) = (image_error(&fresh, &stale), image_error(&fresh, &corrected));
+        let (before, after) = stale_and_corrected("parallax", backend, &fresh, &stale, &corrected);
         println!(
             "parallax {backend:?}: the bubble moved {moved:.2} units between t = {t0} and \
              {t1:.1}; against a fresh map, FLIP mean {:.4} stale, {:.4} corrected \

@@ -127,6 +127,26 @@ pub fn output_dir() -> PathBuf {
 
 pub use framework::metrics::{image_error, ImageError};
 
+/// A stale map and its corrected version against a fresh capture (the parallax and the
+/// lamp correction tests): saves the three images as `{test}_{fresh,stale,corrected}_
+/// {backend}.png` in [`output_dir`] and returns the error of the stale and of the
+/// corrected one.
+pub fn stale_and_corrected(
+    test: &str,
+    backend: BackendChoice,
+    fresh: &image::RgbaImage,
+    stale: &image::RgbaImage,
+    corrected: &image::RgbaImage,
+) -> (ImageError, ImageError) {
+    let (name, dir) = (backend_name(backend), output_dir());
+    for (what, image) in [("fresh", fresh), ("stale", stale), ("corrected", corrected)] {
+        image
+            .save(dir.join(format!("{test}_{what}_{name}.png")))
+            .unwrap();
+    }
+    (image_error(fresh, stale), image_error(fresh, corrected))
+}
+
 /// Live GL objects of each kind (names 1..=8000; GL hands out small names first).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct LiveObjects {
