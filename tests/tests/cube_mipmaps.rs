@@ -1,6 +1,8 @@
-//! Rebuilding the mip chain of some faces of a cube map (`CubeMap::generate_face_mipmaps`,
-//! what a time-sliced capture calls) against `glGenerateMipmap` of the whole map, on both
-//! backends: the rebuilt faces bit-identical at every level, the others left alone.
+//! Rebuilding the mip chain of some faces of a cube map against `glGenerateMipmap` of the
+//! whole map, on both backends: by blits (`CubeMap::generate_face_mipmaps`) and by the
+//! layered pass a time-sliced capture runs over its radiance and lookup maps
+//! (`CubeDownsample`); the rebuilt faces bit-identical at every level (the 8-bit map
+//! within a rounding), the others left alone.
 
 use framework::{CubeFace, CubeMap, Gl, TextureFormat};
 use glow::HasContext;
@@ -125,65 +127,115 @@ fn rebuilding_some_faces_matches_rebuilding_the_whole_map() {
 }
 
 #[test]
-fn three_maps_downsampled_in_one_pass_match_glgeneratemipmap() {
+fn four_maps_downsampled_in_one_layered_pass_match_glgeneratemipmap() {
     use framework::render::{CubeDownsample, DownsampleTargets};
     use std::rc::Rc;
+    // A probe's maps: the radiance (RGBA16F) and its lookup maps (RGBA8, two RGBA16F).
+    let formats = [
+        TextureFormat::Rgba16F,
+        TextureFormat::Rgba8,
+        TextureFormat::Rgba16F,
+        TextureFormat::Rgba16F,
+    ];
+    let rebuilt = [CubeFace::PosX, CubeFace::NegY, CubeFace::NegZ];
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
         let mut r = framework::Renderer::new(&ctx).unwrap();
         let pass = CubeDownsample::new(gl, &framework::shader_dir()).unwrap();
-        let size = 32;
-        // The lookup maps' formats: RGBA8 and two RGBA16F.
-        let formats = [
-            TextureFormat::Rgba8,
-            TextureFormat::Rgba16F,
-            TextureFormat::Rgba16F,
-        ];
-        let make = |k: usize| Rc::new(CubeMap::empty_mipmapped(gl, size, formats[k]).unwrap());
-        let maps = [make(0), make(1), make(2)];
-        let expected: Vec<Rc<CubeMap>> = (0..3).map(make).collect();
-        for (m, (a, b)) in maps.iter().zip(&expected).enumerate() {
-            for face in CubeFace::ALL {
-                // In 0..1, so that RGBA8 holds it.
-                let data: Vec<f32> = pattern(size, 10 * m as u32 + face.index() as u32)
+        for size in [32, 48] {
+            let count = (32 - u32::leading_zeros(size)) as usize;
+            let make = |k: usize| Rc::new(CubeMap::empty_mipmapped(gl, size, formats[k]).unwrap());
+            let maps: Vec<Rc<CubeMap>> = (0..4).map(make).collect();
+            let expected: Vec<Rc<CubeMap>> = (0..4).map(make).collect();
+            // In 0..1, so that RGBA8 holds it.
+            let data = |m: usize, face: CubeFace, seed: u32| -> Vec<f32> {
+                pattern(size, seed + 10 * m as u32 + face.index() as u32)
                     .iter()
                     .map(|x| x / 8.0)
-                    .collect();
-                upload(gl, a, face, &data);
-                upload(gl, b, face, &data);
+                    .collect()
+            };
+            // Both start from one pattern with full chains; then three faces get new
+            // level-0 data: `maps` rebuilds them with the pass, `expected` with
+            // glGenerateMipmap.
+            for (m, (a, b)) in maps.iter().zip(&expected).enumerate() {
+                for face in CubeFace::ALL {
+                    upload(gl, a, face, &data(m, face, 0));
+                    upload(gl, b, face, &data(m, face, 0));
+                }
+                a.generate_mipmaps();
+                b.generate_mipmaps();
             }
-            b.generate_mipmaps();
-        }
-        let targets = DownsampleTargets::new(gl, maps.clone()).unwrap();
-        pass.run(&mut r, &targets, &CubeFace::ALL).unwrap();
-        // Per map, the largest difference from glGenerateMipmap over every face and level.
-        let worst: Vec<f32> = maps
-            .iter()
-            .zip(&expected)
-            .map(|(a, b)| {
+            let before: Vec<Vec<Vec<f32>>> = maps.iter().map(|a| levels(gl, a)).collect();
+            for (m, (a, b)) in maps.iter().zip(&expected).enumerate() {
+                for face in rebuilt {
+                    upload(gl, a, face, &data(m, face, 100));
+                    upload(gl, b, face, &data(m, face, 100));
+                }
+                b.generate_mipmaps();
+            }
+            let targets = DownsampleTargets::new(gl, maps.clone()).unwrap();
+            let draws = r.stats().draw_calls;
+            pass.run(&mut r, &targets, &rebuilt).unwrap();
+            assert_eq!(
+                r.stats().draw_calls - draws,
+                count as u32 - 1,
+                "{backend:?} {size}²: one draw a level for all faces and maps"
+            );
+            // Per map, the largest difference from glGenerateMipmap over the rebuilt
+            // faces at every level; the other faces must be untouched.
+            let mut worst = [0.0f32; 4];
+            for (m, (a, b)) in maps.iter().zip(&expected).enumerate() {
                 let (got, want) = (levels(gl, a), levels(gl, b));
-                got.iter()
-                    .flatten()
-                    .zip(want.iter().flatten())
-                    .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f32::max)
-            })
-            .collect();
-        println!(
-            "{backend:?} {size}²: three maps' mip chains in one pass a face and level; largest \
-             difference from glGenerateMipmap: RGBA8 {:.4} ({:.1} levels of 255), RGBA16F {:.1e} \
-             and {:.1e}",
-            worst[0],
-            worst[0] * 255.0,
-            worst[1],
-            worst[2]
-        );
-        // The half floats exactly (a bilinear sample at the corner of four texels is their
-        // mean); the 8-bit map within 4 levels: llvmpipe filters it in 8-bit fixed
-        // point, a rounding a level, compounded down the chain.
-        assert!(worst[1] == 0.0 && worst[2] == 0.0, "{backend:?}: {worst:?}");
-        assert!(worst[0] <= 4.0 / 255.0, "{backend:?}: {worst:?}");
+                for face in CubeFace::ALL {
+                    for level in 0..count {
+                        let k = face.index() * count + level;
+                        if rebuilt.contains(&face) {
+                            let d = got[k]
+                                .iter()
+                                .zip(&want[k])
+                                .map(|(x, y)| (x - y).abs())
+                                .fold(0.0, f32::max);
+                            worst[m] = worst[m].max(d);
+                        } else {
+                            assert!(
+                                got[k] == before[m][k],
+                                "{backend:?} {size}²: map {m} face {} level {level} touched",
+                                face.label()
+                            );
+                        }
+                    }
+                }
+            }
+            println!(
+                "{backend:?} {size}²: four maps' mip chains of three faces in one layered draw a \
+                 level ({} draws); largest difference from glGenerateMipmap: RGBA16F {:.1e}, \
+                 RGBA8 {:.4} ({:.1} levels of 255), RGBA16F {:.1e} and {:.1e}; the other faces \
+                 untouched",
+                count - 1,
+                worst[0],
+                worst[1],
+                worst[1] * 255.0,
+                worst[2],
+                worst[3]
+            );
+            // The half floats exactly at a power of two (a bilinear sample at the corner
+            // of four texels is their mean); at 48², whose chain has an odd level (3 →
+            // 1), within one rounding of a half float below 1 (2⁻¹¹: the two filter that
+            // level differently). The 8-bit map within 4 levels: llvmpipe filters it in
+            // 8-bit fixed point, a rounding a level, compounded down the chain.
+            let half_floats = [worst[0], worst[2], worst[3]];
+            let bound = if size.is_power_of_two() {
+                0.0
+            } else {
+                1.0 / 2048.0
+            };
+            assert!(
+                half_floats.iter().all(|&d| d <= bound),
+                "{backend:?} {size}²: {worst:?}"
+            );
+            assert!(worst[1] <= 4.0 / 255.0, "{backend:?} {size}²: {worst:?}");
+        }
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }

@@ -34,11 +34,15 @@ pub const CAPTURE_MS: f32 = 1.17 * CAPTURE_SCALE;
 pub const VIEW_DRAW_MS: f32 = 0.032 * CAPTURE_SCALE;
 /// One texel of a face through the passes.
 pub const TEXEL_MS: f32 = 0.00038 * CAPTURE_SCALE;
-/// The first profiling run's fit of the captures was 1.3–1.4× under what the bench's
-/// GL timer queries measured for the captures of its frames (24.4 against 18.6 ms a
-/// frame seeded, 26.5 against 18.8 busy): the captures' constants are scaled up by as
-/// much.
-const CAPTURE_SCALE: f32 = 1.35;
+/// The profiled fit against the bench's GL timer queries for the captures of its
+/// frames. The first profiling run's fit was 1.3–1.4× under them (24.4 against 18.6 ms a
+/// frame seeded, 26.5 against 18.8 busy), and the constants were scaled up by as much
+/// (1.35). Then a capture's mip levels — 30 to 72 blits and draws into small targets,
+/// each a pass on llvmpipe — became one layered draw a level (`CubeDownsample`), and
+/// the same frames' captures measured 0.73× / 0.58× the estimate (13.6 against 18.5 ms
+/// seeded, 8.6 against 15.0 busy; 40 warm-up frames, 6 timed): the scale is 1.35 times
+/// their summed ratio, 0.66.
+const CAPTURE_SCALE: f32 = 0.9;
 /// One view drawn into the main view (larger than a face's: a draw there covers more).
 pub const MAIN_VIEW_DRAW_MS: f32 = 0.27;
 /// One pixel of the main view through the passes.

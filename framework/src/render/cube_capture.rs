@@ -98,8 +98,6 @@ struct Lookup {
     maps: LookupMaps,
     faces: Vec<RenderTarget>,
     layered: RenderTarget,
-    /// Their mip levels' targets (mipmapped captures).
-    levels: Option<DownsampleTargets>,
 }
 
 /// One render target per face attaching that face of each of `maps` (of one size), with
@@ -133,7 +131,9 @@ fn face_targets(
 pub struct CubeCapture {
     cube: Rc<CubeMap>,
     faces: Vec<RenderTarget>,
-    mipmapped: bool,
+    /// A mipmapped capture's mip levels: the radiance's, and the lookup maps' with it,
+    /// rebuilt in one layered pass a level after every capture.
+    mips: Option<DownsampleTargets>,
     /// A relightable capture's own layered G-buffer and light accumulation.
     kept: Option<FrameTargets>,
     /// Its lookup maps ([`CubeCapture::with_lookup_maps`]).
@@ -187,10 +187,14 @@ impl CubeCapture {
     ) -> Result<Self> {
         let depth = depth.map_or(DepthAttachment::None, DepthAttachment::Shared);
         let faces = face_targets(gl, &[&cube], depth, "")?;
+        let mips = match mipmapped {
+            true => Some(DownsampleTargets::new(gl, vec![cube.clone()])?),
+            false => None,
+        };
         Ok(CubeCapture {
             cube,
             faces,
-            mipmapped,
+            mips,
             kept: None,
             lookup: None,
             layered: RefCell::new(None),
@@ -229,7 +233,7 @@ impl CubeCapture {
     pub fn with_lookup_maps(mut self, gl: &Gl) -> Result<Self> {
         let size = self.cube.size();
         let map = |format| {
-            if self.mipmapped {
+            if self.mips.is_some() {
                 CubeMap::empty_mipmapped(gl, size, format).map(Rc::new)
             } else {
                 CubeMap::empty(gl, size, format).map(Rc::new)
@@ -254,18 +258,14 @@ impl CubeCapture {
                 depth: DepthAttachment::None,
             },
         )?;
-        let levels = match self.mipmapped {
-            true => Some(DownsampleTargets::new(
-                gl,
-                [maps.albedo.clone(), maps.normal.clone(), maps.unlit.clone()],
-            )?),
-            false => None,
-        };
+        if self.mips.is_some() {
+            let all = all.iter().map(|&m| m.clone()).collect();
+            self.mips = Some(DownsampleTargets::new(gl, all)?);
+        }
         self.lookup = Some(Lookup {
             maps,
             faces,
             layered,
-            levels,
         });
         Ok(self)
     }
@@ -375,25 +375,22 @@ impl CubeCapture {
             }
             CaptureMode::Layered => {}
         }
-        if self.mipmapped && !faces.is_empty() {
-            self.generate_face_mipmaps(deferred, r, faces)?;
-        }
+        self.generate_face_mipmaps(deferred, r, faces)?;
         Ok(())
     }
 
-    /// Rebuilds the mip levels of `faces`, of the radiance and of any lookup maps (those
-    /// three in one pass a face and level).
+    /// Rebuilds the mip levels of `faces` of a mipmapped capture: of the radiance and of
+    /// any lookup maps, all in one layered pass a level.
     fn generate_face_mipmaps(
         &self,
         deferred: &DeferredRenderer,
         r: &mut Renderer,
         faces: &[CubeFace],
     ) -> Result<()> {
-        self.cube.generate_face_mipmaps(faces)?;
-        if let Some(levels) = self.lookup.as_ref().and_then(|l| l.levels.as_ref()) {
-            deferred.cube_downsample().run(r, levels, faces)?;
+        match &self.mips {
+            Some(mips) => deferred.cube_downsample().run(r, mips, faces),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// Captures each face of `faces` redoing what its [`Refresh`] says on the kept

@@ -1,58 +1,87 @@
-//! The mip levels of some faces of three cube maps of one size at once: one draw a face
-//! and level writes all three (`shaders/cube_downsample.fs`), where
-//! [`CubeMap::generate_face_mipmaps`] blits each map on its own. Made for a reflection
-//! probe's lookup maps ([`super::LookupMaps`]): three blits a face and level cost a
-//! capture more than the rest of its lookup maps (on llvmpipe each blit is a pass).
+//! The mip levels of some faces of up to four cube maps of one size at once: one
+//! layered draw a level writes every face asked for, of every map
+//! (`shaders/cube_downsample.fs`, one instance a face). Made for a reflection probe —
+//! its radiance and its lookup maps ([`super::LookupMaps`]) — where
+//! [`CubeMap::generate_face_mipmaps`] blits each map, face and level on its own: on
+//! llvmpipe each blit or draw into a small target is a pass with its own set-up, and a
+//! probe's 64² faces had 72 of them a capture (four maps, six faces, six levels), about
+//! as much time as the capture's draws. Now six.
 
-use super::{ClearAction, Draw, Renderer};
+use super::{ClearAction, Draw, LayeredViews, Renderer, Views};
 use crate::resources::{
     Attachment, CubeFace, CubeMap, DepthAttachment, Pipeline, RenderState, RenderTarget,
     RenderTargetDesc, ShaderProgram, Uniforms,
 };
-use crate::{Gl, Result};
+use crate::{Error, Gl, Result};
+use glam::Vec3;
 use std::rc::Rc;
+
+/// The most maps one pass writes (the shader's outputs).
+pub const MAX_DOWNSAMPLED_MAPS: usize = 4;
 
 /// The down-sampling pass's pipeline.
 pub struct CubeDownsample {
     pipeline: Rc<Pipeline>,
 }
 
-/// Three cube maps of one size and, for each face and level below the first, a target
-/// attaching that level of all three.
+/// Up to [`MAX_DOWNSAMPLED_MAPS`] mipmapped cube maps of one size and, for each level
+/// below the first, a layered target attaching that level of all of them.
 pub struct DownsampleTargets {
-    maps: [Rc<CubeMap>; 3],
-    /// `[face][level - 1]`.
-    levels: Vec<Vec<RenderTarget>>,
+    maps: Vec<Rc<CubeMap>>,
+    /// `[level - 1]`.
+    levels: Vec<RenderTarget>,
 }
 
 impl DownsampleTargets {
-    /// The targets of `maps`, which must be mipmapped and of one size.
-    pub fn new(gl: &Gl, maps: [Rc<CubeMap>; 3]) -> Result<Self> {
-        let levels = CubeFace::ALL
+    /// The targets of `maps`: 1 to [`MAX_DOWNSAMPLED_MAPS`] mipmapped cube maps of one
+    /// size.
+    pub fn new(gl: &Gl, maps: Vec<Rc<CubeMap>>) -> Result<Self> {
+        let invalid = |reason: String| Error::Invalid {
+            what: "cube-map down-sampling".into(),
+            reason,
+        };
+        let Some(first) = maps.first() else {
+            return Err(invalid("no maps".into()));
+        };
+        if maps.len() > MAX_DOWNSAMPLED_MAPS {
+            return Err(invalid(format!(
+                "{} maps; one pass writes at most {MAX_DOWNSAMPLED_MAPS}",
+                maps.len()
+            )));
+        }
+        if let Some(m) = maps
             .iter()
-            .map(|&face| {
-                (1..maps[0].levels())
-                    .map(|level| {
-                        RenderTarget::new(
-                            gl,
-                            RenderTargetDesc {
-                                name: format!(
-                                    "cube {} face {} level {level}",
-                                    maps[0].size(),
-                                    face.label()
-                                ),
-                                colors: maps
-                                    .iter()
-                                    .map(|m| Attachment::CubeFaceLevel(m.clone(), face, level))
-                                    .collect(),
-                                depth: DepthAttachment::None,
-                            },
-                        )
-                    })
-                    .collect::<Result<Vec<_>>>()
+            .find(|m| m.size() != first.size() || m.levels() != first.levels())
+        {
+            return Err(invalid(format!(
+                "maps of {}² ({} levels) and {}² ({} levels): one size, one chain",
+                first.size(),
+                first.levels(),
+                m.size(),
+                m.levels()
+            )));
+        }
+        let levels = (1..first.levels())
+            .map(|level| {
+                RenderTarget::new(
+                    gl,
+                    RenderTargetDesc {
+                        name: format!("cube {} level {level}, layered", first.size()),
+                        colors: maps
+                            .iter()
+                            .map(|m| Attachment::CubeLevelLayered(m.clone(), level))
+                            .collect(),
+                        depth: DepthAttachment::None,
+                    },
+                )
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(DownsampleTargets { maps, levels })
+    }
+
+    /// The maps, in the shader's order (`Source0`, …).
+    pub fn maps(&self) -> &[Rc<CubeMap>] {
+        &self.maps
     }
 }
 
@@ -64,32 +93,33 @@ impl CubeDownsample {
         Ok(CubeDownsample { pipeline })
     }
 
-    /// Rebuilds levels 1.. of `faces` of the three maps of `targets` from their level 0.
+    /// Rebuilds levels 1.. of `faces` of every map of `targets` from their level 0,
+    /// one layered draw a level (a face not in `faces` keeps its levels).
     pub fn run(
         &self,
         r: &mut Renderer,
         targets: &DownsampleTargets,
         faces: &[CubeFace],
     ) -> Result<()> {
-        let levels = targets.maps[0].levels();
-        for level in 1..levels {
-            let mut u = Uniforms::new();
-            u.set("SourceLevel", (level - 1) as f32);
-            u.set("Source0", targets.maps[0].clone())
-                .set("Source1", targets.maps[1].clone())
-                .set("Source2", targets.maps[2].clone())
+        if faces.is_empty() {
+            return Ok(());
+        }
+        // Only each view's layer is read (the shader needs no camera).
+        let views = LayeredViews::cube(Vec3::ZERO, faces, 0.5, 1.0);
+        let mut u = Uniforms::new();
+        for (k, map) in targets.maps.iter().enumerate() {
+            u.set(&format!("Source{k}"), map.clone());
+        }
+        u.set("Maps", targets.maps.len() as i32);
+        for (below, target) in targets.levels.iter().enumerate() {
+            let level = below as u32 + 1;
+            u.set("SourceLevel", (level - 1) as f32)
                 .set("Size", (targets.maps[0].size() >> level).max(1) as f32);
-            for &face in faces {
-                u.set("Face", face.index() as i32);
-                r.begin_pass(
-                    &targets.levels[face.index()][level as usize - 1],
-                    ClearAction::LOAD,
-                );
-                r.apply_pipeline(&self.pipeline);
-                r.apply_uniforms(&u);
-                r.draw(Draw::fullscreen())?;
-                r.end_pass();
-            }
+            r.begin_pass(target, ClearAction::LOAD);
+            r.apply_pipeline(&self.pipeline);
+            r.apply_uniforms(&u);
+            r.draw(Draw::vertices(3, Views::Layered(&views)))?;
+            r.end_pass();
         }
         Ok(())
     }

@@ -22,6 +22,8 @@ pub enum Attachment {
     CubeFaceLevel(Rc<CubeMap>, CubeFace, u32),
     /// All six faces; a shader picks one with `gl_Layer` (layered rendering).
     CubeLayered(Rc<CubeMap>),
+    /// All six faces at a mip level, layered (to write a level of several faces at once).
+    CubeLevelLayered(Rc<CubeMap>, u32),
     /// Every layer of a 2D array texture; a shader picks one with `gl_Layer`.
     ArrayLayered(Rc<TextureArray>),
     /// One layer of a 2D array texture (to clear or read just that layer).
@@ -33,7 +35,7 @@ impl Attachment {
         match self {
             Attachment::Texture(t) => (t.width(), t.height()),
             Attachment::CubeFace(c, _) | Attachment::CubeLayered(c) => (c.size(), c.size()),
-            Attachment::CubeFaceLevel(c, _, level) => {
+            Attachment::CubeFaceLevel(c, _, level) | Attachment::CubeLevelLayered(c, level) => {
                 let s = (c.size() >> level).max(1);
                 (s, s)
             }
@@ -46,7 +48,8 @@ impl Attachment {
             Attachment::Texture(t) => t.format(),
             Attachment::CubeFace(c, _)
             | Attachment::CubeFaceLevel(c, _, _)
-            | Attachment::CubeLayered(c) => c.format(),
+            | Attachment::CubeLayered(c)
+            | Attachment::CubeLevelLayered(c, _) => c.format(),
             Attachment::ArrayLayered(a) | Attachment::ArrayLayer(a, _) => a.format(),
         }
     }
@@ -60,6 +63,7 @@ impl Attachment {
             Attachment::CubeFace(..)
             | Attachment::CubeFaceLevel(..)
             | Attachment::CubeLayered(_)
+            | Attachment::CubeLevelLayered(..)
             | Attachment::ArrayLayer(..) => None,
         }
     }
@@ -89,6 +93,9 @@ impl Attachment {
             ),
             Attachment::CubeLayered(c) => {
                 gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(c.raw()), 0)
+            }
+            Attachment::CubeLevelLayered(c, level) => {
+                gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(c.raw()), *level as i32)
             }
             Attachment::ArrayLayered(a) => {
                 gl.framebuffer_texture(glow::FRAMEBUFFER, point, Some(a.raw()), 0)
@@ -319,12 +326,18 @@ impl RenderTarget {
     /// For a layered target: a target of the same attachments at layer `layer` only
     /// (e.g. to clear one layer; clearing a layered target clears them all).
     pub fn layer(&self, layer: u32) -> Result<RenderTarget> {
+        let face = || {
+            CubeFace::ALL
+                .get(layer as usize)
+                .copied()
+                .ok_or_else(|| self.not_layered(&format!("a cube map has no layer {layer}")))
+        };
         let one = |a: &Attachment| match a {
             Attachment::ArrayLayered(t) => Ok(Attachment::ArrayLayer(t.clone(), layer)),
-            Attachment::CubeLayered(c) => CubeFace::ALL
-                .get(layer as usize)
-                .map(|&f| Attachment::CubeFace(c.clone(), f))
-                .ok_or_else(|| self.not_layered(&format!("a cube map has no layer {layer}"))),
+            Attachment::CubeLayered(c) => face().map(|f| Attachment::CubeFace(c.clone(), f)),
+            Attachment::CubeLevelLayered(c, level) => {
+                face().map(|f| Attachment::CubeFaceLevel(c.clone(), f, *level))
+            }
             _ => Err(self.not_layered("has a non-layered attachment")),
         };
         Self::new(
