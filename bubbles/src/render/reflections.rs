@@ -162,11 +162,11 @@ impl Default for ReflectionSettings {
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's capture budget: a share of the estimated cost of the main
 /// view. The bound is 1.5× the frame without live captures. In the steady-state
-/// bench run of the lamp correction (README, *Steady state*): 0.3 ran at 1.14× the floor
-/// seeded and 1.35× busy for a bubble-pixel mean of 0.0220 / 0.0236; 0.4 at 1.32× and
-/// 1.56× for 0.0179 / 0.0217 — within every bound on the seeded scene, over both on the
-/// busy one; 0.2 at 1.18× / 1.37× for 0.0269 / 0.0274. In the runs before the
-/// correction 0.4 was over the speed bound on the busy scene in two of three.
+/// bench run of the layered mip levels (README, *Steady state*): 0.3 ran at 1.27× the
+/// floor seeded and 1.23× busy for a bubble-pixel mean of 0.0175 / 0.0215; 0.4 at 1.58×
+/// and 1.36× for 0.0163 / 0.0197 — within every bound on the busy scene, over the speed
+/// bound on the seeded one (1.32× there in the run before, and 1.56× busy): 0.4 sits on
+/// that bound within the machine's noise; 0.2 at 1.02× / 0.91× for 0.0220 / 0.0236.
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
 /// The most lights the lamp correction takes (its table's width:
 /// `app/lamp_history.rs`).
