@@ -239,3 +239,30 @@ fn four_maps_downsampled_in_one_layered_pass_match_glgeneratemipmap() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+#[test]
+fn downsample_targets_refuse_maps_they_cannot_write_in_one_pass() {
+    use framework::render::{DownsampleTargets, MAX_DOWNSAMPLED_MAPS};
+    use std::rc::Rc;
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let map =
+            |size| Rc::new(CubeMap::empty_mipmapped(gl, size, TextureFormat::Rgba16F).unwrap());
+        let refused = |maps: Vec<Rc<CubeMap>>| match DownsampleTargets::new(gl, maps) {
+            Ok(_) => panic!("{backend:?}: accepted"),
+            Err(e) => e.to_string(),
+        };
+        let none = refused(vec![]);
+        assert!(none.contains("no maps"), "{backend:?}: {none}");
+        let mixed = refused(vec![map(32), map(16)]);
+        assert!(
+            mixed.contains("32²") && mixed.contains("16²"),
+            "{backend:?}: {mixed}"
+        );
+        let many = refused((0..=MAX_DOWNSAMPLED_MAPS).map(|_| map(16)).collect());
+        assert!(many.contains("at most 4"), "{backend:?}: {many}");
+        println!("{backend:?}: refused with {none:?}, {mixed:?}, {many:?}");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

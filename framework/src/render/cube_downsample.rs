@@ -78,11 +78,6 @@ impl DownsampleTargets {
             .collect::<Result<Vec<_>>>()?;
         Ok(DownsampleTargets { maps, levels })
     }
-
-    /// The maps, in the shader's order (`Source0`, …).
-    pub fn maps(&self) -> &[Rc<CubeMap>] {
-        &self.maps
-    }
 }
 
 impl CubeDownsample {
