@@ -289,7 +289,10 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
     ));
     // The frame's capture budget, the knob that trades time for staleness: on both
     // sides of the default's.
-    for share in [0.2, 0.4, 0.6, 0.8] {
+    for share in [0.2, 0.3, 0.4, 0.6, 0.8] {
+        if share == default.budget_share {
+            continue;
+        }
         c.push(Config::new(
             format!("adaptive-0.004-layered-budget-{share}"),
             ReflectionSettings {
@@ -321,6 +324,15 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
         ReflectionSettings {
             face_texels_per_radius: 4.0,
             ..unlimited
+        },
+    ));
+    // Small faces at the rest's two texels per pixel of radius, as before
+    // `small_face_texels_per_radius`: the busy scene's 5–8-pixel bubbles at 16².
+    c.push(Config::new(
+        "adaptive-0.004-layered-small-faces-2r",
+        ReflectionSettings {
+            small_face_texels_per_radius: default.face_texels_per_radius,
+            ..default
         },
     ));
     c.push(Config {

@@ -62,6 +62,14 @@ pub struct ReflectionSettings {
     /// had no such rule; 2 (a texel per pixel across the diameter) was this project's
     /// first.
     pub face_texels_per_radius: f32,
+    /// With `face_by_screen`: face texels per pixel of radius for the small faces, up
+    /// to [`SMALL_FACE`]² (a probe gets the larger of the two sizes). A small face's
+    /// texel is one sample of what it sees, and its aliasing — edges, the bulbs — is
+    /// most of a small bubble's error even when the face is fresh; its texels are cheap
+    /// next to its draws (`capture_cost.rs`). The adaptive preset's
+    /// [`ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS`]; the same as `face_texels_per_radius`
+    /// (no effect) otherwise.
+    pub small_face_texels_per_radius: f32,
     /// Capture each probe every n-th frame (`Fixed`).
     pub interval: u32,
     /// At most this many faces per frame (0: no limit).
@@ -133,6 +141,7 @@ impl Default for ReflectionSettings {
             face_size: 128,
             face_by_screen: false,
             face_texels_per_radius: 2.0,
+            small_face_texels_per_radius: 2.0,
             interval: 1,
             budget_faces: 0,
             budget_share: 0.0,
@@ -164,10 +173,11 @@ pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// view. The bound is 1.5× the frame without live captures. In the steady-state
 /// bench run of the layered mip levels (README, *Steady state*): 0.3 ran at 1.27× the
 /// floor seeded and 1.23× busy for a bubble-pixel mean of 0.0175 / 0.0215; 0.4 at 1.58×
-/// and 1.36× for 0.0163 / 0.0197 — within every bound on the busy scene, over the speed
-/// bound on the seeded one (1.32× there in the run before, and 1.56× busy): 0.4 sits on
-/// that bound within the machine's noise; 0.2 at 1.02× / 0.91× for 0.0220 / 0.0236.
-pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.3;
+/// (spread 25 %; 1.32× in the run before) and 1.36× for 0.0163 / 0.0197. With the small
+/// faces' texels doubled (`small_face_texels_per_radius`) each face costs more, and
+/// one-frame checks put the busy scene at 0.0207 with 0.3 and 0.0196 with 0.35; 0.35
+/// keeps the expected frame near 1.3× its floor, short of 0.4's risk on the bound.
+pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.35;
 /// The most lights the lamp correction takes (its table's width:
 /// `app/lamp_history.rs`).
 pub const MAX_CORRECTED_LAMPS: usize = 16;
@@ -176,6 +186,16 @@ pub const MAX_CORRECTED_LAMPS: usize = 16;
 pub const LAMP_HISTORY_FRAMES: u32 = 256;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
+/// The largest face `small_face_texels_per_radius` applies to.
+pub const SMALL_FACE: u32 = 32;
+/// The adaptive preset's texels per pixel of radius for small faces: twice the rest's,
+/// so a bubble of more than 4 pixels' radius gets at least 32² faces. One frame at the
+/// bench's first timed instants (t = 2.0, 2.1, 2.18 s; 117 frames before each;
+/// `docs/bench/one-frame/`): the busy scene, whose bubbles are 5–12 pixels in radius,
+/// 0.0220 → 0.0207 mean at the same budget, every face fresh 0.0165 → 0.0147; the
+/// seeded one 0.0179 → 0.0173. At 5000 bubbles, 1–3 pixels each, nothing changes
+/// (their memory neither).
+pub const ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS: f32 = 4.0;
 
 /// The preset names accepted by `--reflections` and `[reflections] preset`.
 pub const PRESETS: [&str; 4] = ["every-frame", "reference", "off", "adaptive"];
@@ -208,6 +228,7 @@ impl ReflectionSettings {
                 },
                 face_size: face_size.max(128),
                 face_by_screen: true,
+                small_face_texels_per_radius: ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS,
                 // Captures at most about this share of the frame without them
                 // (`capture_cost.rs`), faces ranked by error over time per cost.
                 budget_share: ADAPTIVE_BUDGET_SHARE,
@@ -260,11 +281,11 @@ impl ReflectionSettings {
         if !self.face_by_screen {
             return self.face_size;
         }
-        // `face_texels_per_radius` texels per pixel of radius, rounded up to a power
-        // of two.
-        let wanted = (self.face_texels_per_radius * radius_px)
-            .clamp(1.0, 1e6)
-            .ceil() as u32;
+        // `face_texels_per_radius` texels per pixel of radius, or for a small face
+        // `small_face_texels_per_radius` (the larger), rounded up to a power of two.
+        let texels = |per_radius: f32| (per_radius * radius_px).clamp(1.0, 1e6).ceil() as u32;
+        let small = texels(self.small_face_texels_per_radius).min(SMALL_FACE);
+        let wanted = texels(self.face_texels_per_radius).max(small);
         wanted
             .next_power_of_two()
             .clamp(MIN_FACE, self.face_size.max(MIN_FACE))
@@ -444,6 +465,26 @@ mod tests {
         assert_eq!(s.face_size_for(20.0), 64);
         assert_eq!(s.face_size_for(5000.0), 256);
         assert_eq!(ReflectionSettings::default().face_size_for(5000.0), 128);
+    }
+
+    #[test]
+    fn small_faces_get_more_texels_per_radius_up_to_the_small_limit() {
+        let adaptive = ReflectionSettings::preset("adaptive", 128).unwrap();
+        let two = ReflectionSettings {
+            small_face_texels_per_radius: 2.0,
+            ..adaptive
+        };
+        // 1–4 pixels: 16² either way (a bubble of a few pixels shows no detail).
+        for r in [1.0, 3.0, 4.0] {
+            assert_eq!(adaptive.face_size_for(r), MIN_FACE, "radius {r}");
+        }
+        // 4–8 pixels: 16² at two texels per pixel of radius, 32² at four.
+        assert_eq!(two.face_size_for(6.0), 16);
+        assert_eq!(adaptive.face_size_for(6.0), SMALL_FACE);
+        // Above the small limit the rule is the rest's: 20 px → 40 → 64², not 128².
+        assert_eq!(adaptive.face_size_for(20.0), 64);
+        assert_eq!(two.face_size_for(20.0), 64);
+        assert_eq!(adaptive.face_size_for(5000.0), 128);
     }
 
     #[test]
