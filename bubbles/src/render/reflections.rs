@@ -175,8 +175,11 @@ pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// floor seeded and 1.23× busy for a bubble-pixel mean of 0.0175 / 0.0215; 0.4 at 1.58×
 /// (spread 25 %; 1.32× in the run before) and 1.36× for 0.0163 / 0.0197. With the small
 /// faces' texels doubled (`small_face_texels_per_radius`) each face costs more, and
-/// one-frame checks put the busy scene at 0.0207 with 0.3 and 0.0196 with 0.35; 0.35
-/// keeps the expected frame near 1.3× its floor, short of 0.4's risk on the bound.
+/// one-frame checks put the busy scene at 0.0207 with 0.3 and 0.0196 with 0.35. The
+/// steady-state run after it: 0.3 0.0172 / 0.0213 at 1.31× / 1.28×, 0.35 0.0166 / 0.0194
+/// at 1.29× / 1.46× (the busy scene's captures cost 1.31× their estimate: it has twelve
+/// lights, the model no term for them), 0.4 0.0163 / 0.0189 at 1.37× / 1.39×. 0.35 is
+/// the smallest share within the error bounds on both scenes.
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.35;
 /// The most lights the lamp correction takes (its table's width:
 /// `app/lamp_history.rs`).

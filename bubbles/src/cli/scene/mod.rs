@@ -36,7 +36,7 @@
 //! lamp_correction = false  # correct a stale map for the lamps' change since its capture (adaptive's default; at most 16 lights)
 //! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
 //! error_budget = 0.004     # adaptive only: allowed mean error over the bubbles' pixels from stale maps
-//! budget_share = 0.3       # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit)
+//! budget_share = 0.35      # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit; adaptive's default)
 //!
 //! [environment]
 //! courtyard = true         # the framework's demo environment
