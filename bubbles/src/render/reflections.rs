@@ -196,8 +196,9 @@ pub const SMALL_FACE: u32 = 32;
 /// bench's first timed instants (t = 2.0, 2.1, 2.18 s; 117 frames before each;
 /// `docs/bench/one-frame/`): the busy scene, whose bubbles are 5–12 pixels in radius,
 /// 0.0220 → 0.0207 mean at the same budget, every face fresh 0.0165 → 0.0147; the
-/// seeded one 0.0179 → 0.0173. At 5000 bubbles, 1–3 pixels each, nothing changes
-/// (their memory neither).
+/// seeded one 0.0179 → 0.0173. Bubbles of 4 pixels or less keep 16², so 5000 bubbles,
+/// most of 1–3 pixels, start with the same memory; those over 4 pixels grow to 32² on
+/// their first capture (README, *Scaling*).
 pub const ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS: f32 = 4.0;
 
 /// The preset names accepted by `--reflections` and `[reflections] preset`.
