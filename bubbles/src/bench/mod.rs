@@ -387,6 +387,44 @@ mod tests {
     }
 
     #[test]
+    fn across_scenes_keeps_the_configurations_within_the_bounds_on_every_scene() {
+        let on = |scene: &str, mut r: Row| {
+            r.scene = scene.into();
+            r
+        };
+        // `cheap` is the fastest within the bounds on `seeded` but misses on `busy`;
+        // `steady` is within them on both and fastest there among those that are.
+        let rows = [
+            on("seeded", row("seed", 700.0, 0.003)),
+            on("seeded", row("cheap", 50.0, 0.015)),
+            on("seeded", row("steady", 60.0, 0.016)),
+            on("seeded", row("costly", 90.0, 0.012)),
+            on("busy", row("seed", 600.0, 0.003)),
+            on("busy", row("cheap", 40.0, 0.025)),
+            on("busy", row("steady", 55.0, 0.019)),
+            on("busy", row("costly", 50.0, 0.014)),
+        ];
+        let text = report::across_scenes(&rows).expect("two scenes");
+        assert!(
+            text.contains("every scene: `seed`, `steady`, `costly`."),
+            "{text}"
+        );
+        assert!(
+            text.contains("on `seeded` `steady` (60.00 ms), on `busy` `costly` (50.00 ms)"),
+            "{text}"
+        );
+        assert!(describe_targets(&rows).contains("Across scenes"));
+        // One scene: the per-scene line already says it all.
+        assert!(report::across_scenes(&rows[..4]).is_none());
+        let all_miss = [
+            on("seeded", row("seed", 700.0, 0.05)),
+            on("busy", row("seed", 600.0, 0.05)),
+        ];
+        let none = report::across_scenes(&all_miss).expect("two scenes");
+        assert!(none.contains("no configuration"), "{none}");
+    }
+
+    #[test]
     fn an_empty_reference_is_refused_not_scored_as_perfect() {
         let image = image::RgbaImage::new(4, 4);
         let mut r = row("x", 1.0, 0.0);

@@ -67,8 +67,7 @@ impl Targets {
                 let fastest_within = rows
                     .iter()
                     .filter(|r| {
-                        r.flip_bubbles_mean <= MAX_BUBBLE_MEAN
-                            && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
+                        within_bounds(r)
                             && !matches!(r.config.as_str(), "reference" | "no-reflections")
                     })
                     .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
@@ -128,11 +127,72 @@ impl Targets {
     }
 }
 
-/// Every scene's target lines, and what the cost rows cost against the default.
+/// Every scene's target lines, the line across scenes, and what the cost rows cost
+/// against the default.
 pub fn describe_targets(rows: &[Row]) -> String {
     let mut lines: Vec<String> = Targets::of(rows).iter().map(Targets::describe).collect();
+    lines.extend(across_scenes(rows));
     lines.extend(look_costs(rows));
     lines.join("\n\n")
+}
+
+/// Whether a row is within both bubble-pixel bounds.
+fn within_bounds(r: &Row) -> bool {
+    r.flip_bubbles_mean <= MAX_BUBBLE_MEAN && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
+}
+
+/// A demo's default is one configuration for every scene, so the per-scene "fastest
+/// within the bounds" can name a row that misses the bounds on another scene. This line
+/// keeps the configurations within the bounds on every scene of the run and names the
+/// fastest of them on each scene (no weighting of one scene's milliseconds against
+/// another's). `None` for a run of one scene.
+pub fn across_scenes(rows: &[Row]) -> Option<String> {
+    let targets = Targets::of(rows);
+    if targets.len() < 2 {
+        return None;
+    }
+    let scenes: Vec<&str> = targets.iter().map(|t| t.scene.as_str()).collect();
+    let find =
+        |scene: &str, config: &str| rows.iter().find(|r| r.scene == scene && r.config == config);
+    let mut everywhere: Vec<&str> = Vec::new();
+    for r in rows {
+        let name = r.config.as_str();
+        if matches!(name, "reference" | "no-reflections") || everywhere.contains(&name) {
+            continue;
+        }
+        if scenes
+            .iter()
+            .all(|s| find(s, name).is_some_and(within_bounds))
+        {
+            everywhere.push(name);
+        }
+    }
+    if everywhere.is_empty() {
+        return Some(format!(
+            "Across scenes: no configuration is within the bubble-pixel bounds on every scene ({}).",
+            scenes.join(", ")
+        ));
+    }
+    let fastest: Vec<String> = scenes
+        .iter()
+        .map(|s| {
+            let best = everywhere
+                .iter()
+                .filter_map(|c| find(s, c))
+                .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
+                .expect("every listed configuration has a row on every scene");
+            format!(
+                "on `{s}` `{}` ({:.2} ms)",
+                best.config, best.frame_ms_median
+            )
+        })
+        .collect();
+    let listed: Vec<String> = everywhere.iter().map(|c| format!("`{c}`")).collect();
+    Some(format!(
+        "Across scenes (a default is one configuration for all of them): within the bubble-pixel bounds on every scene: {}. The fastest of those {}.",
+        listed.join(", "),
+        fastest.join(", ")
+    ))
 }
 
 /// The cost rows against the default row of the same scene, as ratios of one run.
