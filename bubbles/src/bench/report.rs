@@ -50,13 +50,7 @@ pub struct Targets {
 impl Targets {
     /// Evaluates the rows of each scene.
     pub fn of(rows: &[Row]) -> Vec<Targets> {
-        let mut scenes: Vec<&str> = Vec::new();
-        for r in rows {
-            if !scenes.contains(&r.scene.as_str()) {
-                scenes.push(&r.scene);
-            }
-        }
-        scenes
+        scenes_of(rows)
             .into_iter()
             .map(|scene| {
                 let rows: Vec<&Row> = rows.iter().filter(|r| r.scene == scene).collect();
@@ -136,6 +130,17 @@ pub fn describe_targets(rows: &[Row]) -> String {
     lines.join("\n\n")
 }
 
+/// The scenes of a run, in the order of their first rows.
+fn scenes_of(rows: &[Row]) -> Vec<&str> {
+    let mut scenes: Vec<&str> = Vec::new();
+    for r in rows {
+        if !scenes.contains(&r.scene.as_str()) {
+            scenes.push(&r.scene);
+        }
+    }
+    scenes
+}
+
 /// Whether a row is within both bubble-pixel bounds.
 fn within_bounds(r: &Row) -> bool {
     r.flip_bubbles_mean <= MAX_BUBBLE_MEAN && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
@@ -147,11 +152,10 @@ fn within_bounds(r: &Row) -> bool {
 /// fastest of them on each scene (no weighting of one scene's milliseconds against
 /// another's). `None` for a run of one scene.
 pub fn across_scenes(rows: &[Row]) -> Option<String> {
-    let targets = Targets::of(rows);
-    if targets.len() < 2 {
+    let scenes = scenes_of(rows);
+    if scenes.len() < 2 {
         return None;
     }
-    let scenes: Vec<&str> = targets.iter().map(|t| t.scene.as_str()).collect();
     let find =
         |scene: &str, config: &str| rows.iter().find(|r| r.scene == scene && r.config == config);
     let mut everywhere: Vec<&str> = Vec::new();
