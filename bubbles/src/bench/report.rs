@@ -60,10 +60,7 @@ impl Targets {
                     .map_or(f64::NAN, |r| r.frame_ms_median);
                 let fastest_within = rows
                     .iter()
-                    .filter(|r| {
-                        within_bounds(r)
-                            && !matches!(r.config.as_str(), "reference" | "no-reflections")
-                    })
+                    .filter(|r| is_candidate(r))
                     .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
                     .map(|r| (r.config.clone(), r.frame_ms_median, r.floor_ms_median));
                 let default = rows.iter().find(|r| r.config == DEFAULT_ROW).map(|r| {
@@ -141,9 +138,13 @@ fn scenes_of(rows: &[Row]) -> Vec<&str> {
     scenes
 }
 
-/// Whether a row is within both bubble-pixel bounds.
-fn within_bounds(r: &Row) -> bool {
-    r.flip_bubbles_mean <= MAX_BUBBLE_MEAN && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
+/// Whether a row can be the targets' answer: within both bubble-pixel bounds, and not
+/// one of the anchors (`reference` is the error's zero, `no-reflections` the look without
+/// live maps).
+fn is_candidate(r: &Row) -> bool {
+    r.flip_bubbles_mean <= MAX_BUBBLE_MEAN
+        && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
+        && !matches!(r.config.as_str(), "reference" | "no-reflections")
 }
 
 /// A demo's default is one configuration for every scene, so the per-scene "fastest
@@ -161,12 +162,10 @@ pub fn across_scenes(rows: &[Row]) -> Option<String> {
     let mut everywhere: Vec<&str> = Vec::new();
     for r in rows {
         let name = r.config.as_str();
-        if matches!(name, "reference" | "no-reflections") || everywhere.contains(&name) {
-            continue;
-        }
-        if scenes
-            .iter()
-            .all(|s| find(s, name).is_some_and(within_bounds))
+        if !everywhere.contains(&name)
+            && scenes
+                .iter()
+                .all(|s| find(s, name).is_some_and(is_candidate))
         {
             everywhere.push(name);
         }
