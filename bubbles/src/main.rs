@@ -11,7 +11,7 @@ use bubbles::mode::RenderMode;
 use bubbles::noise::NoiseVariant;
 use bubbles::scene::{self, Scene};
 use bubbles::settings::{self, Overrides};
-use bubbles::{gradient, thin_film, Error};
+use bubbles::{gradient, memory, thin_film, Error};
 use clap::{Args, Parser, Subcommand};
 use framework::output_file::{commit_all, OutputFile};
 use framework::render::{Antialias, CaptureMode};
@@ -316,8 +316,25 @@ fn render(args: &RenderArgs) -> Result<(), Error> {
             s.draw_calls, s.bubble_draws
         );
         println!("render targets allocated: {}", app.allocated_targets());
+        let memory = app.memory_estimate();
+        println!(
+            "memory: estimated {} at start ({} of it content) of the {} budget; peak RSS {}",
+            memory::human(memory.total()),
+            memory::human(memory.content()),
+            memory::human(app.scene.render.memory_budget),
+            peak_rss().map_or("unknown".into(), memory::human)
+        );
     }
     Ok(())
+}
+
+/// The process's peak resident memory (`VmHWM` of `/proc/self/status`), where Linux
+/// gives it.
+fn peak_rss() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
 }
 
 /// The file name of a mode's figure.
@@ -325,17 +342,28 @@ fn figure_name(mode: RenderMode) -> String {
     format!("fig{}-{}.png", mode.figure(), mode.name())
 }
 
-/// Creates `dir` if needed (an existing non-folder is refused by the output checks).
-fn ensure_dir(dir: &Path) -> Result<(), Error> {
+/// Runs `command` with `dir` made if needed (an existing non-folder is refused by the
+/// output checks); when the command fails, a folder it made is removed again if it is
+/// still empty, so a refused run leaves nothing behind.
+fn in_output_dir<T>(dir: &Path, command: impl FnOnce() -> Result<T, Error>) -> Result<T, Error> {
+    let existed = std::fs::symlink_metadata(dir).is_ok();
     std::fs::create_dir_all(dir).map_err(|source| Error::Io {
         path: dir.to_path_buf(),
         source,
-    })
+    })?;
+    let result = command();
+    if result.is_err() && !existed {
+        let _ = std::fs::remove_dir(dir);
+    }
+    result
 }
 
 fn figures(args: &FiguresArgs) -> Result<(), Error> {
     let scene = args.scene.load(None, HEADLESS_PRESET)?;
-    ensure_dir(&args.out_dir)?;
+    in_output_dir(&args.out_dir, || write_figures(args, scene))
+}
+
+fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
     let outputs = RenderMode::ALL
         .iter()
         .map(|&m| OutputFile::check(&args.out_dir.join(figure_name(m))))
@@ -371,6 +399,8 @@ fn gradient(args: &GradientArgs) -> Result<(), Error> {
         check(&args.lut)?,
         check(&args.lut_csv)?,
     );
+    let all: Vec<&OutputFile> = [&png, &csv, &lut, &lut_csv].into_iter().flatten().collect();
+    framework::output_file::check_distinct(&all)?;
     let film = thin_film::FilmColour::new();
     let mut staged = Vec::new();
     if let Some(png) = &png {
@@ -483,7 +513,16 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
         }
         configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
     }
-    ensure_dir(&args.out_dir)?;
+    in_output_dir(&args.out_dir, || run_bench(args, &o, &scenes, &configs))
+}
+
+fn run_bench(
+    args: &BenchArgs,
+    o: &bubbles::bench::BenchOptions,
+    scenes: &[bubbles::bench::BenchScene],
+    configs: &[bubbles::bench::Config],
+) -> Result<(), Error> {
+    use bubbles::bench as b;
     let outputs = ["results.csv", "report.md", "pareto.png"]
         .map(|f| OutputFile::check(&args.out_dir.join(f)));
     let [csv, md, png] = outputs;
@@ -493,7 +532,7 @@ fn bench(args: &BenchArgs) -> Result<(), Error> {
         plot: png?,
     };
     let context = HeadlessContext::new(args.backend)?;
-    let rows = b::run_suite(&context, &o, &scenes, &configs, args.scaling, &outputs)?;
+    let rows = b::run_suite(&context, o, scenes, configs, args.scaling, &outputs)?;
     println!("{}", b::describe_targets(&rows));
     println!(
         "wrote {}/results.csv, report.md, pareto.png",
@@ -540,6 +579,9 @@ fn demo(cli: &Cli) -> Result<(), Error> {
 
 fn main() {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    if let Err(e) = framework::output_file::clean_up_on_signal() {
+        log::warn!("{e}: an interrupted run may leave temporary files");
+    }
     let cli = Cli::parse();
     let result = match &cli.command {
         None => demo(&cli),

@@ -28,6 +28,7 @@
 //! * **Cube maps**: OpenGL's convention (see [`CubeFace`]).
 #![warn(missing_docs)]
 
+pub mod content_budget;
 pub mod context;
 pub mod depth;
 mod error;

@@ -14,13 +14,73 @@
 //!    one fails, the staged others are deleted and no output is half-written.
 //!
 //! Temporary names are short and fixed in length (`.out-XXXXXXXX.tmp`), not derived
-//! from the file name, so any name the file system accepts can be written.
+//! from the file name, so any name the file system accepts can be written. A signal
+//! that ends the program (Ctrl-C, `kill`) runs no destructor, so the temporary files
+//! alive at that moment are also listed here, and [`clean_up_on_signal`] removes them
+//! before the program exits.
 
 use crate::{Error, Result};
 use std::fs::{Metadata, Permissions};
 use std::io::Write;
 use std::os::unix::fs::{FileTypeExt, MetadataExt, PermissionsExt};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The temporary files staged and not yet committed or dropped.
+static STAGED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Installs a handler of SIGINT, SIGTERM and SIGHUP that deletes every staged
+/// temporary file and exits with status 130: an interrupted program leaves its
+/// outputs as they were, with nothing beside them. Call once, early in `main`.
+pub fn clean_up_on_signal() -> Result<()> {
+    ctrlc::set_handler(|| {
+        let staged = STAGED.lock().unwrap_or_else(|e| e.into_inner());
+        for path in staged.iter() {
+            let _ = std::fs::remove_file(path);
+        }
+        // No destructor may run now: the main thread is still drawing.
+        unsafe { libc::_exit(130) }
+    })
+    .map_err(|e| Error::Invalid {
+        what: "signal handler".into(),
+        reason: e.to_string(),
+    })
+}
+
+/// A temporary file listed in [`STAGED`] while it lives.
+struct Temporary(Option<tempfile::NamedTempFile>);
+
+impl Temporary {
+    fn new(file: tempfile::NamedTempFile) -> Self {
+        let mut staged = STAGED.lock().unwrap_or_else(|e| e.into_inner());
+        staged.push(file.path().to_path_buf());
+        Temporary(Some(file))
+    }
+
+    fn file(&mut self) -> &mut tempfile::NamedTempFile {
+        self.0.as_mut().expect("present until taken")
+    }
+
+    /// The file, no longer listed (it is about to be renamed into place).
+    fn take(mut self) -> tempfile::NamedTempFile {
+        let file = self.0.take().expect("present until taken");
+        unlist(file.path());
+        file
+    }
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        if let Some(file) = &self.0 {
+            unlist(file.path());
+        }
+    }
+}
+
+fn unlist(path: &Path) {
+    let mut staged = STAGED.lock().unwrap_or_else(|e| e.into_inner());
+    staged.retain(|p| p != path);
+}
 
 /// A path checked for writing. Cheap to keep until the output is ready.
 #[derive(Debug, Clone)]
@@ -132,7 +192,7 @@ impl OutputFile {
         }
     }
 
-    fn temporary(&self) -> std::io::Result<tempfile::NamedTempFile> {
+    fn temporary(&self) -> std::io::Result<Temporary> {
         tempfile::Builder::new()
             .prefix(".out-")
             .suffix(".tmp")
@@ -140,6 +200,7 @@ impl OutputFile {
             // 0666 less the umask for a new file, as any program would create it.
             .permissions(Permissions::from_mode(0o666))
             .tempfile_in(self.folder())
+            .map(Temporary::new)
     }
 
     fn io_error(&self, what: &str, e: impl std::fmt::Display) -> Error {
@@ -154,11 +215,12 @@ impl OutputFile {
         let mut tmp = self
             .temporary()
             .map_err(|e| self.io_error("cannot create a temporary file", e))?;
-        tmp.write_all(bytes)
-            .and_then(|()| tmp.as_file().sync_all())
+        let file = tmp.file();
+        file.write_all(bytes)
+            .and_then(|()| file.as_file().sync_all())
             .map_err(|e| self.io_error("cannot write", e))?;
         if let Some(m) = &self.existing {
-            let file = tmp.as_file();
+            let file = file.as_file();
             file.set_permissions(Permissions::from_mode(m.mode() & 0o7777))
                 .map_err(|e| self.io_error("cannot keep the file's permissions", e))?;
             // Keeping the owner needs privilege; without it the new file is ours.
@@ -197,7 +259,7 @@ impl OutputFile {
 /// An output written to its temporary file; dropped without [`Staged::commit`], the
 /// temporary file is deleted.
 pub struct Staged {
-    tmp: tempfile::NamedTempFile,
+    tmp: Temporary,
     output: OutputFile,
 }
 
@@ -206,6 +268,7 @@ impl Staged {
     pub fn commit(self) -> Result<()> {
         let output = self.output;
         self.tmp
+            .take()
             .persist(&output.target)
             .map(drop)
             .map_err(|e| output.io_error("cannot rename into place", e.error))
@@ -216,10 +279,32 @@ impl Staged {
     pub fn commit_new(self) -> Result<()> {
         let output = self.output;
         self.tmp
+            .take()
             .persist_noclobber(&output.target)
             .map(drop)
             .map_err(|e| output.io_error("cannot create", e.error))
     }
+}
+
+/// Refuses two outputs of one command that are the same file (`--out g.png --csv
+/// g.png`: the second would overwrite the first), however they are spelt.
+pub fn check_distinct(outputs: &[&OutputFile]) -> Result<()> {
+    let key = |o: &OutputFile| {
+        let folder = std::fs::canonicalize(o.folder()).unwrap_or_else(|_| o.folder());
+        folder.join(o.target.file_name().unwrap_or_default())
+    };
+    for (i, a) in outputs.iter().enumerate() {
+        if let Some(b) = outputs[..i].iter().find(|b| key(b) == key(a)) {
+            return Err(Error::Output {
+                path: a.requested.clone(),
+                reason: format!(
+                    "is the same file as {}: one path cannot take two outputs",
+                    b.requested.display()
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Commits every staged output. Staging is where failures happen (space, permissions);

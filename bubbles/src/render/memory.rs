@@ -69,19 +69,11 @@ pub fn kept_targets_bytes(size: u32) -> u64 {
 pub struct MemoryEstimate {
     /// (what, bytes), in the order added.
     pub items: Vec<(String, u64)>,
+    /// Of their total, the content's ([`MemoryEstimate::add_content`]).
+    content: u64,
 }
 
-/// `bytes` in the largest binary unit that keeps it ≥ 1.
-pub fn human(bytes: u64) -> String {
-    let b = bytes as f64;
-    if b >= (1u64 << 30) as f64 {
-        format!("{:.2} GiB", b / (1u64 << 30) as f64)
-    } else if b >= (1u64 << 20) as f64 {
-        format!("{:.1} MiB", b / (1u64 << 20) as f64)
-    } else {
-        format!("{:.0} KiB", b / 1024.0)
-    }
-}
+pub use framework::content_budget::human;
 
 impl MemoryEstimate {
     /// The sum.
@@ -91,6 +83,19 @@ impl MemoryEstimate {
 
     fn add(&mut self, what: String, bytes: u64) {
         self.items.push((what, bytes));
+    }
+
+    /// Adds what loading the content was charged (`framework::content_budget`).
+    pub fn add_content(&mut self, content: &framework::content_budget::ContentBudget) {
+        for (what, bytes) in content.items() {
+            self.items.push((what.clone(), *bytes));
+            self.content += bytes;
+        }
+    }
+
+    /// Bytes of content (models, their textures) in the estimate.
+    pub fn content(&self) -> u64 {
+        self.content
     }
 
     /// What the first frame of `scene` allocates: the main view's targets and output,

@@ -6,6 +6,7 @@
 //! GL 3.3+ core context (and, for the window, presents the final image).
 
 mod capabilities;
+mod crash_probe;
 mod debug;
 mod egl;
 #[cfg(feature = "osmesa")]
@@ -244,6 +245,12 @@ impl HeadlessContext {
 
     /// Headless EGL (device platform, surfaceless).
     pub fn egl() -> Result<Self> {
+        crash_probe::survives(|| egl::EglHeadless::new().is_ok()).map_err(|reason| {
+            Error::BackendUnavailable {
+                backend: "egl",
+                reason,
+            }
+        })?;
         let (keep, gl) = egl::EglHeadless::new()?;
         Ok(HeadlessContext {
             context: GlContext::new(gl, Backend::Egl, &mut |n| keep.proc_address(n))?,
@@ -256,6 +263,13 @@ impl HeadlessContext {
     pub fn osmesa() -> Result<Self> {
         #[cfg(feature = "osmesa")]
         {
+            osmesa::check_environment()?;
+            crash_probe::survives(|| osmesa::OsmesaHeadless::new().is_ok()).map_err(|reason| {
+                Error::BackendUnavailable {
+                    backend: "osmesa",
+                    reason,
+                }
+            })?;
             let (keep, gl) = osmesa::OsmesaHeadless::new()?;
             Ok(HeadlessContext {
                 context: GlContext::new(gl, Backend::Osmesa, &mut |n| keep.proc_address(n))?,

@@ -388,7 +388,7 @@ impl CubeCapture {
         faces: &[CubeFace],
     ) -> Result<()> {
         match &self.mips {
-            Some(mips) => deferred.cube_downsample().run(r, mips, faces),
+            Some(mips) => deferred.cube_downsample()?.run(r, mips, faces),
             None => Ok(()),
         }
     }

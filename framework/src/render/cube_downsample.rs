@@ -19,9 +19,12 @@ use std::rc::Rc;
 /// The most maps one pass writes (the shader's outputs).
 pub const MAX_DOWNSAMPLED_MAPS: usize = 4;
 
-/// The down-sampling pass's pipeline.
+/// The down-sampling pass's pipeline: `None` where the driver lacks
+/// `GL_ARB_shader_viewport_layer_array` (a vertex shader cannot pick the layer), and
+/// each map's faces are then blitted level by level instead
+/// ([`CubeMap::generate_face_mipmaps`]: the same box filter, a pass a face and level).
 pub struct CubeDownsample {
-    pipeline: Rc<Pipeline>,
+    pipeline: Option<Rc<Pipeline>>,
 }
 
 /// Up to [`MAX_DOWNSAMPLED_MAPS`] mipmapped cube maps of one size and, for each level
@@ -81,11 +84,25 @@ impl DownsampleTargets {
 }
 
 impl CubeDownsample {
-    /// Loads the pass's program from `shader_dir`.
+    /// Loads the pass's program from `shader_dir`, where the driver can run it.
     pub fn new(gl: &Gl, shader_dir: &crate::SourceDir) -> Result<Self> {
+        use glow::HasContext;
+        if !gl
+            .supported_extensions()
+            .contains("GL_ARB_shader_viewport_layer_array")
+        {
+            return Ok(CubeDownsample { pipeline: None });
+        }
         let program = ShaderProgram::load(gl, shader_dir, "cube_downsample", "")?;
         let pipeline = Pipeline::new(Rc::new(program), RenderState::fullscreen(), "");
-        Ok(CubeDownsample { pipeline })
+        Ok(CubeDownsample {
+            pipeline: Some(pipeline),
+        })
+    }
+
+    /// Whether levels are made in one layered draw a level (else by blits).
+    pub fn is_layered(&self) -> bool {
+        self.pipeline.is_some()
     }
 
     /// Rebuilds levels 1.. of `faces` of every map of `targets` from their level 0,
@@ -99,6 +116,12 @@ impl CubeDownsample {
         if faces.is_empty() {
             return Ok(());
         }
+        let Some(pipeline) = &self.pipeline else {
+            for map in &targets.maps {
+                map.generate_face_mipmaps(faces)?;
+            }
+            return Ok(());
+        };
         // Only each view's layer is read (the shader needs no camera).
         let views = LayeredViews::cube(Vec3::ZERO, faces, 0.5, 1.0);
         let mut u = Uniforms::new();
@@ -111,7 +134,7 @@ impl CubeDownsample {
             u.set("SourceLevel", (level - 1) as f32)
                 .set("Size", (targets.maps[0].size() >> level).max(1) as f32);
             r.begin_pass(target, ClearAction::LOAD);
-            r.apply_pipeline(&self.pipeline);
+            r.apply_pipeline(pipeline);
             r.apply_uniforms(&u);
             r.draw(Draw::vertices(3, Views::Layered(&views)))?;
             r.end_pass();

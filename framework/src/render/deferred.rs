@@ -29,6 +29,7 @@ use crate::resources::{
 use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
 use glam::{Vec2, Vec3, Vec4};
+use std::cell::OnceCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -114,10 +115,12 @@ pub struct DeferredRenderer {
     light: Rc<Pipeline>,
     composite: Rc<Pipeline>,
     /// The composite that also writes a reflection probe's lookup maps (`LOOKUP_MAPS`:
-    /// [`super::LookupMaps`]).
-    composite_with_lookup: Rc<Pipeline>,
-    /// Mip levels of a probe's lookup maps, three maps a draw.
-    cube_downsample: super::CubeDownsample,
+    /// [`super::LookupMaps`]); built on first use, like the next.
+    composite_with_lookup: OnceCell<Rc<Pipeline>>,
+    /// Mip levels of a probe's maps, all of them in a draw a level.
+    cube_downsample: OnceCell<super::CubeDownsample>,
+    /// Where the programs built on first use come from.
+    shader_dir: crate::SourceDir,
     tonemap: Rc<Pipeline>,
     frames: HashMap<(u32, u32), Rc<FrameTargets>>,
     layered_frames: HashMap<(u32, u32), Rc<FrameTargets>>,
@@ -143,23 +146,14 @@ impl DeferredRenderer {
         let additive = RenderState::fullscreen().with_blend(Blend::Additive);
         let light = Pipeline::new(load("deferred_light")?, additive, "");
         let composite = Pipeline::new(load("deferred_composite")?, RenderState::fullscreen(), "");
-        let composite_with_lookup = Pipeline::new(
-            Rc::new(ShaderProgram::load(
-                gl,
-                shader_dir,
-                "deferred_composite",
-                "#define LOOKUP_MAPS",
-            )?),
-            RenderState::fullscreen(),
-            "lookup maps",
-        );
         let tonemap = Pipeline::new(load("tonemap")?, RenderState::fullscreen(), "");
         Ok(DeferredRenderer {
             gl: gl.clone(),
             light,
             composite,
-            composite_with_lookup,
-            cube_downsample: super::CubeDownsample::new(gl, shader_dir)?,
+            composite_with_lookup: OnceCell::new(),
+            cube_downsample: OnceCell::new(),
+            shader_dir: shader_dir.clone(),
             tonemap,
             frames: HashMap::new(),
             layered_frames: HashMap::new(),
@@ -173,9 +167,29 @@ impl DeferredRenderer {
         })
     }
 
-    /// The pass that rebuilds the mip levels of three cube maps at once.
-    pub fn cube_downsample(&self) -> &super::CubeDownsample {
-        &self.cube_downsample
+    /// The pass that rebuilds the mip levels of a probe's cube maps at once, built on
+    /// first use (a frame that captures no mipmapped map never compiles it).
+    pub fn cube_downsample(&self) -> Result<&super::CubeDownsample> {
+        if let Some(d) = self.cube_downsample.get() {
+            return Ok(d);
+        }
+        let built = super::CubeDownsample::new(&self.gl, &self.shader_dir)?;
+        Ok(self.cube_downsample.get_or_init(|| built))
+    }
+
+    /// The composite that writes the lookup maps too, built on first use.
+    fn composite_with_lookup(&self) -> Result<Rc<Pipeline>> {
+        if let Some(p) = self.composite_with_lookup.get() {
+            return Ok(p.clone());
+        }
+        let program = ShaderProgram::load(
+            &self.gl,
+            &self.shader_dir,
+            "deferred_composite",
+            "#define LOOKUP_MAPS",
+        )?;
+        let built = Pipeline::new(Rc::new(program), RenderState::fullscreen(), "lookup maps");
+        Ok(self.composite_with_lookup.get_or_init(|| built).clone())
     }
 
     /// The GL function table.
@@ -476,7 +490,7 @@ impl DeferredRenderer {
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
         let pipeline = match lookup_maps {
-            true => self.composite_with_lookup.clone(),
+            true => self.composite_with_lookup()?,
             false => self.composite.clone(),
         };
         r.begin_pass(out, ClearAction::LOAD);

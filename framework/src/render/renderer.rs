@@ -15,6 +15,7 @@
 //! apply it, draw the node" that RenderChimp called `render(world)`.
 
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Views};
+use crate::resources::TextureUnits;
 use crate::resources::{AutoValue, Pipeline, RenderState, ShaderProgram, Uniforms, VertexArray};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
@@ -235,8 +236,9 @@ impl Renderer {
         let gl = &self.gl;
         unsafe {
             gl.use_program(Some(program.raw()));
-            let mut unit = 0;
-            program.upload(Some(uniforms), &mut unit);
+            let mut units = TextureUnits::default();
+            program.upload(Some(uniforms), &mut units);
+            program.park_samplers_without_texture(&units);
             gl.enable(glow::RASTERIZER_DISCARD);
             gl.bind_buffer_base(
                 glow::TRANSFORM_FEEDBACK_BUFFER,
@@ -381,14 +383,15 @@ impl Renderer {
     /// the applied uniforms; textures take units in that order.
     fn use_program(&self, program: &ShaderProgram, own: Option<&Uniforms>) {
         unsafe { self.gl.use_program(Some(program.raw())) }
-        let mut unit = 0;
+        let mut units = TextureUnits::default();
         match own {
             Some(own) => {
-                program.upload(Some(own), &mut unit);
-                program.upload_only(&self.uniforms, &mut unit);
+                program.upload(Some(own), &mut units);
+                program.upload_only(&self.uniforms, &mut units);
             }
-            None => program.upload(Some(&self.uniforms), &mut unit),
+            None => program.upload(Some(&self.uniforms), &mut units),
         }
+        program.park_samplers_without_texture(&units);
     }
 
     fn set_automatic(&self, program: &ShaderProgram, model: Mat4, view: &CameraView) {

@@ -177,14 +177,29 @@ impl World {
     }
 
     /// The node's world matrix (parent's world × local), recomputed only when stale.
+    ///
+    /// A loop, not a recursion: a file may nest nodes a hundred thousand deep. The stale
+    /// ancestors are collected up to the first fresh one (whose own ancestors are fresh
+    /// too: a node is only made fresh through its parent), then computed downward.
     pub fn world_matrix(&self, id: NodeId) -> Mat4 {
         let node = &self.nodes[id.index()];
-        if node.stale.get() {
-            let parent = node.parent.map_or(Mat4::IDENTITY, |p| self.world_matrix(p));
-            node.world.set(parent * node.transform.matrix());
+        if !node.stale.get() {
+            return node.world.get();
+        }
+        let mut chain = vec![id];
+        let mut above = node.parent;
+        while let Some(p) = above.filter(|p| self.nodes[p.index()].stale.get()) {
+            chain.push(p);
+            above = self.nodes[p.index()].parent;
+        }
+        let mut world = above.map_or(Mat4::IDENTITY, |p| self.nodes[p.index()].world.get());
+        for n in chain.into_iter().rev() {
+            let node = &self.nodes[n.index()];
+            world *= node.transform.matrix();
+            node.world.set(world);
             node.stale.set(false);
         }
-        node.world.get()
+        world
     }
 
     /// The node's origin in world space.

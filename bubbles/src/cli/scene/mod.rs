@@ -99,6 +99,7 @@ use glam::Vec3;
 use std::path::{Path, PathBuf};
 
 pub use crate::bubble::MAX_WOBBLE;
+pub use framework::content_budget::MAX_FILE_LIGHTS;
 
 /// Files larger than this are refused (the read stops one byte past it).
 pub const MAX_SCENE_BYTES: u64 = 1 << 20;
@@ -440,6 +441,16 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
             })
         })
         .collect::<Result<Vec<_>, SceneError>>()?;
+    if lights.len() > MAX_FILE_LIGHTS {
+        let at = Some(spec.light[MAX_FILE_LIGHTS].position.span().start);
+        return Err(c.error_at(
+            at,
+            format!(
+                "light[{MAX_FILE_LIGHTS}]: more than the {MAX_FILE_LIGHTS} point lights the \
+                 scene file and its models may bring"
+            ),
+        ));
+    }
     if let Some(i) = lights.iter().position(|l| l.color.min_element() < 0.0) {
         let at = spec.light[i].color.as_ref().map(|s| s.span().start);
         return Err(c.error_at(at, format!("light[{i}].color: components must be ≥ 0")));
@@ -501,6 +512,19 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
             if color.min_element() < 0.0 {
                 let at = m.color.as_ref().map(|s| s.span().start);
                 return Err(c.error_at(at, format!("{}: components must be ≥ 0", field("color"))));
+            }
+            let is_gltf = path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
+            if let Some(v) = m.variant.as_ref().filter(|_| !is_gltf) {
+                return Err(c.error_at(
+                    Some(v.span().start),
+                    format!(
+                        "{}: only glTF models have material variants, and {} is not one",
+                        field("variant"),
+                        path.display()
+                    ),
+                ));
             }
             Ok(ModelSettings {
                 path,

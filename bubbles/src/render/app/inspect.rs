@@ -84,6 +84,12 @@ impl BubblesApp {
             .count()
     }
 
+    /// What the app planned to allocate at start (the frame's targets and the content),
+    /// checked against the memory budget.
+    pub fn memory_estimate(&self) -> &crate::memory::MemoryEstimate {
+        &self.memory
+    }
+
     /// Render targets the deferred pipeline holds now (G-buffers, light and HDR targets).
     pub fn allocated_targets(&self) -> usize {
         self.deferred.allocated_targets()

@@ -30,6 +30,7 @@ use crate::scene::Scene;
 use crate::tessellation::{Tessellations, DEFAULT_LOD};
 use crate::Error;
 use courtyard::Courtyard;
+use framework::content_budget::{ContentBudget, ContentLimits};
 use framework::render::{
     CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, LookupMaps, PassTarget,
     Refresh, Views,
@@ -189,6 +190,8 @@ pub struct BubblesApp {
     map_ready: Vec<bool>,
     /// Whether the memory budget has already held a probe back (warned once).
     warned_budget: bool,
+    /// What the app planned to allocate at start: the frame's targets and the content.
+    memory: MemoryEstimate,
 }
 
 impl BubblesApp {
@@ -238,14 +241,19 @@ impl BubblesApp {
         } else {
             None
         };
+        // What the models make is charged against what the frame leaves of the budget.
+        let mut content = ContentBudget::with_spent(scene.render.memory_budget, estimate.total());
         models::add_models(
             gl,
             &mut world,
             environment_root,
             &shader_dir,
             &scene.models,
-            scene.render.memory_budget,
+            &mut content,
+            &ContentLimits::of(context.caps()),
+            scene.lights.len(),
         )?;
+        estimate.add_content(&content);
         let mut lights = Vec::new();
         for (i, l) in scene.lights.iter().enumerate() {
             let light = Light {
@@ -427,6 +435,7 @@ impl BubblesApp {
             changes: Default::default(),
             map_ready: Vec::new(),
             warned_budget: false,
+            memory: estimate,
         };
         app.set_mode(app.mode);
         app.set_time(app.time);

@@ -2,8 +2,13 @@
 //! G-buffer geometry under the environment's root, so they are placed relative to the
 //! eye like the courtyard, drawn into the main view and every capture, and lit by the
 //! deferred lights. One node per model; below it one child per OBJ part, or the glTF
-//! file's own node tree. Textures are cached by file and image, as RenderChimp's
-//! `createTexture(file)` did: a file placed twice shares them.
+//! file's own node tree.
+//!
+//! Each file is read, checked and uploaded once, however many `[[model]]` entries name
+//! it and however many of its nodes draw one mesh: every instance draws the same
+//! vertex arrays and textures (RenderChimp's `createTexture(file)` cached by file too).
+//! Everything a load makes is charged to the content budget before it is made: the
+//! loaders charge what a file holds, this module what each placed instance adds.
 //!
 //! glTF materials in a G-buffer of albedo and one specular weight (documented in the
 //! README): albedo = base colour factor × base colour texture × (1 − 0.5 · metallic)
@@ -12,30 +17,146 @@
 
 use super::*;
 use crate::scene::ModelSettings;
+use framework::content_budget::{ContentBudget, ContentLimits, BYTES_PER_NODE, MAX_FILE_LIGHTS};
 use framework::gltf_model::GltfModel;
+use framework::obj::ObjModel;
+use framework::resources::Mesh;
 use framework::{Pipeline, RenderState, ShaderProgram};
 use glam::{EulerRot, Quat};
-use std::borrow::Cow;
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-/// Bytes a model vertex may cost on the GPU and while loading (position, normal and
-/// texcoord, its share of the indices, and the loader's copies): the vertex budget is the
-/// memory budget over this.
-const BYTES_PER_VERTEX: u64 = 128;
+/// What the models added to the world.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct ModelsAdded {
+    /// Triangles drawn, all instances.
+    pub triangles: usize,
+    /// Point lights, all instances.
+    pub lights: usize,
+}
 
-/// Loads `models` under `parent`. Returns the triangles added.
+/// A mesh uploaded once, and the farthest of its vertices from its origin (its
+/// bounding sphere's radius).
+#[derive(Clone)]
+struct SharedMesh {
+    vertex_array: Rc<VertexArray>,
+    reach: f32,
+}
+
+impl SharedMesh {
+    fn upload(gl: &framework::Gl, mesh: &Mesh) -> Result<Self, Error> {
+        let reach = mesh.positions.iter().fold(0.0f32, |a, v| a.max(v.length()));
+        Ok(SharedMesh {
+            vertex_array: Rc::new(VertexArray::from_mesh(gl, mesh)?),
+            reach,
+        })
+    }
+}
+
+/// A model file as loaded and uploaded, shared by every `[[model]]` that names it.
+enum LoadedFile {
+    Gltf {
+        model: GltfModel,
+        /// Per mesh, per primitive.
+        meshes: Vec<Vec<SharedMesh>>,
+        /// Per image: the uploaded texture, as sRGB colour and as linear data.
+        textures: HashMap<(usize, bool), Rc<Texture>>,
+    },
+    Obj {
+        model: ObjModel,
+        /// Per part: its mesh and its `map_Kd` texture.
+        parts: Vec<(SharedMesh, Option<Rc<Texture>>)>,
+    },
+}
+
+/// Loads `models` under `parent`, each file once, charging `budget`.
 pub(super) fn add_models(
     gl: &framework::Gl,
     world: &mut World,
     parent: NodeId,
     shader_dir: &SourceDir,
     models: &[ModelSettings],
-    memory_budget: u64,
-) -> Result<usize, Error> {
+    budget: &mut ContentBudget,
+    limits: &ContentLimits,
+    scene_lights: usize,
+) -> Result<ModelsAdded, Error> {
+    let mut added = ModelsAdded::default();
     if models.is_empty() {
-        return Ok(0);
+        return Ok(added);
     }
+    let pipeline = model_pipeline(gl, shader_dir)?;
+    let mut files: HashMap<PathBuf, LoadedFile> = HashMap::new();
+    // OBJ textures by file: two models may share one image.
+    let mut obj_textures: HashMap<PathBuf, Rc<Texture>> = HashMap::new();
+    for (i, m) in models.iter().enumerate() {
+        // One key per file however it is spelt (`a/../b.obj`, a link).
+        let key = std::fs::canonicalize(&m.path).unwrap_or_else(|_| m.path.clone());
+        if !files.contains_key(&key) {
+            let loaded = load_file(gl, &m.path, budget, limits, &mut obj_textures)?;
+            files.insert(key.clone(), loaded);
+        }
+        let node = world.add_group(&format!("model {i}"), parent);
+        let r = m.rotation_deg.to_array().map(f32::to_radians);
+        world
+            .transform_mut(node)
+            .set_translation(m.position)
+            .set_rotation(Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]))
+            .set_scale(Vec3::splat(m.scale));
+        let instance = match &files[&key] {
+            LoadedFile::Gltf {
+                model,
+                meshes,
+                textures,
+            } => {
+                let variant = gltf_variant(model, m)?;
+                let nodes = model.nodes.len() + model.drawn_primitives();
+                charge_instance(budget, m, nodes)?;
+                let parts = GltfParts {
+                    model,
+                    meshes,
+                    textures,
+                };
+                add_gltf_nodes(world, node, &parts, variant, &pipeline, m.color);
+                ModelsAdded {
+                    triangles: model.triangles(),
+                    lights: model.nodes.iter().filter(|n| n.light.is_some()).count(),
+                }
+            }
+            LoadedFile::Obj { model, parts } => {
+                charge_instance(budget, m, parts.len())?;
+                for (part, (mesh, texture)) in model.parts.iter().zip(parts) {
+                    let albedo = part.diffuse.unwrap_or(m.color);
+                    let mut g = model_geometry(mesh, &pipeline, albedo, 0.2, 0.0);
+                    if let Some(t) = texture {
+                        g.uniforms
+                            .set("BaseColorMap", t.clone())
+                            .set("UseBaseColorMap", 1);
+                    }
+                    world.add_geometry(&format!("model {i} {}", part.name), node, g);
+                }
+                ModelsAdded {
+                    triangles: model.triangles(),
+                    lights: 0,
+                }
+            }
+        };
+        added.triangles += instance.triangles;
+        added.lights += instance.lights;
+        if scene_lights + added.lights > MAX_FILE_LIGHTS {
+            return Err(Error::Input(format!(
+                "{}: its point lights bring the scene's to {}, more than the {MAX_FILE_LIGHTS} \
+                 the scene file and its models may bring",
+                m.path.display(),
+                scene_lights + added.lights
+            )));
+        }
+    }
+    Ok(added)
+}
+
+/// The G-buffer program and pipeline every model draws with, with the defaults of a
+/// surface that has no textures.
+fn model_pipeline(gl: &framework::Gl, shader_dir: &SourceDir) -> Result<Rc<Pipeline>, Error> {
     let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
     let white = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
     program.set_uniform(
@@ -49,78 +170,126 @@ pub(super) fn add_models(
     program.set_uniform("NormalMap", Rc::new(Texture::from_image(gl, &flat, false)?));
     program.set_uniform("UseNormalMap", 0);
     program.set_uniform("NormalScale", 1.0f32);
-    let pipeline = Pipeline::new(program, RenderState::default(), "model");
-    let max_vertices = (memory_budget / BYTES_PER_VERTEX) as usize;
-    let mut triangles = 0;
-    let mut textures = TextureCache::default();
-    for (i, m) in models.iter().enumerate() {
-        let node = world.add_group(&format!("model {i}"), parent);
-        let r = m.rotation_deg.to_array().map(f32::to_radians);
-        world
-            .transform_mut(node)
-            .set_translation(m.position)
-            .set_rotation(Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]))
-            .set_scale(Vec3::splat(m.scale));
-        let is_gltf = m
-            .path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
-        if is_gltf {
-            let model = framework::gltf_model::load_gltf(&m.path, max_vertices)?;
-            let variant = match &m.variant {
-                None => None,
-                Some(name) => Some(model.variant(name).ok_or_else(|| {
-                    Error::Input(format!(
-                        "{}: no material variant '{name}' (it has: {})",
-                        m.path.display(),
-                        model.variants.join(", ")
-                    ))
-                })?),
-            };
-            triangles += model.triangles();
-            let mut cache = |image: usize, srgb: bool| {
-                textures.get(gl, (m.path.clone(), image, srgb), || {
-                    let decoded = model.images[image].as_ref().expect("decoded when used");
-                    Ok(Cow::Borrowed(decoded))
-                })
-            };
-            add_gltf_nodes(
-                gl, world, node, &model, variant, &pipeline, &mut cache, m.color,
-            )?;
-            continue;
-        }
-        let model = framework::obj::load_obj(&m.path, max_vertices)?;
-        triangles += model.triangles();
-        for part in model.parts {
-            let albedo = part.diffuse.unwrap_or(m.color);
-            let mut g = model_geometry(gl, &part.mesh, &pipeline, albedo, 0.2, 0.0)?;
-            if let Some(file) = &part.diffuse_texture {
-                let texture = textures.get(gl, (file.clone(), 0, true), || {
-                    Ok(Cow::Owned(framework::image_io::load_texture_image(file)?))
-                })?;
-                g.uniforms
-                    .set("BaseColorMap", texture)
-                    .set("UseBaseColorMap", 1);
+    Ok(Pipeline::new(program, RenderState::default(), "model"))
+}
+
+/// Charges one placed instance: its scene-graph nodes (the model's own node and
+/// `nodes` more).
+fn charge_instance(
+    budget: &mut ContentBudget,
+    m: &ModelSettings,
+    nodes: usize,
+) -> Result<(), Error> {
+    let what = "a placed copy's nodes";
+    Ok(budget.charge_each(&m.path, what, nodes as u64 + 1, BYTES_PER_NODE)?)
+}
+
+/// Reads, checks and uploads one model file.
+fn load_file(
+    gl: &framework::Gl,
+    path: &Path,
+    budget: &mut ContentBudget,
+    limits: &ContentLimits,
+    obj_textures: &mut HashMap<PathBuf, Rc<Texture>>,
+) -> Result<LoadedFile, Error> {
+    let is_gltf = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
+    if is_gltf {
+        let model = framework::gltf_model::load_gltf(path, budget, limits)?;
+        let meshes = model
+            .meshes
+            .iter()
+            .map(|prims| {
+                prims
+                    .iter()
+                    .map(|p| SharedMesh::upload(gl, &p.mesh))
+                    .collect()
+            })
+            .collect::<Result<Vec<Vec<_>>, Error>>()?;
+        let mut textures = HashMap::new();
+        for m in &model.materials {
+            let maps = [(m.base_color_image, true), (m.normal_image, false)];
+            for (image, srgb) in maps.into_iter().filter_map(|(i, s)| Some((i?, s))) {
+                if let std::collections::hash_map::Entry::Vacant(slot) =
+                    textures.entry((image, srgb))
+                {
+                    let pixels = model.images[image].as_ref().expect("decoded when used");
+                    slot.insert(Rc::new(Texture::from_image(gl, pixels, srgb)?));
+                }
             }
-            world.add_geometry(&format!("model {i} {}", part.name), node, g);
         }
+        return Ok(LoadedFile::Gltf {
+            model,
+            meshes,
+            textures,
+        });
     }
-    Ok(triangles)
+    let model = framework::obj::load_obj(path, budget)?;
+    let mut parts = Vec::new();
+    for part in &model.parts {
+        let mesh = SharedMesh::upload(gl, &part.mesh)?;
+        let texture = match &part.diffuse_texture {
+            None => None,
+            Some(file) => Some(match obj_textures.get(file) {
+                Some(t) => t.clone(),
+                None => {
+                    let image = framework::image_io::load_texture_image(file, budget, limits)
+                        .map_err(|e| texture_error(path, part, e))?;
+                    let t = Rc::new(Texture::from_image(gl, &image, true)?);
+                    obj_textures.insert(file.clone(), t.clone());
+                    t
+                }
+            }),
+        };
+        parts.push((mesh, texture));
+    }
+    Ok(LoadedFile::Obj { model, parts })
+}
+
+/// A `map_Kd` that cannot be used, named with the OBJ and the `.mtl` that refer to it.
+fn texture_error(obj: &Path, part: &framework::obj::ObjPart, e: framework::Error) -> Error {
+    let (material, mtl) = part.material.clone().unwrap_or_default();
+    Error::Input(format!(
+        "{}: material '{material}' of {}: map_Kd: {e}",
+        obj.display(),
+        mtl.display()
+    ))
+}
+
+/// The variant a `[[model]]` asks for, by index.
+fn gltf_variant(model: &GltfModel, m: &ModelSettings) -> Result<Option<usize>, Error> {
+    let Some(name) = &m.variant else {
+        return Ok(None);
+    };
+    let found = model.variant(name).ok_or_else(|| {
+        Error::Input(format!(
+            "{}: no material variant '{name}' (it has: {})",
+            m.path.display(),
+            model.variants.join(", ")
+        ))
+    })?;
+    Ok(Some(found))
+}
+
+/// A glTF file's shared parts.
+struct GltfParts<'a> {
+    model: &'a GltfModel,
+    meshes: &'a [Vec<SharedMesh>],
+    textures: &'a HashMap<(usize, bool), Rc<Texture>>,
 }
 
 /// The glTF file's node tree under `root`, drawing each primitive with its material
 /// (or, with `variant`, the variant's).
-#[allow(clippy::too_many_arguments)]
 fn add_gltf_nodes(
-    gl: &framework::Gl,
     world: &mut World,
     root: NodeId,
-    model: &GltfModel,
+    parts: &GltfParts,
     variant: Option<usize>,
     pipeline: &Rc<Pipeline>,
-    texture: &mut dyn FnMut(usize, bool) -> Result<Rc<Texture>, Error>,
     fallback: Vec3,
-) -> Result<(), Error> {
+) {
+    let model = parts.model;
     let mut ids: Vec<NodeId> = Vec::with_capacity(model.nodes.len());
     for n in &model.nodes {
         let parent = n.parent.map_or(root, |p| ids[p]);
@@ -139,12 +308,8 @@ fn add_gltf_nodes(
             };
             world.add_light(&format!("{} light", n.name), id, light);
         }
-        for (k, p) in n
-            .mesh
-            .iter()
-            .flat_map(|&m| model.meshes[m].iter())
-            .enumerate()
-        {
+        let Some(mesh) = n.mesh else { continue };
+        for (k, p) in model.meshes[mesh].iter().enumerate() {
             let material = variant
                 .and_then(|v| p.variants.iter().find(|(pv, _)| *pv == v).map(|(_, m)| *m))
                 .or(p.material)
@@ -159,39 +324,37 @@ fn add_gltf_nodes(
                 }
                 None => (fallback, 0.2, 0.0),
             };
-            let mut g = model_geometry(gl, &p.mesh, pipeline, albedo, specular, emissive)?;
+            let mut g =
+                model_geometry(&parts.meshes[mesh][k], pipeline, albedo, specular, emissive);
             g.uniforms.set("TexcoordsFromTop", 1);
             if let Some(image) = material.and_then(|m| m.base_color_image) {
                 g.uniforms
-                    .set("BaseColorMap", texture(image, true)?)
+                    .set("BaseColorMap", parts.textures[&(image, true)].clone())
                     .set("UseBaseColorMap", 1);
             }
             if let Some(m) = material.filter(|m| m.normal_image.is_some()) {
                 let image = m.normal_image.expect("filtered");
                 g.uniforms
-                    .set("NormalMap", texture(image, false)?)
+                    .set("NormalMap", parts.textures[&(image, false)].clone())
                     .set("UseNormalMap", 1)
                     .set("NormalScale", m.normal_scale);
             }
             world.add_geometry(&format!("{} primitive {k}", n.name), id, g);
         }
     }
-    Ok(())
 }
 
 /// A model's mesh as G-buffer geometry with a plain material (the uniforms every model
 /// geometry sets; textures are added by the caller).
 fn model_geometry(
-    gl: &framework::Gl,
-    mesh: &framework::resources::Mesh,
+    mesh: &SharedMesh,
     pipeline: &Rc<Pipeline>,
     albedo: Vec3,
     specular: f32,
     emissive: f32,
-) -> Result<Geometry, Error> {
-    let reach = mesh.positions.iter().fold(0.0f32, |a, v| a.max(v.length()));
-    let va = Rc::new(VertexArray::from_mesh(gl, mesh)?);
-    let mut g = Geometry::new(va, "gbuffer", pipeline.clone()).with_bound_radius(reach);
+) -> Geometry {
+    let mut g = Geometry::new(mesh.vertex_array.clone(), "gbuffer", pipeline.clone())
+        .with_bound_radius(mesh.reach);
     g.uniforms
         .set("Albedo", albedo)
         .set("Albedo2", albedo)
@@ -199,27 +362,5 @@ fn model_geometry(
         .set("Emissive", emissive.clamp(0.0, 100.0))
         .set("Pattern", 0)
         .set("PatternScale", 1.0f32);
-    Ok(g)
-}
-
-/// Textures uploaded once per (file, image index, sRGB or linear): colour textures
-/// are sRGB, normal maps linear; an OBJ's texture is image 0 of its own file.
-#[derive(Default)]
-struct TextureCache(HashMap<(PathBuf, usize, bool), Rc<Texture>>);
-
-impl TextureCache {
-    /// The texture for `key`, uploading `pixels()` the first time.
-    fn get<'a>(
-        &mut self,
-        gl: &framework::Gl,
-        key: (PathBuf, usize, bool),
-        pixels: impl FnOnce() -> Result<Cow<'a, image::RgbaImage>, Error>,
-    ) -> Result<Rc<Texture>, Error> {
-        if let Some(t) = self.0.get(&key) {
-            return Ok(t.clone());
-        }
-        let t = Rc::new(Texture::from_image(gl, &*pixels()?, key.2)?);
-        self.0.insert(key, t.clone());
-        Ok(t)
-    }
+    g
 }
