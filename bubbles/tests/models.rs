@@ -12,7 +12,11 @@ use integration_tests::{
 
 #[test]
 fn the_ogre_loads_with_the_files_counts_and_bounds() {
-    let model = load_obj(&repo_root().join("assets/models/ogre.obj"), 1_000_000).unwrap();
+    let model = load_obj(
+        &repo_root().join("assets/models/ogre.obj"),
+        &mut framework::content_budget::ContentBudget::unlimited(),
+    )
+    .unwrap();
     // `grep -c '^f'` counts 582 faces, all triangles; the `v` lines span these bounds.
     assert_eq!(model.triangles(), 582);
     let (lo, hi) = model.bounds();

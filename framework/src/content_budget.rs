@@ -10,7 +10,11 @@
 //!
 //! llvmpipe keeps "GPU" memory in the process's own RAM, so a charge covers both the
 //! CPU copies a load makes and what the driver keeps (`BYTES_PER_*` below, measured
-//! against peak RSS by `bubbles/tests/content_memory.rs`).
+//! against peak RSS by `bubbles/tests/content_memory.rs`). Not charged: the
+//! rasteriser's working memory while it bins a frame's triangles, which depends on how
+//! many pixels and tiles they cover, not on what was uploaded (llvmpipe bounds it per
+//! flushed scene, except within one draw: a single mesh of a million large, overlapping
+//! triangles takes about a gigabyte while it is drawn).
 
 use crate::{Error, Result};
 use std::path::Path;
@@ -31,7 +35,13 @@ pub const BYTES_PER_TEXEL: u64 = 14;
 /// record of it).
 pub const BYTES_PER_NODE: u64 = 1024;
 
-/// What the driver and the program allow a file to ask for, besides memory.
+/// Bytes one drawn mesh instance costs besides its node: llvmpipe's record of each draw
+/// in a frame (measured: 100 000 draws of one triangle take about 100 MB more in a
+/// frame of layered captures than in one without).
+pub const BYTES_PER_DRAW: u64 = 1024;
+
+/// What the driver and the program allow a file to ask for, besides memory: part of
+/// a [`ContentBudget`].
 #[derive(Clone, Copy, Debug)]
 pub struct ContentLimits {
     /// The largest texture side (`GL_MAX_TEXTURE_SIZE`) and the renderer's name, for
@@ -55,22 +65,28 @@ impl ContentLimits {
 /// draw in every view it touches, in the main view and every capture.
 pub const MAX_FILE_LIGHTS: usize = 256;
 
-/// A budget that loads are charged against, and the list of what was charged.
+/// A budget that loads are charged against, the limits they are held to, and the list
+/// of what was charged.
 #[derive(Clone, Debug)]
 pub struct ContentBudget {
     limit: u64,
     spent: u64,
     items: Vec<(String, u64)>,
+    /// The driver's and the program's limits.
+    pub limits: ContentLimits,
 }
+
+/// Limits of no driver in particular (16384² textures, the GL 4.5 minimum), for tools
+/// and tests.
+pub const DEFAULT_LIMITS: ContentLimits = ContentLimits {
+    max_texture_size: 16384,
+    max_lights: MAX_FILE_LIGHTS,
+};
 
 impl ContentBudget {
     /// A budget of `limit` bytes.
     pub fn new(limit: u64) -> Self {
-        ContentBudget {
-            limit,
-            spent: 0,
-            items: Vec::new(),
-        }
+        Self::with_spent(limit, 0)
     }
 
     /// A budget of `limit` bytes of which `spent` are already planned (the frame's own
@@ -80,7 +96,14 @@ impl ContentBudget {
             limit,
             spent,
             items: Vec::new(),
+            limits: DEFAULT_LIMITS,
         }
+    }
+
+    /// The same budget, holding loads to `limits`.
+    pub fn with_limits(mut self, limits: ContentLimits) -> Self {
+        self.limits = limits;
+        self
     }
 
     /// No limit (tools and tests that only want the counts).

@@ -2,7 +2,7 @@
 //! and PNG writing through [`crate::output_file`], which never destroys what is at the
 //! path and never leaves a half-written image behind.
 
-use crate::content_budget::{ContentBudget, ContentLimits, BYTES_PER_TEXEL};
+use crate::content_budget::{ContentBudget, BYTES_PER_TEXEL};
 use crate::output_file::OutputFile;
 use crate::{Error, Result};
 use std::path::Path;
@@ -20,24 +20,19 @@ pub fn load_rgba(path: &Path) -> Result<image::RgbaImage> {
 /// Loads a PNG or JPEG texture as 8-bit RGBA (a model's material image), refused by
 /// its header before it is decoded when it is larger than the driver's textures or than
 /// what is left of `budget` ([`decode_texture`]).
-pub fn load_texture_image(
-    path: &Path,
-    budget: &mut ContentBudget,
-    limits: &ContentLimits,
-) -> Result<image::RgbaImage> {
+pub fn load_texture_image(path: &Path, budget: &mut ContentBudget) -> Result<image::RgbaImage> {
     let bytes = crate::input_file::read_bounded(path, MAX_PNG_BYTES, "texture images")?;
-    decode_texture(bytes, path, budget, limits)
+    decode_texture(bytes, path, budget)
 }
 
 /// Decodes a PNG or JPEG texture as 8-bit RGBA; `path` names it in messages. Its header
-/// is read first: an image wider or taller than `limits.max_texture_size` is refused
+/// is read first: an image wider or taller than the budget's `max_texture_size` is refused
 /// by that limit's name (the driver could not hold it), and its texels are charged to
 /// `budget` before a byte is decoded (a 375 KB PNG can declare 11000² texels).
 pub fn decode_texture(
     bytes: Vec<u8>,
     path: &Path,
     budget: &mut ContentBudget,
-    limits: &ContentLimits,
 ) -> Result<image::RgbaImage> {
     let bad = |reason: String| Error::Image {
         path: path.to_path_buf(),
@@ -51,7 +46,7 @@ pub fn decode_texture(
     let (w, h) = reader()?
         .into_dimensions()
         .map_err(|e| bad(format!("not a readable PNG or JPEG image: {e}")))?;
-    let max = limits.max_texture_size;
+    let max = budget.limits.max_texture_size;
     if w > max || h > max {
         return Err(bad(format!(
             "{w}x{h} is larger than the driver's textures (GL_MAX_TEXTURE_SIZE = {max})"

@@ -104,7 +104,7 @@ pub(super) fn accessor(
         None => element,
     };
     let component = a.data_type().size() as u128;
-    if a.offset() as u128 % component != 0 {
+    if !(a.offset() as u128).is_multiple_of(component) {
         return Err(bad(format!(
             "byteOffset {} is not a multiple of its component size {component}",
             a.offset()
@@ -157,7 +157,7 @@ pub(super) fn material(m: &gltf::Material, path: &Path) -> Result<GltfMaterial> 
     let emissive = Vec3::from(m.emissive_factor());
     unit_range(path, &field("emissiveFactor"), &emissive.to_array())?;
     let normal_scale = m.normal_texture().map_or(1.0, |t| t.scale());
-    if !(normal_scale.abs() <= MAX_NORMAL_SCALE) {
+    if !(-MAX_NORMAL_SCALE..=MAX_NORMAL_SCALE).contains(&normal_scale) {
         return Err(out_of_range(
             path,
             &field("normalTexture.scale"),
@@ -194,7 +194,7 @@ pub(super) fn light(l: &gltf::khr_lights_punctual::Light, path: &Path) -> Result
         ));
     }
     let range = l.range();
-    if let Some(r) = range.filter(|r| !(*r > 0.0 && *r <= MAX_LIGHT_RANGE)) {
+    if let Some(r) = range.filter(|r| *r <= 0.0 || !(..=MAX_LIGHT_RANGE).contains(r)) {
         return Err(out_of_range(
             path,
             &field("range"),
@@ -218,6 +218,12 @@ fn unit_range(path: &Path, field: &str, values: &[f32]) -> Result<()> {
 }
 
 fn out_of_range(path: &Path, field: &str, value: f32, range: &str) -> Error {
+    // 1e38, not thirty-nine digits.
+    let value = if value != 0.0 && !(1e-4..1e6).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        value.to_string()
+    };
     Error::Input {
         path: path.to_path_buf(),
         reason: format!("{field}: {value} is out of range {range}"),

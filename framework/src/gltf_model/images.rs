@@ -2,7 +2,7 @@
 //! checked against the driver's texture size and its texels charged to the budget.
 
 use super::{resource, GltfMaterial};
-use crate::content_budget::{ContentBudget, ContentLimits};
+use crate::content_budget::ContentBudget;
 use crate::{Error, Result};
 use std::path::Path;
 
@@ -13,7 +13,6 @@ pub(super) fn decode_used(
     materials: &[GltfMaterial],
     path: &Path,
     budget: &mut ContentBudget,
-    limits: &ContentLimits,
 ) -> Result<Vec<Option<image::RgbaImage>>> {
     let folder = path.parent().unwrap_or(Path::new("."));
     let mut images: Vec<Option<image::RgbaImage>> = vec![None; document.images().count()];
@@ -45,7 +44,7 @@ pub(super) fn decode_used(
         };
         // Messages name the file, then the image in it.
         let named = std::path::PathBuf::from(format!("{}: {name}", path.display()));
-        let decoded = crate::image_io::decode_texture(bytes, &named, budget, limits)?;
+        let decoded = crate::image_io::decode_texture(bytes, &named, budget)?;
         images[i] = Some(decoded);
     }
     Ok(images)

@@ -23,7 +23,7 @@ mod tests;
 
 pub use checks::{MAX_LIGHT_INTENSITY, MAX_LIGHT_RANGE, MAX_NORMAL_SCALE};
 
-use crate::content_budget::{ContentBudget, ContentLimits, BYTES_PER_NODE};
+use crate::content_budget::{ContentBudget, BYTES_PER_NODE};
 use crate::input_file::read_bounded;
 use crate::resources::Mesh;
 use crate::{Error, Result};
@@ -174,27 +174,18 @@ impl GltfModel {
 }
 
 /// Loads `path` (`.gltf` or `.glb`), charging what it makes to `budget` before making
-/// it and holding it to `limits`.
-pub fn load_gltf(
-    path: &Path,
-    budget: &mut ContentBudget,
-    limits: &ContentLimits,
-) -> Result<GltfModel> {
+/// it and holding it to the budget's limits.
+pub fn load_gltf(path: &Path, budget: &mut ContentBudget) -> Result<GltfModel> {
     if let Ok(meta) = std::fs::metadata(path) {
         budget.charge(path, "the file", meta.len())?;
     }
     let bytes = read_bounded(path, MAX_GLTF_BYTES, "glTF files")?;
-    parse_gltf(&bytes, path, budget, limits)
+    parse_gltf(&bytes, path, budget)
 }
 
 /// [`load_gltf`] of bytes already read; `path` names them and its folder holds the
 /// files they refer to.
-pub fn parse_gltf(
-    bytes: &[u8],
-    path: &Path,
-    budget: &mut ContentBudget,
-    limits: &ContentLimits,
-) -> Result<GltfModel> {
+pub fn parse_gltf(bytes: &[u8], path: &Path, budget: &mut ContentBudget) -> Result<GltfModel> {
     let bad = |reason: String| Error::Input {
         path: path.to_path_buf(),
         reason,
@@ -209,20 +200,8 @@ pub fn parse_gltf(
             )));
         }
     }
-    let nodes = nodes::flattened(&document, path)?;
-    budget.charge_each(path, "its nodes", nodes.len() as u64, BYTES_PER_NODE)?;
-    let lights = nodes.iter().filter(|n| n.light.is_some()).count();
-    if lights > limits.max_lights {
-        return Err(bad(format!(
-            "{lights} point lights, more than the {} a file may bring",
-            limits.max_lights
-        )));
-    }
-    let materials = document
-        .materials()
-        .map(|m| checks::material(&m, path))
-        .collect::<Result<Vec<_>>>()?;
-
+    let node_count = document.nodes().count() as u64;
+    budget.charge_each(path, "its nodes", node_count, BYTES_PER_NODE)?;
     let folder = path.parent().unwrap_or(Path::new("."));
     let mut buffers = Vec::new();
     for b in document.buffers() {
@@ -248,8 +227,20 @@ pub fn parse_gltf(
         }
         buffers.push(data);
     }
+    let nodes = nodes::flattened(&document, path)?;
+    let lights = nodes.iter().filter(|n| n.light.is_some()).count();
+    if lights > budget.limits.max_lights {
+        return Err(bad(format!(
+            "{lights} point lights, more than the {} a file may bring",
+            budget.limits.max_lights
+        )));
+    }
+    let materials = document
+        .materials()
+        .map(|m| checks::material(&m, path))
+        .collect::<Result<Vec<_>>>()?;
     let meshes = meshes::read(&document, &buffers, path, budget)?;
-    let images = images::decode_used(&document, &buffers, &materials, path, budget, limits)?;
+    let images = images::decode_used(&document, &buffers, &materials, path, budget)?;
     let variants = document
         .variants()
         .map(|v| v.map(|v| v.name().to_string()).collect())

@@ -47,12 +47,6 @@ fn triangle(positions: [[f32; 3]; 3], indices: [u16; 3]) -> serde_json::Value {
 
 const GOOD: [[f32; 3]; 3] = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
 
-/// The limits of a driver like llvmpipe's.
-pub(super) const LIMITS: ContentLimits = ContentLimits {
-    max_texture_size: 16384,
-    max_lights: 256,
-};
-
 /// Parses `v` as `case.gltf` with a budget of `budget` bytes.
 fn parse(v: &serde_json::Value, budget: u64) -> Result<GltfModel> {
     let mut budget = ContentBudget::new(budget);
@@ -60,13 +54,12 @@ fn parse(v: &serde_json::Value, budget: u64) -> Result<GltfModel> {
         v.to_string().as_bytes(),
         &dir().join("case.gltf"),
         &mut budget,
-        &LIMITS,
     )
 }
 
 #[test]
 fn the_shoe_has_the_files_nodes_triangles_bounds_and_variants() {
-    let m = load_gltf(&shoe(), &mut ContentBudget::unlimited(), &LIMITS).unwrap();
+    let m = load_gltf(&shoe(), &mut ContentBudget::unlimited()).unwrap();
     // The file: 3 nodes (Shoeobj ⊃ g_Shoe ⊃ Shoe), one primitive of 68 100 u32
     // indices, positions within ±1 scaled by the root's matrix (0.14893949, and a
     // translation of (0.00161, 0.0759, 0.00485)).
@@ -153,13 +146,7 @@ fn bad_files_are_refused_by_name_and_reason() {
     glb.extend(b"JSON");
     glb.extend(padded.as_bytes());
     assert!(
-        parse_gltf(
-            &glb,
-            &d.join("ok.glb"),
-            &mut ContentBudget::unlimited(),
-            &LIMITS
-        )
-        .is_ok(),
+        parse_gltf(&glb, &d.join("ok.glb"), &mut ContentBudget::unlimited(),).is_ok(),
         "a valid .glb loads"
     );
     cases.push((
@@ -181,7 +168,7 @@ fn bad_files_are_refused_by_name_and_reason() {
     for (name, bytes, reason) in cases {
         let p = d.join(name);
         std::fs::write(&p, &bytes).unwrap();
-        let e = load_gltf(&p, &mut ContentBudget::unlimited(), &LIMITS)
+        let e = load_gltf(&p, &mut ContentBudget::unlimited())
             .unwrap_err()
             .to_string();
         assert!(e.contains(name) && e.contains(reason), "{name}: {e}");

@@ -242,7 +242,8 @@ impl BubblesApp {
             None
         };
         // What the models make is charged against what the frame leaves of the budget.
-        let mut content = ContentBudget::with_spent(scene.render.memory_budget, estimate.total());
+        let mut content = ContentBudget::with_spent(scene.render.memory_budget, estimate.total())
+            .with_limits(ContentLimits::of(context.caps()));
         models::add_models(
             gl,
             &mut world,
@@ -250,7 +251,6 @@ impl BubblesApp {
             &shader_dir,
             &scene.models,
             &mut content,
-            &ContentLimits::of(context.caps()),
             scene.lights.len(),
         )?;
         estimate.add_content(&content);

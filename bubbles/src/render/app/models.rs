@@ -17,7 +17,7 @@
 
 use super::*;
 use crate::scene::ModelSettings;
-use framework::content_budget::{ContentBudget, ContentLimits, BYTES_PER_NODE, MAX_FILE_LIGHTS};
+use framework::content_budget::{ContentBudget, BYTES_PER_DRAW, BYTES_PER_NODE, MAX_FILE_LIGHTS};
 use framework::gltf_model::GltfModel;
 use framework::obj::ObjModel;
 use framework::resources::Mesh;
@@ -77,7 +77,6 @@ pub(super) fn add_models(
     shader_dir: &SourceDir,
     models: &[ModelSettings],
     budget: &mut ContentBudget,
-    limits: &ContentLimits,
     scene_lights: usize,
 ) -> Result<ModelsAdded, Error> {
     let mut added = ModelsAdded::default();
@@ -92,7 +91,7 @@ pub(super) fn add_models(
         // One key per file however it is spelt (`a/../b.obj`, a link).
         let key = std::fs::canonicalize(&m.path).unwrap_or_else(|_| m.path.clone());
         if !files.contains_key(&key) {
-            let loaded = load_file(gl, &m.path, budget, limits, &mut obj_textures)?;
+            let loaded = load_file(gl, &m.path, budget, &mut obj_textures)?;
             files.insert(key.clone(), loaded);
         }
         let node = world.add_group(&format!("model {i}"), parent);
@@ -102,28 +101,25 @@ pub(super) fn add_models(
             .set_translation(m.position)
             .set_rotation(Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]))
             .set_scale(Vec3::splat(m.scale));
-        let instance = match &files[&key] {
+        let (triangles, lights) = match &files[&key] {
             LoadedFile::Gltf {
                 model,
                 meshes,
                 textures,
             } => {
                 let variant = gltf_variant(model, m)?;
-                let nodes = model.nodes.len() + model.drawn_primitives();
-                charge_instance(budget, m, nodes)?;
+                charge_instance(budget, m, model.nodes.len(), model.drawn_primitives())?;
                 let parts = GltfParts {
                     model,
                     meshes,
                     textures,
                 };
                 add_gltf_nodes(world, node, &parts, variant, &pipeline, m.color);
-                ModelsAdded {
-                    triangles: model.triangles(),
-                    lights: model.nodes.iter().filter(|n| n.light.is_some()).count(),
-                }
+                let lights = model.nodes.iter().filter(|n| n.light.is_some()).count();
+                (model.triangles(), lights)
             }
             LoadedFile::Obj { model, parts } => {
-                charge_instance(budget, m, parts.len())?;
+                charge_instance(budget, m, 0, parts.len())?;
                 for (part, (mesh, texture)) in model.parts.iter().zip(parts) {
                     let albedo = part.diffuse.unwrap_or(m.color);
                     let mut g = model_geometry(mesh, &pipeline, albedo, 0.2, 0.0);
@@ -134,14 +130,11 @@ pub(super) fn add_models(
                     }
                     world.add_geometry(&format!("model {i} {}", part.name), node, g);
                 }
-                ModelsAdded {
-                    triangles: model.triangles(),
-                    lights: 0,
-                }
+                (model.triangles(), 0)
             }
         };
-        added.triangles += instance.triangles;
-        added.lights += instance.lights;
+        added.triangles += triangles;
+        added.lights += lights;
         if scene_lights + added.lights > MAX_FILE_LIGHTS {
             return Err(Error::Input(format!(
                 "{}: its point lights bring the scene's to {}, more than the {MAX_FILE_LIGHTS} \
@@ -173,15 +166,17 @@ fn model_pipeline(gl: &framework::Gl, shader_dir: &SourceDir) -> Result<Rc<Pipel
     Ok(Pipeline::new(program, RenderState::default(), "model"))
 }
 
-/// Charges one placed instance: its scene-graph nodes (the model's own node and
-/// `nodes` more).
+/// Charges one placed instance: its scene-graph nodes (the model's own node, `groups`
+/// more and one per draw) and its `draws`.
 fn charge_instance(
     budget: &mut ContentBudget,
     m: &ModelSettings,
-    nodes: usize,
+    groups: usize,
+    draws: usize,
 ) -> Result<(), Error> {
-    let what = "a placed copy's nodes";
-    Ok(budget.charge_each(&m.path, what, nodes as u64 + 1, BYTES_PER_NODE)?)
+    let nodes = (1 + groups + draws) as u64 * BYTES_PER_NODE;
+    let draws = draws as u64 * BYTES_PER_DRAW;
+    Ok(budget.charge(&m.path, "a placed copy's nodes and draws", nodes + draws)?)
 }
 
 /// Reads, checks and uploads one model file.
@@ -189,14 +184,13 @@ fn load_file(
     gl: &framework::Gl,
     path: &Path,
     budget: &mut ContentBudget,
-    limits: &ContentLimits,
     obj_textures: &mut HashMap<PathBuf, Rc<Texture>>,
 ) -> Result<LoadedFile, Error> {
     let is_gltf = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
     if is_gltf {
-        let model = framework::gltf_model::load_gltf(path, budget, limits)?;
+        let model = framework::gltf_model::load_gltf(path, budget)?;
         let meshes = model
             .meshes
             .iter()
@@ -234,7 +228,7 @@ fn load_file(
             Some(file) => Some(match obj_textures.get(file) {
                 Some(t) => t.clone(),
                 None => {
-                    let image = framework::image_io::load_texture_image(file, budget, limits)
+                    let image = framework::image_io::load_texture_image(file, budget)
                         .map_err(|e| texture_error(path, part, e))?;
                     let t = Rc::new(Texture::from_image(gl, &image, true)?);
                     obj_textures.insert(file.clone(), t.clone());
