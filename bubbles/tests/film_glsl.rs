@@ -148,7 +148,7 @@ fn glsl_film_matches_its_cpu_twins() {
             let g = Vec3::from_slice(&gpu[4 * i..4 * i + 3]);
             let e = (g - cpu).abs().max_element();
             assert!(e.is_finite(), "{backend:?}: non-finite lookup at {x:?}");
-            worst = worst.max(e);
+            worst = integration_tests::largest([worst, e]);
         }
         eprintln!("{backend:?}: table lookup, max |gpu - cpu| = {worst:.2e}");
         assert!(worst < 1e-5, "{backend:?}: lookup differs by {worst}");
@@ -161,7 +161,7 @@ fn glsl_film_matches_its_cpu_twins() {
             let cpu = film::thickness_nm(&f, q, thinning, angles, offset, NoiseVariant::WebglNoise);
             let e = (gpu[4 * i] - cpu).abs() / cpu.max(1.0);
             assert!(e.is_finite(), "{backend:?}: non-finite thickness at {q}");
-            worst = worst.max(e);
+            worst = integration_tests::largest([worst, e]);
         }
         eprintln!("{backend:?}: film thickness, max relative |gpu - cpu| = {worst:.2e}");
         assert!(
@@ -178,7 +178,7 @@ fn glsl_film_matches_its_cpu_twins() {
                 .clamp(Vec3::ZERO, Vec3::ONE);
             let cpu = rr * environment + (Vec3::ONE - rr) * background.truncate();
             let g = Vec3::from_slice(&gpu[4 * i..4 * i + 3]);
-            worst = worst.max((g - cpu).abs().max_element());
+            worst = integration_tests::largest([worst, (g - cpu).abs().max_element()]);
         }
         eprintln!("{backend:?}: film over background, max |gpu - cpu| = {worst:.2e}");
         assert!(worst < 1e-5, "{backend:?}: blended film differs by {worst}");

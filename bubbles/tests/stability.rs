@@ -105,8 +105,16 @@ fn far_from_the_origin_matches_the_origin_on_real_content() {
     far_from_the_origin(small_esplanade(), "esplanade");
 }
 
+/// The same image bit for bit, on both backends: the GPU only sees positions relative
+/// to the eye, reduced in f64 first.
 fn far_from_the_origin(scene: Scene, label: &str) {
-    let ctx = context(BACKENDS[0]);
+    for backend in BACKENDS {
+        far_from_the_origin_on(&scene, label, backend);
+    }
+}
+
+fn far_from_the_origin_on(scene: &Scene, label: &str, backend: framework::BackendChoice) {
+    let ctx = context(backend);
     let render = |offset: [f64; 3]| {
         let mut s = scene.clone();
         s.render.world_offset = offset;
@@ -120,12 +128,16 @@ fn far_from_the_origin(scene: Scene, label: &str) {
     };
     let origin = render([0.0; 3]);
     for offset in [[1e4, 0.0, 1e4], [1e5, 0.0, 1e5], [1e7, -1e6, 3e6]] {
-        let e = image_error(&origin, &render(offset));
+        let moved = render(offset);
+        let e = image_error(&origin, &moved);
         println!(
-            "stress {label} offset {offset:?}: max diff {} levels, flip mean {:.5} (reflections included)",
+            "stress {label} {backend:?} offset {offset:?}: max diff {} levels, flip mean {:.5} (reflections included)",
             e.max_diff, e.flip_mean
         );
-        assert!(e.max_diff <= 1 && e.flip_mean < 1e-3, "{offset:?}: {e:?}");
+        assert!(
+            moved == origin,
+            "{backend:?} {offset:?}: not the same image: {e:?}"
+        );
     }
 }
 
@@ -372,11 +384,12 @@ fn a_near_plane_of_1e_6_with_far_1e6_renders_like_near_0_05() {
         let (extreme, non_finite) = render(1e-6, 1e6);
         let e = image_error(&usual, &extreme);
         println!(
-            "stress depth {backend:?}: near 1e-6 far 1e6 against near 0.05 far 100: flip mean {:.5}, p99 {:.4}, max diff {} levels (gates 0.002 / 0.02)",
+            "stress depth {backend:?}: near 1e-6 far 1e6 against near 0.05 far 100: flip mean {:.5}, p99 {:.4}, max diff {} levels (asserted: the same image)",
             e.flip_mean, e.flip_p99, e.max_diff
         );
         assert_eq!(non_finite, 0);
-        assert!(e.flip_mean <= 0.002 && e.flip_p99 <= 0.02, "{e:?}");
+        // Reversed-Z into f32 depth resolves both the same: the same image.
+        assert!(extreme == usual, "{backend:?}: {e:?}");
         assert_eq!(ctx.gl_error_count(), 0);
     }
 }

@@ -44,11 +44,12 @@ fn wobbling_once_a_frame_gives_the_per_draw_image() {
         let (still, _, _) = render(&ctx, scene(true, false));
         let pixels = (per_draw.width() * per_draw.height()) as usize;
         let (off, worst) = differing(&per_draw, &once, 1);
-        let cube_worst = cube_per_draw
-            .iter()
-            .zip(&cube_once)
-            .map(|(a, b)| (a - b).abs() / a.abs().max(1.0))
-            .fold(0.0f32, f32::max);
+        let cube_worst = integration_tests::largest(
+            cube_per_draw
+                .iter()
+                .zip(&cube_once)
+                .map(|(a, b)| (a - b).abs() / a.abs().max(1.0)),
+        );
         // What the comparison can see: the wobble itself moves many pixels.
         let (wobble_moves, _) = differing(&per_draw, &still, 1);
         println!(

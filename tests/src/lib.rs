@@ -24,6 +24,18 @@ pub fn differing_pixels(a: &image::RgbaImage, b: &image::RgbaImage, levels: u8) 
     (count, worst)
 }
 
+/// The largest of `values`, and NaN when any is NaN: `f32::max` drops a NaN, so a fold
+/// with it would let a non-finite result pass a bound it should fail.
+pub fn largest(values: impl IntoIterator<Item = f32>) -> f32 {
+    values.into_iter().fold(0.0f32, |worst, v| {
+        if v.is_nan() || worst.is_nan() {
+            f32::NAN
+        } else {
+            worst.max(v)
+        }
+    })
+}
+
 /// Both headless backends; GL tests run on each.
 pub const BACKENDS: [BackendChoice; 2] = [BackendChoice::Egl, BackendChoice::Osmesa];
 
@@ -184,20 +196,29 @@ pub fn live_objects(context: &framework::GlContext) -> LiveObjects {
     c
 }
 
-/// Gates for a golden comparison.
+/// Gates for a golden comparison: perceptual (ꟻLIP) and per pixel, so that neither a
+/// few badly wrong pixels (which a mean and a 99th percentile let through: 1 % may be
+/// anything) nor a faint change everywhere passes.
 #[derive(Clone, Copy, Debug)]
 pub struct Tolerance {
     /// Largest allowed mean ꟻLIP.
     pub mean: f32,
     /// Largest allowed 99th-percentile ꟻLIP.
     pub p99: f32,
+    /// Largest allowed difference of any channel of any pixel, in levels of 255.
+    pub max_levels: u8,
+    /// How many pixels may be more than 4 levels off in some channel.
+    pub over_4_levels: usize,
 }
 
-/// Tolerance for images from the same renderer (llvmpipe on another thread count or
-/// backend): tiny differences only.
+/// Images of the same code on llvmpipe, on either backend and any thread count: today
+/// every golden but the shoe's is bit-identical to its file on both backends; the gate
+/// allows a level of rounding and no more.
 pub const SAME_RENDERER: Tolerance = Tolerance {
-    mean: 0.005,
-    p99: 0.05,
+    mean: 1e-4,
+    p99: 1e-3,
+    max_levels: 1,
+    over_4_levels: 0,
 };
 
 /// The environment variable that regenerates golden images: `UPDATE_GOLDEN=egl` or
@@ -218,8 +239,16 @@ pub fn check_golden(
     let golden = repo_root().join("tests/golden").join(format!("{name}.png"));
     match std::env::var(UPDATE_GOLDEN) {
         Ok(b) if b == source && (b == "egl" || b == "osmesa") => {
-            image.save(&golden).expect("write golden image");
+            // Through a temporary file and a rename: a test reading the golden in
+            // parallel sees the old file or the new one, never half of one. The
+            // writer is not compared against what it wrote; the other sources are.
+            let staged = golden.with_extension("png.tmp");
+            image
+                .save_with_format(&staged, image::ImageFormat::Png)
+                .expect("write golden image");
+            std::fs::rename(&staged, &golden).expect("rename the golden image into place");
             eprintln!("updated {} from {source}", golden.display());
+            return image_error(image, image);
         }
         Ok(b) if b == "egl" || b == "osmesa" => {}
         Ok(other) if !other.is_empty() => panic!(
@@ -236,13 +265,25 @@ pub fn check_golden(
         ),
     };
     let err = image_error(&reference, image);
+    let (over_4, _) = differing_pixels(&reference, image, 4);
     eprintln!(
-        "{name}: flip mean {:.5} p99 {:.5} psnr {:.1} dB (gates {:.4}/{:.4})",
-        err.flip_mean, err.flip_p99, err.psnr_db, tolerance.mean, tolerance.p99
+        "{name}: flip mean {:.5} p99 {:.5} psnr {:.1} dB, largest difference {} levels, {over_4} \
+         px over 4 (gates {:.4} / {:.4} / {} / {})",
+        err.flip_mean,
+        err.flip_p99,
+        err.psnr_db,
+        err.max_diff,
+        tolerance.mean,
+        tolerance.p99,
+        tolerance.max_levels,
+        tolerance.over_4_levels
     );
     assert!(
-        err.flip_mean <= tolerance.mean && err.flip_p99 <= tolerance.p99,
-        "{name}: differs from {}: {err:?}; see {}",
+        err.flip_mean <= tolerance.mean
+            && err.flip_p99 <= tolerance.p99
+            && err.max_diff <= tolerance.max_levels
+            && over_4 <= tolerance.over_4_levels,
+        "{name}: differs from {}: {err:?}, {over_4} px over 4 levels; see {}",
         golden.display(),
         actual_path.display()
     );

@@ -191,12 +191,10 @@ fn four_maps_downsampled_in_one_layered_pass_match_glgeneratemipmap() {
                     for level in 0..count {
                         let k = face.index() * count + level;
                         if rebuilt.contains(&face) {
-                            let d = got[k]
-                                .iter()
-                                .zip(&want[k])
-                                .map(|(x, y)| (x - y).abs())
-                                .fold(0.0, f32::max);
-                            worst[m] = worst[m].max(d);
+                            let d = integration_tests::largest(
+                                got[k].iter().zip(&want[k]).map(|(x, y)| (x - y).abs()),
+                            );
+                            worst[m] = integration_tests::largest([worst[m], d]);
                         } else {
                             assert!(
                                 got[k] == before[m][k],

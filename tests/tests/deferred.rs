@@ -235,6 +235,8 @@ fn deferred_matches_a_forward_reference() {
         let gate = Tolerance {
             mean: 0.02,
             p99: 0.06,
+            max_levels: 2,
+            over_4_levels: 0,
         };
         assert!(
             e.flip_mean <= gate.mean && e.flip_p99 <= gate.p99 && e.max_diff <= 2,

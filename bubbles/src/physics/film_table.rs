@@ -134,11 +134,49 @@ pub fn cos_at(j: u32) -> f64 {
 mod tests {
     use super::*;
 
+    /// The white point from the CIE files themselves, summed here with the sRGB matrix
+    /// written out again: Σ D65·x̄, Σ D65·ȳ, Σ D65·z̄ over Σ D65·ȳ.
+    fn white_summed_independently() -> Vec3 {
+        let read = |text: &str| -> Vec<Vec<f64>> {
+            text.lines()
+                .skip(1)
+                .filter(|l| !l.is_empty())
+                .map(|l| l.split(',').map(|v| v.trim().parse().unwrap()).collect())
+                .collect()
+        };
+        let cmf = read(include_str!("../../../assets/cie/cie1931_2deg_5nm.csv"));
+        let d65 = read(include_str!("../../../assets/cie/d65_5nm.csv"));
+        let mut xyz = [0.0f64; 3];
+        for (c, d) in cmf.iter().zip(&d65) {
+            assert_eq!(c[0], d[0]);
+            for k in 0..3 {
+                xyz[k] += d[1] * c[k + 1];
+            }
+        }
+        let [x, y, z] = xyz.map(|v| v / xyz[1]);
+        Vec3::new(
+            (3.2404542 * x - 1.5371385 * y - 0.4985314 * z) as f32,
+            (-0.9692660 * x + 1.8760108 * y + 0.0415560 * z) as f32,
+            (0.0556434 * x - 0.2040259 * y + 1.0572252 * z) as f32,
+        )
+    }
+
     #[test]
     fn a_perfect_reflector_is_white_and_transmission_is_its_complement() {
         let film = FilmColour::new();
-        let w = white(&film) / white(&film);
-        assert!((w - Vec3::ONE).abs().max_element() < 1e-6);
+        let independent = white_summed_independently();
+        assert!(
+            (white(&film) - independent).abs().max_element() < 1e-5,
+            "{} vs {independent}",
+            white(&film)
+        );
+        // At grazing incidence every wavelength is reflected (R = 1): the table's
+        // white balance must make that exactly white.
+        let grazing = FilmTable::compute(&film).texel(200, 0);
+        assert!(
+            (grazing - Vec3::ONE).abs().max_element() < 1e-5,
+            "{grazing}"
+        );
         // Energy in RGB: R + T = 1 because T(λ) = 1 − R(λ) and everything is linear.
         let table = FilmTable::compute(&film);
         let r = table.texel(200, 40);

@@ -177,6 +177,7 @@ mod tests {
                 let t = i as f32 * 0.0137;
                 let v = [t.sin() * 7.3, t * 0.91, (t * 1.7).cos() * 5.1];
                 let n = snoise(v, variant);
+                assert!(n.is_finite(), "{variant} at {v:?}: {n}");
                 lo = lo.min(n);
                 hi = hi.max(n);
             }
@@ -197,6 +198,7 @@ mod tests {
             for i in 1..200_000 {
                 let t = i as f32 * 1e-4;
                 let n = snoise([t, 0.3 + t * 0.37, 0.7 - t * 0.11], variant);
+                assert!(n.is_finite(), "{variant} at {t}: {n}");
                 worst = worst.max((n - prev).abs());
                 prev = n;
             }
