@@ -32,7 +32,7 @@ fn a_failed_shader_reload_keeps_the_last_good_program() {
     let mut app = BubblesApp::with_shader_dir(&ctx, s, framework::SourceDir::disk(&dir)).unwrap();
     let before = app.render_image().unwrap();
 
-    let fs = dir.join("bubble.fs");
+    let fs = dir.join("bubbles/bubble.fs");
     let good = std::fs::read_to_string(&fs).unwrap();
     let broken = good.replacen(
         "void main()\n{",
@@ -59,7 +59,7 @@ fn a_failed_shader_reload_keeps_the_last_good_program() {
 
     // A broken include is reported in the included file.
     std::fs::write(&fs, &good).unwrap();
-    let noise = dir.join("common/simplex_noise.glsl");
+    let noise = dir.join("bubbles/common/simplex_noise.glsl");
     let text = std::fs::read_to_string(&noise).unwrap();
     std::fs::write(
         &noise,
@@ -80,7 +80,7 @@ fn a_failed_shader_reload_keeps_the_last_good_program() {
     );
 
     // A missing shader file.
-    std::fs::remove_file(dir.join("bubble.vs")).unwrap();
+    std::fs::remove_file(dir.join("bubbles/bubble.vs")).unwrap();
     let err = app.reload_shaders().unwrap_err().to_string();
     assert!(err.contains("bubble.vs"), "{err}");
 }

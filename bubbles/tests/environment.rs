@@ -51,7 +51,7 @@ fn lookup(p: &HdrImage, dir: Vec3) -> Vec3 {
     top.lerp(bottom, fy)
 }
 
-/// `common/tonemap.glsl` on the CPU: ACES fit, then sRGB encoding.
+/// `shaders/framework/common/tonemap.glsl` on the CPU: ACES fit, then sRGB encoding.
 fn tonemap(c: Vec3) -> [u8; 3] {
     let x = c * 0.6;
     let t = ((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14)).clamp(Vec3::ZERO, Vec3::ONE);

@@ -104,7 +104,9 @@ fn glsl_film_matches_its_cpu_twins() {
             ShaderProgram::from_files(
                 gl,
                 "film_probe",
-                &dir.join("film_probe.vs"),
+                &repo_root()
+                    .join("shaders")
+                    .join(framework::resources::FULLSCREEN_VS),
                 &dir.join("film_probe.fs"),
                 &defines(),
             )

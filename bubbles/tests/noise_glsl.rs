@@ -52,7 +52,9 @@ fn glsl_noise_matches_the_cpu_reference() {
             let program = ShaderProgram::from_files(
                 gl,
                 "noise_probe",
-                &dir.join("noise_probe.vs"),
+                &repo_root()
+                    .join("shaders")
+                    .join(framework::resources::FULLSCREEN_VS),
                 &dir.join("noise_probe.fs"),
                 &format!("#define SNOISE_VARIANT {}\n", variant.define()),
             )

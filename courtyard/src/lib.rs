@@ -124,7 +124,12 @@ impl Courtyard {
         shader_dir: &SourceDir,
         extras: Extras,
     ) -> Result<Self> {
-        let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
+        let program = Rc::new(ShaderProgram::load(
+            gl,
+            shader_dir,
+            "framework/gbuffer",
+            "",
+        )?);
         let program = Pipeline::new(program, RenderState::default(), "");
         let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);
         let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 24, 12))?);

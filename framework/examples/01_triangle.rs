@@ -5,7 +5,7 @@
 //!
 //! New here: [`HeadlessContext`] (a GL context with no window), [`Mesh`] →
 //! [`VertexArray`] (attributes `Vertex`, `Normal`, `Texcoord` at locations 0, 1, 2),
-//! [`ShaderProgram::load`] (`shaders/examples/flat.vs` + `.fs`), a [`Pipeline`] (the
+//! [`ShaderProgram::load`] (`shaders/framework/examples/flat.vs` + `.fs`), a [`Pipeline`] (the
 //! program plus how it draws: depth, blending, culling; fixed once built),
 //! [`RenderTarget`] (a framebuffer with a texture to draw into), and the [`Renderer`]'s
 //! whole vocabulary: `begin_pass` (target + clear), `apply_pipeline`, `draw`,
@@ -48,7 +48,7 @@ fn run(args: Args) -> framework::Result<()> {
     let program = Rc::new(ShaderProgram::load(
         gl,
         &framework::shader_dir(),
-        "examples/flat",
+        "framework/examples/flat",
         "",
     )?);
     // The default state: depth test and write, no blending, back faces culled.

@@ -57,7 +57,7 @@ fn run(args: Args) -> framework::Result<()> {
     let program = Rc::new(ShaderProgram::load(
         gl,
         &framework::shader_dir(),
-        "examples/textured",
+        "framework/examples/textured",
         "",
     )?);
     let cube = Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::ONE))?);

@@ -31,7 +31,7 @@ fn run(args: Args) -> framework::Result<()> {
     let program = Rc::new(ShaderProgram::load(
         gl,
         &framework::shader_dir(),
-        "examples/lit",
+        "framework/examples/lit",
         "",
     )?);
     let program = Pipeline::new(program, RenderState::default(), "");

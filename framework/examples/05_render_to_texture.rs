@@ -54,7 +54,7 @@ fn run(args: Args) -> framework::Result<()> {
     let program = Rc::new(ShaderProgram::load(
         gl,
         &framework::shader_dir(),
-        "examples/textured",
+        "framework/examples/textured",
         "",
     )?);
     let panel = Rc::new(VertexArray::from_mesh(

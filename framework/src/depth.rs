@@ -11,7 +11,7 @@
 //! GL_LOWER_LEFT, GL_ZERO_TO_ONE)`, core in GL 4.5 (`GL_ARB_clip_control` before), set
 //! once when the context starts. Without it the same matrices still work — depth lands
 //! in window range 0.5..1 and loses the precision gain, and beyond-far geometry is not
-//! clipped — and the shaders are told by `CLIP_ZERO_TO_ONE` (`shaders/common/depth.glsl`).
+//! clipped — and the shaders are told by `CLIP_ZERO_TO_ONE` (`shaders/framework/common/depth.glsl`).
 //!
 //! So, everywhere: depth is cleared to [`CLEAR_DEPTH`] (0, the far plane), a fragment
 //! is in front when its depth is *greater* ([`crate::resources::DepthFunc::Nearer`] maps to

@@ -1,6 +1,6 @@
 //! The sRGB transfer function (IEC 61966-2-1) between linear light and 8-bit encoded
 //! values: the one copy the framework, its metrics and the applications share (the
-//! GLSL twin is `shaders/common/tonemap.glsl`'s `srgb_encode`).
+//! GLSL twin is `shaders/framework/common/tonemap.glsl`'s `srgb_encode`).
 
 /// Linear 0..1 (clamped) to an 8-bit sRGB-encoded value.
 pub fn encode8(c: f32) -> u8 {

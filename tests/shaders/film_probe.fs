@@ -3,8 +3,8 @@
 // Probe 1 evaluates the film thickness at the unit point Inputs.xyz; Probe 2 shades
 // a film over a background through the dual-source blend: Color = R * Environment,
 // Transmittance = 1 - R, so the target ends as R * Environment + (1 - R) * background.
-#include "../../shaders/common/film_table.glsl"
-#include "../../shaders/common/film_thickness.glsl"
+#include "../../shaders/bubbles/common/film_table.glsl"
+#include "../../shaders/bubbles/common/film_thickness.glsl"
 uniform sampler2D Inputs;
 uniform int Probe;
 uniform vec3 Environment;

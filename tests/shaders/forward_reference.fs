@@ -1,8 +1,8 @@
 // The deferred pipeline's lighting computed directly, in one pass: ambient from the sky
 // by normal, one point light (the same shared function), emissive. What the test checks
 // is the deferred plumbing: G-buffer packing, position reconstruction, accumulation.
-#include "../../shaders/common/sky.glsl"
-#include "../../shaders/common/blinn_phong.glsl"
+#include "../../shaders/framework/common/sky.glsl"
+#include "../../shaders/framework/common/blinn_phong.glsl"
 
 uniform vec3 Albedo;
 uniform float Specular;

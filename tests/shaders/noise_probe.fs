@@ -1,5 +1,5 @@
 // Evaluates snoise at the point stored in each texel of Points (RGB32F) into R32F.
-#include "../../shaders/common/simplex_noise.glsl"
+#include "../../shaders/bubbles/common/simplex_noise.glsl"
 uniform sampler2D Points;
 in vec2 Uv;
 layout(location = 0) out vec4 Value;

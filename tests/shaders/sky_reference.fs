@@ -1,5 +1,5 @@
 // The sky behind the forward reference.
-#include "../../shaders/common/sky.glsl"
+#include "../../shaders/framework/common/sky.glsl"
 uniform mat4 ViewProjectionInverse;
 uniform vec3 ViewPosition;
 in vec2 Uv;

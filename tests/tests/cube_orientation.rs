@@ -52,7 +52,9 @@ fn sample_cube(
     let probe = ShaderProgram::from_files(
         gl,
         "cube_probe",
-        &dir.join("cube_probe.vs"),
+        &repo_root()
+            .join("shaders")
+            .join(framework::resources::FULLSCREEN_VS),
         &dir.join("cube_probe.fs"),
         "",
     )
@@ -80,7 +82,7 @@ fn faces_and_sampling_follow_the_gl_convention() {
         let ctx = context(backend);
         let gl = ctx.gl();
         let shaders = framework::shader_dir();
-        let program = Rc::new(ShaderProgram::load(gl, &shaders, "gbuffer", "").unwrap());
+        let program = Rc::new(ShaderProgram::load(gl, &shaders, "framework/gbuffer", "").unwrap());
         let program = Pipeline::new(program, RenderState::default(), "");
         let ball = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(1.0, 16, 8)).unwrap());
         let mut world = World::new();

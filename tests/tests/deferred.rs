@@ -97,13 +97,13 @@ fn deferred_matches_a_forward_reference() {
         let ctx = context(backend);
         let gl = ctx.gl();
         let shaders = framework::shader_dir();
-        let gbuffer = Rc::new(ShaderProgram::load(gl, &shaders, "gbuffer", "").unwrap());
+        let gbuffer = Rc::new(ShaderProgram::load(gl, &shaders, "framework/gbuffer", "").unwrap());
         let t = repo_root().join("tests/shaders");
         let forward = Rc::new(
             ShaderProgram::from_files(
                 gl,
                 "forward",
-                &t.join("forward_reference.vs"),
+                &repo_root().join("shaders/framework/gbuffer.vs"),
                 &t.join("forward_reference.fs"),
                 "",
             )
@@ -112,7 +112,9 @@ fn deferred_matches_a_forward_reference() {
         let sky = ShaderProgram::from_files(
             gl,
             "sky",
-            &t.join("sky_reference.vs"),
+            &repo_root()
+                .join("shaders")
+                .join(framework::resources::FULLSCREEN_VS),
             &t.join("sky_reference.fs"),
             "",
         )

@@ -1,5 +1,5 @@
 //! The G-buffer's procedural patterns are averaged over each pixel's footprint
-//! (`shaders/common/filtered_patterns.glsl`): a checkered floor rendered small matches
+//! (`shaders/framework/common/filtered_patterns.glsl`): a checkered floor rendered small matches
 //! the same floor rendered 8× larger and box-filtered down, both where its cells are far
 //! below a pixel (the horizon) and where they are many pixels wide (at the camera's
 //! feet), on both backends. A point-sampled checker fails the far bound several times
@@ -26,7 +26,7 @@ const SUPERSAMPLE: u32 = 8;
 fn floor_image(ctx: &GlContext, scale: u32) -> image::RgbaImage {
     let gl = ctx.gl();
     let shaders = framework::shader_dir();
-    let program = Rc::new(ShaderProgram::load(gl, &shaders, "gbuffer", "").unwrap());
+    let program = Rc::new(ShaderProgram::load(gl, &shaders, "framework/gbuffer", "").unwrap());
     let pipeline = Pipeline::new(program, RenderState::default(), "");
     let mut world = World::new();
     let root = world.root();

@@ -15,7 +15,7 @@
 //! spread of real films, so the table leaves it out.
 //!
 //! A shader reads it with linear filtering at u = (d / 1500 · (W − 1) + 0.5) / W,
-//! v = (cos θ · (H − 1) + 0.5) / H (`shaders/common/film_table.glsl`); [`FilmTable::sample`]
+//! v = (cos θ · (H − 1) + 0.5) / H (`shaders/bubbles/common/film_table.glsl`); [`FilmTable::sample`]
 //! is the same lookup on the CPU, and the tests state how far it strays from the exact
 //! integral between texels.
 

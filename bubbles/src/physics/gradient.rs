@@ -3,13 +3,13 @@
 //! The texture's axis is film thickness at normal incidence: texel `i` holds the colour
 //! of thickness `i / (WIDTH − 1) · MAX_THICKNESS_NM`, so the first texel is exactly
 //! 0 nm and the last exactly [`MAX_THICKNESS_NM`]; a shader reads thickness `d` at
-//! `u = (d / MAX · (WIDTH − 1) + 0.5) / WIDTH` (`shaders/common/thin_film.glsl`). The PNG stores the reflected
+//! `u = (d / MAX · (WIDTH − 1) + 0.5) / WIDTH` (`shaders/bubbles/common/thin_film.glsl`). The PNG stores the reflected
 //! colour scaled by an exposure that brings the brightest channel to 1 (negative,
 //! out-of-gamut components clamped to 0), sRGB-encoded; sample it as an sRGB texture to
 //! get linear values back. The CSV keeps the physical, un-normalised linear colour.
 //!
 //! How the bubble shader maps its values to thickness is documented in
-//! `shaders/bubble.fs`.
+//! `shaders/bubbles/bubble.fs`.
 
 use crate::thin_film::FilmColour;
 use framework::srgb::encode8;

@@ -1,4 +1,4 @@
-//! The CPU reference of `shaders/common/simplex_noise.glsl`: McEwan's 3D simplex noise,
+//! The CPU reference of `shaders/bubbles/common/simplex_noise.glsl`: McEwan's 3D simplex noise,
 //! both variants, following the GLSL operation by operation in `f32`.
 //!
 //! The exact order matters: in float32 the literal `0.142857142857` for 1/7 and the

@@ -90,7 +90,7 @@ impl Bubble {
 }
 
 /// The radius, in radii, of the shell drawn for a bubble whose surface the fragment
-/// stage finds itself (`exact_surface`, `shaders/common/surface_hit.glsl`): the sphere
+/// stage finds itself (`exact_surface`, `shaders/bubbles/common/surface_hit.glsl`): the sphere
 /// mesh of `segments` × `rings` scaled so that every flat triangle lies outside the
 /// wobble's reach, 1 + `wobble_amplitude` (clamped as the shader clamps it).
 ///

@@ -25,7 +25,7 @@
 //! The first fit, with the bubbles drawn into faces as the main view draws them (the
 //! exact surface), had 3.2 ms a capture, 0.057 a view and 0.00074 a texel: a capture
 //! cost about twice what it does now, and the difference was the bubbles' shading
-//! (`shaders/common/bubble_variant.glsl`).
+//! (`shaders/bubbles/common/bubble_variant.glsl`).
 
 /// The fixed part of one probe's capture (its passes' set-up, the mip levels), shared
 /// by the faces captured with it.

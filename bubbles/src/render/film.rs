@@ -1,6 +1,6 @@
 //! The physical mode's draining soap film: its parameters (per bubble, from the scene
 //! file) and the parts of it that depend on time, reduced in f64 on the CPU so the
-//! shader only sees bounded values (the profile itself: `shaders/common/film_thickness.glsl`).
+//! shader only sees bounded values (the profile itself: `shaders/bubbles/common/film_thickness.glsl`).
 
 use crate::noise::{snoise, NoiseVariant};
 use glam::Vec3;
@@ -59,7 +59,7 @@ impl FilmSettings {
 }
 
 /// The thickness the shader computes at the bubble-local unit point `q`
-/// (`shaders/common/film_thickness.glsl`, operation by operation in f32; the tests
+/// (`shaders/bubbles/common/film_thickness.glsl`, operation by operation in f32; the tests
 /// compare the two), given this frame's thinning and swirl angles.
 pub fn thickness_nm(
     f: &FilmSettings,

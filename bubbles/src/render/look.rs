@@ -1,4 +1,4 @@
-//! The constants of the bubble shading (`shaders/bubble.fs` explains each formula).
+//! The constants of the bubble shading (`shaders/bubbles/bubble.fs` explains each formula).
 //! Chosen by eye against the report's figures and photographs of soap bubbles, with
 //! the film thicknesses of real bubbles (a few hundred nanometres).
 

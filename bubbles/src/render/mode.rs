@@ -21,7 +21,7 @@ pub enum RenderMode {
     /// Figure 7: the cube map with the varying alpha ("underwater bubbles").
     Underwater,
     /// Figure 8, not in the report: a free soap film as physics says — reflectance and
-    /// tinted transmission from thickness and angle, a draining film (`shaders/bubble.fs`).
+    /// tinted transmission from thickness and angle, a draining film (`shaders/bubbles/bubble.fs`).
     Physical,
 }
 

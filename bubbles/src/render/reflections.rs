@@ -90,12 +90,12 @@ pub struct ReflectionSettings {
     /// tessellation, only the silhouette does.
     pub pixel_normals: bool,
     /// Find the true wobbled surface at each pixel (a ray cast from a shell mesh around
-    /// it, `shaders/common/surface_hit.glsl`) instead of drawing the mesh as the
+    /// it, `shaders/bubbles/common/surface_hit.glsl`) instead of drawing the mesh as the
     /// surface: the outline, the rim and the normals are then those of the surface at
     /// any tessellation. Implies per-pixel normals.
     pub exact_surface: bool,
     /// With the mesh as the surface (no `exact_surface`): wobble each bubble's mesh once
-    /// a frame into a buffer (transform feedback, `shaders/bubble_wobble.vs`) and draw
+    /// a frame into a buffer (transform feedback, `shaders/bubbles/bubble_wobble.vs`) and draw
     /// that in the main view and every cube face, instead of evaluating the noise per
     /// vertex in every draw. The same image.
     pub wobble_once: bool,
@@ -113,7 +113,7 @@ pub struct ReflectionSettings {
     /// Correct a map captured somewhere else — a stale map of a bubble that has moved
     /// since, or a neighbour's map lent while its own fills — for the parallax between
     /// the two centres, against a box proxy of the environment (Lagarde & Zanuttini
-    /// 2012; `shaders/common/parallax.glsl`). The proxy is the courtyard's walled
+    /// 2012; `shaders/bubbles/common/parallax.glsl`). The proxy is the courtyard's walled
     /// interior; without the courtyard everything reflected is at infinity or small
     /// and nothing is corrected.
     pub parallax_correction: bool,
@@ -125,7 +125,7 @@ pub struct ReflectionSettings {
     /// Correct a face captured some frames ago for how the lamps changed since: each
     /// capture keeps the surface its lamps lit (`CubeCapture::with_lookup_maps`), and
     /// the bubble lights it with the lamps of now and of the capture's frame and adds
-    /// the difference (`shaders/common/lamp_correction.glsl`). A fresh face is the map
+    /// the difference (`shaders/bubbles/common/lamp_correction.glsl`). A fresh face is the map
     /// itself. Needs the world's lights to fit the shader's table
     /// ([`MAX_CORRECTED_LAMPS`]); with more, the app leaves it off (and says so).
     pub lamp_correction: bool,

@@ -1,6 +1,6 @@
 //! The scene of lessons 04–07: a checkered floor, a box, a ball and a cone, two coloured
 //! point lights and a camera. Geometry carries the `gbuffer` pipeline for the deferred
-//! renderer's G-buffer pass (`shaders/gbuffer.vs/.fs`); its uniforms are the material.
+//! renderer's G-buffer pass (`shaders/framework/gbuffer.vs/.fs`); its uniforms are the material.
 
 use framework::scene::Light;
 use framework::shapes;
@@ -24,7 +24,7 @@ impl LittleScene {
         let gbuffer = Rc::new(ShaderProgram::load(
             gl,
             &framework::shader_dir(),
-            "gbuffer",
+            "framework/gbuffer",
             "",
         )?);
         let gbuffer = Pipeline::new(gbuffer, RenderState::default(), "");

@@ -1,4 +1,4 @@
-//! Post-process anti-aliasing for a deferred renderer: FXAA (`shaders/fxaa.fs`, after
+//! Post-process anti-aliasing for a deferred renderer: FXAA (`shaders/framework/fxaa.fs`, after
 //! Lottes 2009), run on the tone-mapped image. MSAA does not combine with a G-buffer
 //! lit per pixel without per-sample shading; a post-process filter works on any image,
 //! at the cost of one full-screen pass.
@@ -61,7 +61,12 @@ pub struct Fxaa {
 impl Fxaa {
     /// Loads `fxaa.vs`/`fxaa.fs` from `shader_dir`.
     pub fn new(gl: &Gl, shader_dir: &SourceDir) -> Result<Self> {
-        let program = Rc::new(ShaderProgram::load(gl, shader_dir, "fxaa", "")?);
+        let program = Rc::new(ShaderProgram::load_fullscreen(
+            gl,
+            shader_dir,
+            "framework/fxaa",
+            "",
+        )?);
         Ok(Fxaa {
             pipeline: Pipeline::new(program, RenderState::fullscreen(), "fxaa"),
         })

@@ -80,7 +80,7 @@ pub enum Refresh {
 }
 
 /// The surface a capture's point lights lit, one cube map each, mipmapped with the
-/// capture (`shaders/deferred_composite.fs`, `LOOKUP_MAPS`). Sky texels are zero in all
+/// capture (`shaders/framework/deferred_composite.fs`, `LOOKUP_MAPS`). Sky texels are zero in all
 /// three, so a mip level averages the surface alone.
 pub struct LookupMaps {
     /// RGBA8: albedo, and specular strength in alpha.

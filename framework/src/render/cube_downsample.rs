@@ -1,6 +1,6 @@
 //! The mip levels of some faces of up to four cube maps of one size at once: one
 //! layered draw a level writes every face asked for, of every map
-//! (`shaders/cube_downsample.fs`, one instance a face). Made for a reflection probe —
+//! (`shaders/framework/cube_downsample.fs`, one instance a face). Made for a reflection probe —
 //! its radiance and its lookup maps ([`super::LookupMaps`]) — where
 //! [`CubeMap::generate_face_mipmaps`] blits each map, face and level on its own: on
 //! llvmpipe each blit or draw into a small target is a pass with its own set-up, and a
@@ -93,7 +93,8 @@ impl CubeDownsample {
         {
             return Ok(CubeDownsample { pipeline: None });
         }
-        let program = ShaderProgram::load(gl, shader_dir, "cube_downsample", "")?;
+        let program =
+            ShaderProgram::load_fullscreen(gl, shader_dir, "framework/cube_downsample", "")?;
         let pipeline = Pipeline::new(Rc::new(program), RenderState::fullscreen(), "");
         Ok(CubeDownsample {
             pipeline: Some(pipeline),

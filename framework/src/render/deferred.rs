@@ -16,7 +16,7 @@
 //! It renders from any [`CameraView`] into a target of any size; per-size targets are
 //! made on first use and kept. [`DeferredRenderer::render_scene_layered`] renders up to
 //! six views at once (a whole cube map in one pass per stage) into layered targets; each
-//! stage's shaders are the same files compiled with `LAYERED` (`common/views.glsl`).
+//! stage's shaders are the same files compiled with `LAYERED` (`shaders/framework/common/views.glsl`).
 
 pub use super::frame_targets::FrameTargets;
 use super::light_culling::visible_lights;
@@ -96,7 +96,7 @@ pub struct LayeredStages<'a> {
     pub composite: &'a LayeredViews,
     /// `Some(target)`: the composite writes `target` instead of `out`: the HDR colour
     /// and then a probe's three lookup maps ([`super::LookupMaps`],
-    /// `shaders/deferred_composite.fs` with `LOOKUP_MAPS`).
+    /// `shaders/framework/deferred_composite.fs` with `LOOKUP_MAPS`).
     pub lookup: Option<&'a RenderTarget>,
 }
 
@@ -142,11 +142,18 @@ pub struct DeferredRenderer {
 impl DeferredRenderer {
     /// Loads the pipeline's programs from `shader_dir`.
     pub fn new(gl: &Gl, shader_dir: &crate::SourceDir) -> Result<Self> {
-        let load = |name: &str| ShaderProgram::load(gl, shader_dir, name, "").map(Rc::new);
+        let fullscreen =
+            |name: &str| ShaderProgram::load_fullscreen(gl, shader_dir, name, "").map(Rc::new);
         let additive = RenderState::fullscreen().with_blend(Blend::Additive);
-        let light = Pipeline::new(load("deferred_light")?, additive, "");
-        let composite = Pipeline::new(load("deferred_composite")?, RenderState::fullscreen(), "");
-        let tonemap = Pipeline::new(load("tonemap")?, RenderState::fullscreen(), "");
+        let light = ShaderProgram::load(gl, shader_dir, "framework/deferred_light", "")?;
+        let light = Pipeline::new(Rc::new(light), additive, "");
+        let composite = fullscreen("framework/deferred_composite")?;
+        let composite = Pipeline::new(composite, RenderState::fullscreen(), "");
+        let tonemap = Pipeline::new(
+            fullscreen("framework/tonemap")?,
+            RenderState::fullscreen(),
+            "",
+        );
         Ok(DeferredRenderer {
             gl: gl.clone(),
             light,
@@ -182,10 +189,10 @@ impl DeferredRenderer {
         if let Some(p) = self.composite_with_lookup.get() {
             return Ok(p.clone());
         }
-        let program = ShaderProgram::load(
+        let program = ShaderProgram::load_fullscreen(
             &self.gl,
             &self.shader_dir,
-            "deferred_composite",
+            "framework/deferred_composite",
             "#define LOOKUP_MAPS",
         )?;
         let built = Pipeline::new(Rc::new(program), RenderState::fullscreen(), "lookup maps");
@@ -515,7 +522,7 @@ impl DeferredRenderer {
         u
     }
 
-    /// Sets the sky's uniforms on `u` (any program that includes `common/sky.glsl`).
+    /// Sets the sky's uniforms on `u` (any program that includes `shaders/framework/common/sky.glsl`).
     pub fn sky_uniforms(&self, u: &mut Uniforms) {
         u.set("SkyZenith", self.sky.zenith);
         u.set("SkyHorizon", self.sky.horizon);

@@ -1,6 +1,6 @@
 //! Environment maps from HDR panoramas: an equirectangular image (a Radiance `.hdr`,
 //! [`crate::image_io::load_hdr_panorama`]) resampled on the GPU into the six faces of a
-//! mipmapped RGBA16F cube map, which the deferred sky then draws (`common/sky.glsl`):
+//! mipmapped RGBA16F cube map, which the deferred sky then draws (`shaders/framework/common/sky.glsl`):
 //! the background of every view and capture, the reflections, and a crude image-based
 //! ambient term (a small mip, instead of the procedural sky's gradient).
 //!
@@ -76,10 +76,10 @@ pub fn environment_cube(
     settings: EnvironmentSettings,
 ) -> Result<Rc<CubeMap>> {
     let gl = r.gl().clone();
-    let program = Rc::new(ShaderProgram::load(
+    let program = Rc::new(ShaderProgram::load_fullscreen(
         &gl,
         shader_dir,
-        "equirect_to_cube",
+        "framework/equirect_to_cube",
         "",
     )?);
     let pipeline = Pipeline::new(program, RenderState::fullscreen(), "equirect to cube");

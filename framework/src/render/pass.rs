@@ -101,7 +101,7 @@ impl<'a> Draw<'a> {
             mesh: Some(mesh),
         }
     }
-    /// A full-screen triangle with no camera (`shaders/common/fullscreen.glsl`).
+    /// A full-screen triangle with no camera (`shaders/framework/fullscreen.vs`).
     pub fn fullscreen() -> Self {
         Draw::Vertices {
             count: 3,

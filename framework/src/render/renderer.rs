@@ -24,7 +24,7 @@ use glow::HasContext;
 use std::rc::Rc;
 
 /// The layered variants' `int Layers[MAX_VIEWS]`: each view's target layer
-/// (`shaders/common/views_vertex.glsl`).
+/// (`shaders/framework/common/views_vertex.glsl`).
 const LAYERS_UNIFORM: &str = "Layers";
 
 /// Counts since the last [`Renderer::reset_stats`].

@@ -26,7 +26,7 @@ pub use preprocess::{preprocess, PreprocessedSource};
 pub use render_state::{Blend, Cull, DepthFunc, RenderState};
 pub use render_target::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
 pub(crate) use shader_program::TextureUnits;
-pub use shader_program::{ShaderProgram, MAX_VIEWS};
+pub use shader_program::{ShaderProgram, FULLSCREEN_VS, MAX_VIEWS};
 pub use source_dir::{embedded_shaders, normalize, EmbeddedDir, SourceDir};
 pub use texture::{Filter, Texture, Wrap};
 pub use texture_array::TextureArray;

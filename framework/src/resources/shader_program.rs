@@ -18,6 +18,10 @@ use std::rc::Rc;
 /// see it as `MAX_VIEWS`.
 pub const MAX_VIEWS: usize = 6;
 
+/// The vertex stage of every full-screen pass ([`ShaderProgram::load_fullscreen`]),
+/// relative to the shader folder.
+pub const FULLSCREEN_VS: &str = "framework/fullscreen.vs";
+
 /// What the loader adds to the `#define` prefix of a program's layered variant. The
 /// extension lets the vertex shader write `gl_Layer`; it must precede any code, so it
 /// goes in the prefix rather than in an include.
@@ -100,6 +104,18 @@ impl ShaderProgram {
             rel: PathBuf::from(format!("{name}.{ext}")),
         };
         Self::build(gl, name, &file("vs"), &file("fs"), defines, false, &[])
+    }
+
+    /// A full-screen pass: `name.fs` from `dir` over the framework's full-screen
+    /// triangle (`framework/fullscreen.vs` in `dir`: one triangle from `gl_VertexID`
+    /// that covers the viewport, `Uv` 0..1 across it; one per view when layered).
+    pub fn load_fullscreen(gl: &Gl, dir: &SourceDir, name: &str, defines: &str) -> Result<Self> {
+        let file = |rel: String| ShaderFile {
+            dir: dir.clone(),
+            rel: PathBuf::from(rel),
+        };
+        let (vs, fs) = (file(FULLSCREEN_VS.into()), file(format!("{name}.fs")));
+        Self::build(gl, name, &vs, &fs, defines, false, &[])
     }
 
     /// Like [`ShaderProgram::load`], for a program whose vertex outputs `varyings` are
@@ -217,7 +233,7 @@ impl ShaderProgram {
 
     /// The same shaders compiled with `LAYERED` defined: one instanced draw renders up to
     /// [`MAX_VIEWS`] views, instance `i` into layer `Layers[i]` of a layered target, and
-    /// per-view uniforms are arrays (see `shaders/common/views.glsl`). Built on first
+    /// per-view uniforms are arrays (see `shaders/framework/common/views.glsl`). Built on first
     /// use and kept; it shares this program's default uniform values. Needs
     /// `GL_ARB_shader_viewport_layer_array` (`Capabilities::viewport_layer_array`).
     pub fn layered(&self) -> Result<Rc<ShaderProgram>> {

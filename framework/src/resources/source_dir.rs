@@ -112,9 +112,13 @@ mod tests {
     #[test]
     fn embedded_shaders_hold_every_file_and_resolve_parent_paths() {
         let e = embedded_shaders();
-        let text = e.read_text(Path::new("common/../bubble.vs")).unwrap();
+        let text = e
+            .read_text(Path::new("framework/common/../../bubbles/bubble.vs"))
+            .unwrap();
         assert!(text.contains("#include"));
-        assert!(e.read(Path::new("common/simplex_noise.glsl")).is_ok());
+        assert!(e
+            .read(Path::new("bubbles/common/simplex_noise.glsl"))
+            .is_ok());
         let missing = e.read(Path::new("nope.fs")).unwrap_err().to_string();
         assert!(missing.contains("embedded shaders/nope.fs"), "{missing}");
         assert_eq!(normalize(Path::new("a/./b/../c")), PathBuf::from("a/c"));

@@ -86,7 +86,7 @@ pub(super) struct FaceDetail<'a> {
 }
 
 /// Per bubble, its mesh wobbled for this frame's faces, and the pipelines of the bubble
-/// program specialised to draw such meshes (`common/bubble_variant.glsl`: its choices
+/// program specialised to draw such meshes (`shaders/bubbles/common/bubble_variant.glsl`: its choices
 /// are constants, so no uniform says them).
 #[derive(Clone, Copy)]
 pub(super) struct WobbledFaces<'a> {

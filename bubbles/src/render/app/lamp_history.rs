@@ -1,5 +1,5 @@
 //! The lamps of the last frames, for the lamp correction
-//! (`shaders/common/lamp_correction.glsl`): a face captured k frames ago is corrected
+//! (`shaders/bubbles/common/lamp_correction.glsl`): a face captured k frames ago is corrected
 //! by lighting its surface with the lamps of now and of then, so the shader needs the
 //! lamps as they were in every frame a face still in use was captured in.
 //!

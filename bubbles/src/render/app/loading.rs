@@ -76,7 +76,7 @@ pub fn film_table_texture(gl: &framework::Gl) -> Result<Texture, Error> {
 }
 
 /// Loads the bubble program for a noise variant, with its look; `lamp_correction`: with
-/// stale maps corrected for their lamps (`common/lamp_correction.glsl`), compiled in
+/// stale maps corrected for their lamps (`shaders/bubbles/common/lamp_correction.glsl`), compiled in
 /// only then, since llvmpipe pays for a branch on a uniform even when none takes it.
 pub fn load_bubble_program(
     gl: &framework::Gl,
@@ -89,14 +89,14 @@ pub fn load_bubble_program(
     if lamp_correction {
         defines.push_str("#define LAMP_CORRECTION 1\n");
     }
-    let program = ShaderProgram::load(gl, dir, "bubble", &defines)?;
+    let program = ShaderProgram::load(gl, dir, "bubbles/bubble", &defines)?;
     look.apply(&program);
     Ok(program)
 }
 
 /// The pipelines that draw a bubble into a cube face as its mesh wobbled this frame, in
 /// `mode`: `program` specialised with those choices as constants
-/// (`shaders/common/bubble_variant.glsl`), so that llvmpipe does not pay for the paths
+/// (`shaders/bubbles/common/bubble_variant.glsl`), so that llvmpipe does not pay for the paths
 /// they rule out.
 pub fn face_mesh_pipelines(
     program: &ShaderProgram,
@@ -111,7 +111,7 @@ pub fn face_mesh_pipelines(
 }
 
 /// Loads the program that wobbles a bubble's mesh once a frame by transform feedback
-/// (`shaders/bubble_wobble.vs`), with the bubble program's defines so that its noise
+/// (`shaders/bubbles/bubble_wobble.vs`), with the bubble program's defines so that its noise
 /// and clamp are the same.
 pub fn load_wobble_program(
     gl: &framework::Gl,
@@ -122,7 +122,7 @@ pub fn load_wobble_program(
     Ok(ShaderProgram::load_feedback(
         gl,
         dir,
-        "bubble_wobble",
+        "bubbles/bubble_wobble",
         &bubble_defines(noise),
         &varyings,
     )?)

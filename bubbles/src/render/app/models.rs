@@ -150,7 +150,12 @@ pub(super) fn add_models(
 /// The G-buffer program and pipeline every model draws with, with the defaults of a
 /// surface that has no textures.
 fn model_pipeline(gl: &framework::Gl, shader_dir: &SourceDir) -> Result<Rc<Pipeline>, Error> {
-    let program = Rc::new(ShaderProgram::load(gl, shader_dir, "gbuffer", "")?);
+    let program = Rc::new(ShaderProgram::load(
+        gl,
+        shader_dir,
+        "framework/gbuffer",
+        "",
+    )?);
     let white = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
     program.set_uniform(
         "BaseColorMap",

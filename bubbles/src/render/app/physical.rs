@@ -7,7 +7,7 @@ use super::*;
 /// Lights a bubble glints with, at most (the shader's `MAX_GLINTS`).
 pub const MAX_GLINTS: usize = 8;
 
-/// Solid angle of the sky's sun disc (`shaders/common/sky.glsl`: cos > 0.9997, about
+/// Solid angle of the sky's sun disc (`shaders/framework/common/sky.glsl`: cos > 0.9997, about
 /// 1.4° across), steradians: the sun's irradiance is its radiance times this.
 const SUN_SOLID_ANGLE: f32 = 2.0 * std::f32::consts::PI * (1.0 - 0.999_72);
 

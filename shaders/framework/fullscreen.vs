@@ -1,6 +1,6 @@
 // A full-screen triangle from gl_VertexID (no vertex buffer): corners (-1,-1), (3,-1),
 // (-1,3) cover the viewport; Uv is 0..1 across it. Layered: one per view, in its layer.
-#include "views_vertex.glsl"
+#include "common/views_vertex.glsl"
 
 out vec2 Uv;
 

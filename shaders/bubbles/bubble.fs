@@ -39,9 +39,9 @@
 #include "common/parallax.glsl"
 #include "common/film_table.glsl"
 #include "common/film_thickness.glsl"
-#include "common/point_light.glsl"
+#include "../framework/common/point_light.glsl"
 #include "common/thin_film.glsl"
-#include "common/views_fragment.glsl"
+#include "../framework/common/views_fragment.glsl"
 // Included whatever the defines: an #include inside an inactive #if would take the
 // #line that follows it along, and the compiler's line numbers after it would be wrong.
 #include "common/lamp_correction.glsl"

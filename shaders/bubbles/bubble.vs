@@ -5,7 +5,7 @@
 // wobbled once this frame (bubble_wobble.vs): Vertex and Normal are the wobbled ones.
 #include "common/wobble.glsl"
 #include "common/bubble_variant.glsl"
-#include "common/views_vertex.glsl"
+#include "../framework/common/views_vertex.glsl"
 
 layout(location = 0) in vec3 Vertex;
 layout(location = 1) in vec3 Normal; // with PreWobbled: the wobbled normal

@@ -4,7 +4,7 @@
 // A lamp that moves changes the light on everything a probe's faces see, so every face
 // is out of date as soon as any lamp moves, and re-lighting a face costs most of a
 // capture. Each capture also keeps the surface its lamps lit, in three lookup maps
-// (framework `CubeCapture::with_lookup_maps`, shaders/deferred_composite.fs):
+// (framework `CubeCapture::with_lookup_maps`, shaders/framework/deferred_composite.fs):
 // albedo and specular; normal and coverage; the radiance without the lamps, and the
 // distance from the capture's centre times coverage. The sampler lights that surface
 // twice, with the lamps as they are now and as they were when the face was captured (a
@@ -24,7 +24,7 @@
 // read, that cost three times the error of a fresh baked map (README, "Lamp
 // correction"). The correction carries that filtering error only for the
 // change, which is small while the face is young.
-#include "blinn_phong.glsl"
+#include "../../framework/common/blinn_phong.glsl"
 
 uniform samplerCube LookupAlbedo;   // rgb albedo, a specular strength
 uniform samplerCube LookupNormal;   // xyz normal, a coverage

@@ -1,1 +1,0 @@
-#include "common/fullscreen.glsl"

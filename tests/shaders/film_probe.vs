@@ -1,1 +1,0 @@
-#include "../../shaders/common/fullscreen.glsl"
