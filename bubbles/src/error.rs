@@ -1,6 +1,6 @@
 //! The bubbles program's error: bad input (exit status 2) or a failure of the framework.
 
-use crate::scene::SceneError;
+use crate::cli::scene::SceneError;
 
 /// Everything that can go wrong, each with a one-line message naming the file.
 #[derive(Debug, thiserror::Error)]

@@ -5,13 +5,13 @@
 //! Over 400 lines on purpose: the whole command line — every subcommand's options and
 //! the function that runs it — reads in one file; the work itself is in the library.
 
-use bubbles::app::BubblesApp;
-use bubbles::demo::{Demo, DemoConfig};
-use bubbles::mode::RenderMode;
-use bubbles::noise::NoiseVariant;
-use bubbles::scene::{self, Scene};
-use bubbles::settings::{self, Overrides};
-use bubbles::{gradient, memory, thin_film, Error};
+use bubbles::cli::demo::{Demo, DemoConfig};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::cli::settings::{self, Overrides};
+use bubbles::physics::noise::NoiseVariant;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
+use bubbles::{physics::gradient, physics::thin_film, render::memory, Error};
 use clap::{Args, Parser, Subcommand};
 use framework::output_file::{commit_all, OutputFile};
 use framework::render::{Antialias, CaptureMode};
@@ -385,7 +385,7 @@ fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
 }
 
 fn gradient(args: &GradientArgs) -> Result<(), Error> {
-    use bubbles::film_table::{self, FilmTable};
+    use bubbles::physics::film_table::{self, FilmTable};
     if args.out.is_none() && args.lut.is_none() && args.lut_csv.is_none() {
         return Err(Error::Input(
             "nothing to write: give --out (the gradient) and/or --lut / --lut-csv (the table)"

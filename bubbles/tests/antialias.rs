@@ -4,8 +4,8 @@
 //! difference (8-bit levels); off the edges it must leave it almost untouched. ꟻLIP over
 //! the same edge pixels is printed too: it does not improve (README, "Anti-aliasing").
 
-use bubbles::app::BubblesApp;
-use bubbles::scene;
+use bubbles::cli::scene;
+use bubbles::render::app::BubblesApp;
 use framework::metrics::{downsample, edge_mask, masked_error, masked_mean_abs};
 use framework::render::Antialias;
 use integration_tests::{context, output_dir, BACKENDS};

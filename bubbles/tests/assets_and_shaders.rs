@@ -1,8 +1,8 @@
 //! Broken shaders and assets: errors name the file (and line); a shader reload that fails
 //! keeps the last good program running.
 
-use bubbles::app::{load_gradient, BubblesApp};
-use bubbles::scene;
+use bubbles::cli::scene;
+use bubbles::render::app::{load_gradient, BubblesApp};
 use integration_tests::{context, output_dir, BACKENDS};
 use std::path::Path;
 
@@ -105,5 +105,5 @@ fn bad_gradient_files_are_errors_naming_the_file() {
     }
     let shipped = integration_tests::repo_root().join("assets/thin_film_gradient.png");
     assert!(load_gradient(ctx.gl(), &shipped).is_ok());
-    assert!(bubbles::app::load_shipped_gradient(ctx.gl()).is_ok());
+    assert!(bubbles::render::app::load_shipped_gradient(ctx.gl()).is_ok());
 }

@@ -1,7 +1,7 @@
 //! Bad input is refused with a clear error naming the file, line, column and field —
 //! never a panic. One line is printed per case.
 
-use bubbles::scene::{self, SceneError, MAX_SCENE_BYTES};
+use bubbles::cli::scene::{self, SceneError, MAX_SCENE_BYTES};
 use integration_tests::output_dir;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};

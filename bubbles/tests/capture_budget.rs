@@ -10,9 +10,9 @@
 //! within a stated tolerance — or be a single probe, which may go over (none waits for
 //! ever).
 
-use bubbles::app::BubblesApp;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene;
+use bubbles::cli::scene;
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
 use glam::Vec3;
 use integration_tests::{context, BACKENDS};
 

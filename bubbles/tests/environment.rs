@@ -3,8 +3,8 @@
 //! same camera and tone map; a scene that reflects nothing but a static panorama
 //! captures no cube-map face; bad `.hdr` files are refused with their name and exit 2.
 
-use bubbles::app::BubblesApp;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::render::app::BubblesApp;
 use framework::image_io::{load_hdr_panorama, HdrImage};
 use glam::Vec3;
 use integration_tests::{
@@ -215,7 +215,7 @@ fn a_sun_past_half_floats_range_leaves_every_target_finite() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let mut app = BubblesApp::new(&ctx, scene::load(&scene_file).unwrap()).unwrap();
-        app.set_mode(bubbles::mode::RenderMode::Physical);
+        app.set_mode(bubbles::render::mode::RenderMode::Physical);
         let image = app.render_image().unwrap();
         let mut values = app.hdr_pixels().unwrap();
         values.extend(app.cube_pixels().unwrap());

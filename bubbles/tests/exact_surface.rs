@@ -3,10 +3,10 @@
 //! only a shell around the surface. Against the mesh drawn as the surface (with the
 //! surface's own normals per pixel), where the outline and the rim follow the mesh.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use integration_tests::{
     backend_name, context, differing_pixels, image_error, output_dir, BACKENDS,
 };

@@ -2,10 +2,10 @@
 //! program specialised for it (`[reflections] face_bubbles_as_mesh`), against drawing
 //! them there as the main view does (the exact surface), on both backends.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use integration_tests::{context, differing_pixels as differing, BACKENDS};
 
 /// The default scene, every face of every map every frame (so both runs capture the

@@ -4,11 +4,11 @@
 //! film over a background through dual-source blending (R ⊙ environment + (1 − R) ⊙
 //! background, per channel).
 
-use bubbles::film::{self, FilmSettings};
-use bubbles::film_table::{FilmTable, COS_TEXELS, THICKNESS_TEXELS};
-use bubbles::gradient::MAX_THICKNESS_NM;
-use bubbles::noise::NoiseVariant;
-use bubbles::thin_film::FilmColour;
+use bubbles::physics::film_table::{FilmTable, COS_TEXELS, THICKNESS_TEXELS};
+use bubbles::physics::gradient::MAX_THICKNESS_NM;
+use bubbles::physics::noise::NoiseVariant;
+use bubbles::physics::thin_film::FilmColour;
+use bubbles::render::film::{self, FilmSettings};
 use framework::render::{Blend, ClearAction, Draw};
 use framework::{
     Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, Uniforms,

@@ -3,8 +3,8 @@
 //! across the layer as matrices of complex numbers, instead of summing the Airy series
 //! in closed form as `thin_film::polarised_reflectance` does.
 
-use bubbles::film_table::{self, FilmTable};
-use bubbles::thin_film::{polarised_reflectance, FilmColour, FILM_INDEX};
+use bubbles::physics::film_table::{self, FilmTable};
+use bubbles::physics::thin_film::{polarised_reflectance, FilmColour, FILM_INDEX};
 
 /// A complex number, as little as the matrix method needs.
 #[derive(Clone, Copy, Debug)]
@@ -136,7 +136,7 @@ fn the_table_is_the_spectral_integral_of_the_matrix_reflectance() {
     // An RGB texel recomputed from the matrix method through the same CIE integral.
     let film = FilmColour::new();
     let table = FilmTable::compute(&film);
-    let samples = bubbles::spectrum::samples();
+    let samples = bubbles::physics::spectrum::samples();
     let white = film_table::white(&film);
     let white_y: f64 = samples.iter().map(|s| s.d65 * s.cmf[1]).sum();
     for (i, j) in [(0u32, 127u32), (35, 127), (120, 80), (333, 40), (511, 7)] {
@@ -148,7 +148,7 @@ fn the_table_is_the_spectral_integral_of_the_matrix_reflectance() {
                 *v += 0.5 * (rs + rp) * s.d65 * s.cmf[k] / white_y;
             }
         }
-        let expected = bubbles::spectrum::xyz_to_linear_srgb(xyz) / white;
+        let expected = bubbles::physics::spectrum::xyz_to_linear_srgb(xyz) / white;
         let got = table.texel(i, j);
         assert!(
             (got - expected).abs().max_element() < 1e-5,

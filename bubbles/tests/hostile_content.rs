@@ -4,8 +4,8 @@
 //! environments in which Mesa crashes rather than fails. Files are generated here (a
 //! bomb is small to describe and large to load).
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use integration_tests::{context, output_dir, BACKENDS};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -172,7 +172,7 @@ fn a_light_that_reaches_nothing_on_screen_changes_no_pixel() {
             RenderMode::Physical,
         ] {
             let render = |text: &str| {
-                let mut s = bubbles::scene::parse(text, Path::new("light.toml")).unwrap();
+                let mut s = bubbles::cli::scene::parse(text, Path::new("light.toml")).unwrap();
                 s.render.mode = mode;
                 let mut app = BubblesApp::new(&ctx, s).unwrap();
                 let image = app.render_image().unwrap();

@@ -2,10 +2,10 @@
 //! only when something it sees changed. Counted in cube faces captured per frame, and
 //! the images compared with captures of every face every frame, on both backends.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use framework::HeadlessContext;
 use glam::Vec3;
 use integration_tests::{context, BACKENDS};

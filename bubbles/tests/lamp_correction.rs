@@ -4,10 +4,10 @@
 //! then. Measured against a fresh capture with the lamp where it is now, with and
 //! without the correction, on both backends; a fresh map is the map itself, bit for bit.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use framework::scene::Light;
 use framework::HeadlessContext;
 use glam::Vec3;

@@ -2,8 +2,8 @@
 //! bounds as the file states them), and a scene with it, the HDR panorama and a bubble
 //! rendered on both backends against a golden image.
 
-use bubbles::app::BubblesApp;
-use bubbles::scene;
+use bubbles::cli::scene;
+use bubbles::render::app::BubblesApp;
 use framework::obj::load_obj;
 use glam::Vec3;
 use integration_tests::{

@@ -1,8 +1,8 @@
-//! The GLSL simplex noise against its CPU reference (`bubbles::noise`), both variants, on
+//! The GLSL simplex noise against its CPU reference (`bubbles::physics::noise`), both variants, on
 //! both backends: 10 240 points from |v|∞ ≈ 0.01 to 1000, each within
 //! 2e-6 + 1e-6·|v|∞, and none further than 1e-3.
 
-use bubbles::noise::{snoise, NoiseVariant};
+use bubbles::physics::noise::{snoise, NoiseVariant};
 use framework::render::{ClearAction, Draw};
 use framework::{
     Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, Uniforms,

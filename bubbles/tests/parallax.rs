@@ -3,10 +3,10 @@
 //! nearly what a fresh capture at its new place shows. Measured against that fresh
 //! capture, with and without the correction, on both backends.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use framework::HeadlessContext;
 use glam::Vec3;
 use integration_tests::{context, image_error, stale_and_corrected, BACKENDS};

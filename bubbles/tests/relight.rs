@@ -5,10 +5,10 @@
 //! capturing every due face in full: every cube face and every image bit-identical, on
 //! both backends, and the counts show which faces skipped their G-buffer pass.
 
-use bubbles::app::{BubblesApp, FrameStats};
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::{BubblesApp, FrameStats};
+use bubbles::render::mode::RenderMode;
 use framework::render::CaptureMode;
 use framework::scene::Light;
 use framework::{HeadlessContext, NodeId};

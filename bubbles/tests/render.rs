@@ -2,9 +2,9 @@
 //! modes (the report's figures 3–7 and the physical film), EGL against OSMesa, the within-bubble ordering
 //! defect of the report and its fix, and which passes each mode runs.
 
-use bubbles::app::{BubblesApp, Sidedness};
-use bubbles::mode::RenderMode;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::render::app::{BubblesApp, Sidedness};
+use bubbles::render::mode::RenderMode;
 use glam::Vec3;
 use integration_tests::{
     backend_name, check_golden, context, image_error, output_dir, BACKENDS, SAME_RENDERER,
@@ -148,7 +148,7 @@ fn reflections_are_captured_only_when_a_mode_samples_them() {
 
 #[test]
 fn layered_capture_renders_the_same_frames_as_six_passes() {
-    use bubbles::reflections::ReflectionSettings;
+    use bubbles::reflections::settings::ReflectionSettings;
     use framework::render::CaptureMode;
     for backend in BACKENDS {
         let ctx = context(backend);

@@ -2,10 +2,10 @@
 //! no GL object behind, and the memory budget holds probes back instead of allocating
 //! past it. Both backends.
 
-use bubbles::app::BubblesApp;
-use bubbles::memory::MemoryEstimate;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::memory::MemoryEstimate;
 use glam::DVec3;
 use integration_tests::{context, live_objects, BACKENDS};
 

@@ -1,9 +1,9 @@
 //! "Skip what a scene doesn't need": the frame graph's counts for each case.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use framework::render::SkipReason;
 use glam::Vec3;
 use integration_tests::{context, image_error, BACKENDS};

@@ -3,9 +3,9 @@
 //! cube-map value is NaN or infinite, that GL reported no error, and that the image is
 //! plausible: close (mean ꟻLIP) to a neighbouring configuration, so no speckles.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::scene::{self, BubbleSettings, Scene};
+use bubbles::cli::scene::{self, BubbleSettings, Scene};
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use glam::{DVec3, Vec3};
 use integration_tests::{context, image_error, repo_root, BACKENDS};
 

@@ -2,10 +2,10 @@
 //! wobbled by transform feedback and drawn from that buffer in the main view and in
 //! every cube face, against the report's per-draw wobble, on both backends.
 
-use bubbles::app::BubblesApp;
-use bubbles::mode::RenderMode;
-use bubbles::reflections::ReflectionSettings;
-use bubbles::scene::{self, Scene};
+use bubbles::cli::scene::{self, Scene};
+use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::render::app::BubblesApp;
+use bubbles::render::mode::RenderMode;
 use integration_tests::{context, differing_pixels as differing, BACKENDS};
 
 /// The default scene with the report's scheme: the mesh as the surface, every face of

@@ -2,9 +2,9 @@
 //! at a time, each with its layered twin where capture is the knob.
 
 use super::{BenchOptions, Config};
-use crate::mode::RenderMode;
-use crate::reflections::{Policy, Priority, ReflectionSettings};
-use crate::scene::{self, BubbleSettings, Scene};
+use crate::cli::scene::{self, BubbleSettings, Scene};
+use crate::reflections::settings::{Policy, Priority, ReflectionSettings};
+use crate::render::mode::RenderMode;
 use crate::Error;
 use framework::render::{Antialias, CaptureMode};
 use glam::Vec3;

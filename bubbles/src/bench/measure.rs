@@ -2,7 +2,7 @@
 //! with `glFinish`), keeping what the caller asks for; and the per-pass GPU breakdown.
 
 use super::{BenchOptions, BenchScene, Config};
-use crate::app::{BubblesApp, Output};
+use crate::render::app::{BubblesApp, Output};
 use crate::Error;
 use framework::GlContext;
 use std::time::Instant;
@@ -32,7 +32,7 @@ pub enum Keep {
 
 /// `scene` as `config` and the options render it: size, reflections, mode,
 /// anti-aliasing, memory budget.
-fn configured(scene: &BenchScene, o: &BenchOptions, config: &Config) -> crate::scene::Scene {
+fn configured(scene: &BenchScene, o: &BenchOptions, config: &Config) -> crate::cli::scene::Scene {
     let mut s = scene.scene.clone();
     (s.render.width, s.render.height) = (o.width, o.height);
     s.reflections = config.reflections;

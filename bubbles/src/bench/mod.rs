@@ -33,8 +33,8 @@ pub use report::{describe_targets, pareto_front, write_outputs, Targets};
 pub use scoring::{score, Reference};
 pub use suite::run_suite;
 
-use crate::reflections::ReflectionSettings;
-use crate::scene;
+use crate::cli::scene;
+use crate::reflections::settings::ReflectionSettings;
 use crate::Error;
 use framework::GlContext;
 
@@ -149,7 +149,7 @@ pub struct Config {
     /// How reflections are captured.
     pub reflections: ReflectionSettings,
     /// The render mode (the reference's, `final`, except in cost rows).
-    pub mode: crate::mode::RenderMode,
+    pub mode: crate::render::mode::RenderMode,
     /// The output's anti-aliasing (none, as the reference, except in cost rows).
     pub antialias: framework::render::Antialias,
 }
@@ -169,7 +169,7 @@ impl Config {
         Config {
             name: name.into(),
             reflections,
-            mode: crate::mode::RenderMode::Final,
+            mode: crate::render::mode::RenderMode::Final,
             antialias: framework::render::Antialias::None,
         }
     }
@@ -177,7 +177,7 @@ impl Config {
     /// Whether the row draws the reference's look, so that its error columns measure
     /// error (cost rows that change the look are timed, and their error is the look's).
     pub fn scored(&self) -> bool {
-        self.mode == crate::mode::RenderMode::Final
+        self.mode == crate::render::mode::RenderMode::Final
             && self.antialias == framework::render::Antialias::None
     }
 
@@ -186,7 +186,9 @@ impl Config {
     /// variants), whose frames need no more warm-up than the first captures.
     pub fn has_history(&self) -> bool {
         let r = &self.reflections;
-        !(r.policy == crate::reflections::Policy::Fixed && r.interval <= 1 && r.budget_faces == 0)
+        !(r.policy == crate::reflections::settings::Policy::Fixed
+            && r.interval <= 1
+            && r.budget_faces == 0)
     }
 
     /// The same configuration with captures stopped after the first frame: what it
@@ -195,7 +197,7 @@ impl Config {
         Config {
             name: format!("{}-floor", self.name),
             reflections: ReflectionSettings {
-                policy: crate::reflections::Policy::Off,
+                policy: crate::reflections::settings::Policy::Off,
                 budget_faces: 0,
                 budget_share: 0.0,
                 ..self.reflections
@@ -310,13 +312,14 @@ pub fn scaling(
         let mut scene = bench_scene(n)?;
         (scene.render.width, scene.render.height) = (o.width, o.height);
         scene.reflections = adaptive.reflections;
-        let groups = crate::reflections::share_groups(
+        let groups = crate::reflections::settings::share_groups(
             &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
             scene.reflections.share_distance,
         );
         let layered = scene.reflections.capture == framework::render::CaptureMode::Layered;
         let estimate =
-            crate::memory::MemoryEstimate::first_frame(&scene, groups.len(), layered).total();
+            crate::render::memory::MemoryEstimate::first_frame(&scene, groups.len(), layered)
+                .total();
         let bench = BenchScene {
             name: "seeded".into(),
             scene,

@@ -6,7 +6,7 @@ use super::{
     pass_breakdown, percentile, run_config, scaling, score, write_outputs, BenchOptions,
     BenchScene, Config, Keep, Outputs, Reference, Row,
 };
-use crate::memory::human;
+use crate::render::memory::human;
 use crate::Error;
 use framework::GlContext;
 

@@ -5,9 +5,9 @@
 //! bubble shader (a broken shader keeps the last good one running and prints the
 //! error); Esc quits.
 
-use crate::app::{BubblesApp, Output};
-use crate::mode::RenderMode;
-use crate::scene::Scene;
+use crate::cli::scene::Scene;
+use crate::render::app::{BubblesApp, Output};
+use crate::render::mode::RenderMode;
 use framework::fly_camera::FlyCamera;
 use framework::output_file::{next_free_numbered, OutputFile};
 use framework::window::{read_screen, Control, Input, KeyCode, WindowApp};

@@ -2,14 +2,14 @@
 //! command line, merged here and nowhere else, with the scene file's rules.
 //!
 //! The command line passes raw values ([`Overrides`]); each is checked with the same
-//! range ([`crate::scene::limits`]) and the same parser as the scene-file field it
+//! range ([`crate::cli::scene::limits`]) and the same parser as the scene-file field it
 //! replaces, so `--time 1e308` is refused exactly as `time = 1e308` is, and the message
 //! names the flag.
 
-use crate::mode::RenderMode;
-use crate::noise::NoiseVariant;
-use crate::reflections::ReflectionSettings;
-use crate::scene::{self, check_integer, check_number, limits, Scene};
+use crate::cli::scene::{self, check_integer, check_number, limits, Scene};
+use crate::physics::noise::NoiseVariant;
+use crate::reflections::settings::ReflectionSettings;
+use crate::render::mode::RenderMode;
 use crate::Error;
 use framework::render::{Antialias, CaptureMode};
 use std::path::Path;

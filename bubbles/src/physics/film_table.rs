@@ -3,7 +3,7 @@
 //!
 //! Texel (i, j) holds R(dᵢ, cos θⱼ) in linear sRGB, where dᵢ = i / (W − 1) · 1500 nm and
 //! cos θⱼ = j / (H − 1) (the cosine of the incidence angle in air): the unpolarised
-//! Airy reflectance of every wavelength 380–780 nm ([`crate::thin_film`]), weighted
+//! Airy reflectance of every wavelength 380–780 nm ([`crate::physics::thin_film`]), weighted
 //! by D65 and the CIE 1931 2° observer, converted to linear sRGB and white-balanced so
 //! that a perfect reflector (R = 1 at every wavelength) is exactly (1, 1, 1). The film
 //! absorbs nothing, so what it transmits is T(λ) = 1 − R(λ), and because the integral
@@ -19,9 +19,9 @@
 //! is the same lookup on the CPU, and the tests state how far it strays from the exact
 //! integral between texels.
 
-use crate::gradient::MAX_THICKNESS_NM;
-use crate::spectrum::xyz_to_linear_srgb;
-use crate::thin_film::FilmColour;
+use crate::physics::gradient::MAX_THICKNESS_NM;
+use crate::physics::spectrum::xyz_to_linear_srgb;
+use crate::physics::thin_film::FilmColour;
 use glam::Vec3;
 
 /// Texels along the thickness axis.

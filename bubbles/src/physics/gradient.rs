@@ -11,7 +11,7 @@
 //! How the bubble shader maps its values to thickness is documented in
 //! `shaders/bubbles/bubble.fs`.
 
-use crate::thin_film::FilmColour;
+use crate::physics::thin_film::FilmColour;
 use framework::srgb::encode8;
 use glam::Vec3;
 

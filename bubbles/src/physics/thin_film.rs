@@ -12,7 +12,7 @@
 //! spectrum (5 nm steps) against the CIE 1931 2° observer under D65, normalised so a
 //! perfect white reflector has Y = 1, then converted to linear sRGB.
 
-use crate::spectrum::{samples, xyz_to_linear_srgb, Sample};
+use crate::physics::spectrum::{samples, xyz_to_linear_srgb, Sample};
 use glam::Vec3;
 use std::f64::consts::PI;
 

@@ -8,7 +8,7 @@
 /// gets it as `MAX_WOBBLE` (`render/app/loading.rs`).
 pub const MAX_WOBBLE: f32 = 0.5;
 
-use crate::scene::BubbleSettings;
+use crate::cli::scene::BubbleSettings;
 use framework::NodeId;
 use glam::Vec3;
 use std::f64::consts::TAU;
@@ -109,14 +109,14 @@ pub fn shell_radius(segments: u32, rings: u32, wobble_amplitude: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::BubbleSettings;
+    use crate::cli::scene::BubbleSettings;
 
     /// Why the exact surface: the wobble `a·sin(3·snoise(f·q + o) + φ)` ripples, and a
     /// flat triangle between wobbled vertices misses it. The largest radial gap over six
     /// noise offsets and phases, at the default amplitude and frequency, in radii.
     #[test]
     fn the_mesh_misses_the_rippled_surface_by_percents_of_the_radius() {
-        use crate::noise::{snoise, NoiseVariant};
+        use crate::physics::noise::{snoise, NoiseVariant};
         use std::f32::consts::{PI, TAU};
         let (a, f) = (0.04f32, 1.3f32);
         let gap = |seg: u32, rings: u32| {

@@ -2,7 +2,7 @@
 //! file) and the parts of it that depend on time, reduced in f64 on the CPU so the
 //! shader only sees bounded values (the profile itself: `shaders/bubbles/common/film_thickness.glsl`).
 
-use crate::noise::{snoise, NoiseVariant};
+use crate::physics::noise::{snoise, NoiseVariant};
 use glam::Vec3;
 use std::f64::consts::TAU;
 

@@ -9,7 +9,7 @@
 //! by screen size) are checked again when they grow, and stay at their size if the
 //! growth would not fit. The driver's size limits are checked here too, by name.
 
-use crate::scene::Scene;
+use crate::cli::scene::Scene;
 use crate::Error;
 use framework::Capabilities;
 
@@ -104,7 +104,7 @@ impl MemoryEstimate {
         let (w, h) = (scene.render.width as u64, scene.render.height as u64);
         let r = &scene.reflections;
         let first = if r.face_by_screen {
-            crate::reflections::MIN_FACE
+            crate::reflections::settings::MIN_FACE
         } else {
             r.face_size
         };
@@ -119,16 +119,16 @@ impl MemoryEstimate {
         // than the default 48×24 only where it spans over 58 texels of radius (a few
         // bubbles next to a large probe), so the default level is counted for it.
         let vertices = |lod: usize| {
-            let (segments, rings) = crate::tessellation::LODS[lod];
+            let (segments, rings) = crate::render::tessellation::LODS[lod];
             ((segments + 1) * (rings + 1)) as u64
         };
         let n = scene.bubbles.len() as u64;
         if r.wobbles_once() {
-            let bytes = n * vertices(crate::tessellation::FINEST_LOD) * 24;
+            let bytes = n * vertices(crate::render::tessellation::FINEST_LOD) * 24;
             e.add(format!("{n} wobbled meshes"), bytes);
         }
         if r.face_bubbles_as_mesh {
-            let bytes = n * vertices(crate::tessellation::DEFAULT_LOD) * 24;
+            let bytes = n * vertices(crate::render::tessellation::DEFAULT_LOD) * 24;
             e.add(format!("{n} wobbled meshes for the cube faces"), bytes);
         }
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
@@ -136,7 +136,7 @@ impl MemoryEstimate {
         }
         if r.lamp_correction {
             // `app/lamp_history.rs`: RGBA32F, two texels a lamp, a row a frame.
-            use crate::reflections::{LAMP_HISTORY_FRAMES, MAX_CORRECTED_LAMPS};
+            use crate::reflections::settings::{LAMP_HISTORY_FRAMES, MAX_CORRECTED_LAMPS};
             let (lamps, rows) = (MAX_CORRECTED_LAMPS as u64, LAMP_HISTORY_FRAMES as u64);
             e.add("the lamps of the last frames".into(), 2 * lamps * rows * 16);
         }
@@ -277,7 +277,7 @@ mod tests {
 
     #[test]
     fn a_huge_frame_is_refused_naming_budget_estimate_and_knobs() {
-        let mut s = crate::scene::load_default().unwrap();
+        let mut s = crate::cli::scene::load_default().unwrap();
         s.render.width = 16384;
         s.render.height = 8192;
         let e = MemoryEstimate::first_frame(&s, s.bubbles.len(), false);
@@ -292,7 +292,7 @@ mod tests {
             assert!(m.contains(part), "{part}: {m}");
         }
         assert!(
-            MemoryEstimate::first_frame(&crate::scene::load_default().unwrap(), 6, false)
+            MemoryEstimate::first_frame(&crate::cli::scene::load_default().unwrap(), 6, false)
                 .check(2 << 30, &s.file)
                 .is_ok()
         );
@@ -300,7 +300,7 @@ mod tests {
 
     #[test]
     fn the_environment_and_the_antialiasing_input_are_counted() {
-        let mut s = crate::scene::load_default().unwrap();
+        let mut s = crate::cli::scene::load_default().unwrap();
         let plain = MemoryEstimate::first_frame(&s, 0, false).total();
         s.render.antialias = Some(framework::render::Antialias::Fxaa);
         let aa = MemoryEstimate::first_frame(&s, 0, false);

@@ -13,7 +13,7 @@
 //! The finishes serialise the frame, so a timed frame is a little slower than an untimed
 //! one; the bench times frames in runs without this timer.
 
-use crate::app::BubblesApp;
+use crate::render::app::BubblesApp;
 use framework::render::PassObserver;
 use framework::Gl;
 use glow::HasContext;

@@ -8,7 +8,7 @@
 //! triangles (the main view's 96×48 mesh drawn into six faces, twice), so this is what
 //! makes drawing bubbles into each other's reflections affordable.
 
-use crate::bubble::shell_radius;
+use crate::render::bubble::shell_radius;
 use framework::{shapes, Gl, VertexArray};
 use std::rc::Rc;
 

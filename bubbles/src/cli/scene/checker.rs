@@ -3,8 +3,8 @@
 use super::checks::{check_integer, check_number, short_number};
 use super::spec::{FilmSpec, ReflectionSpec, S};
 use super::{limits, SceneError};
-use crate::film::FilmSettings;
-use crate::reflections::{Policy, Priority, ReflectionSettings};
+use crate::reflections::settings::{Policy, Priority, ReflectionSettings};
+use crate::render::film::FilmSettings;
 use framework::render::CaptureMode;
 use glam::Vec3;
 use std::path::Path;

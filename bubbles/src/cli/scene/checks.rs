@@ -1,5 +1,5 @@
 //! The ranges of validated values, one home for each, and the checks that scene files
-//! and the command line share (`crate::settings` applies them to flags).
+//! and the command line share (`crate::cli::settings` applies them to flags).
 
 /// The ranges of validated values (inclusive bounds).
 pub mod limits {

@@ -89,16 +89,16 @@
 //! Over 400 lines because the schema above is the file's documentation and the loader
 //! that checks it field by field follows it in the same order (its tests: `tests.rs`).
 
-use crate::film::FilmSettings;
-use crate::mode::RenderMode;
-use crate::noise::NoiseVariant;
-use crate::reflections::ReflectionSettings;
+use crate::physics::noise::NoiseVariant;
+use crate::reflections::settings::ReflectionSettings;
+use crate::render::film::FilmSettings;
+use crate::render::mode::RenderMode;
 use framework::render::environment::EnvironmentSettings;
 use framework::render::Antialias;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
-pub use crate::bubble::MAX_WOBBLE;
+pub use crate::render::bubble::MAX_WOBBLE;
 pub use framework::content_budget::MAX_FILE_LIGHTS;
 
 /// Files larger than this are refused (the read stops one byte past it).
@@ -169,7 +169,7 @@ pub struct RenderSettings {
     /// courtyard); positions stay exact because rendering is camera-relative.
     pub world_offset: [f64; 3],
     /// The GPU memory, bytes, that the frame may plan to allocate (checked before any
-    /// allocation; see `crate::memory`).
+    /// allocation; see `crate::render::memory`).
     pub memory_budget: u64,
     /// Anti-aliasing of the output; `None` when the file leaves it to the program (the
     /// window demo uses FXAA, headless rendering none, so figures and goldens are the
@@ -638,11 +638,11 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
 /// file in the asset folder that replaces it.
 pub fn load_default() -> Result<Scene, SceneError> {
     const REL: &str = "scenes/default.toml";
-    match crate::assets::on_disk(REL) {
+    match crate::cli::assets::on_disk(REL) {
         Some(path) => load(&path),
         None => parse(
-            crate::assets::DEFAULT_SCENE,
-            &crate::assets::embedded_name(REL),
+            crate::cli::assets::DEFAULT_SCENE,
+            &crate::cli::assets::embedded_name(REL),
         ),
     }
 }
@@ -651,11 +651,11 @@ pub fn load_default() -> Result<Scene, SceneError> {
 /// the asset folder that replaces it).
 pub fn load_busy() -> Result<Scene, SceneError> {
     const REL: &str = "scenes/bench-busy.toml";
-    match crate::assets::on_disk(REL) {
+    match crate::cli::assets::on_disk(REL) {
         Some(path) => load(&path),
         None => parse(
-            crate::assets::BUSY_SCENE,
-            &crate::assets::embedded_name(REL),
+            crate::cli::assets::BUSY_SCENE,
+            &crate::cli::assets::embedded_name(REL),
         ),
     }
 }

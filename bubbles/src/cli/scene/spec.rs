@@ -1,8 +1,8 @@
 //! The file's shape as serde reads it: every field optional and spanned, so the checker
 //! can say where a value was.
 
-use crate::mode::RenderMode;
-use crate::noise::NoiseVariant;
+use crate::physics::noise::NoiseVariant;
+use crate::render::mode::RenderMode;
 use serde::Deserialize;
 use toml::Spanned;
 

@@ -1,6 +1,6 @@
 //! Unit tests of the scene parser (the bad-input table is in `bubbles/tests/bad_input.rs`).
 use super::*;
-use crate::reflections::Policy;
+use crate::reflections::settings::Policy;
 use framework::render::CaptureMode;
 
 fn err(text: &str) -> SceneError {

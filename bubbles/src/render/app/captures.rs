@@ -2,9 +2,9 @@
 //! sizes and first fills), capturing a probe, and pointing each bubble at a map.
 
 use super::*;
-use crate::capture_cost::{capture_ms, main_view_ms};
-use crate::invalidation::ChangeKind;
-use crate::tessellation::projected_radius;
+use crate::reflections::capture_cost::{capture_ms, main_view_ms};
+use crate::reflections::invalidation::ChangeKind;
+use crate::render::tessellation::projected_radius;
 
 /// Above this many changed regions in a frame, faces are invalidated wholesale.
 const MAX_TRACKED_CHANGES: usize = 4096;
@@ -442,5 +442,41 @@ impl BubblesApp {
         self.stats.faces_recomposited += done.recomposited - before.recomposited;
         self.stats.bubble_draws += draws;
         Ok(())
+    }
+}
+
+impl BubblesApp {
+    /// With the lamp correction: records this frame's lamps and gives the bubble
+    /// program the table, this frame's row and the number of lamps (the app checked at
+    /// start-up that they fit).
+    pub(super) fn record_lamps(&mut self) -> Result<(), Error> {
+        let Some(history) = self.lamp_history.as_mut() else {
+            return Ok(());
+        };
+        let lamps: Vec<crate::reflections::lamp_history::LampState> = self
+            .world
+            .lights()
+            .map(|(_, l, at)| (self.eye + at.as_dvec3(), l.color * l.intensity, l.radius))
+            .collect();
+        let count = lamps.len().min(MAX_CORRECTED_LAMPS);
+        history.record(self.frame_index, lamps, self.eye)?;
+        let p = &self.bubble.program;
+        p.set_uniform("LampHistory", history.texture().clone());
+        p.set_uniform("LampCount", count as i32);
+        p.set_uniform("LampRowNow", LampHistory::row(self.frame_index) as i32);
+        Ok(())
+    }
+
+    /// Probe `p`'s faces as the lamp correction needs them: where each was captured
+    /// (relative to the eye) and its row in the history.
+    pub(super) fn captured_faces(&self, p: usize) -> [draw::CapturedFace; 6] {
+        let probe = &self.probes[p];
+        let frames = probe.capture_frames();
+        let eyes = probe.capture_eyes();
+        std::array::from_fn(|f| {
+            let eye = eyes[f]?;
+            let row = frames[f].and_then(|c| LampHistory::row_of_capture(c, self.frame_index));
+            Some(((eye - self.eye).as_vec3(), row))
+        })
     }
 }

@@ -1,7 +1,7 @@
 //! Drawing bubbles far to near, two passes each, and making a probe's capture.
 
 use super::*;
-use crate::tessellation::{lod_for_radius, projected_radius};
+use crate::render::tessellation::{lod_for_radius, projected_radius};
 use framework::resources::{CubeMap, Uniforms};
 
 /// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its

@@ -11,7 +11,7 @@
 //! ```
 
 use super::*;
-use crate::tessellation::{lod_for_radius, projected_radius, FINEST_LOD};
+use crate::render::tessellation::{lod_for_radius, projected_radius, FINEST_LOD};
 use framework::render::frame_graph::kinds::{
     GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
 };

@@ -86,7 +86,7 @@ impl BubblesApp {
 
     /// What the app planned to allocate at start (the frame's targets and the content),
     /// checked against the memory budget.
-    pub fn memory_estimate(&self) -> &crate::memory::MemoryEstimate {
+    pub fn memory_estimate(&self) -> &crate::render::memory::MemoryEstimate {
         &self.memory
     }
 
@@ -126,7 +126,9 @@ impl BubblesApp {
     /// for its queries, so use it for a breakdown, not for frame times).
     pub fn time_passes(&mut self) {
         if self.pass_timer.is_none() {
-            self.pass_timer = Some(crate::pass_timer::PassTimer::new(self.renderer.gl()));
+            self.pass_timer = Some(crate::render::pass_timer::PassTimer::new(
+                self.renderer.gl(),
+            ));
         }
     }
 

@@ -2,10 +2,10 @@
 //! pipelines.
 
 use super::Sidedness;
-use crate::look::Look;
-use crate::mode::RenderMode;
-use crate::noise::NoiseVariant;
-use crate::{film_table, gradient, thin_film, Error};
+use crate::physics::noise::NoiseVariant;
+use crate::render::look::Look;
+use crate::render::mode::RenderMode;
+use crate::{physics::film_table, physics::gradient, physics::thin_film, Error};
 use framework::render::{Blend, Cull};
 use framework::{Pipeline, RenderState, ShaderProgram, SourceDir, Texture};
 use std::path::Path;
@@ -14,11 +14,11 @@ use std::rc::Rc;
 /// Loads the shipped gradient (embedded, or from the asset folder that replaces it).
 pub fn load_shipped_gradient(gl: &framework::Gl) -> Result<Texture, Error> {
     const REL: &str = "thin_film_gradient.png";
-    match crate::assets::on_disk(REL) {
+    match crate::cli::assets::on_disk(REL) {
         Some(path) => load_gradient(gl, &path),
         None => {
-            let path = crate::assets::embedded_name(REL);
-            let bytes = crate::assets::GRADIENT_PNG.to_vec();
+            let path = crate::cli::assets::embedded_name(REL);
+            let bytes = crate::cli::assets::GRADIENT_PNG.to_vec();
             let image = framework::image_io::decode_png(bytes, &path)?;
             checked_gradient(Texture::from_image(gl, &image, true)?, &path)
         }
@@ -53,7 +53,7 @@ fn bubble_defines(noise: NoiseVariant) -> String {
         noise.define(),
         gradient::MAX_THICKNESS_NM,
         gradient::WIDTH as f64,
-        crate::bubble::MAX_WOBBLE,
+        crate::render::bubble::MAX_WOBBLE,
         film_table::THICKNESS_TEXELS as f64,
         film_table::COS_TEXELS as f64,
         super::MAX_GLINTS,
@@ -100,7 +100,7 @@ pub fn load_bubble_program(
 /// they rule out.
 pub fn face_mesh_pipelines(
     program: &ShaderProgram,
-    mode: crate::mode::RenderMode,
+    mode: crate::render::mode::RenderMode,
 ) -> Result<BubblePipelines, Error> {
     let defines = format!(
         "#define FACE_MESH 1\n#define FACE_MESH_MODE {}\n",

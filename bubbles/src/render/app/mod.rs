@@ -17,17 +17,17 @@
 //!
 //! The window demo and the headless renderer call the same [`BubblesApp::render`].
 
-use crate::bubble::Bubble;
-use crate::look::Look;
-use crate::memory::{self, MemoryEstimate};
-use crate::mode::RenderMode;
-use crate::noise::NoiseVariant;
-use crate::ordering::back_to_front;
-use crate::probe::Probe;
-use crate::reflections::{share_groups, ReflectionSettings, MAX_CORRECTED_LAMPS};
-use crate::render::schedule::{due_faces, ProbeView};
-use crate::scene::Scene;
-use crate::tessellation::{Tessellations, DEFAULT_LOD};
+use crate::cli::scene::Scene;
+use crate::physics::noise::NoiseVariant;
+use crate::reflections::probe::Probe;
+use crate::reflections::schedule::{due_faces, ProbeView};
+use crate::reflections::settings::{share_groups, ReflectionSettings, MAX_CORRECTED_LAMPS};
+use crate::render::bubble::Bubble;
+use crate::render::look::Look;
+use crate::render::memory::{self, MemoryEstimate};
+use crate::render::mode::RenderMode;
+use crate::render::ordering::back_to_front;
+use crate::render::tessellation::{Tessellations, DEFAULT_LOD};
 use crate::Error;
 use courtyard::Courtyard;
 use framework::content_budget::{ContentBudget, ContentLimits};
@@ -48,17 +48,16 @@ mod captures;
 mod draw;
 mod frame;
 mod inspect;
-mod lamp_history;
 mod loading;
 mod models;
 mod physical;
 
+use crate::reflections::lamp_history::LampHistory;
 use captures::ProbePlan;
 use draw::{
     draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, set_lookup_maps, BubbleDraw,
     FaceDetail, WobbledFaces, NO_FACES,
 };
-use lamp_history::LampHistory;
 pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
     load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
@@ -126,7 +125,7 @@ pub struct BubblesApp {
     pub scene: Scene,
     world: World,
     /// The world as it was last frame, for invalidating cube faces.
-    changes: crate::invalidation::ChangeTracker,
+    changes: crate::reflections::invalidation::ChangeTracker,
     environment: Option<Courtyard>,
     /// The group the courtyard hangs from, placed relative to the eye.
     environment_root: NodeId,
@@ -164,7 +163,7 @@ pub struct BubblesApp {
     stats: FrameStats,
     frame_report: FrameReport,
     /// With [`BubblesApp::time_passes`]: the GPU time of every pass.
-    pass_timer: Option<crate::pass_timer::PassTimer>,
+    pass_timer: Option<crate::render::pass_timer::PassTimer>,
     /// Views drawn last frame outside the captures: the main view's work, of which the
     /// adaptive captures may spend a share (`capture_cost.rs`).
     main_view_draws: u32,
@@ -378,7 +377,7 @@ impl BubblesApp {
         for members in groups {
             // Sized by screen: start small, and grow on first capture if needed.
             let first_size = if reflections.face_by_screen {
-                crate::reflections::MIN_FACE
+                crate::reflections::settings::MIN_FACE
             } else {
                 reflections.face_size
             };

@@ -16,7 +16,7 @@
 //! metallic), emissive = the emissive factor's luminance over the albedo's.
 
 use super::*;
-use crate::scene::ModelSettings;
+use crate::cli::scene::ModelSettings;
 use framework::content_budget::{ContentBudget, BYTES_PER_DRAW, BYTES_PER_NODE, MAX_FILE_LIGHTS};
 use framework::gltf_model::GltfModel;
 use framework::obj::ObjModel;

@@ -23,7 +23,7 @@
 //! (`budget_share` of the main view's estimated cost, `capture_cost.rs`).
 
 use super::capture_cost::capture_ms;
-use super::reflections::{
+use super::settings::{
     choose_faces, FaceCandidate, Policy, ReflectionSettings, BUBBLE_STALENESS_ERROR,
 };
 

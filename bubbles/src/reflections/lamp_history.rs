@@ -10,15 +10,17 @@
 //! than the ring is not corrected (its row is gone); the schedule captures a face in
 //! use long before (in the bench's steady state a face's age is some ten frames).
 
-use super::*;
-use framework::TextureFormat;
-use glam::DVec3;
+use super::settings::MAX_CORRECTED_LAMPS;
+use crate::Error;
+use framework::{Texture, TextureFormat};
+use glam::{DVec3, Vec3};
+use std::rc::Rc;
 
 /// Frames the table remembers.
-const HISTORY: u32 = crate::reflections::LAMP_HISTORY_FRAMES;
+const HISTORY: u32 = crate::reflections::settings::LAMP_HISTORY_FRAMES;
 
 /// One lamp in one frame: absolute position, colour × intensity, range.
-type LampState = (DVec3, Vec3, f32);
+pub type LampState = (DVec3, Vec3, f32);
 
 /// The lamps of the last [`HISTORY`] frames and the texture that holds them.
 pub struct LampHistory {
@@ -41,6 +43,11 @@ impl LampHistory {
         })
     }
 
+    /// The table (what the bubble program samples as `LampHistory`).
+    pub fn texture(&self) -> &Rc<Texture> {
+        &self.texture
+    }
+
     /// The row of frame `frame`.
     pub fn row(frame: u64) -> u32 {
         (frame % HISTORY as u64) as u32
@@ -53,7 +60,7 @@ impl LampHistory {
     }
 
     /// Records the lamps of frame `frame` and uploads the table relative to `eye`.
-    fn record(&mut self, frame: u64, lamps: Vec<LampState>, eye: DVec3) -> Result<(), Error> {
+    pub fn record(&mut self, frame: u64, lamps: Vec<LampState>, eye: DVec3) -> Result<(), Error> {
         self.rows[Self::row(frame) as usize] = lamps;
         self.bytes.clear();
         for row in &self.rows {
@@ -72,41 +79,5 @@ impl LampHistory {
         }
         self.texture.write(&self.bytes)?;
         Ok(())
-    }
-}
-
-impl BubblesApp {
-    /// With the lamp correction: records this frame's lamps and gives the bubble
-    /// program the table, this frame's row and the number of lamps (the app checked at
-    /// start-up that they fit).
-    pub(super) fn record_lamps(&mut self) -> Result<(), Error> {
-        let Some(history) = self.lamp_history.as_mut() else {
-            return Ok(());
-        };
-        let lamps: Vec<LampState> = self
-            .world
-            .lights()
-            .map(|(_, l, at)| (self.eye + at.as_dvec3(), l.color * l.intensity, l.radius))
-            .collect();
-        let count = lamps.len().min(MAX_CORRECTED_LAMPS);
-        history.record(self.frame_index, lamps, self.eye)?;
-        let p = &self.bubble.program;
-        p.set_uniform("LampHistory", history.texture.clone());
-        p.set_uniform("LampCount", count as i32);
-        p.set_uniform("LampRowNow", LampHistory::row(self.frame_index) as i32);
-        Ok(())
-    }
-
-    /// Probe `p`'s faces as the lamp correction needs them: where each was captured
-    /// (relative to the eye) and its row in the history.
-    pub(super) fn captured_faces(&self, p: usize) -> [draw::CapturedFace; 6] {
-        let probe = &self.probes[p];
-        let frames = probe.capture_frames();
-        let eyes = probe.capture_eyes();
-        std::array::from_fn(|f| {
-            let eye = eyes[f]?;
-            let row = frames[f].and_then(|c| LampHistory::row_of_capture(c, self.frame_index));
-            Some(((eye - self.eye).as_vec3(), row))
-        })
     }
 }

@@ -1,0 +1,7 @@
+//! What needs no GL: optics, the gradient, the noise's CPU reference.
+
+pub mod film_table;
+pub mod gradient;
+pub mod noise;
+pub mod spectrum;
+pub mod thin_film;

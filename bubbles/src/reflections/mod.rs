@@ -1,0 +1,18 @@
+//! Keeping the bubbles' reflections up to date at a fraction of the report's cost.
+//!
+//! The report's scheme is six faces of every bubble's cube map, every frame; its
+//! section 4 proposes updating every n-th frame, updating only a few per frame, and
+//! sharing one map between bubbles close together. Each is a setting here
+//! ([`settings`]), with an adaptive policy that spends a per-frame capture budget where
+//! it cuts the most error over the bubbles' pixels ([`schedule`], [`capture_cost`]).
+//!
+//! A *probe* ([`probe`]) is one cube map and the bubbles that sample it. Each face
+//! remembers when it was last captured and what it saw ([`invalidation`]); a stale
+//! face can be corrected for the lamps' change since ([`lamp_history`]).
+
+pub mod capture_cost;
+pub mod invalidation;
+pub mod lamp_history;
+pub mod probe;
+pub mod schedule;
+pub mod settings;
