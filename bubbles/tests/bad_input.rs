@@ -69,11 +69,13 @@ const CASES: &[(&str, &str, &str, usize, usize)] = &[
     ("bubble not a table", "bubble = 3\n", "bubble: invalid type: integer `3`, expected a sequence", 1, 10),
     ("unknown preset", "[reflections]\npreset = \"always\"\n", "reflections.preset: unknown reflections preset 'always'", 2, 10),
     ("unknown capture", "[reflections]\ncapture = \"layerd\"\n", "reflections.capture: unknown capture mode 'layerd'", 2, 11),
-    ("negative budget", "[reflections]\nbudget_faces = -1\n", "reflections.budget_faces: -1 is out of range", 2, 16),
-    ("zero interval", "[reflections]\ninterval = 0\n", "reflections.interval: 0 is out of range 1 ..= 1000", 2, 12),
-    ("budget without adaptive", "[reflections]\nerror_budget = 0.01\n", "reflections.error_budget: only the adaptive preset", 2, 16),
-    ("capture budget without adaptive", "[reflections]\nbudget_share = 0.5\n", "reflections.budget_share: only the adaptive preset", 2, 16),
-    ("negative capture budget", "[reflections]\npreset = \"adaptive\"\nbudget_share = -1\n", "reflections.budget_share: -1 is out of range", 3, 16),
+    ("negative budget", "[reflections.schedule]\nbudget_faces = -1\n", "reflections.schedule.budget_faces: -1 is out of range", 2, 16),
+    ("zero interval", "[reflections.schedule]\ninterval = 0\n", "reflections.schedule.interval: 0 is out of range 1 ..= 1000", 2, 12),
+    ("budget without adaptive", "[reflections.schedule]\nerror_budget = 0.01\n", "reflections.schedule.error_budget: only the adaptive policy", 2, 16),
+    ("capture budget without adaptive", "[reflections.schedule]\nbudget_share = 0.5\n", "reflections.schedule.budget_share: only the adaptive policy", 2, 16),
+    ("negative capture budget", "[reflections]\npreset = \"adaptive\"\n[reflections.schedule]\nbudget_share = -1\n", "reflections.schedule.budget_share: -1 is out of range", 4, 16),
+    ("relight with six passes", "[reflections.freshness]\ninvalidation = true\nrelight = true\n", "reflections.freshness.relight: needs capture = \"layered\"", 3, 11),
+    ("unknown surface", "[reflections.surface]\nkind = \"smooth\"\n", "reflections.surface.kind: unknown surface 'smooth' (expected mesh or exact)", 2, 8),
     ("a megabyte value", "[render]\nmode = \"{MB}\"\n", "render.mode: unknown mode 'xxxxxxxx", 2, 8),
 ];
 

@@ -11,7 +11,7 @@
 //! ever).
 
 use bubbles::cli::scene;
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{ReflectionSettings, Schedule, ADAPTIVE_ERROR_BUDGET};
 use bubbles::render::app::BubblesApp;
 use glam::Vec3;
 use integration_tests::{context, BACKENDS};
@@ -31,8 +31,12 @@ fn adaptive_captures_stay_within_their_budget_once_the_maps_are_filled() {
         (s.render.width, s.render.height) = (192, 108);
         // A budget for several probes a frame, so that a frame that takes too many can
         // be told from one that takes a single probe over it.
+        let share = 1.5;
         s.reflections = ReflectionSettings {
-            budget_share: 1.5,
+            schedule: Schedule::Adaptive {
+                error_budget: ADAPTIVE_ERROR_BUDGET,
+                budget_share: share,
+            },
             ..ReflectionSettings::preset("adaptive", 32).unwrap()
         };
         s.render.reflect_bubbles = true;
@@ -49,7 +53,6 @@ fn adaptive_captures_stay_within_their_budget_once_the_maps_are_filled() {
                 b
             })
             .collect();
-        let share = s.reflections.budget_share;
         let mut app = BubblesApp::new(&ctx, s).unwrap();
         let (mut faces, mut worst, mut several) = (0, 0.0f32, 0);
         for k in 0..8 {

@@ -316,32 +316,46 @@ fn bench_quick_writes_its_three_files() {
             .collect();
         (rows, text(&o))
     };
-    let twins = "seed,no-reflections,seed-layered,adaptive-0.004,adaptive-0.004-layered";
+    let twins = "seed,no-reflections,seed-layered,adaptive";
     let (rows, out) = rows_of(&d, &["--configs", twins]);
     let row = |name: &str| {
         rows.iter()
             .find(|r| r[0] == name)
             .unwrap_or_else(|| panic!("no row {name}"))
     };
+    let number = |name: &str, c: usize| -> f64 { row(name)[c].parse().unwrap() };
     assert_eq!(
         row("no-reflections")[6],
         "0.00",
         "no faces captured while timed"
     );
-    assert!(row("seed")[6].parse::<f64>().unwrap() > 0.0);
+    assert!(number("seed", 6) > 0.0);
+    // The claims the figures rest on: the reference is the reference (error 0); every
+    // other row's error is a number above 0; the report's scheme scores worse than the
+    // default, over the bubbles' pixels.
+    for c in [3, 4, 10, 11] {
+        assert_eq!(number("reference", c), 0.0, "the reference's column {c}");
+    }
+    for name in ["seed", "no-reflections", "seed-layered", "adaptive"] {
+        for c in [3, 4, 10, 11] {
+            let v = number(name, c);
+            assert!(v.is_finite() && v > 0.0, "{name} column {c}: {v}");
+        }
+    }
+    assert!(
+        number("seed", 10) > number("adaptive", 10),
+        "seed {} against the default {}",
+        number("seed", 10),
+        number("adaptive", 10)
+    );
     // Twins that differ only in how cube maps are captured render the same image: every
     // error column is equal (whole image 3..=5, bubble pixels 10..=11).
-    for (layered, six) in [
-        ("seed-layered", "seed"),
-        ("adaptive-0.004-layered", "adaptive-0.004"),
-    ] {
-        for c in [3, 4, 5, 10, 11] {
-            assert_eq!(
-                row(layered)[c],
-                row(six)[c],
-                "column {c} of {layered} and {six}"
-            );
-        }
+    for c in [3, 4, 5, 10, 11] {
+        assert_eq!(
+            number("seed-layered", c),
+            number("seed", c),
+            "column {c} of seed-layered and seed"
+        );
     }
     // Live reflections cost something over the row's own floor; the floor is timed.
     for r in &rows {

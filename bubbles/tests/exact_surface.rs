@@ -1,32 +1,31 @@
-//! The exact surface (`[reflections] exact_surface`): each pixel finds the wobbled
-//! surface along its ray, so the image no longer depends on the sphere mesh, which is
-//! only a shell around the surface. Against the mesh drawn as the surface (with the
-//! surface's own normals per pixel), where the outline and the rim follow the mesh.
+//! The exact surface (`[reflections.surface] kind = "exact"`): each pixel finds the
+//! wobbled surface along its ray, so the image no longer depends on the sphere mesh,
+//! which is only a shell around the surface — why its shells can be tessellated by
+//! screen size, and the reference's need not be the finest. Against the mesh drawn as
+//! the surface (the report's), where the outline, the rim and the normals follow it.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{FaceBubbles, FaceSize, ReflectionSettings, Surface};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::mode::RenderMode;
+use bubbles::render::tessellation::{DEFAULT_LOD, FINEST_LOD};
 use integration_tests::{
     backend_name, context, differing_pixels, image_error, output_dir, BACKENDS,
 };
 
-fn scene(exact_surface: bool, fine_tessellation: bool) -> Scene {
-    scene_with(exact_surface, fine_tessellation, false)
-}
-
-/// With `lod_by_screen`, each bubble's shell by its size on screen: the coarsest levels
-/// for the small ones.
-fn scene_with(exact_surface: bool, fine_tessellation: bool, lod_by_screen: bool) -> Scene {
+/// The default scene at 224×126 with the exact surface or the mesh.
+fn scene(exact_surface: bool) -> Scene {
     let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height) = (224, 126);
     s.render.mode = RenderMode::Final;
     s.reflections = ReflectionSettings {
-        face_size: 32,
-        pixel_normals: true,
-        exact_surface,
-        fine_tessellation,
-        lod_by_screen,
+        faces: FaceSize::Fixed(32),
+        surface: match exact_surface {
+            true => Surface::Exact {
+                in_faces: FaceBubbles::Exact,
+            },
+            false => Surface::Mesh,
+        },
         ..Default::default()
     };
     s
@@ -37,8 +36,11 @@ fn differing(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
     differing_pixels(a, b, 4).0
 }
 
-fn render(ctx: &framework::HeadlessContext, s: Scene) -> image::RgbaImage {
+/// The scene at t = 3 s with every bubble's mesh at tessellation `lod` (`None`: as the
+/// settings choose, by screen size for the exact surface).
+fn render(ctx: &framework::HeadlessContext, s: Scene, lod: Option<usize>) -> image::RgbaImage {
     let mut app = BubblesApp::new(ctx, s).unwrap();
+    app.force_tessellation(lod);
     app.set_time(3.0);
     app.render_image().unwrap()
 }
@@ -48,8 +50,8 @@ fn the_exact_surface_is_the_same_on_every_shell_tessellation() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let (coarse, fine) = (
-            render(&ctx, scene(true, false)),
-            render(&ctx, scene(true, true)),
+            render(&ctx, scene(true), Some(DEFAULT_LOD)),
+            render(&ctx, scene(true), Some(FINEST_LOD)),
         );
         let dir = output_dir();
         let name = backend_name(backend);
@@ -60,8 +62,8 @@ fn the_exact_surface_is_the_same_on_every_shell_tessellation() {
             .unwrap();
         let exact = image_error(&coarse, &fine);
         let (coarse_mesh, fine_mesh) = (
-            render(&ctx, scene(false, false)),
-            render(&ctx, scene(false, true)),
+            render(&ctx, scene(false), Some(DEFAULT_LOD)),
+            render(&ctx, scene(false), Some(FINEST_LOD)),
         );
         let mesh = image_error(&coarse_mesh, &fine_mesh);
         let (moved_exact, moved_mesh) = (
@@ -81,7 +83,7 @@ fn the_exact_surface_is_the_same_on_every_shell_tessellation() {
         // touches the inner sphere (pinholes that moved with the shell) and a missed
         // pixel's shell point set its neighbours' mip level on the outline: 25 px here
         // between the two meshes, 55 with shells by screen size, FLIP mean 0.00121.
-        let by_screen = render(&ctx, scene_with(true, false, true));
+        let by_screen = render(&ctx, scene(true), None);
         let moved_by_screen = differing(&by_screen, &fine);
         println!(
             "{backend:?}: shells by size on screen against 96×48: {moved_by_screen} px differ \

@@ -1,9 +1,9 @@
 //! The other bubbles drawn into cube faces as meshes wobbled once a frame, by the bubble
-//! program specialised for it (`[reflections] face_bubbles_as_mesh`), against drawing
+//! program specialised for it (`[reflections.surface] in_faces = "mesh"`), against drawing
 //! them there as the main view does (the exact surface), on both backends.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{FaceBubbles, FaceSize, ReflectionSettings, Surface};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::mode::RenderMode;
 use integration_tests::{context, differing_pixels as differing, BACKENDS};
@@ -16,10 +16,13 @@ fn scene(as_mesh: bool, mode: RenderMode) -> Scene {
     s.render.mode = mode;
     s.render.reflect_bubbles = true;
     s.reflections = ReflectionSettings {
-        face_size: 32,
-        pixel_normals: true,
-        exact_surface: true,
-        face_bubbles_as_mesh: as_mesh,
+        faces: FaceSize::Fixed(32),
+        surface: Surface::Exact {
+            in_faces: match as_mesh {
+                true => FaceBubbles::WobbledMesh,
+                false => FaceBubbles::Exact,
+            },
+        },
         ..Default::default()
     };
     s

@@ -1,9 +1,9 @@
-//! Invalidate instead of expire (`[reflections] invalidation`): a face is captured again
+//! Invalidate instead of expire (`[reflections.freshness] invalidation`): a face is captured again
 //! only when something it sees changed. Counted in cube faces captured per frame, and
 //! the images compared with captures of every face every frame, on both backends.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{FaceSize, Freshness, ReflectionSettings};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::mode::RenderMode;
 use framework::HeadlessContext;
@@ -19,8 +19,11 @@ fn still_scene(invalidation: bool) -> Scene {
     s.bubbles.truncate(1);
     s.bubbles[0].drift = Vec3::ZERO;
     s.reflections = ReflectionSettings {
-        face_size: 32,
-        invalidation,
+        faces: FaceSize::Fixed(32),
+        freshness: match invalidation {
+            true => Freshness::Invalidation { relight: false },
+            false => Freshness::Expiry,
+        },
         ..Default::default()
     };
     s

@@ -1,4 +1,4 @@
-//! Lamp correction (`[reflections] lamp_correction`): a map captured before a lamp
+//! Lamp correction (`[reflections.corrections] lamps`): a map captured before a lamp
 //! moved is corrected, where the bubble samples it, by the lamp's change since — its
 //! surface (kept in lookup maps at capture) lit with the lamp of now minus the lamp of
 //! then. Measured against a fresh capture with the lamp where it is now, with and
@@ -23,10 +23,8 @@ fn still(capture_once: bool, lamp_correction: bool) -> Scene {
     s.bubbles.truncate(1);
     s.bubbles[0].drift = Vec3::ZERO;
     let policy = if capture_once { "off" } else { "every-frame" };
-    s.reflections = ReflectionSettings {
-        lamp_correction,
-        ..ReflectionSettings::preset(policy, 64).unwrap()
-    };
+    s.reflections = ReflectionSettings::preset(policy, 64).unwrap();
+    s.reflections.corrections.lamps = lamp_correction;
     s
 }
 

@@ -1,4 +1,4 @@
-//! Parallax correction (`[reflections] parallax_correction`): a bubble that moved since
+//! Parallax correction (`[reflections.corrections] parallax`): a bubble that moved since
 //! its map was captured looks the map up through the courtyard's box, and so shows
 //! nearly what a fresh capture at its new place shows. Measured against that fresh
 //! capture, with and without the correction, on both backends.
@@ -21,10 +21,8 @@ fn drifting(capture_once: bool, parallax_correction: bool) -> Scene {
     s.bubbles.truncate(1);
     s.bubbles[0].drift = Vec3::new(1.2, 0.6, 1.2);
     let policy = if capture_once { "off" } else { "every-frame" };
-    s.reflections = ReflectionSettings {
-        parallax_correction,
-        ..ReflectionSettings::preset(policy, 64).unwrap()
-    };
+    s.reflections = ReflectionSettings::preset(policy, 64).unwrap();
+    s.reflections.corrections.parallax = parallax_correction;
     s
 }
 

@@ -1,4 +1,4 @@
-//! Re-light instead of re-render (`[reflections] relight`): a probe keeps its G-buffer
+//! Re-light instead of re-render (`[reflections.freshness] relight`): a probe keeps its G-buffer
 //! and light accumulation, and a face whose geometry did not change is re-lit (a light
 //! that reaches it changed) or only re-composited (only the bubbles drawn after the
 //! composite changed). Twin apps run the same frames, one re-lighting and one
@@ -6,7 +6,7 @@
 //! both backends, and the counts show which faces skipped their G-buffer pass.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{FaceSize, Freshness, ReflectionSettings};
 use bubbles::render::app::{BubblesApp, FrameStats};
 use bubbles::render::mode::RenderMode;
 use framework::render::CaptureMode;
@@ -28,9 +28,8 @@ fn scene(relight: bool) -> Scene {
         b.drift = Vec3::ZERO;
     }
     s.reflections = ReflectionSettings {
-        face_size: 32,
-        invalidation: true,
-        relight,
+        faces: FaceSize::Fixed(32),
+        freshness: Freshness::Invalidation { relight },
         capture: CaptureMode::Layered,
         ..Default::default()
     };

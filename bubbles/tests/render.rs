@@ -148,7 +148,7 @@ fn reflections_are_captured_only_when_a_mode_samples_them() {
 
 #[test]
 fn layered_capture_renders_the_same_frames_as_six_passes() {
-    use bubbles::reflections::settings::ReflectionSettings;
+    use bubbles::reflections::settings::{FaceSize, ReflectionSettings, Schedule};
     use framework::render::CaptureMode;
     for backend in BACKENDS {
         let ctx = context(backend);
@@ -158,8 +158,11 @@ fn layered_capture_renders_the_same_frames_as_six_passes() {
             // A face budget, so frames capture whole maps, single faces and partial
             // sets; other bubbles drawn into each reflection (the layered forward pass).
             s.reflections = ReflectionSettings {
-                face_size: 32,
-                budget_faces: 7,
+                schedule: Schedule::Fixed {
+                    interval: 1,
+                    budget_faces: 7,
+                },
+                faces: FaceSize::Fixed(32),
                 capture,
                 ..Default::default()
             };

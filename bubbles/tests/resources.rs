@@ -3,7 +3,7 @@
 //! past it. Both backends.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{FaceSize, ReflectionSettings};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::memory::MemoryEstimate;
 use glam::DVec3;
@@ -15,7 +15,7 @@ fn adaptive_scene() -> Scene {
     let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height) = (160, 90);
     s.reflections = ReflectionSettings {
-        face_by_screen: true,
+        faces: FaceSize::ByScreen { max: 128 },
         ..ReflectionSettings::preset("every-frame", 128).unwrap()
     };
     s

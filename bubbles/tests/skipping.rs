@@ -1,7 +1,7 @@
 //! "Skip what a scene doesn't need": the frame graph's counts for each case.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{FaceSize, ReflectionSettings};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::mode::RenderMode;
 use framework::render::SkipReason;
@@ -12,7 +12,7 @@ fn scene() -> Scene {
     let mut s = scene::load_default().unwrap();
     (s.render.width, s.render.height, s.render.cube_size) = (128, 72, 16);
     s.reflections = ReflectionSettings {
-        face_size: 16,
+        faces: FaceSize::Fixed(16),
         ..Default::default()
     };
     s

@@ -13,12 +13,11 @@
 //   is flipped to face the eye, so the inside reflects too.
 // Final (fig. 6): film = mix(radial, noise, NoiseWeight);
 //   rgb = ReflectionWeight * env * mix(1, film, FilmTint) + FilmWeight * film.
-// Normal: the report's is the mesh's, computed per vertex and interpolated; with
-//   PixelNormals it is the wobbled surface's own at this pixel (common/wobble.glsl), so
-//   N.V, the colour and the reflection no longer depend on the mesh's tessellation.
-// Surface: the report's is the mesh's; with ExactSurface the mesh is a shell and each
-//   pixel finds where its ray meets the true surface (common/surface_hit.glsl), which
-//   then gives the position, the normal, the colour noise and the film thickness.
+// Surface: the report's is the mesh's, its normal computed per vertex and interpolated;
+//   with ExactSurface the mesh is a shell and each pixel finds where its ray meets the
+//   true surface (common/surface_hit.glsl), which then gives the position, the normal
+//   (the wobbled surface's own, common/wobble.glsl), the colour noise and the film
+//   thickness, whatever the mesh's tessellation.
 //
 // Parallax: a map captured at another centre (stale, or lent) is looked up through
 //   common/parallax.glsl.
@@ -130,7 +129,7 @@ void main()
         q = normalize(hit);
         position = (World * vec4(hit, 1.0)).xyz;
     }
-    vec3 n = PixelNormals || ExactSurface
+    vec3 n = ExactSurface
         ? normalize(mat3(WorldInverseTranspose) * wobbled_normal(q))
         : normalize(WorldNormal);
     n = gl_FrontFacing ? n : -n;

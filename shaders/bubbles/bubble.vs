@@ -1,8 +1,9 @@
 // A bubble: a unit sphere (scaled by the node to its radius) whose vertices wobble along
 // the normal (common/wobble.glsl, report section 2.2). With ExactSurface the mesh is
 // only a shell around the surface (radius ShellRadius, no wobble): the fragment stage
-// finds the surface itself (common/surface_hit.glsl). With PreWobbled the mesh was
-// wobbled once this frame (bubble_wobble.vs): Vertex and Normal are the wobbled ones.
+// finds the surface itself (common/surface_hit.glsl). With PreWobbled (a bubble drawn
+// into a cube face, FACE_MESH) the mesh was wobbled once this frame (bubble_wobble.vs):
+// Vertex and Normal are the wobbled ones.
 #include "common/wobble.glsl"
 #include "common/bubble_variant.glsl"
 #include "../framework/common/views_vertex.glsl"
@@ -13,9 +14,8 @@ layout(location = 1) in vec3 Normal; // with PreWobbled: the wobbled normal
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
 uniform mat4 WorldViewProjection PER_VIEW; // automatic (per view when layered)
-// PixelNormals: the fragment stage computes the normal, skip it here; ExactSurface: the
-// fragment stage finds the surface, draw the shell; PreWobbled: the mesh is already
-// wobbled (common/bubble_variant.glsl).
+// ExactSurface: the fragment stage finds the surface and its normal, draw the shell;
+// PreWobbled: the mesh is already wobbled (common/bubble_variant.glsl).
 uniform float ShellRadius;          // in radii: just outside the wobble's reach (CPU, per mesh)
 
 out vec3 WorldPosition;
@@ -35,12 +35,11 @@ void main()
         n = Normal;
     } else {
         p = wobbled(q);
-        if (!PixelNormals)
-            n = wobbled_normal(q);
+        n = wobbled_normal(q);
     }
     LocalPosition = q;
     WorldPosition = (World * vec4(p, 1.0)).xyz;
-    WorldNormal = PixelNormals || ExactSurface ? vec3(0.0) : mat3(WorldInverseTranspose) * n;
+    WorldNormal = ExactSurface ? vec3(0.0) : mat3(WorldInverseTranspose) * n;
     gl_Position = WorldViewProjection THIS_VIEW * vec4(p, 1.0);
     select_view_layer();
 }

@@ -1,12 +1,13 @@
-//! What the benchmark runs: its seeded scene and the list of configurations, one knob
-//! at a time, each with its layered twin where capture is the knob.
+//! What the benchmark runs: its seeded scene and its rows, a table of data — each row a
+//! preset and the `[reflections]` keys it changes (read by the scene file's own
+//! resolver, so a row is exactly what a scene file with those keys renders), and the
+//! question it answers.
 
 use super::{BenchOptions, Config};
 use crate::cli::scene::{self, BubbleSettings, Scene};
-use crate::reflections::settings::{Policy, Priority, ReflectionSettings};
 use crate::render::mode::RenderMode;
 use crate::Error;
-use framework::render::{Antialias, CaptureMode};
+use framework::render::Antialias;
 use glam::Vec3;
 
 /// A well-mixed hash to place bubbles deterministically.
@@ -42,314 +43,188 @@ pub fn bench_scene(n: usize) -> Result<Scene, Error> {
     Ok(s)
 }
 
-/// The configurations: the reference, the report's scheme, the floor, and a sweep of
-/// every knob.
-pub fn configs(o: &BenchOptions) -> Vec<Config> {
-    let seed = ReflectionSettings {
-        face_size: o.seed_face,
-        ..Default::default()
-    };
-    let mut c = vec![
-        Config::new(
-            "reference",
-            ReflectionSettings {
-                face_size: o.reference_face,
-                // The true surface found per pixel (the finest mesh as its shell), so
-                // a row that picks a finer mesh, better normals or the exact surface
-                // is not scored as error for it.
-                fine_tessellation: true,
-                pixel_normals: true,
-                exact_surface: true,
-                ..seed
-            },
-        ),
-        Config::new("seed", seed),
-        Config::new(
-            "no-reflections",
-            ReflectionSettings {
-                policy: Policy::Off,
-                ..seed
-            },
-        ),
-    ];
-    let mut add = |name: String, r: ReflectionSettings| c.push(Config::new(name, r));
-    for face in [16, 32, 64, 256] {
-        if face != o.seed_face {
-            add(
-                format!("face-{face}"),
-                ReflectionSettings {
-                    face_size: face,
-                    ..seed
-                },
-            );
-        }
-    }
-    for n in [2, 4, 8, 16] {
-        add(
-            format!("interval-{n}"),
-            ReflectionSettings {
-                interval: n,
-                ..seed
-            },
-        );
-    }
-    for k in [1, 3, 6, 12, 24] {
-        add(
-            format!("budget-{k}"),
-            ReflectionSettings {
-                budget_faces: k,
-                ..seed
-            },
-        );
-    }
-    add(
-        "budget-6-screen-priority".into(),
-        ReflectionSettings {
-            budget_faces: 6,
-            priority: Priority::ScreenSize,
-            ..seed
-        },
-    );
-    for d in [1.5, 3.0] {
-        add(
-            format!("share-{d}"),
-            ReflectionSettings {
-                share_distance: d,
-                ..seed
-            },
-        );
-    }
-    add(
-        "face-by-screen".into(),
-        ReflectionSettings {
-            face_by_screen: true,
-            face_size: 256,
-            ..seed
-        },
-    );
-    add(
-        "lod-by-screen".into(),
-        ReflectionSettings {
-            lod_by_screen: true,
-            ..seed
-        },
-    );
-    add(
-        "interval-4-face-by-screen".into(),
-        ReflectionSettings {
-            interval: 4,
-            face_by_screen: true,
-            face_size: 256,
-            lod_by_screen: true,
-            ..seed
-        },
-    );
-    for e in [0.001, 0.004, 0.016] {
-        let mut r = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-        r.policy = Policy::Adaptive { error_budget: e };
-        // Every sweep captures in six passes, as `seed` does; the `-layered` rows below
-        // are the only ones that change the capture (the adaptive preset itself, the
-        // demo's default, is `adaptive-0.004-layered`).
-        r.capture = CaptureMode::SixPasses;
-        add(format!("adaptive-{e}"), r);
-    }
-    // The surface alone: the reference draws the finest mesh with per-pixel normals;
-    // these rows tell how much of a row's bubble error is the mesh and its normals
-    // rather than the reflections.
-    add(
-        "seed-fine-mesh".into(),
-        ReflectionSettings {
-            fine_tessellation: true,
-            ..seed
-        },
-    );
-    add(
-        "seed-pixel-normals".into(),
-        ReflectionSettings {
-            pixel_normals: true,
-            ..seed
-        },
-    );
-    // Each differs from the reference in one thing: the face size, or the mesh.
-    add(
-        "seed-pixel-normals-fine-mesh".into(),
-        ReflectionSettings {
-            pixel_normals: true,
-            fine_tessellation: true,
-            ..seed
-        },
-    );
-    add(
-        "seed-pixel-normals-face-512".into(),
-        ReflectionSettings {
-            pixel_normals: true,
-            face_size: o.reference_face,
-            ..seed
-        },
-    );
-    // The report's scheme with each mesh wobbled once a frame (transform feedback)
-    // instead of in every draw: the same image, so what it buys is time.
-    add(
-        "seed-wobble-once".into(),
-        ReflectionSettings {
-            wobble_once: true,
-            ..seed
-        },
-    );
-    // The true surface found per pixel: the mesh is then only a shell.
-    add(
-        "seed-exact-surface".into(),
-        ReflectionSettings {
-            exact_surface: true,
-            ..seed
-        },
-    );
-    let mut mesh = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (mesh.exact_surface, mesh.lod_by_screen) = (false, false);
-    mesh.capture = CaptureMode::SixPasses;
-    add("adaptive-0.004-mesh-surface".into(), mesh);
-    // Smaller faces by screen size (one texel per pixel of radius instead of two):
-    // cheaper captures, but measured no faster here and less accurate.
-    let mut small = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (small.face_texels_per_radius, small.capture) = (1.0, CaptureMode::SixPasses);
-    add("adaptive-0.004-face-1r".into(), small);
-    // Expiry alone, as before invalidation: every face out of date once anything moves.
-    let mut expiry = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (expiry.invalidation, expiry.capture) = (false, CaptureMode::SixPasses);
-    add("adaptive-0.004-expiry".into(), expiry);
-    let mut uncorrected = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (uncorrected.parallax_correction, uncorrected.capture) = (false, CaptureMode::SixPasses);
-    add("adaptive-0.004-no-parallax".into(), uncorrected);
-    // With the exact surface the mesh is a shell and tessellation by screen size only
-    // saves vertices; this row keeps one 48×24 shell for every bubble.
-    let mut one = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (one.lod_by_screen, one.capture) = (false, CaptureMode::SixPasses);
-    add("adaptive-0.004-one-mesh".into(), one);
-    // The mesh as the surface, as the report drew it: interpolated vertex normals, the
-    // 48×24 mesh.
-    let mut vertex = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (
-        vertex.pixel_normals,
-        vertex.exact_surface,
-        vertex.lod_by_screen,
-    ) = (false, false, false);
-    vertex.capture = CaptureMode::SixPasses;
-    add("adaptive-0.004-vertex-normals".into(), vertex);
-    let mut fine = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    (fine.fine_tessellation, fine.lod_by_screen) = (true, false);
-    (fine.exact_surface, fine.capture) = (false, CaptureMode::SixPasses);
-    add("adaptive-0.004-fine-mesh".into(), fine);
-    // Single-pass layered capture against six passes: the same image (the error column
-    // must equal the six-pass twin's), so what it buys is time alone.
-    let twins: Vec<Config> = c
-        .iter()
-        .filter(|t| LAYERED_TWINS.contains(&t.name.as_str()))
-        .cloned()
-        .collect();
-    for t in twins {
-        c.push(Config {
-            name: format!("{}-layered", t.name),
-            reflections: ReflectionSettings {
-                capture: CaptureMode::Layered,
-                ..t.reflections
-            },
-            ..t
-        });
-    }
-    // Cost rows: the default's reflections with the physical film, and with FXAA. They
-    // change the look, so their error columns are not scored (`Config::scored`).
-    let default = ReflectionSettings::preset("adaptive", o.seed_face).expect("a preset");
-    // Kept G-buffers against capturing every due face in full, both layered: the same
-    // image (re-lighting is exact), so what it buys is time — where a face's geometry
-    // stays still while lights or other bubbles change.
-    c.push(Config::new(
-        "adaptive-0.004-layered-no-relight",
-        ReflectionSettings {
-            relight: false,
-            ..default
-        },
-    ));
-    // Stale faces not corrected for the lamps' change since their capture: the lamps
-    // baked into the maps as they were.
-    c.push(Config::new(
-        "adaptive-0.004-layered-no-lamp-correction",
-        ReflectionSettings {
-            lamp_correction: false,
-            ..default
-        },
-    ));
-    // The other bubbles drawn into faces as the main view draws them (the exact
-    // surface, the program's uniform branches), as before `face_bubbles_as_mesh`.
-    c.push(Config::new(
-        "adaptive-0.004-layered-exact-in-faces",
-        ReflectionSettings {
-            face_bubbles_as_mesh: false,
-            ..default
-        },
-    ));
-    // The frame's capture budget, the knob that trades time for staleness: on both
-    // sides of the default's.
-    for share in [0.2, 0.3, 0.4, 0.6, 0.8] {
-        if share == default.budget_share {
-            continue;
-        }
-        c.push(Config::new(
-            format!("adaptive-0.004-layered-budget-{share}"),
-            ReflectionSettings {
-                budget_share: share,
-                ..default
-            },
-        ));
-    }
-    // No budget at all: every face that is out of date, every frame, at the default's
-    // face sizes and meshes — the staleness gone, what is left is the default's own
-    // resolution and surface error, and the cost of live reflections.
-    let unlimited = ReflectionSettings {
-        policy: Policy::Adaptive { error_budget: 0.0 },
-        budget_share: 0.0,
-        ..default
-    };
-    c.push(Config::new("adaptive-0-layered-unlimited", unlimited));
-    // Twice the face size by screen size (four texels per pixel of radius): what the
-    // faces' resolution costs and buys, with the default's budget and with none.
-    c.push(Config::new(
-        "adaptive-0.004-layered-face-4r",
-        ReflectionSettings {
-            face_texels_per_radius: 4.0,
-            ..default
-        },
-    ));
-    c.push(Config::new(
-        "adaptive-0-layered-unlimited-face-4r",
-        ReflectionSettings {
-            face_texels_per_radius: 4.0,
-            ..unlimited
-        },
-    ));
-    // Small faces at the rest's two texels per pixel of radius, as before
-    // `small_face_texels_per_radius`: the busy scene's 5–8-pixel bubbles at 16².
-    c.push(Config::new(
-        "adaptive-0.004-layered-small-faces-2r",
-        ReflectionSettings {
-            small_face_texels_per_radius: default.face_texels_per_radius,
-            ..default
-        },
-    ));
-    c.push(Config {
-        mode: RenderMode::Physical,
-        ..Config::new("adaptive-0.004-layered-physical", default)
-    });
-    c.push(Config {
-        antialias: Antialias::Fxaa,
-        ..Config::new("adaptive-0.004-layered-fxaa", default)
-    });
-    c
+/// How a row looks: the reference's look (scored), or a cost row that changes it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Look {
+    /// The reference's: `final`, no anti-aliasing.
+    Reference,
+    /// The physical film.
+    Physical,
+    /// With FXAA.
+    Fxaa,
 }
 
-/// The configurations also run with layered capture.
-pub(super) const LAYERED_TWINS: [&str; 4] = [
-    "seed",
-    "interval-4",
-    "budget-6-screen-priority",
-    "adaptive-0.004",
+/// One row: (name, preset, `[reflections]` keys, look, the question it answers). In the
+/// keys, `{reference_face}` is the reference's face size.
+type RowSpec = (&'static str, &'static str, &'static str, Look, &'static str);
+
+/// The rows. The first three are the anchors every report needs; the rest answer the
+/// questions of `docs/reflections.md`, one knob each against `seed` (the report's
+/// scheme) or against `adaptive` (the default).
+pub const ROWS: [RowSpec; 21] = [
+    (
+        "reference",
+        "reference",
+        "faces.size = {reference_face}",
+        Look::Reference,
+        "the truth: every face every frame, the exact surface, large faces",
+    ),
+    (
+        "seed",
+        "every-frame",
+        "",
+        Look::Reference,
+        "the report's scheme",
+    ),
+    (
+        "no-reflections",
+        "off",
+        "",
+        Look::Reference,
+        "maps captured once: what live reflections cost",
+    ),
+    ("adaptive", "adaptive", "", Look::Reference, "the default"),
+    (
+        "face-256",
+        "every-frame",
+        "faces.size = 256",
+        Look::Reference,
+        "what larger faces buy in the report's scheme",
+    ),
+    (
+        "interval-4",
+        "every-frame",
+        "schedule.interval = 4",
+        Look::Reference,
+        "the report's cure: every map every 4th frame",
+    ),
+    (
+        "budget-6",
+        "every-frame",
+        "schedule.budget_faces = 6",
+        Look::Reference,
+        "the report's cure: a few faces a frame",
+    ),
+    (
+        "share-1.5",
+        "every-frame",
+        "share_distance = 1.5",
+        Look::Reference,
+        "the report's cure: one map for bubbles close together",
+    ),
+    (
+        "seed-exact-surface",
+        "every-frame",
+        "surface.kind = \"exact\"",
+        Look::Reference,
+        "how much of the report's error is its mesh",
+    ),
+    (
+        "seed-layered",
+        "every-frame",
+        "capture = \"layered\"",
+        Look::Reference,
+        "one layered pass a map: the same image, what it saves",
+    ),
+    (
+        "adaptive-mesh-surface",
+        "adaptive",
+        "surface.kind = \"mesh\"",
+        Look::Reference,
+        "what the exact surface costs and buys in the default",
+    ),
+    (
+        "adaptive-expiry",
+        "adaptive",
+        "freshness.invalidation = false",
+        Look::Reference,
+        "what invalidation buys over expiry",
+    ),
+    (
+        "adaptive-no-relight",
+        "adaptive",
+        "freshness.relight = false",
+        Look::Reference,
+        "re-lighting kept G-buffers: the same image, what it saves",
+    ),
+    (
+        "adaptive-no-parallax",
+        "adaptive",
+        "corrections.parallax = false",
+        Look::Reference,
+        "what the parallax correction buys",
+    ),
+    (
+        "adaptive-no-lamp-correction",
+        "adaptive",
+        "corrections.lamps = false",
+        Look::Reference,
+        "what the lamp correction buys",
+    ),
+    (
+        "adaptive-exact-in-faces",
+        "adaptive",
+        "surface.in_faces = \"exact\"",
+        Look::Reference,
+        "what drawing bubbles into faces as meshes saves and loses",
+    ),
+    (
+        "adaptive-budget-0.2",
+        "adaptive",
+        "schedule.budget_share = 0.2",
+        Look::Reference,
+        "a smaller capture budget",
+    ),
+    (
+        "adaptive-budget-0.6",
+        "adaptive",
+        "schedule.budget_share = 0.6",
+        Look::Reference,
+        "a larger capture budget",
+    ),
+    (
+        "adaptive-unlimited",
+        "adaptive",
+        "schedule.error_budget = 0\nschedule.budget_share = 0",
+        Look::Reference,
+        "every stale face every frame: the default without staleness",
+    ),
+    (
+        "adaptive-physical",
+        "adaptive",
+        "",
+        Look::Physical,
+        "what the physical film costs",
+    ),
+    (
+        "adaptive-fxaa",
+        "adaptive",
+        "",
+        Look::Fxaa,
+        "what FXAA costs",
+    ),
 ];
+
+/// The rows as configurations, read through the scene file's resolver.
+pub fn configs(o: &BenchOptions) -> Vec<Config> {
+    ROWS.iter()
+        .map(|&(name, preset, keys, look, question)| {
+            let keys = keys.replace("{reference_face}", &o.reference_face.to_string());
+            let text = format!(
+                "[render]\ncube_size = {}\n[reflections]\npreset = \"{preset}\"\n{keys}\n",
+                o.seed_face
+            );
+            let file = format!("bench row {name}");
+            let scene = scene::parse(&text, std::path::Path::new(&file))
+                .unwrap_or_else(|e| panic!("the bench's own row: {e}"));
+            let mut c = Config::new(name, scene.reflections);
+            c.question = question;
+            match look {
+                Look::Reference => {}
+                Look::Physical => c.mode = RenderMode::Physical,
+                Look::Fxaa => c.antialias = Antialias::Fxaa,
+            }
+            c
+        })
+        .collect()
+}

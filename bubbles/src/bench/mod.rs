@@ -27,10 +27,10 @@ mod report;
 mod scoring;
 mod suite;
 
-pub use configs::{bench_scene, configs};
+pub use configs::{bench_scene, configs, ROWS};
 pub use measure::{pass_breakdown, run_config, Keep, Measured};
 pub use report::{describe_targets, pareto_front, write_outputs, Targets};
-pub use scoring::{score, Reference};
+pub use scoring::{bubble_masks, score, Reference};
 pub use suite::run_suite;
 
 use crate::cli::scene;
@@ -146,6 +146,8 @@ impl BenchOptions {
 pub struct Config {
     /// The row name.
     pub name: String,
+    /// The question the row answers (`configs::ROWS`).
+    pub question: &'static str,
     /// How reflections are captured.
     pub reflections: ReflectionSettings,
     /// The render mode (the reference's, `final`, except in cost rows).
@@ -168,6 +170,7 @@ impl Config {
     pub fn new(name: impl Into<String>, reflections: ReflectionSettings) -> Config {
         Config {
             name: name.into(),
+            question: "",
             reflections,
             mode: crate::render::mode::RenderMode::Final,
             antialias: framework::render::Antialias::None,
@@ -185,10 +188,14 @@ impl Config {
     /// every face of every map is captured every frame (the reference, `seed` and its
     /// variants), whose frames need no more warm-up than the first captures.
     pub fn has_history(&self) -> bool {
-        let r = &self.reflections;
-        !(r.policy == crate::reflections::settings::Policy::Fixed
-            && r.interval <= 1
-            && r.budget_faces == 0)
+        use crate::reflections::settings::Schedule;
+        !matches!(
+            self.reflections.schedule,
+            Schedule::Fixed {
+                interval: 0 | 1,
+                budget_faces: 0
+            }
+        )
     }
 
     /// The same configuration with captures stopped after the first frame: what it
@@ -197,9 +204,7 @@ impl Config {
         Config {
             name: format!("{}-floor", self.name),
             reflections: ReflectionSettings {
-                policy: crate::reflections::settings::Policy::Off,
-                budget_faces: 0,
-                budget_share: 0.0,
+                schedule: crate::reflections::settings::Schedule::Once,
                 ..self.reflections
             },
             ..self.clone()
@@ -435,19 +440,40 @@ mod tests {
             images: Vec::new(),
             masks: Vec::new(),
         };
-        assert!(score(&mut r, std::slice::from_ref(&image), &empty).is_err());
+        let one = std::slice::from_ref(&image);
+        let none = vec![vec![false; 16]];
+        assert!(score(&mut r, one, &none, &empty).is_err());
         let no_bubbles = Reference {
             images: vec![image.clone()],
-            masks: vec![vec![false; 16]],
+            masks: none.clone(),
         };
-        let e = score(&mut r, std::slice::from_ref(&image), &no_bubbles).unwrap_err();
+        let e = score(&mut r, one, &none, &no_bubbles).unwrap_err();
         assert!(e.to_string().contains("no bubble is in view"), "{e}");
         let fine = Reference {
             images: vec![image.clone()],
             masks: vec![vec![true; 16]],
         };
-        score(&mut r, std::slice::from_ref(&image), &fine).unwrap();
+        score(&mut r, one, &none, &fine).unwrap();
         assert_eq!((r.flip_mean, r.flip_bubbles_mean), (0.0, 0.0));
+    }
+
+    #[test]
+    fn bubble_error_is_over_both_masks_and_weighted_by_their_pixels() {
+        // Frame 0: a white pixel only the row draws (the reference has no bubble there);
+        // frame 1: nothing anywhere. The row's white pixel is judged, the empty frame
+        // weighs nothing.
+        let black = image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]));
+        let mut drawn = black.clone();
+        drawn.put_pixel(1, 1, image::Rgba([255, 255, 255, 255]));
+        let reference = Reference {
+            images: vec![black.clone(), black.clone()],
+            masks: vec![vec![false; 16], vec![false; 16]],
+        };
+        let mut ours = vec![vec![false; 16], vec![false; 16]];
+        ours[0][5] = true;
+        let mut r = row("x", 1.0, 0.0);
+        score(&mut r, &[drawn, black], &ours, &reference).unwrap();
+        assert!(r.flip_bubbles_mean > 0.5, "{}", r.flip_bubbles_mean);
     }
 
     #[test]
@@ -473,12 +499,7 @@ mod tests {
             assert!(!row(name).has_history(), "{name}");
             assert_eq!(o.warmup_for(row(name)), NO_HISTORY_WARMUP, "{name}");
         }
-        for name in [
-            "no-reflections",
-            "interval-4",
-            "budget-6-screen-priority",
-            "adaptive-0.004-layered",
-        ] {
+        for name in ["no-reflections", "interval-4", "budget-6", "adaptive"] {
             assert!(row(name).has_history(), "{name}");
             assert_eq!(o.warmup_for(row(name)), 120, "{name}");
             assert!(row(name).floor().has_history(), "{name}'s floor");
@@ -500,32 +521,27 @@ mod tests {
         for anchor in ["reference", "seed", "no-reflections"] {
             assert!(names.contains(anchor));
         }
-        // Only the `-layered` rows (and the rows made from the layered default, named
-        // `…-layered-…`) change the capture; each `-layered` row has its six-pass twin.
+        // Every row answers a question, and only cost rows change the look.
+        assert!(c.len() <= 22, "{} rows", c.len());
         for config in &c {
+            assert!(!config.question.is_empty(), "{}", config.name);
             if !config.scored() {
                 assert!(
                     config.name.starts_with(report::DEFAULT_ROW),
                     "{}",
                     config.name
                 );
-                continue;
-            }
-            let layered = config.reflections.capture == CaptureMode::Layered;
-            let named_layered =
-                config.name.ends_with("-layered") || config.name.contains("-layered-");
-            assert_eq!(layered, named_layered, "{}", config.name);
-            if let Some(twin) = config.name.strip_suffix("-layered") {
-                let six = c.iter().find(|t| t.name == twin).expect("a twin");
-                assert_eq!(
-                    ReflectionSettings {
-                        capture: CaptureMode::SixPasses,
-                        ..config.reflections
-                    },
-                    six.reflections
-                );
             }
         }
+        // The layered twin differs from `seed` in its capture alone.
+        let find = |name: &str| c.iter().find(|t| t.name == name).expect(name);
+        assert_eq!(
+            ReflectionSettings {
+                capture: CaptureMode::SixPasses,
+                ..find("seed-layered").reflections
+            },
+            find("seed").reflections
+        );
         assert_eq!(
             CSV_HEADER.split(',').count(),
             row("x", 1.0, 0.0).csv().split(',').count()

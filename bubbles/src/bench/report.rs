@@ -32,7 +32,7 @@ pub const MIN_SPEEDUP: f64 = 10.0;
 /// How close to its own floor it must be.
 pub const MAX_OVER_FLOOR: f64 = 1.5;
 /// The row of the demo's default (the `adaptive` preset).
-pub const DEFAULT_ROW: &str = "adaptive-0.004-layered";
+pub const DEFAULT_ROW: &str = "adaptive";
 
 /// What the targets ask, evaluated on one scene's rows.
 #[derive(Clone, Debug)]

@@ -3,8 +3,8 @@
 //! curve and the per-pass breakdown; then the three output files.
 
 use super::{
-    pass_breakdown, percentile, run_config, scaling, score, write_outputs, BenchOptions,
-    BenchScene, Config, Keep, Outputs, Reference, Row,
+    bubble_masks, pass_breakdown, percentile, run_config, scaling, score, write_outputs,
+    BenchOptions, BenchScene, Config, Keep, Outputs, Reference, Row,
 };
 use crate::render::memory::human;
 use crate::Error;
@@ -62,8 +62,10 @@ pub fn run_suite(
 }
 
 /// Every configuration of one scene. Repeat 0 runs the reference first (its frames
-/// score the others) and keeps each row's frames to score it; every repeat runs each
-/// configuration and then its floor, starting at a different place in the list.
+/// score the others) and keeps each row's frames and backdrops to score it — work the
+/// other repeats do not do, so with more than one repeat its times are not kept; every
+/// repeat runs each configuration and then its floor, starting at a different place in
+/// the list.
 fn run_scene(
     context: &GlContext,
     o: &BenchOptions,
@@ -100,14 +102,15 @@ fn run_scene(
                 job.config.name,
                 repeat + 1
             ));
-            let keep = match (repeat, job.config.name == "reference") {
+            let keep = match (repeat, job.config.scored()) {
                 (0, true) => Keep::ImagesAndBackdrops,
                 (0, false) => Keep::Images,
                 _ => Keep::Times,
             };
+            let timed = repeat > 0 || o.repeats == 1;
             let m = run_config(context, o, bench, &job.config, keep, || bar.inc(1))?;
             if repeat == 0 {
-                if keep == Keep::ImagesAndBackdrops {
+                if job.config.name == "reference" {
                     reference = Some(Reference::of(&m));
                 }
                 let mut row = Row {
@@ -128,7 +131,7 @@ fn run_scene(
                 };
                 let reference = reference.as_ref().expect("the reference runs first");
                 if job.config.scored() {
-                    score(&mut row, &m.images, reference)?;
+                    score(&mut row, &m.images, &bubble_masks(&m), reference)?;
                 } else {
                     // A cost row draws another look: its difference from the reference
                     // is not error, and is not reported as such.
@@ -140,11 +143,13 @@ fn run_scene(
                 }
                 job.row = Some(row);
             }
-            job.times.push(m.times);
             let floor = run_config(context, o, bench, &job.config.floor(), Keep::Times, || {
                 bar.inc(1)
             })?;
-            job.floor_times.push(floor.times);
+            if timed {
+                job.times.push(m.times);
+                job.floor_times.push(floor.times);
+            }
         }
     }
     let coverage = reference.as_ref().map_or(0.0, Reference::coverage);

@@ -8,7 +8,7 @@
 
 use crate::cli::scene::{self, check_integer, check_number, limits, Scene};
 use crate::physics::noise::NoiseVariant;
-use crate::reflections::settings::ReflectionSettings;
+use crate::reflections::settings::{Freshness, ReflectionSettings};
 use crate::render::mode::RenderMode;
 use crate::Error;
 use framework::render::{Antialias, CaptureMode};
@@ -112,6 +112,11 @@ pub fn resolve(
     }
     if let Some(c) = overrides.capture {
         s.reflections.capture = c;
+        // The kept G-buffers re-lighting needs are layered: with six passes a face is
+        // captured in full (the same image).
+        if c == CaptureMode::SixPasses && s.reflections.relights() {
+            s.reflections.freshness = Freshness::Invalidation { relight: false };
+        }
     }
     if let Some(a) = overrides.antialias {
         s.render.antialias = Some(a);

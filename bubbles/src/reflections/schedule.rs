@@ -16,16 +16,25 @@
 //! highest in `age · √(w / c)`: a face comes up when its age reaches a common multiple
 //! of its own `√(c / w)`. (Capturing by the error a face removes this frame,
 //! `w · age / c`, would refresh in proportion to `w / c` and over-serve the large
-//! bubbles; with equal costs this index is the screen-size priority's radius × age.)
+//! bubbles; with equal costs this index is radius × age.)
 //! A probe's stale faces go together (a layered capture draws them in one pass), ranked
 //! by the same index over them; probes are taken in that order while the expected
 //! error left is over the error budget and the frame's capture budget lasts
 //! (`budget_share` of the main view's estimated cost, `capture_cost.rs`).
 
 use super::capture_cost::capture_ms;
-use super::settings::{
-    choose_faces, FaceCandidate, Policy, ReflectionSettings, BUBBLE_STALENESS_ERROR,
-};
+use super::settings::{ReflectionSettings, Schedule, BUBBLE_STALENESS_ERROR};
+
+/// One face that may be captured this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FaceCandidate {
+    /// The probe.
+    pub probe: usize,
+    /// The face index (GL order).
+    pub face: usize,
+    /// Frames since it was captured (`u32::MAX`: never).
+    pub age: u32,
+}
 
 /// One probe as the schedule sees it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,8 +60,8 @@ pub struct ProbeView {
 ///
 /// A face never captured is always due (first, within the budget). Otherwise only a
 /// face that is not current can be due: every `interval`-th frame for the fixed policy
-/// (staggered by probe, so probes take turns; its face budget then picks by
-/// `priority`), never when reflections are off, and by expected error per cost for the
+/// (staggered by probe, so probes take turns; its face budget then takes the least
+/// recently captured), never once captured, and by expected error per cost for the
 /// adaptive policy. Only probes that are needed count.
 pub fn due_faces(
     settings: &ReflectionSettings,
@@ -60,21 +69,31 @@ pub fn due_faces(
     probes: &[ProbeView],
     main_view_ms: f32,
 ) -> Vec<FaceCandidate> {
-    if let Policy::Adaptive { error_budget } = settings.policy {
-        let budget_ms = if settings.budget_share > 0.0 {
-            settings.budget_share * main_view_ms
-        } else {
-            f32::INFINITY
-        };
-        return by_error_per_cost(settings, error_budget, budget_ms, probes);
-    }
+    let (interval, budget_faces) = match settings.schedule {
+        Schedule::Adaptive {
+            error_budget,
+            budget_share,
+        } => {
+            let budget_ms = if budget_share > 0.0 {
+                budget_share * main_view_ms
+            } else {
+                f32::INFINITY
+            };
+            return by_error_per_cost(error_budget, budget_ms, probes);
+        }
+        Schedule::Fixed {
+            interval,
+            budget_faces,
+        } => (Some(interval), budget_faces),
+        Schedule::Once => (None, 0),
+    };
     let mut due = Vec::new();
     for (p, probe) in probes.iter().enumerate() {
         if !probe.needed {
             continue;
         }
-        let interval_due = settings.policy == Policy::Fixed
-            && (frame_index + p as u64).is_multiple_of(settings.interval.max(1) as u64);
+        let interval_due =
+            interval.is_some_and(|n| (frame_index + p as u64).is_multiple_of(n.max(1) as u64));
         for face in 0..6 {
             let age = probe.age[face];
             if age == u32::MAX || (!probe.current[face] && interval_due) {
@@ -82,7 +101,25 @@ pub fn due_faces(
             }
         }
     }
-    choose_faces(due, settings.budget_faces, settings.priority)
+    oldest_first(due, budget_faces)
+}
+
+/// All of `due` without a budget; with one, faces never captured first (their bubbles
+/// borrow a neighbour's map meanwhile), then the least recently captured, up to
+/// `budget`.
+pub fn oldest_first(mut due: Vec<FaceCandidate>, budget: u32) -> Vec<FaceCandidate> {
+    if budget == 0 {
+        return due;
+    }
+    due.sort_by(|a, b| {
+        (b.age == u32::MAX)
+            .cmp(&(a.age == u32::MAX))
+            .then(b.age.cmp(&a.age))
+            .then(a.probe.cmp(&b.probe))
+            .then(a.face.cmp(&b.face))
+    });
+    due.truncate(budget as usize);
+    due
 }
 
 fn candidate(p: usize, face: usize, probe: &ProbeView) -> FaceCandidate {
@@ -90,7 +127,6 @@ fn candidate(p: usize, face: usize, probe: &ProbeView) -> FaceCandidate {
         probe: p,
         face,
         age: probe.age[face],
-        radius_px: probe.radius_px,
     }
 }
 
@@ -100,7 +136,6 @@ fn candidate(p: usize, face: usize, probe: &ProbeView) -> FaceCandidate {
 /// more. Probes with never-captured faces first, then by `√(error · age / cost)` over
 /// their stale faces.
 fn by_error_per_cost(
-    settings: &ReflectionSettings,
     error_budget: f32,
     budget_ms: f32,
     probes: &[ProbeView],
@@ -163,9 +198,6 @@ fn by_error_per_cost(
         left -= errors[..fits].iter().sum::<f32>();
         chosen.extend_from_slice(&faces[..fits]);
     }
-    if settings.budget_faces > 0 {
-        chosen.truncate(settings.budget_faces as usize);
-    }
     chosen
 }
 
@@ -221,7 +253,10 @@ mod tests {
     #[test]
     fn the_interval_staggers_probes_and_off_captures_once() {
         let s = ReflectionSettings {
-            interval: 4,
+            schedule: Schedule::Fixed {
+                interval: 4,
+                budget_faces: 0,
+            },
             ..every_frame()
         };
         let probes = [probe(2, false); 4];
@@ -242,9 +277,13 @@ mod tests {
     fn adaptive_takes_the_most_error_per_cost_within_the_budgets() {
         // A 12.5 ms budget: one probe of six 32² faces fits, two do not.
         let s = ReflectionSettings {
-            budget_share: 0.25,
+            schedule: Schedule::Adaptive {
+                error_budget: 0.004,
+                budget_share: 0.25,
+            },
             ..ReflectionSettings::preset("adaptive", 128).unwrap()
         };
+        let budget = 0.25 * MAIN_MS;
         let view = |coverage, face_size, age| ProbeView {
             coverage,
             face_size,
@@ -256,7 +295,7 @@ mod tests {
         let due = due_faces(&s, 9, &[small, big], MAIN_MS);
         assert_eq!(due.len(), 6, "{due:?}");
         assert!(due.iter().all(|c| c.probe == 1), "{due:?}");
-        let (capture, budget) = (capture_ms(32, 20.0, 6), s.budget_share * MAIN_MS);
+        let capture = capture_ms(32, 20.0, 6);
         assert!(
             capture <= budget && 2.0 * capture > budget,
             "{capture} of {budget}"
@@ -284,7 +323,7 @@ mod tests {
         let mut huge = view(0.6, 256, 4);
         huge.age[3] = 7;
         let due = due_faces(&s, 9, &[huge], MAIN_MS);
-        assert!(capture_ms(256, 20.0, 1) > s.budget_share * MAIN_MS);
+        assert!(capture_ms(256, 20.0, 1) > budget);
         assert_eq!((due.len(), due[0].face), (1, 3), "{due:?}");
         // Within the error budget nothing is captured: one frame of staleness of a
         // probe with a hundredth of the bubble pixels.
@@ -299,14 +338,16 @@ mod tests {
         let fresh = [view(0.1, 32, u32::MAX), view(0.5, 32, 30)];
         let due = due_faces(&s, 9, &fresh, MAIN_MS);
         assert!(due.iter().take(6).all(|c| c.probe == 0), "{due:?}");
-        let capped = ReflectionSettings {
-            budget_faces: 2,
-            ..s
-        };
+    }
+
+    #[test]
+    fn a_face_budget_takes_never_captured_then_the_oldest() {
+        let f = |probe, face, age| FaceCandidate { probe, face, age };
+        let due = vec![f(0, 0, 3), f(0, 1, 9), f(1, 0, u32::MAX), f(1, 1, 1)];
         assert_eq!(
-            due_faces(&capped, 9, &fresh, MAIN_MS).len(),
-            2,
-            "the face budget caps it"
+            oldest_first(due.clone(), 2),
+            vec![f(1, 0, u32::MAX), f(0, 1, 9)]
         );
+        assert_eq!(oldest_first(due, 0).len(), 4);
     }
 }

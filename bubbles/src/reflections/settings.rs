@@ -1,264 +1,233 @@
-//! Keeping the bubbles' reflections up to date at a fraction of the report's cost.
+//! How reflections are kept up to date: one value, nested so that a combination the
+//! code cannot run cannot be written down either.
 //!
-//! The report's scheme is six faces of every bubble's cube map, every frame; its
-//! section 4 proposes updating every n-th frame, updating only a few per frame, and
-//! sharing one map between bubbles close together. Each is a knob here, plus face size
-//! and tessellation chosen by the bubble's size on screen, and an `adaptive` policy that
-//! spends a per-frame capture budget where it cuts the most error over the bubbles'
-//! pixels (`schedule.rs`). The benchmark (`bubbles bench`) measures what each costs and
-//! buys.
+//! * [`Schedule`] — when faces are captured: once, every n-th frame (with a face budget:
+//!   the report's section 4), or from an error budget within a share of the frame.
+//! * [`FaceSize`] — a fixed face size, or one from the bubble's size on screen.
+//! * [`Surface`] — the bubble as its wobbled mesh (the report's), or the true wobbled
+//!   surface found per pixel; only the latter has a choice of how other bubbles are
+//!   drawn into the cube faces.
+//! * [`Freshness`] — a face out of date as soon as the scene moves, or valid until
+//!   something it sees changes; only the latter can re-light a face on its kept
+//!   G-buffer.
+//! * [`Corrections`] — what a stale or lent map is corrected for.
 //!
-//! A *probe* is one cube map and the bubbles that sample it (one bubble, or several
-//! when shared). Each face remembers when it was last captured; a face is *due* when the
-//! policy says so, and the per-frame budget chooses among the due faces.
+//! The presets ([`ReflectionSettings::preset`]) are the named points; a scene file's
+//! `[reflections]` tables and the command line change one from there
+//! (`cli/scene/reflection_keys.rs`), checked by the same rules.
 
 use framework::render::CaptureMode;
 use glam::Vec3;
 use std::fmt;
-use std::str::FromStr;
 
-/// Which faces to capture when.
+/// When faces are captured.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Policy {
-    /// Capture once, never update (the performance floor: a static environment map).
-    Off,
-    /// Every probe every `interval`-th frame (staggered), within the face budget.
-    Fixed,
+pub enum Schedule {
+    /// Once, never again (the performance floor of live reflections: a static map).
+    Once,
+    /// Every probe every `interval`-th frame (probes staggered), at most `budget_faces`
+    /// faces a frame (0: no limit), the least recently captured first.
+    Fixed {
+        /// Capture each map every n-th frame.
+        interval: u32,
+        /// At most this many faces a frame (0: no limit).
+        budget_faces: u32,
+    },
     /// From an error budget: each frame the probes whose stale faces cost the most
     /// error over time per unit of capture cost are captured (`schedule.rs`), until the
-    /// expected error left is within the budget or the frame's capture budget
-    /// (`budget_share`) is spent; face size follows the bubbles' size on screen.
+    /// expected error left is within `error_budget` or the frame's captures cost
+    /// `budget_share` of its main view (both as `capture_cost.rs` estimates them).
     Adaptive {
         /// The allowed mean error from stale reflections over the bubbles' pixels
-        /// (ꟻLIP units, the bench's `flip_bubbles_mean`), as the staleness model
+        /// (ꟻLIP units, the bench's bubble-pixel mean), as the staleness model
         /// ([`BUBBLE_STALENESS_ERROR`]) expects it.
         error_budget: f32,
+        /// The share of the main view's estimated cost the captures may take (0: no
+        /// limit).
+        budget_share: f32,
     },
 }
 
-/// Which due faces the face budget of the fixed policy takes first (the adaptive policy
-/// ranks by expected error per cost instead).
+/// How large a probe's faces are.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Priority {
-    /// The least recently captured face first.
-    RoundRobin,
-    /// The face of the probe largest on screen first (ties: oldest).
-    ScreenSize,
+pub enum FaceSize {
+    /// Every face this size, texels.
+    Fixed(u32),
+    /// From the probe's largest bubble on screen: [`TEXELS_PER_RADIUS`] texels per
+    /// pixel of radius, [`SMALL_FACE_TEXELS_PER_RADIUS`] for faces up to
+    /// [`SMALL_FACE`]², as a power of two from [`MIN_FACE`] to `max`.
+    ByScreen {
+        /// The largest face, texels.
+        max: u32,
+    },
 }
 
-/// How reflections are captured. Defaults: the report's scheme at 128² faces.
+/// How a bubble's surface is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Surface {
+    /// The wobbled sphere mesh (48×24), shaded with its interpolated vertex normals:
+    /// the report's way. The outline is the mesh's.
+    Mesh,
+    /// The true wobbled surface found at each pixel by a ray cast from a shell mesh
+    /// around it (`shaders/bubbles/common/surface_hit.glsl`): the outline, the rim and the
+    /// normals are those of the surface at any tessellation, so the shells are
+    /// tessellated by the bubble's size on screen.
+    Exact {
+        /// How the other bubbles are drawn into a cube face.
+        in_faces: FaceBubbles,
+    },
+}
+
+/// How a cube face draws the other bubbles, with the exact surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaceBubbles {
+    /// As the main view draws them: the exact surface.
+    Exact,
+    /// As their mesh wobbled once a frame (transform feedback) with its vertex
+    /// normals, by a program specialised for it: a bubble seen in another's reflection
+    /// is a few texels across, seen through a film that reflects a few per cent.
+    WobbledMesh,
+}
+
+/// Which captured faces are still valid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Freshness {
+    /// Every face is out of date as soon as the scene is animated.
+    Expiry,
+    /// A face stays valid until something it sees changes — a node's bounds or a
+    /// light's range entering its frustum, or its probe moving (`invalidation.rs`).
+    Invalidation {
+        /// A face whose geometry did not change is re-lit (a light that reaches it
+        /// changed) or only re-composited on the G-buffer its probe keeps, instead of
+        /// captured again (`CubeCapture::relightable`). Needs layered capture.
+        relight: bool,
+    },
+}
+
+/// What a map captured elsewhere or earlier is corrected for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Corrections {
+    /// The parallax between where a map was captured (a stale map of a bubble that has
+    /// moved, or a neighbour's lent while its own fills) and where it is looked up,
+    /// against a box proxy of the courtyard (`shaders/bubbles/common/parallax.glsl`).
+    pub parallax: bool,
+    /// The lamps' change since a face was captured: each capture keeps the surface its
+    /// lamps lit, and the bubble lights it with the lamps of now and of then
+    /// (`shaders/bubbles/common/lamp_correction.glsl`). At most [`MAX_CORRECTED_LAMPS`]
+    /// lights; with more, the app leaves it off and says so.
+    pub lamps: bool,
+}
+
+/// How reflections are captured. Default: the report's scheme at 128² faces.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReflectionSettings {
-    /// The policy.
-    pub policy: Policy,
-    /// Face size in texels (with `face_by_screen`, the largest allowed).
-    pub face_size: u32,
-    /// Choose each probe's face size from its size on screen.
-    pub face_by_screen: bool,
-    /// With `face_by_screen`: face texels per pixel of the bubble's radius on screen.
-    /// A mirror sphere of radius r pixels turns its reflection by 2/r radians per pixel
-    /// at its centre (least, toward the rim more), and a face of n texels spans π/2, so
-    /// π/4 ≈ 0.79 texels per pixel of radius already give a texel per pixel. The report
-    /// had no such rule; 2 (a texel per pixel across the diameter) was this project's
-    /// first.
-    pub face_texels_per_radius: f32,
-    /// With `face_by_screen`: face texels per pixel of radius for the small faces, up
-    /// to [`SMALL_FACE`]² (a probe gets the larger of the two sizes). A small face's
-    /// texel is one sample of what it sees, and its aliasing — edges, the bulbs — is
-    /// most of a small bubble's error even when the face is fresh; its texels are cheap
-    /// next to its draws (`capture_cost.rs`). The adaptive preset's
-    /// [`ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS`]; the same as `face_texels_per_radius`
-    /// (no effect) otherwise.
-    pub small_face_texels_per_radius: f32,
-    /// Capture each probe every n-th frame (`Fixed`).
-    pub interval: u32,
-    /// At most this many faces per frame (0: no limit).
-    pub budget_faces: u32,
-    /// Adaptive: the captures of a frame may cost at most this share of its main view,
-    /// both as the cost model estimates them (`capture_cost.rs`; 0: no limit).
-    pub budget_share: f32,
-    /// Which faces the budget takes first.
-    pub priority: Priority,
-    /// Bubbles whose centres are closer than this share one cube map (0: no sharing).
+    /// When faces are captured.
+    pub schedule: Schedule,
+    /// How large they are.
+    pub faces: FaceSize,
+    /// Bubbles whose centres are closer than this share one map (0: no sharing).
     pub share_distance: f32,
-    /// Choose each bubble's sphere tessellation from its size on screen.
-    pub lod_by_screen: bool,
-    /// Draw every bubble with the finest tessellation (the reference's quality).
-    pub fine_tessellation: bool,
-    /// Compute the wobbled surface's normal at each pixel instead of interpolating the
-    /// mesh's vertex normals (the report's way): shading then no longer depends on the
-    /// tessellation, only the silhouette does.
-    pub pixel_normals: bool,
-    /// Find the true wobbled surface at each pixel (a ray cast from a shell mesh around
-    /// it, `shaders/bubbles/common/surface_hit.glsl`) instead of drawing the mesh as the
-    /// surface: the outline, the rim and the normals are then those of the surface at
-    /// any tessellation. Implies per-pixel normals.
-    pub exact_surface: bool,
-    /// With the mesh as the surface (no `exact_surface`): wobble each bubble's mesh once
-    /// a frame into a buffer (transform feedback, `shaders/bubbles/bubble_wobble.vs`) and draw
-    /// that in the main view and every cube face, instead of evaluating the noise per
-    /// vertex in every draw. The same image.
-    pub wobble_once: bool,
-    /// In cube faces, draw the other bubbles as their mesh wobbled once a frame
-    /// (transform feedback) and shaded with its vertex normals, instead of as the main
-    /// view draws them (the exact surface, found per pixel). A bubble seen in another's
-    /// reflection is a few texels across and is seen through a film that reflects a
-    /// few per cent; the noise then leaves the per-draw vertex and fragment stages of
-    /// every capture, where llvmpipe spent 70 % of a capture on it (`capture_cost.rs`).
-    pub face_bubbles_as_mesh: bool,
-    /// Keep a captured face until something it sees changes (a node's bounds or a
-    /// light's range entering its frustum, or its probe moving), instead of treating
-    /// every face as out of date once the scene is animated (`invalidation.rs`).
-    pub invalidation: bool,
-    /// Correct a map captured somewhere else — a stale map of a bubble that has moved
-    /// since, or a neighbour's map lent while its own fills — for the parallax between
-    /// the two centres, against a box proxy of the environment (Lagarde & Zanuttini
-    /// 2012; `shaders/bubbles/common/parallax.glsl`). The proxy is the courtyard's walled
-    /// interior; without the courtyard everything reflected is at infinity or small
-    /// and nothing is corrected.
-    pub parallax_correction: bool,
-    /// With invalidation and layered capture: each probe keeps its G-buffer and light
-    /// accumulation, and a face whose geometry did not change is re-lit (a light that
-    /// reaches it changed) or only re-composited (only the bubbles drawn after the
-    /// composite changed) instead of rendered again (`CubeCapture::relightable`).
-    pub relight: bool,
-    /// Correct a face captured some frames ago for how the lamps changed since: each
-    /// capture keeps the surface its lamps lit (`CubeCapture::with_lookup_maps`), and
-    /// the bubble lights it with the lamps of now and of the capture's frame and adds
-    /// the difference (`shaders/bubbles/common/lamp_correction.glsl`). A fresh face is the map
-    /// itself. Needs the world's lights to fit the shader's table
-    /// ([`MAX_CORRECTED_LAMPS`]); with more, the app leaves it off (and says so).
-    pub lamp_correction: bool,
-    /// Six passes a cube map, or one layered pass (the same image; where the driver
-    /// lacks `GL_ARB_shader_viewport_layer_array`, six passes are used).
+    /// How the bubbles are drawn.
+    pub surface: Surface,
+    /// Which faces stay valid.
+    pub freshness: Freshness,
+    /// What stale and lent maps are corrected for.
+    pub corrections: Corrections,
+    /// Six passes a cube map, or one layered pass (the same image).
     pub capture: CaptureMode,
 }
 
 impl Default for ReflectionSettings {
     fn default() -> Self {
         ReflectionSettings {
-            policy: Policy::Fixed,
-            face_size: 128,
-            face_by_screen: false,
-            face_texels_per_radius: 2.0,
-            small_face_texels_per_radius: 2.0,
-            interval: 1,
-            budget_faces: 0,
-            budget_share: 0.0,
-            priority: Priority::RoundRobin,
+            schedule: Schedule::Fixed {
+                interval: 1,
+                budget_faces: 0,
+            },
+            faces: FaceSize::Fixed(128),
             share_distance: 0.0,
-            lod_by_screen: false,
-            fine_tessellation: false,
-            pixel_normals: false,
-            exact_surface: false,
-            wobble_once: false,
-            face_bubbles_as_mesh: false,
-            invalidation: false,
-            parallax_correction: false,
-            relight: false,
-            lamp_correction: false,
+            surface: Surface::Mesh,
+            freshness: Freshness::Expiry,
+            corrections: Corrections::default(),
             capture: CaptureMode::SixPasses,
         }
     }
 }
 
 /// Mean ꟻLIP over the bubbles' pixels that one frame of staleness of their maps adds,
-/// in the animated courtyard: a diagnostic `bubbles bench` run on the default scene
-/// (maps captured only in the warm-up, 7.5 frames old on average) measured 0.0035 a
-/// frame from the moving courtyard and 0.0022 from the other bubbles' wobble and drift.
-/// (The policy's first model, 0.005 of *whole-image* error a frame for a bubble filling
-/// the screen, was fitted to the whole image, where the other pixels dilute it.)
+/// in the animated courtyard (measured: `docs/reflections.md`, *The schedule*).
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
-/// The adaptive preset's capture budget: a share of the estimated cost of the main
-/// view. The bound is 1.5× the frame without live captures. In the steady-state
-/// bench run of the layered mip levels (README, *Steady state*): 0.3 ran at 1.27× the
-/// floor seeded and 1.23× busy for a bubble-pixel mean of 0.0175 / 0.0215; 0.4 at 1.58×
-/// (spread 25 %; 1.32× in the run before) and 1.36× for 0.0163 / 0.0197. With the small
-/// faces' texels doubled (`small_face_texels_per_radius`) each face costs more, and
-/// one-frame checks put the busy scene at 0.0207 with 0.3 and 0.0196 with 0.35. The
-/// steady-state run after it: 0.3 0.0172 / 0.0213 at 1.31× / 1.28×, 0.35 0.0166 / 0.0194
-/// at 1.29× / 1.46× (the busy scene's captures cost 1.31× their estimate: it has twelve
-/// lights, the model no term for them), 0.4 0.0163 / 0.0189 at 1.37× / 1.39×. 0.35 is
-/// the smallest share within the error bounds on both scenes.
+/// The adaptive preset's error budget (ꟻLIP over the bubbles' pixels).
+pub const ADAPTIVE_ERROR_BUDGET: f32 = 0.004;
+/// The adaptive preset's capture budget, a share of the main view's estimated cost:
+/// the smallest share of the bench's sweep within the error bounds on both scenes
+/// (`docs/reflections.md`).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.35;
 /// The most lights the lamp correction takes (its table's width:
-/// `app/lamp_history.rs`).
+/// `reflections/lamp_history.rs`).
 pub const MAX_CORRECTED_LAMPS: usize = 16;
 /// The frames of lamps the lamp correction remembers: a face older than this is not
-/// corrected (`app/lamp_history.rs`).
+/// corrected (`reflections/lamp_history.rs`).
 pub const LAMP_HISTORY_FRAMES: u32 = 256;
 /// Smallest face size chosen by screen size.
 pub const MIN_FACE: u32 = 16;
-/// The largest face `small_face_texels_per_radius` applies to.
+/// The largest face [`SMALL_FACE_TEXELS_PER_RADIUS`] applies to.
 pub const SMALL_FACE: u32 = 32;
-/// The adaptive preset's texels per pixel of radius for small faces: twice the rest's,
-/// so a bubble of more than 4 pixels' radius gets at least 32² faces. One frame at the
-/// bench's first timed instants (t = 2.0, 2.1, 2.18 s; 117 frames before each;
-/// `docs/bench/one-frame/`): the busy scene, whose bubbles are 5–12 pixels in radius,
-/// 0.0220 → 0.0207 mean at the same budget, every face fresh 0.0165 → 0.0147; the
-/// seeded one 0.0179 → 0.0173. Bubbles of 4 pixels or less keep 16², so 5000 bubbles,
-/// most of 1–3 pixels, start with the same memory; those over 4 pixels grow to 32² on
-/// their first capture (README, *Scaling*).
-pub const ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS: f32 = 4.0;
+/// Face texels per pixel of the bubble's radius on screen: a mirror sphere of radius
+/// r pixels turns its reflection by 2/r radians per pixel at its centre, and a face of
+/// n texels spans π/2, so π/4 ≈ 0.79 texels per pixel of radius give a texel per pixel;
+/// 2 gives a texel per pixel across the diameter.
+pub const TEXELS_PER_RADIUS: f32 = 2.0;
+/// The same for small faces: a small face's texel is one sample of what it sees, and
+/// its aliasing is most of a small bubble's error even when fresh, while its texels are
+/// cheap next to its draws (`capture_cost.rs`). A bubble of more than 4 pixels' radius
+/// gets at least 32² faces.
+pub const SMALL_FACE_TEXELS_PER_RADIUS: f32 = 4.0;
 
 /// The preset names accepted by `--reflections` and `[reflections] preset`.
 pub const PRESETS: [&str; 4] = ["every-frame", "reference", "off", "adaptive"];
 
 impl ReflectionSettings {
     /// A named preset: `every-frame` (the report's scheme at `face_size`), `reference`
-    /// (the same at 512²), `off` (captured once) or `adaptive` (the demo's default;
-    /// layered capture where the driver has it). The first three capture in six
-    /// passes, as the report did.
+    /// (the same at 512² with the exact surface), `off` (captured once) or `adaptive`
+    /// (the demo's default; layered capture where the driver has it). The first three
+    /// capture in six passes, as the report did.
     pub fn preset(name: &str, face_size: u32) -> Result<Self, String> {
         let every = ReflectionSettings {
-            face_size,
+            faces: FaceSize::Fixed(face_size),
             ..Default::default()
         };
         match name {
             "every-frame" => Ok(every),
             "reference" => Ok(ReflectionSettings {
-                face_size: 512,
-                pixel_normals: true,
-                exact_surface: true,
+                faces: FaceSize::Fixed(512),
+                surface: Surface::Exact {
+                    in_faces: FaceBubbles::Exact,
+                },
                 ..every
             }),
             "off" => Ok(ReflectionSettings {
-                policy: Policy::Off,
+                schedule: Schedule::Once,
                 ..every
             }),
             "adaptive" => Ok(ReflectionSettings {
-                policy: Policy::Adaptive {
-                    error_budget: 0.004,
+                schedule: Schedule::Adaptive {
+                    error_budget: ADAPTIVE_ERROR_BUDGET,
+                    budget_share: ADAPTIVE_BUDGET_SHARE,
                 },
-                face_size: face_size.max(128),
-                face_by_screen: true,
-                small_face_texels_per_radius: ADAPTIVE_SMALL_FACE_TEXELS_PER_RADIUS,
-                // Captures at most about this share of the frame without them
-                // (`capture_cost.rs`), faces ranked by error over time per cost.
-                budget_share: ADAPTIVE_BUDGET_SHARE,
-                // The same image as six passes, and as fast or faster (`bubbles bench`).
+                faces: FaceSize::ByScreen {
+                    max: face_size.max(128),
+                },
+                share_distance: 0.0,
+                surface: Surface::Exact {
+                    in_faces: FaceBubbles::WobbledMesh,
+                },
+                freshness: Freshness::Invalidation { relight: true },
+                corrections: Corrections {
+                    parallax: true,
+                    lamps: true,
+                },
                 capture: CaptureMode::Layered,
-                // The true surface found at each pixel from a shell around it: even
-                // the finest mesh drawn as the surface misses the
-                // wobble's ripples by 2 % of the radius (`bubbles bench`, rows
-                // `seed-exact-surface` and `adaptive-0.004-mesh-surface`).
-                pixel_normals: true,
-                exact_surface: true,
-                // The shell's tessellation no longer shows: coarse shells for small
-                // bubbles save vertices (`adaptive-0.004-one-mesh`).
-                lod_by_screen: true,
-                // Bubbles in a reflection need not be exact
-                // (`adaptive-0.004-layered-exact-in-faces`).
-                face_bubbles_as_mesh: true,
-                // A face nothing changed in is not captured again (`invalidation.rs`).
-                invalidation: true,
-                parallax_correction: true,
-                // A face whose geometry did not change keeps its G-buffer.
-                relight: true,
-                // A stale face corrected for the lamps' motion since its capture
-                // (`adaptive-0.004-layered-no-lamp-correction`).
-                lamp_correction: true,
-                ..every
             }),
             other => Err(format!(
                 "unknown reflections preset '{}' (expected {})",
@@ -268,115 +237,133 @@ impl ReflectionSettings {
         }
     }
 
-    /// Whether the meshes are wobbled once a frame (`wobble_once`; with the exact
-    /// surface the vertex stage computes no wobble to share).
-    pub fn wobbles_once(&self) -> bool {
-        self.wobble_once && !self.exact_surface
+    /// The largest face size a probe may have.
+    pub fn max_face(&self) -> u32 {
+        match self.faces {
+            FaceSize::Fixed(s) => s,
+            FaceSize::ByScreen { max } => max,
+        }
     }
 
-    /// Whether probes keep their G-buffers and re-light (`relight` needs invalidation to
-    /// know what changed, and layered capture: the kept G-buffer is a layered one).
-    pub fn relights(&self) -> bool {
-        self.relight && self.invalidation && self.capture == CaptureMode::Layered
+    /// The face size a probe starts with (by screen size: the smallest, growing on its
+    /// first capture).
+    pub fn first_face(&self) -> u32 {
+        match self.faces {
+            FaceSize::Fixed(s) => s,
+            FaceSize::ByScreen { .. } => MIN_FACE,
+        }
     }
 
     /// The face size for a probe whose largest bubble has `radius_px` on screen.
     pub fn face_size_for(&self, radius_px: f32) -> u32 {
-        if !self.face_by_screen {
-            return self.face_size;
-        }
-        // `face_texels_per_radius` texels per pixel of radius, or for a small face
-        // `small_face_texels_per_radius` (the larger), rounded up to a power of two.
+        let max = match self.faces {
+            FaceSize::Fixed(s) => return s,
+            FaceSize::ByScreen { max } => max,
+        };
         let texels = |per_radius: f32| (per_radius * radius_px).clamp(1.0, 1e6).ceil() as u32;
-        let small = texels(self.small_face_texels_per_radius).min(SMALL_FACE);
-        let wanted = texels(self.face_texels_per_radius).max(small);
+        let small = texels(SMALL_FACE_TEXELS_PER_RADIUS).min(SMALL_FACE);
+        let wanted = texels(TEXELS_PER_RADIUS).max(small);
         wanted
             .next_power_of_two()
-            .clamp(MIN_FACE, self.face_size.max(MIN_FACE))
+            .clamp(MIN_FACE, max.max(MIN_FACE))
     }
 
     /// Whether a budget limits the faces of a frame (then empty maps fill over frames,
     /// their bubbles borrowing a neighbour's map meanwhile).
     pub fn limits_faces(&self) -> bool {
-        self.budget_faces > 0 || (self.budget_share > 0.0 && self.policy != Policy::Fixed)
+        match self.schedule {
+            Schedule::Once => false,
+            Schedule::Fixed { budget_faces, .. } => budget_faces > 0,
+            Schedule::Adaptive { budget_share, .. } => budget_share > 0.0,
+        }
+    }
+
+    /// Whether faces are kept until what they see changes.
+    pub fn invalidates(&self) -> bool {
+        matches!(self.freshness, Freshness::Invalidation { .. })
+    }
+
+    /// Whether probes keep their G-buffers and re-light.
+    pub fn relights(&self) -> bool {
+        self.freshness == Freshness::Invalidation { relight: true }
+    }
+
+    /// Whether the main view draws the exact surface.
+    pub fn exact_surface(&self) -> bool {
+        matches!(self.surface, Surface::Exact { .. })
+    }
+
+    /// Whether cube faces draw the other bubbles as meshes wobbled once a frame.
+    pub fn face_bubbles_as_mesh(&self) -> bool {
+        self.surface
+            == Surface::Exact {
+                in_faces: FaceBubbles::WobbledMesh,
+            }
+    }
+
+    /// Whether bubble shells are tessellated by their size on screen (with the exact
+    /// surface the shell's tessellation does not show).
+    pub fn lod_by_screen(&self) -> bool {
+        self.exact_surface()
     }
 }
 
 impl fmt::Display for ReflectionSettings {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        match self.policy {
-            Policy::Off => write!(f, "off")?,
-            Policy::Fixed => write!(f, "every {} frame(s)", self.interval)?,
-            Policy::Adaptive { error_budget } => {
-                write!(f, "adaptive (error budget {error_budget})")?
+        match self.schedule {
+            Schedule::Once => write!(f, "once")?,
+            Schedule::Fixed {
+                interval,
+                budget_faces,
+            } => {
+                write!(f, "every {interval} frame(s)")?;
+                if budget_faces > 0 {
+                    write!(f, ", ≤ {budget_faces} faces/frame")?;
+                }
+            }
+            Schedule::Adaptive {
+                error_budget,
+                budget_share,
+            } => {
+                write!(f, "adaptive (error budget {error_budget}")?;
+                if budget_share > 0.0 {
+                    write!(f, ", captures ≤ {budget_share}× the main view")?;
+                }
+                write!(f, ")")?;
             }
         }
-        write!(
-            f,
-            ", faces {}{}",
-            self.face_size,
-            if self.face_by_screen {
-                " max, by screen size"
-            } else {
-                ""
-            }
-        )?;
-        if self.budget_faces > 0 {
-            write!(f, ", ≤ {} faces/frame", self.budget_faces)?;
-        }
-        if self.budget_share > 0.0 && matches!(self.policy, Policy::Adaptive { .. }) {
-            write!(
-                f,
-                ", captures ≤ {}× the main view (estimated)",
-                self.budget_share
-            )?;
+        match self.faces {
+            FaceSize::Fixed(s) => write!(f, ", faces {s}")?,
+            FaceSize::ByScreen { max } => write!(f, ", faces by screen size up to {max}")?,
         }
         if self.share_distance > 0.0 {
             write!(f, ", shared within {}", self.share_distance)?;
         }
-        if self.invalidation {
-            write!(f, ", invalidation")?;
+        match self.surface {
+            Surface::Mesh => write!(f, ", mesh surface")?,
+            Surface::Exact { in_faces } => {
+                write!(f, ", exact surface")?;
+                if in_faces == FaceBubbles::WobbledMesh {
+                    write!(f, " (meshes in faces)")?;
+                }
+            }
         }
-        if self.parallax_correction {
+        match self.freshness {
+            Freshness::Expiry => {}
+            Freshness::Invalidation { relight } => {
+                write!(f, ", invalidation")?;
+                if relight {
+                    write!(f, ", re-lit on kept G-buffers")?;
+                }
+            }
+        }
+        if self.corrections.parallax {
             write!(f, ", parallax-corrected")?;
         }
-        if self.relights() {
-            write!(f, ", re-lit on kept G-buffers")?;
-        }
-        if self.lamp_correction {
+        if self.corrections.lamps {
             write!(f, ", lamp-corrected")?;
         }
-        if self.wobbles_once() {
-            write!(f, ", wobbled once per frame")?;
-        }
-        if self.face_bubbles_as_mesh {
-            write!(f, ", bubbles in faces as wobbled meshes")?;
-        }
-        if self.exact_surface {
-            write!(f, ", exact surface per pixel")?;
-        } else if self.pixel_normals {
-            write!(f, ", normals per pixel")?;
-        }
-        if self.lod_by_screen {
-            write!(f, ", tessellation by screen size")?;
-        } else if self.fine_tessellation {
-            write!(f, ", finest sphere mesh")?;
-        }
         write!(f, ", {} capture", self.capture.name())
-    }
-}
-
-impl FromStr for Priority {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "round-robin" => Ok(Priority::RoundRobin),
-            "screen-size" => Ok(Priority::ScreenSize),
-            _ => Err(format!(
-                "unknown priority '{}' (expected round-robin or screen-size)",
-                framework::input_file::excerpt(s)
-            )),
-        }
     }
 }
 
@@ -390,54 +377,15 @@ pub fn share_groups(centres: &[Vec3], distance: f32) -> Vec<Vec<usize>> {
     }
     let mut groups: Vec<Vec<usize>> = Vec::new();
     for (i, c) in centres.iter().enumerate() {
-        let near = groups
+        match groups
             .iter_mut()
-            .find(|g| distance > 0.0 && (centres[g[0]] - *c).length() < distance);
-        match near {
+            .find(|g| (centres[g[0]] - *c).length() < distance)
+        {
             Some(g) => g.push(i),
             None => groups.push(vec![i]),
         }
     }
     groups
-}
-
-/// One face that may be captured this frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FaceCandidate {
-    /// The probe.
-    pub probe: usize,
-    /// The face index (GL order).
-    pub face: usize,
-    /// Frames since it was captured (`u32::MAX`: never).
-    pub age: u32,
-    /// The probe's radius on screen, pixels.
-    pub radius_px: f32,
-}
-
-/// Picks which of the due faces to capture: all of them without a budget; with one,
-/// faces never captured first (their bubbles borrow a neighbour's map meanwhile), then
-/// in priority order, up to `budget`.
-pub fn choose_faces(
-    mut due: Vec<FaceCandidate>,
-    budget: u32,
-    priority: Priority,
-) -> Vec<FaceCandidate> {
-    if budget == 0 {
-        return due;
-    }
-    let key = |c: &FaceCandidate| match priority {
-        Priority::RoundRobin => c.age as f32,
-        Priority::ScreenSize => c.radius_px.max(1e-3) * (1.0 + c.age.min(1 << 20) as f32),
-    };
-    due.sort_by(|a, b| {
-        (b.age == u32::MAX)
-            .cmp(&(a.age == u32::MAX))
-            .then(key(b).total_cmp(&key(a)))
-            .then(a.probe.cmp(&b.probe))
-            .then(a.face.cmp(&b.face))
-    });
-    due.truncate(budget as usize);
-    due
 }
 
 #[cfg(test)]
@@ -452,17 +400,19 @@ mod tests {
         assert_eq!(
             ReflectionSettings::preset("reference", 64)
                 .unwrap()
-                .face_size,
+                .max_face(),
             512
         );
         assert!(ReflectionSettings::preset("fast", 64).is_err());
+        let adaptive = ReflectionSettings::preset("adaptive", 64).unwrap();
+        assert!(adaptive.relights() && adaptive.face_bubbles_as_mesh());
+        assert_eq!(adaptive.max_face(), 128);
     }
 
     #[test]
     fn face_size_follows_screen_size() {
         let s = ReflectionSettings {
-            face_by_screen: true,
-            face_size: 256,
+            faces: FaceSize::ByScreen { max: 256 },
             ..Default::default()
         };
         assert_eq!(s.face_size_for(3.0), MIN_FACE);
@@ -474,20 +424,14 @@ mod tests {
     #[test]
     fn small_faces_get_more_texels_per_radius_up_to_the_small_limit() {
         let adaptive = ReflectionSettings::preset("adaptive", 128).unwrap();
-        let two = ReflectionSettings {
-            small_face_texels_per_radius: 2.0,
-            ..adaptive
-        };
-        // 1–4 pixels: 16² either way (a bubble of a few pixels shows no detail).
+        // 1–4 pixels: 16² (a bubble of a few pixels shows no detail); 4–8 pixels: 32²
+        // at four texels per pixel of radius (two would give 16²).
         for r in [1.0, 3.0, 4.0] {
             assert_eq!(adaptive.face_size_for(r), MIN_FACE, "radius {r}");
         }
-        // 4–8 pixels: 16² at two texels per pixel of radius, 32² at four.
-        assert_eq!(two.face_size_for(6.0), 16);
         assert_eq!(adaptive.face_size_for(6.0), SMALL_FACE);
         // Above the small limit the rule is the rest's: 20 px → 40 → 64², not 128².
         assert_eq!(adaptive.face_size_for(20.0), 64);
-        assert_eq!(two.face_size_for(20.0), 64);
         assert_eq!(adaptive.face_size_for(5000.0), 128);
     }
 
@@ -497,16 +441,11 @@ mod tests {
             .unwrap()
             .limits_faces());
         assert!(!ReflectionSettings::default().limits_faces());
-        let fixed_ms = ReflectionSettings {
-            budget_share: 0.5,
-            ..Default::default()
-        };
-        assert!(
-            !fixed_ms.limits_faces(),
-            "the fixed policy has no cost budget"
-        );
         let faces = ReflectionSettings {
-            budget_faces: 3,
+            schedule: Schedule::Fixed {
+                interval: 1,
+                budget_faces: 3,
+            },
             ..Default::default()
         };
         assert!(faces.limits_faces());
@@ -522,30 +461,5 @@ mod tests {
         ];
         assert_eq!(share_groups(&c, 1.0), vec![vec![0, 1], vec![2, 3]]);
         assert_eq!(share_groups(&c, 0.0).len(), 4);
-    }
-
-    #[test]
-    fn budget_takes_never_captured_then_by_priority() {
-        let f = |probe, face, age| FaceCandidate {
-            probe,
-            face,
-            age,
-            radius_px: 10.0,
-        };
-        let due = vec![f(0, 0, 3), f(0, 1, 9), f(1, 0, u32::MAX), f(1, 1, 1)];
-        let chosen = choose_faces(due.clone(), 2, Priority::RoundRobin);
-        assert_eq!(chosen, vec![f(1, 0, u32::MAX), f(0, 1, 9)]);
-        assert_eq!(choose_faces(due.clone(), 0, Priority::RoundRobin).len(), 4);
-        let big = FaceCandidate {
-            radius_px: 100.0,
-            ..f(2, 3, 1)
-        };
-        let mut with_big = due;
-        with_big.push(big);
-        let chosen = choose_faces(with_big, 2, Priority::ScreenSize);
-        assert_eq!(
-            chosen[1], big,
-            "a big bubble's face before older faces of small ones"
-        );
     }
 }

@@ -103,39 +103,31 @@ impl MemoryEstimate {
     pub fn first_frame(scene: &Scene, probes: usize, layered: bool) -> Self {
         let (w, h) = (scene.render.width as u64, scene.render.height as u64);
         let r = &scene.reflections;
-        let first = if r.face_by_screen {
-            crate::reflections::settings::MIN_FACE
-        } else {
-            r.face_size
-        };
+        let first = r.first_face();
         let mut e = MemoryEstimate::default();
         e.add(
             format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
-        // Each bubble's wobbled copies of its mesh: position and normal per vertex,
-        // (segments + 1) × (rings + 1) vertices. The main view's is at most the finest
-        // level; the cube faces' is at the level of the bubble's size in a face, finer
-        // than the default 48×24 only where it spans over 58 texels of radius (a few
-        // bubbles next to a large probe), so the default level is counted for it.
+        // Each bubble's wobbled copy of its mesh for the cube faces: position and normal
+        // per vertex, (segments + 1) × (rings + 1) vertices, at the level of the
+        // bubble's size in a face — finer than the default 48×24 only where it spans
+        // over 58 texels of radius (a few bubbles next to a large probe), so the default
+        // level is counted for it.
         let vertices = |lod: usize| {
             let (segments, rings) = crate::render::tessellation::LODS[lod];
             ((segments + 1) * (rings + 1)) as u64
         };
         let n = scene.bubbles.len() as u64;
-        if r.wobbles_once() {
-            let bytes = n * vertices(crate::render::tessellation::FINEST_LOD) * 24;
-            e.add(format!("{n} wobbled meshes"), bytes);
-        }
-        if r.face_bubbles_as_mesh {
+        if r.face_bubbles_as_mesh() {
             let bytes = n * vertices(crate::render::tessellation::DEFAULT_LOD) * 24;
             e.add(format!("{n} wobbled meshes for the cube faces"), bytes);
         }
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
             e.add(format!("anti-aliasing input {w}x{h}"), w * h * 4);
         }
-        if r.lamp_correction {
-            // `app/lamp_history.rs`: RGBA32F, two texels a lamp, a row a frame.
+        if r.corrections.lamps {
+            // `reflections/lamp_history.rs`: RGBA32F, two texels a lamp, a row a frame.
             use crate::reflections::settings::{LAMP_HISTORY_FRAMES, MAX_CORRECTED_LAMPS};
             let (lamps, rows) = (MAX_CORRECTED_LAMPS as u64, LAMP_HISTORY_FRAMES as u64);
             e.add("the lamps of the last frames".into(), 2 * lamps * rows * 16);
@@ -145,7 +137,7 @@ impl MemoryEstimate {
                 format!("{probes} cube maps at {first}² with mip levels"),
                 probes as u64 * cube_map_bytes(first),
             );
-            if r.lamp_correction {
+            if r.corrections.lamps {
                 e.add(
                     format!("{probes} lookup maps at {first}² (lamp correction)"),
                     probes as u64 * lookup_maps_bytes(first),
@@ -183,7 +175,7 @@ impl MemoryEstimate {
         let mut e = Self::first_frame(scene, 0, layered);
         let cubes: u64 = sizes.iter().map(|&s| cube_map_bytes(s)).sum();
         e.add(format!("{} cube maps", sizes.len()), cubes);
-        if scene.reflections.lamp_correction {
+        if scene.reflections.corrections.lamps {
             let lookup: u64 = sizes.iter().map(|&s| lookup_maps_bytes(s)).sum();
             e.add(
                 format!("{} lookup maps (lamp correction)", sizes.len()),
@@ -222,7 +214,7 @@ impl MemoryEstimate {
             .collect();
         Err(Error::Input(format!(
             "{}: the frame needs an estimated {} of GPU memory ({}), over the memory budget of {}; \
-             lower --width/--height, render.cube_size or reflections.face_size, use fewer bubbles \
+             lower --width/--height, render.cube_size or reflections.faces.size, use fewer bubbles \
              or share_distance, or raise --memory-budget",
             file.display(),
             human(total),
@@ -247,7 +239,7 @@ pub fn check_limits(scene: &Scene, caps: &Capabilities) -> Result<(), Error> {
             )));
         }
     }
-    let face = scene.reflections.face_size;
+    let face = scene.reflections.max_face();
     if face > caps.max_cube_map_size {
         return Err(Error::Input(format!(
             "{file}: cube face size {face} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE = {} of {}",

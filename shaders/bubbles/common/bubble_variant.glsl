@@ -9,12 +9,10 @@
 // drawing the other bubbles (README, "Bubbles in a reflection").
 #ifdef FACE_MESH
 const bool ExactSurface = false;
-const bool PixelNormals = false;
-const bool PreWobbled = true;
+const bool PreWobbled = true; // the mesh was wobbled this frame (transform feedback)
 const int Mode = FACE_MESH_MODE;
 #else
 uniform bool ExactSurface; // the mesh is a shell; each pixel finds the true surface
-uniform bool PixelNormals; // the surface's normal per pixel, not the mesh's
-uniform bool PreWobbled;   // the mesh was wobbled this frame (transform feedback)
+const bool PreWobbled = false;
 uniform int Mode;          // the render mode (bubble.fs's MODE_*)
 #endif

@@ -1,11 +1,9 @@
 //! Turns spanned values into checked settings, and spans into line and column.
 
 use super::checks::{check_integer, check_number, short_number};
-use super::spec::{FilmSpec, ReflectionSpec, S};
-use super::{limits, SceneError};
-use crate::reflections::settings::{Policy, Priority, ReflectionSettings};
+use super::spec::{FilmSpec, S};
+use super::SceneError;
 use crate::render::film::FilmSettings;
-use framework::render::CaptureMode;
 use glam::Vec3;
 use std::path::Path;
 
@@ -123,94 +121,6 @@ impl Checker<'_> {
         }
         Ok(Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32))
     }
-}
-
-pub(super) fn reflection_settings(
-    c: &Checker,
-    r: ReflectionSpec,
-    cube_size: u32,
-) -> Result<ReflectionSettings, SceneError> {
-    let (lo, hi) = limits::CUBE_SIZE;
-    let face_size = c.integer(&r.face_size, "reflections.face_size", cube_size, lo, hi)?;
-    let mut s = match &r.preset {
-        Some(p) => ReflectionSettings::preset(p.get_ref(), face_size)
-            .map_err(|m| c.error_at(Some(p.span().start), format!("reflections.preset: {m}")))?,
-        None => ReflectionSettings {
-            face_size,
-            ..Default::default()
-        },
-    };
-    if r.face_size.is_some() {
-        s.face_size = face_size;
-    }
-    if let Some(v) = r.face_by_screen {
-        s.face_by_screen = v;
-    }
-    s.interval = c.integer(&r.interval, "reflections.interval", s.interval, 1, 1000)?;
-    s.budget_faces = c.integer(
-        &r.budget_faces,
-        "reflections.budget_faces",
-        s.budget_faces,
-        0,
-        1_000_000,
-    )?;
-    if let Some(b) = &r.budget_share {
-        if !matches!(s.policy, Policy::Adaptive { .. }) {
-            return Err(c.error_at(
-                Some(b.span().start),
-                "reflections.budget_share: only the adaptive preset has a capture budget".into(),
-            ));
-        }
-        let share = c.number(&r.budget_share, "reflections.budget_share", 0.0, 0.0, 100.0)?;
-        s.budget_share = share as f32;
-    }
-    if let Some(p) = &r.priority {
-        s.priority = p
-            .get_ref()
-            .parse::<Priority>()
-            .map_err(|m| c.error_at(Some(p.span().start), format!("reflections.priority: {m}")))?;
-    }
-    s.share_distance = c.number(
-        &r.share_distance,
-        "reflections.share_distance",
-        s.share_distance as f64,
-        0.0,
-        1e6,
-    )? as f32;
-    // The on/off knobs: a key left out keeps the preset's value.
-    for (key, knob) in [
-        (r.lod_by_screen, &mut s.lod_by_screen),
-        (r.pixel_normals, &mut s.pixel_normals),
-        (r.exact_surface, &mut s.exact_surface),
-        (r.invalidation, &mut s.invalidation),
-        (r.parallax_correction, &mut s.parallax_correction),
-        (r.relight, &mut s.relight),
-        (r.lamp_correction, &mut s.lamp_correction),
-        (r.wobble_once, &mut s.wobble_once),
-        (r.face_bubbles_as_mesh, &mut s.face_bubbles_as_mesh),
-    ] {
-        if let Some(v) = key {
-            *knob = v;
-        }
-    }
-    if let Some(mode) = &r.capture {
-        s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
-            c.error_at(Some(mode.span().start), format!("reflections.capture: {m}"))
-        })?;
-    }
-    if let Some(e) = &r.error_budget {
-        let budget = c.positive(&Some(e.clone()), "reflections.error_budget", 0.004, 1.0)? as f32;
-        match &mut s.policy {
-            Policy::Adaptive { error_budget } => *error_budget = budget,
-            _ => {
-                return Err(c.error_at(
-                    Some(e.span().start),
-                    "reflections.error_budget: only the adaptive preset has an error budget".into(),
-                ))
-            }
-        }
-    }
-    Ok(s)
 }
 
 /// The `film = { … }` of a bubble, each field defaulted and range-checked.

@@ -17,26 +17,8 @@
 //! memory_budget = "2GiB"   # GPU memory the frame may plan to use (KiB, MiB or GiB)
 //! antialias = "fxaa"       # none | fxaa (default: fxaa in the window, none headless)
 //!
-//! [reflections]            # how the cube maps are kept up to date (reflections.rs)
-//! preset = "every-frame"   # every-frame | reference | off | adaptive
-//! face_size = 128          # overrides render.cube_size; 1 ..= 4096
-//! face_by_screen = false   # face size from the bubble's size on screen
-//! interval = 1             # capture each cube map every n-th frame
-//! budget_faces = 0         # at most this many faces per frame (0: no limit)
-//! priority = "round-robin" # round-robin | screen-size (the fixed policy's face budget)
-//! share_distance = 0.0     # bubbles closer than this share one cube map
-//! lod_by_screen = false    # sphere tessellation from size on screen
-//! pixel_normals = false    # the wobbled surface's normal per pixel
-//! exact_surface = false    # the true wobbled surface per pixel, a ray cast (adaptive's default)
-//! invalidation = false     # re-capture a face only when what it sees changed (adaptive's default)
-//! parallax_correction = false  # correct moved or lent maps against the courtyard (adaptive's default)
-//! wobble_once = false      # with the mesh as the surface: wobble each mesh once a frame (transform feedback), the same image
-//! face_bubbles_as_mesh = false  # in cube faces, other bubbles as meshes wobbled once a frame, not the exact surface (adaptive's default)
-//! relight = false          # with invalidation, layered: re-light or re-composite a face on its kept G-buffer when its geometry did not change (adaptive's default)
-//! lamp_correction = false  # correct a stale map for the lamps' change since its capture (adaptive's default; at most 16 lights)
-//! capture = "six-passes"  # or layered: all faces in one pass, same image (adaptive's default)
-//! error_budget = 0.004     # adaptive only: allowed mean error over the bubbles' pixels from stale maps
-//! budget_share = 0.35      # adaptive only: captures cost at most this share of the main view (estimated; 0: no limit; adaptive's default)
+//! [reflections]            # how the cube maps are kept up to date: a preset and the
+//! preset = "every-frame"   # sub-tables that change it (every key: reflection_keys.rs)
 //!
 //! [environment]
 //! courtyard = true         # the framework's demo environment
@@ -106,11 +88,13 @@ pub const MAX_SCENE_BYTES: u64 = 1 << 20;
 mod checker;
 mod checks;
 mod messages;
+mod reflection_keys;
 mod spec;
 
-use checker::{film_settings, reflection_settings, Checker};
+use checker::{film_settings, Checker};
 pub use checks::{check_integer, check_number, limits, parse_memory_size, short_number};
 use messages::{field_at, shorten_quoted, table_at, with_suggestion};
+use reflection_keys::reflection_settings;
 use spec::FileSpec;
 
 /// A scene-file error: where and what.

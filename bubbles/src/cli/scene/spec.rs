@@ -12,7 +12,7 @@ pub(super) type S<T> = Spanned<T>;
 #[serde(deny_unknown_fields)]
 pub(super) struct FileSpec {
     pub(super) render: Option<RenderSpec>,
-    pub(super) reflections: Option<ReflectionSpec>,
+    pub(super) reflections: Option<super::reflection_keys::ReflectionSpec>,
     pub(super) environment: Option<EnvironmentSpec>,
     pub(super) camera: Option<CameraSpec>,
     #[serde(default)]
@@ -49,30 +49,6 @@ pub(super) struct RenderSpec {
     pub(super) world_offset: Option<S<Vec<f64>>>,
     pub(super) memory_budget: Option<S<String>>,
     pub(super) antialias: Option<S<String>>,
-}
-
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-pub(super) struct ReflectionSpec {
-    pub(super) preset: Option<S<String>>,
-    pub(super) face_size: Option<S<i64>>,
-    pub(super) face_by_screen: Option<bool>,
-    pub(super) interval: Option<S<i64>>,
-    pub(super) budget_faces: Option<S<i64>>,
-    pub(super) budget_share: Option<S<f64>>,
-    pub(super) priority: Option<S<String>>,
-    pub(super) share_distance: Option<S<f64>>,
-    pub(super) lod_by_screen: Option<bool>,
-    pub(super) pixel_normals: Option<bool>,
-    pub(super) exact_surface: Option<bool>,
-    pub(super) invalidation: Option<bool>,
-    pub(super) parallax_correction: Option<bool>,
-    pub(super) relight: Option<bool>,
-    pub(super) lamp_correction: Option<bool>,
-    pub(super) wobble_once: Option<bool>,
-    pub(super) face_bubbles_as_mesh: Option<bool>,
-    pub(super) error_budget: Option<S<f64>>,
-    pub(super) capture: Option<S<String>>,
 }
 
 #[derive(Deserialize, Default)]

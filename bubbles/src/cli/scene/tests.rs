@@ -1,6 +1,6 @@
 //! Unit tests of the scene parser (the bad-input table is in `bubbles/tests/bad_input.rs`).
 use super::*;
-use crate::reflections::settings::Policy;
+use crate::reflections::settings::{FaceBubbles, FaceSize, Freshness, Schedule, Surface};
 use framework::render::CaptureMode;
 
 fn err(text: &str) -> SceneError {
@@ -35,25 +35,111 @@ fn a_full_file_parses() {
 }
 
 #[test]
-fn the_reflections_table_sets_every_knob() {
+fn the_reflections_tables_set_every_knob() {
     let s = parse(
-        "[reflections]\npreset = \"adaptive\"\nface_size = 64\nbudget_faces = 5\n\
-         error_budget = 0.01\ncapture = \"layered\"\nshare_distance = 0.5\nbudget_share = 0.25\n",
+        "[reflections]\npreset = \"adaptive\"\ncapture = \"layered\"\nshare_distance = 0.5\n\
+         [reflections.schedule]\nerror_budget = 0.01\nbudget_share = 0.25\n\
+         [reflections.faces]\nsize = 64\n\
+         [reflections.surface]\nin_faces = \"exact\"\n\
+         [reflections.freshness]\nrelight = false\n\
+         [reflections.corrections]\nlamps = false\n",
         Path::new("f.toml"),
     )
     .unwrap();
     let r = s.reflections;
     assert!(s.reflections_from_file);
+    let adaptive = Schedule::Adaptive {
+        error_budget: 0.01,
+        budget_share: 0.25,
+    };
     assert_eq!(
-        (r.face_size, r.budget_faces, r.share_distance),
-        (64, 5, 0.5)
+        (r.schedule, r.faces),
+        (adaptive, FaceSize::ByScreen { max: 64 })
     );
-    assert_eq!(r.policy, Policy::Adaptive { error_budget: 0.01 });
+    let exact = Surface::Exact {
+        in_faces: FaceBubbles::Exact,
+    };
+    assert_eq!((r.surface, r.share_distance), (exact, 0.5));
+    assert_eq!(r.freshness, Freshness::Invalidation { relight: false });
+    assert!(r.corrections.parallax && !r.corrections.lamps);
     assert_eq!(r.capture, CaptureMode::Layered);
-    assert_eq!(r.budget_share, 0.25);
+    // The fixed policy's keys, from the default preset.
+    let s = parse(
+        "[reflections.schedule]\ninterval = 4\nbudget_faces = 5\n[reflections.faces]\nby_screen = true\n",
+        Path::new("f.toml"),
+    )
+    .unwrap();
+    let fixed = Schedule::Fixed {
+        interval: 4,
+        budget_faces: 5,
+    };
+    assert_eq!(s.reflections.schedule, fixed);
+    assert_eq!(s.reflections.faces, FaceSize::ByScreen { max: 128 });
     assert_eq!(
         parse("", Path::new("f.toml")).unwrap().reflections.capture,
         CaptureMode::SixPasses
+    );
+}
+
+#[test]
+fn a_key_of_another_variant_is_refused_at_its_place() {
+    for (text, line, column, message) in [
+        (
+            "[reflections.schedule]\nerror_budget = 0.01\n",
+            2,
+            16,
+            "reflections.schedule.error_budget: only the adaptive policy has it",
+        ),
+        (
+            "[reflections]\npreset = \"adaptive\"\n[reflections.schedule]\ninterval = 2\n",
+            4,
+            12,
+            "reflections.schedule.interval: only the fixed policy has it",
+        ),
+        (
+            "[reflections.surface]\nin_faces = \"mesh\"\n",
+            2,
+            12,
+            "reflections.surface.in_faces: only the exact surface",
+        ),
+        (
+            "[reflections.freshness]\nrelight = true\n",
+            2,
+            11,
+            "reflections.freshness.relight: only with invalidation = true",
+        ),
+        (
+            "[reflections.freshness]\ninvalidation = true\nrelight = true\n",
+            3,
+            11,
+            "reflections.freshness.relight: needs capture = \"layered\"",
+        ),
+        (
+            "[reflections]\npreset = \"off\"\n[reflections.schedule]\nbudget_faces = 2\n",
+            4,
+            16,
+            "reflections.schedule.budget_faces: the once policy captures each map once",
+        ),
+        (
+            "[reflections.schedule]\npolicy = \"sometimes\"\n",
+            2,
+            10,
+            "reflections.schedule.policy: unknown policy 'sometimes'",
+        ),
+    ] {
+        let e = err(text);
+        assert_eq!((e.line, e.column), (line, column), "{e}");
+        assert!(e.message.starts_with(message), "{e}");
+    }
+    // A preset's relight goes with its layered capture.
+    let s = parse(
+        "[reflections]\npreset = \"adaptive\"\ncapture = \"six-passes\"\n",
+        Path::new("f.toml"),
+    )
+    .unwrap();
+    assert_eq!(
+        s.reflections.freshness,
+        Freshness::Invalidation { relight: false }
     );
 }
 

@@ -164,7 +164,7 @@ impl BubblesApp {
         &mut self,
         sizes: &[(bool, f32)],
     ) -> Result<Vec<ProbePlan>, Error> {
-        let correct_lamps = self.scene.reflections.lamp_correction;
+        let correct_lamps = self.scene.reflections.corrections.lamps;
         if let Some(map) = self.environment_only_map() {
             // Every reflection would be the environment alone, which is at infinity:
             // one map serves every point, so nothing is captured.
@@ -180,7 +180,7 @@ impl BubblesApp {
         }
         let samples = self.mode.samples_reflections();
         let scene_static = self.scene_is_static();
-        let invalidation = self.scene.reflections.invalidation;
+        let invalidation = self.scene.reflections.invalidates();
         let screen_area = (self.size.0 * self.size.1) as f32;
         let drawable = self.drawable_bubbles();
         let views: Vec<ProbeView> = self
@@ -259,7 +259,7 @@ impl BubblesApp {
             .collect();
         self.map_ready = vec![false; self.bubbles.len()];
         let correct = self.place_parallax_proxy();
-        let correct_lamps = self.scene.reflections.lamp_correction;
+        let correct_lamps = self.scene.reflections.corrections.lamps;
         for (i, b) in self.bubbles.iter().enumerate() {
             let source = if self.probes[b.probe].complete() {
                 Some(b.probe)
@@ -299,7 +299,7 @@ impl BubblesApp {
     /// Gives the bubble program the parallax proxy (the courtyard's interior, relative
     /// to the eye, open to the sky above the walls); whether maps are corrected at all.
     fn place_parallax_proxy(&self) -> bool {
-        let correct = self.scene.reflections.parallax_correction && self.scene.courtyard;
+        let correct = self.scene.reflections.corrections.parallax && self.scene.courtyard;
         let p = &self.bubble.program;
         p.set_uniform("ParallaxCorrection", correct);
         if correct {
@@ -340,7 +340,7 @@ impl BubblesApp {
             }
         }
         let settings = &self.scene.reflections;
-        let kind = (settings.relights(), settings.lamp_correction);
+        let kind = (settings.relights(), settings.corrections.lamps);
         let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted, kind)?;
         for &node in &self.probes[p].member_nodes {
             if let Some(g) = self.world.geometry_mut(node) {
@@ -373,7 +373,11 @@ impl BubblesApp {
         }
         let face = FaceDetail {
             size: probe.size(),
-            meshes: self.scene.reflections.lod_by_screen.then_some(&self.meshes),
+            meshes: self
+                .scene
+                .reflections
+                .lod_by_screen()
+                .then_some(&self.meshes),
             wobbled: self
                 .face_bubble
                 .as_ref()

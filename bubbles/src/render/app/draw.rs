@@ -169,8 +169,7 @@ pub(super) fn draw_bubbles_except(
                 // A plain sphere of another level: wobbled (or, with the exact surface,
                 // its shell) in this draw.
                 let mut u = Uniforms::new();
-                u.set("ShellRadius", Tessellations::shell(lod, amplitude))
-                    .set("PreWobbled", false);
+                u.set("ShellRadius", Tessellations::shell(lod, amplitude));
                 Some((meshes.mesh(lod), u))
             }
             _ => None,

@@ -11,7 +11,7 @@
 //! ```
 
 use super::*;
-use crate::render::tessellation::{lod_for_radius, projected_radius, FINEST_LOD};
+use crate::render::tessellation::{lod_for_radius, projected_radius};
 use framework::render::frame_graph::kinds::{
     GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
 };
@@ -58,7 +58,7 @@ impl BubblesApp {
         let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
         let sizes = self.screen_sizes(&view);
         self.choose_tessellation(&sizes)?;
-        if self.scene.reflections.invalidation {
+        if self.scene.reflections.invalidates() {
             self.invalidate_faces();
         }
         self.record_lamps()?;
@@ -76,40 +76,23 @@ impl BubblesApp {
         Ok(())
     }
 
-    /// Gives each bubble its sphere mesh for the main view: by its size on screen, or
-    /// one for all (captures choose again by size in the face: `draw.rs`); with
-    /// `wobble_once`, that mesh wobbled for this frame.
+    /// Gives each bubble its sphere mesh for the main view: with the exact surface a
+    /// shell by its size on screen, else the one mesh all bubbles share (captures choose
+    /// again by size in the face: `draw.rs`).
     fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) -> Result<(), Error> {
-        self.wobbled.resize(self.bubbles.len(), None);
-        for (i, (b, &(_, radius_px))) in self.bubbles.iter().zip(sizes).enumerate() {
-            let lod = if self.scene.reflections.lod_by_screen {
-                lod_for_radius(radius_px)
-            } else if self.scene.reflections.fine_tessellation {
-                FINEST_LOD
-            } else {
-                DEFAULT_LOD
+        let by_screen = self.scene.reflections.lod_by_screen();
+        for (b, &(_, radius_px)) in self.bubbles.iter().zip(sizes) {
+            let lod = match (self.forced_lod, by_screen) {
+                (Some(lod), _) => lod,
+                (None, true) => lod_for_radius(radius_px),
+                (None, false) => DEFAULT_LOD,
             };
             let shell = Tessellations::shell(lod, b.settings.wobble_amplitude);
             let Some(g) = self.world.geometry_mut(b.node) else {
                 continue;
             };
             g.uniforms.set("ShellRadius", shell);
-            let program = self
-                .wobble
-                .as_ref()
-                .filter(|_| self.scene.reflections.wobbles_once());
-            let Some(program) = program else {
-                g.vertex_array = self.meshes.mesh(lod).clone();
-                continue;
-            };
-            let gl = self.renderer.gl();
-            let target = wobble_buffer(&self.meshes, gl, &mut self.wobbled[i], lod)?;
-            let uniforms = wobble_uniforms(&g.uniforms);
-            let source = self.meshes.mesh(lod);
-            self.renderer
-                .transform_vertices(program, &uniforms, source, &target)?;
-            g.vertex_array = target;
-            g.uniforms.set("PreWobbled", true);
+            g.vertex_array = self.meshes.mesh(lod).clone();
         }
         Ok(())
     }
@@ -122,7 +105,7 @@ impl BubblesApp {
     /// wobbled this frame; one that no such face draws keeps last frame's, unused.
     fn wobble_for_faces(&mut self, plans: &[ProbePlan]) -> Result<(), Error> {
         self.face_wobbled.resize(self.bubbles.len(), None);
-        let as_mesh = self.scene.reflections.face_bubbles_as_mesh;
+        let as_mesh = self.scene.reflections.face_bubbles_as_mesh();
         let Some(program) = self.wobble.clone().filter(|_| as_mesh) else {
             return Ok(());
         };

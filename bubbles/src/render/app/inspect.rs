@@ -84,6 +84,14 @@ impl BubblesApp {
             .count()
     }
 
+    /// Draws every bubble in the main view with the sphere of tessellation level `lod`
+    /// (`render::tessellation::LODS`), or, with `None`, as the settings choose. Shows
+    /// what the mesh does to the image: the report's surface follows it, the exact
+    /// surface does not (`bubbles/tests/exact_surface.rs`).
+    pub fn force_tessellation(&mut self, lod: Option<usize>) {
+        self.forced_lod = lod;
+    }
+
     /// What the app planned to allocate at start (the frame's targets and the content),
     /// checked against the memory budget.
     pub fn memory_estimate(&self) -> &crate::render::memory::MemoryEstimate {

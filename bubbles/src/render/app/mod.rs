@@ -21,7 +21,9 @@ use crate::cli::scene::Scene;
 use crate::physics::noise::NoiseVariant;
 use crate::reflections::probe::Probe;
 use crate::reflections::schedule::{due_faces, ProbeView};
-use crate::reflections::settings::{share_groups, ReflectionSettings, MAX_CORRECTED_LAMPS};
+use crate::reflections::settings::{
+    share_groups, Freshness, ReflectionSettings, MAX_CORRECTED_LAMPS,
+};
 use crate::render::bubble::Bubble;
 use crate::render::look::Look;
 use crate::render::memory::{self, MemoryEstimate};
@@ -94,7 +96,7 @@ pub struct FrameStats {
     /// Cube-map faces rendered.
     pub cube_faces: u32,
     /// Of those, faces whose G-buffer was rendered (the rest were re-lit or
-    /// re-composited on a kept G-buffer: `[reflections] relight`).
+    /// re-composited on a kept G-buffer: `[reflections.freshness] relight`).
     pub faces_geometry: u32,
     /// Faces re-lit on their kept G-buffer (light pass and composite only).
     pub faces_relit: u32,
@@ -170,12 +172,10 @@ pub struct BubblesApp {
     probes: Vec<Probe>,
     /// The bubble sphere at every tessellation.
     meshes: Tessellations,
-    /// With `wobble_once` or `face_bubbles_as_mesh`: the program that wobbles a mesh by
-    /// transform feedback. With `wobble_once`, per bubble its wobbled mesh for the main
-    /// view (with the level it copies); with `face_bubbles_as_mesh`, the one the cube
-    /// faces draw this frame.
+    /// With bubbles drawn into faces as meshes: the program that wobbles a mesh by
+    /// transform feedback, and per bubble the mesh the cube faces draw this frame (with
+    /// the level it copies).
     wobble: Option<Rc<ShaderProgram>>,
-    wobbled: Vec<Option<LevelMesh>>,
     face_wobbled: Vec<Option<LevelMesh>>,
     /// With `face_bubbles_as_mesh`: the pipelines of the bubble program specialised
     /// for drawing those meshes, and the mode they were made for (made when a capture
@@ -191,6 +191,8 @@ pub struct BubblesApp {
     warned_budget: bool,
     /// What the app planned to allocate at start: the frame's targets and the content.
     memory: MemoryEstimate,
+    /// [`BubblesApp::force_tessellation`]'s level, if any.
+    forced_lod: Option<usize>,
 }
 
 impl BubblesApp {
@@ -279,18 +281,18 @@ impl BubblesApp {
         let eye = offset + c.position.as_dvec3();
 
         let lights_in_world = world.lights().count();
-        if scene.reflections.lamp_correction && lights_in_world > MAX_CORRECTED_LAMPS {
+        if scene.reflections.corrections.lamps && lights_in_world > MAX_CORRECTED_LAMPS {
             log::warn!(
                 "{}: {lights_in_world} lights, more than the {MAX_CORRECTED_LAMPS} the lamp \
                  correction takes: stale maps are not corrected for them",
                 scene.file.display()
             );
             // The app keeps only the effective settings: what it reports is what runs.
-            scene.reflections.lamp_correction = false;
+            scene.reflections.corrections.lamps = false;
         }
         let look = Look::default();
         let noise = scene.render.noise;
-        let lamp_correction = scene.reflections.lamp_correction;
+        let lamp_correction = scene.reflections.corrections.lamps;
         let program = Rc::new(load_bubble_program(
             gl,
             &shader_dir,
@@ -302,10 +304,8 @@ impl BubblesApp {
         let film_table = Rc::new(film_table_texture(gl)?);
         program.set_uniform("Gradient", gradient.clone());
         program.set_uniform("FilmTable", film_table.clone());
-        program.set_uniform("PixelNormals", scene.reflections.pixel_normals);
-        program.set_uniform("ExactSurface", scene.reflections.exact_surface);
-        program.set_uniform("PreWobbled", false);
-        let wobble = if scene.reflections.wobbles_once() || scene.reflections.face_bubbles_as_mesh {
+        program.set_uniform("ExactSurface", scene.reflections.exact_surface());
+        let wobble = if scene.reflections.face_bubbles_as_mesh() {
             Some(Rc::new(load_wobble_program(gl, &shader_dir, noise)?))
         } else {
             None
@@ -363,11 +363,15 @@ impl BubblesApp {
                 context.caps().renderer
             );
             // The app keeps only the effective settings: what it reports is what runs.
+            // The kept G-buffers are layered: without layers a face is captured in full.
             scene.reflections.capture = CaptureMode::SixPasses;
+            if scene.reflections.relights() {
+                scene.reflections.freshness = Freshness::Invalidation { relight: false };
+            }
         }
         let kind = (
             scene.reflections.relights(),
-            scene.reflections.lamp_correction,
+            scene.reflections.corrections.lamps,
         );
         let lamp_history = match kind.1 {
             true => Some(LampHistory::new(gl)?),
@@ -376,11 +380,7 @@ impl BubblesApp {
         let mut probes = Vec::new();
         for members in groups {
             // Sized by screen: start small, and grow on first capture if needed.
-            let first_size = if reflections.face_by_screen {
-                crate::reflections::settings::MIN_FACE
-            } else {
-                reflections.face_size
-            };
+            let first_size = reflections.first_face();
             let capture = new_capture(&mut deferred, &mut renderer, first_size, kind)?;
             let nodes = members.iter().map(|&i| bubbles[i].node).collect();
             for &i in &members {
@@ -426,7 +426,6 @@ impl BubblesApp {
             probes,
             meshes,
             wobble,
-            wobbled: Vec::new(),
             face_wobbled: Vec::new(),
             face_bubble: None,
             frame_index: 0,
@@ -435,6 +434,7 @@ impl BubblesApp {
             map_ready: Vec::new(),
             warned_budget: false,
             memory: estimate,
+            forced_lod: None,
         };
         app.set_mode(app.mode);
         app.set_time(app.time);
@@ -468,20 +468,18 @@ impl BubblesApp {
             &self.shader_dir,
             self.noise,
             &self.look,
-            self.scene.reflections.lamp_correction,
+            self.scene.reflections.corrections.lamps,
         )?);
         fresh.set_uniform("Mode", self.mode.shader_value());
         fresh.set_uniform("Gradient", self.gradient.clone());
         fresh.set_uniform("FilmTable", self.film_table.clone());
-        fresh.set_uniform("PixelNormals", self.scene.reflections.pixel_normals);
-        fresh.set_uniform("ExactSurface", self.scene.reflections.exact_surface);
-        fresh.set_uniform("PreWobbled", false);
+        fresh.set_uniform("ExactSurface", self.scene.reflections.exact_surface());
         if self.wobble.is_some() {
             let wobble = load_wobble_program(&gl, &self.shader_dir, self.noise)?;
             self.wobble = Some(Rc::new(wobble));
         }
         // Built now so that an error in its path keeps the last good program too.
-        let face = if self.scene.reflections.face_bubbles_as_mesh {
+        let face = if self.scene.reflections.face_bubbles_as_mesh() {
             Some((self.mode, face_mesh_pipelines(&fresh, self.mode)?))
         } else {
             None
