@@ -80,7 +80,7 @@ fn two_passes_fix_the_far_side_drawn_over_the_near_side() {
     let mut app = BubblesApp::new(&ctx, s).unwrap();
     let mut shot = |eye: Vec3, sidedness: Sidedness| {
         app.set_camera(eye.as_dvec3(), glam::DVec3::ZERO);
-        app.sidedness = sidedness;
+        app.set_sidedness(sidedness);
         app.render_image().unwrap()
     };
     let below = Vec3::new(0.0, -3.0, 0.0);

@@ -16,3 +16,4 @@ pub mod lamp_history;
 pub mod probe;
 pub mod schedule;
 pub mod settings;
+pub mod state;

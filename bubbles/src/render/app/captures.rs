@@ -65,9 +65,9 @@ impl BubblesApp {
     /// The environment map, when a reflection could show nothing else: an HDR
     /// panorama, no courtyard, no model, and no other bubble to reflect.
     pub(super) fn environment_only_map(&self) -> Option<Rc<framework::CubeMap>> {
-        let alone = self.bubbles.len() <= 1 || !self.scene.render.reflect_bubbles;
+        let alone = self.bubbles.list.len() <= 1 || !self.scene.render.reflect_bubbles;
         let nothing_else = !self.scene.courtyard && self.scene.models.is_empty();
-        match &self.deferred.environment {
+        match &self.gpu.deferred.environment {
             Some(map) if nothing_else && alone => Some(map.clone()),
             _ => None,
         }
@@ -79,14 +79,17 @@ impl BubblesApp {
     /// after the composite, so their changes leave a kept G-buffer and its lighting
     /// valid.
     pub(super) fn invalidate_faces(&mut self) {
-        let bubble_nodes: Vec<NodeId> = self.bubbles.iter().map(|b| b.node).collect();
+        let bubble_nodes: Vec<NodeId> = self.bubbles.list.iter().map(|b| b.node).collect();
         let reflect_bubbles = self.scene.render.reflect_bubbles;
         let always = if reflect_bubbles {
             &bubble_nodes[..]
         } else {
             &[]
         };
-        let mut changes = self.changes.changes(&self.world, self.eye, always);
+        let mut changes =
+            self.reflections
+                .changes
+                .changes(&self.stage.world, self.stage.eye, always);
         let bubbles: std::collections::HashSet<NodeId> = bubble_nodes.iter().copied().collect();
         if reflect_bubbles {
             for c in changes.iter_mut().filter(|c| bubbles.contains(&c.node)) {
@@ -96,24 +99,24 @@ impl BubblesApp {
             changes.retain(|c| !bubbles.contains(&c.node));
         }
         let far = self.scene.camera.far;
-        for p in 0..self.probes.len() {
+        for p in 0..self.reflections.probes.len() {
             let at = self.probe_center(p);
-            let probe = &mut self.probes[p];
+            let probe = &mut self.reflections.probes[p];
             if changes.len() > MAX_TRACKED_CHANGES {
                 // Testing each face against this many is slower than capturing.
                 probe.invalidate_all();
             } else {
-                probe.invalidate(&changes, self.eye, at, far);
+                probe.invalidate(&changes, self.stage.eye, at, far);
             }
         }
     }
 
     /// The centre of probe `p`'s bubbles, in the world (relative to the eye).
     pub(super) fn probe_center(&self, p: usize) -> Vec3 {
-        let nodes = &self.probes[p].member_nodes;
+        let nodes = &self.reflections.probes[p].member_nodes;
         nodes
             .iter()
-            .map(|&n| self.world.world_position(n))
+            .map(|&n| self.stage.world.world_position(n))
             .sum::<Vec3>()
             / nodes.len() as f32
     }
@@ -122,17 +125,19 @@ impl BubblesApp {
     pub(super) fn screen_sizes(&self, view: &CameraView) -> Vec<(bool, f32)> {
         let frustum = view.frustum();
         let (fov, _) = self
+            .stage
             .world
-            .camera(self.camera)
+            .camera(self.stage.camera)
             .map_or((1.0, 0.0), |c| match c.projection {
                 framework::Projection::Perspective { fov_y, .. } => (fov_y, 0.0),
                 _ => (1.0, 0.0),
             });
-        let focal = self.size.1 as f32 / 2.0 / (fov / 2.0).tan();
+        let focal = self.images.size.1 as f32 / 2.0 / (fov / 2.0).tan();
         self.bubbles
+            .list
             .iter()
             .map(|b| {
-                let c = self.world.world_position(b.node);
+                let c = self.stage.world.world_position(b.node);
                 let r = b.bound_radius();
                 let radius_px = projected_radius(focal, r, c.length());
                 (frustum.intersects_sphere(c, r), radius_px)
@@ -145,11 +150,12 @@ impl BubblesApp {
     /// bubbles out.
     fn drawable_bubbles(&self) -> Vec<usize> {
         if !self.scene.render.reflect_bubbles {
-            return vec![0; self.probes.len()];
+            return vec![0; self.reflections.probes.len()];
         }
-        let ready = |i: &usize| self.map_ready.get(*i).copied().unwrap_or(false);
-        let all = (0..self.bubbles.len()).filter(ready).count();
-        self.probes
+        let ready = |i: &usize| self.reflections.map_ready.get(*i).copied().unwrap_or(false);
+        let all = (0..self.bubbles.list.len()).filter(ready).count();
+        self.reflections
+            .probes
             .iter()
             .map(|probe| all - probe.members.iter().filter(|i| ready(i)).count())
             .collect()
@@ -168,22 +174,28 @@ impl BubblesApp {
         if let Some(map) = self.environment_only_map() {
             // Every reflection would be the environment alone, which is at infinity:
             // one map serves every point, so nothing is captured.
-            for b in &self.bubbles {
-                if let Some(g) = self.world.geometry_mut(b.node) {
+            for b in &self.bubbles.list {
+                if let Some(g) = self.stage.world.geometry_mut(b.node) {
                     g.uniforms.set("Reflection", map.clone());
                     // No lookup maps: the sky's map holds everything.
                     set_lookup_maps(&mut g.uniforms, (&map, None), &NO_FACES, correct_lamps);
                 }
             }
-            self.map_ready = vec![true; self.bubbles.len()];
-            return Ok(self.probes.iter().map(|_| ProbePlan::idle()).collect());
+            self.reflections.map_ready = vec![true; self.bubbles.list.len()];
+            return Ok(self
+                .reflections
+                .probes
+                .iter()
+                .map(|_| ProbePlan::idle())
+                .collect());
         }
-        let samples = self.mode.samples_reflections();
+        let samples = self.bubbles.mode.samples_reflections();
         let scene_static = self.scene_is_static();
         let invalidation = self.scene.reflections.invalidates();
-        let screen_area = (self.size.0 * self.size.1) as f32;
+        let screen_area = (self.images.size.0 * self.images.size.1) as f32;
         let drawable = self.drawable_bubbles();
         let views: Vec<ProbeView> = self
+            .reflections
             .probes
             .iter()
             .zip(drawable)
@@ -199,20 +211,29 @@ impl BubblesApp {
                     .map(|&i| std::f32::consts::PI * sizes[i].1.min(1e4).powi(2) / screen_area)
                     .sum::<f32>()
                     .min(1.0),
-                age: CubeFace::ALL.map(|f| probe.age(f, self.frame_index)),
+                age: CubeFace::ALL.map(|f| probe.age(f, self.stage.frame_index)),
                 current: CubeFace::ALL.map(|f| {
                     if invalidation {
                         probe.face_valid(f)
                     } else {
-                        probe.face_current(f, self.time, scene_static)
+                        probe.face_current(f, self.stage.time, scene_static)
                     }
                 }),
             })
             .collect();
         let covered: f32 = views.iter().map(|v| v.coverage).sum();
-        let main_ms = main_view_ms(self.size.0 * self.size.1, self.main_view_draws, covered);
-        self.stats.main_view_ms_estimated = main_ms;
-        let chosen = due_faces(&self.scene.reflections, self.frame_index, &views, main_ms);
+        let main_ms = main_view_ms(
+            self.images.size.0 * self.images.size.1,
+            self.reflections.main_view_draws,
+            covered,
+        );
+        self.log.stats.main_view_ms_estimated = main_ms;
+        let chosen = due_faces(
+            &self.scene.reflections,
+            self.stage.frame_index,
+            &views,
+            main_ms,
+        );
         let mut plans: Vec<ProbePlan> = views
             .iter()
             .enumerate()
@@ -231,10 +252,11 @@ impl BubblesApp {
             if !plan.needed || plan.faces.is_empty() {
                 continue;
             }
-            let radius_px = self.probes[p].largest_radius_px(sizes);
+            let radius_px = self.reflections.probes[p].largest_radius_px(sizes);
             self.fit_probe_size(p, settings.face_size_for(radius_px))?;
-            if self.probes[p].has_empty_faces()
-                && (!settings.limits_faces() || self.probes.iter().all(|q| !q.complete()))
+            if self.reflections.probes[p].has_empty_faces()
+                && (!settings.limits_faces()
+                    || self.reflections.probes.iter().all(|q| !q.complete()))
             {
                 plan.faces = CubeFace::ALL.to_vec();
             }
@@ -245,7 +267,7 @@ impl BubblesApp {
                 && !plan.faces.is_empty()
                 && !settings.limits_faces()
                 && self.scene.render.reflect_bubbles
-                && self.probes[p].has_empty_faces();
+                && self.reflections.probes[p].has_empty_faces();
         }
         Ok(plans)
     }
@@ -254,19 +276,19 @@ impl BubblesApp {
     /// else at the nearest complete probe's (time slicing: a map being filled is not
     /// shown), and records which bubbles have any complete map.
     pub(super) fn assign_maps(&mut self) {
-        let centres: Vec<Vec3> = (0..self.probes.len())
+        let centres: Vec<Vec3> = (0..self.reflections.probes.len())
             .map(|p| self.probe_center(p))
             .collect();
-        self.map_ready = vec![false; self.bubbles.len()];
+        self.reflections.map_ready = vec![false; self.bubbles.list.len()];
         let correct = self.place_parallax_proxy();
         let correct_lamps = self.scene.reflections.corrections.lamps;
-        for (i, b) in self.bubbles.iter().enumerate() {
-            let source = if self.probes[b.probe].complete() {
+        for (i, b) in self.bubbles.list.iter().enumerate() {
+            let source = if self.reflections.probes[b.probe].complete() {
                 Some(b.probe)
             } else {
-                let here = self.world.world_position(b.node);
-                (0..self.probes.len())
-                    .filter(|&q| self.probes[q].complete())
+                let here = self.stage.world.world_position(b.node);
+                (0..self.reflections.probes.len())
+                    .filter(|&q| self.reflections.probes[q].complete())
                     .min_by(|&a, &c| {
                         (centres[a] - here)
                             .length_squared()
@@ -274,20 +296,20 @@ impl BubblesApp {
                     })
             };
             let Some(q) = source else { continue };
-            self.map_ready[i] = true;
-            let cube = self.probes[q].capture.cube_map().clone();
+            self.reflections.map_ready[i] = true;
+            let cube = self.reflections.probes[q].capture.cube_map().clone();
             let faces = self.captured_faces(q);
-            let here = self.world.world_position(b.node);
-            let offsets: Vec<Vec3> = self.probes[q]
+            let here = self.stage.world.world_position(b.node);
+            let offsets: Vec<Vec3> = self.reflections.probes[q]
                 .capture_eyes()
                 .iter()
                 .map(|eye| match eye {
-                    Some(at) if correct => probe_offset(here, (*at - self.eye).as_vec3()),
+                    Some(at) if correct => probe_offset(here, (*at - self.stage.eye).as_vec3()),
                     _ => Vec3::ZERO,
                 })
                 .collect();
-            let lookup = self.probes[q].capture.lookup_maps();
-            if let Some(g) = self.world.geometry_mut(b.node) {
+            let lookup = self.reflections.probes[q].capture.lookup_maps();
+            if let Some(g) = self.stage.world.geometry_mut(b.node) {
                 set_lookup_maps(&mut g.uniforms, (&cube, lookup), &faces, correct_lamps);
                 g.uniforms
                     .set("Reflection", cube)
@@ -300,10 +322,10 @@ impl BubblesApp {
     /// to the eye, open to the sky above the walls); whether maps are corrected at all.
     fn place_parallax_proxy(&self) -> bool {
         let correct = self.scene.reflections.corrections.parallax && self.scene.courtyard;
-        let p = &self.bubble.program;
+        let p = &self.bubbles.pipelines.program;
         p.set_uniform("ParallaxCorrection", correct);
         if correct {
-            let origin = self.world.world_position(self.environment_root);
+            let origin = self.stage.world.world_position(self.stage.environment_root);
             let (low, high) = courtyard::INTERIOR;
             // Above the walls is the sky, at infinity: the box has no lid.
             let high = Vec3::new(high.x, PROXY_SKY, high.z);
@@ -316,18 +338,18 @@ impl BubblesApp {
     /// Re-creates probe `p`'s cube map when the wanted face size is at least twice
     /// larger or smaller than the current one (the factor keeps it from flip-flopping).
     pub(super) fn fit_probe_size(&mut self, p: usize, wanted: u32) -> Result<(), Error> {
-        let current = self.probes[p].size();
+        let current = self.reflections.probes[p].size();
         if wanted == current || (wanted < current * 2 && wanted * 2 > current) {
             return Ok(());
         }
         if wanted > current {
-            let mut sizes: Vec<u32> = self.probes.iter().map(Probe::size).collect();
+            let mut sizes: Vec<u32> = self.reflections.probes.iter().map(Probe::size).collect();
             sizes[p] = wanted;
             let layered = self.scene.reflections.capture == CaptureMode::Layered;
             let need = MemoryEstimate::with_probes(&self.scene, &sizes, layered).total();
             if need > self.scene.render.memory_budget {
-                if !self.warned_budget {
-                    self.warned_budget = true;
+                if !self.reflections.warned_budget {
+                    self.reflections.warned_budget = true;
                     log::warn!(
                         "{}: reflections stay smaller than wanted: growing probe {p} to {wanted}² \
                          would need {} of GPU memory, over the {} budget (--memory-budget)",
@@ -341,15 +363,15 @@ impl BubblesApp {
         }
         let settings = &self.scene.reflections;
         let kind = (settings.relights(), settings.corrections.lamps);
-        let capture = new_capture(&mut self.deferred, &mut self.renderer, wanted, kind)?;
-        for &node in &self.probes[p].member_nodes {
-            if let Some(g) = self.world.geometry_mut(node) {
+        let capture = new_capture(&mut self.gpu.deferred, &mut self.gpu.renderer, wanted, kind)?;
+        for &node in &self.reflections.probes[p].member_nodes {
+            if let Some(g) = self.stage.world.geometry_mut(node) {
                 g.uniforms.set("Reflection", capture.cube_map().clone());
                 let maps = (capture.cube_map(), capture.lookup_maps());
                 set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
             }
         }
-        self.probes[p].replace_capture(capture);
+        self.reflections.probes[p].replace_capture(capture);
         Ok(())
     }
 
@@ -362,11 +384,11 @@ impl BubblesApp {
     ) -> Result<(), Error> {
         let far = self.scene.camera.far;
         let eye = self.probe_center(p);
-        let probe = &self.probes[p];
+        let probe = &self.reflections.probes[p];
         let mut draws = 0;
         // Leave out this probe's bubbles, and bubbles with no complete map to show yet.
-        let mut skip: Vec<bool> = (0..self.bubbles.len())
-            .map(|i| !self.map_ready.get(i).copied().unwrap_or(false))
+        let mut skip: Vec<bool> = (0..self.bubbles.list.len())
+            .map(|i| !self.reflections.map_ready.get(i).copied().unwrap_or(false))
             .collect();
         for &m in &probe.members {
             skip[m] = true;
@@ -377,22 +399,23 @@ impl BubblesApp {
                 .scene
                 .reflections
                 .lod_by_screen()
-                .then_some(&self.meshes),
+                .then_some(&self.bubbles.meshes),
             wobbled: self
+                .reflections
                 .face_bubble
                 .as_ref()
                 .map(|(_, pipelines)| WobbledFaces {
-                    meshes: &self.face_wobbled,
+                    meshes: &self.reflections.face_wobbled,
                     pipelines,
                 }),
         };
-        let (world, bubbles, skip) = (&self.world, &self.bubbles, &skip);
+        let (world, bubbles, skip) = (&self.stage.world, &self.bubbles.list, &skip);
         let how = BubbleDraw {
-            pipelines: &self.bubble,
-            sidedness: self.sidedness,
+            pipelines: &self.bubbles.pipelines,
+            sidedness: self.bubbles.sidedness,
         };
-        let before = self.deferred.stats();
-        let views_before = self.renderer.stats().view_draws;
+        let before = self.gpu.deferred.stats();
+        let views_before = self.gpu.renderer.stats().view_draws;
         let (mut drawn, mut bubble_views) = (Ok(()), 0);
         let mut after = |r: &mut Renderer, views: Views| {
             if reflect_bubbles && drawn.is_ok() {
@@ -415,36 +438,41 @@ impl BubblesApp {
             // Each face redoes what invalidated it; what it skips is as it was.
             let staged: Vec<(CubeFace, Refresh)> =
                 faces.iter().map(|&f| (f, probe.refresh(f))).collect();
-            let d = &mut self.deferred;
-            let r = &mut self.renderer;
+            let d = &mut self.gpu.deferred;
+            let r = &mut self.gpu.renderer;
             probe
                 .capture
                 .capture_stages(d, r, world, frustum, exclude, &staged, &mut after)?;
         } else {
             let mode = self.scene.reflections.capture;
-            let (d, r) = (&mut self.deferred, &mut self.renderer);
+            let (d, r) = (&mut self.gpu.deferred, &mut self.gpu.renderer);
             probe
                 .capture
                 .capture_faces(d, r, world, frustum, exclude, faces, mode, &mut after)?;
         }
         drawn?;
-        let at = self.eye + eye.as_dvec3();
+        let at = self.stage.eye + eye.as_dvec3();
         for &face in faces {
-            self.probes[p].mark_captured(face, self.time, self.frame_index, at);
+            self.reflections.probes[p].mark_captured(
+                face,
+                self.stage.time,
+                self.stage.frame_index,
+                at,
+            );
         }
-        let views_drawn = self.renderer.stats().view_draws - views_before;
+        let views_drawn = self.gpu.renderer.stats().view_draws - views_before;
         let per_face = views_drawn as f32 / faces.len().max(1) as f32;
         let scene_views = views_drawn - bubble_views;
-        self.probes[p].record_draws(scene_views, bubble_views, faces.len(), drawable);
-        let size = self.probes[p].size();
-        self.stats.capture_ms_estimated += capture_ms(size, per_face, faces.len());
-        self.stats.capture_view_draws += views_drawn;
-        let done = self.deferred.stats();
-        self.stats.cube_faces += faces.len() as u32;
-        self.stats.faces_geometry += done.scenes - before.scenes;
-        self.stats.faces_relit += done.relit - before.relit;
-        self.stats.faces_recomposited += done.recomposited - before.recomposited;
-        self.stats.bubble_draws += draws;
+        self.reflections.probes[p].record_draws(scene_views, bubble_views, faces.len(), drawable);
+        let size = self.reflections.probes[p].size();
+        self.log.stats.capture_ms_estimated += capture_ms(size, per_face, faces.len());
+        self.log.stats.capture_view_draws += views_drawn;
+        let done = self.gpu.deferred.stats();
+        self.log.stats.cube_faces += faces.len() as u32;
+        self.log.stats.faces_geometry += done.scenes - before.scenes;
+        self.log.stats.faces_relit += done.relit - before.relit;
+        self.log.stats.faces_recomposited += done.recomposited - before.recomposited;
+        self.log.stats.bubble_draws += draws;
         Ok(())
     }
 }
@@ -454,33 +482,44 @@ impl BubblesApp {
     /// program the table, this frame's row and the number of lamps (the app checked at
     /// start-up that they fit).
     pub(super) fn record_lamps(&mut self) -> Result<(), Error> {
-        let Some(history) = self.lamp_history.as_mut() else {
+        let Some(history) = self.reflections.lamp_history.as_mut() else {
             return Ok(());
         };
         let lamps: Vec<crate::reflections::lamp_history::LampState> = self
+            .stage
             .world
             .lights()
-            .map(|(_, l, at)| (self.eye + at.as_dvec3(), l.color * l.intensity, l.radius))
+            .map(|(_, l, at)| {
+                (
+                    self.stage.eye + at.as_dvec3(),
+                    l.color * l.intensity,
+                    l.radius,
+                )
+            })
             .collect();
         let count = lamps.len().min(MAX_CORRECTED_LAMPS);
-        history.record(self.frame_index, lamps, self.eye)?;
-        let p = &self.bubble.program;
+        history.record(self.stage.frame_index, lamps, self.stage.eye)?;
+        let p = &self.bubbles.pipelines.program;
         p.set_uniform("LampHistory", history.texture().clone());
         p.set_uniform("LampCount", count as i32);
-        p.set_uniform("LampRowNow", LampHistory::row(self.frame_index) as i32);
+        p.set_uniform(
+            "LampRowNow",
+            LampHistory::row(self.stage.frame_index) as i32,
+        );
         Ok(())
     }
 
     /// Probe `p`'s faces as the lamp correction needs them: where each was captured
     /// (relative to the eye) and its row in the history.
     pub(super) fn captured_faces(&self, p: usize) -> [draw::CapturedFace; 6] {
-        let probe = &self.probes[p];
+        let probe = &self.reflections.probes[p];
         let frames = probe.capture_frames();
         let eyes = probe.capture_eyes();
         std::array::from_fn(|f| {
             let eye = eyes[f]?;
-            let row = frames[f].and_then(|c| LampHistory::row_of_capture(c, self.frame_index));
-            Some(((eye - self.eye).as_vec3(), row))
+            let row =
+                frames[f].and_then(|c| LampHistory::row_of_capture(c, self.stage.frame_index));
+            Some(((eye - self.stage.eye).as_vec3(), row))
         })
     }
 }

@@ -52,10 +52,11 @@ fn wobble_buffer(
 impl BubblesApp {
     /// Renders one frame at the current time into `output`.
     pub fn render(&mut self, output: Output) -> Result<(), Error> {
-        self.renderer.reset_stats();
-        self.frame_index += 1;
-        self.stats = FrameStats::default();
-        let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
+        self.gpu.renderer.reset_stats();
+        self.stage.frame_index += 1;
+        self.log.stats = FrameStats::default();
+        let view =
+            CameraView::from_camera(&self.stage.world, self.stage.camera).expect("camera node");
         let sizes = self.screen_sizes(&view);
         self.choose_tessellation(&sizes)?;
         if self.scene.reflections.invalidates() {
@@ -66,13 +67,14 @@ impl BubblesApp {
         self.wobble_for_faces(&probes)?;
         let graph = self.declare_frame(view, output, probes)?;
         let report = self.execute(graph)?;
-        self.stats.draw_calls = self.renderer.stats().draw_calls;
-        self.stats.view_draws = self.renderer.stats().view_draws;
+        self.log.stats.draw_calls = self.gpu.renderer.stats().draw_calls;
+        self.log.stats.view_draws = self.gpu.renderer.stats().view_draws;
         // What the next frame's capture budget is a share of (`capture_cost.rs`).
-        self.main_view_draws = self.stats.view_draws - self.stats.capture_view_draws;
-        self.stats.passes_run = report.ran.len() as u32;
-        self.stats.passes_skipped = report.skipped.len() as u32;
-        self.frame_report = report;
+        self.reflections.main_view_draws =
+            self.log.stats.view_draws - self.log.stats.capture_view_draws;
+        self.log.stats.passes_run = report.ran.len() as u32;
+        self.log.stats.passes_skipped = report.skipped.len() as u32;
+        self.log.report = report;
         Ok(())
     }
 
@@ -81,18 +83,18 @@ impl BubblesApp {
     /// again by size in the face: `draw.rs`).
     fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) -> Result<(), Error> {
         let by_screen = self.scene.reflections.lod_by_screen();
-        for (b, &(_, radius_px)) in self.bubbles.iter().zip(sizes) {
-            let lod = match (self.forced_lod, by_screen) {
+        for (b, &(_, radius_px)) in self.bubbles.list.iter().zip(sizes) {
+            let lod = match (self.bubbles.forced_lod, by_screen) {
                 (Some(lod), _) => lod,
                 (None, true) => lod_for_radius(radius_px),
                 (None, false) => DEFAULT_LOD,
             };
             let shell = Tessellations::shell(lod, b.settings.wobble_amplitude);
-            let Some(g) = self.world.geometry_mut(b.node) else {
+            let Some(g) = self.stage.world.geometry_mut(b.node) else {
                 continue;
             };
             g.uniforms.set("ShellRadius", shell);
-            g.vertex_array = self.meshes.mesh(lod).clone();
+            g.vertex_array = self.bubbles.meshes.mesh(lod).clone();
         }
         Ok(())
     }
@@ -104,34 +106,37 @@ impl BubblesApp {
     /// in the face, `drawn_in_face`), so every bubble a face draws this frame was
     /// wobbled this frame; one that no such face draws keeps last frame's, unused.
     fn wobble_for_faces(&mut self, plans: &[ProbePlan]) -> Result<(), Error> {
-        self.face_wobbled.resize(self.bubbles.len(), None);
+        self.reflections
+            .face_wobbled
+            .resize(self.bubbles.list.len(), None);
         let as_mesh = self.scene.reflections.face_bubbles_as_mesh();
-        let Some(program) = self.wobble.clone().filter(|_| as_mesh) else {
+        let Some(program) = self.reflections.wobble.clone().filter(|_| as_mesh) else {
             return Ok(());
         };
         if !self.scene.render.reflect_bubbles || plans.iter().all(|p| p.faces.is_empty()) {
             return Ok(());
         }
-        if self.face_bubble.as_ref().map(|(mode, _)| *mode) != Some(self.mode) {
-            let pipelines = face_mesh_pipelines(&self.bubble.program, self.mode)?;
-            self.face_bubble = Some((self.mode, pipelines));
+        if self.reflections.face_bubble.as_ref().map(|(mode, _)| *mode) != Some(self.bubbles.mode) {
+            let pipelines =
+                face_mesh_pipelines(&self.bubbles.pipelines.program, self.bubbles.mode)?;
+            self.reflections.face_bubble = Some((self.bubbles.mode, pipelines));
         }
         // The probes that capture with bubbles this frame: centre, face size, members.
         let capturing: Vec<(Vec3, u32, &[usize])> = (0..plans.len())
             .filter(|&p| !plans[p].faces.is_empty())
             .map(|p| {
-                let probe = &self.probes[p];
+                let probe = &self.reflections.probes[p];
                 (self.probe_center(p), probe.size(), &probe.members[..])
             })
             .collect();
-        let mut levels = Vec::with_capacity(self.bubbles.len());
-        for (i, b) in self.bubbles.iter().enumerate() {
+        let mut levels = Vec::with_capacity(self.bubbles.list.len());
+        for (i, b) in self.bubbles.list.iter().enumerate() {
             // A bubble with no map to show is left out of every capture.
-            if !self.map_ready.get(i).copied().unwrap_or(false) {
+            if !self.reflections.map_ready.get(i).copied().unwrap_or(false) {
                 levels.push(None);
                 continue;
             }
-            let (centre, radius) = (self.world.world_position(b.node), b.bound_radius());
+            let (centre, radius) = (self.stage.world.world_position(b.node), b.bound_radius());
             let texels = capturing
                 .iter()
                 .filter(|(_, _, members)| !members.contains(&i))
@@ -143,15 +148,21 @@ impl BubblesApp {
         }
         for (i, level) in levels.into_iter().enumerate() {
             let Some(lod) = level else { continue };
-            let node = self.bubbles[i].node;
-            let gl = self.renderer.gl();
-            let target = wobble_buffer(&self.meshes, gl, &mut self.face_wobbled[i], lod)?;
-            let Some(g) = self.world.geometry(node) else {
+            let node = self.bubbles.list[i].node;
+            let gl = self.gpu.renderer.gl();
+            let target = wobble_buffer(
+                &self.bubbles.meshes,
+                gl,
+                &mut self.reflections.face_wobbled[i],
+                lod,
+            )?;
+            let Some(g) = self.stage.world.geometry(node) else {
                 continue;
             };
             let uniforms = wobble_uniforms(&g.uniforms);
-            let source = self.meshes.mesh(lod);
-            self.renderer
+            let source = self.bubbles.meshes.mesh(lod);
+            self.gpu
+                .renderer
                 .transform_vertices(&program, &uniforms, source, &target)?;
         }
         Ok(())
@@ -213,11 +224,16 @@ impl BubblesApp {
         let bound = bind_reflections(&mut g, &reflections);
 
         // The main view, deferred, then the bubbles over it and the tone map.
-        let frame = self.deferred.frame(self.size.0, self.size.1)?;
-        frame.ensure_hdr()?;
-        let lights = self
+        let frame = self
+            .gpu
             .deferred
-            .visible_lights(&self.world, Views::One(&view), self.size);
+            .frame(self.images.size.0, self.images.size.1)?;
+        frame.ensure_hdr()?;
+        let lights = self.gpu.deferred.visible_lights(
+            &self.stage.world,
+            Views::One(&view),
+            self.images.size,
+        );
         let lit = !lights.is_empty();
         let f = frame.clone();
         let gbuffer = g.add_pass(
@@ -228,9 +244,13 @@ impl BubblesApp {
             },
             move |app: &mut BubblesApp| {
                 let views = Views::One(&view);
-                Ok(app
-                    .deferred
-                    .gbuffer_pass(&mut app.renderer, &app.world, views, &[], &f)?)
+                Ok(app.gpu.deferred.gbuffer_pass(
+                    &mut app.gpu.renderer,
+                    &app.stage.world,
+                    views,
+                    &[],
+                    &f,
+                )?)
             },
         );
         let f = frame.clone();
@@ -243,8 +263,9 @@ impl BubblesApp {
             move |app: &mut BubblesApp| {
                 let views = Views::One(&view);
                 Ok(app
+                    .gpu
                     .deferred
-                    .light_pass(&mut app.renderer, views, &lights, &f)?)
+                    .light_pass(&mut app.gpu.renderer, views, &lights, &f)?)
             },
         );
         let f = frame.clone();
@@ -261,13 +282,14 @@ impl BubblesApp {
                 let out = f.ensure_hdr()?;
                 let views = Views::One(&view);
                 Ok(app
+                    .gpu
                     .deferred
-                    .composite_pass(&mut app.renderer, views, &f, lit, out)?)
+                    .composite_pass(&mut app.gpu.renderer, views, &f, lit, out)?)
             },
         );
-        if self.wants_backdrop {
-            if self.backdrop.is_none() {
-                self.backdrop = Some(self.rgba8_target("backdrop")?);
+        if self.images.wants_backdrop {
+            if self.images.backdrop.is_none() {
+                self.images.backdrop = Some(self.rgba8_target("backdrop")?);
             }
             // The frame without bubbles, tone mapped before the bubbles are drawn over
             // it: the benchmark's mask of the bubbles' pixels.
@@ -295,8 +317,8 @@ impl BubblesApp {
             },
             move |app: &mut BubblesApp| app.draw_main_bubbles(&view, f.ensure_hdr()?),
         );
-        if matches!(output, Output::Image) && self.image.is_none() {
-            self.image = Some(self.rgba8_target("bubbles output")?);
+        if matches!(output, Output::Image) && self.images.image.is_none() {
+            self.images.image = Some(self.rgba8_target("bubbles output")?);
         }
         if self.antialias() == Antialias::None {
             g.add_pass(
@@ -310,11 +332,11 @@ impl BubblesApp {
             );
             return Ok(g);
         }
-        if self.fxaa.is_none() {
-            self.fxaa = Some(Fxaa::new(self.renderer.gl(), &self.shader_dir)?);
+        if self.images.fxaa.is_none() {
+            self.images.fxaa = Some(Fxaa::new(self.gpu.renderer.gl(), &self.gpu.shader_dir)?);
         }
-        if self.tonemapped.is_none() {
-            self.tonemapped = Some(self.rgba8_target("tone-mapped image")?);
+        if self.images.tonemapped.is_none() {
+            self.images.tonemapped = Some(self.rgba8_target("tone-mapped image")?);
         }
         let tonemapped = g.add_pass(
             "tonemap",
@@ -338,10 +360,10 @@ impl BubblesApp {
 
     /// An 8-bit colour target of the frame's size, for a tone-mapped image.
     fn rgba8_target(&self, name: &str) -> Result<RenderTarget, Error> {
-        let (w, h) = self.size;
+        let (w, h) = self.images.size;
         let formats = [TextureFormat::Rgba8];
         Ok(RenderTarget::with_textures(
-            self.renderer.gl(),
+            self.gpu.renderer.gl(),
             name,
             w,
             h,
@@ -355,25 +377,30 @@ impl BubblesApp {
         &mut self,
         graph: FrameGraph<'static, BubblesApp, Error>,
     ) -> Result<FrameReport, Error> {
-        let Some(mut timer) = self.pass_timer.take() else {
+        let Some(mut timer) = self.log.pass_timer.take() else {
             return graph.execute(self);
         };
         let report = graph.execute_observed(self, &mut timer);
         timer.end_frame();
-        self.pass_timer = Some(timer);
+        self.log.pass_timer = Some(timer);
         report
     }
 
     /// The bubbles far to near over the main view's HDR image.
     fn draw_main_bubbles(&mut self, view: &CameraView, hdr: &RenderTarget) -> Result<(), Error> {
         let how = BubbleDraw {
-            pipelines: &self.bubble,
-            sidedness: self.sidedness,
+            pipelines: &self.bubbles.pipelines,
+            sidedness: self.bubbles.sidedness,
         };
-        self.renderer.begin_pass(hdr, ClearAction::LOAD);
-        self.stats.bubble_draws +=
-            draw_bubbles(&mut self.renderer, &self.world, &self.bubbles, view, how)?;
-        self.renderer.end_pass();
+        self.gpu.renderer.begin_pass(hdr, ClearAction::LOAD);
+        self.log.stats.bubble_draws += draw_bubbles(
+            &mut self.gpu.renderer,
+            &self.stage.world,
+            &self.bubbles.list,
+            view,
+            how,
+        )?;
+        self.gpu.renderer.end_pass();
         Ok(())
     }
 
@@ -382,19 +409,19 @@ impl BubblesApp {
         let target = match to {
             Destination::Output(Output::Screen(w, h)) => PassTarget::Screen(w, h),
             Destination::Output(Output::Image) => {
-                PassTarget::Target(self.image.as_ref().expect("made when declared"))
+                PassTarget::Target(self.images.image.as_ref().expect("made when declared"))
             }
             Destination::Backdrop => {
-                PassTarget::Target(self.backdrop.as_ref().expect("made when enabled"))
+                PassTarget::Target(self.images.backdrop.as_ref().expect("made when enabled"))
             }
             Destination::Tonemapped => {
-                PassTarget::Target(self.tonemapped.as_ref().expect("made when declared"))
+                PassTarget::Target(self.images.tonemapped.as_ref().expect("made when declared"))
             }
         };
-        self.renderer.begin_pass(target, ClearAction::LOAD);
+        self.gpu.renderer.begin_pass(target, ClearAction::LOAD);
         let hdr = frame.hdr().color_texture(0).expect("hdr colour");
-        self.deferred.tonemap(&mut self.renderer, hdr)?;
-        self.renderer.end_pass();
+        self.gpu.deferred.tonemap(&mut self.gpu.renderer, hdr)?;
+        self.gpu.renderer.end_pass();
         Ok(())
     }
 }
@@ -404,14 +431,16 @@ impl BubblesApp {
     fn antialias_into(&mut self, output: Output) -> Result<(), Error> {
         let target = match output {
             Output::Screen(w, h) => PassTarget::Screen(w, h),
-            Output::Image => PassTarget::Target(self.image.as_ref().expect("made when declared")),
+            Output::Image => {
+                PassTarget::Target(self.images.image.as_ref().expect("made when declared"))
+            }
         };
-        let source = self.tonemapped.as_ref().expect("made when declared");
+        let source = self.images.tonemapped.as_ref().expect("made when declared");
         let ldr = source.color_texture(0).expect("colour").clone();
-        self.renderer.begin_pass(target, ClearAction::LOAD);
-        let fxaa = self.fxaa.as_ref().expect("loaded when declared");
-        fxaa.apply(&mut self.renderer, &ldr)?;
-        self.renderer.end_pass();
+        self.gpu.renderer.begin_pass(target, ClearAction::LOAD);
+        let fxaa = self.images.fxaa.as_ref().expect("loaded when declared");
+        fxaa.apply(&mut self.gpu.renderer, &ldr)?;
+        self.gpu.renderer.end_pass();
         Ok(())
     }
 }

@@ -7,32 +7,32 @@ use super::*;
 impl BubblesApp {
     /// The world.
     pub fn world_ref(&self) -> &World {
-        &self.world
+        &self.stage.world
     }
 
     /// The world (to move the camera, say).
     pub fn world_mut(&mut self) -> &mut World {
-        &mut self.world
+        &mut self.stage.world
     }
 
     /// The camera node.
     pub fn camera(&self) -> NodeId {
-        self.camera
+        self.stage.camera
     }
 
     /// The bubbles.
     pub fn bubbles(&self) -> &[Bubble] {
-        &self.bubbles
+        &self.bubbles.list
     }
 
     /// What the last frame did.
     pub fn stats(&self) -> FrameStats {
-        self.stats
+        self.log.stats
     }
 
     /// The frame graph's report of the last frame: which passes ran, which were skipped.
     pub fn frame_report(&self) -> &FrameReport {
-        &self.frame_report
+        &self.log.report
     }
 
     /// How cube maps are captured this run (six passes where layering is unsupported).
@@ -47,14 +47,14 @@ impl BubblesApp {
 
     /// The last frame's HDR colour (RGBA `f32`, bottom row first), for checks.
     pub fn hdr_pixels(&mut self) -> Result<Vec<f32>, Error> {
-        let (w, h) = self.size;
-        Ok(self.deferred.frame(w, h)?.hdr().read_rgba_f32(0)?)
+        let (w, h) = self.images.size;
+        Ok(self.gpu.deferred.frame(w, h)?.hdr().read_rgba_f32(0)?)
     }
 
     /// Every face of every probe's cube map (RGBA `f32`), for checks.
     pub fn cube_pixels(&self) -> Result<Vec<f32>, Error> {
         let mut all = Vec::new();
-        for probe in &self.probes {
+        for probe in &self.reflections.probes {
             for face in CubeFace::ALL {
                 all.extend(probe.capture.face_target(face).read_rgba_f32(0)?);
             }
@@ -64,24 +64,32 @@ impl BubblesApp {
 
     /// The face size of each probe's cube map now.
     pub fn probe_sizes(&self) -> Vec<u32> {
-        self.probes.iter().map(Probe::size).collect()
+        self.reflections.probes.iter().map(Probe::size).collect()
     }
 
     /// How many cube maps there are (fewer than bubbles when they share).
     pub fn probe_count(&self) -> usize {
-        self.probes.len()
+        self.reflections.probes.len()
     }
 
     /// How many bubbles touch the camera's view frustum.
     pub fn bubbles_in_view(&self) -> usize {
-        let view = CameraView::from_camera(&self.world, self.camera).expect("camera node");
+        let view =
+            CameraView::from_camera(&self.stage.world, self.stage.camera).expect("camera node");
         let frustum = view.frustum();
         self.bubbles
+            .list
             .iter()
             .filter(|b| {
-                frustum.intersects_sphere(self.world.world_position(b.node), b.bound_radius())
+                frustum.intersects_sphere(self.stage.world.world_position(b.node), b.bound_radius())
             })
             .count()
+    }
+
+    /// Draws each bubble in one draw with culling off (the report's way, its far side
+    /// able to cover its near side) or back faces then front faces (the fix).
+    pub fn set_sidedness(&mut self, sidedness: Sidedness) {
+        self.bubbles.sidedness = sidedness;
     }
 
     /// Draws every bubble in the main view with the sphere of tessellation level `lod`
@@ -89,7 +97,7 @@ impl BubblesApp {
     /// what the mesh does to the image: the report's surface follows it, the exact
     /// surface does not (`bubbles/tests/exact_surface.rs`).
     pub fn force_tessellation(&mut self, lod: Option<usize>) {
-        self.forced_lod = lod;
+        self.bubbles.forced_lod = lod;
     }
 
     /// What the app planned to allocate at start (the frame's targets and the content),
@@ -100,42 +108,42 @@ impl BubblesApp {
 
     /// Render targets the deferred pipeline holds now (G-buffers, light and HDR targets).
     pub fn allocated_targets(&self) -> usize {
-        self.deferred.allocated_targets()
+        self.gpu.deferred.allocated_targets()
     }
 
     /// Targets the deferred pipeline has made so far (one set per resolution).
     pub fn targets_created(&self) -> u32 {
-        self.deferred.targets_created()
+        self.gpu.deferred.targets_created()
     }
 
     /// Waits until GL has finished all work (for timing).
     pub fn finish(&self) {
         use glow::HasContext;
-        unsafe { self.renderer.gl().finish() }
+        unsafe { self.gpu.renderer.gl().finish() }
     }
 
     /// From now on, every frame also tone maps its image without the bubbles (before
     /// they are drawn) into a backdrop image: [`BubblesApp::read_backdrop`]. The pixels
     /// where a frame and its backdrop differ are the bubbles' own.
     pub fn keep_backdrop(&mut self) {
-        self.wants_backdrop = true;
+        self.images.wants_backdrop = true;
     }
 
     /// The last frame without its bubbles (after [`BubblesApp::keep_backdrop`]).
     pub fn read_backdrop(&self) -> Result<image::RgbaImage, Error> {
-        let backdrop = self
-            .backdrop
-            .as_ref()
-            .ok_or_else(|| Error::Input("no backdrop: call keep_backdrop, then render".into()))?;
+        let backdrop =
+            self.images.backdrop.as_ref().ok_or_else(|| {
+                Error::Input("no backdrop: call keep_backdrop, then render".into())
+            })?;
         Ok(backdrop.read_rgba8(0)?)
     }
 
     /// From now on, time every pass on the GPU (GL timer queries; each frame then waits
     /// for its queries, so use it for a breakdown, not for frame times).
     pub fn time_passes(&mut self) {
-        if self.pass_timer.is_none() {
-            self.pass_timer = Some(crate::render::pass_timer::PassTimer::new(
-                self.renderer.gl(),
+        if self.log.pass_timer.is_none() {
+            self.log.pass_timer = Some(crate::render::pass_timer::PassTimer::new(
+                self.gpu.renderer.gl(),
             ));
         }
     }
@@ -143,7 +151,8 @@ impl BubblesApp {
     /// Mean GPU milliseconds per frame of each kind of pass, since
     /// [`BubblesApp::time_passes`].
     pub fn pass_times(&self) -> Vec<(String, f64)> {
-        self.pass_timer
+        self.log
+            .pass_timer
             .as_ref()
             .map_or(Vec::new(), |t| t.per_frame())
     }
@@ -151,6 +160,7 @@ impl BubblesApp {
     /// Reads back the image target of the last `render(Output::Image)`.
     pub fn read_image(&self) -> Result<image::RgbaImage, Error> {
         let image = self
+            .images
             .image
             .as_ref()
             .ok_or_else(|| Error::Input("no image rendered yet".into()))?;
@@ -160,7 +170,12 @@ impl BubblesApp {
     /// Renders into the image target and reads it back (top row first).
     pub fn render_image(&mut self) -> Result<image::RgbaImage, Error> {
         self.render(Output::Image)?;
-        Ok(self.image.as_ref().expect("rendered").read_rgba8(0)?)
+        Ok(self
+            .images
+            .image
+            .as_ref()
+            .expect("rendered")
+            .read_rgba8(0)?)
     }
 
     /// Simulates `frames` frames 1/60 s apart ending at `end_time` and returns the last.

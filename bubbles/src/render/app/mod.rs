@@ -18,7 +18,6 @@
 //! The window demo and the headless renderer call the same [`BubblesApp::render`].
 
 use crate::cli::scene::Scene;
-use crate::physics::noise::NoiseVariant;
 use crate::reflections::probe::Probe;
 use crate::reflections::schedule::{due_faces, ProbeView};
 use crate::reflections::settings::{
@@ -52,9 +51,11 @@ mod frame;
 mod inspect;
 mod loading;
 mod models;
+mod parts;
 mod physical;
 
 use crate::reflections::lamp_history::LampHistory;
+use crate::reflections::state::{LevelMesh, Reflections};
 use captures::ProbePlan;
 use draw::{
     draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, set_lookup_maps, BubbleDraw,
@@ -64,10 +65,8 @@ pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
     load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
 };
+use parts::{BubbleSet, FrameLog, Gpu, Images, Stage};
 pub use physical::MAX_GLINTS;
-
-/// A bubble's mesh wobbled for this frame, with the tessellation level it copies.
-type LevelMesh = (usize, Rc<VertexArray>);
 
 /// The render pass bubbles are drawn in (they have no G-buffer program).
 pub const BUBBLE_PASS: &str = "bubble";
@@ -121,78 +120,18 @@ pub struct FrameStats {
     pub passes_skipped: u32,
 }
 
-/// The bubbles program's state and GL resources.
+/// The bubbles program: a scene, and the parts that render it.
 pub struct BubblesApp {
-    /// The scene as loaded (size, camera, bubbles…).
+    /// The scene as loaded, with the settings in effect (what it reports is what runs).
     pub scene: Scene,
-    world: World,
-    /// The world as it was last frame, for invalidating cube faces.
-    changes: crate::reflections::invalidation::ChangeTracker,
-    environment: Option<Courtyard>,
-    /// The group the courtyard hangs from, placed relative to the eye.
-    environment_root: NodeId,
-    /// Extra lights and their absolute positions.
-    lights: Vec<(NodeId, DVec3)>,
-    camera: NodeId,
-    /// The eye, absolute, in f64. The GPU only ever sees positions relative to it
-    /// (camera-relative rendering), so the image does not depend on where in the world
-    /// the scene is.
-    eye: DVec3,
-    bubbles: Vec<Bubble>,
-    renderer: Renderer,
-    deferred: DeferredRenderer,
-    bubble: BubblePipelines,
-    gradient: Rc<Texture>,
-    /// The physical mode's reflectance table.
-    film_table: Rc<Texture>,
-    shader_dir: SourceDir,
-    noise: NoiseVariant,
-    mode: RenderMode,
-    /// How bubbles are drawn.
-    pub sidedness: Sidedness,
-    look: Look,
-    time: f64,
-    size: (u32, u32),
-    image: Option<RenderTarget>,
-    /// Whether each frame also keeps its image without bubbles
-    /// ([`BubblesApp::keep_backdrop`]).
-    wants_backdrop: bool,
-    /// That image's 8-bit target, made with the frame (like `image`).
-    backdrop: Option<RenderTarget>,
-    /// With anti-aliasing: the tone-mapped image it reads, and its pass.
-    tonemapped: Option<RenderTarget>,
-    fxaa: Option<framework::render::Fxaa>,
-    stats: FrameStats,
-    frame_report: FrameReport,
-    /// With [`BubblesApp::time_passes`]: the GPU time of every pass.
-    pass_timer: Option<crate::render::pass_timer::PassTimer>,
-    /// Views drawn last frame outside the captures: the main view's work, of which the
-    /// adaptive captures may spend a share (`capture_cost.rs`).
-    main_view_draws: u32,
-    probes: Vec<Probe>,
-    /// The bubble sphere at every tessellation.
-    meshes: Tessellations,
-    /// With bubbles drawn into faces as meshes: the program that wobbles a mesh by
-    /// transform feedback, and per bubble the mesh the cube faces draw this frame (with
-    /// the level it copies).
-    wobble: Option<Rc<ShaderProgram>>,
-    face_wobbled: Vec<Option<LevelMesh>>,
-    /// With `face_bubbles_as_mesh`: the pipelines of the bubble program specialised
-    /// for drawing those meshes, and the mode they were made for (made when a capture
-    /// needs them; a mode switch or a new bubble program makes them again).
-    face_bubble: Option<(RenderMode, BubblePipelines)>,
-    frame_index: u64,
-    /// With the lamp correction: the lamps of the last frames (`lamp_history.rs`).
-    lamp_history: Option<LampHistory>,
-    /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
-    /// probe's, or while that is being filled a complete neighbour's).
-    map_ready: Vec<bool>,
-    /// Whether the memory budget has already held a probe back (warned once).
-    warned_budget: bool,
+    stage: Stage,
+    gpu: Gpu,
+    bubbles: BubbleSet,
+    reflections: Reflections,
+    images: Images,
+    log: FrameLog,
     /// What the app planned to allocate at start: the frame's targets and the content.
     memory: MemoryEstimate,
-    /// [`BubblesApp::force_tessellation`]'s level, if any.
-    forced_lod: Option<usize>,
 }
 
 impl BubblesApp {
@@ -393,113 +332,136 @@ impl BubblesApp {
             }
             probes.push(Probe::new(members, nodes, capture));
         }
-        let mut app = BubblesApp {
-            mode: scene.render.mode,
+        let mode = scene.render.mode;
+        let stage = Stage {
             time: scene.render.time,
-            size: (w, h),
-            scene,
             world,
             environment,
             environment_root,
             lights,
             camera,
             eye,
-            bubbles,
-            renderer,
-            deferred,
-            bubble,
+            frame_index: 0,
+        };
+        let bubbles = BubbleSet {
+            list: bubbles,
+            meshes,
+            pipelines: bubble,
             gradient,
             film_table,
-            shader_dir,
-            noise,
-            sidedness: Sidedness::TwoPass,
             look,
+            noise,
+            mode,
+            sidedness: Sidedness::TwoPass,
+            forced_lod: None,
+        };
+        let reflections = Reflections {
+            probes,
+            lamp_history,
+            wobble,
+            ..Default::default()
+        };
+        let images = Images {
+            size: (w, h),
             image: None,
             wants_backdrop: false,
             backdrop: None,
             tonemapped: None,
             fxaa: None,
-            stats: FrameStats::default(),
-            frame_report: FrameReport::default(),
-            pass_timer: None,
-            main_view_draws: 0,
-            probes,
-            meshes,
-            wobble,
-            face_wobbled: Vec::new(),
-            face_bubble: None,
-            frame_index: 0,
-            lamp_history,
-            changes: Default::default(),
-            map_ready: Vec::new(),
-            warned_budget: false,
-            memory: estimate,
-            forced_lod: None,
         };
-        app.set_mode(app.mode);
-        app.set_time(app.time);
+        let gpu = Gpu {
+            renderer,
+            deferred,
+            shader_dir,
+        };
+        let mut app = BubblesApp {
+            scene,
+            stage,
+            gpu,
+            bubbles,
+            reflections,
+            images,
+            log: FrameLog::default(),
+            memory: estimate,
+        };
+        app.set_mode(app.bubbles.mode);
+        app.set_time(app.stage.time);
         Ok(app)
     }
 
     /// The render mode.
     pub fn mode(&self) -> RenderMode {
-        self.mode
+        self.bubbles.mode
     }
 
     /// Switches the render mode (and the bubbles' blending with it, when it changes).
     pub fn set_mode(&mut self, mode: RenderMode) {
-        if mode != self.mode {
+        if mode != self.bubbles.mode {
             // The captures draw the other bubbles in the mode.
-            self.probes.iter_mut().for_each(Probe::invalidate_all);
+            self.reflections
+                .probes
+                .iter_mut()
+                .for_each(Probe::invalidate_all);
         }
-        self.mode = mode;
-        self.bubble.program.set_uniform("Mode", mode.shader_value());
-        if BubblePipelines::blend_for(mode) != self.bubble.blend() {
-            self.install_bubble_program(self.bubble.program.clone());
+        self.bubbles.mode = mode;
+        self.bubbles
+            .pipelines
+            .program
+            .set_uniform("Mode", mode.shader_value());
+        if BubblePipelines::blend_for(mode) != self.bubbles.pipelines.blend() {
+            self.install_bubble_program(self.bubbles.pipelines.program.clone());
         }
     }
 
     /// Reloads the bubble program from its files (RenderChimp's `/shader_recompile`).
     /// On an error the last good program stays in use and the error is returned.
     pub fn reload_shaders(&mut self) -> Result<(), Error> {
-        let gl = self.renderer.gl().clone();
+        let gl = self.gpu.renderer.gl().clone();
         let fresh = Rc::new(load_bubble_program(
             &gl,
-            &self.shader_dir,
-            self.noise,
-            &self.look,
+            &self.gpu.shader_dir,
+            self.bubbles.noise,
+            &self.bubbles.look,
             self.scene.reflections.corrections.lamps,
         )?);
-        fresh.set_uniform("Mode", self.mode.shader_value());
-        fresh.set_uniform("Gradient", self.gradient.clone());
-        fresh.set_uniform("FilmTable", self.film_table.clone());
+        fresh.set_uniform("Mode", self.bubbles.mode.shader_value());
+        fresh.set_uniform("Gradient", self.bubbles.gradient.clone());
+        fresh.set_uniform("FilmTable", self.bubbles.film_table.clone());
         fresh.set_uniform("ExactSurface", self.scene.reflections.exact_surface());
-        if self.wobble.is_some() {
-            let wobble = load_wobble_program(&gl, &self.shader_dir, self.noise)?;
-            self.wobble = Some(Rc::new(wobble));
+        if self.reflections.wobble.is_some() {
+            let wobble = load_wobble_program(&gl, &self.gpu.shader_dir, self.bubbles.noise)?;
+            self.reflections.wobble = Some(Rc::new(wobble));
         }
         // Built now so that an error in its path keeps the last good program too.
         let face = if self.scene.reflections.face_bubbles_as_mesh() {
-            Some((self.mode, face_mesh_pipelines(&fresh, self.mode)?))
+            Some((
+                self.bubbles.mode,
+                face_mesh_pipelines(&fresh, self.bubbles.mode)?,
+            ))
         } else {
             None
         };
         self.install_bubble_program(fresh);
-        self.face_bubble = face;
+        self.reflections.face_bubble = face;
         self.place_glints();
-        self.probes.iter_mut().for_each(Probe::invalidate_all);
+        self.reflections
+            .probes
+            .iter_mut()
+            .for_each(Probe::invalidate_all);
         Ok(())
     }
 
     /// Makes `program`'s pipelines for the current mode the bubbles' own.
     fn install_bubble_program(&mut self, program: Rc<ShaderProgram>) {
-        self.bubble = BubblePipelines::new(program, self.mode);
+        self.bubbles.pipelines = BubblePipelines::new(program, self.bubbles.mode);
         // Made again from this program when a capture needs it.
-        self.face_bubble = None;
-        for b in &self.bubbles {
-            if let Some(g) = self.world.geometry_mut(b.node) {
-                g.pipelines
-                    .insert(BUBBLE_PASS.into(), self.bubble.both_sides().clone());
+        self.reflections.face_bubble = None;
+        for b in &self.bubbles.list {
+            if let Some(g) = self.stage.world.geometry_mut(b.node) {
+                g.pipelines.insert(
+                    BUBBLE_PASS.into(),
+                    self.bubbles.pipelines.both_sides().clone(),
+                );
             }
         }
     }
@@ -516,60 +478,74 @@ impl BubblesApp {
 
     /// The simulated time, seconds.
     pub fn time(&self) -> f64 {
-        self.time
+        self.stage.time
     }
 
     /// The eye's absolute position.
     pub fn eye(&self) -> DVec3 {
-        self.eye
+        self.stage.eye
     }
 
     /// Puts the eye at `eye` looking at `target` (absolute positions) and re-places the
     /// scene around it.
     pub fn set_camera(&mut self, eye: DVec3, target: DVec3) {
-        self.eye = eye;
+        self.stage.eye = eye;
         let forward = (target - eye).as_vec3();
         let up = if forward.normalize_or_zero().y.abs() > 0.999 {
             Vec3::Z
         } else {
             Vec3::Y
         };
-        self.world
-            .transform_mut(self.camera)
+        self.stage
+            .world
+            .transform_mut(self.stage.camera)
             .set_translation(Vec3::ZERO)
             .look_at(forward, up);
-        self.set_time(self.time);
+        self.set_time(self.stage.time);
     }
 
     /// Places the environment and the bubbles for `time` seconds, relative to the eye.
     /// A camera node moved since the last call (the fly camera) moves the eye: its
     /// offset is folded into the f64 eye and the node returns to the origin.
     pub fn set_time(&mut self, time: f64) {
-        self.time = time;
-        let moved = self.world.node(self.camera).transform().translation;
+        self.stage.time = time;
+        let moved = self
+            .stage
+            .world
+            .node(self.stage.camera)
+            .transform()
+            .translation;
         if moved != Vec3::ZERO {
-            self.eye += moved.as_dvec3();
-            self.world
-                .transform_mut(self.camera)
+            self.stage.eye += moved.as_dvec3();
+            self.stage
+                .world
+                .transform_mut(self.stage.camera)
                 .set_translation(Vec3::ZERO);
         }
         let offset = DVec3::from_array(self.scene.render.world_offset);
-        let relative = |absolute: DVec3| (absolute - self.eye).as_vec3();
-        self.world
-            .transform_mut(self.environment_root)
+        let relative = |absolute: DVec3| (absolute - self.stage.eye).as_vec3();
+        self.stage
+            .world
+            .transform_mut(self.stage.environment_root)
             .set_translation(relative(offset));
-        for &(id, at) in &self.lights {
-            self.world.transform_mut(id).set_translation(relative(at));
+        for &(id, at) in &self.stage.lights {
+            self.stage
+                .world
+                .transform_mut(id)
+                .set_translation(relative(at));
         }
-        if let Some(env) = self.environment.as_mut() {
+        if let Some(env) = self.stage.environment.as_mut() {
             let t = if self.scene.animated { time } else { 0.0 };
-            env.update(&mut self.world, t);
+            env.update(&mut self.stage.world, t);
         }
-        for b in &self.bubbles {
+        for b in &self.bubbles.list {
             let center = relative(offset + b.center(time).as_dvec3());
             let (phase, offset) = (b.wobble_phase(time), b.noise_offset(time));
-            self.world.transform_mut(b.node).set_translation(center);
-            if let Some(g) = self.world.geometry_mut(b.node) {
+            self.stage
+                .world
+                .transform_mut(b.node)
+                .set_translation(center);
+            if let Some(g) = self.stage.world.geometry_mut(b.node) {
                 g.uniforms
                     .set("WobblePhase", phase)
                     .set("NoiseOffset", offset);
@@ -581,17 +557,22 @@ impl BubblesApp {
 
     /// The output size changed (window resize).
     pub fn resize(&mut self, width: u32, height: u32) {
-        self.size = (width, height);
-        if let Some(c) = self.world.camera_mut(self.camera) {
+        self.images.size = (width, height);
+        if let Some(c) = self.stage.world.camera_mut(self.stage.camera) {
             c.set_aspect(width as f32 / height as f32);
         }
         // Keep the cube-face targets: the captures share their depth.
-        let mut keep: Vec<(u32, u32)> = self.probes.iter().map(|p| (p.size(), p.size())).collect();
+        let mut keep: Vec<(u32, u32)> = self
+            .reflections
+            .probes
+            .iter()
+            .map(|p| (p.size(), p.size()))
+            .collect();
         keep.push((width, height));
-        self.deferred.retain_frames(&keep);
+        self.gpu.deferred.retain_frames(&keep);
         // Both re-made at the new size by the next frame.
-        self.image = None;
-        self.backdrop = None;
-        self.tonemapped = None;
+        self.images.image = None;
+        self.images.backdrop = None;
+        self.images.tonemapped = None;
     }
 }

@@ -14,10 +14,10 @@ const SUN_SOLID_ANGLE: f32 = 2.0 * std::f32::consts::PI * (1.0 - 0.999_72);
 impl BubblesApp {
     /// Sets each bubble's film uniforms for `time`.
     pub(super) fn place_films(&mut self, time: f64) {
-        for b in &self.bubbles {
+        for b in &self.bubbles.list {
             let f = b.settings.film;
             let [low, high] = f.swirl_angles(time, b.settings.seed);
-            if let Some(g) = self.world.geometry_mut(b.node) {
+            if let Some(g) = self.stage.world.geometry_mut(b.node) {
                 g.uniforms
                     .set("FilmTopNm", f.top_nm)
                     .set("FilmBottomNm", f.bottom_nm)
@@ -34,11 +34,13 @@ impl BubblesApp {
     pub(super) fn place_glints(&mut self) {
         let centres: Vec<Vec3> = self
             .bubbles
+            .list
             .iter()
-            .map(|b| self.world.world_position(b.node))
+            .map(|b| self.stage.world.world_position(b.node))
             .collect();
         let middle = centres.iter().copied().sum::<Vec3>() / centres.len().max(1) as f32;
         let mut lamps: Vec<(f32, Vec3, Vec3, f32)> = self
+            .stage
             .world
             .lights()
             .map(|(_, l, at)| {
@@ -49,8 +51,8 @@ impl BubblesApp {
             .collect();
         lamps.sort_by(|a, b| b.0.total_cmp(&a.0));
         lamps.truncate(MAX_GLINTS);
-        let p = &self.bubble.program;
-        let sky = &self.deferred.sky;
+        let p = &self.bubbles.pipelines.program;
+        let sky = &self.gpu.deferred.sky;
         p.set_uniform("SunDirection", sky.sun_direction.normalize());
         p.set_uniform("SunIrradiance", sky.sun_color * SUN_SOLID_ANGLE);
         p.set_uniform("GlintCount", lamps.len() as i32);
