@@ -11,6 +11,7 @@
 //! face can be corrected for the lamps' change since ([`lamp_history`]).
 
 pub mod capture_cost;
+pub(crate) mod captures;
 pub mod invalidation;
 pub mod lamp_history;
 pub mod probe;

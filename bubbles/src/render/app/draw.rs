@@ -8,7 +8,7 @@ use framework::resources::{CubeMap, Uniforms};
 /// own kept between captures; otherwise its targets share the deferred G-buffer depth
 /// of that size. `lookup_maps`: keeping the surface its lamps lit too (for the lamp
 /// correction).
-pub(super) fn new_capture(
+pub(crate) fn new_capture(
     deferred: &mut DeferredRenderer,
     renderer: &mut Renderer,
     size: u32,
@@ -35,14 +35,14 @@ pub(super) fn new_capture(
 
 /// One face's capture as the lamp correction needs it: where (relative to the eye) and
 /// its row in the lamp history (`None`: older than the history).
-pub(super) type CapturedFace = Option<(Vec3, Option<u32>)>;
+pub(crate) type CapturedFace = Option<(Vec3, Option<u32>)>;
 /// No face captured.
-pub(super) const NO_FACES: [CapturedFace; 6] = [None; 6];
+pub(crate) const NO_FACES: [CapturedFace; 6] = [None; 6];
 
 /// With `correct_lamps` (the program has the lamp correction), points a bubble's lamp
 /// correction at `maps` (`None`: its map has none, and `map`, any cube map, fills the
 /// samplers so each sees a texture of its type), with each face's capture.
-pub(super) fn set_lookup_maps(
+pub(crate) fn set_lookup_maps(
     u: &mut Uniforms,
     (map, maps): (&Rc<CubeMap>, Option<&LookupMaps>),
     faces: &[CapturedFace; 6],
@@ -67,7 +67,7 @@ pub(super) fn set_lookup_maps(
 
 /// How the bubbles are drawn: their pipelines and which of them each bubble gets.
 #[derive(Clone, Copy)]
-pub(super) struct BubbleDraw<'a> {
+pub(crate) struct BubbleDraw<'a> {
     pub pipelines: &'a BubblePipelines,
     pub sidedness: Sidedness,
 }
@@ -79,7 +79,7 @@ pub(super) struct BubbleDraw<'a> {
 /// is drawn with the mesh its size in the face calls for (`tessellation.rs`) instead
 /// of the one chosen for the main view.
 #[derive(Clone, Copy)]
-pub(super) struct FaceDetail<'a> {
+pub(crate) struct FaceDetail<'a> {
     pub size: u32,
     pub meshes: Option<&'a Tessellations>,
     pub wobbled: Option<WobbledFaces<'a>>,
@@ -89,7 +89,7 @@ pub(super) struct FaceDetail<'a> {
 /// program specialised to draw such meshes (`shaders/bubbles/common/bubble_variant.glsl`: its choices
 /// are constants, so no uniform says them).
 #[derive(Clone, Copy)]
-pub(super) struct WobbledFaces<'a> {
+pub(crate) struct WobbledFaces<'a> {
     pub meshes: &'a [Option<LevelMesh>],
     pub pipelines: &'a BubblePipelines,
 }
@@ -97,14 +97,14 @@ pub(super) struct WobbledFaces<'a> {
 /// Whether a bubble of `radius` at `distance` from a face's eye is drawn into a face of
 /// `size`² texels: not when it is narrower than a texel there (drawing every bubble into
 /// every face is N²).
-pub(super) fn drawn_in_face(radius: f32, distance: f32, size: u32) -> bool {
+pub(crate) fn drawn_in_face(radius: f32, distance: f32, size: u32) -> bool {
     // A 90° face of `size` texels: a texel spans about (π/2) / size radians.
     2.0 * radius >= std::f32::consts::FRAC_PI_2 / size as f32 * distance
 }
 
 /// Draws the bubbles seen from `view`, far to near, into the open pass. Returns the
 /// draw calls made.
-pub(super) fn draw_bubbles(
+pub(crate) fn draw_bubbles(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],
@@ -125,7 +125,7 @@ pub(super) fn draw_bubbles(
 /// Draws the bubbles seen from `views` (one view, or the faces of a layered capture:
 /// they share the eye, so one back-to-front order serves them all), far to near, leaving
 /// out those marked in `skip`; into a cube face, as `face` says.
-pub(super) fn draw_bubbles_except(
+pub(crate) fn draw_bubbles_except(
     r: &mut Renderer,
     world: &World,
     bubbles: &[Bubble],

@@ -31,25 +31,37 @@ enum Destination {
     Tonemapped,
 }
 
-/// The buffer kept in `slot` for a wobbled copy of level `lod`, made anew when the
-/// slot is empty or holds another level.
-fn wobble_buffer(
-    meshes: &Tessellations,
-    gl: &framework::Gl,
-    slot: &mut Option<LevelMesh>,
-    lod: usize,
-) -> Result<Rc<VertexArray>, Error> {
-    match slot {
-        Some((level, mesh)) if *level == lod => Ok(mesh.clone()),
-        _ => {
-            let mesh = Rc::new(meshes.wobble_target(gl, lod)?);
-            *slot = Some((lod, mesh.clone()));
-            Ok(mesh)
-        }
-    }
-}
-
 impl BubblesApp {
+    /// Captures `faces` of probe `p` (a pass of the frame graph).
+    fn capture_probe(&mut self, p: usize, faces: &[CubeFace], bubbles: bool) -> Result<(), Error> {
+        let (reflections, mut ctx) = self.surroundings();
+        reflections.capture_probe(&mut ctx, p, faces, bubbles)
+    }
+
+    /// Each bubble's (in view, radius on screen in pixels).
+    pub(super) fn screen_sizes(&self, view: &CameraView) -> Vec<(bool, f32)> {
+        let frustum = view.frustum();
+        let (fov, _) = self
+            .stage
+            .world
+            .camera(self.stage.camera)
+            .map_or((1.0, 0.0), |c| match c.projection {
+                framework::Projection::Perspective { fov_y, .. } => (fov_y, 0.0),
+                _ => (1.0, 0.0),
+            });
+        let focal = self.images.size.1 as f32 / 2.0 / (fov / 2.0).tan();
+        self.bubbles
+            .list
+            .iter()
+            .map(|b| {
+                let c = self.stage.world.world_position(b.node);
+                let r = b.bound_radius();
+                let radius_px = projected_radius(focal, r, c.length());
+                (frustum.intersects_sphere(c, r), radius_px)
+            })
+            .collect()
+    }
+
     /// Renders one frame at the current time into `output`.
     pub fn render(&mut self, output: Output) -> Result<(), Error> {
         self.gpu.renderer.reset_stats();
@@ -59,12 +71,13 @@ impl BubblesApp {
             CameraView::from_camera(&self.stage.world, self.stage.camera).expect("camera node");
         let sizes = self.screen_sizes(&view);
         self.choose_tessellation(&sizes)?;
-        if self.scene.reflections.invalidates() {
-            self.invalidate_faces();
+        let (reflections, mut ctx) = self.surroundings();
+        if ctx.scene.reflections.invalidates() {
+            reflections.invalidate_faces(&mut ctx);
         }
-        self.record_lamps()?;
-        let probes = self.plan_reflections(&sizes)?;
-        self.wobble_for_faces(&probes)?;
+        reflections.record_lamps(&ctx)?;
+        let probes = reflections.plan(&mut ctx, &sizes)?;
+        reflections.wobble_for_faces(&mut ctx, &probes)?;
         let graph = self.declare_frame(view, output, probes)?;
         let report = self.execute(graph)?;
         self.log.stats.draw_calls = self.gpu.renderer.stats().draw_calls;
@@ -95,75 +108,6 @@ impl BubblesApp {
             };
             g.uniforms.set("ShellRadius", shell);
             g.vertex_array = self.bubbles.meshes.mesh(lod).clone();
-        }
-        Ok(())
-    }
-
-    /// With `face_bubbles_as_mesh`: wobbles, for this frame, the mesh each bubble is
-    /// drawn with into the cube faces about to be captured — one for all of them, at
-    /// the level its largest size in any of those faces calls for. The bubbles are
-    /// chosen by the rule the draws use (a map to show, `map_ready`, and a texel's span
-    /// in the face, `drawn_in_face`), so every bubble a face draws this frame was
-    /// wobbled this frame; one that no such face draws keeps last frame's, unused.
-    fn wobble_for_faces(&mut self, plans: &[ProbePlan]) -> Result<(), Error> {
-        self.reflections
-            .face_wobbled
-            .resize(self.bubbles.list.len(), None);
-        let as_mesh = self.scene.reflections.face_bubbles_as_mesh();
-        let Some(program) = self.reflections.wobble.clone().filter(|_| as_mesh) else {
-            return Ok(());
-        };
-        if !self.scene.render.reflect_bubbles || plans.iter().all(|p| p.faces.is_empty()) {
-            return Ok(());
-        }
-        if self.reflections.face_bubble.as_ref().map(|(mode, _)| *mode) != Some(self.bubbles.mode) {
-            let pipelines =
-                face_mesh_pipelines(&self.bubbles.pipelines.program, self.bubbles.mode)?;
-            self.reflections.face_bubble = Some((self.bubbles.mode, pipelines));
-        }
-        // The probes that capture with bubbles this frame: centre, face size, members.
-        let capturing: Vec<(Vec3, u32, &[usize])> = (0..plans.len())
-            .filter(|&p| !plans[p].faces.is_empty())
-            .map(|p| {
-                let probe = &self.reflections.probes[p];
-                (self.probe_center(p), probe.size(), &probe.members[..])
-            })
-            .collect();
-        let mut levels = Vec::with_capacity(self.bubbles.list.len());
-        for (i, b) in self.bubbles.list.iter().enumerate() {
-            // A bubble with no map to show is left out of every capture.
-            if !self.reflections.map_ready.get(i).copied().unwrap_or(false) {
-                levels.push(None);
-                continue;
-            }
-            let (centre, radius) = (self.stage.world.world_position(b.node), b.bound_radius());
-            let texels = capturing
-                .iter()
-                .filter(|(_, _, members)| !members.contains(&i))
-                .map(|&(eye, size, _)| (size, (centre - eye).length()))
-                .filter(|&(size, distance)| drawn_in_face(radius, distance, size))
-                .map(|(size, distance)| projected_radius(size as f32 / 2.0, radius, distance))
-                .fold(0.0, f32::max);
-            levels.push((texels > 0.0).then(|| lod_for_radius(texels)));
-        }
-        for (i, level) in levels.into_iter().enumerate() {
-            let Some(lod) = level else { continue };
-            let node = self.bubbles.list[i].node;
-            let gl = self.gpu.renderer.gl();
-            let target = wobble_buffer(
-                &self.bubbles.meshes,
-                gl,
-                &mut self.reflections.face_wobbled[i],
-                lod,
-            )?;
-            let Some(g) = self.stage.world.geometry(node) else {
-                continue;
-            };
-            let uniforms = wobble_uniforms(&g.uniforms);
-            let source = self.bubbles.meshes.mesh(lod);
-            self.gpu
-                .renderer
-                .transform_vertices(&program, &uniforms, source, &target)?;
         }
         Ok(())
     }
@@ -459,7 +403,8 @@ fn bind_reflections(
             b.create::<BoundMaps>("bound maps")
         },
         |app: &mut BubblesApp| {
-            app.assign_maps();
+            let (reflections, mut ctx) = app.surroundings();
+            reflections.assign_maps(&mut ctx);
             Ok(())
         },
     )

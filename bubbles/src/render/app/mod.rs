@@ -19,7 +19,6 @@
 
 use crate::cli::scene::Scene;
 use crate::reflections::probe::Probe;
-use crate::reflections::schedule::{due_faces, ProbeView};
 use crate::reflections::settings::{
     share_groups, Freshness, ReflectionSettings, MAX_CORRECTED_LAMPS,
 };
@@ -34,7 +33,7 @@ use courtyard::Courtyard;
 use framework::content_budget::{ContentBudget, ContentLimits};
 use framework::render::{
     CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, LookupMaps, PassTarget,
-    Refresh, Views,
+    Views,
 };
 use framework::scene::Light;
 use framework::SourceDir;
@@ -45,22 +44,18 @@ use framework::{
 use glam::{DVec3, Vec3, Vec4};
 use std::rc::Rc;
 
-mod captures;
-mod draw;
+pub(crate) mod draw;
 mod frame;
 mod inspect;
 mod loading;
 mod models;
-mod parts;
+pub(crate) mod parts;
 mod physical;
 
+use crate::reflections::captures::{ProbePlan, Surroundings};
 use crate::reflections::lamp_history::LampHistory;
 use crate::reflections::state::{LevelMesh, Reflections};
-use captures::ProbePlan;
-use draw::{
-    draw_bubbles, draw_bubbles_except, drawn_in_face, new_capture, set_lookup_maps, BubbleDraw,
-    FaceDetail, WobbledFaces, NO_FACES,
-};
+use draw::{draw_bubbles, new_capture, set_lookup_maps, BubbleDraw, NO_FACES};
 pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
     load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
@@ -135,6 +130,19 @@ pub struct BubblesApp {
 }
 
 impl BubblesApp {
+    /// The reflections, and what they need of the rest of the app to plan or capture.
+    fn surroundings(&mut self) -> (&mut Reflections, Surroundings<'_>) {
+        let ctx = Surroundings {
+            scene: &self.scene,
+            stage: &mut self.stage,
+            gpu: &mut self.gpu,
+            bubbles: &self.bubbles,
+            size: self.images.size,
+            stats: &mut self.log.stats,
+        };
+        (&mut self.reflections, ctx)
+    }
+
     /// Builds the world of `scene` on `context`.
     pub fn new(context: &GlContext, scene: Scene) -> Result<Self, Error> {
         Self::with_shader_dir(context, scene, framework::shader_dir())
