@@ -18,6 +18,9 @@
 //! six views at once (a whole cube map in one pass per stage) into layered targets; each
 //! stage's shaders are the same files compiled with `LAYERED` (`shaders/framework/common/views.glsl`).
 
+mod kept_stages;
+mod sky;
+
 pub use super::frame_targets::FrameTargets;
 use super::light_culling::visible_lights;
 pub use super::light_culling::VisibleLight;
@@ -28,37 +31,12 @@ use crate::resources::{
 };
 use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec2, Vec4};
+pub use kept_stages::LayeredStages;
+pub use sky::Sky;
 use std::cell::OnceCell;
 use std::collections::HashMap;
 use std::rc::Rc;
-
-/// The procedural sky: a gradient from ground to horizon to zenith, and a sun.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sky {
-    /// Linear radiance straight up.
-    pub zenith: Vec3,
-    /// At the horizon.
-    pub horizon: Vec3,
-    /// Below the horizon.
-    pub ground: Vec3,
-    /// Unit direction toward the sun.
-    pub sun_direction: Vec3,
-    /// The sun disc's radiance.
-    pub sun_color: Vec3,
-}
-
-impl Default for Sky {
-    fn default() -> Self {
-        Sky {
-            zenith: Vec3::new(0.18, 0.35, 0.85),
-            horizon: Vec3::new(0.75, 0.82, 0.95),
-            ground: Vec3::new(0.22, 0.2, 0.18),
-            sun_direction: Vec3::new(0.4, 0.6, -0.7).normalize(),
-            sun_color: Vec3::new(40.0, 36.0, 30.0),
-        }
-    }
-}
 
 /// What the last [`DeferredRenderer::render_scene`] calls did, summed since the last
 /// reset.
@@ -79,25 +57,6 @@ pub struct DeferredStats {
     pub relit: u32,
     /// Views only re-composited on their kept G-buffer and light accumulation.
     pub recomposited: u32,
-}
-
-/// Which views of a layered render redo which stage, on targets kept from earlier renders
-/// ([`DeferredRenderer::kept_layered_frame`], e.g. one reflection probe's): a view
-/// whose geometry is unchanged keeps its G-buffer layer and redoes the light pass and
-/// the composite (re-lit), or only the composite (its lights unchanged too: what is
-/// drawn after the composite changed). Each set should contain the one before.
-#[derive(Clone, Copy)]
-pub struct LayeredStages<'a> {
-    /// Views that redo everything, G-buffer first.
-    pub geometry: &'a LayeredViews,
-    /// Views whose light accumulation is redone (the re-lit ones and `geometry`).
-    pub lighting: &'a LayeredViews,
-    /// Views composited (all of them).
-    pub composite: &'a LayeredViews,
-    /// `Some(target)`: the composite writes `target` instead of `out`: the HDR colour
-    /// and then a probe's three lookup maps ([`super::LookupMaps`],
-    /// `shaders/framework/deferred_composite.fs` with `LOOKUP_MAPS`).
-    pub lookup: Option<&'a RenderTarget>,
 }
 
 /// Where [`DeferredRenderer::render_view`] puts the tone-mapped image.
@@ -312,73 +271,6 @@ impl DeferredRenderer {
         Ok(frame)
     }
 
-    /// The stages each view needs, on targets kept from earlier renders (`frame`, from
-    /// [`DeferredRenderer::kept_layered_frame`]), into `out` (a layered HDR target with
-    /// `frame`'s depth). Gives each view the image [`DeferredRenderer::render_scene_layered`]
-    /// would, provided what a view skips is unchanged since its last render: its
-    /// geometry for a re-lit view, its geometry and lights for a re-composited one.
-    ///
-    /// A view's light accumulation is always written when it is re-lit — cleared to
-    /// zero where no light reaches it — so the composite can always add it.
-    pub fn render_layered_stages(
-        &mut self,
-        r: &mut Renderer,
-        world: &World,
-        stages: LayeredStages,
-        exclude: &[NodeId],
-        frame: &FrameTargets,
-        out: &RenderTarget,
-    ) -> Result<()> {
-        if !stages.geometry.is_empty() {
-            self.gbuffer_pass(r, world, Views::Layered(stages.geometry), exclude, frame)?;
-        }
-        if !stages.lighting.is_empty() {
-            let views = Views::Layered(stages.lighting);
-            let lights = self.visible_lights(world, views, frame.size);
-            if lights.is_empty() {
-                FrameTargets::begin_cleared(r, frame.light()?, &frame.light_layers, views, false)?;
-                r.end_pass();
-            } else {
-                self.light_pass(r, views, &lights, frame)?;
-            }
-            self.stats.relit += (stages.lighting.len() - stages.geometry.len()) as u32;
-        }
-        if !stages.composite.is_empty() {
-            let views = Views::Layered(stages.composite);
-            match stages.lookup {
-                Some(lookup) => self.composite_with(r, views, frame, true, lookup, true)?,
-                None => self.composite_pass(r, views, frame, true, out)?,
-            }
-            self.stats.recomposited += (stages.composite.len() - stages.lighting.len()) as u32;
-        }
-        Ok(())
-    }
-
-    /// Renders the lit scene seen from `views` into `out`, whose attachments are the HDR
-    /// colour and then a reflection probe's three lookup maps ([`super::LookupMaps`]),
-    /// all of the views' size (layered for [`Views::Layered`]): the same image as
-    /// [`DeferredRenderer::render_scene`], and the surface its lights lit.
-    pub fn render_scene_with_lookup_maps(
-        &mut self,
-        r: &mut Renderer,
-        world: &World,
-        views: Views,
-        exclude: &[NodeId],
-        out: &RenderTarget,
-    ) -> Result<()> {
-        let frame = match views {
-            Views::One(_) => self.frame(out.width(), out.height())?,
-            Views::Layered(_) => self.layered_frame(out.width(), out.height())?,
-        };
-        self.gbuffer_pass(r, world, views, exclude, &frame)?;
-        let lights = self.visible_lights(world, views, frame.size);
-        let lit = !lights.is_empty();
-        if lit {
-            self.light_pass(r, views, &lights, &frame)?;
-        }
-        self.composite_with(r, views, &frame, lit, out, true)
-    }
-
     /// G-buffer, lights and composite for `views` with `frame`'s targets, into `out`.
     fn render_into(
         &mut self,
@@ -473,7 +365,7 @@ impl DeferredRenderer {
 
     /// [`DeferredRenderer::composite_pass`]; with `lookup_maps`, also into the lookup
     /// maps attached to `out` after its HDR colour.
-    fn composite_with(
+    pub(super) fn composite_with(
         &mut self,
         r: &mut Renderer,
         views: Views,
