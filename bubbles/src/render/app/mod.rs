@@ -19,18 +19,13 @@
 
 use crate::cli::scene::Scene;
 use crate::reflections::probe::Probe;
-use crate::reflections::settings::{
-    share_groups, Freshness, ReflectionSettings, MAX_CORRECTED_LAMPS,
-};
+use crate::reflections::settings::{share_groups, ReflectionSettings};
 use crate::render::bubble::Bubble;
-use crate::render::look::Look;
-use crate::render::memory::{self, MemoryEstimate};
+use crate::render::memory::MemoryEstimate;
 use crate::render::mode::RenderMode;
 use crate::render::ordering::back_to_front;
 use crate::render::tessellation::{Tessellations, DEFAULT_LOD};
 use crate::Error;
-use courtyard::Courtyard;
-use framework::content_budget::{ContentBudget, ContentLimits};
 use framework::render::{
     CaptureMode, ClearAction, CubeCapture, Draw, FrameReport, FrameTargets, LookupMaps, PassTarget,
     Views,
@@ -38,12 +33,13 @@ use framework::render::{
 use framework::scene::Light;
 use framework::SourceDir;
 use framework::{
-    Camera, CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId, RenderTarget,
-    Renderer, ShaderProgram, Texture, TextureFormat, VertexArray, World,
+    CameraView, CubeFace, DeferredRenderer, Geometry, GlContext, NodeId, RenderTarget, Renderer,
+    ShaderProgram, Texture, TextureFormat, VertexArray, World,
 };
 use glam::{DVec3, Vec3, Vec4};
 use std::rc::Rc;
 
+mod building;
 pub(crate) mod draw;
 mod frame;
 mod inspect;
@@ -53,9 +49,8 @@ pub(crate) mod parts;
 mod physical;
 
 use crate::reflections::captures::{ProbePlan, Surroundings};
-use crate::reflections::lamp_history::LampHistory;
 use crate::reflections::state::{LevelMesh, Reflections};
-use draw::{draw_bubbles, new_capture, set_lookup_maps, BubbleDraw, NO_FACES};
+use draw::{draw_bubbles, BubbleDraw};
 pub use loading::{
     face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
     load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
@@ -155,232 +150,26 @@ impl BubblesApp {
         shader_dir: SourceDir,
     ) -> Result<Self, Error> {
         let gl = context.gl();
-        let (w, h) = (scene.render.width, scene.render.height);
         // Before anything is allocated: the driver's limits, then the memory budget.
-        memory::check_limits(&scene, context.caps())?;
-        let probe_count = share_groups(
-            &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
-            scene.reflections.share_distance,
-        )
-        .len();
-        let layered = scene.reflections.capture == CaptureMode::Layered;
-        // The panorama is decoded on the CPU first: its size is part of the estimate.
-        let panorama = match &scene.hdri {
-            Some(hdri) => Some(framework::image_io::load_hdr_panorama(&hdri.path)?),
-            None => None,
-        };
-        let mut estimate = MemoryEstimate::first_frame(&scene, probe_count, layered);
-        if let Some(p) = &panorama {
-            estimate = estimate.with_environment(p.width, p.height);
-        }
-        estimate.check(scene.render.memory_budget, &scene.file)?;
-        let mut world = World::new();
-        let root = world.root();
-        let offset = DVec3::from_array(scene.render.world_offset);
-        let environment_root = world.add_group("courtyard origin", root);
-        let environment = if scene.courtyard {
-            Some(Courtyard::build_with(
-                gl,
-                &mut world,
-                environment_root,
-                &shader_dir,
-                scene.extras,
-            )?)
-        } else {
-            None
-        };
-        // What the models make is charged against what the frame leaves of the budget.
-        let mut content = ContentBudget::with_spent(scene.render.memory_budget, estimate.total())
-            .with_limits(ContentLimits::of(context.caps()));
-        models::add_models(
-            gl,
-            &mut world,
-            environment_root,
-            &shader_dir,
-            &scene.models,
-            &mut content,
-            scene.lights.len(),
-        )?;
-        estimate.add_content(&content);
-        let mut lights = Vec::new();
-        for (i, l) in scene.lights.iter().enumerate() {
-            let light = Light {
-                color: l.color,
-                intensity: l.intensity,
-                radius: l.radius,
-            };
-            let id = world.add_light(&format!("scene light {i}"), root, light);
-            lights.push((id, offset + l.position.as_dvec3()));
-        }
-        let c = scene.camera;
-        let camera =
-            Camera::perspective(c.fov_y_deg.to_radians(), w as f32 / h as f32, c.near, c.far);
-        let camera = world.add_camera("camera", root, camera);
-        let up = if (c.target - c.position).normalize().y.abs() > 0.999 {
-            Vec3::Z
-        } else {
-            Vec3::Y
-        };
-        // The camera node stays at the origin; the eye lives in f64 (`eye`).
-        world
-            .transform_mut(camera)
-            .look_at(c.target - c.position, up);
-        let eye = offset + c.position.as_dvec3();
-
-        let lights_in_world = world.lights().count();
-        if scene.reflections.corrections.lamps && lights_in_world > MAX_CORRECTED_LAMPS {
-            log::warn!(
-                "{}: {lights_in_world} lights, more than the {MAX_CORRECTED_LAMPS} the lamp \
-                 correction takes: stale maps are not corrected for them",
-                scene.file.display()
-            );
-            // The app keeps only the effective settings: what it reports is what runs.
-            scene.reflections.corrections.lamps = false;
-        }
-        let look = Look::default();
-        let noise = scene.render.noise;
-        let lamp_correction = scene.reflections.corrections.lamps;
-        let program = Rc::new(load_bubble_program(
-            gl,
-            &shader_dir,
-            noise,
-            &look,
-            lamp_correction,
-        )?);
-        let gradient = Rc::new(load_shipped_gradient(gl)?);
-        let film_table = Rc::new(film_table_texture(gl)?);
-        program.set_uniform("Gradient", gradient.clone());
-        program.set_uniform("FilmTable", film_table.clone());
-        program.set_uniform("ExactSurface", scene.reflections.exact_surface());
-        let wobble = if scene.reflections.face_bubbles_as_mesh() {
-            Some(Rc::new(load_wobble_program(gl, &shader_dir, noise)?))
-        } else {
-            None
-        };
-        let bubble = BubblePipelines::new(program, scene.render.mode);
-        let meshes = Tessellations::new(gl)?;
-
-        let mut renderer = Renderer::new(context)?;
-        let mut deferred = DeferredRenderer::new(gl, &shader_dir)?;
-        deferred.exposure = scene.render.exposure;
-        if let (Some(hdri), Some(image)) = (&scene.hdri, &panorama) {
-            use framework::render::environment;
-            let panorama = Rc::new(environment::panorama_texture(gl, image)?);
-            let size = environment::face_size_for(image.width);
-            deferred.environment = Some(environment::environment_cube(
-                &mut renderer,
-                &shader_dir,
-                &panorama,
-                size,
-                hdri.settings,
-            )?);
-        }
-        let reflections = scene.reflections;
+        let (mut estimate, panorama) = building::planned_memory(context, &scene)?;
+        let mut stage = building::stage(context, &scene, &shader_dir, &mut estimate)?;
+        building::fit_settings_to(&mut scene, &stage.world, context.caps());
+        let mut gpu = building::gpu(context, &scene, shader_dir, panorama.as_ref())?;
+        let mut bubbles = building::bubble_set(gl, &scene, &gpu.shader_dir)?;
         let groups = share_groups(
             &scene.bubbles.iter().map(|b| b.center).collect::<Vec<_>>(),
-            reflections.share_distance,
+            scene.reflections.share_distance,
         );
-        let mut probe_of = vec![0; scene.bubbles.len()];
-        for (p, g) in groups.iter().enumerate() {
-            for &i in g {
-                probe_of[i] = p;
-            }
-        }
-        let mut bubbles = Vec::new();
-        for (i, settings) in scene.bubbles.iter().enumerate() {
-            let pipeline = bubble.both_sides().clone();
-            let mut g = Geometry::new(meshes.mesh(DEFAULT_LOD).clone(), BUBBLE_PASS, pipeline)
-                .with_bound_radius(1.5);
-            g.uniforms
-                .set("WobbleAmplitude", settings.wobble_amplitude)
-                .set("WobbleFrequency", settings.wobble_frequency)
-                .set("NoiseWeight", settings.noise_weight);
-            let node = world.add_geometry(&format!("bubble {i}"), root, g);
-            world
-                .transform_mut(node)
-                .set_scale(Vec3::splat(settings.radius));
-            bubbles.push(Bubble::new(*settings, node, probe_of[i]));
-        }
-        if scene.reflections.capture == CaptureMode::Layered && !context.caps().viewport_layer_array
-        {
-            log::warn!(
-                "{}: layered capture needs GL_ARB_shader_viewport_layer_array, which {} lacks; \
-                 capturing cube maps in six passes (the same image)",
-                scene.file.display(),
-                context.caps().renderer
-            );
-            // The app keeps only the effective settings: what it reports is what runs.
-            // The kept G-buffers are layered: without layers a face is captured in full.
-            scene.reflections.capture = CaptureMode::SixPasses;
-            if scene.reflections.relights() {
-                scene.reflections.freshness = Freshness::Invalidation { relight: false };
-            }
-        }
-        let kind = (
-            scene.reflections.relights(),
-            scene.reflections.corrections.lamps,
-        );
-        let lamp_history = match kind.1 {
-            true => Some(LampHistory::new(gl)?),
-            false => None,
-        };
-        let mut probes = Vec::new();
-        for members in groups {
-            // Sized by screen: start small, and grow on first capture if needed.
-            let first_size = reflections.first_face();
-            let capture = new_capture(&mut deferred, &mut renderer, first_size, kind)?;
-            let nodes = members.iter().map(|&i| bubbles[i].node).collect();
-            for &i in &members {
-                if let Some(g) = world.geometry_mut(bubbles[i].node) {
-                    let map = capture.cube_map();
-                    g.uniforms.set("Reflection", map.clone());
-                    let maps = (map, capture.lookup_maps());
-                    set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
-                }
-            }
-            probes.push(Probe::new(members, nodes, capture));
-        }
-        let mode = scene.render.mode;
-        let stage = Stage {
-            time: scene.render.time,
-            world,
-            environment,
-            environment_root,
-            lights,
-            camera,
-            eye,
-            frame_index: 0,
-        };
-        let bubbles = BubbleSet {
-            list: bubbles,
-            meshes,
-            pipelines: bubble,
-            gradient,
-            film_table,
-            look,
-            noise,
-            mode,
-            sidedness: Sidedness::TwoPass,
-            forced_lod: None,
-        };
-        let reflections = Reflections {
-            probes,
-            lamp_history,
-            wobble,
-            ..Default::default()
-        };
+        bubbles.list = building::add_bubbles(&mut stage.world, &scene, &bubbles, &groups);
+        let reflections =
+            building::reflections(&scene, &mut stage.world, &mut gpu, &bubbles, groups)?;
         let images = Images {
-            size: (w, h),
+            size: (scene.render.width, scene.render.height),
             image: None,
             wants_backdrop: false,
             backdrop: None,
             tonemapped: None,
             fxaa: None,
-        };
-        let gpu = Gpu {
-            renderer,
-            deferred,
-            shader_dir,
         };
         let mut app = BubblesApp {
             scene,
