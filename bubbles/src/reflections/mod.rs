@@ -12,8 +12,11 @@
 
 pub mod capture_cost;
 pub(crate) mod captures;
+mod face_meshes;
 pub mod invalidation;
 pub mod lamp_history;
+mod maps;
+pub(crate) mod planning;
 pub mod probe;
 pub mod schedule;
 pub mod settings;

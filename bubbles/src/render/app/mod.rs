@@ -48,7 +48,8 @@ mod models;
 pub(crate) mod parts;
 mod physical;
 
-use crate::reflections::captures::{ProbePlan, Surroundings};
+use crate::reflections::captures::Surroundings;
+use crate::reflections::planning::ProbePlan;
 use crate::reflections::state::{LevelMesh, Reflections};
 use draw::{draw_bubbles, BubbleDraw};
 pub use loading::{
