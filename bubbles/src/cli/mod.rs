@@ -1,6 +1,8 @@
 //! The program around the renderer: scene files, settings, the window demo, assets.
 
+pub mod args;
 pub mod assets;
+pub mod commands;
 pub mod demo;
 pub mod scene;
 pub mod settings;

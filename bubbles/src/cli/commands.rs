@@ -1,0 +1,351 @@
+//! What each subcommand does: read the scene and the flags through the one resolver,
+//! check every output before any work, render, write. Exit status and messages are
+//! `main`'s.
+
+use crate::cli::args::{BenchArgs, Cli, Command, FiguresArgs, GradientArgs, RenderArgs};
+use crate::cli::demo::{Demo, DemoConfig};
+use crate::cli::scene::{self, Scene};
+use crate::physics::{gradient, thin_film};
+use crate::render::app::BubblesApp;
+use crate::render::memory;
+use crate::render::mode::RenderMode;
+use crate::Error;
+use framework::output_file::{commit_all, OutputFile};
+use framework::render::Antialias;
+use framework::HeadlessContext;
+use std::path::{Path, PathBuf};
+
+/// Headless runs keep the report's scheme (every cube map every frame) unless the scene
+/// or the command line says otherwise; the golden images were made with it.
+pub const HEADLESS_PRESET: &str = "every-frame";
+
+/// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs.
+fn simulate(app: &mut BubblesApp, frames: u32, time: f64) -> Result<image::RgbaImage, Error> {
+    let bar = if frames > 60 {
+        indicatif::ProgressBar::new(frames as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let image = app.simulate_with(frames, time, || bar.inc(1));
+    bar.finish_and_clear();
+    image
+}
+
+/// `bubbles render`: the scene headless into one PNG (with `--stats`, what the frame ran,
+/// what it skipped and the memory it planned against what it held).
+pub fn render(args: &RenderArgs) -> Result<(), Error> {
+    let scene = args.scene.load(args.mode, HEADLESS_PRESET)?;
+    let out = OutputFile::check(&args.out)?;
+    let shaders = args.scene.shader_dir()?;
+    let context = HeadlessContext::new(args.backend)?;
+    let (frames, time) = (scene.render.frames, scene.render.time);
+    let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
+    let image = simulate(&mut app, frames, time)?;
+    out.write_png(&image)?;
+    let s = app.stats();
+    println!(
+        "{}: wrote {} ({} cube faces, {} bubble draws, {} draw calls in the last frame)",
+        context.backend().name(),
+        args.out.display(),
+        s.cube_faces,
+        s.bubble_draws,
+        s.draw_calls
+    );
+    if args.stats {
+        let plan = app.frame_report();
+        println!("reflections: {}", app.reflections());
+        println!("cube capture: {}", app.capture_mode().name());
+        println!("passes run ({}): {}", plan.ran.len(), plan.ran.join(", "));
+        let skipped: Vec<String> = plan
+            .skipped
+            .iter()
+            .map(|(n, why)| format!("{n} ({why:?})"))
+            .collect();
+        println!("passes skipped ({}): {}", skipped.len(), skipped.join(", "));
+        println!("cube faces rendered: {}", s.cube_faces);
+        if s.faces_relit + s.faces_recomposited > 0 {
+            println!(
+                "  on kept G-buffers: {} re-lit, {} re-composited ({} with a G-buffer pass)",
+                s.faces_relit, s.faces_recomposited, s.faces_geometry
+            );
+        }
+        println!(
+            "draw calls: {} ({} of bubbles)",
+            s.draw_calls, s.bubble_draws
+        );
+        println!("render targets allocated: {}", app.allocated_targets());
+        let memory = app.memory_estimate();
+        println!(
+            "memory: estimated {} at start ({} of it content) of the {} budget; peak RSS {}",
+            memory::human(memory.total()),
+            memory::human(memory.content()),
+            memory::human(app.scene.render.memory_budget),
+            peak_rss().map_or("unknown".into(), memory::human)
+        );
+    }
+    Ok(())
+}
+
+/// The process's peak resident memory (`VmHWM` of `/proc/self/status`), where Linux
+/// gives it.
+fn peak_rss() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
+}
+
+/// The file name of a mode's figure.
+fn figure_name(mode: RenderMode) -> String {
+    format!("fig{}-{}.png", mode.figure(), mode.name())
+}
+
+/// Runs `command` with `dir` made if needed (an existing non-folder is refused by the
+/// output checks); when the command fails, a folder it made is removed again if it is
+/// still empty, so a refused run leaves nothing behind.
+fn in_output_dir<T>(dir: &Path, command: impl FnOnce() -> Result<T, Error>) -> Result<T, Error> {
+    let existed = std::fs::symlink_metadata(dir).is_ok();
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let result = command();
+    if result.is_err() && !existed {
+        let _ = std::fs::remove_dir(dir);
+    }
+    result
+}
+
+/// `bubbles figures`: the report's figures 3–7 and the physical mode's, one PNG each.
+pub fn figures(args: &FiguresArgs) -> Result<(), Error> {
+    let scene = args.scene.load(None, HEADLESS_PRESET)?;
+    in_output_dir(&args.out_dir, || write_figures(args, scene))
+}
+
+fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
+    let outputs = RenderMode::ALL
+        .iter()
+        .map(|&m| OutputFile::check(&args.out_dir.join(figure_name(m))))
+        .collect::<framework::Result<Vec<_>>>()?;
+    let shaders = args.scene.shader_dir()?;
+    let context = HeadlessContext::new(args.backend)?;
+    let (frames, time) = (scene.render.frames, scene.render.time);
+    let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
+    let mut staged = Vec::new();
+    for (mode, out) in RenderMode::ALL.into_iter().zip(&outputs) {
+        app.set_mode(mode);
+        staged.push(out.stage_png(&simulate(&mut app, frames, time)?)?);
+    }
+    commit_all(staged)?;
+    for out in &outputs {
+        println!("wrote {}", out.path().display());
+    }
+    Ok(())
+}
+
+/// `bubbles gradient`: the thin-film gradient and/or the physical mode's reflectance table.
+pub fn gradient(args: &GradientArgs) -> Result<(), Error> {
+    use crate::physics::film_table::{self, FilmTable};
+    if args.out.is_none() && args.lut.is_none() && args.lut_csv.is_none() {
+        return Err(Error::Input(
+            "nothing to write: give --out (the gradient) and/or --lut / --lut-csv (the table)"
+                .into(),
+        ));
+    }
+    let check = |p: &Option<PathBuf>| p.as_deref().map(OutputFile::check).transpose();
+    let (png, csv, lut, lut_csv) = (
+        check(&args.out)?,
+        check(&args.csv)?,
+        check(&args.lut)?,
+        check(&args.lut_csv)?,
+    );
+    let all: Vec<&OutputFile> = [&png, &csv, &lut, &lut_csv].into_iter().flatten().collect();
+    framework::output_file::check_distinct(&all)?;
+    let film = thin_film::FilmColour::new();
+    let mut staged = Vec::new();
+    if let Some(png) = &png {
+        staged.push(png.stage_png(&gradient::image(&film))?);
+    }
+    if let Some(csv) = &csv {
+        staged.push(csv.stage(gradient::csv_text(&film).as_bytes())?);
+    }
+    if lut.is_some() || lut_csv.is_some() {
+        let table = FilmTable::compute(&film);
+        if let Some(lut) = &lut {
+            staged.push(lut.stage_png(&table.image())?);
+        }
+        if let Some(csv) = &lut_csv {
+            staged.push(csv.stage(table.csv_text().as_bytes())?);
+        }
+    }
+    commit_all(staged)?;
+    if let Some(png) = &png {
+        println!(
+            "wrote {} ({}x{}, 0..{} nm, exposure x{:.2})",
+            png.path().display(),
+            gradient::WIDTH,
+            gradient::HEIGHT,
+            gradient::MAX_THICKNESS_NM,
+            gradient::exposure(&gradient::texels(&film))
+        );
+    }
+    for out in [&csv, &lut, &lut_csv].into_iter().flatten() {
+        println!("wrote {}", out.path().display());
+    }
+    if lut.is_some() || lut_csv.is_some() {
+        println!(
+            "reflectance table: {}x{} (0..{} nm by cos θ 0..1)",
+            film_table::THICKNESS_TEXELS,
+            film_table::COS_TEXELS,
+            gradient::MAX_THICKNESS_NM
+        );
+    }
+    Ok(())
+}
+
+/// `bubbles bench`: frame time against image error for every row (`bench/configs.rs`).
+pub fn bench(args: &BenchArgs) -> Result<(), Error> {
+    use crate::bench::{self as b, BenchOptions};
+    use scene::{check_integer, limits};
+    let flag = |name: &'static str| move |m: String| Error::Input(format!("--{name}: {m}"));
+    let mut o = if args.quick {
+        BenchOptions::quick()
+    } else {
+        BenchOptions::full()
+    };
+    if let Some(n) = args.bubbles {
+        if args.scene.is_some() {
+            return Err(Error::Input(
+                "--bubbles sets the seeded scene's count; a --scene file has its own bubbles"
+                    .into(),
+            ));
+        }
+        o.bubbles = check_integer(n, (1, 100_000)).map_err(flag("bubbles"))? as usize;
+    }
+    if let Some(r) = args.repeats {
+        o.repeats = check_integer(r, (1, 100)).map_err(flag("repeats"))?;
+    }
+    let scenes = match &args.scene {
+        Some(path) => vec![b::BenchScene {
+            name: path
+                .file_stem()
+                .map_or("scene".into(), |s| s.to_string_lossy().into_owned()),
+            scene: scene::load(path)?,
+        }],
+        None => {
+            let mut scenes = vec![b::BenchScene {
+                name: "seeded".into(),
+                scene: b::bench_scene(o.bubbles)?,
+            }];
+            // The smoke test keeps to the seeded scene; `--quick --scene FILE` runs another.
+            if !args.quick {
+                scenes.push(b::BenchScene {
+                    name: "busy".into(),
+                    scene: scene::load_busy()?,
+                });
+            }
+            scenes
+        }
+    };
+    if let Some(f) = args.frames {
+        o.frames = check_integer(f, limits::FRAMES).map_err(flag("bench-frames"))?;
+    }
+    if let Some(w) = args.warmup {
+        o.warmup = check_integer(w, (0, limits::FRAMES.1)).map_err(flag("warmup-frames"))?;
+    }
+    if let Some(w) = args.width {
+        o.width = check_integer(w, limits::IMAGE_SIZE).map_err(flag("width"))?;
+    }
+    if let Some(h) = args.height {
+        o.height = check_integer(h, limits::IMAGE_SIZE).map_err(flag("height"))?;
+    }
+    if let Some(m) = &args.memory_budget {
+        o.memory_budget = scene::parse_memory_size(m).map_err(flag("memory-budget"))?;
+    }
+    let mut configs = b::configs(&o);
+    if !args.configs.is_empty() {
+        let known: Vec<String> = configs.iter().map(|c| c.name.clone()).collect();
+        if let Some(bad) = args.configs.iter().find(|n| !known.contains(n)) {
+            return Err(Error::Input(format!(
+                "--configs: unknown configuration '{}' (known: {})",
+                framework::input_file::excerpt(bad),
+                known.join(", ")
+            )));
+        }
+        configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
+    }
+    in_output_dir(&args.out_dir, || run_bench(args, &o, &scenes, &configs))
+}
+
+fn run_bench(
+    args: &BenchArgs,
+    o: &crate::bench::BenchOptions,
+    scenes: &[crate::bench::BenchScene],
+    configs: &[crate::bench::Config],
+) -> Result<(), Error> {
+    use crate::bench as b;
+    let outputs = ["results.csv", "report.md", "pareto.png"]
+        .map(|f| OutputFile::check(&args.out_dir.join(f)));
+    let [csv, md, png] = outputs;
+    let outputs = b::Outputs {
+        csv: csv?,
+        report: md?,
+        plot: png?,
+    };
+    let context = HeadlessContext::new(args.backend)?;
+    let rows = b::run_suite(&context, o, scenes, configs, args.scaling, &outputs)?;
+    println!("{}", b::describe_targets(&rows));
+    println!(
+        "wrote {}/results.csv, report.md, pareto.png",
+        args.out_dir.display()
+    );
+    Ok(())
+}
+
+/// The window demo: the adaptive preset and the physical film, FXAA.
+pub fn demo(cli: &Cli) -> Result<(), Error> {
+    // The demo's defaults: reflections at a fraction of the report's cost, and the
+    // physical film (headless rendering keeps the report's `final`, so the figures and
+    // goldens stay the port's).
+    let mut scene = cli.scene.load(cli.mode, "adaptive")?;
+    if cli.mode.is_none() && !scene.mode_from_file {
+        scene.render.mode = RenderMode::Physical;
+    }
+    scene.render.antialias.get_or_insert(Antialias::Fxaa);
+    let screenshot = cli
+        .screenshot
+        .as_deref()
+        .map(OutputFile::check)
+        .transpose()?;
+    let shaders = cli.scene.shader_dir()?;
+    let options = framework::window::WindowOptions {
+        title: "Bubbles".into(),
+        size: (scene.render.width, scene.render.height),
+        vsync: true,
+        max_frames: cli.exit_after,
+        resize_script: cli.resize_script.clone().map(|s| s.0).unwrap_or_default(),
+    };
+    let config = DemoConfig {
+        scene,
+        shaders,
+        screenshot_dir: Path::new(".").to_path_buf(),
+        final_screenshot: screenshot,
+    };
+    let report = framework::window::run::<Demo>(options, config)?;
+    println!(
+        "rendered {} frames; render targets made for {} sizes; {} GL errors",
+        report.frames, report.targets_created, report.gl_errors
+    );
+    Ok(())
+}
+
+/// Runs the subcommand `cli` names, or the window demo.
+pub fn run(cli: &Cli) -> Result<(), Error> {
+    match &cli.command {
+        None => demo(cli),
+        Some(Command::Render(args)) => render(args),
+        Some(Command::Figures(args)) => figures(args),
+        Some(Command::Gradient(args)) => gradient(args),
+        Some(Command::Bench(args)) => bench(args),
+    }
+}
