@@ -2,9 +2,8 @@
 //! an optional *sampleable* depth texture that several targets may share, and
 //! attachment of one cube-map face or of a whole cube map (layered) — the extension the
 //! 2014 report had to write by hand.
-//!
-//! Over 400 lines: every attachment kind (texture, renderbuffer, cube face, layered cube,
-//! array layer, layered array, shared) is made, checked and read back here, in one place.
+//! Every attachment kind (texture, renderbuffer, cube face, layered cube, array layer,
+//! layered array, shared) is made, checked and read back here, in one place.
 
 use super::{CubeFace, CubeMap, Texture, TextureArray, TextureFormat, UniformValue};
 use crate::{Error, Gl, Result};

@@ -1,7 +1,10 @@
 //! Unit tests of the scene parser (the bad-input table is in `bubbles/tests/bad_input.rs`).
 use super::*;
+use crate::physics::noise::NoiseVariant;
 use crate::reflections::settings::{FaceBubbles, FaceSize, Freshness, Schedule, Surface};
+use crate::render::mode::RenderMode;
 use framework::render::CaptureMode;
+use glam::Vec3;
 
 fn err(text: &str) -> SceneError {
     parse(text, Path::new("s.toml")).unwrap_err()
