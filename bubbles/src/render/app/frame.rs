@@ -20,6 +20,9 @@ use framework::render::{Antialias, FrameGraph, Fxaa, Handle};
 /// The bubbles' `Reflection` uniforms, pointed at complete maps.
 struct BoundMaps;
 
+/// A frame's graph: its passes run on the app.
+type Graph = FrameGraph<'static, BubblesApp, Error>;
+
 /// Where a tone map writes.
 #[derive(Clone, Copy)]
 enum Destination {
@@ -119,12 +122,37 @@ impl BubblesApp {
         view: CameraView,
         output: Output,
         probes: Vec<ProbePlan>,
-    ) -> Result<FrameGraph<'static, BubblesApp, Error>, Error> {
+    ) -> Result<Graph, Error> {
         let mut g = FrameGraph::new();
         let scene = g.import::<SceneData>("scene");
-        let reflect_bubbles = self.scene.render.reflect_bubbles;
+        let (bound, reflections) = self.declare_reflections(&mut g, scene, &probes);
+        let (frame, hdr) = self.declare_main_view(&mut g, scene, view)?;
+        let f = frame.clone();
+        let with_bubbles = g.add_pass(
+            "bubbles",
+            |b| {
+                b.read(bound);
+                for &r in &reflections {
+                    b.read(r);
+                }
+                b.read(hdr);
+                b.write(hdr)
+            },
+            move |app: &mut BubblesApp| app.draw_main_bubbles(&view, f.ensure_hdr()?),
+        );
+        self.declare_output(&mut g, with_bubbles, output, frame)?;
+        Ok(g)
+    }
 
-        // Reflections: first fills, then the due faces of every probe.
+    /// The captures: first fills of empty maps (without bubbles), then the due faces of
+    /// every probe, each followed by the bubbles' maps bound to what is complete.
+    fn declare_reflections(
+        &self,
+        g: &mut Graph,
+        scene: Handle<SceneData>,
+        probes: &[ProbePlan],
+    ) -> (Handle<BoundMaps>, Vec<Handle<Reflection>>) {
+        let reflect_bubbles = self.scene.render.reflect_bubbles;
         let mut fills = vec![None; probes.len()];
         for p in (0..probes.len()).filter(|&p| probes[p].first_fill) {
             fills[p] = Some(g.add_pass(
@@ -137,7 +165,7 @@ impl BubblesApp {
             ));
         }
         let filled: Vec<Handle<Reflection>> = fills.iter().flatten().copied().collect();
-        let bound_after_fills = (!filled.is_empty()).then(|| bind_reflections(&mut g, &filled));
+        let bound_after_fills = (!filled.is_empty()).then(|| bind_reflections(g, &filled));
         let mut reflections = Vec::new();
         for (p, plan) in probes.iter().enumerate() {
             let faces = plan.faces.clone();
@@ -165,9 +193,18 @@ impl BubblesApp {
                 reflections.push(reflection);
             }
         }
-        let bound = bind_reflections(&mut g, &reflections);
 
-        // The main view, deferred, then the bubbles over it and the tone map.
+        (bind_reflections(g, &reflections), reflections)
+    }
+
+    /// The main view's deferred passes (G-buffer, lights, composite into the frame's HDR
+    /// target) and, when kept, its image without bubbles.
+    fn declare_main_view(
+        &mut self,
+        g: &mut Graph,
+        scene: Handle<SceneData>,
+        view: CameraView,
+    ) -> Result<(Rc<FrameTargets>, Handle<Hdr>), Error> {
         let frame = self
             .gpu
             .deferred
@@ -248,19 +285,17 @@ impl BubblesApp {
                 move |app: &mut BubblesApp| app.tonemap_into(Destination::Backdrop, &f),
             );
         }
-        let f = frame.clone();
-        let with_bubbles = g.add_pass(
-            "bubbles",
-            |b| {
-                b.read(bound);
-                for &r in &reflections {
-                    b.read(r);
-                }
-                b.read(hdr);
-                b.write(hdr)
-            },
-            move |app: &mut BubblesApp| app.draw_main_bubbles(&view, f.ensure_hdr()?),
-        );
+        Ok((frame, hdr))
+    }
+
+    /// The tone map into the output, through FXAA when the output is anti-aliased.
+    fn declare_output(
+        &mut self,
+        g: &mut Graph,
+        with_bubbles: Handle<Hdr>,
+        output: Output,
+        frame: Rc<FrameTargets>,
+    ) -> Result<(), Error> {
         if matches!(output, Output::Image) && self.images.image.is_none() {
             self.images.image = Some(self.rgba8_target("bubbles output")?);
         }
@@ -274,7 +309,7 @@ impl BubblesApp {
                 },
                 move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
             );
-            return Ok(g);
+            return Ok(());
         }
         if self.images.fxaa.is_none() {
             self.images.fxaa = Some(Fxaa::new(self.gpu.renderer.gl(), &self.gpu.shader_dir)?);
@@ -299,7 +334,7 @@ impl BubblesApp {
             },
             move |app: &mut BubblesApp| app.antialias_into(output),
         );
-        Ok(g)
+        Ok(())
     }
 
     /// An 8-bit colour target of the frame's size, for a tone-mapped image.
@@ -390,10 +425,7 @@ impl BubblesApp {
 }
 
 /// A pass that points each bubble at a complete map, after the captures it reads.
-fn bind_reflections(
-    g: &mut FrameGraph<'static, BubblesApp, Error>,
-    after: &[Handle<Reflection>],
-) -> Handle<BoundMaps> {
+fn bind_reflections(g: &mut Graph, after: &[Handle<Reflection>]) -> Handle<BoundMaps> {
     g.add_pass(
         "bind reflections",
         |b| {
