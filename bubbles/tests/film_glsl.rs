@@ -10,6 +10,7 @@ use bubbles::physics::noise::NoiseVariant;
 use bubbles::physics::thin_film::FilmColour;
 use bubbles::render::film::{self, FilmSettings};
 use framework::render::{Blend, ClearAction, Draw};
+use framework::BackendChoice;
 use framework::{
     Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, Uniforms,
 };
@@ -139,51 +140,73 @@ fn glsl_film_matches_its_cpu_twins() {
             out.read_rgba_f32(0).unwrap()
         };
 
-        // 1. The lookup: the GPU's bilinear filter against the CPU's (llvmpipe filters
-        // in full float precision; hardware with 8-bit filter weights would need more).
         let gpu = run(0, &lookups, ClearAction::LOAD, &replace);
-        let mut worst = 0.0f32;
-        for (i, x) in lookups.iter().enumerate() {
-            let cpu = table
-                .sample(x[0] as f64, x[1] as f64)
-                .clamp(Vec3::ZERO, Vec3::ONE);
-            let g = Vec3::from_slice(&gpu[4 * i..4 * i + 3]);
-            let e = (g - cpu).abs().max_element();
-            assert!(e.is_finite(), "{backend:?}: non-finite lookup at {x:?}");
-            worst = integration_tests::largest([worst, e]);
-        }
-        eprintln!("{backend:?}: table lookup, max |gpu - cpu| = {worst:.2e}");
-        assert!(worst < 1e-5, "{backend:?}: lookup differs by {worst}");
-
-        // 2. The thickness field.
+        check_lookups(backend, &gpu, &lookups, &table);
         let gpu = run(1, &points, ClearAction::LOAD, &replace);
-        let mut worst = 0.0f32;
-        for (i, q) in points.iter().enumerate() {
-            let q = Vec3::new(q[0], q[1], q[2]);
-            let cpu = film::thickness_nm(&f, q, thinning, angles, offset, NoiseVariant::WebglNoise);
-            let e = (gpu[4 * i] - cpu).abs() / cpu.max(1.0);
-            assert!(e.is_finite(), "{backend:?}: non-finite thickness at {q}");
-            worst = integration_tests::largest([worst, e]);
-        }
-        eprintln!("{backend:?}: film thickness, max relative |gpu - cpu| = {worst:.2e}");
-        assert!(
-            worst < 2e-4,
-            "{backend:?}: thickness differs by {worst} (relative)"
-        );
-
-        // 3. Shading through the blend, over a background cleared into the target.
+        check_thickness(backend, &gpu, &points, (&f, thinning, angles, offset));
         let gpu = run(2, &lookups, ClearAction::color(background), &blended);
-        let mut worst = 0.0f32;
-        for (i, x) in lookups.iter().enumerate() {
-            let rr = table
-                .sample(x[0] as f64, x[1] as f64)
-                .clamp(Vec3::ZERO, Vec3::ONE);
-            let cpu = rr * environment + (Vec3::ONE - rr) * background.truncate();
-            let g = Vec3::from_slice(&gpu[4 * i..4 * i + 3]);
-            worst = integration_tests::largest([worst, (g - cpu).abs().max_element()]);
-        }
-        eprintln!("{backend:?}: film over background, max |gpu - cpu| = {worst:.2e}");
-        assert!(worst < 1e-5, "{backend:?}: blended film differs by {worst}");
+        check_blend(backend, &gpu, &lookups, &table, (environment, background));
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
+}
+
+/// The lookup: the GPU's bilinear filter against the CPU's (llvmpipe filters in full
+/// float precision; hardware with 8-bit filter weights would need more).
+fn check_lookups(backend: BackendChoice, gpu: &[f32], lookups: &[[f32; 4]], table: &FilmTable) {
+    // in full float precision; hardware with 8-bit filter weights would need more).
+    let mut worst = 0.0f32;
+    for (i, x) in lookups.iter().enumerate() {
+        let cpu = table
+            .sample(x[0] as f64, x[1] as f64)
+            .clamp(Vec3::ZERO, Vec3::ONE);
+        let g = Vec3::from_slice(&gpu[4 * i..4 * i + 3]);
+        let e = (g - cpu).abs().max_element();
+        assert!(e.is_finite(), "{backend:?}: non-finite lookup at {x:?}");
+        worst = integration_tests::largest([worst, e]);
+    }
+    eprintln!("{backend:?}: table lookup, max |gpu - cpu| = {worst:.2e}");
+    assert!(worst < 1e-5, "{backend:?}: lookup differs by {worst}");
+}
+
+/// The thickness field.
+fn check_thickness(
+    backend: BackendChoice,
+    gpu: &[f32],
+    points: &[[f32; 4]],
+    (f, thinning, angles, offset): (&FilmSettings, f32, [f32; 2], Vec3),
+) {
+    let mut worst = 0.0f32;
+    for (i, q) in points.iter().enumerate() {
+        let q = Vec3::new(q[0], q[1], q[2]);
+        let cpu = film::thickness_nm(f, q, thinning, angles, offset, NoiseVariant::WebglNoise);
+        let e = (gpu[4 * i] - cpu).abs() / cpu.max(1.0);
+        assert!(e.is_finite(), "{backend:?}: non-finite thickness at {q}");
+        worst = integration_tests::largest([worst, e]);
+    }
+    eprintln!("{backend:?}: film thickness, max relative |gpu - cpu| = {worst:.2e}");
+    assert!(
+        worst < 2e-4,
+        "{backend:?}: thickness differs by {worst} (relative)"
+    );
+}
+
+/// Shading through the blend, over a background cleared into the target.
+fn check_blend(
+    backend: BackendChoice,
+    gpu: &[f32],
+    lookups: &[[f32; 4]],
+    table: &FilmTable,
+    (environment, background): (Vec3, Vec4),
+) {
+    let mut worst = 0.0f32;
+    for (i, x) in lookups.iter().enumerate() {
+        let rr = table
+            .sample(x[0] as f64, x[1] as f64)
+            .clamp(Vec3::ZERO, Vec3::ONE);
+        let cpu = rr * environment + (Vec3::ONE - rr) * background.truncate();
+        let g = Vec3::from_slice(&gpu[4 * i..4 * i + 3]);
+        worst = integration_tests::largest([worst, (g - cpu).abs().max_element()]);
+    }
+    eprintln!("{backend:?}: film over background, max |gpu - cpu| = {worst:.2e}");
+    assert!(worst < 1e-5, "{backend:?}: blended film differs by {worst}");
 }

@@ -123,51 +123,7 @@ fn deferred_matches_a_forward_reference() {
         let gbuffer_pipeline = Pipeline::new(gbuffer.clone(), RenderState::default(), "");
         let forward_pipeline = Pipeline::new(forward.clone(), RenderState::default(), "");
 
-        let mut world = World::new();
-        let root = world.root();
-        let objects = [
-            (
-                shapes::plane(12.0, 12.0, 1.0),
-                Vec3::ZERO,
-                Vec3::new(0.7, 0.7, 0.65),
-                0.3,
-            ),
-            (
-                shapes::cuboid(Vec3::ONE),
-                Vec3::new(0.3, 0.5, -0.5),
-                Vec3::new(0.8, 0.2, 0.15),
-                0.8,
-            ),
-            (
-                shapes::sphere(0.6, 32, 16),
-                Vec3::new(-1.2, 0.6, 0.4),
-                Vec3::new(0.2, 0.5, 0.9),
-                0.8,
-            ),
-        ];
-        for (i, (mesh, at, albedo, spec)) in objects.into_iter().enumerate() {
-            let va = Rc::new(VertexArray::from_mesh(gl, &mesh).unwrap());
-            let mut g = Geometry::new(va, "gbuffer", gbuffer_pipeline.clone())
-                .with_pipeline("forward", forward_pipeline.clone());
-            g.uniforms
-                .set("Albedo", albedo)
-                .set("Albedo2", albedo)
-                .set("Specular", spec)
-                .set("Emissive", 0.0f32)
-                .set("Pattern", 0)
-                .set("PatternScale", 1.0f32);
-            let id = world.add_geometry(&format!("object {i}"), root, g);
-            world.transform_mut(id).set_translation(at);
-        }
-        let light = Light {
-            color: Vec3::new(1.0, 0.9, 0.7),
-            intensity: 12.0,
-            radius: 9.0,
-        };
-        let lamp = world.add_light("lamp", root, light);
-        world
-            .transform_mut(lamp)
-            .set_translation(Vec3::new(1.0, 2.5, 1.5));
+        let (world, lamp, light) = reference_world(gl, &gbuffer_pipeline, &forward_pipeline);
         let view = CameraView::look_at(
             Vec3::new(0.5, 2.0, 4.5),
             Vec3::new(0.0, 0.4, 0.0),
@@ -307,4 +263,59 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
         let after = live_objects(&ctx);
         assert_eq!(after, before, "{backend:?}: GL objects left after drop");
     }
+}
+
+/// The comparison's world: a floor, a box and a sphere drawn by both pipelines, and one
+/// lamp (its node and light).
+fn reference_world(
+    gl: &framework::Gl,
+    gbuffer_pipeline: &Rc<Pipeline>,
+    forward_pipeline: &Rc<Pipeline>,
+) -> (World, framework::NodeId, Light) {
+    let mut world = World::new();
+    let root = world.root();
+    let objects = [
+        (
+            shapes::plane(12.0, 12.0, 1.0),
+            Vec3::ZERO,
+            Vec3::new(0.7, 0.7, 0.65),
+            0.3,
+        ),
+        (
+            shapes::cuboid(Vec3::ONE),
+            Vec3::new(0.3, 0.5, -0.5),
+            Vec3::new(0.8, 0.2, 0.15),
+            0.8,
+        ),
+        (
+            shapes::sphere(0.6, 32, 16),
+            Vec3::new(-1.2, 0.6, 0.4),
+            Vec3::new(0.2, 0.5, 0.9),
+            0.8,
+        ),
+    ];
+    for (i, (mesh, at, albedo, spec)) in objects.into_iter().enumerate() {
+        let va = Rc::new(VertexArray::from_mesh(gl, &mesh).unwrap());
+        let mut g = Geometry::new(va, "gbuffer", gbuffer_pipeline.clone())
+            .with_pipeline("forward", forward_pipeline.clone());
+        g.uniforms
+            .set("Albedo", albedo)
+            .set("Albedo2", albedo)
+            .set("Specular", spec)
+            .set("Emissive", 0.0f32)
+            .set("Pattern", 0)
+            .set("PatternScale", 1.0f32);
+        let id = world.add_geometry(&format!("object {i}"), root, g);
+        world.transform_mut(id).set_translation(at);
+    }
+    let light = Light {
+        color: Vec3::new(1.0, 0.9, 0.7),
+        intensity: 12.0,
+        radius: 9.0,
+    };
+    let lamp = world.add_light("lamp", root, light);
+    world
+        .transform_mut(lamp)
+        .set_translation(Vec3::new(1.0, 2.5, 1.5));
+    (world, lamp, light)
 }
