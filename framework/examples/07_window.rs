@@ -30,6 +30,8 @@ struct Lesson {
     screenshot: Option<OutputFile>,
     /// The box stops turning (so a window frame equals the headless one).
     still: bool,
+    /// The size of the last frame drawn.
+    size: (u32, u32),
 }
 
 impl Lesson {
@@ -61,6 +63,7 @@ impl WindowApp for Lesson {
             time: 1.0,
             screenshot,
             still,
+            size,
         };
         lesson.scene.update(lesson.time);
         Ok(lesson)
@@ -82,15 +85,26 @@ impl WindowApp for Lesson {
         Control::Continue
     }
 
-    fn render(&mut self, context: &GlContext, size: (u32, u32)) -> Result<()> {
-        self.draw(size, Destination::Screen)?;
-        if let Some(out) = self.screenshot.take() {
-            out.write_png(&read_screen(context, size.0, size.1))?;
-        }
-        Ok(())
+    fn render(&mut self, _context: &GlContext, size: (u32, u32)) -> Result<()> {
+        self.size = size;
+        self.draw(size, Destination::Screen)
     }
 
-    fn finish(self, _context: &GlContext) {}
+    /// With `--screenshot`: the last frame, drawn once more and read back (as `bubbles
+    /// --screenshot` does).
+    fn finish(mut self, context: &GlContext) {
+        let Some(out) = self.screenshot.take() else {
+            return;
+        };
+        let size = self.size;
+        let drawn = size.0 > 0 && size.1 > 0 && self.draw(size, Destination::Screen).is_ok();
+        if let Err(e) = drawn
+            .then(|| out.write_png(&read_screen(context, size.0, size.1)))
+            .transpose()
+        {
+            eprintln!("error: {e}");
+        }
+    }
 }
 
 /// The little scene in a window, or drawn once offscreen.
@@ -106,7 +120,7 @@ struct Args {
     /// Close the window after this many frames (default: when closed).
     #[arg(long)]
     exit_after: Option<u64>,
-    /// Write the first frame the window shows to this PNG.
+    /// Write the last frame the window shows to this PNG when it closes.
     #[arg(long)]
     screenshot: Option<PathBuf>,
     /// The box stands still (the window's first frame then equals --headless-out's).

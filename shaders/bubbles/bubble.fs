@@ -46,7 +46,7 @@
 #include "common/lamp_correction.glsl"
 // Not for a bubble drawn into a cube face (FACE_MESH): a few texels seen through a film
 // that reflects a few per cent, where the correction's lookups and lamps cost every
-// capture (README, "Lamp correction").
+// capture (docs/notebook.md, "Lamp correction").
 #if defined(LAMP_CORRECTION) && !defined(FACE_MESH)
 #define CORRECTS_LAMPS
 uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's alone)

@@ -5,7 +5,7 @@
 // written is never read (a level range narrowed to the one above instead made Mesa move
 // the texture to new storage, and the targets made before kept writing to the old).
 // Used for a probe's radiance and lookup maps, where a blit a map, face and level cost
-// as much as the capture's draws (README, "Lamp correction").
+// as much as the capture's draws (docs/notebook.md, "Lamp correction").
 #include "common/views_fragment.glsl"
 
 uniform samplerCube Source0;

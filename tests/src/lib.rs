@@ -4,7 +4,7 @@
 //!
 //! Golden images live in `tests/golden/`. A missing one fails the test. Regenerate
 //! them only on purpose, from one named backend, then review them:
-//! `UPDATE_GOLDEN=egl cargo test --workspace --release` (see the README). The named
+//! `UPDATE_GOLDEN=egl cargo test --workspace --release` (see docs/testing.md). The named
 //! backend writes every golden image; the other backend (and the window) are compared
 //! against what it wrote in the same run, so a backend difference still fails.
 

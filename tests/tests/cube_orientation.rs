@@ -5,7 +5,7 @@
 //! * sampling the cube map *through GL* along each marker's direction returns that
 //!   marker's colour (the in-face orientation — up and right — is right too).
 
-use framework::render::{ClearAction, CubeCapture, Draw};
+use framework::render::{CaptureAt, ClearAction, CubeCapture, Draw};
 use framework::shapes;
 use framework::{
     CubeFace, DeferredRenderer, Geometry, Pipeline, RenderState, RenderTarget, Renderer,
@@ -110,7 +110,17 @@ fn faces_and_sampling_follow_the_gl_convention() {
         deferred.ambient = 0.0; // only the emissive term: the marker colour times EMISSIVE
         let capture = CubeCapture::new(gl, 64, TextureFormat::Rgba16F).unwrap();
         capture
-            .capture(&mut deferred, &mut r, &world, eye, 0.1, 50.0, &[])
+            .capture(
+                &mut deferred,
+                &mut r,
+                &world,
+                CaptureAt {
+                    centre: eye,
+                    near: 0.1,
+                    far: 50.0,
+                    exclude: &[],
+                },
+            )
             .unwrap();
 
         for (i, face) in CubeFace::ALL.into_iter().enumerate() {

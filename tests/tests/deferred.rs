@@ -3,7 +3,7 @@
 //! no GL error through a full frame and leaks no GL object.
 
 use courtyard::CourtyardScene;
-use framework::render::{ClearAction, CubeCapture, Destination, Draw, Views};
+use framework::render::{CaptureAt, ClearAction, CubeCapture, Destination, Draw, Views};
 use framework::scene::Light;
 use framework::{
     shapes, BackendChoice, CameraView, DeferredRenderer, Geometry, GlContext, Pipeline,
@@ -78,10 +78,12 @@ fn cube_cross_matches_golden_on_both_backends() {
                 &mut deferred,
                 &mut r,
                 &scene.world,
-                Vec3::new(0.0, 1.6, 0.0),
-                0.05,
-                100.0,
-                &[],
+                CaptureAt {
+                    centre: Vec3::new(0.0, 1.6, 0.0),
+                    near: 0.05,
+                    far: 100.0,
+                    exclude: &[],
+                },
             )
             .unwrap();
         let cross = capture.cross_image(&mut deferred, &mut r).unwrap();
@@ -226,10 +228,12 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
                         &mut deferred,
                         &mut r,
                         &scene.world,
-                        Vec3::new(0.0, 1.5, 0.0),
-                        0.05,
-                        60.0,
-                        &[],
+                        CaptureAt {
+                            centre: Vec3::new(0.0, 1.5, 0.0),
+                            near: 0.05,
+                            far: 60.0,
+                            exclude: &[],
+                        },
                     )
                     .unwrap();
                 let view = CameraView::from_camera(&scene.world, scene.camera).unwrap();

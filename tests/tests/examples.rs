@@ -1,4 +1,4 @@
-//! The ladder of examples (`framework/examples/01_*` … `07_*`, the teaching reference):
+//! The ladder of examples (`framework/examples/01_*` … `08_*`, the teaching reference):
 //! each runs headless on both backends and matches its golden image; lesson 7 also in a
 //! real window under Xvfb, whose first frame matches the same golden image.
 
@@ -47,7 +47,7 @@ fn run(name: &str, args: &[&str]) -> image::RgbaImage {
     image::open(&out).expect("its PNG").to_rgba8()
 }
 
-const LESSONS: [&str; 7] = [
+const LESSONS: [&str; 8] = [
     "01_triangle",
     "02_textured_mesh",
     "03_scene_graph",
@@ -55,6 +55,7 @@ const LESSONS: [&str; 7] = [
     "05_render_to_texture",
     "06_cube_map_capture",
     "07_window",
+    "08_frame_graph",
 ];
 
 #[test]
@@ -118,4 +119,23 @@ fn lesson_7_in_a_window_matches_its_headless_frame() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let image = image::open(&shot).expect("the screenshot").to_rgba8();
     check_golden("example_07_window", "window", &image, SAME_RENDERER);
+}
+
+#[test]
+fn lesson_8_reports_what_its_graph_culled_and_why() {
+    let out = output_dir().join("example_08_report.png");
+    let o = Command::new(example("08_frame_graph"))
+        .args(["--width", "64", "--height", "36", "--out"])
+        .arg(&out)
+        .output()
+        .expect("run lesson 8");
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for line in [
+        "ran: gbuffer, lights, composite, tonemap",
+        "culled: normals view (Unread)",
+        "culled: sky probe (UpToDate)",
+    ] {
+        assert!(text.contains(line), "expected '{line}' in: {text}");
+    }
 }

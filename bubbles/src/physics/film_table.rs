@@ -205,7 +205,7 @@ mod tests {
         }
     }
 
-    /// The interpolation error between texels, the number the README states: the
+    /// The interpolation error between texels, the number docs/physical-film.md states: the
     /// largest and mean error of the bilinear lookup, at the cell centres (the farthest
     /// from any texel), over the films the shader draws (thickness ≥ 6 nm, its black
     /// film) and angles up to 87° (cos θ ≥ 0.05; nearer grazing R climbs to 1 faster

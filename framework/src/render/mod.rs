@@ -17,7 +17,7 @@ mod views;
 
 pub use antialias::{Antialias, Fxaa};
 pub use camera_view::CameraView;
-pub use cube_capture::{CaptureMode, CubeCapture, LookupMaps, Refresh};
+pub use cube_capture::{CaptureAt, CaptureMode, CubeCapture, LookupMaps, Refresh};
 pub use cube_downsample::{CubeDownsample, DownsampleTargets, MAX_DOWNSAMPLED_MAPS};
 pub use deferred::{
     DeferredRenderer, DeferredStats, Destination, FrameTargets, LayeredStages, Sky, VisibleLight,

@@ -6,7 +6,7 @@
 // takes it (both sides are executed under a lane mask), so the exact surface's ray
 // cast and the physical mode's glints cost every draw that does not use them. With
 // them compiled out, a run of captures alone spent 1.24 instead of 2.43 ms a face
-// drawing the other bubbles (README, "Bubbles in a reflection").
+// drawing the other bubbles (docs/notebook.md, "Bubbles in a reflection").
 #ifdef FACE_MESH
 const bool ExactSurface = false;
 const bool PreWobbled = true; // the mesh was wobbled this frame (transform feedback)

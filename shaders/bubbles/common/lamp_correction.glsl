@@ -21,7 +21,7 @@
 // at lookup alone (a map without lamps, lit where sampled): the lookup maps are mip
 // filtered like the map, so the lamps then light an averaged surface where the map
 // averages the lit one, and at the rim and the ripples, where the coarse levels are
-// read, that cost three times the error of a fresh baked map (README, "Lamp
+// read, that cost three times the error of a fresh baked map (docs/notebook.md, "Lamp
 // correction"). The correction carries that filtering error only for the
 // change, which is small while the face is young.
 #include "../../framework/common/blinn_phong.glsl"

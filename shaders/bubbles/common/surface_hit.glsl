@@ -3,7 +3,7 @@
 //
 // Why: the wobble (common/wobble.glsl) ripples: its slope reaches about 1 and a flat
 // triangle of the 48×24 mesh misses the surface by up to 5 % of the radius, even the
-// 96×48 mesh by 2 % (`exact_surface` in the README). The outline and the rim, where
+// 96×48 mesh by 2 % (docs/reflections.md, *The exact surface*). The outline and the rim, where
 // the bubble is brightest, are then a few pixels off. With ExactSurface the mesh is not
 // the surface but a shell around it: a sphere of radius ShellRadius, just outside the
 // wobble's reach, so it covers every pixel the surface can cover. Each fragment of the

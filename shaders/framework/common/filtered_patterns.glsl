@@ -3,7 +3,7 @@
 // aliasing. A texture gets this from its mip chain; a pattern computed per pixel has no
 // mips, and a point-sampled checker seen at a grazing angle in a 32² cube face is
 // mostly noise: the reference (512² faces box-filtered down their mip chains) averages
-// it, a small face did not (README, *The faces' own aliasing*).
+// it, a small face did not (docs/notebook.md, *The faces' own aliasing*).
 //
 // The footprint is fwidth of the pattern's coordinate: call these in uniform control
 // flow (the derivatives are taken here).

@@ -1,5 +1,5 @@
 //! The bubbles program: a world with the courtyard and the bubbles, and one frame as
-//! DESIGN.md draws it —
+//! `docs/design.md` draws it —
 //!
 //! 1. place everything for the frame's time;
 //! 2. capture each bubble's cube map at its centre with the deferred pipeline, leaving
@@ -10,10 +10,13 @@
 //! 5. tone map into the window or an image.
 //!
 //! Steps 2–5 are the passes of a frame graph (`frame.rs`), which runs only what the
-//! output needs. The files: `mod.rs` builds the app and places things in time;
-//! `frame.rs` declares and runs a frame; `captures.rs` plans and captures the
-//! reflections; `draw.rs` draws bubbles; `loading.rs` loads the program, its pipelines
-//! and the gradient; `inspect.rs` is what callers read back.
+//! output needs. The app is a scene and its parts (`parts.rs`: the stage, the GPU, the
+//! bubbles, the images, the frame's log; the reflections are
+//! `crate::reflections::state::Reflections`). The files: `mod.rs` holds it and places
+//! things in time; `building.rs` builds it; `frame.rs` declares and runs a frame;
+//! `draw.rs` draws bubbles; `loading.rs` loads the program, its pipelines and the
+//! gradient; `models.rs` the scene's models; `physical.rs` the film's inputs;
+//! `inspect.rs` is what callers read back.
 //!
 //! The window demo and the headless renderer call the same [`BubblesApp::render`].
 

@@ -11,7 +11,7 @@
 //! loaders charge what a file holds, this module what each placed instance adds.
 //!
 //! glTF materials in a G-buffer of albedo and one specular weight (documented in the
-//! README): albedo = base colour factor × base colour texture × (1 − 0.5 · metallic)
+//! docs/content.md): albedo = base colour factor × base colour texture × (1 − 0.5 · metallic)
 //! (metal has little diffuse), specular weight = (1 − roughness)² · (0.25 + 0.75 ·
 //! metallic), emissive = the emissive factor's luminance over the albedo's.
 

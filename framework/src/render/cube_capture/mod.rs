@@ -314,27 +314,36 @@ impl CubeCapture {
         Ok(())
     }
 
-    /// Renders all six faces.
-    #[allow(clippy::too_many_arguments)]
+    /// Renders all six faces of the scene seen from `at`, in six passes.
     pub fn capture(
         &self,
         deferred: &mut DeferredRenderer,
         r: &mut Renderer,
         world: &World,
-        eye: Vec3,
-        near: f32,
-        far: f32,
-        exclude: &[NodeId],
+        at: CaptureAt,
     ) -> Result<()> {
         self.capture_faces(
             deferred,
             r,
             world,
-            (eye, near, far),
-            exclude,
+            (at.centre, at.near, at.far),
+            at.exclude,
             &CubeFace::ALL,
             CaptureMode::SixPasses,
             &mut |_, _| {},
         )
     }
+}
+
+/// Where a cube map is captured from, and what it leaves out.
+#[derive(Clone, Copy, Debug)]
+pub struct CaptureAt<'a> {
+    /// The point the six cameras share.
+    pub centre: Vec3,
+    /// Their near and far planes.
+    pub near: f32,
+    /// …
+    pub far: f32,
+    /// Nodes left out (the object whose reflection this is).
+    pub exclude: &'a [NodeId],
 }
