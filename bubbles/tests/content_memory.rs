@@ -4,6 +4,9 @@
 //! estimated: it depends on the pixels the triangles cover, see
 //! `framework/src/content_budget.rs`), and the estimate is not wildly above it.
 
+mod common;
+
+use common::content::{parse_size, textured_gltf, triangle_bytes, triangle_gltf, write_json};
 use integration_tests::{output_dir, repo_root};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -51,18 +54,8 @@ fn measure(scene: &Path) -> (u64, u64) {
         .find(|l| l.starts_with("memory: estimated"))
         .expect("the --stats memory line");
     let sizes: Vec<u64> = line
-        .split([' ', '('])
-        .collect::<Vec<_>>()
-        .windows(2)
-        .filter_map(|w| {
-            let unit = match w[1].trim_end_matches([';', ')']) {
-                "KiB" => 1u64 << 10,
-                "MiB" => 1 << 20,
-                "GiB" => 1 << 30,
-                _ => return None,
-            };
-            Some((w[0].parse::<f64>().ok()? * unit as f64) as u64)
-        })
+        .split(['(', ')', ';'])
+        .flat_map(|part| parse_size(part.trim()))
         .collect();
     // estimated total, of it content, the budget, peak RSS
     assert_eq!(sizes.len(), 4, "{line}");
@@ -70,7 +63,8 @@ fn measure(scene: &Path) -> (u64, u64) {
     (sizes[1], sizes[3])
 }
 
-/// A glTF of one textured triangle whose image is `w`² noise (it does not compress).
+/// A glTF of one textured triangle (with texture coordinates) whose image is `w`²
+/// noise (it does not compress).
 fn textured(d: &Path, name: &str, w: u32) -> String {
     let image = format!("{name}.png");
     let mut seed = 1u32;
@@ -79,10 +73,9 @@ fn textured(d: &Path, name: &str, w: u32) -> String {
         image::Rgba(seed.to_le_bytes())
     });
     noise.save(d.join(&image)).unwrap();
-    let mut bytes: Vec<u8> = [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
-        .iter()
-        .flat_map(|v| v.to_le_bytes())
-        .collect();
+    // The triangle's 42 bytes, two of padding, then three UVs at byte 44.
+    let mut bytes = triangle_bytes();
+    bytes.extend([0, 0]);
     bytes.extend(
         [0.0f32, 0.0, 1.0, 0.0, 0.0, 1.0]
             .iter()
@@ -93,61 +86,22 @@ fn textured(d: &Path, name: &str, w: u32) -> String {
         "data:application/octet-stream;base64,{}",
         base64::engine::general_purpose::STANDARD.encode(&bytes)
     );
-    let v = json!({
-        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
-            "material": 0}]}],
-        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
-        "textures": [{"source": 0}],
-        "images": [{"uri": image}],
-        "buffers": [{"byteLength": 60, "uri": uri}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": 36},
-            {"buffer": 0, "byteOffset": 36, "byteLength": 24}
-        ],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-             "min": [0, 0, 0], "max": [1, 1, 0]},
-            {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}
-        ]
-    });
-    let file = format!("{name}.gltf");
-    std::fs::write(d.join(&file), v.to_string()).unwrap();
-    file
+    let mut v = textured_gltf(&image);
+    v["buffers"] = json!([{"byteLength": bytes.len(), "uri": uri}]);
+    let views = v["bufferViews"].as_array_mut().unwrap();
+    views.push(json!({"buffer": 0, "byteOffset": 44, "byteLength": 24}));
+    let accessors = v["accessors"].as_array_mut().unwrap();
+    accessors.push(json!({"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"}));
+    v["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = json!(2);
+    write_json(d, &format!("{name}.gltf"), &v)
 }
 
 /// A glTF of `n` nodes, each drawing the same triangle.
 fn many_nodes(d: &Path, n: usize) -> String {
-    let mut bytes: Vec<u8> = [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
-        .iter()
-        .flat_map(|v| v.to_le_bytes())
-        .collect();
-    bytes.extend([0u16, 1, 2].iter().flat_map(|i| i.to_le_bytes()));
-    use base64::Engine;
-    let uri = format!(
-        "data:application/octet-stream;base64,{}",
-        base64::engine::general_purpose::STANDARD.encode(&bytes)
-    );
-    let v = json!({
-        "asset": {"version": "2.0"}, "scene": 0,
-        "scenes": [{"nodes": (0..n).collect::<Vec<_>>()}],
-        "nodes": (0..n).map(|_| json!({"mesh": 0})).collect::<Vec<_>>(),
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
-        "buffers": [{"byteLength": 42, "uri": uri}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": 36},
-            {"buffer": 0, "byteOffset": 36, "byteLength": 6}
-        ],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-             "min": [0, 0, 0], "max": [1, 1, 0]},
-            {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}
-        ]
-    });
-    let file = format!("nodes{n}.gltf");
-    std::fs::write(d.join(&file), v.to_string()).unwrap();
-    file
+    let mut v = triangle_gltf();
+    v["scenes"] = json!([{"nodes": (0..n).collect::<Vec<_>>()}]);
+    v["nodes"] = json!((0..n).map(|_| json!({"mesh": 0})).collect::<Vec<_>>());
+    write_json(d, &format!("nodes{n}.gltf"), &v)
 }
 
 #[test]
