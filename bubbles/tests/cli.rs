@@ -235,11 +235,77 @@ fn demo_under_xvfb(folder: &str, args: &[&str]) -> (Output, PathBuf) {
     (o, shot)
 }
 
+/// The (median, p95, frames) of a `frame time: median … ms (… fps), p95 … ms over N
+/// frames` line.
+fn frame_time_line(out: &str) -> (f64, f64, usize) {
+    let line = out
+        .lines()
+        .find(|l| l.starts_with("frame time: median"))
+        .unwrap_or_else(|| panic!("no frame time line in:\n{out}"));
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let after = |w: &str| words[words.iter().position(|x| *x == w).unwrap() + 1];
+    let median: f64 = after("median").parse().unwrap();
+    let p95: f64 = after("p95").parse().unwrap();
+    let frames: usize = after("over").parse().unwrap();
+    assert!(
+        median > 0.0 && median.is_finite() && p95 >= median,
+        "{line}"
+    );
+    (median, p95, frames)
+}
+
+#[test]
+fn render_stats_report_the_frame_time_and_the_passes_gpu_time() {
+    let d = dir("frame-time");
+    let out = d.join("f.png");
+    let args = [
+        "--width",
+        "96",
+        "--height",
+        "54",
+        "--frames",
+        "4",
+        "--out",
+        s(&out),
+    ];
+    let o = bubbles(&[&["render", "--stats"][..], &args].concat());
+    assert!(o.status.success(), "{}", text(&o));
+    // Four frames, the first (start-up) not counted.
+    assert_eq!(frame_time_line(&text(&o)).2, 3);
+    let o = bubbles(&[&["render", "--pass-times"][..], &args].concat());
+    let t = text(&o);
+    assert!(o.status.success(), "{t}");
+    let passes: Vec<(f64, &str)> = t
+        .lines()
+        .skip_while(|l| !l.starts_with("GPU time by pass"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .map(|l| {
+            let (ms, name) = l.trim().split_once("  ").unwrap();
+            (ms.trim().parse().unwrap(), name.trim())
+        })
+        .collect();
+    for pass in [
+        "gbuffer",
+        "composite",
+        "bubbles",
+        "tonemap",
+        "capture probe",
+    ] {
+        assert!(
+            passes.iter().any(|&(ms, n)| n == pass && ms > 0.0),
+            "{pass}: {t}"
+        );
+    }
+}
+
 #[test]
 fn the_window_demo_renders_frames_under_xvfb() {
     let (o, shot) = demo_under_xvfb("demo", &["--exit-after", "3"]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("rendered 3 frames"), "{}", text(&o));
+    // What a user compares builds by: the frames after the first, timed.
+    assert_eq!(frame_time_line(&text(&o)).2, 2);
     let img = image::open(&shot).unwrap().to_rgba8();
     assert_eq!(img.dimensions(), (200, 120));
     let distinct: std::collections::HashSet<_> = img.pixels().map(|p| p.0).collect();

@@ -33,6 +33,7 @@ pub mod context;
 pub mod depth;
 mod error;
 pub mod fly_camera;
+pub mod frame_times;
 pub mod gltf_model;
 pub mod image_io;
 pub mod input_file;

@@ -190,9 +190,14 @@ pub struct RenderArgs {
     /// Output PNG.
     #[arg(long)]
     pub out: PathBuf,
-    /// Print what the frame graph ran and skipped, cube faces and draw calls.
+    /// Print what the frame graph ran and skipped, cube faces and draw calls, memory,
+    /// and the frame time (median and p95 of the frames after the first).
     #[arg(long)]
     pub stats: bool,
+    /// Print the GPU time of each kind of pass, per frame, over the frames after the
+    /// first (GL timer queries; they serialise the frame, so its frame time is higher).
+    #[arg(long)]
+    pub pass_times: bool,
 }
 
 #[derive(Args)]

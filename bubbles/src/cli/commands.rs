@@ -10,6 +10,7 @@ use crate::render::app::BubblesApp;
 use crate::render::memory;
 use crate::render::mode::RenderMode;
 use crate::Error;
+use framework::frame_times::{FrameSummary, FrameTimes};
 use framework::output_file::{commit_all, OutputFile};
 use framework::render::Antialias;
 use framework::HeadlessContext;
@@ -19,14 +20,45 @@ use std::path::{Path, PathBuf};
 /// or the command line says otherwise; the golden images were made with it.
 pub const HEADLESS_PRESET: &str = "every-frame";
 
-/// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs.
-fn simulate(app: &mut BubblesApp, frames: u32, time: f64) -> Result<image::RgbaImage, Error> {
+/// What a headless run measures besides its image.
+#[derive(Default)]
+struct Measure<'a> {
+    /// Each frame finished (`glFinish`) and its wall time kept here.
+    times: Option<&'a mut FrameTimes>,
+    /// The passes of every frame after the first timed on the GPU.
+    pass_times: bool,
+}
+
+/// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs,
+/// measuring what `measure` asks.
+fn simulate(
+    app: &mut BubblesApp,
+    frames: u32,
+    time: f64,
+    measure: Measure,
+) -> Result<image::RgbaImage, Error> {
+    let Measure {
+        mut times,
+        pass_times,
+    } = measure;
     let bar = if frames > 60 {
         indicatif::ProgressBar::new(frames as u64)
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let image = app.simulate_with(frames, time, || bar.inc(1));
+    if let Some(t) = times.as_deref_mut() {
+        t.frame_ended(); // the clock starts before the first frame
+    }
+    let image = app.simulate_with(frames, time, |app| {
+        if let Some(t) = times.as_deref_mut() {
+            app.finish();
+            t.frame_ended();
+        }
+        if pass_times {
+            app.time_passes();
+        }
+        bar.inc(1)
+    });
     bar.finish_and_clear();
     image
 }
@@ -40,7 +72,12 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
     let context = HeadlessContext::new(args.backend)?;
     let (frames, time) = (scene.render.frames, scene.render.time);
     let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
-    let image = simulate(&mut app, frames, time)?;
+    let mut times = FrameTimes::new();
+    let measure = Measure {
+        times: args.stats.then_some(&mut times),
+        pass_times: args.pass_times,
+    };
+    let image = simulate(&mut app, frames, time, measure)?;
     out.write_png(&image)?;
     let s = app.stats();
     println!(
@@ -51,6 +88,9 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
         s.bubble_draws,
         s.draw_calls
     );
+    if args.pass_times {
+        print_pass_times(&app.pass_times());
+    }
     if args.stats {
         let plan = app.frame_report();
         println!("reflections: {}", app.reflections());
@@ -74,6 +114,11 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
             s.draw_calls, s.bubble_draws
         );
         println!("render targets allocated: {}", app.allocated_targets());
+        // The first frame compiles shaders and fills every map: start-up, not a frame.
+        match FrameSummary::of(times.all_ms().get(1..).unwrap_or_default()) {
+            Some(s) => println!("frame time: {s} (the first frame, start-up, not counted)"),
+            None => println!("frame time: one frame is start-up alone (give --frames 2 or more)"),
+        }
         let memory = app.memory_estimate();
         println!(
             "memory: estimated {} at start ({} of it content) of the {} budget; peak RSS {}",
@@ -84,6 +129,21 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
         );
     }
     Ok(())
+}
+
+/// GPU time per frame by kind of pass, largest first, and their sum.
+fn print_pass_times(times: &[(String, f64)]) {
+    if times.is_empty() {
+        println!("GPU time by pass: no frame after the first (give --frames 2 or more)");
+        return;
+    }
+    let mut sorted = times.to_vec();
+    sorted.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let total: f64 = times.iter().map(|(_, ms)| ms).sum();
+    println!("GPU time by pass, ms per frame (sum {total:.1}):");
+    for (pass, ms) in sorted {
+        println!("  {ms:8.2}  {pass}");
+    }
 }
 
 /// The process's peak resident memory (`VmHWM` of `/proc/self/status`), where Linux
@@ -134,7 +194,7 @@ fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
     let mut staged = Vec::new();
     for (mode, out) in RenderMode::ALL.into_iter().zip(&outputs) {
         app.set_mode(mode);
-        staged.push(out.stage_png(&simulate(&mut app, frames, time)?)?);
+        staged.push(out.stage_png(&simulate(&mut app, frames, time, Measure::default())?)?);
     }
     commit_all(staged)?;
     for out in &outputs {
@@ -323,6 +383,7 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         size: (scene.render.width, scene.render.height),
         vsync: true,
         max_frames: cli.exit_after,
+        frame_time_in_title: true,
         resize_script: cli.resize_script.clone().map(|s| s.0).unwrap_or_default(),
     };
     let config = DemoConfig {
@@ -331,11 +392,14 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         screenshot_dir: Path::new(".").to_path_buf(),
         final_screenshot: screenshot,
     };
-    let report = framework::window::run::<Demo>(options, config)?;
+    let (report, times) = framework::window::run_timed::<Demo>(options, config)?;
     println!(
         "rendered {} frames; render targets made for {} sizes; {} GL errors",
         report.frames, report.targets_created, report.gl_errors
     );
+    if let Some(summary) = times.summary() {
+        println!("frame time: {summary} (the first frame, start-up, not counted)");
+    }
     Ok(())
 }
 

@@ -9,6 +9,7 @@ mod input;
 
 pub use input::{Input, KeyCode};
 
+use crate::frame_times::FrameTimes;
 use crate::{Error, GlContext, Result};
 use glutin::config::{Config, ConfigTemplateBuilder};
 use glutin::context::{
@@ -65,6 +66,8 @@ pub struct WindowOptions {
     pub vsync: bool,
     /// Close after this many rendered frames (tests and screenshots).
     pub max_frames: Option<u64>,
+    /// Show the recent frames' median time and rate in the title, after `title`.
+    pub frame_time_in_title: bool,
     /// Scripted resizes, for tests: after a frame at the previous scripted size the next
     /// size is requested from the window system. A size with a 0 is delivered as a
     /// minimise — a 0×0 resize, as Windows and some compositors send — through the same
@@ -79,6 +82,7 @@ impl Default for WindowOptions {
             size: (960, 540),
             vsync: true,
             max_frames: None,
+            frame_time_in_title: true,
             resize_script: Vec::new(),
         }
     }
@@ -102,6 +106,9 @@ struct Handler<A: WindowApp> {
     input: Input,
     last_frame: Option<std::time::Instant>,
     frames: u64,
+    times: FrameTimes,
+    /// When the title last showed the frame time.
+    title_shown: Option<std::time::Instant>,
     result: Result<()>,
     finished: Option<<A as WindowApp>::Output>,
     cursor: Option<(f64, f64)>,
@@ -126,6 +133,34 @@ fn pick_config(configs: Box<dyn Iterator<Item = Config> + '_>) -> Config {
 }
 
 impl<A: WindowApp> Handler<A> {
+    /// Twice a second, the last second's median frame time in the title.
+    fn show_frame_time(&mut self) {
+        let due = self
+            .title_shown
+            .is_none_or(|t| t.elapsed() >= std::time::Duration::from_millis(500));
+        let (Some(run), true) = (
+            self.running.as_ref(),
+            due && self.options.frame_time_in_title,
+        ) else {
+            return;
+        };
+        let Some(last) = self.times.all_ms().last() else {
+            return;
+        };
+        // About a second of frames at the current rate.
+        let n = (1000.0 / last.max(1.0)).ceil() as usize;
+        if let Some(s) = self.times.recent(n.clamp(1, 240)) {
+            run.window.set_title(&format!(
+                "{} — {:.1} ms ({:.0} fps), p95 {:.1} ms",
+                self.options.title,
+                s.median_ms,
+                s.fps(),
+                s.p95_ms
+            ));
+            self.title_shown = Some(std::time::Instant::now());
+        }
+    }
+
     fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<Running<A>> {
         let attributes = Window::default_attributes()
             .with_title(self.options.title.clone())
@@ -207,6 +242,10 @@ impl<A: WindowApp> Handler<A> {
                 control = Control::Exit;
             }
             self.frames += 1;
+            self.times.frame_ended();
+            self.show_frame_time();
+        } else {
+            self.times.pause();
         }
         self.advance_script();
         let script_done = self.script.is_empty() && self.awaiting.is_none();
@@ -345,6 +384,15 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
 /// ends the loop and is returned. May be called once per process (a winit limitation),
 /// from any thread.
 pub fn run<A: WindowApp>(options: WindowOptions, config: A::Config) -> Result<A::Output> {
+    run_timed::<A>(options, config).map(|(output, _)| output)
+}
+
+/// [`run`], and the time of every frame after the first (from the end of one frame's
+/// buffer swap to the next's).
+pub fn run_timed<A: WindowApp>(
+    options: WindowOptions,
+    config: A::Config,
+) -> Result<(A::Output, FrameTimes)> {
     let mut builder = EventLoop::builder();
     #[cfg(target_os = "linux")]
     {
@@ -362,6 +410,8 @@ pub fn run<A: WindowApp>(options: WindowOptions, config: A::Config) -> Result<A:
         input: Input::default(),
         last_frame: None,
         frames: 0,
+        times: FrameTimes::new(),
+        title_shown: None,
         result: Ok(()),
         finished: None,
         cursor: None,
@@ -370,10 +420,11 @@ pub fn run<A: WindowApp>(options: WindowOptions, config: A::Config) -> Result<A:
     };
     event_loop.run_app(&mut handler).map_err(window_error)?;
     handler.result?;
-    handler
+    let output = handler
         .finished
         .take()
-        .ok_or_else(|| window_error("the window closed before the app started"))
+        .ok_or_else(|| window_error("the window closed before the app started"))?;
+    Ok((output, handler.times))
 }
 
 /// Reads the default framebuffer (the window's back buffer after `render`) as RGBA8,

@@ -83,7 +83,7 @@ fn main() {
         size: (parse(&args[1]), parse(&args[2])),
         vsync: false,
         max_frames: Some(parse(&args[3]) as u64),
-        resize_script: Vec::new(),
+        ..Default::default()
     };
     match window::run::<Probe>(options, ()) {
         Ok((image, frames, renderer)) => {

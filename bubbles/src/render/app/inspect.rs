@@ -180,25 +180,25 @@ impl BubblesApp {
 
     /// Simulates `frames` frames 1/60 s apart ending at `end_time` and returns the last.
     pub fn simulate(&mut self, frames: u32, end_time: f64) -> Result<image::RgbaImage, Error> {
-        self.simulate_with(frames, end_time, || {})
+        self.simulate_with(frames, end_time, |_| {})
     }
 
-    /// [`BubblesApp::simulate`], calling `progress` after each frame.
+    /// [`BubblesApp::simulate`], calling `progress` with the app after each frame.
     pub fn simulate_with(
         &mut self,
         frames: u32,
         end_time: f64,
-        mut progress: impl FnMut(),
+        mut progress: impl FnMut(&mut BubblesApp),
     ) -> Result<image::RgbaImage, Error> {
         let frames = frames.max(1);
         for k in 0..frames - 1 {
             self.set_time(end_time - (frames - 1 - k) as f64 / 60.0);
             self.render(Output::Image)?;
-            progress();
+            progress(self);
         }
         self.set_time(end_time);
         let image = self.render_image();
-        progress();
+        progress(self);
         image
     }
 }
