@@ -215,7 +215,8 @@ fn a_sun_past_half_floats_range_leaves_every_target_finite() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let mut app = BubblesApp::new(&ctx, scene::load(&scene_file).unwrap()).unwrap();
-        app.set_mode(bubbles::render::mode::RenderMode::Physical);
+        app.set_mode(bubbles::render::mode::RenderMode::Physical)
+            .unwrap();
         let image = app.render_image().unwrap();
         let mut values = app.hdr_pixels().unwrap();
         values.extend(app.cube_pixels().unwrap());

@@ -84,7 +84,7 @@ fn a_mode_switch_gives_the_faces_a_program_for_the_new_mode() {
         // Three frames in the final mode, then three in the physical one…
         let mut switched = BubblesApp::new(&ctx, scene(true, RenderMode::Final)).unwrap();
         let before = switched.simulate(3, 2.95).unwrap();
-        switched.set_mode(RenderMode::Physical);
+        switched.set_mode(RenderMode::Physical).unwrap();
         let after = switched.simulate(3, 3.0).unwrap();
         // … against three frames in the physical mode from the start.
         let (fresh, _) = render(&ctx, scene(true, RenderMode::Physical));

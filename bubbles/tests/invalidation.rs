@@ -100,7 +100,7 @@ fn a_still_scene_captures_each_face_once_and_a_changed_mode_captures_again() {
             app.render_image().unwrap();
             faces.push(app.stats().cube_faces);
         }
-        app.set_mode(RenderMode::Physical);
+        app.set_mode(RenderMode::Physical).unwrap();
         app.render_image().unwrap();
         faces.push(app.stats().cube_faces);
         assert_eq!(

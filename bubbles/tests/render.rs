@@ -23,7 +23,7 @@ fn six_modes_match_their_golden_images_on_both_backends() {
         let mut app = BubblesApp::new(&ctx, small_scene()).unwrap();
         let mut images = Vec::new();
         for mode in RenderMode::ALL {
-            app.set_mode(mode);
+            app.set_mode(mode).unwrap();
             let image = app.render_image().unwrap();
             check_golden(
                 &format!("bubbles_{}", mode.name()),
@@ -114,13 +114,13 @@ fn reflections_are_captured_only_when_a_mode_samples_them() {
     let scene = small_scene();
     let n = scene.bubbles.len() as u32;
     let mut app = BubblesApp::new(&ctx, scene).unwrap();
-    app.set_mode(RenderMode::Radial);
+    app.set_mode(RenderMode::Radial).unwrap();
     app.render_image().unwrap();
     assert_eq!(app.stats().cube_faces, 0, "radial samples no reflection");
-    app.set_mode(RenderMode::Noise);
+    app.set_mode(RenderMode::Noise).unwrap();
     app.render_image().unwrap();
     assert_eq!(app.stats().cube_faces, 0, "noise samples no reflection");
-    app.set_mode(RenderMode::Final);
+    app.set_mode(RenderMode::Final).unwrap();
     app.render_image().unwrap();
     assert_eq!(
         app.stats().cube_faces,
@@ -195,5 +195,37 @@ fn layered_capture_renders_the_same_frames_as_six_passes() {
         );
         assert!(layered.3 < six.3);
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+#[test]
+fn the_bubbles_draw_with_a_program_specialised_for_their_settings() {
+    use bubbles::render::app::DrawnSurface;
+    let ctx = context(BACKENDS[0]);
+    for (preset, surface) in [
+        ("off", DrawnSurface::Mesh),
+        ("adaptive", DrawnSurface::Exact),
+    ] {
+        let mut scene = small_scene();
+        scene.reflections =
+            bubbles::reflections::settings::ReflectionSettings::preset(preset, 32).unwrap();
+        let mut app = BubblesApp::new(&ctx, scene).unwrap();
+        for mode in RenderMode::ALL {
+            app.set_mode(mode).unwrap();
+            app.render_image().unwrap();
+            let (program, variant) = app.bubble_program();
+            assert_eq!((variant.mode, variant.surface), (mode, surface), "{preset}");
+            // Its choices are constants: no uniform says them, so no pixel pays for a
+            // path they rule out.
+            for uniform in ["Mode", "ExactSurface", "ParallaxCorrection"] {
+                assert!(!program.has_uniform(uniform), "{preset} {mode}: {uniform}");
+            }
+            // The physical film's glints are compiled into the physical variant alone.
+            assert_eq!(
+                program.has_uniform("GlintCount"),
+                mode == RenderMode::Physical,
+                "{preset} {mode}"
+            );
+        }
     }
 }

@@ -193,7 +193,7 @@ fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
     let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
     let mut staged = Vec::new();
     for (mode, out) in RenderMode::ALL.into_iter().zip(&outputs) {
-        app.set_mode(mode);
+        app.set_mode(mode)?;
         staged.push(out.stage_png(&simulate(&mut app, frames, time, Measure::default())?)?);
     }
     commit_all(staged)?;

@@ -108,8 +108,10 @@ impl WindowApp for Demo {
         ];
         for (key, mode) in keys.into_iter().zip(RenderMode::ALL) {
             if input.was_pressed(key) {
-                self.app.set_mode(mode);
-                println!("mode: {mode} (figure {})", mode.figure());
+                match self.app.set_mode(mode) {
+                    Ok(()) => println!("mode: {mode} (figure {})", mode.figure()),
+                    Err(e) => eprintln!("error: {e} (keeping mode {})", self.app.mode()),
+                }
             }
         }
         if input.was_pressed(KeyCode::F5) {

@@ -103,13 +103,10 @@ impl Reflections {
                 .reflections
                 .lod_by_screen()
                 .then_some(&ctx.bubbles.meshes),
-            wobbled: self
-                .face_bubble
-                .as_ref()
-                .map(|(_, pipelines)| WobbledFaces {
-                    meshes: &self.face_wobbled,
-                    pipelines,
-                }),
+            wobbled: self.face_bubble.as_ref().map(|pipelines| WobbledFaces {
+                meshes: &self.face_wobbled,
+                pipelines,
+            }),
         };
         let (world, bubbles, skip) = (&ctx.stage.world, &ctx.bubbles.list, &skip);
         let how = BubbleDraw {

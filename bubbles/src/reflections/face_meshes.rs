@@ -5,7 +5,7 @@ use super::captures::Surroundings;
 use super::planning::ProbePlan;
 use super::state::{LevelMesh, Reflections};
 use crate::render::app::draw::drawn_in_face;
-use crate::render::app::{face_mesh_pipelines, wobble_uniforms};
+use crate::render::app::{wobble_uniforms, BubblePipelines};
 use crate::render::tessellation::{lod_for_radius, projected_radius, Tessellations};
 use crate::Error;
 use framework::VertexArray;
@@ -32,9 +32,9 @@ impl Reflections {
         if !ctx.scene.render.reflect_bubbles || plans.iter().all(|p| p.faces.is_empty()) {
             return Ok(());
         }
-        if self.face_bubble.as_ref().map(|(mode, _)| *mode) != Some(ctx.bubbles.mode) {
-            let pipelines = face_mesh_pipelines(&ctx.bubbles.pipelines.program, ctx.bubbles.mode)?;
-            self.face_bubble = Some((ctx.bubbles.mode, pipelines));
+        let variant = ctx.bubbles.pipelines.variant.pre_wobbled();
+        if self.face_bubble.as_ref().map(|p| p.variant) != Some(variant) {
+            self.face_bubble = Some(BubblePipelines::new(&ctx.bubbles.program, variant)?);
         }
         // The probes that capture with bubbles this frame: centre, face size, members.
         let capturing: Vec<(Vec3, u32, &[usize])> = (0..plans.len())

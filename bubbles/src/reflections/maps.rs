@@ -77,11 +77,11 @@ impl Reflections {
     }
 
     /// Gives the bubble program the parallax proxy (the courtyard's interior, relative
-    /// to the eye, open to the sky above the walls); whether maps are corrected at all.
+    /// to the eye, open to the sky above the walls); whether maps are corrected at all
+    /// (the bubbles' program variant, `BubbleVariant::main_view`).
     pub(super) fn place_parallax_proxy(&self, ctx: &Surroundings) -> bool {
-        let correct = ctx.scene.reflections.corrections.parallax && ctx.scene.courtyard;
-        let p = &ctx.bubbles.pipelines.program;
-        p.set_uniform("ParallaxCorrection", correct);
+        let correct = ctx.bubbles.pipelines.variant.parallax;
+        let p = &ctx.bubbles.program;
         if correct {
             let origin = ctx.stage.world.world_position(ctx.stage.environment_root);
             let (low, high) = courtyard::INTERIOR;
@@ -159,7 +159,7 @@ impl Reflections {
             .collect();
         let count = lamps.len().min(MAX_CORRECTED_LAMPS);
         history.record(ctx.stage.frame_index, lamps, ctx.stage.eye)?;
-        let p = &ctx.bubbles.pipelines.program;
+        let p = &ctx.bubbles.program;
         p.set_uniform("LampHistory", history.texture().clone());
         p.set_uniform("LampCount", count as i32);
         p.set_uniform("LampRowNow", LampHistory::row(ctx.stage.frame_index) as i32);

@@ -7,7 +7,6 @@ use super::invalidation::ChangeTracker;
 use super::lamp_history::LampHistory;
 use super::probe::Probe;
 use crate::render::app::BubblePipelines;
-use crate::render::mode::RenderMode;
 use framework::{ShaderProgram, VertexArray};
 use std::rc::Rc;
 
@@ -33,9 +32,9 @@ pub struct Reflections {
     pub(crate) main_view_draws: u32,
     /// With bubbles drawn into faces as meshes: the program that wobbles a mesh by
     /// transform feedback, per bubble the mesh the faces draw this frame, and the
-    /// bubble program's pipelines specialised for them with the mode they were made
-    /// for (made when a capture needs them).
+    /// bubble program's pipelines specialised for them (made when a capture needs
+    /// them, again when the main view's variant changes).
     pub(crate) wobble: Option<Rc<ShaderProgram>>,
     pub(crate) face_wobbled: Vec<Option<LevelMesh>>,
-    pub(crate) face_bubble: Option<(RenderMode, BubblePipelines)>,
+    pub(crate) face_bubble: Option<BubblePipelines>,
 }

@@ -1,18 +1,28 @@
-// How a bubble draw shades: uniforms (one program serves every way), or constants in
-// the FACE_MESH variant (`ShaderProgram::specialised`), which draws a bubble into a
-// cube face as its mesh wobbled once this frame (`face_bubbles_as_mesh`).
+// How a bubble draw shades: its render mode, its surface and whether it corrects for
+// parallax. Every draw's program is a variant with these as constants
+// (`ShaderProgram::specialised`, `BubbleVariant` in bubbles/src/render/app/loading.rs);
+// the program the variants come from, every choice a uniform, is never drawn with: it
+// holds the uniform values they share.
 //
 // Why constants: llvmpipe runs a branch on a uniform for every pixel even when none
 // takes it (both sides are executed under a lane mask), so the exact surface's ray
-// cast and the physical mode's glints cost every draw that does not use them. With
-// them compiled out, a run of captures alone spent 1.24 instead of 2.43 ms a face
-// drawing the other bubbles (docs/notebook.md, "Bubbles in a reflection").
+// cast, the physical mode's glints and the parallax correction cost every draw that
+// does not use them (docs/reflections.md, "What a frame pays for").
+//
+// FACE_MESH: a bubble drawn into a cube face as its mesh wobbled once this frame
+// (transform feedback, `face_bubbles_as_mesh`); Vertex and Normal are the wobbled ones.
+#ifdef VARIANT_MODE
+const int Mode = VARIANT_MODE;
+const bool ExactSurface = VARIANT_EXACT_SURFACE;
+const bool ParallaxCorrection = VARIANT_PARALLAX;
 #ifdef FACE_MESH
-const bool ExactSurface = false;
-const bool PreWobbled = true; // the mesh was wobbled this frame (transform feedback)
-const int Mode = FACE_MESH_MODE;
+const bool PreWobbled = true;
 #else
-uniform bool ExactSurface; // the mesh is a shell; each pixel finds the true surface
 const bool PreWobbled = false;
+#endif
+#else
 uniform int Mode;          // the render mode (bubble.fs's MODE_*)
+uniform bool ExactSurface; // the mesh is a shell; each pixel finds the true surface
+uniform bool ParallaxCorrection;
+const bool PreWobbled = false;
 #endif

@@ -9,7 +9,7 @@
 // open to the sky above — and look up the direction from the capture's centre to that
 // point. Where the face is fresh (its offset is 0) the lookup is r itself, bit for bit.
 
-uniform bool ParallaxCorrection;
+// ParallaxCorrection: common/bubble_variant.glsl.
 uniform vec3 ParallaxBoxMin;  // world (relative to the eye, as everything)
 uniform vec3 ParallaxBoxMax;
 // Per face (GL order +x, -x, +y, -y, +z, -z): the bubble's centre now minus the centre

@@ -9,7 +9,7 @@ use super::models;
 use super::parts::{BubbleSet, Gpu, Stage};
 use super::{
     film_table_texture, load_bubble_program, load_shipped_gradient, load_wobble_program,
-    BubblePipelines, Sidedness, BUBBLE_PASS,
+    BubblePipelines, BubbleVariant, Sidedness, BUBBLE_PASS,
 };
 use crate::cli::scene::Scene;
 use crate::reflections::lamp_history::LampHistory;
@@ -207,11 +207,12 @@ pub(super) fn bubble_set(
     let film_table = Rc::new(film_table_texture(gl)?);
     program.set_uniform("Gradient", gradient.clone());
     program.set_uniform("FilmTable", film_table.clone());
-    program.set_uniform("ExactSurface", scene.reflections.exact_surface());
+    let variant = BubbleVariant::main_view(scene, scene.render.mode);
     Ok(BubbleSet {
         list: Vec::new(),
         meshes: Tessellations::new(gl)?,
-        pipelines: BubblePipelines::new(program, scene.render.mode),
+        pipelines: BubblePipelines::new(&program, variant)?,
+        program,
         gradient,
         film_table,
         look,

@@ -100,6 +100,13 @@ impl BubblesApp {
         self.bubbles.forced_lod = lod;
     }
 
+    /// The program the main view's bubbles are drawn with, and what it is specialised
+    /// for.
+    pub fn bubble_program(&self) -> (&ShaderProgram, super::BubbleVariant) {
+        let p = &self.bubbles.pipelines;
+        (&p.program, p.variant)
+    }
+
     /// What the app planned to allocate at start (the frame's targets and the content),
     /// checked against the memory budget.
     pub fn memory_estimate(&self) -> &crate::render::memory::MemoryEstimate {

@@ -94,22 +94,66 @@ pub fn load_bubble_program(
     Ok(program)
 }
 
-/// The pipelines that draw a bubble into a cube face as its mesh wobbled this frame, in
-/// `mode`: `program` specialised with those choices as constants
-/// (`shaders/bubbles/common/bubble_variant.glsl`), so that llvmpipe does not pay for the paths
-/// they rule out.
-pub fn face_mesh_pipelines(
-    program: &ShaderProgram,
-    mode: crate::render::mode::RenderMode,
-) -> Result<BubblePipelines, Error> {
-    let defines = format!(
-        "#define FACE_MESH 1\n#define FACE_MESH_MODE {}\n",
-        mode.shader_value()
-    );
-    let variant = program.specialised(&defines)?;
-    Ok(BubblePipelines::new(variant, mode))
+/// What a bubble draw's program is specialised for: each choice a constant of its
+/// GLSL (`shaders/bubbles/common/bubble_variant.glsl`), so that llvmpipe, which runs
+/// both sides of a branch on a uniform, pays for no path the draw does not take.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BubbleVariant {
+    /// The render mode.
+    pub mode: RenderMode,
+    /// The surface it draws.
+    pub surface: DrawnSurface,
+    /// Whether a map captured elsewhere is looked up through the parallax correction.
+    pub parallax: bool,
 }
 
+/// The surface a bubble draw shades.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DrawnSurface {
+    /// The sphere mesh, wobbled in the vertex stage (the report's).
+    Mesh,
+    /// A shell around the true surface, which each pixel finds by a ray cast.
+    Exact,
+    /// A mesh wobbled once this frame by transform feedback (bubbles in cube faces).
+    PreWobbledMesh,
+}
+
+impl BubbleVariant {
+    /// The variant the main view of `scene` draws in `mode`.
+    pub fn main_view(scene: &crate::cli::scene::Scene, mode: RenderMode) -> Self {
+        BubbleVariant {
+            mode,
+            surface: if scene.reflections.exact_surface() {
+                DrawnSurface::Exact
+            } else {
+                DrawnSurface::Mesh
+            },
+            parallax: scene.reflections.corrections.parallax && scene.courtyard,
+        }
+    }
+
+    /// The same, drawing a bubble into a cube face as its mesh wobbled this frame.
+    pub fn pre_wobbled(self) -> Self {
+        BubbleVariant {
+            surface: DrawnSurface::PreWobbledMesh,
+            ..self
+        }
+    }
+
+    /// The defines that make the bubble program this variant.
+    fn defines(&self) -> String {
+        let mut d = format!(
+            "#define VARIANT_MODE {}\n#define VARIANT_EXACT_SURFACE {}\n#define VARIANT_PARALLAX {}\n",
+            self.mode.shader_value(),
+            self.surface == DrawnSurface::Exact,
+            self.parallax
+        );
+        if self.surface == DrawnSurface::PreWobbledMesh {
+            d.push_str("#define FACE_MESH 1\n");
+        }
+        d
+    }
+}
 /// Loads the program that wobbles a bubble's mesh once a frame by transform feedback
 /// (`shaders/bubbles/bubble_wobble.vs`), with the bubble program's defines so that its noise
 /// and clamp are the same.
@@ -150,29 +194,34 @@ pub fn wobble_uniforms(node: &framework::resources::Uniforms) -> framework::reso
 /// state. The blending is the mode's: alpha for the report's modes, a per-channel
 /// transmittance (dual-source) for the physical film.
 pub struct BubblePipelines {
-    /// The program they share (its uniforms: mode, gradient, look).
+    /// The program they share: the bubble program specialised as `variant` (its uniform
+    /// values are the bubble program's: the gradient, the look, the lamps).
     pub program: Rc<ShaderProgram>,
+    /// What it is specialised for.
+    pub variant: BubbleVariant,
     /// Culling off; then front faces culled (the far wall); then back faces culled (the
     /// near wall). In this order so each sidedness is one slice of it.
     pipelines: [Rc<Pipeline>; 3],
 }
 
 impl BubblePipelines {
-    /// The three pipelines of `program` for `mode`.
-    pub fn new(program: Rc<ShaderProgram>, mode: RenderMode) -> Self {
-        let blend = Self::blend_for(mode);
+    /// The three pipelines of `base` specialised as `variant`.
+    pub fn new(base: &ShaderProgram, variant: BubbleVariant) -> Result<Self, Error> {
+        let program = base.specialised(&variant.defines())?;
+        let blend = Self::blend_for(variant.mode);
         let with = |cull, label| {
             let state = RenderState::translucent(cull).with_blend(blend);
             Pipeline::new(program.clone(), state, label)
         };
-        BubblePipelines {
+        Ok(BubblePipelines {
             pipelines: [
                 with(Cull::None, ""),
                 with(Cull::Front, "back faces"),
                 with(Cull::Back, "front faces"),
             ],
             program,
-        }
+            variant,
+        })
     }
 
     /// How `mode` blends: alpha for the report's modes, a per-channel transmittance

@@ -56,8 +56,8 @@ use crate::reflections::planning::ProbePlan;
 use crate::reflections::state::{LevelMesh, Reflections};
 use draw::{draw_bubbles, BubbleDraw};
 pub use loading::{
-    face_mesh_pipelines, film_table_texture, load_bubble_program, load_gradient,
-    load_shipped_gradient, load_wobble_program, wobble_uniforms, BubblePipelines,
+    film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient,
+    load_wobble_program, wobble_uniforms, BubblePipelines, BubbleVariant, DrawnSurface,
 };
 use parts::{BubbleSet, FrameLog, Gpu, Images, Stage};
 pub use physical::MAX_GLINTS;
@@ -185,7 +185,6 @@ impl BubblesApp {
             log: FrameLog::default(),
             memory: estimate,
         };
-        app.set_mode(app.bubbles.mode);
         app.set_time(app.stage.time);
         Ok(app)
     }
@@ -195,23 +194,21 @@ impl BubblesApp {
         self.bubbles.mode
     }
 
-    /// Switches the render mode (and the bubbles' blending with it, when it changes).
-    pub fn set_mode(&mut self, mode: RenderMode) {
-        if mode != self.bubbles.mode {
-            // The captures draw the other bubbles in the mode.
-            self.reflections
-                .probes
-                .iter_mut()
-                .for_each(Probe::invalidate_all);
+    /// Switches the render mode: the bubbles draw with the bubble program's variant for
+    /// it (compiled on first use; an error keeps the current mode).
+    pub fn set_mode(&mut self, mode: RenderMode) -> Result<(), Error> {
+        if mode == self.bubbles.mode {
+            return Ok(());
         }
+        let variant = BubbleVariant::main_view(&self.scene, mode);
+        self.install_bubble_program(self.bubbles.program.clone(), variant)?;
         self.bubbles.mode = mode;
-        self.bubbles
-            .pipelines
-            .program
-            .set_uniform("Mode", mode.shader_value());
-        if BubblePipelines::blend_for(mode) != self.bubbles.pipelines.blend() {
-            self.install_bubble_program(self.bubbles.pipelines.program.clone());
-        }
+        // The captures draw the other bubbles in the mode.
+        self.reflections
+            .probes
+            .iter_mut()
+            .for_each(Probe::invalidate_all);
+        Ok(())
     }
 
     /// Reloads the bubble program from its files (RenderChimp's `/shader_recompile`).
@@ -225,25 +222,26 @@ impl BubblesApp {
             &self.bubbles.look,
             self.scene.reflections.corrections.lamps,
         )?);
-        fresh.set_uniform("Mode", self.bubbles.mode.shader_value());
         fresh.set_uniform("Gradient", self.bubbles.gradient.clone());
         fresh.set_uniform("FilmTable", self.bubbles.film_table.clone());
-        fresh.set_uniform("ExactSurface", self.scene.reflections.exact_surface());
-        if self.reflections.wobble.is_some() {
-            let wobble = load_wobble_program(&gl, &self.gpu.shader_dir, self.bubbles.noise)?;
-            self.reflections.wobble = Some(Rc::new(wobble));
-        }
-        // Built now so that an error in its path keeps the last good program too.
-        let face = if self.scene.reflections.face_bubbles_as_mesh() {
-            Some((
-                self.bubbles.mode,
-                face_mesh_pipelines(&fresh, self.bubbles.mode)?,
-            ))
-        } else {
-            None
+        let wobble = match self.reflections.wobble {
+            Some(_) => Some(Rc::new(load_wobble_program(
+                &gl,
+                &self.gpu.shader_dir,
+                self.bubbles.noise,
+            )?)),
+            None => None,
         };
-        self.install_bubble_program(fresh);
-        self.reflections.face_bubble = face;
+        // Both variants built before anything is replaced, so that an error in either
+        // keeps the last good program.
+        let variant = self.bubbles.pipelines.variant;
+        if self.scene.reflections.face_bubbles_as_mesh() {
+            BubblePipelines::new(&fresh, variant.pre_wobbled())?;
+        }
+        self.install_bubble_program(fresh, variant)?;
+        if wobble.is_some() {
+            self.reflections.wobble = wobble;
+        }
         self.place_glints();
         self.reflections
             .probes
@@ -252,10 +250,16 @@ impl BubblesApp {
         Ok(())
     }
 
-    /// Makes `program`'s pipelines for the current mode the bubbles' own.
-    fn install_bubble_program(&mut self, program: Rc<ShaderProgram>) {
-        self.bubbles.pipelines = BubblePipelines::new(program, self.bubbles.mode);
-        // Made again from this program when a capture needs it.
+    /// Makes `program`'s pipelines for `variant` the bubbles' own (and `program` the
+    /// one variants come from).
+    fn install_bubble_program(
+        &mut self,
+        program: Rc<ShaderProgram>,
+        variant: BubbleVariant,
+    ) -> Result<(), Error> {
+        self.bubbles.pipelines = BubblePipelines::new(&program, variant)?;
+        self.bubbles.program = program;
+        // Made again, from this program and variant, when a capture needs it.
         self.reflections.face_bubble = None;
         for b in &self.bubbles.list {
             if let Some(g) = self.stage.world.geometry_mut(b.node) {
@@ -265,6 +269,7 @@ impl BubblesApp {
                 );
             }
         }
+        Ok(())
     }
 
     /// The output's anti-aliasing (the scene's, `none` when it leaves it open).

@@ -12,7 +12,9 @@ use crate::render::pass_timer::PassTimer;
 use crate::render::tessellation::Tessellations;
 use courtyard::Courtyard;
 use framework::render::{FrameReport, Fxaa};
-use framework::{DeferredRenderer, NodeId, RenderTarget, Renderer, SourceDir, Texture, World};
+use framework::{
+    DeferredRenderer, NodeId, RenderTarget, Renderer, ShaderProgram, SourceDir, Texture, World,
+};
 use glam::DVec3;
 use std::rc::Rc;
 
@@ -50,7 +52,10 @@ pub(crate) struct BubbleSet {
     pub list: Vec<Bubble>,
     /// The bubble sphere at every tessellation.
     pub meshes: Tessellations,
-    /// The bubble program's pipelines for the current mode.
+    /// The bubble program, every choice a uniform: what the variants the bubbles draw
+    /// with are specialised from, and the holder of the uniform values they share.
+    pub program: Rc<ShaderProgram>,
+    /// Its pipelines for the main view's variant (the current mode).
     pub pipelines: BubblePipelines,
     /// The report's colour gradient (figure 2).
     pub gradient: Rc<Texture>,

@@ -51,7 +51,7 @@ impl BubblesApp {
             .collect();
         lamps.sort_by(|a, b| b.0.total_cmp(&a.0));
         lamps.truncate(MAX_GLINTS);
-        let p = &self.bubbles.pipelines.program;
+        let p = &self.bubbles.program;
         let sky = &self.gpu.deferred.sky;
         p.set_uniform("SunDirection", sky.sun_direction.normalize());
         p.set_uniform("SunIrradiance", sky.sun_color * SUN_SOLID_ANGLE);
