@@ -376,7 +376,7 @@ fn bench_quick_writes_its_three_files() {
         assert!(o.status.success(), "{}", text(&o));
         let csv = std::fs::read_to_string(d.join("results.csv")).unwrap();
         let mut lines = csv.lines();
-        assert_eq!(lines.next(), Some("config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped,scene,flip_bubbles_mean,flip_bubbles_p99,floor_ms_median,frame_ms_spread"));
+        assert_eq!(lines.next(), Some("config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped,scene,flip_bubbles_mean,flip_bubbles_p99,no_bubbles_ms_median,frame_ms_spread"));
         let rows: Vec<Vec<String>> = lines
             .map(|l| l.split(',').map(String::from).collect())
             .collect();
@@ -423,14 +423,26 @@ fn bench_quick_writes_its_three_files() {
             "column {c} of seed-layered and seed"
         );
     }
-    // Live reflections cost something over the row's own floor; the floor is timed.
+    // The floor is the frame without bubbles: timed, not scored (its difference from
+    // the reference is the bubbles themselves), and every row's ratio is to it.
+    let floor = number("no-bubbles", 1);
+    assert!(floor > 0.0 && number("no-bubbles", 10).is_nan());
     for r in &rows {
         assert_eq!(r.len(), 14);
         assert_eq!(r[9], "seeded");
-        for c in [1, 12] {
-            assert!(r[c].parse::<f64>().unwrap() > 0.0, "{r:?}");
-        }
+        assert!(r[1].parse::<f64>().unwrap() > 0.0, "{r:?}");
+        assert_eq!(r[12].parse::<f64>().unwrap(), floor, "{r:?}");
     }
+    // The terminal reads without the docs: a header, a table, the verdicts; no CSV.
+    assert!(
+        out.contains("bubbles bench: ") && out.contains("x no-bubbles"),
+        "{out}"
+    );
+    assert!(
+        out.contains("*adaptive") && out.contains("Scene `seeded`: the frame without bubbles"),
+        "{out}"
+    );
+    assert!(!out.contains(",seeded,"), "{out}");
     let md = std::fs::read_to_string(d.join("report.md")).unwrap();
     assert!(
         md.contains("GL_RENDERER") && md.contains("| seeded | reference |"),
@@ -446,12 +458,12 @@ fn bench_quick_writes_its_three_files() {
         &busy,
         &["--scene", s(&scene), "--configs", "seed", "--repeats", "1"],
     );
-    assert!(rows.iter().all(|r| r[9] == "bench-busy") && rows.len() == 2);
+    assert!(rows.iter().all(|r| r[9] == "bench-busy") && rows.len() == 3);
     println!(
         "bench quick: {} configurations; {}",
         rows.len(),
         out.lines()
-            .find(|l| l.starts_with("Scene `seeded`: the") || l.starts_with("Scene `seeded`: no"))
+            .find(|l| l.starts_with("Scene `seeded`: the"))
             .unwrap_or("")
     );
 }

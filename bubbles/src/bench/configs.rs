@@ -43,7 +43,8 @@ pub fn bench_scene(n: usize) -> Result<Scene, Error> {
     Ok(s)
 }
 
-/// How a row looks: the reference's look (scored), or a cost row that changes it.
+/// How a row looks: the reference's look (scored), a cost row that changes it, or the
+/// scene without its bubbles (the floor).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Look {
     /// The reference's: `final`, no anti-aliasing.
@@ -52,22 +53,31 @@ pub enum Look {
     Physical,
     /// With FXAA.
     Fxaa,
+    /// The bubbles removed.
+    NoBubbles,
 }
 
 /// One row: (name, preset, `[reflections]` keys, look, the question it answers). In the
 /// keys, `{reference_face}` is the reference's face size.
 type RowSpec = (&'static str, &'static str, &'static str, Look, &'static str);
 
-/// The rows. The first three are the anchors every report needs; the rest answer the
+/// The rows. The first four are the anchors every report needs; the rest answer the
 /// questions of `docs/reflections.md`, one knob each against `seed` (the report's
 /// scheme) or against `adaptive` (the default).
-pub const ROWS: [RowSpec; 21] = [
+pub const ROWS: [RowSpec; 22] = [
     (
         "reference",
         "reference",
         "faces.size = {reference_face}",
         Look::Reference,
         "the truth: every face every frame, the exact surface, large faces",
+    ),
+    (
+        "no-bubbles",
+        "off",
+        "",
+        Look::NoBubbles,
+        "the frame without its bubbles: the floor every row is measured against",
     ),
     (
         "seed",
@@ -223,6 +233,7 @@ pub fn configs(o: &BenchOptions) -> Vec<Config> {
                 Look::Reference => {}
                 Look::Physical => c.mode = RenderMode::Physical,
                 Look::Fxaa => c.antialias = Antialias::Fxaa,
+                Look::NoBubbles => c.bubbles = false,
             }
             c
         })

@@ -39,6 +39,9 @@ fn configured(scene: &BenchScene, o: &BenchOptions, config: &Config) -> crate::c
     s.render.mode = config.mode;
     s.render.antialias = Some(config.antialias);
     s.render.memory_budget = o.memory_budget;
+    if !config.bubbles {
+        s.bubbles.clear();
+    }
     s
 }
 

@@ -13,12 +13,14 @@
 //! averaged over the frames. The whole-image figure dilutes the bubbles' error by the
 //! pixels that never change; the bubble figure is what is judged.
 //!
-//! Time: every configuration also runs as its **floor** — the same settings with
-//! captures stopped after the first frame (policy off, no face budget) — so each row is
-//! compared with what it would cost without live reflections. All rows run `repeats`
-//! times, each time in a rotated order, so drift and background load favour no
-//! position; a row's time is the median over all its timed frames, its spread the
-//! range of its per-repeat medians relative to that median.
+//! Time: the **floor** is the `no-bubbles` row — the same scene, size and frames with
+//! its bubbles removed: what the frame costs without the thing the program is about, a
+//! floor no setting can move. Every row's `x no-bubbles` is its time over that row's of
+//! the same scene and run. All rows run `repeats` times, each time in a rotated order,
+//! so drift and background load favour no position; a row's time is the median over all
+//! its timed frames, its spread the range of its per-repeat medians relative to that
+//! median. The reference runs once (its frames are what every row is scored against;
+//! it is timed from that run, and is not a row anyone would choose for speed).
 
 mod configs;
 mod measure;
@@ -31,7 +33,7 @@ pub use configs::{bench_scene, configs, ROWS};
 pub use measure::{pass_breakdown, run_config, Keep, Measured};
 pub use report::{describe_targets, pareto_front, write_outputs, Targets};
 pub use scoring::{bubble_masks, score, Reference};
-pub use suite::run_suite;
+pub use suite::{run_suite, ALWAYS_RUN};
 
 use crate::cli::scene;
 use crate::reflections::settings::ReflectionSettings;
@@ -110,18 +112,19 @@ impl BenchOptions {
         (self.warmup as f64 / 60.0).max(2.0)
     }
 
-    /// The full benchmark: 16 bubbles, 640×360, 120 frames.
+    /// The full benchmark: the steady state of 16 bubbles at 640×360 — 116 warm-up
+    /// frames (maps as old as they get), then 12 timed, every row twice.
     pub fn full() -> Self {
         BenchOptions {
             bubbles: 16,
-            frames: 120,
-            warmup: 4,
+            frames: 12,
+            warmup: 116,
             width: 640,
             height: 360,
             reference_face: 512,
             seed_face: 128,
             memory_budget: scene::limits::DEFAULT_MEMORY_BUDGET,
-            repeats: 3,
+            repeats: 2,
         }
     }
 
@@ -154,6 +157,8 @@ pub struct Config {
     pub mode: crate::render::mode::RenderMode,
     /// The output's anti-aliasing (none, as the reference, except in cost rows).
     pub antialias: framework::render::Antialias,
+    /// Whether the scene keeps its bubbles (`no-bubbles`: the floor, without them).
+    pub bubbles: bool,
 }
 
 /// A scene the benchmark renders.
@@ -174,6 +179,7 @@ impl Config {
             reflections,
             mode: crate::render::mode::RenderMode::Final,
             antialias: framework::render::Antialias::None,
+            bubbles: true,
         }
     }
 
@@ -182,33 +188,23 @@ impl Config {
     pub fn scored(&self) -> bool {
         self.mode == crate::render::mode::RenderMode::Final
             && self.antialias == framework::render::Antialias::None
+            && self.bubbles
     }
 
-    /// Whether a frame of it depends on earlier frames' captures: false only where
-    /// every face of every map is captured every frame (the reference, `seed` and its
-    /// variants), whose frames need no more warm-up than the first captures.
+    /// Whether a frame of it depends on earlier frames' captures: false where there
+    /// are no bubbles, and where every face of every map is captured every frame (the
+    /// reference, `seed` and its variants), whose frames need no more warm-up than the
+    /// first captures.
     pub fn has_history(&self) -> bool {
         use crate::reflections::settings::Schedule;
-        !matches!(
-            self.reflections.schedule,
-            Schedule::Fixed {
-                interval: 0 | 1,
-                budget_faces: 0
-            }
-        )
-    }
-
-    /// The same configuration with captures stopped after the first frame: what it
-    /// costs without live reflections.
-    pub fn floor(&self) -> Config {
-        Config {
-            name: format!("{}-floor", self.name),
-            reflections: ReflectionSettings {
-                schedule: crate::reflections::settings::Schedule::Once,
-                ..self.reflections
-            },
-            ..self.clone()
-        }
+        self.bubbles
+            && !matches!(
+                self.reflections.schedule,
+                Schedule::Fixed {
+                    interval: 0 | 1,
+                    budget_faces: 0
+                }
+            )
     }
 }
 
@@ -239,17 +235,26 @@ pub struct Row {
     pub flip_bubbles_mean: f64,
     /// 99th-percentile ꟻLIP over the bubbles' pixels, averaged over frames.
     pub flip_bubbles_p99: f64,
-    /// The median frame time of the row's floor (captures stopped after frame one).
-    pub floor_ms_median: f64,
+    /// The median frame time of the same scene's `no-bubbles` row (the floor).
+    pub no_bubbles_ms_median: f64,
     /// The range of the per-repeat median frame times over the median.
     pub frame_ms_spread: f64,
 }
 
 /// The CSV header of `results.csv`: the first nine columns as before, then the scene,
-/// the bubble-pixel errors, the floor and the spread.
-pub const CSV_HEADER: &str = "config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped,scene,flip_bubbles_mean,flip_bubbles_p99,floor_ms_median,frame_ms_spread";
+/// the bubble-pixel errors, the floor (the `no-bubbles` row's time) and the spread.
+pub const CSV_HEADER: &str = "config,frame_ms_median,frame_ms_p90,flip_mean,flip_p99,psnr_db,cube_faces_per_frame,passes_run,passes_skipped,scene,flip_bubbles_mean,flip_bubbles_p99,no_bubbles_ms_median,frame_ms_spread";
 
 impl Row {
+    /// The spread as a percentage, `-` where one repeat was timed.
+    pub fn spread_text(&self) -> String {
+        if self.frame_ms_spread.is_finite() {
+            format!("{:.0} %", 100.0 * self.frame_ms_spread)
+        } else {
+            "-".into()
+        }
+    }
+
     /// The row as CSV.
     pub fn csv(&self) -> String {
         format!(
@@ -266,7 +271,7 @@ impl Row {
             self.scene,
             self.flip_bubbles_mean,
             self.flip_bubbles_p99,
-            self.floor_ms_median,
+            self.no_bubbles_ms_median,
             self.frame_ms_spread
         )
     }

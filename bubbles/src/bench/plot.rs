@@ -64,6 +64,46 @@ pub fn pareto_image(rows: &[Row], title: &str) -> Result<image::RgbaImage, Strin
     Ok(image::DynamicImage::ImageRgb8(rgb).to_rgba8())
 }
 
+/// A label's box on the image, pixels: left, top, right, bottom.
+type LabelBox = (i32, i32, i32, i32);
+
+/// Where to put `label` beside the point at pixel `p`, within `area` (left, top, right,
+/// bottom): the nearest of a fan of offsets — beside the point, then further above and
+/// below — whose box overlaps no box in `placed`; the box is added.
+fn place_label(
+    p: (i32, i32),
+    label: &str,
+    area: LabelBox,
+    placed: &mut Vec<LabelBox>,
+) -> (i32, i32) {
+    let w = 7 * label.chars().count() as i32;
+    let h = 14;
+    let boxed = |(dx, dy): (i32, i32)| (p.0 + dx, p.1 + dy, p.0 + dx + w, p.1 + dy + h);
+    let fits = |b: &LabelBox| {
+        b.0 >= area.0
+            && b.1 >= area.1
+            && b.2 <= area.2
+            && b.3 <= area.3
+            && placed
+                .iter()
+                .all(|o| b.2 <= o.0 || o.2 <= b.0 || b.3 <= o.1 || o.3 <= b.1)
+    };
+    let mut candidates = Vec::new();
+    for step in 0..12 {
+        for dy in [-7 - 14 * step, 7 + 14 * step] {
+            candidates.push((8, dy));
+            candidates.push((-w - 8, dy));
+        }
+    }
+    let offset = candidates
+        .iter()
+        .copied()
+        .find(|c| fits(&boxed(*c)))
+        .unwrap_or((8, -7));
+    placed.push(boxed(offset));
+    offset
+}
+
 fn draw_panel(
     root: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
     rows: &[Row],
@@ -105,19 +145,57 @@ fn draw_panel(
             .draw_series(LineSeries::new(line, RED.stroke_width(2)))?
             .label("Pareto front")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-        for (i, r) in rows.iter().enumerate() {
-            let on_front = front.contains(&i);
-            let colour = if on_front { RED } else { BLUE };
-            chart.draw_series(std::iter::once(Circle::new(
-                (r.frame_ms_median, r.flip_bubbles_mean),
-                4,
-                colour.filled(),
-            )))?;
-            chart.draw_series(std::iter::once(Text::new(
-                r.config.clone(),
-                (r.frame_ms_median, r.flip_bubbles_mean),
-                ("sans-serif", 12).into_font().color(&BLACK),
-            )))?;
+        // Labels placed in pixels, each where it overlaps no label placed before it:
+        // the default's first, then by frame time; one set apart from its point gets a
+        // leader line.
+        let (xs, ys) = chart.plotting_area().get_pixel_range();
+        let area = (xs.start, ys.start, xs.end, ys.end);
+        let mut placed: Vec<LabelBox> = Vec::new();
+        let mut order: Vec<usize> = (0..rows.len()).collect();
+        let not_default = |i: usize| rows[i].config != super::report::DEFAULT_ROW;
+        order.sort_by(|&a, &b| {
+            (not_default(a).cmp(&not_default(b)))
+                .then(rows[a].frame_ms_median.total_cmp(&rows[b].frame_ms_median))
+        });
+        for i in order {
+            let r = &rows[i];
+            let at = (r.frame_ms_median, r.flip_bubbles_mean);
+            let is_default = !not_default(i);
+            let (colour, radius) = match (is_default, front.contains(&i)) {
+                (true, _) => (GREEN.mix(0.9), 7),
+                (false, true) => (RED.mix(1.0), 4),
+                (false, false) => (BLUE.mix(1.0), 4),
+            };
+            let label = if is_default {
+                format!("{} (default)", r.config)
+            } else {
+                r.config.clone()
+            };
+            let offset = place_label(chart.backend_coord(&at), &label, area, &mut placed);
+            let size = if is_default { 15 } else { 12 };
+            let end = if offset.0 > 0 {
+                offset.0
+            } else {
+                offset.0 + 7 * label.chars().count() as i32
+            };
+            let leader = vec![
+                (0, 0),
+                if offset.1.abs() > 10 {
+                    (end, offset.1 + 7)
+                } else {
+                    (0, 0)
+                },
+            ];
+            chart.draw_series(std::iter::once(
+                EmptyElement::at(at)
+                    + PathElement::new(leader, BLACK.mix(0.3))
+                    + Circle::new((0, 0), radius, colour.filled())
+                    + Text::new(
+                        label,
+                        offset,
+                        ("sans-serif", size).into_font().color(&BLACK),
+                    ),
+            ))?;
         }
         chart
             .configure_series_labels()

@@ -29,8 +29,10 @@ pub const MAX_BUBBLE_MEAN: f64 = 0.02;
 pub const MAX_BUBBLE_P99: f64 = 0.2;
 /// How much faster than `seed` the fastest accurate row must be.
 pub const MIN_SPEEDUP: f64 = 10.0;
-/// How close to its own floor it must be.
-pub const MAX_OVER_FLOOR: f64 = 1.5;
+/// The most the default's frame may cost over the frame without bubbles.
+pub const MAX_DEFAULT_OVER_NO_BUBBLES: f64 = 2.0;
+/// The most `no-reflections` (maps captured once) may cost over it.
+pub const MAX_NO_REFLECTIONS_OVER_NO_BUBBLES: f64 = 1.3;
 /// The row of the demo's default (the `adaptive` preset).
 pub const DEFAULT_ROW: &str = "adaptive";
 
@@ -39,12 +41,16 @@ pub const DEFAULT_ROW: &str = "adaptive";
 pub struct Targets {
     /// The scene.
     pub scene: String,
-    /// The fastest configuration within the bubble-pixel bounds: name, ms, floor ms.
-    pub fastest_within: Option<(String, f64, f64)>,
-    /// `seed`'s median frame time.
+    /// The frame without bubbles, ms (NaN when that row did not run).
+    pub no_bubbles_ms: f64,
+    /// `seed`'s median frame time (NaN when it did not run).
     pub seed_ms: f64,
-    /// The default's row: ms, floor ms, bubble mean, bubble p99.
-    pub default: Option<(f64, f64, f64, f64)>,
+    /// The fastest configuration within the bubble-pixel bounds: name, ms.
+    pub fastest_within: Option<(String, f64)>,
+    /// The default's row: ms, bubble mean, bubble p99.
+    pub default: Option<(f64, f64, f64)>,
+    /// `no-reflections`' ms.
+    pub no_reflections_ms: Option<f64>,
 }
 
 impl Targets {
@@ -54,28 +60,27 @@ impl Targets {
             .into_iter()
             .map(|scene| {
                 let rows: Vec<&Row> = rows.iter().filter(|r| r.scene == scene).collect();
-                let seed_ms = rows
-                    .iter()
-                    .find(|r| r.config == "seed")
-                    .map_or(f64::NAN, |r| r.frame_ms_median);
+                let ms_of = |name: &str| {
+                    rows.iter()
+                        .find(|r| r.config == name)
+                        .map(|r| r.frame_ms_median)
+                };
                 let fastest_within = rows
                     .iter()
                     .filter(|r| is_candidate(r))
                     .min_by(|a, b| a.frame_ms_median.total_cmp(&b.frame_ms_median))
-                    .map(|r| (r.config.clone(), r.frame_ms_median, r.floor_ms_median));
-                let default = rows.iter().find(|r| r.config == DEFAULT_ROW).map(|r| {
-                    (
-                        r.frame_ms_median,
-                        r.floor_ms_median,
-                        r.flip_bubbles_mean,
-                        r.flip_bubbles_p99,
-                    )
-                });
+                    .map(|r| (r.config.clone(), r.frame_ms_median));
+                let default = rows
+                    .iter()
+                    .find(|r| r.config == DEFAULT_ROW)
+                    .map(|r| (r.frame_ms_median, r.flip_bubbles_mean, r.flip_bubbles_p99));
                 Targets {
                     scene: scene.into(),
+                    no_bubbles_ms: ms_of("no-bubbles").unwrap_or(f64::NAN),
+                    seed_ms: ms_of("seed").unwrap_or(f64::NAN),
                     fastest_within,
-                    seed_ms,
                     default,
+                    no_reflections_ms: ms_of("no-reflections"),
                 }
             })
             .collect()
@@ -84,35 +89,52 @@ impl Targets {
     /// The lines of the report about the targets.
     pub fn describe(&self) -> String {
         let verdict = |ok: bool| if ok { "met" } else { "missed" };
-        let mut text = format!("Scene `{}`: ", self.scene);
-        if self.seed_ms.is_nan() {
-            text.push_str("the targets need the `seed` row; this run (--configs) left it out.");
-            return text;
-        }
-        match &self.fastest_within {
-            Some((name, t, floor)) => text.push_str(&format!(
-                "the fastest configuration with bubble-pixel mean FLIP <= {MAX_BUBBLE_MEAN} and p99 <= {MAX_BUBBLE_P99} \
-                 is `{name}`: {t:.2} ms, {:.1}x faster than `seed` ({:.2} ms; target {MIN_SPEEDUP}x: {}) and \
-                 {:.2}x its own floor ({floor:.2} ms; target within {MAX_OVER_FLOOR}x: {}).",
-                self.seed_ms / t,
-                self.seed_ms,
-                verdict(self.seed_ms / t >= MIN_SPEEDUP),
-                t / floor,
-                verdict(t / floor <= MAX_OVER_FLOOR),
-            )),
-            None => text.push_str(&format!(
-                "no configuration has bubble-pixel mean FLIP <= {MAX_BUBBLE_MEAN} and p99 <= {MAX_BUBBLE_P99}."
-            )),
-        }
-        if let Some((t, floor, mean, p99)) = self.default {
+        let floor = self.no_bubbles_ms;
+        let mut text = format!(
+            "Scene `{}`: the frame without bubbles {floor:.2} ms.",
+            self.scene
+        );
+        if let Some((t, mean, p99)) = self.default {
             text.push_str(&format!(
-                " The demo's default (`{DEFAULT_ROW}`): {t:.2} ms, {:.1}x faster than `seed`, {:.2}x its floor, \
-                 bubble-pixel mean {mean:.4} (bound {}), p99 {p99:.3} (bound {}).",
-                self.seed_ms / t,
+                " The default (`{DEFAULT_ROW}`): {t:.2} ms, {:.2}x no-bubbles (target <= \
+                 {MAX_DEFAULT_OVER_NO_BUBBLES}x: {}); bubble-pixel mean {mean:.4} (bound \
+                 {MAX_BUBBLE_MEAN}: {}), p99 {p99:.3} (bound {MAX_BUBBLE_P99}: {}).",
                 t / floor,
+                verdict(t / floor <= MAX_DEFAULT_OVER_NO_BUBBLES),
                 verdict(mean <= MAX_BUBBLE_MEAN),
                 verdict(p99 <= MAX_BUBBLE_P99),
             ));
+        }
+        if let Some(t) = self.no_reflections_ms {
+            text.push_str(&format!(
+                " `no-reflections`: {t:.2} ms, {:.2}x no-bubbles (target <= \
+                 {MAX_NO_REFLECTIONS_OVER_NO_BUBBLES}x: {}).",
+                t / floor,
+                verdict(t / floor <= MAX_NO_REFLECTIONS_OVER_NO_BUBBLES)
+            ));
+        }
+        match &self.fastest_within {
+            Some((name, t)) if self.seed_ms.is_finite() => text.push_str(&format!(
+                " The fastest row within the bubble-pixel bounds: `{name}`, {t:.2} ms, \
+                 {:.2}x no-bubbles and {:.1}x faster than `seed` ({:.2} ms; target \
+                 {MIN_SPEEDUP}x: {}).",
+                t / floor,
+                self.seed_ms / t,
+                self.seed_ms,
+                verdict(self.seed_ms / t >= MIN_SPEEDUP),
+            )),
+            Some((name, t)) => text.push_str(&format!(
+                " The fastest row within the bubble-pixel bounds: `{name}`, {t:.2} ms, \
+                 {:.2}x no-bubbles (the speed-up over `seed` needs that row; this run \
+                 (--configs) left it out).",
+                t / floor
+            )),
+            None => text.push_str(&format!(
+                " No row has bubble-pixel mean FLIP <= {MAX_BUBBLE_MEAN} and p99 <= {MAX_BUBBLE_P99}."
+            )),
+        }
+        if floor.is_nan() {
+            text.push_str(" (`no-bubbles` did not run: no ratio to the floor.)");
         }
         text
     }
@@ -140,7 +162,7 @@ fn scenes_of(rows: &[Row]) -> Vec<&str> {
 
 /// Whether a row can be the targets' answer: within both bubble-pixel bounds, and not
 /// one of the anchors (`reference` is the error's zero, `no-reflections` the look without
-/// live maps).
+/// live maps; `no-bubbles` has no error to be within).
 fn is_candidate(r: &Row) -> bool {
     r.flip_bubbles_mean <= MAX_BUBBLE_MEAN
         && r.flip_bubbles_p99 <= MAX_BUBBLE_P99
@@ -249,7 +271,7 @@ pub fn write_outputs(
     let mut md = String::new();
     md.push_str("# Bubbles benchmark\n\n");
     md.push_str(&format!(
-        "{}x{}, {} timed frames from t = {:.2} s after {} warm-up frames per configuration and per floor ({} for those that capture every face every frame, whose frames have no history), each row run {} times in rotated order; final mode, animated courtyard. Errors against `reference` over the whole image and over the bubbles' pixels (see `bubbles/src/bench/mod.rs`).\n\n",
+        "{}x{}, {} timed frames from t = {:.2} s after {} warm-up frames per configuration ({} for those whose frames have no history: no bubbles, or every face captured every frame), each row run {} times in rotated order (the reference once); final mode, animated courtyard. Errors against `reference` over the whole image and over the bubbles' pixels; times against `no-bubbles`, the same frames without the bubbles (see `bubbles/src/bench/mod.rs`).\n\n",
         o.width, o.height, o.frames, o.first_timed_frame(), o.warmup, o.warmup.min(super::NO_HISTORY_WARMUP), o.repeats
     ));
     md.push_str(&format!(
@@ -260,17 +282,16 @@ pub fn write_outputs(
         std::env::var("LP_NUM_THREADS").unwrap_or_else(|_| "unset".into()),
         if caps.timer_query { "available" } else { "unavailable" },
     ));
-    md.push_str("| scene | config | median ms | spread | floor ms | x floor | bubble mean FLIP | bubble p99 FLIP | image mean FLIP | image p99 FLIP | PSNR dB | faces/frame | passes run | Pareto |\n");
-    md.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    md.push_str("| scene | config | median ms | spread | x no-bubbles | bubble mean FLIP | bubble p99 FLIP | image mean FLIP | image p99 FLIP | PSNR dB | faces/frame | passes run | Pareto |\n");
+    md.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (i, r) in rows.iter().enumerate() {
         md.push_str(&format!(
-            "| {} | {} | {:.2} | {:.0} % | {:.2} | {:.2} | {:.4} | {:.3} | {:.4} | {:.4} | {:.1} | {:.1} | {:.1} | {} |\n",
+            "| {} | {} | {:.2} | {} | {:.2} | {:.4} | {:.3} | {:.4} | {:.4} | {:.1} | {:.1} | {:.1} | {} |\n",
             r.scene,
             r.config,
             r.frame_ms_median,
-            100.0 * r.frame_ms_spread,
-            r.floor_ms_median,
-            r.frame_ms_median / r.floor_ms_median,
+            r.spread_text(),
+            r.frame_ms_median / r.no_bubbles_ms_median,
             r.flip_bubbles_mean,
             r.flip_bubbles_p99,
             r.flip_mean,

@@ -17,37 +17,56 @@ fn row(name: &str, ms: f64, flip: f64) -> Row {
         scene: "seeded".into(),
         flip_bubbles_mean: flip,
         flip_bubbles_p99: flip * 5.0,
-        floor_ms_median: ms * 0.8,
+        no_bubbles_ms_median: 20.0,
         frame_ms_spread: 0.0,
     }
 }
 
 #[test]
-fn targets_judge_bubble_error_and_each_row_against_its_own_floor() {
-    let mut fast = row("fast", 60.0, 0.01);
-    fast.floor_ms_median = 50.0;
+fn targets_judge_bubble_error_and_every_row_against_the_frame_without_bubbles() {
     let mut sloppy = row("sloppy", 10.0, 0.01);
     sloppy.flip_bubbles_p99 = 0.5; // mean fine, p99 over the bound
+    let mut floor = row("no-bubbles", 20.0, f64::NAN);
+    floor.flip_bubbles_p99 = f64::NAN;
     let full = [
         row("seed", 700.0, 0.003),
-        row("no-reflections", 5.0, 0.0),
-        fast,
+        floor,
+        row("no-reflections", 25.0, 0.1),
+        row("fast", 60.0, 0.01),
+        row(report::DEFAULT_ROW, 38.0, 0.015),
         sloppy,
     ];
     let text = describe_targets(&full);
-    assert!(text.contains("is `fast`: 60.00 ms, 11.7x faster"), "{text}");
     assert!(
-        text.contains("target 10x: met") && text.contains("1.20x its own floor"),
+        text.contains("the frame without bubbles 20.00 ms"),
         "{text}"
     );
-    assert!(text.contains("within 1.5x: met"), "{text}");
+    // The default: 38 / 20 = 1.9x the floor, within the bounds.
+    assert!(
+        text.contains("38.00 ms, 1.90x no-bubbles (target <= 2x: met)")
+            && text.contains("mean 0.0150 (bound 0.02: met)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("`no-reflections`: 25.00 ms, 1.25x no-bubbles (target <= 1.3x: met)"),
+        "{text}"
+    );
+    // The fastest within the bounds is the default here (sloppy's p99 is out).
+    assert!(
+        text.contains("`adaptive`, 38.00 ms, 1.90x no-bubbles and 18.4x faster than `seed`")
+            && text.contains("target 10x: met"),
+        "{text}"
+    );
+    assert!(!text.contains("NaN"), "{text}");
     let partial = describe_targets(&full[1..]);
     assert!(
         partial.contains("left it out") && !partial.contains("NaN"),
         "{partial}"
     );
+    let no_floor = describe_targets(&[row("seed", 700.0, 0.003), row("fast", 60.0, 0.01)]);
+    assert!(no_floor.contains("`no-bubbles` did not run"), "{no_floor}");
     let none = describe_targets(&[row("seed", 700.0, 0.05), row("x", 1.0, 0.5)]);
-    assert!(none.contains("no configuration"), "{none}");
+    assert!(none.contains("No row"), "{none}");
 }
 
 #[test]
@@ -151,14 +170,19 @@ fn only_rows_that_capture_everything_every_frame_skip_the_long_warm_up() {
     };
     let c = configs(&o);
     let row = |name: &str| c.iter().find(|c| c.name == name).expect(name);
-    for name in ["reference", "seed", "seed-exact-surface", "seed-layered"] {
+    for name in [
+        "reference",
+        "no-bubbles",
+        "seed",
+        "seed-exact-surface",
+        "seed-layered",
+    ] {
         assert!(!row(name).has_history(), "{name}");
         assert_eq!(o.warmup_for(row(name)), NO_HISTORY_WARMUP, "{name}");
     }
     for name in ["no-reflections", "interval-4", "budget-6", "adaptive"] {
         assert!(row(name).has_history(), "{name}");
         assert_eq!(o.warmup_for(row(name)), 120, "{name}");
-        assert!(row(name).floor().has_history(), "{name}'s floor");
     }
     // Every row's timed frames start at one instant, after its whole warm-up.
     assert_eq!(o.first_timed_frame(), 2.0);
@@ -170,18 +194,18 @@ fn only_rows_that_capture_everything_every_frame_skip_the_long_warm_up() {
 }
 
 #[test]
-fn configs_have_unique_names_and_the_three_anchors() {
+fn configs_have_unique_names_and_the_four_anchors() {
     let c = configs(&BenchOptions::full());
     let names: std::collections::HashSet<_> = c.iter().map(|c| c.name.clone()).collect();
     assert_eq!(names.len(), c.len());
-    for anchor in ["reference", "seed", "no-reflections"] {
+    for anchor in ["reference", "no-bubbles", "seed", "no-reflections"] {
         assert!(names.contains(anchor));
     }
-    // Every row answers a question, and only cost rows change the look.
+    // Every row answers a question, and only cost rows (and the floor) change the look.
     assert!(c.len() <= 22, "{} rows", c.len());
     for config in &c {
         assert!(!config.question.is_empty(), "{}", config.name);
-        if !config.scored() {
+        if !config.scored() && config.name != "no-bubbles" {
             assert!(
                 config.name.starts_with(report::DEFAULT_ROW),
                 "{}",

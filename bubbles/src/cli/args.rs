@@ -82,14 +82,15 @@ pub struct BenchArgs {
     /// Bench this scene file alone (default: the seeded scene, then assets/scenes/bench-busy.toml; --quick: the seeded one).
     #[arg(long)]
     pub scene: Option<PathBuf>,
-    /// How many times every row runs, each time in a rotated order (default 3; quick 2; 1 ..= 100).
+    /// How many times every row runs, each time in a rotated order (default 2; quick 2; 1 ..= 100).
     #[arg(long)]
     pub repeats: Option<i64>,
-    /// Timed frames per configuration (default 120; 1 ..= 100000).
+    /// Timed frames per configuration (default 12; quick 6; 1 ..= 100000).
     #[arg(long = "bench-frames")]
     pub frames: Option<i64>,
-    /// Untimed frames before them (default 4; quick 2; 0 ..= 100000): 120 or so measures
-    /// the steady state of schedules that keep maps from frame to frame.
+    /// Untimed frames before them (default 116: the steady state of schedules that keep
+    /// maps from frame to frame; rows without history warm up 4 at most; quick 2;
+    /// 0 ..= 100000).
     #[arg(long = "warmup-frames")]
     pub warmup: Option<i64>,
     /// Image width (default 640).
@@ -101,7 +102,7 @@ pub struct BenchArgs {
     /// Also measure the adaptive policy at 4, 16, 64 and 256 bubbles, and 5000.
     #[arg(long)]
     pub scaling: bool,
-    /// Run only these configurations (comma-separated names; `reference` always runs).
+    /// Run only these configurations (comma-separated names; `reference` and `no-bubbles` always run).
     #[arg(long, value_delimiter = ',')]
     pub configs: Vec<String>,
     /// GPU memory each configuration may plan to use (e.g. 2GiB).

@@ -332,7 +332,8 @@ pub fn bench(args: &BenchArgs) -> Result<(), Error> {
                 known.join(", ")
             )));
         }
-        configs.retain(|c| c.name == "reference" || args.configs.contains(&c.name));
+        configs
+            .retain(|c| b::ALWAYS_RUN.contains(&c.name.as_str()) || args.configs.contains(&c.name));
     }
     in_output_dir(&args.out_dir, || run_bench(args, &o, &scenes, &configs))
 }
@@ -353,8 +354,7 @@ fn run_bench(
         plot: png?,
     };
     let context = HeadlessContext::new(args.backend)?;
-    let rows = b::run_suite(&context, o, scenes, configs, args.scaling, &outputs)?;
-    println!("{}", b::describe_targets(&rows));
+    b::run_suite(&context, o, scenes, configs, args.scaling, &outputs)?;
     println!(
         "wrote {}/results.csv, report.md, pareto.png",
         args.out_dir.display()
