@@ -13,7 +13,13 @@
 #include "common/sky.glsl"
 
 uniform GBUFFER_SAMPLER LightAccumulation; // only when HasLights != 0
+// Constants in the variants the renderer draws with (HAS_LIGHTS, SKY_FROM_MAP): a frame
+// without lights, or without an environment map, pays for neither's lookups.
+#ifdef HAS_LIGHTS
+const int HasLights = HAS_LIGHTS;
+#else
 uniform int HasLights;
+#endif
 uniform float AmbientScale;
 
 in vec2 Uv;

@@ -3,7 +3,13 @@
 // from an HDR panorama (framework/src/render/environment.rs). Also the colour of the
 // ambient light: for the map, one of its small mips (a crude image-based diffuse term:
 // the average radiance of the hemisphere's neighbourhood around n).
+// A constant in the composite's variants (SKY_FROM_MAP: DeferredRenderer, which
+// specialises the program for the sky it has), so a procedural sky pays for no lookup.
+#ifdef SKY_FROM_MAP
+const int SkyFromMap = SKY_FROM_MAP;
+#else
 uniform int SkyFromMap;
+#endif
 uniform samplerCube SkyMap;
 uniform float SkyAmbientLod;
 uniform vec3 SkyZenith;

@@ -34,7 +34,7 @@ use crate::{Gl, Result};
 use glam::{Vec2, Vec4};
 pub use kept_stages::LayeredStages;
 pub use sky::Sky;
-use std::cell::OnceCell;
+use std::cell::{OnceCell, RefCell};
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -72,10 +72,9 @@ pub enum Destination<'a> {
 pub struct DeferredRenderer {
     gl: Gl,
     light: Rc<Pipeline>,
-    composite: Rc<Pipeline>,
-    /// The composite that also writes a reflection probe's lookup maps (`LOOKUP_MAPS`:
-    /// [`super::LookupMaps`]); built on first use, like the next.
-    composite_with_lookup: OnceCell<Rc<Pipeline>>,
+    /// The composite's variants, each built on first use: with or without a probe's
+    /// lookup maps (`LOOKUP_MAPS`: [`super::LookupMaps`]), lights and an environment map.
+    composites: RefCell<HashMap<(bool, bool, bool), Rc<Pipeline>>>,
     /// Mip levels of a probe's maps, all of them in a draw a level.
     cube_downsample: OnceCell<super::CubeDownsample>,
     /// Where the programs built on first use come from.
@@ -106,8 +105,6 @@ impl DeferredRenderer {
         let additive = RenderState::fullscreen().with_blend(Blend::Additive);
         let light = ShaderProgram::load(gl, shader_dir, "framework/deferred_light", "")?;
         let light = Pipeline::new(Rc::new(light), additive, "");
-        let composite = fullscreen("framework/deferred_composite")?;
-        let composite = Pipeline::new(composite, RenderState::fullscreen(), "");
         let tonemap = Pipeline::new(
             fullscreen("framework/tonemap")?,
             RenderState::fullscreen(),
@@ -116,8 +113,7 @@ impl DeferredRenderer {
         Ok(DeferredRenderer {
             gl: gl.clone(),
             light,
-            composite,
-            composite_with_lookup: OnceCell::new(),
+            composites: RefCell::new(HashMap::new()),
             cube_downsample: OnceCell::new(),
             shader_dir: shader_dir.clone(),
             tonemap,
@@ -143,19 +139,35 @@ impl DeferredRenderer {
         Ok(self.cube_downsample.get_or_init(|| built))
     }
 
-    /// The composite that writes the lookup maps too, built on first use.
-    fn composite_with_lookup(&self) -> Result<Rc<Pipeline>> {
-        if let Some(p) = self.composite_with_lookup.get() {
+    /// The composite for a draw with (or without) a probe's `lookup_maps`, lights and
+    /// an environment map, built on first use. Each choice is a constant of its program:
+    /// a frame without lights, or under a procedural sky, pays for neither's lookups
+    /// (llvmpipe runs both sides of a branch on a uniform).
+    fn composite(&self, lookup_maps: bool, lit: bool) -> Result<Rc<Pipeline>> {
+        let key = (lookup_maps, lit, self.environment.is_some());
+        if let Some(p) = self.composites.borrow().get(&key) {
             return Ok(p.clone());
         }
+        let defines = format!(
+            "{}#define HAS_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
+            if lookup_maps {
+                "#define LOOKUP_MAPS\n"
+            } else {
+                ""
+            },
+            lit as i32,
+            key.2 as i32
+        );
         let program = ShaderProgram::load_fullscreen(
             &self.gl,
             &self.shader_dir,
             "framework/deferred_composite",
-            "#define LOOKUP_MAPS",
+            &defines,
         )?;
-        let built = Pipeline::new(Rc::new(program), RenderState::fullscreen(), "lookup maps");
-        Ok(self.composite_with_lookup.get_or_init(|| built).clone())
+        let label = if lookup_maps { "lookup maps" } else { "" };
+        let built = Pipeline::new(Rc::new(program), RenderState::fullscreen(), label);
+        self.composites.borrow_mut().insert(key, built.clone());
+        Ok(built)
     }
 
     /// The GL function table.
@@ -388,10 +400,7 @@ impl DeferredRenderer {
         }
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
-        let pipeline = match lookup_maps {
-            true => self.composite_with_lookup()?,
-            false => self.composite.clone(),
-        };
+        let pipeline = self.composite(lookup_maps, lit)?;
         r.begin_pass(out, ClearAction::LOAD);
         r.apply_pipeline(&pipeline);
         r.apply_uniforms(&u);
