@@ -264,3 +264,80 @@ fn downsample_targets_refuse_maps_they_cannot_write_in_one_pass() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// Every level of every layer of a 2D array, as f32.
+fn array_levels(gl: &Gl, array: &framework::resources::TextureArray, levels: u32) -> Vec<Vec<f32>> {
+    let mut all = vec![Vec::new(); 6 * levels as usize];
+    unsafe {
+        gl.bind_texture(glow::TEXTURE_2D_ARRAY, Some(array.raw()));
+        for level in 0..levels {
+            let s = (array.width() >> level).max(1) as usize;
+            let mut bytes = vec![0u8; s * s * 16 * 6];
+            gl.get_tex_image(
+                glow::TEXTURE_2D_ARRAY,
+                level as i32,
+                glow::RGBA,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(&mut bytes)),
+            );
+            let texels: Vec<f32> = bytes
+                .chunks_exact(4)
+                .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+                .collect();
+            for (layer, chunk) in texels.chunks_exact(s * s * 4).enumerate() {
+                all[layer * levels as usize + level as usize] = chunk.to_vec();
+            }
+        }
+        gl.bind_texture(glow::TEXTURE_2D_ARRAY, None);
+    }
+    all
+}
+
+#[test]
+fn a_cube_maps_faces_as_an_array_hold_its_texels_at_every_level_after_each_change() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let size = 32;
+        let count = 32 - u32::leading_zeros(size);
+        let cube = CubeMap::empty_mipmapped(gl, size, TextureFormat::Rgba16F).unwrap();
+        for face in CubeFace::ALL {
+            upload(gl, &cube, face, &pattern(size, face.index() as u32));
+        }
+        cube.generate_mipmaps();
+        assert!(!cube.has_faces());
+        // Made on first call, filled with what the cube map holds then.
+        let array = cube.faces().unwrap();
+        assert_eq!((array.layers(), array.width()), (6, size));
+        assert!(
+            array_levels(gl, &array, count) == levels(gl, &cube),
+            "{backend:?}: first copy"
+        );
+        // Two faces change: the copy brings exactly them over, every level.
+        let changed = [CubeFace::NegX, CubeFace::PosY];
+        for face in changed {
+            upload(gl, &cube, face, &pattern(size, 50 + face.index() as u32));
+        }
+        cube.generate_face_mipmaps(&changed).unwrap();
+        let stale = array_levels(gl, &array, count);
+        cube.copy_to_faces(&changed);
+        let (fresh, truth) = (array_levels(gl, &array, count), levels(gl, &cube));
+        for face in CubeFace::ALL {
+            for level in 0..count as usize {
+                let k = face.index() * count as usize + level;
+                assert!(
+                    fresh[k] == truth[k],
+                    "{backend:?}: face {} level {level}",
+                    face.label()
+                );
+                assert_eq!(
+                    stale[k] == truth[k],
+                    !changed.contains(&face),
+                    "{backend:?}: face {} level {level} before the copy",
+                    face.label()
+                );
+            }
+        }
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

@@ -91,9 +91,6 @@ pub struct DeferredRenderer {
     pub exposure: f32,
     /// An environment cube map that replaces the procedural sky (`environment.rs`).
     pub environment: Option<Rc<CubeMap>>,
-    /// Bound to `SkyMap` when there is no environment: a sampler must always see a
-    /// texture of its own type.
-    blank_cube: Rc<CubeMap>,
     stats: DeferredStats,
 }
 
@@ -124,7 +121,6 @@ impl DeferredRenderer {
             ambient: 0.35,
             exposure: 1.0,
             environment: None,
-            blank_cube: Rc::new(CubeMap::from_rgba8(gl, 1, [&[0, 0, 0, 255]; 6])?),
             stats: DeferredStats::default(),
         })
     }
@@ -389,14 +385,12 @@ impl DeferredRenderer {
         let mut u = self.gbuffer_uniforms(frame, frame.size);
         if lit {
             let light = frame.light()?;
-            u.set("HasLights", 1);
             u.set(
                 "LightAccumulation",
                 light.colors()[0].sampled().expect("a texture or an array"),
             );
         } else {
             self.stats.light_passes_skipped += views.len() as u32;
-            u.set("HasLights", 0);
         }
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
@@ -423,25 +417,23 @@ impl DeferredRenderer {
         u
     }
 
-    /// Sets the sky's uniforms on `u` (any program that includes `shaders/framework/common/sky.glsl`).
+    /// Sets the sky's uniforms on `u` (any program that includes
+    /// `shaders/framework/common/sky.glsl` with `SKY_FROM_MAP` defined as whether
+    /// [`DeferredRenderer::environment`] is set: the choice is the program's).
     pub fn sky_uniforms(&self, u: &mut Uniforms) {
-        u.set("SkyZenith", self.sky.zenith);
-        u.set("SkyHorizon", self.sky.horizon);
-        u.set("SkyGround", self.sky.ground);
-        u.set("SunDirection", self.sky.sun_direction.normalize());
-        u.set("SunColor", self.sky.sun_color);
         match &self.environment {
             Some(map) => {
                 // The 4×4 mip: each texel averages about 22° of sky.
                 let lod = (map.size() as f32).log2() - 2.0;
-                u.set("SkyFromMap", 1)
-                    .set("SkyMap", map.clone())
+                u.set("SkyMap", map.clone())
                     .set("SkyAmbientLod", lod.max(0.0));
             }
             None => {
-                u.set("SkyFromMap", 0)
-                    .set("SkyMap", self.blank_cube.clone())
-                    .set("SkyAmbientLod", 0.0f32);
+                u.set("SkyZenith", self.sky.zenith)
+                    .set("SkyHorizon", self.sky.horizon)
+                    .set("SkyGround", self.sky.ground)
+                    .set("SunDirection", self.sky.sun_direction.normalize())
+                    .set("SunColor", self.sky.sun_color);
             }
         }
     }
