@@ -1,10 +1,15 @@
-// Light pass: one point light, added into the accumulation target (Blinn-Phong).
+// Light pass: a batch of point lights (framework/src/render/light_batches.rs), each
+// added to what the pixel's surface receives (Blinn-Phong), the sum written once into
+// the accumulation target. One G-buffer read a pixel for the whole batch, where a draw a
+// light read it (and blended) once a light.
 #include "common/gbuffer_read.glsl"
 #include "common/blinn_phong.glsl"
 
-uniform vec3 LightPosition;
-uniform vec3 LightColor;    // colour * intensity
-uniform float LightRadius;
+#define MAX_LIGHTS 16 // light_batches::MAX_LIGHTS
+uniform int LightCount;
+uniform vec3 LightPosition[MAX_LIGHTS];
+uniform vec3 LightColor[MAX_LIGHTS];    // colour * intensity
+uniform float LightRadius[MAX_LIGHTS];
 
 layout(location = 0) out vec4 Radiance;
 
@@ -18,6 +23,16 @@ void main()
     vec4 albedo_spec = gbuffer_fetch(AlbedoSpecular, texel);
     vec3 n = normalize(gbuffer_fetch(NormalEmissive, texel).xyz);
     vec3 p = world_position(gl_FragCoord.xy, depth_to_ndc(depth));
-    vec3 lit = point_light(n, p, ViewPosition THIS_VIEW, albedo_spec.rgb, albedo_spec.a, LightPosition, LightColor, LightRadius);
+    vec3 eye = ViewPosition THIS_VIEW;
+    vec3 lit = vec3(0.0);
+    for (int i = 0; i < LightCount; ++i) {
+        // A light whose rectangle only shares this pixel's tile adds nothing: its
+        // falloff is zero from its radius on.
+        vec3 to_light = LightPosition[i] - p;
+        if (dot(to_light, to_light) >= LightRadius[i] * LightRadius[i]) {
+            continue;
+        }
+        lit += point_light(n, p, eye, albedo_spec.rgb, albedo_spec.a, LightPosition[i], LightColor[i], LightRadius[i]);
+    }
     Radiance = vec4(lit, 0.0);
 }

@@ -3,9 +3,11 @@
 //! 1. **G-buffer pass**: every geometry node with a `"gbuffer"` program writes
 //!    albedo + specular (RGBA8), normal + emissive (RGBA16F) and depth (DEPTH32F,
 //!    sampleable).
-//! 2. **Light pass**: one rectangle per point light, the pixels that bound its sphere
-//!    on screen, added into an RGBA16F accumulation target. Lights whose sphere is
-//!    outside the frustum are skipped; no lights, no pass.
+//! 2. **Light pass**: each point light bounded by the pixel rectangle of its sphere on
+//!    screen; the lights shaded in batches over screen tiles (`light_batches.rs`), each
+//!    pixel once for all the lights that reach its tile, added into an RGBA16F
+//!    accumulation target. Lights whose sphere is outside the frustum are skipped; no
+//!    lights, no pass.
 //! 3. **Composite**: ambient (sky-coloured, by normal) + lights + emissive, with the
 //!    sky where nothing was drawn, into an RGBA16F HDR target — the frame's own HDR
 //!    target (which shares the G-buffer's depth, so forward passes can depth-test
@@ -22,6 +24,7 @@ mod kept_stages;
 mod sky;
 
 pub use super::frame_targets::FrameTargets;
+use super::light_batches;
 use super::light_culling::visible_lights;
 pub use super::light_culling::VisibleLight;
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Renderer, Views};
@@ -31,7 +34,7 @@ use crate::resources::{
 };
 use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
-use glam::{Vec2, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 pub use kept_stages::LayeredStages;
 pub use sky::Sky;
 use std::cell::{OnceCell, RefCell};
@@ -46,6 +49,8 @@ pub struct DeferredStats {
     pub scenes: u32,
     /// Light passes run (a scene with no visible lights runs none).
     pub light_passes: u32,
+    /// Draws of the light passes (batches of lights over rectangles).
+    pub light_draws: u32,
     /// Scenes whose light pass was skipped because no light touches the view.
     pub light_passes_skipped: u32,
     /// Lights drawn.
@@ -316,8 +321,9 @@ impl DeferredRenderer {
     }
 
     /// Stage 2: `lights` (from [`DeferredRenderer::visible_lights`]) added into
-    /// `frame`'s light target (made on first use, cleared first). One draw per light:
-    /// its screen rectangle in each view it touches (layered: one instance per view).
+    /// `frame`'s light target (made on first use, cleared first), in batches
+    /// ([`super::light_batches`]): one draw shades a rectangle with every light of its
+    /// batch, one view's rectangles by tiles, a layered draw's one a view.
     pub fn light_pass(
         &mut self,
         r: &mut Renderer,
@@ -330,29 +336,47 @@ impl DeferredRenderer {
         FrameTargets::begin_cleared(r, target, &frame.light_layers, views, false)?;
         let mut u = self.gbuffer_uniforms(frame, size);
         r.apply_pipeline(&self.light);
-        let rect_value = |&(_, (x, y, w, h)): &(usize, (i32, i32, i32, i32))| {
+        let rect_value = |&(_, (x, y, w, h)): &(usize, light_batches::Rect)| {
             Vec4::new(x as f32, y as f32, w as f32, h as f32)
         };
-        for light in lights {
-            u.set("LightPosition", light.position);
-            u.set("LightColor", light.light.color * light.light.intensity);
-            u.set("LightRadius", light.light.radius);
+        let batches = match views {
+            Views::One(_) => light_batches::tiled(lights, size),
+            Views::Layered(_) => light_batches::layered(lights),
+        };
+        for batch in &batches {
+            let positions: Vec<Vec3> = batch.lights.iter().map(|&i| lights[i].position).collect();
+            let colors: Vec<Vec3> = batch
+                .lights
+                .iter()
+                .map(|&i| lights[i].light.color * lights[i].light.intensity)
+                .collect();
+            let radii: Vec<f32> = batch
+                .lights
+                .iter()
+                .map(|&i| lights[i].light.radius)
+                .collect();
+            u.set("LightCount", batch.lights.len() as i32)
+                .set("LightPosition", positions)
+                .set("LightColor", colors)
+                .set("LightRadius", radii);
             match views {
                 Views::One(_) => {
-                    u.set("LightRect", rect_value(&light.rects[0]));
+                    u.set("LightRect", rect_value(&batch.rects[0]));
                     r.apply_uniforms(&u);
                     r.draw(Draw::vertices(6, views))?;
                 }
                 Views::Layered(layered) => {
-                    let touched = layered.filter(|i| light.rects.iter().any(|&(v, _)| v == i));
-                    let rects: Vec<Vec4> = light.rects.iter().map(rect_value).collect();
+                    let touched = layered.filter(|i| batch.rects.iter().any(|&(v, _)| v == i));
+                    // One instance a touched view, in order: the rectangles are sorted so.
+                    let rects: Vec<Vec4> = batch.rects.iter().map(rect_value).collect();
                     u.set("LightRect", UniformValue::Vec4Array(rects));
                     r.apply_uniforms(&u);
                     r.draw(Draw::vertices(6, Views::Layered(&touched)))?;
                 }
             }
-            self.stats.lights_drawn += light.rects.len() as u32;
         }
+        self.stats.lights_drawn += lights.iter().map(|l| l.rects.len() as u32).sum::<u32>();
+        self.stats.light_draws += batches.len() as u32;
         r.end_pass();
         self.stats.light_passes += views.len() as u32;
         Ok(())
