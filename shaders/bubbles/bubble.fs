@@ -59,7 +59,7 @@ uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's a
 #define MODE_UNDERWATER 4
 #define MODE_PHYSICAL 5
 
-uniform MAP_SAMPLER Reflection;
+uniform samplerCube Reflection;
 uniform vec3 ViewPosition PER_VIEW; // automatic
 uniform float AlphaRim;
 uniform float AlphaCentre;
@@ -139,7 +139,7 @@ void main()
 
     // Mipmapped: a small bubble samples a filtered map instead of aliasing.
     vec3 dir = parallax_corrected(reflect(-v, n), World[3].xyz);
-    vec4 radiance = cube_faces_texture(Reflection, dir);
+    vec4 radiance = texture(Reflection, dir);
     vec3 env = radiance.rgb;
 #ifdef CORRECTS_LAMPS
     if (CorrectLamps) {

@@ -64,7 +64,7 @@ type RowSpec = (&'static str, &'static str, &'static str, Look, &'static str);
 /// The rows. The first four are the anchors every report needs; the rest answer the
 /// questions of `docs/reflections.md`, one knob each against `seed` (the report's
 /// scheme) or against `adaptive` (the default).
-pub const ROWS: [RowSpec; 23] = [
+pub const ROWS: [RowSpec; 22] = [
     (
         "reference",
         "reference",
@@ -142,13 +142,6 @@ pub const ROWS: [RowSpec; 23] = [
         "surface.kind = \"mesh\"",
         Look::Reference,
         "what the exact surface costs and buys in the default",
-    ),
-    (
-        "adaptive-cube-sampling",
-        "adaptive",
-        "sampling = \"cube\"",
-        Look::Reference,
-        "what sampling the maps through their faces saves and loses",
     ),
     (
         "adaptive-expiry",

@@ -7,7 +7,7 @@ use super::lamp_history::LampHistory;
 use super::probe::Probe;
 use super::settings::MAX_CORRECTED_LAMPS;
 use super::state::Reflections;
-use crate::render::app::draw::{new_capture, point_at_map, CapturedFace, NO_FACES};
+use crate::render::app::draw::{new_capture, set_lookup_maps, CapturedFace, NO_FACES};
 use crate::render::memory::{self, MemoryEstimate};
 use crate::Error;
 use framework::render::CaptureMode;
@@ -33,13 +33,13 @@ impl Reflections {
     /// Points each bubble's `Reflection` at its own probe's map when that is complete,
     /// else at the nearest complete probe's (time slicing: a map being filled is not
     /// shown), and records which bubbles have any complete map.
-    pub(crate) fn assign_maps(&mut self, ctx: &mut Surroundings) -> Result<(), Error> {
+    pub(crate) fn assign_maps(&mut self, ctx: &mut Surroundings) {
         let centres: Vec<Vec3> = (0..self.probes.len())
             .map(|p| self.probe_center(ctx, p))
             .collect();
         self.map_ready = vec![false; ctx.bubbles.list.len()];
         let correct = self.place_parallax_proxy(ctx);
-        let binding = ctx.bubbles.map_binding();
+        let correct_lamps = ctx.scene.reflections.corrections.lamps;
         for (i, b) in ctx.bubbles.list.iter().enumerate() {
             let source = if self.probes[b.probe].complete() {
                 Some(b.probe)
@@ -68,11 +68,12 @@ impl Reflections {
                 .collect();
             let lookup = self.probes[q].capture.lookup_maps();
             if let Some(g) = ctx.stage.world.geometry_mut(b.node) {
-                point_at_map(&mut g.uniforms, (&cube, lookup), &faces, binding)?;
-                g.uniforms.set("ProbeOffset", offsets);
+                set_lookup_maps(&mut g.uniforms, (&cube, lookup), &faces, correct_lamps);
+                g.uniforms
+                    .set("Reflection", cube)
+                    .set("ProbeOffset", offsets);
             }
         }
-        Ok(())
     }
 
     /// Gives the bubble program the parallax proxy (the courtyard's interior, relative
@@ -128,8 +129,9 @@ impl Reflections {
         let capture = new_capture(&mut ctx.gpu.deferred, &mut ctx.gpu.renderer, wanted, kind)?;
         for &node in &self.probes[p].member_nodes {
             if let Some(g) = ctx.stage.world.geometry_mut(node) {
+                g.uniforms.set("Reflection", capture.cube_map().clone());
                 let maps = (capture.cube_map(), capture.lookup_maps());
-                point_at_map(&mut g.uniforms, maps, &NO_FACES, ctx.bubbles.map_binding())?;
+                set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
             }
         }
         self.probes[p].replace_capture(capture);

@@ -6,7 +6,7 @@ use super::capture_cost::main_view_ms;
 use super::captures::Surroundings;
 use super::schedule::{due_faces, ProbeView};
 use super::state::Reflections;
-use crate::render::app::draw::{point_at_map, NO_FACES};
+use crate::render::app::draw::{set_lookup_maps, NO_FACES};
 use crate::Error;
 use framework::CubeFace;
 use glam::Vec3;
@@ -88,14 +88,15 @@ impl Reflections {
         ctx: &mut Surroundings,
         sizes: &[(bool, f32)],
     ) -> Result<Vec<ProbePlan>, Error> {
-        let binding = ctx.bubbles.map_binding();
+        let correct_lamps = ctx.scene.reflections.corrections.lamps;
         if let Some(map) = self.environment_only_map(ctx) {
             // Every reflection would be the environment alone, which is at infinity:
             // one map serves every point, so nothing is captured.
             for b in &ctx.bubbles.list {
                 if let Some(g) = ctx.stage.world.geometry_mut(b.node) {
+                    g.uniforms.set("Reflection", map.clone());
                     // No lookup maps: the sky's map holds everything.
-                    point_at_map(&mut g.uniforms, (&map, None), &NO_FACES, binding)?;
+                    set_lookup_maps(&mut g.uniforms, (&map, None), &NO_FACES, correct_lamps);
                 }
             }
             self.map_ready = vec![true; ctx.bubbles.list.len()];
@@ -167,7 +168,7 @@ impl Reflections {
                 plan.faces = CubeFace::ALL.to_vec();
             }
         }
-        self.assign_maps(ctx)?;
+        self.assign_maps(ctx);
         for (p, plan) in plans.iter_mut().enumerate() {
             plan.first_fill = plan.needed
                 && !plan.faces.is_empty()

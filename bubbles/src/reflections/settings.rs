@@ -135,19 +135,6 @@ pub struct ReflectionSettings {
     pub corrections: Corrections,
     /// Six passes a cube map, or one layered pass (the same image).
     pub capture: CaptureMode,
-    /// How the bubbles sample their maps.
-    pub sampling: MapSampling,
-}
-
-/// How the bubbles sample their reflection maps.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MapSampling {
-    /// As cube maps: GL's seamless filtering across the faces' edges (the reference's).
-    Cube,
-    /// Through their faces as 2D arrays (`framework::CubeMap::faces`): the same texels
-    /// and mip levels, the filter made seamless across the edges in the shader
-    /// (`cube_faces.glsl`), and on llvmpipe several times cheaper to sample.
-    Faces,
 }
 
 impl Default for ReflectionSettings {
@@ -163,7 +150,6 @@ impl Default for ReflectionSettings {
             freshness: Freshness::Expiry,
             corrections: Corrections::default(),
             capture: CaptureMode::SixPasses,
-            sampling: MapSampling::Cube,
         }
     }
 }
@@ -242,7 +228,6 @@ impl ReflectionSettings {
                     lamps: true,
                 },
                 capture: CaptureMode::Layered,
-                sampling: MapSampling::Faces,
             }),
             other => Err(format!(
                 "unknown reflections preset '{}' (expected {})",
@@ -371,9 +356,6 @@ impl fmt::Display for ReflectionSettings {
                     write!(f, ", re-lit on kept G-buffers")?;
                 }
             }
-        }
-        if self.sampling == MapSampling::Faces {
-            write!(f, ", maps sampled by face")?;
         }
         if self.corrections.parallax {
             write!(f, ", parallax-corrected")?;

@@ -135,12 +135,12 @@ impl MemoryEstimate {
         if probes > 0 {
             e.add(
                 format!("{probes} cube maps at {first}² with mip levels"),
-                sampled_copies(scene) * probes as u64 * cube_map_bytes(first),
+                probes as u64 * cube_map_bytes(first),
             );
             if r.corrections.lamps {
                 e.add(
                     format!("{probes} lookup maps at {first}² (lamp correction)"),
-                    sampled_copies(scene) * probes as u64 * lookup_maps_bytes(first),
+                    probes as u64 * lookup_maps_bytes(first),
                 );
             }
             if r.relights() {
@@ -173,15 +173,13 @@ impl MemoryEstimate {
     /// also has its capture targets).
     pub fn with_probes(scene: &Scene, sizes: &[u32], layered: bool) -> Self {
         let mut e = Self::first_frame(scene, 0, layered);
-        // Maps sampled through their faces are held twice: the cube map and its faces.
-        let copies = sampled_copies(scene);
         let cubes: u64 = sizes.iter().map(|&s| cube_map_bytes(s)).sum();
-        e.add(format!("{} cube maps", sizes.len()), copies * cubes);
+        e.add(format!("{} cube maps", sizes.len()), cubes);
         if scene.reflections.corrections.lamps {
             let lookup: u64 = sizes.iter().map(|&s| lookup_maps_bytes(s)).sum();
             e.add(
                 format!("{} lookup maps (lamp correction)", sizes.len()),
-                copies * lookup,
+                lookup,
             );
         }
         if scene.reflections.relights() {
@@ -249,15 +247,6 @@ pub fn check_limits(scene: &Scene, caps: &Capabilities) -> Result<(), Error> {
         )));
     }
     Ok(())
-}
-
-/// How many copies of each reflection map the app holds: two when the bubbles sample
-/// the maps through their faces (`framework::CubeMap::faces`), else one.
-fn sampled_copies(scene: &Scene) -> u64 {
-    match scene.reflections.sampling {
-        crate::reflections::settings::MapSampling::Faces => 2,
-        crate::reflections::settings::MapSampling::Cube => 1,
-    }
 }
 
 #[cfg(test)]

@@ -23,7 +23,6 @@ use crate::{Error, Gl, Result};
 use glam::Vec3;
 use glow::HasContext;
 use std::cell::OnceCell;
-use std::rc::Rc;
 
 /// One face of a cube map, in GL's order (`GL_TEXTURE_CUBE_MAP_POSITIVE_X + index`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -92,17 +91,13 @@ impl CubeFace {
 
 /// A cube-map texture. Freed on drop.
 pub struct CubeMap {
-    pub(super) gl: Gl,
-    pub(super) raw: glow::Texture,
-    pub(super) size: u32,
-    pub(super) format: TextureFormat,
+    gl: Gl,
+    raw: glow::Texture,
+    size: u32,
+    format: TextureFormat,
     /// Read and draw framebuffers for [`CubeMap::generate_face_mipmaps`], made on first
     /// use.
     blit_framebuffers: OnceCell<(glow::Framebuffer, glow::Framebuffer)>,
-    /// Mip levels it has (1 unless made mipmapped).
-    pub(super) mip_levels: u32,
-    /// Its faces copied into a 2D array, when asked for (`cube_map_faces.rs`).
-    pub(super) faces: OnceCell<Rc<super::TextureArray>>,
 }
 
 impl CubeMap {
@@ -115,7 +110,7 @@ impl CubeMap {
     /// render into level 0, then call [`CubeMap::generate_mipmaps`]. Sampled far away
     /// (a small bubble), it is filtered instead of aliasing.
     pub fn empty_mipmapped(gl: &Gl, size: u32, format: TextureFormat) -> Result<Self> {
-        let mut cube = Self::from_faces(gl, size, format, [None; 6])?;
+        let cube = Self::from_faces(gl, size, format, [None; 6])?;
         let (internal, pixel_format, pixel_type) = format.gl();
         let levels = 32 - size.leading_zeros(); // log2(size) + 1
         unsafe {
@@ -153,7 +148,6 @@ impl CubeMap {
             gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
             gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
         }
-        cube.mip_levels = levels;
         Ok(cube)
     }
 
@@ -327,8 +321,6 @@ impl CubeMap {
                 size,
                 format,
                 blit_framebuffers: OnceCell::new(),
-                mip_levels: 1,
-                faces: OnceCell::new(),
             })
         }
     }

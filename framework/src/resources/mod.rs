@@ -6,7 +6,6 @@
 
 mod auto_uniform;
 mod cube_map;
-mod cube_map_faces;
 mod format;
 mod pipeline;
 mod preprocess;

@@ -5,8 +5,8 @@ use super::TextureFormat;
 use crate::{Error, Gl, Result};
 use glow::HasContext;
 
-/// A 2D array texture, clamped; nearest-filtered (read with `texelFetch`) unless made
-/// mipmapped. Freed on drop.
+/// A 2D array texture, nearest-filtered and clamped (it is read with `texelFetch`).
+/// Freed on drop.
 pub struct TextureArray {
     gl: Gl,
     raw: glow::Texture,
@@ -65,48 +65,6 @@ impl TextureArray {
                 format,
             })
         }
-    }
-
-    /// An uninitialised array of `layers` square images of `size` with `levels` mip
-    /// levels, trilinearly filtered within each layer (a cube map's faces:
-    /// [`super::CubeMap::faces`]).
-    pub fn empty_mipmapped(
-        gl: &Gl,
-        size: u32,
-        layers: u32,
-        levels: u32,
-        format: TextureFormat,
-    ) -> Result<Self> {
-        let array = Self::empty(gl, size, size, layers, format)?;
-        let (internal, pixel_format, pixel_type) = format.gl();
-        let t = glow::TEXTURE_2D_ARRAY;
-        unsafe {
-            gl.bind_texture(t, Some(array.raw));
-            for level in 1..levels.max(1) {
-                let s = (size >> level).max(1) as i32;
-                gl.tex_image_3d(
-                    t,
-                    level as i32,
-                    internal,
-                    s,
-                    s,
-                    layers as i32,
-                    0,
-                    pixel_format,
-                    pixel_type,
-                    glow::PixelUnpackData::Slice(None),
-                );
-            }
-            let min = match levels > 1 {
-                true => glow::LINEAR_MIPMAP_LINEAR,
-                false => glow::LINEAR,
-            };
-            gl.tex_parameter_i32(t, glow::TEXTURE_MAX_LEVEL, levels.max(1) as i32 - 1);
-            gl.tex_parameter_i32(t, glow::TEXTURE_MIN_FILTER, min as i32);
-            gl.tex_parameter_i32(t, glow::TEXTURE_MAG_FILTER, glow::LINEAR as i32);
-            gl.bind_texture(t, None);
-        }
-        Ok(array)
     }
 
     /// The GL name.

@@ -11,15 +11,6 @@
 //
 // FACE_MESH: a bubble drawn into a cube face as its mesh wobbled once this frame
 // (transform feedback, `face_bubbles_as_mesh`); Vertex and Normal are the wobbled ones.
-// MAPS_AS_FACES: every reflection map, and its lookup maps, is read through its faces
-// as a 2D array (framework/common/cube_faces.glsl: llvmpipe samples a cube map several
-// times slower); `cube_faces_texture` takes either sampler.
-#ifdef MAPS_AS_FACES
-#define MAP_SAMPLER sampler2DArray
-#else
-#define MAP_SAMPLER samplerCube
-#endif
-
 #ifdef VARIANT_MODE
 const int Mode = VARIANT_MODE;
 const bool ExactSurface = VARIANT_EXACT_SURFACE;

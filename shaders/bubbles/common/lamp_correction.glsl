@@ -26,9 +26,9 @@
 // change, which is small while the face is young.
 #include "../../framework/common/blinn_phong.glsl"
 
-uniform MAP_SAMPLER LookupAlbedo;   // rgb albedo, a specular strength
-uniform MAP_SAMPLER LookupNormal;   // xyz normal, a coverage
-uniform MAP_SAMPLER LookupUnlit;    // rgb the radiance without lamps, a distance × coverage
+uniform samplerCube LookupAlbedo;   // rgb albedo, a specular strength
+uniform samplerCube LookupNormal;   // xyz normal, a coverage
+uniform samplerCube LookupUnlit;    // rgb the radiance without lamps, a distance × coverage
 // Per face (GL order): where it was captured (world, relative to the eye), and the
 // LampHistory row of its capture (-1: older than the table, not corrected).
 uniform vec3 ProbeEye[6];
@@ -68,9 +68,9 @@ vec3 lamp_corrected(vec4 radiance, vec3 dir, int face)
     // derivatives need the whole quad.
     vec3 u = normalize(dir);
     float angle = max(length(dFdx(u)), length(dFdy(u)));
-    vec4 normal_coverage = cube_faces_texture(LookupNormal, dir);
-    vec4 albedo_spec = cube_faces_texture(LookupAlbedo, dir);
-    vec4 unlit_distance = cube_faces_texture(LookupUnlit, dir);
+    vec4 normal_coverage = texture(LookupNormal, dir);
+    vec4 albedo_spec = texture(LookupAlbedo, dir);
+    vec4 unlit_distance = texture(LookupUnlit, dir);
     float coverage = normal_coverage.a;
     int then = int(CaptureRow[face]);
     if (!(coverage > 1e-4) || then < 0 || then == LampRowNow) {

@@ -9,13 +9,21 @@
 // open to the sky above — and look up the direction from the capture's centre to that
 // point. Where the face is fresh (its offset is 0) the lookup is r itself, bit for bit.
 
-// ParallaxCorrection: common/bubble_variant.glsl; cube_face: the framework's.
-#include "../../framework/common/cube_faces.glsl"
+// ParallaxCorrection: common/bubble_variant.glsl.
 uniform vec3 ParallaxBoxMin;  // world (relative to the eye, as everything)
 uniform vec3 ParallaxBoxMax;
 // Per face (GL order +x, -x, +y, -y, +z, -z): the bubble's centre now minus the centre
 // that face was captured at (a map's faces may be captured in different frames).
 uniform vec3 ProbeOffset[6];
+
+// The face a direction falls on, as the cube map's own selection (largest component).
+int cube_face(vec3 r)
+{
+    vec3 a = abs(r);
+    if (a.x >= a.y && a.x >= a.z) return r.x >= 0.0 ? 0 : 1;
+    if (a.y >= a.z) return r.y >= 0.0 ? 2 : 3;
+    return r.z >= 0.0 ? 4 : 5;
+}
 
 vec3 parallax_corrected(vec3 r, vec3 centre)
 {

@@ -9,7 +9,6 @@
 //! preset = "every-frame"      # every-frame | reference | off | adaptive
 //! capture = "six-passes"      # six-passes | layered (one pass for all faces; the same image)
 //! share_distance = 0.0        # bubbles closer than this share one cube map
-//! sampling = "cube"           # cube (seamless) | faces (each map's faces as a 2D array; cheaper)
 //!
 //! [reflections.schedule]
 //! policy = "fixed"            # once | fixed | adaptive
@@ -39,8 +38,8 @@ use super::checker::Checker;
 use super::spec::S;
 use super::{limits, SceneError};
 use crate::reflections::settings::{
-    FaceBubbles, FaceSize, Freshness, MapSampling, ReflectionSettings, Schedule, Surface,
-    ADAPTIVE_BUDGET_SHARE, ADAPTIVE_ERROR_BUDGET,
+    FaceBubbles, FaceSize, Freshness, ReflectionSettings, Schedule, Surface, ADAPTIVE_BUDGET_SHARE,
+    ADAPTIVE_ERROR_BUDGET,
 };
 use framework::render::CaptureMode;
 use serde::Deserialize;
@@ -50,7 +49,6 @@ use serde::Deserialize;
 pub(super) struct ReflectionSpec {
     preset: Option<S<String>>,
     capture: Option<S<String>>,
-    sampling: Option<S<String>>,
     share_distance: Option<S<f64>>,
     schedule: Option<ScheduleSpec>,
     faces: Option<FacesSpec>,
@@ -139,21 +137,6 @@ pub(super) fn reflection_settings(
         s.capture = mode.get_ref().parse::<CaptureMode>().map_err(|m| {
             c.error_at(Some(mode.span().start), format!("reflections.capture: {m}"))
         })?;
-    }
-    if let Some(how) = &r.sampling {
-        s.sampling = match how.get_ref().as_str() {
-            "cube" => MapSampling::Cube,
-            "faces" => MapSampling::Faces,
-            other => {
-                return Err(c.error_at(
-                    Some(how.span().start),
-                    format!(
-                        "reflections.sampling: unknown '{}' (expected cube or faces)",
-                        framework::input_file::excerpt(other)
-                    ),
-                ))
-            }
-        };
     }
     let mut relight_key = None;
     if let Some(f) = r.freshness {

@@ -4,7 +4,7 @@
 //! the world, so that the app holds only what runs; load the GPU side and the bubbles'
 //! program; add the bubbles; make their probes.
 
-use super::draw::{new_capture, point_at_map, NO_FACES};
+use super::draw::{new_capture, set_lookup_maps, NO_FACES};
 use super::models;
 use super::parts::{BubbleSet, Gpu, Stage};
 use super::{
@@ -195,7 +195,14 @@ pub(super) fn bubble_set(
 ) -> Result<BubbleSet, Error> {
     let look = Look::default();
     let noise = scene.render.noise;
-    let program = Rc::new(load_bubble_program(gl, shader_dir, noise, &look)?);
+    let lamp_correction = scene.reflections.corrections.lamps;
+    let program = Rc::new(load_bubble_program(
+        gl,
+        shader_dir,
+        noise,
+        &look,
+        lamp_correction,
+    )?);
     let gradient = Rc::new(load_shipped_gradient(gl)?);
     let film_table = Rc::new(film_table_texture(gl)?);
     program.set_uniform("Gradient", gradient.clone());
@@ -269,8 +276,10 @@ pub(super) fn reflections(
         let nodes = members.iter().map(|&i| bubbles.list[i].node).collect();
         for &i in &members {
             if let Some(g) = world.geometry_mut(bubbles.list[i].node) {
-                let maps = (capture.cube_map(), capture.lookup_maps());
-                point_at_map(&mut g.uniforms, maps, &NO_FACES, bubbles.map_binding())?;
+                let map = capture.cube_map();
+                g.uniforms.set("Reflection", map.clone());
+                let maps = (map, capture.lookup_maps());
+                set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
             }
         }
         probes.push(Probe::new(members, nodes, capture));

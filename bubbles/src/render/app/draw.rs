@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::render::tessellation::{lod_for_radius, projected_radius};
-use framework::resources::{CubeMap, UniformValue, Uniforms};
+use framework::resources::{CubeMap, Uniforms};
 
 /// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its
 /// own kept between captures; otherwise its targets share the deferred G-buffer depth
@@ -39,35 +39,17 @@ pub(crate) type CapturedFace = Option<(Vec3, Option<u32>)>;
 /// No face captured.
 pub(crate) const NO_FACES: [CapturedFace; 6] = [None; 6];
 
-/// How the bubbles sample their maps: as cube maps, or through their faces as 2D
-/// arrays (`CubeMap::faces`; the bubble program's `MAPS_AS_FACES` variant).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct MapBinding {
-    pub as_faces: bool,
-    /// The program has the lamp correction.
-    pub correct_lamps: bool,
-}
-
-/// `map` as the uniform value the bubble program samples it by.
-fn map_value(map: &Rc<CubeMap>, as_faces: bool) -> Result<UniformValue, Error> {
-    Ok(match as_faces {
-        true => map.faces()?.into(),
-        false => map.clone().into(),
-    })
-}
-
-/// Points a bubble's uniforms `u` at its reflection `map` and, with the lamp
-/// correction, at the map's lookup `maps` (`None`: it has none, and `map` fills the
+/// With `correct_lamps` (the program has the lamp correction), points a bubble's lamp
+/// correction at `maps` (`None`: its map has none, and `map`, any cube map, fills the
 /// samplers so each sees a texture of its type), with each face's capture.
-pub(crate) fn point_at_map(
+pub(crate) fn set_lookup_maps(
     u: &mut Uniforms,
     (map, maps): (&Rc<CubeMap>, Option<&LookupMaps>),
     faces: &[CapturedFace; 6],
-    how: MapBinding,
-) -> Result<(), Error> {
-    u.set("Reflection", map_value(map, how.as_faces)?);
-    if !how.correct_lamps {
-        return Ok(());
+    correct_lamps: bool,
+) {
+    if !correct_lamps {
+        return;
     }
     let (albedo, normal, unlit) = match maps {
         Some(m) => (&m.albedo, &m.normal, &m.unlit),
@@ -76,12 +58,11 @@ pub(crate) fn point_at_map(
     let eyes = faces.map(|f| f.map_or(Vec3::ZERO, |(eye, _)| eye));
     let rows = faces.map(|f| f.and_then(|(_, row)| row).map_or(-1.0, |r| r as f32));
     u.set("CorrectLamps", maps.is_some())
-        .set("LookupAlbedo", map_value(albedo, how.as_faces)?)
-        .set("LookupNormal", map_value(normal, how.as_faces)?)
-        .set("LookupUnlit", map_value(unlit, how.as_faces)?)
+        .set("LookupAlbedo", albedo.clone())
+        .set("LookupNormal", normal.clone())
+        .set("LookupUnlit", unlit.clone())
         .set("ProbeEye", eyes.to_vec())
         .set("CaptureRow", rows.to_vec());
-    Ok(())
 }
 
 /// How the bubbles are drawn: their pipelines and which of them each bubble gets.

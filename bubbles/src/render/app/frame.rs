@@ -436,7 +436,8 @@ fn bind_reflections(g: &mut Graph, after: &[Handle<Reflection>]) -> Handle<Bound
         },
         |app: &mut BubblesApp| {
             let (reflections, mut ctx) = app.surroundings();
-            reflections.assign_maps(&mut ctx)
+            reflections.assign_maps(&mut ctx);
+            Ok(())
         },
     )
 }

@@ -3,7 +3,6 @@
 
 use super::Sidedness;
 use crate::physics::noise::NoiseVariant;
-use crate::reflections::settings::MapSampling;
 use crate::render::look::Look;
 use crate::render::mode::RenderMode;
 use crate::{physics::film_table, physics::gradient, physics::thin_film, Error};
@@ -76,16 +75,21 @@ pub fn film_table_texture(gl: &framework::Gl) -> Result<Texture, Error> {
     )?)
 }
 
-/// Loads the bubble program for a noise variant, with its look: every other choice a
-/// uniform — what the variants the bubbles draw with are specialised from
-/// ([`BubbleVariant`]).
+/// Loads the bubble program for a noise variant, with its look; `lamp_correction`: with
+/// stale maps corrected for their lamps (`shaders/bubbles/common/lamp_correction.glsl`), compiled in
+/// only then, since llvmpipe pays for a branch on a uniform even when none takes it.
 pub fn load_bubble_program(
     gl: &framework::Gl,
     dir: &SourceDir,
     noise: NoiseVariant,
     look: &Look,
+    lamp_correction: bool,
 ) -> Result<ShaderProgram, Error> {
-    let program = ShaderProgram::load(gl, dir, "bubbles/bubble", &bubble_defines(noise))?;
+    let mut defines = bubble_defines(noise);
+    if lamp_correction {
+        defines.push_str("#define LAMP_CORRECTION 1\n");
+    }
+    let program = ShaderProgram::load(gl, dir, "bubbles/bubble", &defines)?;
     look.apply(&program);
     Ok(program)
 }
@@ -101,13 +105,6 @@ pub struct BubbleVariant {
     pub surface: DrawnSurface,
     /// Whether a map captured elsewhere is looked up through the parallax correction.
     pub parallax: bool,
-    /// Whether a stale map is corrected for its lamps' change
-    /// (`shaders/bubbles/common/lamp_correction.glsl`; never for a bubble drawn into a
-    /// cube face).
-    pub lamps: bool,
-    /// Whether the maps are sampled through their faces as 2D arrays (`CubeMap::faces`)
-    /// instead of as cube maps.
-    pub faces: bool,
 }
 
 /// The surface a bubble draw shades.
@@ -132,16 +129,6 @@ impl BubbleVariant {
                 DrawnSurface::Mesh
             },
             parallax: scene.reflections.corrections.parallax && scene.courtyard,
-            lamps: scene.reflections.corrections.lamps,
-            faces: scene.reflections.sampling == MapSampling::Faces,
-        }
-    }
-
-    /// How a bubble drawn with it is pointed at its maps.
-    pub(crate) fn map_binding(&self) -> super::draw::MapBinding {
-        super::draw::MapBinding {
-            as_faces: self.faces,
-            correct_lamps: self.lamps,
         }
     }
 
@@ -163,12 +150,6 @@ impl BubbleVariant {
         );
         if self.surface == DrawnSurface::PreWobbledMesh {
             d.push_str("#define FACE_MESH 1\n");
-        }
-        if self.lamps {
-            d.push_str("#define LAMP_CORRECTION 1\n");
-        }
-        if self.faces {
-            d.push_str("#define MAPS_AS_FACES 1\n");
         }
         d
     }

@@ -220,6 +220,7 @@ impl BubblesApp {
             &self.gpu.shader_dir,
             self.bubbles.noise,
             &self.bubbles.look,
+            self.scene.reflections.corrections.lamps,
         )?);
         fresh.set_uniform("Gradient", self.bubbles.gradient.clone());
         fresh.set_uniform("FilmTable", self.bubbles.film_table.clone());

@@ -69,13 +69,6 @@ pub(crate) struct BubbleSet {
     pub forced_lod: Option<usize>,
 }
 
-impl BubbleSet {
-    /// How the bubbles are pointed at their maps (the main view's variant decides).
-    pub fn map_binding(&self) -> super::draw::MapBinding {
-        self.pipelines.variant.map_binding()
-    }
-}
-
 /// The frame's size and the targets its images go through.
 pub(crate) struct Images {
     pub size: (u32, u32),

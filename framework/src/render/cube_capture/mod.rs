@@ -281,17 +281,10 @@ impl CubeCapture {
         r: &mut Renderer,
         faces: &[CubeFace],
     ) -> Result<()> {
-        if let Some(mips) = &self.mips {
-            deferred.cube_downsample()?.run(r, mips, faces)?;
+        match &self.mips {
+            Some(mips) => deferred.cube_downsample()?.run(r, mips, faces),
+            None => Ok(()),
         }
-        // Maps sampled through their faces as 2D arrays see the new texels too.
-        self.cube.copy_to_faces(faces);
-        if let Some(l) = &self.lookup {
-            for map in [&l.maps.albedo, &l.maps.normal, &l.maps.unlit] {
-                map.copy_to_faces(faces);
-            }
-        }
-        Ok(())
     }
 
     /// Makes the layered target (the cube map + the layered G-buffer depth of its size)
