@@ -37,24 +37,26 @@ fn targets_judge_bubble_error_and_every_row_against_the_frame_without_bubbles() 
         sloppy,
     ];
     let text = describe_targets(&full);
-    assert!(
-        text.contains("the frame without bubbles 20.00 ms"),
-        "{text}"
-    );
+    let says = |needles: &[&str]| needles.iter().all(|n| text.contains(n));
+    assert!(says(&["the frame without bubbles 20.00 ms"]), "{text}");
     // The default: 38 / 20 = 1.9x the floor, within the bounds.
     assert!(
-        text.contains("38.00 ms, 1.90x no-bubbles (target <= 2x: met)")
-            && text.contains("mean 0.0150 (bound 0.02: met)"),
+        says(&[
+            "38.00 ms, 1.90x no-bubbles (target <= 2x: met)",
+            "mean 0.0150 (bound 0.02: met)"
+        ]),
         "{text}"
     );
     assert!(
-        text.contains("`no-reflections`: 25.00 ms, 1.25x no-bubbles (target <= 1.3x: met)"),
+        says(&["`no-reflections`: 25.00 ms, 1.25x no-bubbles (target <= 1.3x: met)"]),
         "{text}"
     );
     // The fastest within the bounds is the default here (sloppy's p99 is out).
     assert!(
-        text.contains("`adaptive`, 38.00 ms, 1.90x no-bubbles and 18.4x faster than `seed`")
-            && text.contains("target 10x: met"),
+        says(&[
+            "`adaptive`, 38.00 ms, 1.90x no-bubbles and 18.4x faster than `seed`",
+            "target 10x: met"
+        ]),
         "{text}"
     );
     assert!(!text.contains("NaN"), "{text}");
