@@ -49,8 +49,6 @@ pub struct DeferredStats {
     pub scenes: u32,
     /// Light passes run (a scene with no visible lights runs none).
     pub light_passes: u32,
-    /// Draws of the light passes (batches of lights over rectangles).
-    pub light_draws: u32,
     /// Scenes whose light pass was skipped because no light touches the view.
     pub light_passes_skipped: u32,
     /// Lights drawn.
@@ -376,7 +374,6 @@ impl DeferredRenderer {
             }
         }
         self.stats.lights_drawn += lights.iter().map(|l| l.rects.len() as u32).sum::<u32>();
-        self.stats.light_draws += batches.len() as u32;
         r.end_pass();
         self.stats.light_passes += views.len() as u32;
         Ok(())
