@@ -5,7 +5,7 @@
 #include "common/gbuffer_read.glsl"
 #include "common/blinn_phong.glsl"
 
-#define MAX_LIGHTS 16 // light_batches::MAX_LIGHTS
+// MAX_LIGHTS: defined by the program's loader, light_batches::MAX_LIGHTS.
 uniform int LightCount;
 uniform vec3 LightPosition[MAX_LIGHTS];
 uniform vec3 LightColor[MAX_LIGHTS];    // colour * intensity

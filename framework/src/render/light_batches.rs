@@ -11,7 +11,8 @@
 
 use super::light_culling::VisibleLight;
 
-/// The most lights one draw shades (`MAX_LIGHTS` in `deferred_light.fs`).
+/// The most lights one draw shades: also the length of `deferred_light.fs`'s arrays
+/// (its `MAX_LIGHTS`, defined from this when the program is built).
 pub const MAX_LIGHTS: usize = 16;
 
 /// The side of a tile, in pixels. The light pass's GPU time on the bench's busy scene

@@ -103,7 +103,13 @@ impl DeferredRenderer {
         let fullscreen =
             |name: &str| ShaderProgram::load_fullscreen(gl, shader_dir, name, "").map(Rc::new);
         let additive = RenderState::fullscreen().with_blend(Blend::Additive);
-        let light = ShaderProgram::load(gl, shader_dir, "framework/deferred_light", "")?;
+        // The shader's light arrays are as long as a batch (one constant, both sides).
+        let light = ShaderProgram::load(
+            gl,
+            shader_dir,
+            "framework/deferred_light",
+            &format!("#define MAX_LIGHTS {}", light_batches::MAX_LIGHTS),
+        )?;
         let light = Pipeline::new(Rc::new(light), additive, "");
         let tonemap = Pipeline::new(
             fullscreen("framework/tonemap")?,
