@@ -1,8 +1,10 @@
 //! The GLSL simplex noise against its CPU reference (`bubbles::physics::noise`), both variants, on
 //! both backends: 10 240 points from |v|∞ ≈ 0.01 to 1000, each within
-//! 2e-6 + 1e-6·|v|∞, and none further than 1e-3.
+//! 2e-6 + 1e-6·|v|∞, and none further than 1e-3; its gradient (`snoise_gradient`, which the
+//! wobble's normal uses) within 1e-5 + 1e-5·|v|∞ of the CPU's, ten times the value's
+//! bound: the gradient carries the corner offsets' rounding times the falloff's slope.
 
-use bubbles::physics::noise::{snoise, NoiseVariant};
+use bubbles::physics::noise::{snoise, snoise_gradient, NoiseVariant};
 use framework::render::{ClearAction, Draw};
 use framework::{
     Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, Texture, TextureFormat, Uniforms,
@@ -69,10 +71,20 @@ fn glsl_noise_matches_the_cpu_reference() {
             r.end_pass();
             let gpu = out.read_rgba_f32(0).unwrap();
             let (mut worst, mut worst_ratio, mut outside) = (0.0f32, 0.0f32, 0);
+            let (mut gradient_outside, mut gradient_ratio) = (0, 0.0f32);
             for (i, p) in pts.iter().enumerate() {
                 let cpu = snoise(*p, variant);
                 let diff = (gpu[4 * i] - cpu).abs();
                 let mag = p.iter().fold(0.0f32, |m, c| m.max(c.abs()));
+                let (_, cpu_gradient) = snoise_gradient(*p, variant);
+                let gradient_tolerance = 1e-5 + 1e-5 * mag;
+                for k in 0..3 {
+                    let d = (gpu[4 * i + 1 + k] - cpu_gradient[k]).abs();
+                    if !(d <= gradient_tolerance) {
+                        gradient_outside += 1;
+                    }
+                    gradient_ratio = gradient_ratio.max(d / gradient_tolerance);
+                }
                 let tolerance = 2e-6 + 1e-6 * mag;
                 // A NaN difference fails every `>` and vanishes in `max`: count it (and
                 // any infinity) as outside, and make it the worst.
@@ -87,7 +99,7 @@ fn glsl_noise_matches_the_cpu_reference() {
                 worst = worst.max(diff);
                 worst_ratio = worst_ratio.max(diff / tolerance);
             }
-            eprintln!("{backend:?} {variant}: max |gpu - cpu| = {worst:.2e}, worst / tolerance = {worst_ratio:.2}, {outside} of {} outside", pts.len());
+            eprintln!("{backend:?} {variant}: max |gpu - cpu| = {worst:.2e}, worst / tolerance = {worst_ratio:.2}, {outside} of {} outside; gradient: worst / tolerance = {gradient_ratio:.2}", pts.len());
             assert!(
                 worst.is_finite() && worst <= 1e-3,
                 "{backend:?} {variant}: a point differs by {worst}"
@@ -95,6 +107,10 @@ fn glsl_noise_matches_the_cpu_reference() {
             assert_eq!(
                 outside, 0,
                 "{backend:?} {variant}: {outside} points outside 2e-6 + 1e-6·|v|"
+            );
+            assert_eq!(
+                gradient_outside, 0,
+                "{backend:?} {variant}: {gradient_outside} gradient components outside 1e-5 + 1e-5·|v|"
             );
         }
         assert_eq!(ctx.gl_error_count(), 0);

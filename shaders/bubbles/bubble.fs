@@ -89,13 +89,19 @@ layout(location = 0, index = 1) out vec4 Transmittance;
 
 const float GLINT_SHININESS = 3000.0;
 
-// Light of irradiance `e` from direction `l`, reflected by the film toward v.
-vec3 glint(vec3 n, vec3 v, vec3 l, vec3 e, float d)
+// How much of the irradiance `e` from direction `l` the film's mirror lobe sends toward
+// v, before the film's reflectance. The lobe is a few tenths of a degree wide
+// (shininess 3000: at 1° from the mirror direction it is down to 1/e), so where it is
+// not negligible the half vector is the normal to within that, and the film's
+// reflectance there is the one already looked up at n.v: one table lookup a pixel,
+// not one a light (each a texture fetch, the costliest step of the physical shading on
+// llvmpipe; docs/notebook.md, "Glints").
+vec3 glint_lobe(vec3 n, vec3 v, vec3 l, vec3 e)
 {
     vec3 h = normalize(l + v);
     float ndl = max(dot(n, l), 0.0);
     float lobe = (GLINT_SHININESS + 8.0) / (8.0 * 3.14159265) * pow(max(dot(n, h), 0.0), GLINT_SHININESS);
-    return film_reflectance(d, max(dot(h, v), 0.0)) * e * (lobe * ndl);
+    return e * (lobe * ndl);
 }
 
 // The physical film: reflected light (returned) and transmittance (out).
@@ -104,14 +110,14 @@ vec3 physical(vec3 n, vec3 v, vec3 env, vec3 q, vec3 position, out vec3 transmit
     float d = film_thickness(q);
     vec3 r = film_reflectance(d, max(dot(n, v), 0.0));
     transmit = 1.0 - r;
-    vec3 light = r * env + glint(n, v, SunDirection, SunIrradiance, d);
+    vec3 glints = glint_lobe(n, v, SunDirection, SunIrradiance);
     for (int i = 0; i < GlintCount && i < MAX_GLINTS; ++i) {
         vec3 to_light = GlintPosition[i] - position;
         float dist = length(to_light);
         vec3 e = GlintIntensity[i] * light_attenuation(dist, GlintRadius[i]);
-        light += glint(n, v, to_light / max(dist, 1e-6), e, d);
+        glints += glint_lobe(n, v, to_light / max(dist, 1e-6), e);
     }
-    return light;
+    return r * (env + glints);
 }
 
 void main()

@@ -215,6 +215,19 @@ pub const ROWS: [RowSpec; 22] = [
     ),
 ];
 
+/// The rows a run without `--configs` has: the anchors, and the default without
+/// staleness (what its schedule leaves on the table). The other rows, one knob each,
+/// run on request (`--configs all` or by name): all 22 rows on both scenes at 640×360
+/// take over an hour on this project's machine, these about a third of it.
+pub const DEFAULT_ROWS: [&str; 6] = [
+    "reference",
+    "no-bubbles",
+    "seed",
+    "no-reflections",
+    "adaptive",
+    "adaptive-unlimited",
+];
+
 /// The rows as configurations, read through the scene file's resolver.
 pub fn configs(o: &BenchOptions) -> Vec<Config> {
     ROWS.iter()

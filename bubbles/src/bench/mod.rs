@@ -29,7 +29,7 @@ mod report;
 mod scoring;
 mod suite;
 
-pub use configs::{bench_scene, configs, ROWS};
+pub use configs::{bench_scene, configs, DEFAULT_ROWS, ROWS};
 pub use measure::{pass_breakdown, run_config, Keep, Measured};
 pub use report::{describe_targets, pareto_front, write_outputs, Targets};
 pub use scoring::{bubble_masks, score, Reference};

@@ -102,7 +102,7 @@ pub struct BenchArgs {
     /// Also measure the adaptive policy at 4, 16, 64 and 256 bubbles, and 5000.
     #[arg(long)]
     pub scaling: bool,
-    /// Run only these configurations (comma-separated names; `reference` and `no-bubbles` always run).
+    /// Run these configurations (comma-separated names, or `all`; `reference` and `no-bubbles` always run; default: reference, no-bubbles, seed, no-reflections, adaptive, adaptive-unlimited).
     #[arg(long, value_delimiter = ',')]
     pub configs: Vec<String>,
     /// GPU memory each configuration may plan to use (e.g. 2GiB).

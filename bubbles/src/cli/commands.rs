@@ -323,11 +323,13 @@ pub fn bench(args: &BenchArgs) -> Result<(), Error> {
         o.memory_budget = scene::parse_memory_size(m).map_err(flag("memory-budget"))?;
     }
     let mut configs = b::configs(&o);
-    if !args.configs.is_empty() {
+    if args.configs.is_empty() {
+        configs.retain(|c| b::DEFAULT_ROWS.contains(&c.name.as_str()));
+    } else if args.configs != ["all"] {
         let known: Vec<String> = configs.iter().map(|c| c.name.clone()).collect();
         if let Some(bad) = args.configs.iter().find(|n| !known.contains(n)) {
             return Err(Error::Input(format!(
-                "--configs: unknown configuration '{}' (known: {})",
+                "--configs: unknown configuration '{}' (known: all, {})",
                 framework::input_file::excerpt(bad),
                 known.join(", ")
             )));

@@ -96,9 +96,10 @@ fn step(edge: f32, x: f32) -> f32 {
     }
 }
 
-/// `snoise(v)` of the given variant, as the shader computes it.
-pub fn snoise(v: V3, variant: NoiseVariant) -> f32 {
-    let (add, radius2, scale) = variant.constants();
+/// The simplex around `v`: the offsets of `v` from its four corners, and the corners'
+/// gradients (the shader's `snoise_corners`).
+fn corners(v: V3, variant: NoiseVariant) -> ([V3; 4], [V3; 4]) {
+    let (add, _, _) = variant.constants();
     const F3: f32 = 1.0 / 3.0;
     const G3: f32 = 1.0 / 6.0;
 
@@ -155,18 +156,100 @@ pub fn snoise(v: V3, variant: NoiseVariant) -> f32 {
     let g: [V3; 4] = std::array::from_fn(|i| [gx[i], gy[i], gz[i]]);
     let norm: V4 = std::array::from_fn(|i| 1.79284291400159 - 0.85373472095314 * dot3(g[i], g[i]));
     let g: [V3; 4] = std::array::from_fn(|i| g[i].map(|c| c * norm[i]));
+    ([d0, d1, d2, d3], g)
+}
 
-    let d = [d0, d1, d2, d3];
-    let w: V4 = std::array::from_fn(|i| (radius2 - dot3(d[i], d[i])).max(0.0));
-    let w = w.map(|w| w * w);
+/// Each corner's falloff t = max(r² - |d|², 0) and ramp g . d.
+fn falloffs_and_ramps(d: &[V3; 4], g: &[V3; 4], radius2: f32) -> (V4, V4) {
+    let t: V4 = std::array::from_fn(|i| (radius2 - dot3(d[i], d[i])).max(0.0));
     let ramps: V4 = std::array::from_fn(|i| dot3(g[i], d[i]));
-    let w4 = w.map(|w| w * w);
+    (t, ramps)
+}
+
+/// `snoise(v)` of the given variant, as the shader computes it.
+pub fn snoise(v: V3, variant: NoiseVariant) -> f32 {
+    let (_, radius2, scale) = variant.constants();
+    let (d, g) = corners(v, variant);
+    let (t, ramps) = falloffs_and_ramps(&d, &g, radius2);
+    let w4 = t.map(|t| {
+        let w = t * t;
+        w * w
+    });
     scale * (w4[0] * ramps[0] + w4[1] * ramps[1] + w4[2] * ramps[2] + w4[3] * ramps[3])
+}
+
+/// `snoise(v)` and its gradient, as the shader's `snoise_gradient` computes them: the
+/// derivative of each corner's t⁴ (g . d) is t⁴ g - 8 t³ (g . d) d.
+pub fn snoise_gradient(v: V3, variant: NoiseVariant) -> (f32, V3) {
+    let (_, radius2, scale) = variant.constants();
+    let (d, g) = corners(v, variant);
+    let (t, ramps) = falloffs_and_ramps(&d, &g, radius2);
+    let t4 = t.map(|t| (t * t) * (t * t));
+    let slopes: V4 = std::array::from_fn(|i| -8.0 * (t[i] * t[i]) * t[i] * ramps[i]);
+    let gradient = std::array::from_fn(|k| {
+        let mut sum = 0.0;
+        for i in 0..4 {
+            sum += t4[i] * g[i][k];
+        }
+        for i in 0..4 {
+            sum += slopes[i] * d[i][k];
+        }
+        scale * sum
+    });
+    let value = scale * (t4[0] * ramps[0] + t4[1] * ramps[1] + t4[2] * ramps[2] + t4[3] * ramps[3]);
+    (value, gradient)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_gradient_is_the_noise_s_derivative() {
+        // Central differences of the f32 function, step 1e-3: the rounding (1e-7 / 1e-3)
+        // and the truncation (the falloff's third derivative times 1e-6) both stay near
+        // 1e-3 of the gradient's scale (a few units). The 2011 variant jumps where a
+        // corner's falloff is cut off at the simplex's faces (r² = 0.6 reaches past them);
+        // a difference across a jump is no derivative, so there only the points whose
+        // differences stay smooth are compared: nearly all of them.
+        for (variant, smooth_share) in [
+            (NoiseVariant::WebglNoise, 1.0),
+            (NoiseVariant::McEwan2011, 0.97),
+        ] {
+            let (mut worst, mut compared, mut total) = (0.0f32, 0, 0);
+            for i in 0..4000 {
+                let t = i as f32 * 0.0173;
+                let v = [t.sin() * 3.3, t * 0.41 - 2.0, (t * 1.3).cos() * 2.9];
+                let (value, gradient) = snoise_gradient(v, variant);
+                assert_eq!(
+                    value,
+                    snoise(v, variant),
+                    "{variant}: the same value at {v:?}"
+                );
+                for k in 0..3 {
+                    let h = 1e-3f32;
+                    let at = |s: f32| {
+                        let mut p = v;
+                        p[k] += s * h;
+                        snoise(p, variant)
+                    };
+                    let (lo, hi) = ((at(0.0) - at(-1.0)) / h, (at(1.0) - at(0.0)) / h);
+                    total += 1;
+                    if (hi - lo).abs() > 0.05 {
+                        continue; // a jump between the samples
+                    }
+                    compared += 1;
+                    worst = worst.max(((lo + hi) / 2.0 - gradient[k]).abs());
+                }
+            }
+            println!("{variant}: |gradient - central difference| <= {worst:.2e} at {compared} of {total}");
+            assert!(worst < 0.02, "{variant}: the gradient is off by {worst}");
+            assert!(
+                compared as f32 >= smooth_share * total as f32,
+                "{variant}: {compared} of {total}"
+            );
+        }
+    }
 
     #[test]
     fn stays_in_range_and_spans_it() {

@@ -98,11 +98,6 @@ impl Reflections {
         }
         let face = FaceDetail {
             size: probe.size(),
-            meshes: ctx
-                .scene
-                .reflections
-                .lod_by_screen()
-                .then_some(&ctx.bubbles.meshes),
             wobbled: self.face_bubble.as_ref().map(|pipelines| WobbledFaces {
                 meshes: &self.face_wobbled,
                 pipelines,

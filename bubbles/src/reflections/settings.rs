@@ -300,12 +300,6 @@ impl ReflectionSettings {
                 in_faces: FaceBubbles::WobbledMesh,
             }
     }
-
-    /// Whether bubble shells are tessellated by their size on screen (with the exact
-    /// surface the shell's tessellation does not show).
-    pub fn lod_by_screen(&self) -> bool {
-        self.exact_surface()
-    }
 }
 
 impl fmt::Display for ReflectionSettings {

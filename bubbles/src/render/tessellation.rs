@@ -2,11 +2,20 @@
 //!
 //! A bubble is drawn into the main view and into the cube faces of every other bubble's
 //! probe; in a 64² face it may be four texels across while it fills a fifth of the main
-//! view. With `lod_by_screen` each draw gets the coarsest mesh whose silhouette stays
-//! within an eighth of a pixel *of that image*: the main view's for the main view, the
-//! face's for a face. On llvmpipe a capture's time went mostly to the other bubbles'
-//! triangles (the main view's 96×48 mesh drawn into six faces, twice), so this is what
-//! makes drawing bubbles into each other's reflections affordable.
+//! view. A bubble wobbled as a mesh into this frame's faces gets the coarsest mesh whose
+//! silhouette stays within an eighth of a texel of that face (`face_meshes.rs`). On
+//! llvmpipe a capture's time went mostly to the other bubbles' triangles (the main
+//! view's 96×48 mesh drawn into six faces, twice), so this is what makes drawing
+//! bubbles into each other's reflections affordable. (Half a texel instead: 4 %
+//! off the default frame at 640×360, and the bench's bubble-pixel error up by 0.0006
+//! seeded, 0.0002 busy; not taken.)
+//!
+//! With the exact surface the mesh is only a shell that the ray cast starts from, and
+//! the image is the same on every shell (a GL test), so the shell is always the
+//! coarsest sphere, [`SHELL_LOD`]. Its triangles are what llvmpipe pays for: it shades
+//! a triangle's fragments in 4×4 blocks, so a triangle of a few pixels costs a block or
+//! more of ray casts; the default frame at 640×360 was about a fifth faster with the
+//! 12×6 shell than with shells tessellated by screen size, its image within 1 level.
 
 use crate::render::bubble::shell_radius;
 use framework::{shapes, Gl, VertexArray};
@@ -16,6 +25,8 @@ use std::rc::Rc;
 pub const LODS: [(u32, u32); 4] = [(12, 6), (24, 12), (48, 24), (96, 48)];
 /// The tessellation used when it is not chosen by size (the report's mesh).
 pub const DEFAULT_LOD: usize = 2;
+/// The exact surface's shell, in the main view and in faces: the coarsest.
+pub const SHELL_LOD: usize = 0;
 /// The finest.
 pub const FINEST_LOD: usize = LODS.len() - 1;
 

@@ -1,4 +1,5 @@
-// 3D simplex noise, `float snoise(vec3 v)`, in [-1, 1].
+// 3D simplex noise, `float snoise(vec3 v)`, in [-1, 1], and its exact gradient,
+// `snoise_gradient(v, out gradient)`.
 //
 // The algorithm of Ian McEwan and Stefan Gustavson ("webgl-noise", 2011), which the 2014
 // report used, written here from its description: the simplex lattice is found by
@@ -50,7 +51,9 @@ vec4 snoise_inv_sqrt(vec4 r)
     return 1.79284291400159 - 0.85373472095314 * r;
 }
 
-float snoise(vec3 v)
+// The simplex around v: the offsets d[i] of v from its four corners and the corners'
+// gradients g[i].
+void snoise_corners(vec3 v, out vec3 d[4], out vec3 g[4])
 {
     const float F3 = 1.0 / 3.0; // skew factor
     const float G3 = 1.0 / 6.0; // unskew factor
@@ -103,18 +106,45 @@ float snoise(vec3 v)
     gx = gx + sx * fold;
     gy = gy + sy * fold;
 
-    vec3 g0 = vec3(gx.x, gy.x, gz.x);
-    vec3 g1 = vec3(gx.y, gy.y, gz.y);
-    vec3 g2 = vec3(gx.z, gy.z, gz.z);
-    vec3 g3 = vec3(gx.w, gy.w, gz.w);
-    vec4 norm = snoise_inv_sqrt(vec4(dot(g0, g0), dot(g1, g1), dot(g2, g2), dot(g3, g3)));
-    g0 *= norm.x;
-    g1 *= norm.y;
-    g2 *= norm.z;
-    g3 *= norm.w;
+    g[0] = vec3(gx.x, gy.x, gz.x);
+    g[1] = vec3(gx.y, gy.y, gz.y);
+    g[2] = vec3(gx.z, gy.z, gz.z);
+    g[3] = vec3(gx.w, gy.w, gz.w);
+    vec4 norm = snoise_inv_sqrt(vec4(dot(g[0], g[0]), dot(g[1], g[1]), dot(g[2], g[2]), dot(g[3], g[3])));
+    g[0] *= norm.x;
+    g[1] *= norm.y;
+    g[2] *= norm.z;
+    g[3] *= norm.w;
+    d[0] = d0;
+    d[1] = d1;
+    d[2] = d2;
+    d[3] = d3;
+}
 
-    // Sum the corners' radially attenuated gradient ramps.
-    vec4 w = max(SNOISE_RADIUS2 - vec4(dot(d0, d0), dot(d1, d1), dot(d2, d2), dot(d3, d3)), 0.0);
+// Sum the corners' radially attenuated gradient ramps: t_i^4 (g_i . d_i), with
+// t_i = max(r² - |d_i|², 0).
+float snoise(vec3 v)
+{
+    vec3 d[4], g[4];
+    snoise_corners(v, d, g);
+    vec4 w = max(SNOISE_RADIUS2 - vec4(dot(d[0], d[0]), dot(d[1], d[1]), dot(d[2], d[2]), dot(d[3], d[3])), 0.0);
     w = w * w;
-    return SNOISE_SCALE * dot(w * w, vec4(dot(g0, d0), dot(g1, d1), dot(g2, d2), dot(g3, d3)));
+    return SNOISE_SCALE * dot(w * w, vec4(dot(g[0], d[0]), dot(g[1], d[1]), dot(g[2], d[2]), dot(g[3], d[3])));
+}
+
+// snoise(v), and its gradient: each d_i is v minus a corner fixed within the simplex,
+// so the derivative of t_i^4 (g_i . d_i) is t_i^4 g_i - 8 t_i^3 (g_i . d_i) d_i. Exact,
+// where a finite difference needs three evaluations and is off by its step.
+float snoise_gradient(vec3 v, out vec3 gradient)
+{
+    vec3 d[4], g[4];
+    snoise_corners(v, d, g);
+    vec4 t = max(SNOISE_RADIUS2 - vec4(dot(d[0], d[0]), dot(d[1], d[1]), dot(d[2], d[2]), dot(d[3], d[3])), 0.0);
+    vec4 t2 = t * t;
+    vec4 t4 = t2 * t2;
+    vec4 ramps = vec4(dot(g[0], d[0]), dot(g[1], d[1]), dot(g[2], d[2]), dot(g[3], d[3]));
+    vec4 slopes = -8.0 * t2 * t * ramps;
+    gradient = SNOISE_SCALE * (t4.x * g[0] + t4.y * g[1] + t4.z * g[2] + t4.w * g[3]
+        + slopes.x * d[0] + slopes.y * d[1] + slopes.z * d[2] + slopes.w * d[3]);
+    return SNOISE_SCALE * dot(t4, ramps);
 }

@@ -27,17 +27,17 @@ vec3 wobbled(vec3 q)
     return q * (1.0 + wobble(q));
 }
 
-// The bubble-local normal of the wobbled surface at the unit direction q, from two
-// nearby wobbled points (a finite difference of E radians along two tangents).
+// The bubble-local normal of the wobbled surface at the unit direction q. The surface
+// is the zero set of G(p) = |p| - 1 - W(p / |p|), W the wobble as a function of the
+// point (wobble(q) above, its noise's gradient exact: simplex_noise.glsl); at
+// p = q (1 + W) the gradient of G is q - (∇W - q (q . ∇W)) / (1 + W). One noise
+// evaluation, where a finite difference took three and was off by its step.
 vec3 wobbled_normal(vec3 q)
 {
-    vec3 helper = abs(q.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
-    vec3 t1 = normalize(cross(helper, q));
-    vec3 t2 = cross(q, t1);
-    const float E = 0.01;
-    vec3 p0 = wobbled(q);
-    vec3 p1 = wobbled(normalize(q + E * t1));
-    vec3 p2 = wobbled(normalize(q + E * t2));
-    vec3 n = normalize(cross(p1 - p0, p2 - p0));
-    return dot(n, q) < 0.0 ? -n : n;
+    float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
+    vec3 noise_gradient;
+    float angle = WOBBLE_WAVES * snoise_gradient(q * WobbleFrequency + NoiseOffset, noise_gradient) + WobblePhase;
+    float w = a * sin(angle);
+    vec3 g = (a * cos(angle) * WOBBLE_WAVES * WobbleFrequency) * noise_gradient;
+    return normalize(q - (g - q * dot(q, g)) / (1.0 + w));
 }

@@ -1,7 +1,6 @@
 //! Drawing bubbles far to near, two passes each, and making a probe's capture.
 
 use super::*;
-use crate::render::tessellation::{lod_for_radius, projected_radius};
 use framework::resources::{CubeMap, Uniforms};
 
 /// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its
@@ -75,13 +74,11 @@ pub(crate) struct BubbleDraw<'a> {
 /// Drawing bubbles into a cube face of `size`² texels: bubbles under a texel are left
 /// out (drawing every bubble into every face is N²). With `wobbled`
 /// (`face_bubbles_as_mesh`) a bubble that has a mesh wobbled for this frame's faces is
-/// drawn as that mesh, shaded with its vertex normals; otherwise, with `meshes`, each
-/// is drawn with the mesh its size in the face calls for (`tessellation.rs`) instead
-/// of the one chosen for the main view.
+/// drawn as that mesh, shaded with its vertex normals; otherwise as in the main view
+/// (with the exact surface its shell, whose tessellation does not show).
 #[derive(Clone, Copy)]
 pub(crate) struct FaceDetail<'a> {
     pub size: u32,
-    pub meshes: Option<&'a Tessellations>,
     pub wobbled: Option<WobbledFaces<'a>>,
 }
 
@@ -152,39 +149,14 @@ pub(crate) fn draw_bubbles_except(
             let w = f.wobbled?;
             Some((w.meshes.get(i)?.as_ref()?, w.pipelines))
         });
-        // Another mesh than the node's, with the uniforms that say how to draw it.
-        let mesh = match (face, wobbled) {
-            (_, Some(((_, mesh), _))) => Some((mesh, Uniforms::new())),
-            (
-                Some(FaceDetail {
-                    size,
-                    meshes: Some(meshes),
-                    ..
-                }),
-                None,
-            ) => {
-                let texels = projected_radius(size as f32 / 2.0, radius, distance);
-                let lod = lod_for_radius(texels);
-                let amplitude = bubbles[i].settings.wobble_amplitude;
-                // A plain sphere of another level: wobbled (or, with the exact surface,
-                // its shell) in this draw.
-                let mut u = Uniforms::new();
-                u.set("ShellRadius", Tessellations::shell(lod, amplitude));
-                Some((meshes.mesh(lod), u))
-            }
-            _ => None,
-        };
         let pipelines = match wobbled {
             Some((_, specialised)) => specialised.draws(how.sidedness),
             None => main,
         };
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);
-            let draw = match &mesh {
-                Some((mesh, u)) => {
-                    r.apply_uniforms(u);
-                    Draw::node_as(world, node, mesh, views)
-                }
+            let draw = match wobbled {
+                Some(((_, mesh), _)) => Draw::node_as(world, node, mesh, views),
                 None => Draw::node(world, node, views),
             };
             if r.draw(draw)? {

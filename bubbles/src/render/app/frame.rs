@@ -11,7 +11,7 @@
 //! ```
 
 use super::*;
-use crate::render::tessellation::{lod_for_radius, projected_radius};
+use crate::render::tessellation::{projected_radius, SHELL_LOD};
 use framework::render::frame_graph::kinds::{
     GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
 };
@@ -73,7 +73,7 @@ impl BubblesApp {
         let view =
             CameraView::from_camera(&self.stage.world, self.stage.camera).expect("camera node");
         let sizes = self.screen_sizes(&view);
-        self.choose_tessellation(&sizes)?;
+        self.choose_tessellation()?;
         let (reflections, mut ctx) = self.surroundings();
         if ctx.scene.reflections.invalidates() {
             reflections.invalidate_faces(&mut ctx);
@@ -94,15 +94,16 @@ impl BubblesApp {
         Ok(())
     }
 
-    /// Gives each bubble its sphere mesh for the main view: with the exact surface a
-    /// shell by its size on screen, else the one mesh all bubbles share (captures choose
-    /// again by size in the face: `draw.rs`).
-    fn choose_tessellation(&mut self, sizes: &[(bool, f32)]) -> Result<(), Error> {
-        let by_screen = self.scene.reflections.lod_by_screen();
-        for (b, &(_, radius_px)) in self.bubbles.list.iter().zip(sizes) {
-            let lod = match (self.bubbles.forced_lod, by_screen) {
+    /// Gives each bubble its sphere mesh, for the main view and for faces that draw it
+    /// as a shell: with the exact surface the coarsest shell (`tessellation.rs`), else
+    /// the one mesh all bubbles share (faces that draw wobbled meshes choose by size in
+    /// the face: `face_meshes.rs`).
+    fn choose_tessellation(&mut self) -> Result<(), Error> {
+        let exact = self.scene.reflections.exact_surface();
+        for b in &self.bubbles.list {
+            let lod = match (self.bubbles.forced_lod, exact) {
                 (Some(lod), _) => lod,
-                (None, true) => lod_for_radius(radius_px),
+                (None, true) => SHELL_LOD,
                 (None, false) => DEFAULT_LOD,
             };
             let shell = Tessellations::shell(lod, b.settings.wobble_amplitude);
