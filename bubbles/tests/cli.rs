@@ -106,6 +106,45 @@ fn capture_is_chosen_on_the_command_line_and_changes_no_pixel() {
 }
 
 #[test]
+fn render_writes_every_frame_of_a_pattern_the_last_as_a_single_render_does() {
+    let d = dir("sequence");
+    let common = ["render", "--width", "96", "--height", "54", "--frames", "3"];
+    let pattern = d.join("shot-%03d.png");
+    let o = bubbles(&[&common[..], &["--out", s(&pattern)]].concat());
+    assert!(o.status.success(), "{}", text(&o));
+    let mut files: Vec<String> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(files, ["shot-000.png", "shot-001.png", "shot-002.png"]);
+    let frames: Vec<_> = files
+        .iter()
+        .map(|f| image::open(d.join(f)).unwrap().to_rgba8())
+        .collect();
+    assert!(frames[0] != frames[2], "the bubbles move between frames");
+    let single = d.join("single.png");
+    let o = bubbles(&[&common[..], &["--out", s(&single)]].concat());
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        image::open(&single).unwrap().to_rgba8() == frames[2],
+        "the sequence's last frame is the single render's image"
+    );
+    // Checked before any frame: a missing folder, two frame numbers; nothing written.
+    let bad = d.join("bad");
+    std::fs::create_dir_all(&bad).unwrap();
+    for (out, says) in [
+        (d.join("missing/f-%02d.png"), "missing/f-00.png"),
+        (bad.join("%d-%d.png"), "more than one frame number"),
+    ] {
+        let o = bubbles(&[&common[..], &["--out", s(&out)]].concat());
+        assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+        assert!(text(&o).contains(says), "{}", text(&o));
+    }
+    assert_eq!(std::fs::read_dir(&bad).unwrap().count(), 0);
+}
+
+#[test]
 fn figures_writes_five_different_images() {
     let d = dir("figures");
     let o = bubbles(&[

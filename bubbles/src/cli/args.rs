@@ -188,7 +188,7 @@ pub struct RenderArgs {
     /// GL backend: egl, osmesa or auto.
     #[arg(long, default_value = "auto")]
     pub backend: BackendChoice,
-    /// Output PNG.
+    /// Output PNG; with a frame number in it (`shot-%04d.png`), one PNG a frame, numbered from 0.
     #[arg(long)]
     pub out: PathBuf,
     /// Print what the frame graph ran and skipped, cube faces and draw calls, memory,

@@ -4,6 +4,7 @@
 
 use crate::cli::args::{BenchArgs, Cli, Command, FiguresArgs, GradientArgs, RenderArgs};
 use crate::cli::demo::{Demo, DemoConfig};
+use crate::cli::frame_pattern::FramePattern;
 use crate::cli::scene::{self, Scene};
 use crate::physics::{gradient, thin_film};
 use crate::render::app::BubblesApp;
@@ -27,21 +28,26 @@ struct Measure<'a> {
     times: Option<&'a mut FrameTimes>,
     /// The passes of every frame after the first timed on the GPU.
     pass_times: bool,
+    /// Every frame is written (show the progress whatever the length).
+    sequence: bool,
 }
 
-/// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs,
-/// measuring what `measure` asks.
+/// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs
+/// and sequences, measuring what `measure` asks; `each` gets the app and the frame's
+/// index after every frame (a sequence writes it). Returns the last frame's image.
 fn simulate(
     app: &mut BubblesApp,
     frames: u32,
     time: f64,
     measure: Measure,
+    mut each: impl FnMut(&mut BubblesApp, u32) -> Result<(), Error>,
 ) -> Result<image::RgbaImage, Error> {
     let Measure {
         mut times,
         pass_times,
+        sequence,
     } = measure;
-    let bar = if frames > 60 {
+    let bar = if frames > 60 || sequence {
         indicatif::ProgressBar::new(frames as u64)
     } else {
         indicatif::ProgressBar::hidden()
@@ -49,7 +55,7 @@ fn simulate(
     if let Some(t) = times.as_deref_mut() {
         t.frame_ended(); // the clock starts before the first frame
     }
-    let image = app.simulate_with(frames, time, |app| {
+    let run = app.simulate_each(frames, time, |app, k| {
         if let Some(t) = times.as_deref_mut() {
             app.finish();
             t.frame_ended();
@@ -57,33 +63,76 @@ fn simulate(
         if pass_times {
             app.time_passes();
         }
-        bar.inc(1)
+        each(app, k)?;
+        bar.inc(1);
+        Ok(())
     });
     bar.finish_and_clear();
-    image
+    run?;
+    app.read_image()
+}
+
+/// Where `render` writes: one PNG, or one a frame.
+enum RenderOutput {
+    One(OutputFile),
+    /// Every frame's file, checked, in order.
+    Frames(Vec<OutputFile>),
+}
+
+impl RenderOutput {
+    /// Checks every path `--out` names for `frames` frames before any work.
+    fn check(out: &Path, frames: u32) -> Result<RenderOutput, Error> {
+        Ok(match FramePattern::parse(out)? {
+            None => RenderOutput::One(OutputFile::check(out)?),
+            Some(pattern) => RenderOutput::Frames(
+                (0..frames.max(1))
+                    .map(|k| OutputFile::check(&pattern.path(k)))
+                    .collect::<Result<_, _>>()?,
+            ),
+        })
+    }
 }
 
 /// `bubbles render`: the scene headless into one PNG (with `--stats`, what the frame ran,
 /// what it skipped and the memory it planned against what it held).
 pub fn render(args: &RenderArgs) -> Result<(), Error> {
     let scene = args.scene.load(args.mode, HEADLESS_PRESET)?;
-    let out = OutputFile::check(&args.out)?;
+    let (frames, time) = (scene.render.frames, scene.render.time);
+    let outputs = RenderOutput::check(&args.out, frames)?;
     let shaders = args.scene.shader_dir()?;
     let context = HeadlessContext::new(args.backend)?;
-    let (frames, time) = (scene.render.frames, scene.render.time);
     let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
     let mut times = FrameTimes::new();
     let measure = Measure {
         times: args.stats.then_some(&mut times),
         pass_times: args.pass_times,
+        sequence: matches!(outputs, RenderOutput::Frames(_)),
     };
-    let image = simulate(&mut app, frames, time, measure)?;
-    out.write_png(&image)?;
+    // A sequence writes each frame whole (staged, then renamed) as it is drawn; an
+    // error stops at that frame and keeps the frames before it.
+    let wrote = match &outputs {
+        RenderOutput::One(out) => {
+            out.write_png(&simulate(&mut app, frames, time, measure, |_, _| Ok(()))?)?;
+            args.out.display().to_string()
+        }
+        RenderOutput::Frames(files) => {
+            simulate(&mut app, frames, time, measure, |app, k| {
+                Ok(files[k as usize].write_png(&app.read_image()?)?)
+            })?;
+            let (first, last) = (&files[0], &files[files.len() - 1]);
+            format!(
+                "{} frames, {} … {}",
+                files.len(),
+                first.path().display(),
+                last.path().display()
+            )
+        }
+    };
     let s = app.stats();
     println!(
         "{}: wrote {} ({} cube faces, {} bubble draws, {} draw calls in the last frame)",
         context.backend().name(),
-        args.out.display(),
+        wrote,
         s.cube_faces,
         s.bubble_draws,
         s.draw_calls
@@ -194,7 +243,8 @@ fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
     let mut staged = Vec::new();
     for (mode, out) in RenderMode::ALL.into_iter().zip(&outputs) {
         app.set_mode(mode)?;
-        staged.push(out.stage_png(&simulate(&mut app, frames, time, Measure::default())?)?);
+        let image = simulate(&mut app, frames, time, Measure::default(), |_, _| Ok(()))?;
+        staged.push(out.stage_png(&image)?);
     }
     commit_all(staged)?;
     for out in &outputs {

@@ -4,5 +4,6 @@ pub mod args;
 pub mod assets;
 pub mod commands;
 pub mod demo;
+pub mod frame_pattern;
 pub mod scene;
 pub mod settings;

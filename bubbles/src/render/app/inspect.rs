@@ -197,15 +197,28 @@ impl BubblesApp {
         end_time: f64,
         mut progress: impl FnMut(&mut BubblesApp),
     ) -> Result<image::RgbaImage, Error> {
+        self.simulate_each(frames, end_time, |app, _| {
+            progress(app);
+            Ok(())
+        })?;
+        self.read_image()
+    }
+
+    /// Simulates `frames` frames 1/60 s apart ending at `end_time`, each into the image
+    /// target, calling `each` with the app and the frame's index (from 0) after it;
+    /// the first error `each` returns ends the run.
+    pub fn simulate_each(
+        &mut self,
+        frames: u32,
+        end_time: f64,
+        mut each: impl FnMut(&mut BubblesApp, u32) -> Result<(), Error>,
+    ) -> Result<(), Error> {
         let frames = frames.max(1);
-        for k in 0..frames - 1 {
+        for k in 0..frames {
             self.set_time(end_time - (frames - 1 - k) as f64 / 60.0);
             self.render(Output::Image)?;
-            progress(self);
+            each(self, k)?;
         }
-        self.set_time(end_time);
-        let image = self.render_image();
-        progress(self);
-        image
+        Ok(())
     }
 }
