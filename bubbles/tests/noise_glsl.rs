@@ -80,7 +80,7 @@ fn glsl_noise_matches_the_cpu_reference() {
                 let gradient_tolerance = 1e-5 + 1e-5 * mag;
                 for k in 0..3 {
                     let d = (gpu[4 * i + 1 + k] - cpu_gradient[k]).abs();
-                    if !(d <= gradient_tolerance) {
+                    if d.is_nan() || d > gradient_tolerance {
                         gradient_outside += 1;
                     }
                     gradient_ratio = gradient_ratio.max(d / gradient_tolerance);

@@ -40,6 +40,7 @@ pub mod input_file;
 #[cfg(feature = "metrics")]
 pub mod metrics;
 pub mod obj;
+pub mod orbit_camera;
 pub mod output_file;
 pub mod render;
 pub mod resources;

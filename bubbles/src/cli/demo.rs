@@ -1,14 +1,17 @@
 //! The desktop demo: the scene in a window with the course's fly camera.
 //!
-//! Keys: WASD + Q/E fly, drag with a mouse button to look, Shift runs; 1–5 switch the
-//! report's five render modes (figures 3–7), 6 the physical film (where it starts); F5 writes a screenshot; F6 reloads the
-//! bubble shader (a broken shader keeps the last good one running and prints the
-//! error); Esc quits.
+//! Keys: WASD + Q/E fly, drag with a mouse button to look, Shift runs; O switches to
+//! orbiting the scene's target as a model viewer does (drag orbits, the wheel dollies,
+//! a middle-button drag pans) and back; 1–5 switch the report's five render modes
+//! (figures 3–7), 6 the physical film (where it starts); F5 writes a screenshot; F6
+//! reloads the bubble shader (a broken shader keeps the last good one running and
+//! prints the error); Esc quits.
 
 use crate::cli::scene::Scene;
 use crate::render::app::{BubblesApp, Output};
 use crate::render::mode::RenderMode;
 use framework::fly_camera::FlyCamera;
+use framework::orbit_camera::OrbitCamera;
 use framework::output_file::{next_free_numbered, OutputFile};
 use framework::window::{read_screen, Control, Input, KeyCode, WindowApp};
 use framework::{GlContext, Result, SourceDir};
@@ -27,10 +30,21 @@ pub struct DemoConfig {
     pub shaders: SourceDir,
 }
 
+/// How the mouse and keys move the camera.
+enum Navigation {
+    /// The course's fly camera.
+    Fly(FlyCamera),
+    /// Around a target ahead.
+    Orbit(OrbitCamera),
+}
+
 /// The running demo.
 pub struct Demo {
     app: BubblesApp,
-    fly: FlyCamera,
+    navigation: Navigation,
+    /// The distance the orbit starts at: the scene camera's to its target, then the
+    /// orbit's last.
+    orbit_distance: f32,
     config: DemoConfig,
     screenshot_due: bool,
     size: (u32, u32),
@@ -81,10 +95,12 @@ impl WindowApp for Demo {
                 }
             })?;
         let fly = FlyCamera::new(app.world_ref(), app.camera());
-        println!("bubbles: WASD/QE fly, drag to look, 1-5 report modes, 6 physical, F5 screenshot, F6 reload shaders, Esc quits");
+        let c = config.scene.camera;
+        println!("bubbles: WASD/QE fly, drag to look, O orbit (drag, wheel, middle-drag) or fly, 1-5 report modes, 6 physical, F5 screenshot, F6 reload shaders, Esc quits");
         Ok(Demo {
             app,
-            fly,
+            navigation: Navigation::Fly(fly),
+            orbit_distance: (c.target - c.position).length(),
             config,
             screenshot_due: false,
             size,
@@ -127,7 +143,26 @@ impl WindowApp for Demo {
                 Err(e) => eprintln!("error: {e} (keeping the last good shader)"),
             }
         }
-        self.fly.update(self.app.world_mut(), &input.fly(), dt);
+        if input.was_pressed(KeyCode::KeyO) {
+            let (world, node) = (self.app.world_ref(), self.app.camera());
+            self.navigation = match &self.navigation {
+                Navigation::Fly(_) => {
+                    println!(
+                        "camera: orbit (drag orbits, the wheel dollies, middle-drag pans; O flies)"
+                    );
+                    Navigation::Orbit(OrbitCamera::new(world, node, self.orbit_distance))
+                }
+                Navigation::Orbit(orbit) => {
+                    self.orbit_distance = orbit.distance;
+                    println!("camera: fly (WASD/QE, drag to look; O orbits)");
+                    Navigation::Fly(FlyCamera::new(world, node))
+                }
+            };
+        }
+        match &mut self.navigation {
+            Navigation::Fly(fly) => fly.update(self.app.world_mut(), &input.fly(), dt),
+            Navigation::Orbit(orbit) => orbit.update(self.app.world_mut(), &input.orbit()),
+        }
         let t = self.app.time() + dt as f64;
         self.app.set_time(t);
         Control::Continue

@@ -1,6 +1,7 @@
 //! Keyboard and mouse state gathered between two frames.
 
 use crate::fly_camera::FlyInput;
+use crate::orbit_camera::OrbitInput;
 use glam::{Vec2, Vec3};
 use std::collections::HashSet;
 pub use winit::keyboard::KeyCode;
@@ -12,10 +13,17 @@ pub struct Input {
     pub held: HashSet<KeyCode>,
     /// Keys pressed since the last frame (not repeats).
     pub pressed: Vec<KeyCode>,
-    /// Cursor movement in pixels while any mouse button is held.
+    /// Cursor movement in pixels while the left or right mouse button is held.
     pub drag: Vec2,
-    /// Whether a mouse button is held.
+    /// Cursor movement in pixels while the middle button is held.
+    pub middle_drag: Vec2,
+    /// Wheel steps since the last frame, away from the user positive (a touchpad's
+    /// pixels count 40 to a step).
+    pub scroll: f32,
+    /// Whether the left or right button is held.
     pub button_held: bool,
+    /// Whether the middle button is held.
+    pub middle_held: bool,
 }
 
 impl Input {
@@ -41,8 +49,19 @@ impl Input {
         }
     }
 
+    /// The drags and the wheel, as the orbit camera reads them.
+    pub fn orbit(&self) -> OrbitInput {
+        OrbitInput {
+            rotate: self.drag,
+            pan: self.middle_drag,
+            dolly: self.scroll,
+        }
+    }
+
     pub(crate) fn end_frame(&mut self) {
         self.pressed.clear();
         self.drag = Vec2::ZERO;
+        self.middle_drag = Vec2::ZERO;
+        self.scroll = 0.0;
     }
 }

@@ -22,7 +22,7 @@ use glutin_winit::{DisplayBuilder, GlWindow};
 use raw_window_handle::HasWindowHandle;
 use std::num::NonZeroU32;
 use winit::application::ApplicationHandler;
-use winit::event::{ElementState, WindowEvent};
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::keyboard::PhysicalKey;
 use winit::window::{Window, WindowId};
@@ -352,17 +352,30 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
                     }
                 }
             }
-            WindowEvent::MouseInput { state, .. } => {
-                self.input.button_held = state == ElementState::Pressed;
+            WindowEvent::MouseInput { state, button, .. } => {
+                let pressed = state == ElementState::Pressed;
+                match button {
+                    MouseButton::Middle => self.input.middle_held = pressed,
+                    _ => self.input.button_held = pressed,
+                }
             }
             WindowEvent::CursorMoved { position, .. } => {
                 if let Some((x, y)) = self.cursor {
+                    let moved = glam::Vec2::new((position.x - x) as f32, (position.y - y) as f32);
                     if self.input.button_held {
-                        self.input.drag +=
-                            glam::Vec2::new((position.x - x) as f32, (position.y - y) as f32);
+                        self.input.drag += moved;
+                    }
+                    if self.input.middle_held {
+                        self.input.middle_drag += moved;
                     }
                 }
                 self.cursor = Some((position.x, position.y));
+            }
+            WindowEvent::MouseWheel { delta, .. } => {
+                self.input.scroll += match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
+                };
             }
             WindowEvent::RedrawRequested => self.frame(event_loop),
             _ => {}
