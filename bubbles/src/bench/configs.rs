@@ -4,21 +4,11 @@
 //! question it answers.
 
 use super::{BenchOptions, Config};
-use crate::cli::scene::{self, BubbleSettings, Scene};
+use crate::cli::scene::scatter::Scatter;
+use crate::cli::scene::{self, Scene};
 use crate::render::mode::RenderMode;
 use crate::Error;
 use framework::render::Antialias;
-use glam::Vec3;
-
-/// A well-mixed hash to place bubbles deterministically.
-fn unit(i: usize, k: u64) -> f32 {
-    let mut x =
-        (i as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ k.wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    x ^= x >> 31;
-    x = x.wrapping_mul(0x94d0_49bb_1331_11eb);
-    x ^= x >> 29;
-    (x >> 40) as f32 / (1u64 << 24) as f32
-}
 
 /// The seeded benchmark scene: `n` bubbles seeded in the middle of the courtyard, sizes
 /// shrinking as their number grows so they fit, the courtyard animated.
@@ -26,20 +16,14 @@ pub fn bench_scene(n: usize) -> Result<Scene, Error> {
     let mut s = scene::load_default()?;
     s.render.mode = RenderMode::Final;
     s.animated = true;
-    let template = s.bubbles[0];
     let shrink = (16.0 / n.max(1) as f32).cbrt().min(1.5);
-    s.bubbles = (0..n)
-        .map(|i| BubbleSettings {
-            center: Vec3::new(
-                unit(i, 1) * 7.0 - 3.5,
-                0.6 + unit(i, 2) * 2.8,
-                unit(i, 3) * 6.0 - 3.0,
-            ),
-            radius: (0.25 + 0.55 * unit(i, 4)) * shrink,
-            seed: i as u32,
-            ..template
-        })
-        .collect();
+    s.bubbles = Scatter {
+        count: n as u32,
+        seed: 0,
+        region: Scatter::COURTYARD,
+        radius: Scatter::RADII.map(|r| r * shrink),
+    }
+    .bubbles(0);
     Ok(s)
 }
 

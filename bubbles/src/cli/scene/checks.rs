@@ -5,6 +5,8 @@
 pub mod limits {
     /// Image width and height, pixels.
     pub const IMAGE_SIZE: (i64, i64) = (1, 16384);
+    /// Bubbles in a scene, listed and scattered together.
+    pub const BUBBLES: (i64, i64) = (1, 100_000);
     /// Frames simulated by one run.
     pub const FRAMES: (i64, i64) = (1, 100_000);
     /// Time of the last frame, seconds.

@@ -66,6 +66,13 @@
 //!                          # the physical mode's draining film (render/film.rs): new
 //!                          # thickness at top and bottom (0 ..= 1500 nm), swirl depth
 //!                          # (0 ..= 1), drainage time scale (s, > 0); each optional
+//!
+//! [bubbles]                # many bubbles without listing each, after the [[bubble]]s
+//! count = 40               # 1 ..= 100 000, listed ones included
+//! seed = 0                 # another seed, another arrangement (0 ..= 2³² − 1)
+//! region_min = [-3.5, 0.6, -3.0]  # the box the centres lie in (default: the courtyard's
+//! region_max = [3.5, 3.4, 3.0]    # middle, as the bench's seeded scene)
+//! radius = [0.25, 0.8]     # smallest and largest radius; the rest are [[bubble]] defaults
 //! ```
 //!
 //! The sections are checked field by field in this order (`sections.rs`,
@@ -83,6 +90,7 @@ mod checker;
 mod checks;
 mod messages;
 mod reflection_keys;
+pub mod scatter;
 mod sections;
 mod spec;
 mod types;
@@ -140,7 +148,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         extras: sections::extras(&c, &env)?,
         camera: sections::camera(&c, &camera)?,
         lights: sections::lights(&c, &spec.light)?,
-        bubbles: sections::bubbles(&c, &spec.bubble)?,
+        bubbles: sections::all_bubbles(&c, &spec.bubble, spec.bubbles.as_ref())?,
     })
 }
 

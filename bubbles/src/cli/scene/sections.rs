@@ -3,7 +3,10 @@
 
 use super::checker::{film_settings, Checker};
 use super::limits::*;
-use super::spec::{BubbleSpec, CameraSpec, EnvironmentSpec, LightSpec, ModelSpec, RenderSpec};
+use super::scatter::Scatter;
+use super::spec::{
+    BubbleSpec, CameraSpec, EnvironmentSpec, LightSpec, ModelSpec, RenderSpec, ScatterSpec,
+};
 use super::{
     parse_memory_size, short_number, BubbleSettings, CameraSettings, Hdri, LightSettings,
     ModelSettings, RenderSettings, SceneError, MAX_FILE_LIGHTS, MAX_WOBBLE,
@@ -167,16 +170,13 @@ pub(super) fn lights(c: &Checker, specs: &[LightSpec]) -> Result<Vec<LightSettin
 }
 
 /// Every `[[bubble]]`.
-pub(super) fn bubbles(
-    c: &Checker,
-    specs: &[BubbleSpec],
-) -> Result<Vec<BubbleSettings>, SceneError> {
+fn bubbles(c: &Checker, specs: &[BubbleSpec]) -> Result<Vec<BubbleSettings>, SceneError> {
     specs
         .iter()
         .enumerate()
         .map(|(i, b)| {
             let field = |f: &str| format!("bubble[{i}].{f}");
-            let drift = c.vector(&b.drift, &field("drift"), Vec3::new(0.15, 0.25, 0.15), 1e6)?;
+            let drift = c.vector(&b.drift, &field("drift"), BubbleSettings::DRIFT, 1e6)?;
             if drift.min_element() < 0.0 {
                 let at = b.drift.as_ref().map(|s| s.span().start);
                 return Err(c.error_at(at, format!("{}: amplitudes must be ≥ 0", field("drift"))));
@@ -192,7 +192,7 @@ pub(super) fn bubbles(
                 wobble_amplitude: (c.number(
                     &b.wobble_amplitude,
                     &field("wobble_amplitude"),
-                    0.04,
+                    BubbleSettings::WOBBLE_AMPLITUDE as f64,
                     0.0,
                     10.0,
                 )? as f32)
@@ -200,20 +200,77 @@ pub(super) fn bubbles(
                 wobble_frequency: c.number(
                     &b.wobble_frequency,
                     &field("wobble_frequency"),
-                    1.3,
+                    BubbleSettings::WOBBLE_FREQUENCY as f64,
                     0.0,
                     100.0,
                 )? as f32,
-                wobble_speed: c.number(&b.wobble_speed, &field("wobble_speed"), 1.7, 0.0, 1000.0)?
-                    as f32,
+                wobble_speed: c.number(
+                    &b.wobble_speed,
+                    &field("wobble_speed"),
+                    BubbleSettings::WOBBLE_SPEED as f64,
+                    0.0,
+                    1000.0,
+                )? as f32,
                 drift,
-                noise_weight: c.number(&b.noise_weight, &field("noise_weight"), 0.45, 0.0, 1.0)?
-                    as f32,
+                noise_weight: c.number(
+                    &b.noise_weight,
+                    &field("noise_weight"),
+                    BubbleSettings::NOISE_WEIGHT as f64,
+                    0.0,
+                    1.0,
+                )? as f32,
                 seed: c.integer(&b.seed, &field("seed"), i as u32, 0, u32::MAX as i64)?,
                 film: film_settings(c, b.film.as_ref(), &field("film"))?,
             })
         })
         .collect::<Result<Vec<_>, SceneError>>()
+}
+
+/// The `[[bubble]]`s, then the bubbles of `[bubbles]`: at most [`BUBBLES`] in all.
+pub(super) fn all_bubbles(
+    c: &Checker,
+    listed: &[BubbleSpec],
+    scatter: Option<&ScatterSpec>,
+) -> Result<Vec<BubbleSettings>, SceneError> {
+    let mut list = bubbles(c, listed)?;
+    let Some(s) = scatter else { return Ok(list) };
+    let room = BUBBLES.1 - list.len() as i64;
+    let count = c.integer(&Some(s.count.clone()), "bubbles.count", 1, BUBBLES.0, room)?;
+    let [lo, hi] = Scatter::COURTYARD;
+    let region_min = c.vector(&s.region_min, "bubbles.region_min", lo, COORDINATE_LIMIT)?;
+    let region_max = c.vector(&s.region_max, "bubbles.region_max", hi, COORDINATE_LIMIT)?;
+    if !region_min.cmple(region_max).all() {
+        let at = s.region_max.as_ref().or(s.region_min.as_ref());
+        return Err(c.error_at(
+            at.map(|v| v.span().start),
+            "bubbles.region_max: each component must be ≥ region_min's".into(),
+        ));
+    }
+    let radius = match &s.radius {
+        None => Scatter::RADII,
+        Some(r) => {
+            let v = r.get_ref();
+            let valid = v.len() == 2
+                && v.iter().all(|x| x.is_finite() && *x > 0.0 && *x <= 1e6)
+                && v[0] <= v[1];
+            if !valid {
+                return Err(c.error_at(
+                    Some(r.span().start),
+                    "bubbles.radius: expected [smallest, largest], 0 < smallest ≤ largest ≤ 1e6"
+                        .into(),
+                ));
+            }
+            [v[0] as f32, v[1] as f32]
+        }
+    };
+    let scatter = Scatter {
+        count,
+        seed: c.integer(&s.seed, "bubbles.seed", 0, 0, u32::MAX as i64)?,
+        region: [region_min, region_max],
+        radius,
+    };
+    list.extend(scatter.bubbles(list.len() as u32));
+    Ok(list)
 }
 
 /// Every `[[model]]`.

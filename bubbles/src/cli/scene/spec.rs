@@ -19,6 +19,7 @@ pub(super) struct FileSpec {
     pub(super) light: Vec<LightSpec>,
     #[serde(default)]
     pub(super) bubble: Vec<BubbleSpec>,
+    pub(super) bubbles: Option<ScatterSpec>,
     #[serde(default)]
     pub(super) model: Vec<ModelSpec>,
 }
@@ -95,6 +96,16 @@ pub(super) struct BubbleSpec {
     pub(super) noise_weight: Option<S<f64>>,
     pub(super) seed: Option<S<i64>>,
     pub(super) film: Option<FilmSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ScatterSpec {
+    pub(super) count: S<i64>,
+    pub(super) seed: Option<S<i64>>,
+    pub(super) region_min: Option<S<Vec<f64>>>,
+    pub(super) region_max: Option<S<Vec<f64>>>,
+    pub(super) radius: Option<S<Vec<f64>>>,
 }
 
 #[derive(Deserialize, Default)]

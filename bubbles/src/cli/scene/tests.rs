@@ -176,3 +176,62 @@ fn errors_name_line_column_and_field() {
     let e = err("this is not toml");
     assert_eq!(e.line, 1, "{e}");
 }
+
+#[test]
+fn bubbles_scatters_after_the_listed_ones() {
+    let s = parse(
+        "[[bubble]]\ncenter = [0, 1, 0]\nradius = 0.5\n\
+         [bubbles]\ncount = 30\nseed = 4\nregion_min = [-1, 0.5, -1]\nregion_max = [1, 2.5, 1]\nradius = [0.1, 0.2]\n",
+        Path::new("f.toml"),
+    )
+    .unwrap();
+    assert_eq!(s.bubbles.len(), 31);
+    assert_eq!(s.bubbles[0].radius, 0.5);
+    for (i, b) in s.bubbles[1..].iter().enumerate() {
+        assert!(
+            b.center.abs().x <= 1.0 && (0.5..=2.5).contains(&b.center.y),
+            "{:?}",
+            b.center
+        );
+        assert!((0.1..=0.2).contains(&b.radius));
+        assert_eq!(b.seed, 1 + i as u32, "seeds after the listed bubble's");
+    }
+    let defaults = parse("[bubbles]\ncount = 16\n", Path::new("d.toml")).unwrap();
+    assert_eq!(defaults.bubbles.len(), 16);
+}
+
+#[test]
+fn bubbles_refuses_what_it_cannot_place() {
+    for (text, says) in [
+        (
+            "[bubbles]\ncount = 0\n",
+            "bubbles.count: 0 is out of range 1 ..= 100000",
+        ),
+        (
+            "[bubbles]\ncount = 100001\n",
+            "bubbles.count: 100001 is out of range",
+        ),
+        (
+            "[[bubble]]\ncenter = [0, 1, 0]\nradius = 0.5\n[bubbles]\ncount = 100000\n",
+            "1 ..= 99999",
+        ),
+        (
+            "[bubbles]\ncount = 3\nradius = [0.5, 0.1]\n",
+            "bubbles.radius: expected [smallest, largest]",
+        ),
+        ("[bubbles]\ncount = 3\nradius = [0, 1]\n", "bubbles.radius"),
+        (
+            "[bubbles]\ncount = 3\nregion_min = [0, 0, 0]\nregion_max = [1, -1, 1]\n",
+            "region_max: each component",
+        ),
+        ("[bubbles]\nseed = 3\n", "missing field `count`"),
+        (
+            "[bubbles]\ncount = 3\nspread = 2\n",
+            "unknown field `spread`",
+        ),
+    ] {
+        let e = err(text);
+        assert!(e.to_string().contains(says), "{text}: {e}");
+        assert!(e.line > 0, "{text}: the error names a line: {e}");
+    }
+}

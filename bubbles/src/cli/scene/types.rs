@@ -125,6 +125,35 @@ pub struct BubbleSettings {
     pub film: FilmSettings,
 }
 
+impl BubbleSettings {
+    /// `[[bubble]] wobble_amplitude`'s default.
+    pub const WOBBLE_AMPLITUDE: f32 = 0.04;
+    /// `wobble_frequency`'s default.
+    pub const WOBBLE_FREQUENCY: f32 = 1.3;
+    /// `wobble_speed`'s default.
+    pub const WOBBLE_SPEED: f32 = 1.7;
+    /// `drift`'s default.
+    pub const DRIFT: Vec3 = Vec3::new(0.15, 0.25, 0.15);
+    /// `noise_weight`'s default.
+    pub const NOISE_WEIGHT: f32 = 0.45;
+
+    /// A bubble at `center` of `radius` with noise seed `seed`, everything else the
+    /// defaults.
+    pub fn at(center: Vec3, radius: f32, seed: u32) -> Self {
+        BubbleSettings {
+            center,
+            radius,
+            wobble_amplitude: Self::WOBBLE_AMPLITUDE,
+            wobble_frequency: Self::WOBBLE_FREQUENCY,
+            wobble_speed: Self::WOBBLE_SPEED,
+            drift: Self::DRIFT,
+            noise_weight: Self::NOISE_WEIGHT,
+            seed,
+            film: FilmSettings::default(),
+        }
+    }
+}
+
 /// A model in the scene (`[[model]]`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelSettings {
