@@ -338,6 +338,96 @@ fn render_stats_report_the_frame_time_and_the_passes_gpu_time() {
     }
 }
 
+/// Waits until a line of `lines` contains `text` (at most a minute), and returns it.
+fn wait_for_line(
+    lines: &std::sync::mpsc::Receiver<String>,
+    text: &str,
+    seen: &mut String,
+) -> String {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while let Some(left) = deadline.checked_duration_since(std::time::Instant::now()) {
+        match lines.recv_timeout(left) {
+            Ok(line) => {
+                seen.push_str(&line);
+                seen.push('\n');
+                if line.contains(text) {
+                    return line;
+                }
+            }
+            Err(_) => break,
+        }
+    }
+    panic!("no line with '{text}' within a minute; the demo said:\n{seen}");
+}
+
+#[test]
+fn the_window_reads_its_scene_again_when_the_file_changes_and_keeps_it_when_it_breaks() {
+    use std::io::BufRead;
+    let display = XDisplay::get();
+    let d = dir("reload");
+    let scene = d.join("s.toml");
+    let bubble = "[[bubble]]\ncenter = [0, 1.7, 0]\nradius = 0.6\n";
+    std::fs::write(&scene, format!("[reflections]\npreset = \"off\"\n{bubble}")).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_bubbles"))
+        .args(["--width", "160", "--height", "90", "--scene", s(&scene)])
+        .args(["--exit-after", "1000000"])
+        .env("DISPLAY", &display.display)
+        .current_dir(&d)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let (tx, lines) = std::sync::mpsc::channel();
+    for stream in [
+        Box::new(child.stdout.take().unwrap()) as Box<dyn std::io::Read + Send>,
+        Box::new(child.stderr.take().unwrap()),
+    ] {
+        let tx = tx.clone();
+        std::thread::spawn(move || {
+            for line in std::io::BufReader::new(stream)
+                .lines()
+                .map_while(Result::ok)
+            {
+                let _ = tx.send(line);
+            }
+        });
+    }
+    let mut seen = String::new();
+    wait_for_line(&lines, "WASD", &mut seen);
+    // Each edit is dated seconds ahead, so a file system's coarse times still differ.
+    let rewrite = |text: String, ahead: u64| {
+        std::fs::write(&scene, text).unwrap();
+        let at = std::time::SystemTime::now() + std::time::Duration::from_secs(ahead);
+        std::fs::File::options()
+            .write(true)
+            .open(&scene)
+            .unwrap()
+            .set_modified(at)
+            .unwrap();
+    };
+    rewrite(
+        format!("[reflections]\npreset = \"off\"\n{bubble}{bubble}"),
+        2,
+    );
+    let loaded = wait_for_line(&lines, "(changed on disk)", &mut seen);
+    assert!(
+        loaded.starts_with("loaded") && loaded.contains("s.toml"),
+        "{loaded}"
+    );
+    rewrite(format!("{bubble}radius = -1\n"), 4);
+    let kept = wait_for_line(&lines, "keeping the last good scene", &mut seen);
+    let at = kept
+        .find("s.toml:")
+        .map(|i| &kept[i + 7..])
+        .unwrap_or_default();
+    assert!(
+        at.starts_with(|c: char| c.is_ascii_digit()),
+        "names the file and line: {kept}"
+    );
+    let _ = child.kill();
+    let _ = child.wait();
+}
+
 #[test]
 fn the_window_demo_renders_frames_under_xvfb() {
     let (o, shot) = demo_under_xvfb("demo", &["--exit-after", "3"]);

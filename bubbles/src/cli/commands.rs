@@ -419,11 +419,18 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
     // The demo's defaults: reflections at a fraction of the report's cost, and the
     // physical film (headless rendering keeps the report's `final`, so the figures and
     // goldens stay the port's).
-    let mut scene = cli.scene.load(cli.mode, "adaptive")?;
-    if cli.mode.is_none() && !scene.mode_from_file {
-        scene.render.mode = RenderMode::Physical;
-    }
-    scene.render.antialias.get_or_insert(Antialias::Fxaa);
+    let load = {
+        let (settings, mode) = (cli.scene.clone(), cli.mode);
+        move || -> Result<Scene, Error> {
+            let mut scene = settings.load(mode, "adaptive")?;
+            if mode.is_none() && !scene.mode_from_file {
+                scene.render.mode = RenderMode::Physical;
+            }
+            scene.render.antialias.get_or_insert(Antialias::Fxaa);
+            Ok(scene)
+        }
+    };
+    let scene = load()?;
     let screenshot = cli
         .screenshot
         .as_deref()
@@ -443,6 +450,7 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         shaders,
         screenshot_dir: Path::new(".").to_path_buf(),
         final_screenshot: screenshot,
+        reload: Box::new(load),
     };
     let (report, times) = framework::window::run_timed::<Demo>(options, config)?;
     println!(

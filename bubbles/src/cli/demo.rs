@@ -5,8 +5,11 @@
 //! a middle-button drag pans) and back; 1–5 switch the report's five render modes
 //! (figures 3–7), 6 the physical film (where it starts); F5 writes a screenshot; F6
 //! reloads the bubble shader (a broken shader keeps the last good one running and
-//! prints the error); Esc quits.
+//! prints the error); Esc quits. A `.hdr`, `.gltf`, `.glb` or `.obj` dropped onto the
+//! window is loaded, and the scene file is read again when it changes on disk; either
+//! way a file that fails keeps the scene as it was (`live_scene.rs`).
 
+use crate::cli::live_scene::{with_dropped, SceneWatch};
 use crate::cli::scene::Scene;
 use crate::render::app::{BubblesApp, Output};
 use crate::render::mode::RenderMode;
@@ -28,6 +31,8 @@ pub struct DemoConfig {
     pub final_screenshot: Option<OutputFile>,
     /// Where the shaders come from (a folder is re-read on F6).
     pub shaders: SourceDir,
+    /// Reads the scene file again, through the same resolver and flags as at start.
+    pub reload: Box<dyn Fn() -> std::result::Result<Scene, crate::Error>>,
 }
 
 /// How the mouse and keys move the camera.
@@ -49,6 +54,9 @@ pub struct Demo {
     screenshot_due: bool,
     size: (u32, u32),
     frames: u64,
+    /// The scene the app was built from (a drop or a reload changes a copy).
+    scene: Scene,
+    watch: Option<SceneWatch>,
 }
 
 /// Writes the screen to `path`; `new_only` refuses to replace a file that is there
@@ -66,6 +74,50 @@ fn save_screenshot(context: &GlContext, size: (u32, u32), path: &std::path::Path
     match written {
         Ok(()) => println!("wrote {}", path.display()),
         Err(e) => eprintln!("error: {e}"),
+    }
+}
+
+impl Demo {
+    /// The eye and the way it looks, absolute.
+    fn view(&self) -> (glam::Vec3, glam::Vec3) {
+        let front = self
+            .app
+            .world_ref()
+            .node(self.app.camera())
+            .transform()
+            .front();
+        (self.app.eye().as_vec3(), front)
+    }
+
+    /// The app built anew from `scene`, keeping the view, the time, the mode and the
+    /// camera's kind; when that fails, the app as it was and the error printed.
+    fn rebuild(&mut self, context: &GlContext, mut scene: Scene, what: &str) {
+        let (_, front) = self.view();
+        let mode = self.app.mode();
+        (scene.render.width, scene.render.height) = (self.size.0.max(1), self.size.1.max(1));
+        let built =
+            BubblesApp::with_shader_dir(context, scene.clone(), self.config.shaders.clone())
+                .and_then(|mut app| {
+                    app.set_camera(self.app.eye(), self.app.eye() + front.as_dvec3());
+                    app.set_time(self.app.time());
+                    app.set_mode(mode)?;
+                    Ok(app)
+                });
+        match built {
+            Ok(app) => {
+                self.app = app;
+                self.scene = scene;
+                let (world, node) = (self.app.world_ref(), self.app.camera());
+                self.navigation = match &self.navigation {
+                    Navigation::Fly(_) => Navigation::Fly(FlyCamera::new(world, node)),
+                    Navigation::Orbit(o) => {
+                        Navigation::Orbit(OrbitCamera::new(world, node, o.distance))
+                    }
+                };
+                println!("loaded {what}");
+            }
+            Err(e) => eprintln!("error: {e} (keeping the scene as it was)"),
+        }
     }
 }
 
@@ -101,10 +153,12 @@ impl WindowApp for Demo {
             app,
             navigation: Navigation::Fly(fly),
             orbit_distance: (c.target - c.position).length(),
-            config,
             screenshot_due: false,
             size,
             frames: 0,
+            watch: SceneWatch::new(&config.scene.file),
+            scene: config.scene.clone(),
+            config,
         })
     }
 
@@ -113,7 +167,21 @@ impl WindowApp for Demo {
         self.app.resize(size.0, size.1);
     }
 
-    fn update(&mut self, _context: &GlContext, input: &Input, dt: f32) -> Control {
+    fn update(&mut self, context: &GlContext, input: &Input, dt: f32) -> Control {
+        for path in &input.dropped {
+            let (eye, front) = self.view();
+            match with_dropped(&self.scene, path, eye, front) {
+                Ok(scene) => self.rebuild(context, scene, &path.display().to_string()),
+                Err(e) => eprintln!("error: {e} (nothing changed)"),
+            }
+        }
+        if let Some(path) = self.watch.as_mut().and_then(|w| w.changed()) {
+            let what = format!("{} (changed on disk)", path.display());
+            match (self.config.reload)() {
+                Ok(scene) => self.rebuild(context, scene, &what),
+                Err(e) => eprintln!("error: {e} (keeping the last good scene)"),
+            }
+        }
         let keys = [
             KeyCode::Digit1,
             KeyCode::Digit2,

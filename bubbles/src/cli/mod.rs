@@ -5,5 +5,6 @@ pub mod assets;
 pub mod commands;
 pub mod demo;
 pub mod frame_pattern;
+pub mod live_scene;
 pub mod scene;
 pub mod settings;

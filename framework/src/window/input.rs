@@ -24,6 +24,8 @@ pub struct Input {
     pub button_held: bool,
     /// Whether the middle button is held.
     pub middle_held: bool,
+    /// Files dropped onto the window since the last frame.
+    pub dropped: Vec<std::path::PathBuf>,
 }
 
 impl Input {
@@ -63,5 +65,6 @@ impl Input {
         self.drag = Vec2::ZERO;
         self.middle_drag = Vec2::ZERO;
         self.scroll = 0.0;
+        self.dropped.clear();
     }
 }

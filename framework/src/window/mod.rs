@@ -377,6 +377,7 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
                     MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
                 };
             }
+            WindowEvent::DroppedFile(path) => self.input.dropped.push(path),
             WindowEvent::RedrawRequested => self.frame(event_loop),
             _ => {}
         }
