@@ -311,6 +311,28 @@ fn render_stats_report_the_frame_time_and_the_passes_gpu_time() {
     assert!(o.status.success(), "{}", text(&o));
     // Four frames, the first (start-up) not counted.
     assert_eq!(frame_time_line(&text(&o)).2, 3);
+    // The report's scheme: every face of the six maps, 128², every frame; and what the
+    // adaptive schedule's cost model makes of those captures.
+    let t = text(&o);
+    assert!(
+        t.contains("cube faces rendered: 36 (6 probes, ")
+            && t.contains(&format!("{} texels)", 36 * 128 * 128)),
+        "{t}"
+    );
+    let model = t
+        .lines()
+        .find(|l| l.starts_with("cost model (capture_cost.rs)"))
+        .unwrap_or_else(|| panic!("no cost model line: {t}"));
+    let captures: f64 = model
+        .split("captures ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(captures > 0.0 && captures.is_finite(), "{model}");
     let o = bubbles(&[&["render", "--pass-times"][..], &args].concat());
     let t = text(&o);
     assert!(o.status.success(), "{t}");

@@ -110,13 +110,31 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
     };
     // A sequence writes each frame whole (staged, then renamed) as it is drawn; an
     // error stops at that frame and keeps the frames before it.
+    // The schedule's cost estimates of each frame (`capture_cost.rs`), for --stats.
+    // With the counts they come from, to fit the model against frame times.
+    let mut estimates: Vec<[f64; 5]> = Vec::new();
+    let mut estimate = |app: &BubblesApp| {
+        let s = app.stats();
+        estimates.push([
+            s.main_view_ms_estimated as f64,
+            s.capture_ms_estimated as f64,
+            s.probes_captured as f64,
+            s.capture_view_draws as f64,
+            s.capture_texels as f64,
+        ]);
+    };
     let wrote = match &outputs {
         RenderOutput::One(out) => {
-            out.write_png(&simulate(&mut app, frames, time, measure, |_, _| Ok(()))?)?;
+            let image = simulate(&mut app, frames, time, measure, |app, _| {
+                estimate(app);
+                Ok(())
+            })?;
+            out.write_png(&image)?;
             args.out.display().to_string()
         }
         RenderOutput::Frames(files) => {
             simulate(&mut app, frames, time, measure, |app, k| {
+                estimate(app);
                 Ok(files[k as usize].write_png(&app.read_image()?)?)
             })?;
             let (first, last) = (&files[0], &files[files.len() - 1]);
@@ -151,7 +169,10 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
             .map(|(n, why)| format!("{n} ({why:?})"))
             .collect();
         println!("passes skipped ({}): {}", skipped.len(), skipped.join(", "));
-        println!("cube faces rendered: {}", s.cube_faces);
+        println!(
+            "cube faces rendered: {} ({} probes, {} views drawn, {} texels)",
+            s.cube_faces, s.probes_captured, s.capture_view_draws, s.capture_texels
+        );
         if s.faces_relit + s.faces_recomposited > 0 {
             println!(
                 "  on kept G-buffers: {} re-lit, {} re-composited ({} with a G-buffer pass)",
@@ -167,6 +188,18 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
         match FrameSummary::of(times.all_ms().get(1..).unwrap_or_default()) {
             Some(s) => println!("frame time: {s} (the first frame, start-up, not counted)"),
             None => println!("frame time: one frame is start-up alone (give --frames 2 or more)"),
+        }
+        if let Some(later) = estimates.get(1..).filter(|e| !e.is_empty()) {
+            let mean = |k: usize| later.iter().map(|e| e[k]).sum::<f64>() / later.len() as f64;
+            println!(
+                "cost model (capture_cost.rs), mean a frame after the first: main view {:.1} ms, \
+                 captures {:.1} ms ({:.1} probes, {:.0} views drawn, {:.0} texels)",
+                mean(0),
+                mean(1),
+                mean(2),
+                mean(3),
+                mean(4)
+            );
         }
         let memory = app.memory_estimate();
         println!(

@@ -156,6 +156,8 @@ impl Reflections {
         let size = self.probes[p].size();
         ctx.stats.capture_ms_estimated += capture_ms(size, per_face, faces.len());
         ctx.stats.capture_view_draws += views_drawn;
+        ctx.stats.probes_captured += 1;
+        ctx.stats.capture_texels += faces.len() as u64 * (size as u64).pow(2);
         let done = ctx.gpu.deferred.stats();
         ctx.stats.cube_faces += faces.len() as u32;
         ctx.stats.faces_geometry += done.scenes - before.scenes;

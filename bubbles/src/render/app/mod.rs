@@ -103,6 +103,10 @@ pub struct FrameStats {
     pub view_draws: u32,
     /// Of those, in the cube-map captures.
     pub capture_view_draws: u32,
+    /// Probes captured (each at least one face).
+    pub probes_captured: u32,
+    /// Texels of the faces captured.
+    pub capture_texels: u64,
     /// The captures' cost as `capture_cost.rs` estimates it from their counts, ms.
     pub capture_ms_estimated: f32,
     /// The main view's estimated cost the adaptive budget was a share of, ms (from
