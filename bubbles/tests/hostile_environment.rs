@@ -106,6 +106,9 @@ fn a_bench_refused_by_the_budget_leaves_no_folder() {
             out.to_str().unwrap(),
             "--memory-budget",
             "16MiB",
+            // The row whose 256² faces the smallest budget cannot hold at this size.
+            "--configs",
+            "face-256",
         ],
         &[],
     );

@@ -321,7 +321,10 @@ impl fmt::Display for ReflectionSettings {
             } => {
                 write!(f, "adaptive (error budget {error_budget}")?;
                 if budget_share > 0.0 {
-                    write!(f, ", captures ≤ {budget_share}× the main view by the cost model")?;
+                    write!(
+                        f,
+                        ", captures ≤ {budget_share}× the main view by the cost model"
+                    )?;
                 }
                 write!(f, ")")?;
             }
