@@ -72,6 +72,45 @@ fn simulate(
     app.read_image()
 }
 
+/// One frame's estimates by the adaptive schedule's cost model (`capture_cost.rs`) and
+/// the captures' counts they come from: what `--stats` sets beside the frame time.
+#[derive(Clone, Copy, Default)]
+struct CostSample {
+    main_view_ms: f64,
+    captures_ms: f64,
+    probes: f64,
+    views: f64,
+    texels: f64,
+}
+
+impl CostSample {
+    fn of(app: &BubblesApp) -> Self {
+        let s = app.stats();
+        CostSample {
+            main_view_ms: s.main_view_ms_estimated as f64,
+            captures_ms: s.capture_ms_estimated as f64,
+            probes: s.probes_captured as f64,
+            views: s.capture_view_draws as f64,
+            texels: s.capture_texels as f64,
+        }
+    }
+
+    /// The mean of `samples`; `None` for none.
+    fn mean(samples: &[CostSample]) -> Option<CostSample> {
+        let n = samples.len() as f64;
+        (n > 0.0).then(|| {
+            let sum = |f: fn(&CostSample) -> f64| samples.iter().map(f).sum::<f64>() / n;
+            CostSample {
+                main_view_ms: sum(|c| c.main_view_ms),
+                captures_ms: sum(|c| c.captures_ms),
+                probes: sum(|c| c.probes),
+                views: sum(|c| c.views),
+                texels: sum(|c| c.texels),
+            }
+        })
+    }
+}
+
 /// Where `render` writes: one PNG, or one a frame.
 enum RenderOutput {
     One(OutputFile),
@@ -108,21 +147,10 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
         pass_times: args.pass_times,
         sequence: matches!(outputs, RenderOutput::Frames(_)),
     };
+    let mut costs: Vec<CostSample> = Vec::new();
+    let mut estimate = |app: &BubblesApp| costs.push(CostSample::of(app));
     // A sequence writes each frame whole (staged, then renamed) as it is drawn; an
     // error stops at that frame and keeps the frames before it.
-    // The schedule's cost estimates of each frame (`capture_cost.rs`), for --stats.
-    // With the counts they come from, to fit the model against frame times.
-    let mut estimates: Vec<[f64; 5]> = Vec::new();
-    let mut estimate = |app: &BubblesApp| {
-        let s = app.stats();
-        estimates.push([
-            s.main_view_ms_estimated as f64,
-            s.capture_ms_estimated as f64,
-            s.probes_captured as f64,
-            s.capture_view_draws as f64,
-            s.capture_texels as f64,
-        ]);
-    };
     let wrote = match &outputs {
         RenderOutput::One(out) => {
             let image = simulate(&mut app, frames, time, measure, |app, _| {
@@ -189,16 +217,11 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
             Some(s) => println!("frame time: {s} (the first frame, start-up, not counted)"),
             None => println!("frame time: one frame is start-up alone (give --frames 2 or more)"),
         }
-        if let Some(later) = estimates.get(1..).filter(|e| !e.is_empty()) {
-            let mean = |k: usize| later.iter().map(|e| e[k]).sum::<f64>() / later.len() as f64;
+        if let Some(m) = costs.get(1..).and_then(CostSample::mean) {
             println!(
                 "cost model (capture_cost.rs), mean a frame after the first: main view {:.1} ms, \
                  captures {:.1} ms ({:.1} probes, {:.0} views drawn, {:.0} texels)",
-                mean(0),
-                mean(1),
-                mean(2),
-                mean(3),
-                mean(4)
+                m.main_view_ms, m.captures_ms, m.probes, m.views, m.texels
             );
         }
         let memory = app.memory_estimate();

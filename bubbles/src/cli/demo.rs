@@ -78,7 +78,8 @@ fn save_screenshot(context: &GlContext, size: (u32, u32), path: &std::path::Path
 }
 
 impl Demo {
-    /// The eye and the way it looks, absolute.
+    /// The eye in the scene file's coordinates (without its world offset) and the way
+    /// it looks.
     fn view(&self) -> (glam::Vec3, glam::Vec3) {
         let front = self
             .app
@@ -86,13 +87,14 @@ impl Demo {
             .node(self.app.camera())
             .transform()
             .front();
-        (self.app.eye().as_vec3(), front)
+        let offset = glam::DVec3::from_array(self.scene.render.world_offset);
+        ((self.app.eye() - offset).as_vec3(), front)
     }
 
     /// The app built anew from `scene`, keeping the view, the time, the mode and the
     /// camera's kind; when that fails, the app as it was and the error printed.
     fn rebuild(&mut self, context: &GlContext, mut scene: Scene, what: &str) {
-        let (_, front) = self.view();
+        let front = self.view().1;
         let mode = self.app.mode();
         (scene.render.width, scene.render.height) = (self.size.0.max(1), self.size.1.max(1));
         let built =
