@@ -26,6 +26,13 @@
 //! exact surface), had 3.2 ms a capture, 0.057 a view and 0.00074 a texel: a capture
 //! cost about twice what it does now, and the difference was the bubbles' shading
 //! (`shaders/bubbles/common/bubble_variant.glsl`).
+//!
+//! Checked against whole frames' wall time since (docs/notebook.md, *Fast again, second
+//! pass*; `render --stats` prints these estimates and the counts beside the frame time),
+//! the constants are off: the main view is estimated at 1.7–2.7 times its cost and the
+//! captures at 0.3–0.8 of theirs, most of all where faces draw many other bubbles. The
+//! schedule's choices only use the ratios, but the share it is given is therefore not a
+//! share of time; a refit that counts bubble views apart is the open work.
 
 /// The fixed part of one probe's capture (its passes' set-up, the mip levels), shared
 /// by the faces captured with it.
