@@ -234,3 +234,47 @@ fn a_sun_past_half_floats_range_leaves_every_target_finite() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// The shipped showcase (`assets/scenes/showcase.toml`: the sharp Venice Sunset panorama,
+/// the ogre, the glTF shoe, four bubbles) in the physical film, small, on both backends:
+/// the sun sits low on the right, warm, and the photograph shows through.
+#[test]
+fn the_showcase_scene_shows_its_sunset() {
+    let mut s = scene::load(&repo_root().join("assets/scenes/showcase.toml")).unwrap();
+    (s.render.width, s.render.height) = (160, 90);
+    s.render.mode = bubbles::render::mode::RenderMode::Physical;
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, s.clone()).unwrap();
+        let image = app.simulate(2, 4.0).unwrap();
+        let (w, h) = image.dimensions();
+        // The sun: the warmest of the bright pixels (red and green near full, blue low;
+        // the white haze above the horizon is as bright but not warm).
+        let warmth = |p: &image::Rgba<u8>| {
+            let [r, g, b, _] = p.0.map(i32::from);
+            if r + g > 400 {
+                r - b
+            } else {
+                i32::MIN
+            }
+        };
+        let (x, y, sun) = image
+            .enumerate_pixels()
+            .max_by_key(|(_, _, p)| warmth(p))
+            .map(|(x, y, p)| (x, y, *p))
+            .unwrap();
+        assert!(
+            x > w * 3 / 4 && (h * 3 / 10..h / 2).contains(&y),
+            "{backend:?}: the sun at {x},{y} {:?}",
+            sun.0
+        );
+        assert!(warmth(&sun) > 100, "{backend:?}: a warm sun {:?}", sun.0);
+        let distinct: std::collections::HashSet<_> = image.pixels().map(|p| p.0).collect();
+        assert!(
+            distinct.len() > 1000,
+            "{backend:?}: {} colours",
+            distinct.len()
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
