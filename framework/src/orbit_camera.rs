@@ -51,7 +51,7 @@ impl OrbitCamera {
             node,
             yaw: (-front.x).atan2(-front.z),
             pitch: front.y.clamp(-1.0, 1.0).asin(),
-            distance: sanitised(distance, DISTANCE_RANGE.1),
+            distance: sanitised(distance),
             sensitivity: 0.005,
         }
     }
@@ -75,8 +75,7 @@ impl OrbitCamera {
         let limit = 89f32.to_radians();
         self.yaw -= input.rotate.x * self.sensitivity;
         self.pitch = (self.pitch - input.rotate.y * self.sensitivity).clamp(-limit, limit);
-        let far = DISTANCE_RANGE.1;
-        self.distance = sanitised(self.distance * (-DOLLY_PER_STEP * input.dolly).exp(), far);
+        self.distance = sanitised(self.distance * (-DOLLY_PER_STEP * input.dolly).exp());
         let rotation = self.rotation();
         let t = world.transform_mut(self.node);
         t.set_rotation(rotation);
@@ -84,12 +83,12 @@ impl OrbitCamera {
     }
 }
 
-/// A finite distance within the range (a NaN or a non-positive one: the nearest).
-fn sanitised(distance: f32, far: f32) -> f32 {
-    if distance.is_finite() && distance > 0.0 {
-        distance.clamp(DISTANCE_RANGE.0, far)
-    } else {
+/// The distance within the range (an infinite one the farthest, a NaN the nearest).
+fn sanitised(distance: f32) -> f32 {
+    if distance.is_nan() {
         DISTANCE_RANGE.0
+    } else {
+        distance.clamp(DISTANCE_RANGE.0, DISTANCE_RANGE.1)
     }
 }
 
