@@ -1,7 +1,7 @@
 //! The desktop demo: the scene in a window with the course's fly camera.
 //!
 //! Keys: WASD + Q/E fly, drag with a mouse button to look, Shift runs; O switches to
-//! orbiting the scene's target as a model viewer does (drag orbits, the wheel dollies,
+//! orbiting the point ahead as a model viewer does (drag orbits, the wheel dollies,
 //! a middle-button drag pans) and back; 1–5 switch the report's five render modes
 //! (figures 3–7), 6 the physical film (where it starts); F5 writes a screenshot; F6
 //! reloads the bubble shader (a broken shader keeps the last good one running and
