@@ -34,14 +34,15 @@ struct Measure<'a> {
 
 /// Runs `frames` frames ending at `time`, with a progress bar on a terminal for long runs
 /// and sequences, measuring what `measure` asks; `each` gets the app and the frame's
-/// index after every frame (a sequence writes it). Returns the last frame's image.
+/// index after every frame (a sequence writes it). The last frame stays in the app's
+/// image target (`read_image`).
 fn simulate(
     app: &mut BubblesApp,
     frames: u32,
     time: f64,
     measure: Measure,
     mut each: impl FnMut(&mut BubblesApp, u32) -> Result<(), Error>,
-) -> Result<image::RgbaImage, Error> {
+) -> Result<(), Error> {
     let Measure {
         mut times,
         pass_times,
@@ -68,8 +69,7 @@ fn simulate(
         Ok(())
     });
     bar.finish_and_clear();
-    run?;
-    app.read_image()
+    run
 }
 
 /// One frame's estimates by the adaptive schedule's cost model (`capture_cost.rs`) and
@@ -153,11 +153,11 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
     // error stops at that frame and keeps the frames before it.
     let wrote = match &outputs {
         RenderOutput::One(out) => {
-            let image = simulate(&mut app, frames, time, measure, |app, _| {
+            simulate(&mut app, frames, time, measure, |app, _| {
                 estimate(app);
                 Ok(())
             })?;
-            out.write_png(&image)?;
+            out.write_png(&app.read_image()?)?;
             args.out.display().to_string()
         }
         RenderOutput::Frames(files) => {
@@ -299,8 +299,8 @@ fn write_figures(args: &FiguresArgs, scene: Scene) -> Result<(), Error> {
     let mut staged = Vec::new();
     for (mode, out) in RenderMode::ALL.into_iter().zip(&outputs) {
         app.set_mode(mode)?;
-        let image = simulate(&mut app, frames, time, Measure::default(), |_, _| Ok(()))?;
-        staged.push(out.stage_png(&image)?);
+        simulate(&mut app, frames, time, Measure::default(), |_, _| Ok(()))?;
+        staged.push(out.stage_png(&app.read_image()?)?);
     }
     commit_all(staged)?;
     for out in &outputs {
@@ -486,6 +486,12 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
             Ok(scene)
         }
     };
+    // Before the first read: an edit from here on is seen by the window.
+    let watch = cli
+        .scene
+        .scene
+        .as_deref()
+        .and_then(crate::cli::live_scene::SceneWatch::new);
     let scene = load()?;
     let screenshot = cli
         .screenshot
@@ -507,6 +513,7 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         screenshot_dir: Path::new(".").to_path_buf(),
         final_screenshot: screenshot,
         reload: Box::new(load),
+        watch,
     };
     let (report, times) = framework::window::run_timed::<Demo>(options, config)?;
     println!(

@@ -33,6 +33,9 @@ pub struct DemoConfig {
     pub shaders: SourceDir,
     /// Reads the scene file again, through the same resolver and flags as at start.
     pub reload: Box<dyn Fn() -> std::result::Result<Scene, crate::Error>>,
+    /// The scene file's time as it was before it was first read (so an edit made
+    /// while the window opens is seen), when it is a file on disk.
+    pub watch: Option<SceneWatch>,
 }
 
 /// How the mouse and keys move the camera.
@@ -138,7 +141,7 @@ impl WindowApp for Demo {
     type Config = DemoConfig;
     type Output = DemoReport;
 
-    fn init(context: &GlContext, size: (u32, u32), config: DemoConfig) -> Result<Self> {
+    fn init(context: &GlContext, size: (u32, u32), mut config: DemoConfig) -> Result<Self> {
         let mut scene = config.scene.clone();
         (scene.render.width, scene.render.height) = (size.0.max(1), size.1.max(1));
         let app =
@@ -158,7 +161,7 @@ impl WindowApp for Demo {
             screenshot_due: false,
             size,
             frames: 0,
-            watch: SceneWatch::new(&config.scene.file),
+            watch: config.watch.take(),
             scene: config.scene.clone(),
             config,
         })
