@@ -382,19 +382,19 @@ fn wait_for_line(
     panic!("no line with '{text}' within a minute; the demo said:\n{seen}");
 }
 
-#[test]
-fn the_window_reads_its_scene_again_when_the_file_changes_and_keeps_it_when_it_breaks() {
+/// The window demo running under `display` in `folder` with `args` (until it is told to
+/// stop), and its output's lines, stdout and stderr together.
+fn spawn_demo(
+    display: &XDisplay,
+    folder: &Path,
+    args: &[&str],
+) -> (std::process::Child, std::sync::mpsc::Receiver<String>) {
     use std::io::BufRead;
-    let display = XDisplay::get();
-    let d = dir("reload");
-    let scene = d.join("s.toml");
-    let bubble = "[[bubble]]\ncenter = [0, 1.7, 0]\nradius = 0.6\n";
-    std::fs::write(&scene, format!("[reflections]\npreset = \"off\"\n{bubble}")).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_bubbles"))
-        .args(["--width", "160", "--height", "90", "--scene", s(&scene)])
+        .args(args)
         .args(["--exit-after", "1000000"])
         .env("DISPLAY", &display.display)
-        .current_dir(&d)
+        .current_dir(folder)
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -414,6 +414,113 @@ fn the_window_reads_its_scene_again_when_the_file_changes_and_keeps_it_when_it_b
             }
         });
     }
+    (child, lines)
+}
+
+/// Types `keys` (xdotool's names: `F1`, `ctrl+s`) into the demo's window on `display`.
+fn press_keys(display: &XDisplay, keys: &[&str]) {
+    let xdotool = |args: &[&str]| {
+        let o = Command::new("xdotool")
+            .args(args)
+            .env("DISPLAY", &display.display)
+            .output()
+            .unwrap_or_else(|e| panic!("xdotool ({e}); Debian: apt-get install xdotool"));
+        assert!(o.status.success(), "xdotool {args:?}: {}", text(&o));
+        String::from_utf8_lossy(&o.stdout).trim().to_string()
+    };
+    let window = xdotool(&["search", "--sync", "--name", "^Bubbles"]);
+    let window = window.lines().next().unwrap_or_default().to_string();
+    xdotool(&["windowfocus", "--sync", &window]);
+    for key in keys {
+        xdotool(&["key", "--delay", "50", key]);
+    }
+}
+
+#[test]
+fn the_panel_opens_saves_the_running_scene_and_render_draws_what_the_window_showed() {
+    let display = XDisplay::get();
+    let d = dir("panel");
+    let scene = d.join("s.toml");
+    // Reflections of the other bubbles fill over a first frame; without them a saved
+    // view renders from a single frame as the window shows it.
+    let text_of_scene = "[render]\ncube_size = 16\nreflect_bubbles = false\n\
+        [reflections]\npreset = \"every-frame\"\n\
+        [[bubble]]\ncenter = [0, 1.7, 0]\nradius = 0.8\n";
+    std::fs::write(&scene, text_of_scene).unwrap();
+    let args = ["--width", "240", "--height", "140", "--scene", s(&scene)];
+    let more = [
+        "--no-panel",
+        "--save-to",
+        "saved.toml",
+        "--screenshot-ui",
+        "ui.png",
+    ];
+    let (mut child, lines) = spawn_demo(&display, &d, &[&args[..], &more[..]].concat());
+    let mut seen = String::new();
+    wait_for_line(&lines, "WASD", &mut seen);
+    press_keys(&display, &["F1"]);
+    wait_for_line(&lines, "panel open", &mut seen);
+    // A value changed from the keyboard, which the panel shows; Ctrl+S is the panel's.
+    press_keys(&display, &["2"]);
+    wait_for_line(&lines, "mode: noise", &mut seen);
+    press_keys(&display, &["ctrl+s"]);
+    let saved = wait_for_line(&lines, "saved", &mut seen);
+    assert!(saved.contains("saved.toml"), "{saved}");
+    press_keys(&display, &["Escape"]);
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{seen}");
+    let written = std::fs::read_to_string(d.join("saved.toml")).unwrap();
+    assert!(written.contains("mode = \"noise\""), "{written}");
+    // The saved scene renders what the window showed when it was saved.
+    let frame = image::open(d.join("saved.png")).unwrap().to_rgba8();
+    assert_eq!(frame.dimensions(), (240, 140));
+    let out = d.join("again.png");
+    let o = bubbles(&[
+        "render",
+        "--scene",
+        s(&d.join("saved.toml")),
+        "--out",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let again = image::open(&out).unwrap().to_rgba8();
+    // The same code on llvmpipe (the goldens' mean gate), but for the view: the fly
+    // camera's yaw and pitch come back as a look-at of the written eye and target, in
+    // f32, which moves an edge by a few levels (measured: at most 6 levels, 1 pixel of
+    // 33 600 over 4, ꟻLIP mean 4e-5).
+    let err = image_error(&frame, &again);
+    let (over_4, _) = integration_tests::differing_pixels(&frame, &again, 4);
+    let gate = integration_tests::SAME_RENDERER;
+    assert!(
+        err.flip_mean <= gate.mean && err.max_diff <= 16 && over_4 <= 8,
+        "window frame against render of the saved scene: {err:?}, {over_4} px over 4"
+    );
+    // The panel was on screen: on the left of the last frame with it, egui's dark grey
+    // panel; the frame without it has the courtyard there.
+    let grey = |img: &image::RgbaImage| {
+        let column = (0..140).map(|y| img.get_pixel(20, y).0);
+        column
+            .filter(|&[r, g, b, _]| r.max(g).max(b) < 70 && r.abs_diff(g) < 8 && g.abs_diff(b) < 8)
+            .count()
+    };
+    let ui = image::open(d.join("ui.png")).unwrap().to_rgba8();
+    assert!(
+        grey(&ui) > 100 && grey(&frame) < 40,
+        "{} {}",
+        grey(&ui),
+        grey(&frame)
+    );
+}
+
+#[test]
+fn the_window_reads_its_scene_again_when_the_file_changes_and_keeps_it_when_it_breaks() {
+    let display = XDisplay::get();
+    let d = dir("reload");
+    let scene = d.join("s.toml");
+    let bubble = "[[bubble]]\ncenter = [0, 1.7, 0]\nradius = 0.6\n";
+    std::fs::write(&scene, format!("[reflections]\npreset = \"off\"\n{bubble}")).unwrap();
+    let args = ["--width", "160", "--height", "90", "--scene", s(&scene)];
+    let (mut child, lines) = spawn_demo(&display, &d, &args);
     let mut seen = String::new();
     wait_for_line(&lines, "WASD", &mut seen);
     // Each edit is dated seconds ahead, so a file system's coarse times still differ.

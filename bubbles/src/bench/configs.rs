@@ -17,13 +17,14 @@ pub fn bench_scene(n: usize) -> Result<Scene, Error> {
     s.render.mode = RenderMode::Final;
     s.animated = true;
     let shrink = (16.0 / n.max(1) as f32).cbrt().min(1.5);
-    s.bubbles = Scatter {
+    let scatter = Scatter {
         count: n as u32,
         seed: 0,
         region: Scatter::COURTYARD,
         radius: Scatter::RADII.map(|r| r * shrink),
-    }
-    .bubbles(0);
+    };
+    s.bubbles = scatter.bubbles(0);
+    s.scatter = Some(scatter);
     Ok(s)
 }
 
@@ -163,16 +164,16 @@ pub const ROWS: [RowSpec; 22] = [
         "what drawing bubbles into faces as meshes saves and loses",
     ),
     (
-        "adaptive-budget-0.2",
+        "adaptive-budget-0.5",
         "adaptive",
-        "schedule.budget_share = 0.2",
+        "schedule.budget_share = 0.5",
         Look::Reference,
         "a smaller capture budget",
     ),
     (
-        "adaptive-budget-0.6",
+        "adaptive-budget-1.5",
         "adaptive",
-        "schedule.budget_share = 0.6",
+        "schedule.budget_share = 1.5",
         Look::Reference,
         "a larger capture budget",
     ),

@@ -35,9 +35,18 @@ pub struct Cli {
     /// Close the window after this many frames.
     #[arg(long)]
     pub exit_after: Option<u64>,
-    /// Write the last frame here when the window closes.
+    /// Write the last frame here when the window closes (without the panel).
     #[arg(long)]
     pub screenshot: Option<PathBuf>,
+    /// Write the last frame the panel was drawn over here when the window closes.
+    #[arg(long, value_name = "FILE")]
+    pub screenshot_ui: Option<PathBuf>,
+    /// Start with the panel closed (F1 opens it).
+    #[arg(long)]
+    pub no_panel: bool,
+    /// Where the panel's Save (Ctrl+S) writes the running scene [default: bubbles-saved.toml].
+    #[arg(long, value_name = "FILE")]
+    pub save_to: Option<PathBuf>,
     /// Resize the window through these sizes, WxH,WxH,… (tests; 0x0 is a minimise).
     #[arg(long, hide = true, value_parser = parse_sizes)]
     pub resize_script: Option<Sizes>,
@@ -199,6 +208,10 @@ pub struct RenderArgs {
     /// first (GL timer queries; they serialise the frame, so its frame time is higher).
     #[arg(long)]
     pub pass_times: bool,
+    /// Write each capture's wall time and counts, and each frame's, to this CSV (for
+    /// fitting the adaptive schedule's cost model: docs/reflections.md).
+    #[arg(long, value_name = "CSV")]
+    pub capture_log: Option<PathBuf>,
 }
 
 #[derive(Args)]

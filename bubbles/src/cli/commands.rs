@@ -7,6 +7,7 @@ use crate::cli::demo::{Demo, DemoConfig};
 use crate::cli::frame_pattern::FramePattern;
 use crate::cli::scene::{self, Scene};
 use crate::physics::{gradient, thin_film};
+use crate::reflections::capture_timing::{self, FrameTiming};
 use crate::render::app::BubblesApp;
 use crate::render::memory;
 use crate::render::mode::RenderMode;
@@ -70,6 +71,31 @@ fn simulate(
     });
     bar.finish_and_clear();
     run
+}
+
+/// The frames of a `--capture-log` run, each with its wall time (the frames are
+/// finished, so the time between two calls of `frame_done` is one frame's).
+#[derive(Default)]
+struct CaptureLog {
+    frames: Vec<FrameTiming>,
+    last: Option<std::time::Instant>,
+}
+
+impl CaptureLog {
+    fn frame_done(&mut self, app: &mut BubblesApp) {
+        let now = std::time::Instant::now();
+        let s = app.stats();
+        let (w, h) = app.size();
+        self.frames.push(FrameTiming {
+            frame: self.frames.len() as u32,
+            wall_ms: self.last.map_or(0.0, |t| (now - t).as_secs_f64() * 1e3),
+            pixels: w * h,
+            main_view_draws: s.main_view_draws,
+            bubble_coverage: s.bubble_coverage,
+            captures: app.take_capture_timings(),
+        });
+        self.last = Some(now);
+    }
 }
 
 /// One frame's estimates by the adaptive schedule's cost model (`capture_cost.rs`) and
@@ -140,15 +166,29 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
     let outputs = RenderOutput::check(&args.out, frames)?;
     let shaders = args.scene.shader_dir()?;
     let context = HeadlessContext::new(args.backend)?;
+    let log_file = args
+        .capture_log
+        .as_deref()
+        .map(OutputFile::check)
+        .transpose()?;
     let mut app = BubblesApp::with_shader_dir(&context, scene, shaders)?;
     let mut times = FrameTimes::new();
+    let mut log = log_file.as_ref().map(|_| {
+        app.time_captures();
+        CaptureLog::default()
+    });
     let measure = Measure {
-        times: args.stats.then_some(&mut times),
+        times: (args.stats || log.is_some()).then_some(&mut times),
         pass_times: args.pass_times,
         sequence: matches!(outputs, RenderOutput::Frames(_)),
     };
     let mut costs: Vec<CostSample> = Vec::new();
-    let mut estimate = |app: &BubblesApp| costs.push(CostSample::of(app));
+    let mut estimate = |app: &mut BubblesApp| {
+        costs.push(CostSample::of(app));
+        if let Some(log) = log.as_mut() {
+            log.frame_done(app);
+        }
+    };
     // A sequence writes each frame whole (staged, then renamed) as it is drawn; an
     // error stops at that frame and keeps the frames before it.
     let wrote = match &outputs {
@@ -174,6 +214,14 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
             )
         }
     };
+    if let (Some(file), Some(log)) = (&log_file, &log) {
+        file.write(capture_timing::to_csv(&log.frames).as_bytes())?;
+        println!(
+            "wrote {} ({} frames)",
+            file.path().display(),
+            log.frames.len()
+        );
+    }
     let s = app.stats();
     println!(
         "{}: wrote {} ({} cube faces, {} bubble draws, {} draw calls in the last frame)",
@@ -498,9 +546,17 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         .as_deref()
         .map(OutputFile::check)
         .transpose()?;
+    let panel_screenshot = cli
+        .screenshot_ui
+        .as_deref()
+        .map(OutputFile::check)
+        .transpose()?;
+    if let (Some(a), Some(b)) = (&screenshot, &panel_screenshot) {
+        framework::output_file::check_distinct(&[a, b])?;
+    }
     let shaders = cli.scene.shader_dir()?;
     let options = framework::window::WindowOptions {
-        title: "Bubbles".into(),
+        title: "Bubbles (F1: panel)".into(),
         size: (scene.render.width, scene.render.height),
         vsync: true,
         max_frames: cli.exit_after,
@@ -512,6 +568,12 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         shaders,
         screenshot_dir: Path::new(".").to_path_buf(),
         final_screenshot: screenshot,
+        panel_screenshot,
+        panel_open: !cli.no_panel,
+        save_path: cli
+            .save_to
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("bubbles-saved.toml")),
         reload: Box::new(load),
         watch,
     };

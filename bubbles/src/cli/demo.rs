@@ -5,12 +5,15 @@
 //! a middle-button drag pans) and back; 1–5 switch the report's five render modes
 //! (figures 3–7), 6 the physical film (where it starts); F5 writes a screenshot; F6
 //! reloads the bubble shader (a broken shader keeps the last good one running and
-//! prints the error); Esc quits. A `.hdr`, `.gltf`, `.glb` or `.obj` dropped onto the
+//! prints the error); F1 shows and hides the panel (`panel/`: timings, settings, Save;
+//! Ctrl+S saves); Esc quits. A `.hdr`, `.gltf`, `.glb` or `.obj` dropped onto the
 //! window is loaded, and the scene file is read again when it changes on disk; either
-//! way a file that fails keeps the scene as it was (`live_scene.rs`).
+//! way a file that fails keeps the scene as it was (`live_scene.rs`), and the error is
+//! printed and shown in the panel.
 
 use crate::cli::live_scene::{with_dropped, SceneWatch};
-use crate::cli::scene::Scene;
+use crate::cli::panel::{Action, Panel, Shown};
+use crate::cli::scene::{write, Scene};
 use crate::render::app::{BubblesApp, Output};
 use crate::render::mode::RenderMode;
 use framework::fly_camera::FlyCamera;
@@ -29,6 +32,12 @@ pub struct DemoConfig {
     /// Write the last frame here when the window closes (for tests); checked before
     /// the window opens.
     pub final_screenshot: Option<OutputFile>,
+    /// Write the last frame the panel was drawn over here when the window closes.
+    pub panel_screenshot: Option<OutputFile>,
+    /// Whether the panel starts open.
+    pub panel_open: bool,
+    /// Where the panel's Save writes, until the user types another path.
+    pub save_path: PathBuf,
     /// Where the shaders come from (a folder is re-read on F6).
     pub shaders: SourceDir,
     /// Reads the scene file again, through the same resolver and flags as at start.
@@ -60,6 +69,17 @@ pub struct Demo {
     /// The scene the app was built from (a drop or a reload changes a copy).
     scene: Scene,
     watch: Option<SceneWatch>,
+    panel: Panel,
+    /// What the panel asked for last frame, done in the next `update` (which has the
+    /// context a rebuild needs).
+    actions: Vec<Action>,
+    /// The fly camera's speed, kept when the app is built again.
+    fly_speed: f32,
+    /// The last frame with the panel, when a `panel_screenshot` is wanted.
+    panel_frame: Option<image::RgbaImage>,
+    /// When the last frame began (the panel graphs the wall time between frames; the
+    /// loop's `dt` is clamped for the simulation's sake).
+    frame_start: Option<std::time::Instant>,
 }
 
 /// Writes the screen to `path`; `new_only` refuses to replace a file that is there
@@ -94,8 +114,14 @@ impl Demo {
         ((self.app.eye() - offset).as_vec3(), front)
     }
 
+    /// Says what failed, on the terminal and in the panel.
+    fn report_error(&mut self, message: String) {
+        eprintln!("error: {message}");
+        self.panel.error = Some(message);
+    }
+
     /// The app built anew from `scene`, keeping the view, the time, the mode and the
-    /// camera's kind; when that fails, the app as it was and the error printed.
+    /// camera's kind; when that fails, the app as it was and the error reported.
     fn rebuild(&mut self, context: &GlContext, mut scene: Scene, what: &str) {
         let front = self.view().1;
         let mode = self.app.mode();
@@ -114,14 +140,100 @@ impl Demo {
                 self.scene = scene;
                 let (world, node) = (self.app.world_ref(), self.app.camera());
                 self.navigation = match &self.navigation {
-                    Navigation::Fly(_) => Navigation::Fly(FlyCamera::new(world, node)),
+                    Navigation::Fly(_) => Navigation::Fly(self.fly_camera(world, node)),
                     Navigation::Orbit(o) => {
                         Navigation::Orbit(OrbitCamera::new(world, node, o.distance))
                     }
                 };
                 println!("loaded {what}");
+                self.panel.status = Some(format!("loaded {what}"));
             }
-            Err(e) => eprintln!("error: {e} (keeping the scene as it was)"),
+            Err(e) => self.report_error(format!("{e} (keeping the scene as it was)")),
+        }
+    }
+
+    fn fly_camera(&self, world: &framework::World, node: framework::NodeId) -> FlyCamera {
+        let mut fly = FlyCamera::new(world, node);
+        fly.speed = self.fly_speed;
+        fly
+    }
+
+    /// The scene as it runs now — the window's size, the view, the time, the mode — as
+    /// `render --scene` would need it to draw this frame.
+    fn running_scene(&self) -> Scene {
+        let mut s = self.app.scene.clone();
+        let (eye, front) = self.view();
+        let distance = match &self.navigation {
+            Navigation::Orbit(o) => o.distance,
+            Navigation::Fly(_) => self.orbit_distance,
+        };
+        s.camera.position = eye;
+        s.camera.target = eye + front * distance.max(0.1);
+        (s.render.width, s.render.height) = (self.size.0.max(1), self.size.1.max(1));
+        s.render.time = self.app.time();
+        s.render.frames = 1;
+        s.render.mode = self.app.mode();
+        s.render.antialias = Some(self.app.antialias());
+        s
+    }
+
+    /// Writes the running scene to `path`, and the frame it shows (without the panel)
+    /// beside it as a PNG of the same name: both whole, or neither.
+    fn save(&mut self, path: &std::path::Path) {
+        let folder = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let text = write::to_toml(&self.running_scene(), &folder);
+        let frame = self
+            .app
+            .render(Output::Image)
+            .and_then(|()| self.app.read_image());
+        let written = match frame {
+            Ok(image) => (|| {
+                let scene_file = OutputFile::check(path)?;
+                let picture = OutputFile::check(&path.with_extension("png"))?;
+                framework::output_file::check_distinct(&[&scene_file, &picture])?;
+                let staged = vec![
+                    scene_file.stage(text.as_bytes())?,
+                    picture.stage_png(&image)?,
+                ];
+                framework::output_file::commit_all(staged)
+            })()
+            .map_err(|e| e.to_string()),
+            Err(e) => Err(e.to_string()),
+        };
+        match written {
+            Ok(()) => {
+                println!("saved {}", path.display());
+                self.panel.status = Some(format!("saved {}", path.display()));
+                self.panel.error = None;
+            }
+            Err(e) => self.report_error(e.to_string()),
+        }
+    }
+
+    /// Does what the panel asked for last frame.
+    fn act(&mut self, context: &GlContext) {
+        for action in std::mem::take(&mut self.actions) {
+            match action {
+                Action::Apply(scene) => match self.app.apply_live(&scene) {
+                    Ok(true) => self.scene = *scene,
+                    Ok(false) => self.rebuild(context, *scene, "the panel's settings"),
+                    Err(e) => self.report_error(e.to_string()),
+                },
+                Action::CameraSpeed(v) => {
+                    self.fly_speed = v;
+                    if let Navigation::Fly(fly) = &mut self.navigation {
+                        fly.speed = v;
+                    }
+                }
+                Action::TimePasses(on) => match on {
+                    true => self.app.time_passes(),
+                    false => self.app.stop_timing_passes(),
+                },
+                Action::Save(path) => self.save(&path),
+            }
         }
     }
 }
@@ -153,8 +265,14 @@ impl WindowApp for Demo {
             })?;
         let fly = FlyCamera::new(app.world_ref(), app.camera());
         let c = config.scene.camera;
-        println!("bubbles: WASD/QE fly, drag to look, O orbit (drag, wheel, middle-drag) or fly, 1-5 report modes, 6 physical, F5 screenshot, F6 reload shaders, Esc quits");
+        println!("bubbles: F1 panel, WASD/QE fly, drag to look, O orbit (drag, wheel, middle-drag) or fly, 1-5 report modes, 6 physical, F5 screenshot, F6 reload shaders, Esc quits");
+        let panel = Panel::new(config.panel_open, config.save_path.clone());
         Ok(Demo {
+            panel,
+            actions: Vec::new(),
+            fly_speed: fly.speed,
+            panel_frame: None,
+            frame_start: None,
             app,
             navigation: Navigation::Fly(fly),
             orbit_distance: (c.target - c.position).length(),
@@ -173,19 +291,29 @@ impl WindowApp for Demo {
     }
 
     fn update(&mut self, context: &GlContext, input: &Input, dt: f32) -> Control {
+        let now = std::time::Instant::now();
+        if let Some(start) = self.frame_start.replace(now) {
+            let ms = (now - start).as_secs_f32() * 1e3;
+            self.panel.frame_done(ms, &self.app.last_pass_times());
+        }
+        self.act(context);
         for path in &input.dropped {
             let (eye, front) = self.view();
             match with_dropped(&self.scene, path, eye, front) {
                 Ok(scene) => self.rebuild(context, scene, &path.display().to_string()),
-                Err(e) => eprintln!("error: {e} (nothing changed)"),
+                Err(e) => self.report_error(format!("{e} (nothing changed)")),
             }
         }
         if let Some(path) = self.watch.as_mut().and_then(|w| w.changed()) {
             let what = format!("{} (changed on disk)", path.display());
             match (self.config.reload)() {
                 Ok(scene) => self.rebuild(context, scene, &what),
-                Err(e) => eprintln!("error: {e} (keeping the last good scene)"),
+                Err(e) => self.report_error(format!("{e} (keeping the last good scene)")),
             }
+        }
+        if input.was_pressed(KeyCode::F1) {
+            self.panel.open = !self.panel.open;
+            println!("panel {}", if self.panel.open { "open" } else { "closed" });
         }
         let keys = [
             KeyCode::Digit1,
@@ -228,7 +356,9 @@ impl WindowApp for Demo {
                 Navigation::Orbit(orbit) => {
                     self.orbit_distance = orbit.distance;
                     println!("camera: fly (WASD/QE, drag to look; O orbits)");
-                    Navigation::Fly(FlyCamera::new(world, node))
+                    let mut fly = FlyCamera::new(world, node);
+                    fly.speed = self.fly_speed;
+                    Navigation::Fly(fly)
                 }
             };
         }
@@ -257,7 +387,39 @@ impl WindowApp for Demo {
         Ok(())
     }
 
+    fn panel_open(&self) -> bool {
+        self.panel.open
+    }
+
+    fn panel(&mut self, ui: &mut framework::window::egui::Ui) {
+        let passes = self.app.last_pass_times();
+        let shown = Shown {
+            scene: &self.app.scene,
+            stats: self.app.stats(),
+            passes: &passes,
+            memory_estimate: self.app.memory_estimate().total(),
+            camera_speed: self.fly_speed,
+        };
+        let actions = self.panel.show(ui, &shown);
+        self.actions.extend(actions);
+    }
+
+    fn presented(&mut self, context: &GlContext, size: (u32, u32), panel_drawn: bool) {
+        if panel_drawn {
+            self.app.forget_gl_state();
+            if self.config.panel_screenshot.is_some() {
+                self.panel_frame = Some(read_screen(context, size.0, size.1));
+            }
+        }
+    }
+
     fn finish(mut self, context: &GlContext) -> DemoReport {
+        if let (Some(out), Some(image)) = (self.config.panel_screenshot.take(), &self.panel_frame) {
+            match out.write_png(image) {
+                Ok(()) => println!("wrote {}", out.path().display()),
+                Err(e) => eprintln!("error: {e}"),
+            }
+        }
         if let Some(out) = self.config.final_screenshot.take() {
             let size = self.size;
             if size.0 > 0 && size.1 > 0 && self.app.render(Output::Screen(size.0, size.1)).is_ok() {

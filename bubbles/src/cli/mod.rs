@@ -6,5 +6,6 @@ pub mod commands;
 pub mod demo;
 pub mod frame_pattern;
 pub mod live_scene;
+pub mod panel;
 pub mod scene;
 pub mod settings;

@@ -4,6 +4,7 @@
 //! bubbles into faces in `face_meshes.rs`.
 
 use super::capture_cost::capture_ms;
+use super::capture_timing::CaptureTiming;
 use super::invalidation::ChangeKind;
 use super::state::Reflections;
 use crate::cli::scene::Scene;
@@ -24,6 +25,8 @@ pub(crate) struct Surroundings<'a> {
     pub bubbles: &'a BubbleSet,
     pub size: (u32, u32),
     pub stats: &'a mut FrameStats,
+    /// Where each capture's wall time goes, when timed (`capture_timing.rs`).
+    pub timing: Option<&'a mut Vec<CaptureTiming>>,
 }
 
 /// Above this many changed regions in a frame, faces are invalidated wholesale.
@@ -108,6 +111,10 @@ impl Reflections {
             pipelines: &ctx.bubbles.pipelines,
             sidedness: ctx.bubbles.sidedness,
         };
+        let started = ctx.timing.is_some().then(|| {
+            ctx.gpu.renderer.finish();
+            std::time::Instant::now()
+        });
         let before = ctx.gpu.deferred.stats();
         let views_before = ctx.gpu.renderer.stats().view_draws;
         let (mut drawn, mut bubble_views) = (Ok(()), 0);
@@ -150,11 +157,11 @@ impl Reflections {
             self.probes[p].mark_captured(face, ctx.stage.time, ctx.stage.frame_index, at);
         }
         let views_drawn = ctx.gpu.renderer.stats().view_draws - views_before;
-        let per_face = views_drawn as f32 / faces.len().max(1) as f32;
         let scene_views = views_drawn - bubble_views;
-        self.probes[p].record_draws(scene_views, bubble_views, faces.len(), drawable);
+        self.probes[p].record_draws(bubble_views, faces.len(), drawable);
         let size = self.probes[p].size();
-        ctx.stats.capture_ms_estimated += capture_ms(size, per_face, faces.len());
+        let bubble_views_per_face = bubble_views as f32 / faces.len().max(1) as f32;
+        ctx.stats.capture_ms_estimated += capture_ms(size, bubble_views_per_face, faces.len());
         ctx.stats.capture_view_draws += views_drawn;
         ctx.stats.probes_captured += 1;
         ctx.stats.capture_texels += faces.len() as u64 * (size as u64).pow(2);
@@ -164,6 +171,19 @@ impl Reflections {
         ctx.stats.faces_relit += done.relit - before.relit;
         ctx.stats.faces_recomposited += done.recomposited - before.recomposited;
         ctx.stats.bubble_draws += draws;
+        if let (Some(timing), Some(started)) = (ctx.timing.as_deref_mut(), started) {
+            ctx.gpu.renderer.finish();
+            timing.push(CaptureTiming {
+                face_size: size,
+                faces: faces.len() as u32,
+                scene_views,
+                bubble_views,
+                full: done.scenes - before.scenes,
+                relit: done.relit - before.relit,
+                recomposited: done.recomposited - before.recomposited,
+                ms: started.elapsed().as_secs_f64() * 1e3,
+            });
+        }
         Ok(())
     }
 }

@@ -11,6 +11,7 @@
 //! face can be corrected for the lamps' change since ([`lamp_history`]).
 
 pub mod capture_cost;
+pub mod capture_timing;
 pub(crate) mod captures;
 mod face_meshes;
 pub mod invalidation;

@@ -116,7 +116,7 @@ impl Reflections {
                 needed: samples && probe.members.iter().any(|&i| sizes[i].0),
                 radius_px,
                 face_size: ctx.scene.reflections.face_size_for(radius_px),
-                view_draws_per_face: probe.predicted_views_per_face(drawable),
+                bubble_views_per_face: probe.predicted_bubble_views_per_face(drawable),
                 coverage: probe
                     .members
                     .iter()
@@ -136,6 +136,8 @@ impl Reflections {
         let covered: f32 = views.iter().map(|v| v.coverage).sum();
         let main_ms = main_view_ms(ctx.size.0 * ctx.size.1, self.main_view_draws, covered);
         ctx.stats.main_view_ms_estimated = main_ms;
+        ctx.stats.main_view_draws = self.main_view_draws;
+        ctx.stats.bubble_coverage = covered;
         let chosen = due_faces(
             &ctx.scene.reflections,
             ctx.stage.frame_index,

@@ -37,16 +37,17 @@ pub struct Probe {
     last_draws: CaptureDraws,
 }
 
-/// The views drawn per face in a probe's capture (`DrawStats::view_draws`), split into
-/// the scene's and the other bubbles', and how many bubbles it could draw.
+/// The other bubbles' views drawn per face in a probe's capture
+/// (`DrawStats::view_draws`), and how many bubbles it could draw: what the cost model
+/// prices a capture by besides its texels (`capture_cost.rs`; the scene's own views
+/// were too cheap to show in the fit).
 ///
-/// The split is there because the bubbles a capture may draw change: a first capture
-/// draws none (no bubble has a map to show yet), and a prediction from its count alone
-/// would make every later capture look cheap — with 5000 bubbles, the frames spent ten
-/// times their capture budget.
+/// The bubbles a capture may draw change: a first capture draws none (no bubble has a
+/// map to show yet), and a prediction from its count alone would make every later
+/// capture look cheap — with 5000 bubbles, the frames spent ten times their capture
+/// budget. So the count is kept per bubble that could be drawn.
 #[derive(Clone, Copy, Debug, Default)]
 struct CaptureDraws {
-    scene_views_per_face: f32,
     bubble_views_per_face: f32,
     drawable_bubbles: usize,
 }
@@ -58,25 +59,22 @@ struct CaptureDraws {
 const BUBBLE_VIEWS_PER_FACE: f32 = 1.0 / 6.0;
 
 impl CaptureDraws {
-    fn new(scene_views: u32, bubble_views: u32, faces: usize, drawable_bubbles: usize) -> Self {
-        let faces = faces.max(1) as f32;
+    fn new(bubble_views: u32, faces: usize, drawable_bubbles: usize) -> Self {
         CaptureDraws {
-            scene_views_per_face: scene_views as f32 / faces,
-            bubble_views_per_face: bubble_views as f32 / faces,
+            bubble_views_per_face: bubble_views as f32 / faces.max(1) as f32,
             drawable_bubbles,
         }
     }
 
-    /// The views per face of a capture with `drawable_bubbles` other bubbles to draw:
-    /// the scene's as last time, the bubbles' scaled by how many there are now against
-    /// then (or a sixth of each before any was drawn).
+    /// The bubble views per face of a capture with `drawable_bubbles` other bubbles to
+    /// draw: as last time per bubble (or a sixth of each before any was drawn).
     fn predicted(&self, drawable_bubbles: usize) -> f32 {
         let per_bubble = if self.drawable_bubbles > 0 {
             self.bubble_views_per_face / self.drawable_bubbles as f32
         } else {
             BUBBLE_VIEWS_PER_FACE
         };
-        self.scene_views_per_face + per_bubble * drawable_bubbles as f32
+        per_bubble * drawable_bubbles as f32
     }
 }
 
@@ -92,21 +90,15 @@ impl Probe {
         }
     }
 
-    /// Records what a capture drew: `scene_views` and `bubble_views` views over `faces`
+    /// Records what a capture drew: `bubble_views` views of other bubbles over `faces`
     /// faces, with `drawable_bubbles` other bubbles it could have drawn.
-    pub fn record_draws(
-        &mut self,
-        scene_views: u32,
-        bubble_views: u32,
-        faces: usize,
-        drawable_bubbles: usize,
-    ) {
-        self.last_draws = CaptureDraws::new(scene_views, bubble_views, faces, drawable_bubbles);
+    pub fn record_draws(&mut self, bubble_views: u32, faces: usize, drawable_bubbles: usize) {
+        self.last_draws = CaptureDraws::new(bubble_views, faces, drawable_bubbles);
     }
 
-    /// The views per face its next capture will draw when `drawable_bubbles` other
-    /// bubbles can be drawn (`CaptureDraws::predicted`).
-    pub fn predicted_views_per_face(&self, drawable_bubbles: usize) -> f32 {
+    /// The other bubbles' views per face its next capture will draw when
+    /// `drawable_bubbles` of them can be drawn (`CaptureDraws::predicted`).
+    pub fn predicted_bubble_views_per_face(&self, drawable_bubbles: usize) -> f32 {
         self.last_draws.predicted(drawable_bubbles)
     }
 
@@ -236,18 +228,18 @@ mod tests {
 
     #[test]
     fn a_first_capture_without_bubbles_does_not_make_the_next_look_cheap() {
-        // The first capture drew 60 scene views over 6 faces and no bubble (none had a
-        // map yet); 4999 others can be drawn now: a sixth of each a face, not none.
-        let first = CaptureDraws::new(60, 0, 6, 0);
-        assert_eq!(first.predicted(0), 10.0);
-        assert!((first.predicted(4999) - (10.0 + 4999.0 / 6.0)).abs() < 1e-3);
+        // The first capture drew no bubble over its 6 faces (none had a map yet); 4999
+        // others can be drawn now: a sixth of each a face, not none.
+        let first = CaptureDraws::new(0, 6, 0);
+        assert_eq!(first.predicted(0), 0.0);
+        assert!((first.predicted(4999) - 4999.0 / 6.0).abs() < 1e-3);
         // Once it has drawn bubbles, its own ratio: 30 views of 90 bubbles over 6 faces,
         // then 180 bubbles draw twice as many.
-        let drawn = CaptureDraws::new(60, 30, 6, 90);
-        assert_eq!(drawn.predicted(90), 15.0);
-        assert_eq!(drawn.predicted(180), 20.0);
+        let drawn = CaptureDraws::new(30, 6, 90);
+        assert_eq!(drawn.predicted(90), 5.0);
+        assert_eq!(drawn.predicted(180), 10.0);
         assert_eq!(
-            CaptureDraws::new(0, 0, 0, 0).predicted(0),
+            CaptureDraws::new(0, 0, 0).predicted(0),
             0.0,
             "no faces: no NaN"
         );

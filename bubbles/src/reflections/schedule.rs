@@ -47,8 +47,9 @@ pub struct ProbeView {
     pub coverage: f32,
     /// The face size it will be captured at.
     pub face_size: u32,
-    /// Views its capture will draw per face (`Probe::predicted_views_per_face`).
-    pub view_draws_per_face: f32,
+    /// Other bubbles' views its capture will draw per face
+    /// (`Probe::predicted_bubble_views_per_face`).
+    pub bubble_views_per_face: f32,
     /// Frames since each face was captured (`u32::MAX`: never).
     pub age: [u32; 6],
     /// Whether each face already shows the scene as it is now.
@@ -151,7 +152,7 @@ fn by_error_per_cost(
         } else {
             0.0
         };
-        let cost = |n| capture_ms(probe.face_size, probe.view_draws_per_face, n);
+        let cost = |n| capture_ms(probe.face_size, probe.bubble_views_per_face, n);
         let mut faces: Vec<FaceCandidate> = (0..6)
             .filter(|&f| probe.age[f] == u32::MAX || (!probe.current[f] && probe.age[f] > 0))
             .map(|f| candidate(p, f, probe))
@@ -186,7 +187,7 @@ fn by_error_per_cost(
         // As many of its faces as the budget has room for; a probe whose one face is
         // over the whole budget still gets it when nothing else was taken, so none
         // waits for ever; a cheaper probe further down may still fit.
-        let cost = |n| capture_ms(probe.face_size, probe.view_draws_per_face, n);
+        let cost = |n| capture_ms(probe.face_size, probe.bubble_views_per_face, n);
         let fits = (1..=faces.len())
             .rev()
             .find(|&n| spent + cost(n) <= budget_ms)
@@ -214,7 +215,7 @@ mod tests {
             radius_px: 40.0,
             coverage: 0.05,
             face_size: 32,
-            view_draws_per_face: 20.0,
+            bubble_views_per_face: 3.0,
             age: [age; 6],
             current: [current; 6],
         }
@@ -295,7 +296,7 @@ mod tests {
         let due = due_faces(&s, 9, &[small, big], MAIN_MS);
         assert_eq!(due.len(), 6, "{due:?}");
         assert!(due.iter().all(|c| c.probe == 1), "{due:?}");
-        let capture = capture_ms(32, 20.0, 6);
+        let capture = capture_ms(32, 3.0, 6);
         assert!(
             capture <= budget && 2.0 * capture > budget,
             "{capture} of {budget}"
@@ -323,7 +324,7 @@ mod tests {
         let mut huge = view(0.6, 256, 4);
         huge.age[3] = 7;
         let due = due_faces(&s, 9, &[huge], MAIN_MS);
-        assert!(capture_ms(256, 20.0, 1) > budget);
+        assert!(capture_ms(256, 3.0, 1) > budget);
         assert_eq!((due.len(), due[0].face), (1, 3), "{due:?}");
         // Within the error budget nothing is captured: one frame of staleness of a
         // probe with a hundredth of the bubble pixels.

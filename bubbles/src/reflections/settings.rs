@@ -159,10 +159,13 @@ impl Default for ReflectionSettings {
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's error budget (ꟻLIP over the bubbles' pixels).
 pub const ADAPTIVE_ERROR_BUDGET: f32 = 0.004;
-/// The adaptive preset's capture budget, a share of the main view's estimated cost:
-/// the smallest share of the bench's sweep within the error bounds on both scenes
-/// (`docs/reflections.md`).
-pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.35;
+/// The adaptive preset's capture budget, a share of the main view's estimated cost. With
+/// the cost model fitted to wall time (`capture_cost.rs`) the share is one of time: the
+/// bench's sweep put the bubble-pixel error at 0.0153 / 0.0176 (seeded / busy) at 0.8
+/// and 0.0146 / 0.0168 at 1.0, against 0.0152 / 0.0170 for the model before at 0.35
+/// (whose captures cost 0.8–1.4 of the main view); 0.9 keeps that error at that cost
+/// (`docs/reflections.md`, *The cost model*).
+pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.9;
 /// The most lights the lamp correction takes (its table's width:
 /// `reflections/lamp_history.rs`).
 pub const MAX_CORRECTED_LAMPS: usize = 16;

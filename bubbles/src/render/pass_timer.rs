@@ -23,6 +23,8 @@ pub struct PassTimer {
     gl: Gl,
     running: Vec<(String, glow::Query)>,
     totals: Vec<(String, f64)>,
+    /// The last frame's times by kind.
+    last: Vec<(String, f64)>,
     frames: u32,
 }
 
@@ -40,12 +42,14 @@ impl PassTimer {
             gl: gl.clone(),
             running: Vec::new(),
             totals: Vec::new(),
+            last: Vec::new(),
             frames: 0,
         }
     }
 
     /// Waits for the frame's queries and adds their times to the totals.
     pub fn end_frame(&mut self) {
+        self.last.clear();
         for (name, query) in self.running.drain(..) {
             let ns = unsafe {
                 let ns = self.gl.get_query_parameter_u64(query, glow::QUERY_RESULT);
@@ -54,12 +58,21 @@ impl PassTimer {
             };
             let kind = pass_kind(&name);
             let ms = ns as f64 / 1e6;
+            match self.last.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, total)) => *total += ms,
+                None => self.last.push((kind.clone(), ms)),
+            }
             match self.totals.iter_mut().find(|(k, _)| *k == kind) {
                 Some((_, total)) => *total += ms,
                 None => self.totals.push((kind, ms)),
             }
         }
         self.frames += 1;
+    }
+
+    /// The last frame's milliseconds by pass kind, in the order they ran.
+    pub fn last_frame(&self) -> &[(String, f64)] {
+        &self.last
     }
 
     /// Mean milliseconds per frame of each pass kind, in the order first seen.

@@ -133,6 +133,20 @@ impl Renderer {
         self.pipeline = None;
     }
 
+    /// Someone else drew with the context (the window's panel): the state this renderer
+    /// last applied is unknown, so the next pipeline sets all of it again, and the
+    /// scissor test it never uses is off.
+    pub fn forget_state(&mut self) {
+        self.applied_state = None;
+        unsafe { self.gl.disable(glow::SCISSOR_TEST) }
+    }
+
+    /// Waits until GL has finished everything issued so far (for timing a piece of
+    /// work alone: a software rasteriser runs binned work only when something forces it).
+    pub fn finish(&self) {
+        unsafe { self.gl.finish() }
+    }
+
     /// The size of the open pass's target.
     pub fn target_size(&self) -> (u32, u32) {
         self.size

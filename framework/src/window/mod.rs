@@ -3,11 +3,16 @@
 //!
 //! The app renders into the default framebuffer with the same code it uses headless
 //! (its own targets, then a final pass to the screen). A 0×0 window (minimised) skips
-//! rendering; a resize reaches the app once per new size.
+//! rendering; a resize reaches the app once per new size. While the app says its panel
+//! is open, an egui panel is drawn over the frame (`overlay.rs`) and takes the events
+//! aimed at it.
 
 mod input;
+mod overlay;
 
+pub use egui;
 pub use input::{Input, KeyCode};
+use overlay::Overlay;
 
 use crate::frame_times::FrameTimes;
 use crate::{Error, GlContext, Result};
@@ -53,6 +58,21 @@ pub trait WindowApp: Sized {
     fn render(&mut self, context: &GlContext, size: (u32, u32)) -> Result<()>;
     /// Called once, with the context still current, when the loop ends.
     fn finish(self, context: &GlContext) -> Self::Output;
+    /// Whether the panel is drawn over this frame.
+    fn panel_open(&self) -> bool {
+        false
+    }
+    /// The panel's widgets, for a frame it is open in (`ui` is the whole window).
+    fn panel(&mut self, ui: &mut egui::Ui) {
+        let _ = ui;
+    }
+    /// The frame, and the panel over it when `panel_drawn`, are in the back buffer and
+    /// about to be shown (a screenshot with the panel reads them here). Drawing the
+    /// panel changed GL state behind the app's back (blend, scissor, culling, program,
+    /// buffers): an app that caches state forgets it here.
+    fn presented(&mut self, context: &GlContext, size: (u32, u32), panel_drawn: bool) {
+        let _ = (context, size, panel_drawn);
+    }
 }
 
 /// Window options.
@@ -92,6 +112,9 @@ impl Default for WindowOptions {
 // last the window.
 struct Running<A> {
     app: Option<A>,
+    /// The panel's egui state (`None` where its painter could not be made: the window
+    /// runs without a panel).
+    overlay: Option<Overlay>,
     context: GlContext,
     gl_context: PossiblyCurrentContext,
     surface: Surface<WindowSurface>,
@@ -207,7 +230,13 @@ impl<A: WindowApp> Handler<A> {
             .take()
             .ok_or_else(|| window_error("the app was started twice"))?;
         let app = A::init(&context, size, config)?;
+        let panel_gl =
+            unsafe { glow::Context::from_loader_function_cstr(|s| display.get_proc_address(s)) };
+        let overlay = Overlay::new(&window, std::sync::Arc::new(panel_gl))
+            .map_err(|e| log::warn!("no panel: {e}"))
+            .ok();
         Ok(Running {
+            overlay,
             window,
             surface,
             gl_context,
@@ -234,7 +263,16 @@ impl<A: WindowApp> Handler<A> {
         }
         self.input.end_frame();
         if run.size.0 > 0 && run.size.1 > 0 {
-            if let Err(e) = app.render(&run.context, run.size) {
+            let rendered = app.render(&run.context, run.size);
+            if rendered.is_ok() {
+                let overlay = run.overlay.as_mut().filter(|_| app.panel_open());
+                let panel_drawn = overlay.is_some();
+                if let Some(overlay) = overlay {
+                    overlay.draw(&run.window, run.size, &mut |ui| app.panel(ui));
+                }
+                app.presented(&run.context, run.size, panel_drawn);
+            }
+            if let Err(e) = rendered {
                 self.result = Err(e);
                 control = Control::Exit;
             } else if let Err(e) = run.surface.swap_buffers(&run.gl_context) {
@@ -329,6 +367,16 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        // While the panel is open it sees every event first; what it takes (a press or
+        // a wheel over it, typing into a field) the app does not, but releases always
+        // reach the app, so no key or button stays held.
+        let taken = match self.running.as_mut() {
+            Some(run) if run.app.as_ref().is_some_and(|a| a.panel_open()) => run
+                .overlay
+                .as_mut()
+                .is_some_and(|o| o.on_event(&run.window, &event)),
+            _ => false,
+        };
         match event {
             WindowEvent::CloseRequested => {
                 if let Some(run) = self.running.as_mut() {
@@ -340,6 +388,7 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
             WindowEvent::KeyboardInput { event, .. } => {
                 if let PhysicalKey::Code(code) = event.physical_key {
                     match event.state {
+                        ElementState::Pressed if taken => {}
                         ElementState::Pressed => {
                             if !event.repeat {
                                 self.input.pressed.push(code);
@@ -352,6 +401,7 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
                     }
                 }
             }
+            WindowEvent::MouseInput { state, .. } if taken && state.is_pressed() => {}
             WindowEvent::MouseInput { state, button, .. } => {
                 let pressed = state == ElementState::Pressed;
                 match button {
@@ -371,6 +421,7 @@ impl<A: WindowApp> ApplicationHandler for Handler<A> {
                 }
                 self.cursor = Some((position.x, position.y));
             }
+            WindowEvent::MouseWheel { .. } if taken => {}
             WindowEvent::MouseWheel { delta, .. } => {
                 self.input.scroll += match delta {
                     MouseScrollDelta::LineDelta(_, y) => y,

@@ -94,6 +94,7 @@ pub mod scatter;
 mod sections;
 mod spec;
 mod types;
+pub mod write;
 
 use checker::Checker;
 pub use checks::{check_integer, check_number, limits, parse_memory_size, short_number};
@@ -135,6 +136,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
     let reflections_from_file = spec.reflections.is_some();
     let reflections =
         reflection_settings(&c, spec.reflections.unwrap_or_default(), render.cube_size)?;
+    let (bubbles, scatter) = sections::all_bubbles(&c, &spec.bubble, spec.bubbles.as_ref())?;
     Ok(Scene {
         reflections,
         reflections_from_file,
@@ -148,7 +150,8 @@ pub fn parse(text: &str, file: &Path) -> Result<Scene, SceneError> {
         extras: sections::extras(&c, &env)?,
         camera: sections::camera(&c, &camera)?,
         lights: sections::lights(&c, &spec.light)?,
-        bubbles: sections::all_bubbles(&c, &spec.bubble, spec.bubbles.as_ref())?,
+        bubbles,
+        scatter,
     })
 }
 

@@ -231,9 +231,11 @@ pub(super) fn all_bubbles(
     c: &Checker,
     listed: &[BubbleSpec],
     scatter: Option<&ScatterSpec>,
-) -> Result<Vec<BubbleSettings>, SceneError> {
+) -> Result<(Vec<BubbleSettings>, Option<Scatter>), SceneError> {
     let mut list = bubbles(c, listed)?;
-    let Some(s) = scatter else { return Ok(list) };
+    let Some(s) = scatter else {
+        return Ok((list, None));
+    };
     let room = BUBBLES.1 - list.len() as i64;
     let count = c.integer(&Some(s.count.clone()), "bubbles.count", 1, BUBBLES.0, room)?;
     let [lo, hi] = Scatter::COURTYARD;
@@ -270,7 +272,7 @@ pub(super) fn all_bubbles(
         radius,
     };
     list.extend(scatter.bubbles(list.len() as u32));
-    Ok(list)
+    Ok((list, Some(scatter)))
 }
 
 /// Every `[[model]]`.

@@ -201,8 +201,10 @@ pub struct Scene {
     pub camera: CameraSettings,
     /// Extra lights.
     pub lights: Vec<LightSettings>,
-    /// The bubbles.
+    /// The bubbles: the listed ones, then the scattered ones.
     pub bubbles: Vec<BubbleSettings>,
+    /// The `[bubbles]` table the last `scatter.count` of them came from, if any.
+    pub scatter: Option<super::scatter::Scatter>,
     /// How reflections are kept up to date.
     pub reflections: ReflectionSettings,
     /// Whether the file had a `[reflections]` table (else the program picks: the demo

@@ -118,6 +118,11 @@ impl BubblesApp {
         self.gpu.deferred.allocated_targets()
     }
 
+    /// The frame's size in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        self.images.size
+    }
+
     /// Targets the deferred pipeline has made so far (one set per resolution).
     pub fn targets_created(&self) -> u32 {
         self.gpu.deferred.targets_created()
@@ -125,8 +130,7 @@ impl BubblesApp {
 
     /// Waits until GL has finished all work (for timing).
     pub fn finish(&self) {
-        use glow::HasContext;
-        unsafe { self.gpu.renderer.gl().finish() }
+        self.gpu.renderer.finish()
     }
 
     /// From now on, every frame also tone maps its image without the bubbles (before
@@ -153,6 +157,41 @@ impl BubblesApp {
                 self.gpu.renderer.gl(),
             ));
         }
+    }
+
+    /// From now on, time each capture by the wall clock between `glFinish`es
+    /// (`reflections/capture_timing.rs`); [`BubblesApp::take_capture_timings`] reads them.
+    pub fn time_captures(&mut self) {
+        self.log.capture_timing.get_or_insert_with(Vec::new);
+    }
+
+    /// The captures timed since the last call, in order.
+    pub fn take_capture_timings(
+        &mut self,
+    ) -> Vec<crate::reflections::capture_timing::CaptureTiming> {
+        self.log
+            .capture_timing
+            .as_mut()
+            .map_or(Vec::new(), std::mem::take)
+    }
+
+    /// Stops timing passes (frames are no longer serialised by the timer's finishes).
+    pub fn stop_timing_passes(&mut self) {
+        self.log.pass_timer = None;
+    }
+
+    /// The last frame's GPU milliseconds by kind of pass (empty when not timing).
+    pub fn last_pass_times(&self) -> Vec<(String, f64)> {
+        self.log
+            .pass_timer
+            .as_ref()
+            .map_or(Vec::new(), |t| t.last_frame().to_vec())
+    }
+
+    /// Someone else drew with the GL context (the window's panel): the renderer sets
+    /// its state afresh.
+    pub fn forget_gl_state(&mut self) {
+        self.gpu.renderer.forget_state();
     }
 
     /// Mean GPU milliseconds per frame of each kind of pass, since

@@ -46,6 +46,7 @@ mod building;
 pub(crate) mod draw;
 mod frame;
 mod inspect;
+mod live;
 mod loading;
 mod models;
 pub(crate) mod parts;
@@ -55,6 +56,7 @@ use crate::reflections::captures::Surroundings;
 use crate::reflections::planning::ProbePlan;
 use crate::reflections::state::{LevelMesh, Reflections};
 use draw::{draw_bubbles, BubbleDraw};
+pub use live::live_change;
 pub use loading::{
     film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient,
     load_wobble_program, wobble_uniforms, BubblePipelines, BubbleVariant, DrawnSurface,
@@ -112,6 +114,10 @@ pub struct FrameStats {
     /// The main view's estimated cost the adaptive budget was a share of, ms (from
     /// last frame's counts; 0 when the schedule did not run).
     pub main_view_ms_estimated: f32,
+    /// The views the main view drew last frame, as the estimate counts them.
+    pub main_view_draws: u32,
+    /// The bubbles' summed share of the screen the estimate counts.
+    pub bubble_coverage: f32,
     /// Passes the frame graph ran.
     pub passes_run: u32,
     /// Passes the frame graph skipped (unread or up to date).
@@ -142,6 +148,7 @@ impl BubblesApp {
             bubbles: &self.bubbles,
             size: self.images.size,
             stats: &mut self.log.stats,
+            timing: self.log.capture_timing.as_mut(),
         };
         (&mut self.reflections, ctx)
     }
@@ -207,6 +214,7 @@ impl BubblesApp {
         let variant = BubbleVariant::main_view(&self.scene, mode);
         self.install_bubble_program(self.bubbles.program.clone(), variant)?;
         self.bubbles.mode = mode;
+        self.scene.render.mode = mode;
         // The captures draw the other bubbles in the mode.
         self.reflections
             .probes

@@ -5,6 +5,7 @@
 
 use super::{BubblePipelines, FrameStats, Sidedness};
 use crate::physics::noise::NoiseVariant;
+use crate::reflections::capture_timing::CaptureTiming;
 use crate::render::bubble::Bubble;
 use crate::render::look::Look;
 use crate::render::mode::RenderMode;
@@ -90,4 +91,6 @@ pub(crate) struct FrameLog {
     pub report: FrameReport,
     /// With `time_passes`: the GPU time of every pass.
     pub pass_timer: Option<PassTimer>,
+    /// With `time_captures`: each capture's wall time since last taken.
+    pub capture_timing: Option<Vec<CaptureTiming>>,
 }

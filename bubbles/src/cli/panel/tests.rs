@@ -1,0 +1,108 @@
+//! The panel driven as a user drives it, through egui's own test harness (egui_kittest:
+//! widgets found by their accessible names, values set and buttons clicked through
+//! egui's input), without a window or GL.
+
+use super::*;
+use crate::cli::scene;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+
+struct State {
+    panel: Panel,
+    scene: Scene,
+    actions: Vec<Action>,
+}
+
+fn harness<'a>() -> Harness<'a, State> {
+    let state = State {
+        panel: Panel::new(true, PathBuf::from("saved.toml")),
+        scene: scene::load_default().unwrap(),
+        actions: Vec::new(),
+    };
+    Harness::builder()
+        .with_size([420.0, 1400.0])
+        .build_ui_state(
+            |ui, state: &mut State| {
+                let shown = Shown {
+                    scene: &state.scene,
+                    stats: FrameStats::default(),
+                    passes: &[],
+                    memory_estimate: 20 << 20,
+                    camera_speed: 3.0,
+                };
+                let actions = state.panel.show(ui, &shown);
+                // The demo runs what it is given; here the scene simply becomes it.
+                for a in &actions {
+                    if let Action::Apply(s) = a {
+                        state.scene = (**s).clone();
+                    }
+                }
+                state.actions.extend(actions);
+            },
+            state,
+        )
+}
+
+fn applied(state: &State) -> Vec<&Scene> {
+    state
+        .actions
+        .iter()
+        .filter_map(|a| match a {
+            Action::Apply(s) => Some(&**s),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn a_typed_value_in_range_runs_and_one_out_of_range_is_refused_with_the_files_message() {
+    let mut h = harness();
+    h.run();
+    h.get_by_label("exposure").set_value_accesskit(2.5);
+    h.run();
+    assert_eq!(h.state().scene.render.exposure, 2.5);
+    assert_eq!(applied(h.state()).len(), 1);
+    // 2000 nm is beyond the film's range in a scene file; the panel says so and the
+    // scene runs on as it was.
+    h.get_by_label("film top, nm").set_value_accesskit(2000.0);
+    h.run();
+    let state = h.state();
+    assert_eq!(applied(state).len(), 1, "nothing more applied");
+    let error = state.panel.error.clone().unwrap_or_default();
+    assert!(
+        error.contains("film.top_nm") && error.contains("1500"),
+        "{error}"
+    );
+    assert!(state.scene.bubbles.iter().all(|b| b.film.top_nm <= 1500.0));
+    h.get_by_label_contains("refused: ");
+}
+
+#[test]
+fn the_preset_the_bubble_count_and_save_reach_the_demo() {
+    let mut h = harness();
+    h.run();
+    h.get_by_label("preset").click();
+    h.run();
+    h.get_by_label("adaptive").click();
+    h.run();
+    let adaptive = ReflectionSettings::preset("adaptive", 128).unwrap();
+    assert_eq!(h.state().scene.reflections, adaptive);
+    // Its knobs appear; a changed one is no preset any more.
+    h.get_by_label("capture share").set_value_accesskit(0.5);
+    h.run();
+    assert!(matches!(
+        h.state().scene.reflections.schedule,
+        Schedule::Adaptive { budget_share, .. } if budget_share == 0.5
+    ));
+    h.get_by_label("bubbles").set_value_accesskit(20.0);
+    h.run();
+    assert_eq!(h.state().scene.bubbles.len(), 20);
+    h.get_by_label("Save").click();
+    h.run();
+    assert!(h
+        .state()
+        .actions
+        .contains(&Action::Save(PathBuf::from("saved.toml"))));
+}
+
+use crate::reflections::settings::ReflectionSettings;

@@ -1,0 +1,48 @@
+//! Settings a running app takes without being built again: what a frame reads as it
+//! draws (the exposure, the anti-aliasing, the mode, each bubble's film and wobble
+//! depth). Anything else — the reflections, the bubbles' number or places, the
+//! environment — builds the app anew (the window keeps its view and time).
+
+use super::*;
+
+/// Whether `new` differs from `old` only in what [`BubblesApp::apply_live`] takes.
+pub fn live_change(old: &Scene, new: &Scene) -> bool {
+    if old.bubbles.len() != new.bubbles.len() {
+        return false;
+    }
+    let mut same = old.clone();
+    same.render.exposure = new.render.exposure;
+    same.render.antialias = new.render.antialias;
+    same.render.mode = new.render.mode;
+    same.mode_from_file = new.mode_from_file;
+    for (b, n) in same.bubbles.iter_mut().zip(&new.bubbles) {
+        b.film = n.film;
+        b.wobble_amplitude = n.wobble_amplitude;
+    }
+    same == *new
+}
+
+impl BubblesApp {
+    /// Takes `scene` in place when it differs from the running scene only in what a
+    /// frame reads as it draws ([`live_change`]): true then, false (nothing changed)
+    /// when the app must be built again for it. A mode whose program fails to build
+    /// is an error, and the mode stays as it was.
+    pub fn apply_live(&mut self, scene: &Scene) -> Result<bool, Error> {
+        if !live_change(&self.scene, scene) {
+            return Ok(false);
+        }
+        self.set_mode(scene.render.mode)?;
+        self.gpu.deferred.exposure = scene.render.exposure;
+        for (b, s) in self.bubbles.list.iter_mut().zip(&scene.bubbles) {
+            if b.settings.wobble_amplitude != s.wobble_amplitude {
+                if let Some(g) = self.stage.world.geometry_mut(b.node) {
+                    g.uniforms.set("WobbleAmplitude", s.wobble_amplitude);
+                }
+            }
+            b.settings.film = s.film;
+            b.settings.wobble_amplitude = s.wobble_amplitude;
+        }
+        self.scene = scene.clone();
+        Ok(true)
+    }
+}
