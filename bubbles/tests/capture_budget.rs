@@ -4,7 +4,8 @@
 //! then counts what they did draw (`FrameStats::capture_ms_estimated`, the same cost
 //! model over the real counts). A probe's first capture draws no other bubble (none has
 //! a map yet), and predicting later captures from that count made them look cheap: with
-//! 5000 bubbles the frames spent ten times their budget. After the first frame, which
+//! 5000 bubbles the frames spent ten times their budget. So each capture counts the
+//! other bubbles all six faces see, drawn or not, two draws each (back and front). After the first frame, which
 //! fills every map, the captures a frame made must cost no more than its budget
 //! (`budget_share` of the main view's estimate, `FrameStats::main_view_ms_estimated`)
 //! within a stated tolerance — or be a single probe, which may go over (none waits for
@@ -16,9 +17,9 @@ use bubbles::render::app::BubblesApp;
 use glam::Vec3;
 use integration_tests::{context, BACKENDS};
 
-/// How far over its budget a frame's captures may come: the prediction takes a sixth
-/// of the other bubbles a face before a probe has drawn any, and bubbles over a face's
-/// edges are drawn into two or three.
+/// How far over its budget a frame's captures may come: the prediction is the probe's
+/// count at its last capture, and the bubbles have moved since (measured: 1.16× at
+/// worst).
 const TOLERANCE: f32 = 1.3;
 
 const BUBBLES: usize = 64;

@@ -229,3 +229,48 @@ fn the_bubbles_draw_with_a_program_specialised_for_their_settings() {
         }
     }
 }
+
+/// What the window's panel changes in place — the exposure, a bubble's film and wobble
+/// depth — draws what an app built with those settings draws; anything
+/// else is refused in place (the panel then builds the app again). In the physical
+/// mode, where the film and the shape's waves show.
+#[test]
+fn settings_taken_in_place_draw_what_a_fresh_app_draws() {
+    let ctx = context(BACKENDS[0]);
+    let mut start = small_scene();
+    start.render.mode = RenderMode::Physical;
+    let mut changed = start.clone();
+    changed.render.exposure = 1.8;
+    changed.bubbles[0].film.top_nm = 420.0;
+    changed.bubbles[1].wobble_amplitude = 0.12;
+    let mut live = BubblesApp::new(&ctx, start).unwrap();
+    let before = live.render_image().unwrap();
+    assert!(live.apply_live(&changed).unwrap(), "taken in place");
+    // A frame's faces show the other bubbles with their maps of the frame before, which
+    // show theirs of the one before that: the third frame has that history on both.
+    live.render_image().unwrap();
+    let after = live.render_image().unwrap();
+    let mut fresh_app = BubblesApp::new(&ctx, changed.clone()).unwrap();
+    fresh_app.render_image().unwrap();
+    fresh_app.render_image().unwrap();
+    let fresh = fresh_app.render_image().unwrap();
+    assert!(
+        image_error(&before, &after).flip_mean > 0.01,
+        "the frame changed"
+    );
+    // Within a few levels, not bit for bit: the live app's first frame had the old
+    // settings, and the maps its reflections of reflections go back to keep a trace of
+    // it (measured: 3 levels at most, ꟻLIP mean 3e-4).
+    let e = image_error(&fresh, &after);
+    assert!(
+        e.max_diff <= 4 && e.flip_mean < 1e-3,
+        "in place against fresh: {e:?}"
+    );
+    let mut moved = changed.clone();
+    moved.bubbles[0].radius *= 1.5;
+    assert!(
+        !live.apply_live(&moved).unwrap(),
+        "a new radius builds the app again"
+    );
+    assert_eq!(live.scene, changed);
+}

@@ -3,5 +3,6 @@
 pub mod film_table;
 pub mod gradient;
 pub mod noise;
+pub mod shape_modes;
 pub mod spectrum;
 pub mod thin_film;

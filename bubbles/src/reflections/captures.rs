@@ -8,11 +8,13 @@ use super::capture_timing::CaptureTiming;
 use super::invalidation::ChangeKind;
 use super::state::Reflections;
 use crate::cli::scene::Scene;
-use crate::render::app::draw::{draw_bubbles_except, BubbleDraw, FaceDetail, WobbledFaces};
+use crate::render::app::draw::{
+    draw_bubbles_except, drawn_in_face, BubbleDraw, FaceDetail, WobbledFaces,
+};
 use crate::render::app::parts::{BubbleSet, Gpu, Stage};
-use crate::render::app::FrameStats;
+use crate::render::app::{FrameStats, Sidedness};
 use crate::Error;
-use framework::render::{Refresh, Views};
+use framework::render::{LayeredViews, Refresh, Views};
 use framework::{CubeFace, NodeId, Renderer};
 use glam::Vec3;
 
@@ -27,6 +29,43 @@ pub(crate) struct Surroundings<'a> {
     pub stats: &'a mut FrameStats,
     /// Where each capture's wall time goes, when timed (`capture_timing.rs`).
     pub timing: Option<&'a mut Vec<CaptureTiming>>,
+}
+
+/// The views of other bubbles that the six faces of a probe of `size`² faces with
+/// bubbles `members`, at `eye`, see — drawn or not (a bubble without a map yet is left
+/// out of a capture, but will be in the next) — and how many other bubbles there are:
+/// what the cost model predicts the next capture's bubble views from. All six, whichever
+/// were captured: a face that looks away from the others would make the next capture of
+/// all six look free. A bubble near the probe spans two or three faces, so a face count
+/// is no fixed share of the bubbles.
+fn bubble_views_seen(
+    ctx: &Surroundings,
+    eye: glam::Vec3,
+    size: u32,
+    members: &[usize],
+) -> (u32, usize) {
+    if !ctx.scene.render.reflect_bubbles {
+        return (0, 0);
+    }
+    let views = LayeredViews::cube(eye, &CubeFace::ALL, 0.02, ctx.scene.camera.far);
+    // A bubble is drawn as its back faces, then its front faces: two views a face.
+    let draws = match ctx.bubbles.sidedness {
+        Sidedness::TwoPass => 2,
+        Sidedness::SinglePass => 1,
+    };
+    let mut seen = 0;
+    let mut others = 0;
+    for (i, b) in ctx.bubbles.list.iter().enumerate() {
+        if members.contains(&i) {
+            continue;
+        }
+        others += 1;
+        let (centre, radius) = (ctx.stage.world.world_position(b.node), b.bound_radius());
+        if drawn_in_face(radius, (centre - eye).length(), size) {
+            seen += draws * views.seeing_sphere(centre, radius).len() as u32;
+        }
+    }
+    (seen, others)
 }
 
 /// Above this many changed regions in a frame, faces are invalidated wholesale.
@@ -128,11 +167,6 @@ impl Reflections {
                 bubble_views += r.stats().view_draws - start;
             }
         };
-        let drawable = if reflect_bubbles {
-            skip.iter().filter(|&&s| !s).count()
-        } else {
-            0
-        };
         let frustum = (eye, 0.02, far);
         let exclude = &probe.member_nodes;
         if probe.capture.is_relightable() {
@@ -158,7 +192,9 @@ impl Reflections {
         }
         let views_drawn = ctx.gpu.renderer.stats().view_draws - views_before;
         let scene_views = views_drawn - bubble_views;
-        self.probes[p].record_draws(bubble_views, faces.len(), drawable);
+        let probe = &self.probes[p];
+        let (seen, others) = bubble_views_seen(ctx, eye, probe.size(), &probe.members);
+        self.probes[p].record_draws(seen, 6, others);
         let size = self.probes[p].size();
         let bubble_views_per_face = bubble_views as f32 / faces.len().max(1) as f32;
         ctx.stats.capture_ms_estimated += capture_ms(size, bubble_views_per_face, faces.len());

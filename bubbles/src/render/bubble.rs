@@ -9,6 +9,7 @@
 pub const MAX_WOBBLE: f32 = 0.5;
 
 use crate::cli::scene::BubbleSettings;
+use crate::physics::shape_modes::{ShapeModes, WAVES};
 use framework::NodeId;
 use glam::Vec3;
 use std::f64::consts::TAU;
@@ -34,6 +35,8 @@ pub struct Bubble {
     float_phase: [f64; 3],
     /// The bubble's own place in noise space, within [0, 64)³.
     noise_seed: Vec3,
+    /// Its shape's standing waves in the physical mode.
+    shape: ShapeModes,
 }
 
 /// A well-mixed 64-bit hash (SplitMix64's finaliser) for per-bubble constants.
@@ -59,7 +62,15 @@ impl Bubble {
             float_rate: [0, 1, 2].map(|k| 0.25 + 0.35 * unit(s, k)),
             float_phase: [3, 4, 5].map(|k| TAU * unit(s, k)),
             noise_seed: Vec3::new(unit(s, 6) as f32, unit(s, 7) as f32, unit(s, 8) as f32) * 64.0,
+            shape: ShapeModes::new(|k| unit(s, k)),
         }
+    }
+
+    /// The physical mode's shape at `time`: each standing wave's axis and amplitude
+    /// (`physics/shape_modes.rs`), within the wobble's reach.
+    pub fn shape_waves(&self, time: f64) -> [glam::Vec4; WAVES] {
+        let amplitude = self.settings.wobble_amplitude.clamp(0.0, MAX_WOBBLE);
+        self.shape.at(time, self.settings.radius, amplitude)
     }
 
     /// Where the centre is at `time` seconds: the rest position plus a bounded float.

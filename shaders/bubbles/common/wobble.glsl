@@ -14,10 +14,48 @@ uniform float WobbleAmplitude; // fraction of the radius, clamped to MAX_WOBBLE 
 uniform float WobbleFrequency;
 uniform float WobblePhase;
 
+// The physical mode's shape instead (ModalShape): the soap bubble's lowest shape modes,
+// six standing waves ShapeModes[k].w * P_l(q . ShapeModes[k].xyz) of degree l = 2 + k/2,
+// their amplitudes now set each frame on the CPU (bubbles/src/physics/shape_modes.rs:
+// the frequencies of a soap film's modes, equal energy in each). A constant in the
+// bubble program's variants; a uniform in the program that wobbles the faces' meshes.
+#ifdef VARIANT_MODAL_SHAPE
+const bool ModalShape = VARIANT_MODAL_SHAPE;
+#else
+uniform bool ModalShape;
+#endif
+uniform vec4 ShapeModes[6];
+
 const float WOBBLE_WAVES = 3.0;
+
+// P_l(s) and its derivative, l = 2, 3, 4.
+vec2 legendre(int l, float s)
+{
+    float s2 = s * s;
+    if (l == 2) return vec2(1.5 * s2 - 0.5, 3.0 * s);
+    if (l == 3) return vec2((2.5 * s2 - 1.5) * s, 7.5 * s2 - 1.5);
+    return vec2((4.375 * s2 - 3.75) * s2 + 0.375, (17.5 * s2 - 7.5) * s);
+}
+
+// The modal shape's offset at q, and its gradient as a function of the point.
+float modal_offset(vec3 q, out vec3 gradient)
+{
+    float f = 0.0;
+    gradient = vec3(0.0);
+    for (int k = 0; k < 6; k++) {
+        vec2 p = legendre(2 + k / 2, dot(q, ShapeModes[k].xyz));
+        f += ShapeModes[k].w * p.x;
+        gradient += (ShapeModes[k].w * p.y) * ShapeModes[k].xyz;
+    }
+    return f;
+}
 
 float wobble(vec3 q)
 {
+    if (ModalShape) {
+        vec3 unused;
+        return modal_offset(q, unused);
+    }
     float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
     return a * sin(WOBBLE_WAVES * snoise(q * WobbleFrequency + NoiseOffset) + WobblePhase);
 }
@@ -34,6 +72,11 @@ vec3 wobbled(vec3 q)
 // evaluation, where a finite difference took three and was off by its step.
 vec3 wobbled_normal(vec3 q)
 {
+    if (ModalShape) {
+        vec3 g;
+        float w = modal_offset(q, g);
+        return normalize(q - (g - q * dot(q, g)) / (1.0 + w));
+    }
     float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
     vec3 noise_gradient;
     float angle = WOBBLE_WAVES * snoise_gradient(q * WobbleFrequency + NoiseOffset, noise_gradient) + WobblePhase;

@@ -43,6 +43,9 @@ impl BubblesApp {
             b.settings.wobble_amplitude = s.wobble_amplitude;
         }
         self.scene = scene.clone();
+        // The per-frame uniforms (films, shapes, glints) from the new settings now, not
+        // at the next frame's time.
+        self.set_time(self.stage.time);
         Ok(true)
     }
 }

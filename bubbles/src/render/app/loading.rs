@@ -143,10 +143,12 @@ impl BubbleVariant {
     /// The defines that make the bubble program this variant.
     fn defines(&self) -> String {
         let mut d = format!(
-            "#define VARIANT_MODE {}\n#define VARIANT_EXACT_SURFACE {}\n#define VARIANT_PARALLAX {}\n",
+            "#define VARIANT_MODE {}\n#define VARIANT_EXACT_SURFACE {}\n#define VARIANT_PARALLAX {}\n\
+             #define VARIANT_MODAL_SHAPE {}\n",
             self.mode.shader_value(),
             self.surface == DrawnSurface::Exact,
-            self.parallax
+            self.parallax,
+            self.mode == RenderMode::Physical
         );
         if self.surface == DrawnSurface::PreWobbledMesh {
             d.push_str("#define FACE_MESH 1\n");
@@ -180,6 +182,8 @@ pub fn wobble_uniforms(node: &framework::resources::Uniforms) -> framework::reso
         "WobbleFrequency",
         "WobblePhase",
         "NoiseOffset",
+        "ModalShape",
+        "ShapeModes",
     ] {
         if let Some(v) = node.get(name) {
             u.set(name, v.clone());

@@ -1,6 +1,6 @@
 //! The physical mode's inputs that change with time: each bubble's film (its profile,
-//! how far it has drained, where its swirls have turned to) and the lights whose glints
-//! the films reflect. Set every frame whatever the mode, so switching mode needs nothing.
+//! how far it has drained, where its swirls have turned to), its shape's standing waves
+//! (`physics/shape_modes.rs`) and the lights whose glints the films reflect. Set every frame whatever the mode, so switching mode needs nothing.
 
 use super::*;
 
@@ -14,10 +14,15 @@ const SUN_SOLID_ANGLE: f32 = 2.0 * std::f32::consts::PI * (1.0 - 0.999_72);
 impl BubblesApp {
     /// Sets each bubble's film uniforms for `time`.
     pub(super) fn place_films(&mut self, time: f64) {
+        let modal = self.bubbles.mode == RenderMode::Physical;
         for b in &self.bubbles.list {
             let f = b.settings.film;
             let [low, high] = f.swirl_angles(time, b.settings.seed);
             if let Some(g) = self.stage.world.geometry_mut(b.node) {
+                // The shape is a soap bubble's in this mode (wobble.glsl's ModalShape).
+                g.uniforms
+                    .set("ModalShape", modal)
+                    .set("ShapeModes", b.shape_waves(time).to_vec());
                 g.uniforms
                     .set("FilmTopNm", f.top_nm)
                     .set("FilmBottomNm", f.bottom_nm)
