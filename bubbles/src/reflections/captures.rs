@@ -62,7 +62,7 @@ fn bubble_views_seen(
         others += 1;
         let (centre, radius) = (ctx.stage.world.world_position(b.node), b.bound_radius());
         if drawn_in_face(radius, (centre - eye).length(), size) {
-            seen += draws * views.seeing_sphere(centre, radius).len() as u32;
+            seen += draws * views.count_seeing_sphere(centre, radius) as u32;
         }
     }
     (seen, others)

@@ -82,6 +82,14 @@ impl LayeredViews {
     pub fn seeing_sphere(&self, center: Vec3, radius: f32) -> LayeredViews {
         self.filter(|i| self.frustums[i].intersects_sphere(center, radius))
     }
+
+    /// How many views' frustums touch the sphere (`seeing_sphere` without making them).
+    pub fn count_seeing_sphere(&self, center: Vec3, radius: f32) -> usize {
+        self.frustums
+            .iter()
+            .filter(|f| f.intersects_sphere(center, radius))
+            .count()
+    }
 }
 
 /// One view or a layered set: what the renderer's draws and the deferred pipeline take.
