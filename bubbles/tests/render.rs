@@ -258,9 +258,10 @@ fn settings_taken_in_place_draw_what_a_fresh_app_draws() {
         image_error(&before, &after).flip_mean > 0.01,
         "the frame changed"
     );
-    // Within a few levels, not bit for bit: the live app's first frame had the old
-    // settings, and the maps its reflections of reflections go back to keep a trace of
-    // it (measured: 3 levels at most, ꟻLIP mean 3e-4).
+    // Within a few levels, not bit for bit (measured: 3 levels at most, ꟻLIP mean
+    // 3e-4; the exposure alone is exact). Both apps keep the maps of their first frame
+    // (the time does not move), so it is not the reflections; what the last levels
+    // come from is not traced.
     let e = image_error(&fresh, &after);
     assert!(
         e.max_diff <= 4 && e.flip_mean < 1e-3,
