@@ -437,7 +437,7 @@ fn press_keys(display: &XDisplay, keys: &[&str]) {
 }
 
 #[test]
-fn the_panel_opens_saves_the_running_scene_and_render_draws_what_the_window_showed() {
+fn the_panel_opens_saves_the_running_scene_which_render_draws_and_the_window_reloads() {
     let display = XDisplay::get();
     let d = dir("panel");
     let scene = d.join("s.toml");
@@ -466,6 +466,13 @@ fn the_panel_opens_saves_the_running_scene_and_render_draws_what_the_window_show
     press_keys(&display, &["ctrl+s"]);
     let saved = wait_for_line(&lines, "saved", &mut seen);
     assert!(saved.contains("saved.toml"), "{saved}");
+    // The saved scene, written over the scene file the window watches, is read again.
+    std::fs::copy(d.join("saved.toml"), &scene).unwrap();
+    let ahead = std::time::SystemTime::now() + std::time::Duration::from_secs(2);
+    let file = std::fs::File::options().write(true).open(&scene).unwrap();
+    file.set_modified(ahead).unwrap();
+    let loaded = wait_for_line(&lines, "(changed on disk)", &mut seen);
+    assert!(loaded.starts_with("loaded"), "{loaded}");
     press_keys(&display, &["Escape"]);
     let status = child.wait().unwrap();
     assert!(status.success(), "{seen}");
