@@ -356,9 +356,7 @@ impl WindowApp for Demo {
                 Navigation::Orbit(orbit) => {
                     self.orbit_distance = orbit.distance;
                     println!("camera: fly (WASD/QE, drag to look; O orbits)");
-                    let mut fly = FlyCamera::new(world, node);
-                    fly.speed = self.fly_speed;
-                    Navigation::Fly(fly)
+                    Navigation::Fly(self.fly_camera(world, node))
                 }
             };
         }

@@ -6,6 +6,7 @@
 use super::capture_cost::capture_ms;
 use super::capture_timing::CaptureTiming;
 use super::invalidation::ChangeKind;
+use super::settings::Schedule;
 use super::state::Reflections;
 use crate::cli::scene::Scene;
 use crate::render::app::draw::{
@@ -192,9 +193,12 @@ impl Reflections {
         }
         let views_drawn = ctx.gpu.renderer.stats().view_draws - views_before;
         let scene_views = views_drawn - bubble_views;
-        let probe = &self.probes[p];
-        let (seen, others) = bubble_views_seen(ctx, eye, probe.size(), &probe.members);
-        self.probes[p].record_draws(seen, 6, others);
+        // Only the adaptive schedule prices captures before it makes them.
+        if matches!(ctx.scene.reflections.schedule, Schedule::Adaptive { .. }) {
+            let probe = &self.probes[p];
+            let (seen, others) = bubble_views_seen(ctx, eye, probe.size(), &probe.members);
+            self.probes[p].record_draws(seen, 6, others);
+        }
         let size = self.probes[p].size();
         let bubble_views_per_face = bubble_views as f32 / faces.len().max(1) as f32;
         ctx.stats.capture_ms_estimated += capture_ms(size, bubble_views_per_face, faces.len());
