@@ -147,13 +147,14 @@ fn content_past_the_memory_budget_is_refused_before_it_is_read() {
             "--memory-budget",
         ],
     );
-    // An OBJ of 3 vertices and 8 million faces (64 MB).
+    // An OBJ of 3 vertices and 6 million faces (48 MB: under the budget itself, so its
+    // faces are what is refused).
     let mut obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\n".to_vec();
-    obj.extend(b"f 1 2 3\n".repeat(8_000_000));
+    obj.extend(b"f 1 2 3\n".repeat(6_000_000));
     std::fs::write(d.join("faces.obj"), &obj).unwrap();
     refused(
         &scene_with_models(&d, &["faces.obj"], ""),
-        &["faces.obj", "8000000 faces needs an estimated"],
+        &["faces.obj", "6000000 faces needs an estimated"],
     );
     // A GLB of 3 vertices and 6 million indices (24 MB).
     glb_of_indices(&d.join("indices.glb"), 6_000_000);

@@ -42,6 +42,7 @@ fn run(args: Args) -> framework::Result<()> {
         ],
         normals: vec![Vec3::X, Vec3::Y, Vec3::Z],
         texcoords: vec![Vec2::ZERO; 3],
+        tangents: Vec::new(), // none: nothing here is normal-mapped
         indices: vec![0, 1, 2],
     };
     let triangle = Rc::new(VertexArray::from_mesh(gl, &mesh)?);

@@ -19,10 +19,10 @@
 use crate::{Error, Result};
 use std::path::Path;
 
-/// Bytes one model vertex costs while loading and on the GPU: position, normal and
-/// texture coordinate in the loader's mesh (32), the interleaved upload copy (32) and
-/// the driver's buffer (32), and room for a generated normal's sums.
-pub const BYTES_PER_VERTEX: u64 = 128;
+/// Bytes one model vertex costs while loading and on the GPU: position, normal,
+/// texture coordinate and tangent in the loader's mesh (48), the interleaved upload
+/// copy (48) and the driver's buffer (48), and room for a generated normal's sums.
+pub const BYTES_PER_VERTEX: u64 = 176;
 
 /// Bytes one index costs: the loader's `u32`, the driver's copy, and a parser's own.
 pub const BYTES_PER_INDEX: u64 = 12;

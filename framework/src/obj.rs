@@ -256,6 +256,7 @@ fn part_mesh(t: tobj::Mesh, name: &str, path: &Path) -> Result<Mesh> {
         positions,
         normals,
         texcoords,
+        tangents: Vec::new(),
         indices: t.indices,
     };
     mesh.validate()?;

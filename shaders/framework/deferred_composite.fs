@@ -9,8 +9,16 @@
 // surface's channels (its radiance to the unlit one), so that their mip levels average
 // the surface alone: the normal by its direction, the distance divided by the averaged
 // coverage.
+//
+// With PBR_SURFACES (a scene with models: the G-buffer's third target, gbuffer_read.glsl)
+// a metallic-roughness surface is lit by the environment instead
+// (common/image_lighting.glsl): no ambient scale, the specular lobe and the diffuse at
+// their physical strength, times the occlusion, plus its emission.
 #include "common/gbuffer_read.glsl"
 #include "common/sky.glsl"
+#ifdef PBR_SURFACES
+#include "common/image_lighting.glsl"
+#endif
 
 uniform GBUFFER_SAMPLER LightAccumulation; // only when HasLights != 0
 // Constants in the variants the renderer draws with (HAS_LIGHTS, SKY_FROM_MAP): a frame
@@ -51,11 +59,26 @@ void main()
     vec4 normal_emissive = gbuffer_fetch(NormalEmissive, texel);
     vec3 n = normalize(normal_emissive.xyz);
     vec3 lit = HasLights != 0 ? gbuffer_fetch(LightAccumulation, texel).rgb : vec3(0.0);
+    vec3 p = world_position(gl_FragCoord.xy, depth_to_ndc(depth));
+    vec4 lookup_albedo = albedo_spec;
+#ifdef PBR_SURFACES
+    vec3 unlit;
+    if (is_metallic_roughness(normal_emissive)) {
+        MetallicRoughness m = metallic_roughness(albedo_spec, normal_emissive, texel);
+        vec3 v = normalize(ViewPosition THIS_VIEW - p);
+        unlit = image_lighting(m.base, m.metallic, m.roughness, m.occlusion, n, v) + m.emission;
+        // The lamp correction re-lights stale faces with the framework's Blinn-Phong:
+        // the diffuse colour and a highlight weight stand in for the surface there.
+        lookup_albedo = vec4(m.base * (1.0 - m.metallic), (1.0 - m.roughness) * (1.0 - m.roughness));
+    } else {
+        unlit = albedo_spec.rgb * (AmbientScale * sky_ambient(n) + normal_emissive.w);
+    }
+#else
     vec3 unlit = albedo_spec.rgb * (AmbientScale * sky_ambient(n) + normal_emissive.w);
+#endif
     Color = vec4(unlit + lit, 1.0);
 #ifdef LOOKUP_MAPS
-    vec3 p = world_position(gl_FragCoord.xy, depth_to_ndc(depth));
-    LookupAlbedo = albedo_spec;
+    LookupAlbedo = lookup_albedo;
     LookupNormal = vec4(n, 1.0);
     LookupUnlit = vec4(unlit, length(p - ViewPosition THIS_VIEW));
 #endif

@@ -4,6 +4,9 @@
 // light read it (and blended) once a light.
 #include "common/gbuffer_read.glsl"
 #include "common/blinn_phong.glsl"
+#ifdef PBR_SURFACES
+#include "common/ggx.glsl"
+#endif
 
 // MAX_LIGHTS: defined by the program's loader, light_batches::MAX_LIGHTS.
 uniform int LightCount;
@@ -21,10 +24,30 @@ void main()
         discard;
     }
     vec4 albedo_spec = gbuffer_fetch(AlbedoSpecular, texel);
-    vec3 n = normalize(gbuffer_fetch(NormalEmissive, texel).xyz);
+    vec4 normal_emissive = gbuffer_fetch(NormalEmissive, texel);
+    vec3 n = normalize(normal_emissive.xyz);
     vec3 p = world_position(gl_FragCoord.xy, depth_to_ndc(depth));
     vec3 eye = ViewPosition THIS_VIEW;
     vec3 lit = vec3(0.0);
+#ifdef PBR_SURFACES
+    // A metallic-roughness surface (gbuffer_read.glsl): the GGX lobe and the diffuse
+    // it leaves, under the same falloff.
+    if (is_metallic_roughness(normal_emissive)) {
+        MetallicRoughness m = metallic_roughness(albedo_spec, normal_emissive, texel);
+        vec3 v = normalize(eye - p);
+        for (int i = 0; i < LightCount; ++i) {
+            vec3 to_light = LightPosition[i] - p;
+            float d = length(to_light);
+            if (d >= LightRadius[i]) {
+                continue;
+            }
+            vec3 light = LightColor[i] * light_attenuation(d, LightRadius[i]);
+            lit += ggx_point_light(m.base, m.metallic, m.roughness, n, v, to_light / max(d, 1e-6), light);
+        }
+        Radiance = vec4(lit, 0.0);
+        return;
+    }
+#endif
     for (int i = 0; i < LightCount; ++i) {
         // A light whose rectangle only shares this pixel's tile adds nothing: its
         // falloff is zero from its radius on.

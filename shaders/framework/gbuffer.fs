@@ -15,25 +15,53 @@ uniform sampler2D BaseColorMap;
 uniform int UseBaseColorMap;
 uniform int TexcoordsFromTop;
 // A tangent-space normal map (linear RGB, +Y up) for loaded models. The tangent frame
-// comes from screen-space derivatives of the position and the texture coordinates (the
-// "cotangent frame", Schüler 2013), so meshes need no stored tangents.
+// is the mesh's stored one (glTF's TANGENT, or MikkTSpace's where the file has none:
+// framework/src/gltf_model/tangents.rs) where it has one; else it comes from
+// screen-space derivatives of the position and the texture coordinates (the
+// "cotangent frame", Schüler 2013).
 uniform sampler2D NormalMap;
 uniform int UseNormalMap;
 uniform float NormalScale;
+
+#ifdef PBR_MATERIAL
+// glTF 2.0's metallic-roughness material (the models' program): the factors times
+// their textures, each texture optional (a white 1x1 texture stands in). Written as
+// gbuffer_read.glsl's third layout.
+uniform float Metallic;
+uniform float Roughness;
+uniform float OcclusionStrength;
+uniform vec3 EmissiveColor;                // linear, the factor (times its strength)
+uniform sampler2D MetallicRoughnessMap;    // linear: G roughness, B metalness
+uniform sampler2D OcclusionMap;            // linear: R
+uniform sampler2D EmissiveMap;             // sRGB
+#endif
 
 #include "common/filtered_patterns.glsl"
 
 in vec3 WorldPosition;
 in vec3 ObjectOffset;
 in vec3 WorldNormal;
+in vec4 WorldTangent; // xyz zero where the mesh stores none; w the bitangent's sign
 in vec2 Uv;
 
 layout(location = 0) out vec4 AlbedoSpecular;
 layout(location = 1) out vec4 NormalEmissive;
+#ifdef PBR_MATERIAL
+layout(location = 2) out vec4 Material;
+#endif
 
 vec3 normal_mapped(vec3 n, vec2 uv)
 {
     vec3 m = texture(NormalMap, uv).xyz * 2.0 - 1.0; // in uniform control flow
+    m.xy *= NormalScale;
+    if (dot(WorldTangent.xyz, WorldTangent.xyz) > 0.0) {
+        // The stored frame, made orthogonal to the interpolated normal (MikkTSpace's
+        // reading: the bitangent from the normal and the tangent, not interpolated).
+        vec3 t = normalize(WorldTangent.xyz - n * dot(n, WorldTangent.xyz));
+        vec3 b = cross(n, t) * (WorldTangent.w < 0.0 ? -1.0 : 1.0);
+        vec3 stored = mat3(t, b, n) * m;
+        return dot(stored, stored) > 0.0 ? normalize(stored) : n;
+    }
     vec3 dp1 = dFdx(WorldPosition);
     vec3 dp2 = dFdy(WorldPosition);
     vec2 duv1 = dFdx(uv);
@@ -47,7 +75,6 @@ vec3 normal_mapped(vec3 n, vec2 uv)
         return n; // no texture-coordinate change across the pixel: no frame to map in
     }
     mat3 tbn = mat3(t * inversesqrt(scale), b * inversesqrt(scale), n);
-    m.xy *= NormalScale;
     vec3 mapped = tbn * m;
     return dot(mapped, mapped) > 0.0 ? normalize(mapped) : n;
 }
@@ -69,10 +96,19 @@ void main()
     if (UseBaseColorMap != 0) {
         albedo *= texture(BaseColorMap, uv).rgb;
     }
-    AlbedoSpecular = vec4(albedo, Specular);
     vec3 n = normalize(WorldNormal);
     if (UseNormalMap != 0) {
         n = normal_mapped(n, uv);
     }
+#ifdef PBR_MATERIAL
+    vec3 mr = texture(MetallicRoughnessMap, uv).rgb;
+    float occlusion = mix(1.0, texture(OcclusionMap, uv).r, OcclusionStrength);
+    vec3 emission = EmissiveColor * texture(EmissiveMap, uv).rgb;
+    AlbedoSpecular = vec4(albedo, clamp(Roughness * mr.g, 0.0, 1.0));
+    NormalEmissive = vec4(n, -1.0 - clamp(occlusion, 0.0, 1.0));
+    Material = vec4(emission, clamp(Metallic * mr.b, 0.0, 1.0));
+#else
+    AlbedoSpecular = vec4(albedo, Specular);
     NormalEmissive = vec4(n, Emissive);
+#endif
 }

@@ -17,6 +17,10 @@ use framework::Capabilities;
 /// depth, light accumulation RGBA16F, HDR colour RGBA16F.
 pub const VIEW_BYTES_PER_PIXEL: u64 = 4 + 8 + 4 + 8 + 8;
 
+/// Bytes per pixel of the G-buffer's third target (RGBA16F emission and metalness),
+/// which every view and capture has in a scene with models.
+pub const MATERIAL_BYTES_PER_PIXEL: u64 = 8;
+
 /// Bytes per pixel of the main view's 8-bit output image and its read-back copy.
 pub const OUTPUT_BYTES_PER_PIXEL: u64 = 4 + 4;
 
@@ -71,6 +75,8 @@ pub struct MemoryEstimate {
     pub items: Vec<(String, u64)>,
     /// Of their total, the content's ([`MemoryEstimate::add_content`]).
     content: u64,
+    /// The environment cube's face size, once added.
+    environment_face: Option<u32>,
 }
 
 pub use framework::content_budget::human;
@@ -83,6 +89,16 @@ impl MemoryEstimate {
 
     fn add(&mut self, what: String, bytes: u64) {
         self.items.push((what, bytes));
+    }
+
+    /// Adds the G-buffer's third target over `pixels` when `scene` has models.
+    fn add_material(&mut self, scene: &Scene, what: &str, pixels: u64) {
+        if !scene.models.is_empty() {
+            self.add(
+                format!("{what}: the models' material target"),
+                pixels * MATERIAL_BYTES_PER_PIXEL,
+            );
+        }
     }
 
     /// Adds what loading the content was charged (`framework::content_budget`).
@@ -109,6 +125,7 @@ impl MemoryEstimate {
             format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
+        e.add_material(scene, "main view", w * h);
         // Each bubble's wobbled copy of its mesh for the cube faces: position and normal
         // per vertex, (segments + 1) × (rings + 1) vertices, at the level of the
         // bubble's size in a face — finer than the default 48×24 only where it spans
@@ -143,16 +160,19 @@ impl MemoryEstimate {
                     probes as u64 * lookup_maps_bytes(first),
                 );
             }
+            let texels = 6 * (first as u64).pow(2);
             if r.relights() {
                 e.add(
                     format!("{probes} kept G-buffers at {first}² (relight)"),
                     probes as u64 * kept_targets_bytes(first),
                 );
+                e.add_material(scene, "kept G-buffers", probes as u64 * texels);
             } else {
                 e.add(
                     format!("capture targets at {first}²"),
                     capture_targets_bytes(first, layered),
                 );
+                e.add_material(scene, "capture targets", texels);
             }
         }
         e
@@ -162,6 +182,7 @@ impl MemoryEstimate {
     /// and its mipmapped RGBA16F cube map (`framework::render::environment`).
     pub fn with_environment(mut self, width: u32, height: u32) -> Self {
         let face = framework::render::environment::face_size_for(width);
+        self.environment_face = Some(face);
         self.add(
             format!("HDR panorama {width}x{height} and its {face}² cube map"),
             width as u64 * height as u64 * 16 + cube_map_bytes(face),
@@ -169,10 +190,29 @@ impl MemoryEstimate {
         self
     }
 
+    /// Adds what lights a scene's models (`framework::render::image_lighting`): the
+    /// prefiltered specular map of the environment's `face`² size (the procedural sky's
+    /// cube too, at 128², when there is no panorama) and the split-sum table. Nothing
+    /// without models.
+    pub fn with_image_lighting(mut self, scene: &Scene) -> Self {
+        if scene.models.is_empty() {
+            return self;
+        }
+        use framework::render::image_lighting::brdf_table::BRDF_TABLE_SIZE;
+        let table = (BRDF_TABLE_SIZE as u64).pow(2) * 16;
+        let maps = match &self.environment_face {
+            Some(face) => cube_map_bytes(*face),
+            None => 2 * cube_map_bytes(128),
+        };
+        self.add("the models' image-based lighting".into(), maps + table);
+        self
+    }
+
     /// What the app holds when its probes have these face sizes (each distinct size
     /// also has its capture targets).
     pub fn with_probes(scene: &Scene, sizes: &[u32], layered: bool) -> Self {
         let mut e = Self::first_frame(scene, 0, layered);
+        let texels: u64 = sizes.iter().map(|&s| 6 * (s as u64).pow(2)).sum();
         let cubes: u64 = sizes.iter().map(|&s| cube_map_bytes(s)).sum();
         e.add(format!("{} cube maps", sizes.len()), cubes);
         if scene.reflections.corrections.lamps {
@@ -185,6 +225,7 @@ impl MemoryEstimate {
         if scene.reflections.relights() {
             let kept: u64 = sizes.iter().map(|&s| kept_targets_bytes(s)).sum();
             e.add(format!("{} kept G-buffers (relight)", sizes.len()), kept);
+            e.add_material(scene, "kept G-buffers", texels);
             return e;
         }
         let mut distinct = sizes.to_vec();
@@ -195,6 +236,7 @@ impl MemoryEstimate {
                 format!("capture targets at {s}²"),
                 capture_targets_bytes(s, layered),
             );
+            e.add_material(scene, "capture targets", 6 * (s as u64).pow(2));
         }
         e
     }

@@ -24,6 +24,7 @@ pub(super) enum Semantic {
     Position,
     Normal,
     Texcoord,
+    Tangent,
     Indices,
 }
 
@@ -33,6 +34,7 @@ impl Semantic {
             Semantic::Position => "POSITION",
             Semantic::Normal => "NORMAL",
             Semantic::Texcoord => "TEXCOORD_0",
+            Semantic::Tangent => "TANGENT",
             Semantic::Indices => "indices",
         }
     }
@@ -42,6 +44,7 @@ impl Semantic {
         use DataType::*;
         match self {
             Semantic::Position | Semantic::Normal => (data, dims) == (F32, Dimensions::Vec3),
+            Semantic::Tangent => (data, dims) == (F32, Dimensions::Vec4),
             Semantic::Texcoord => {
                 dims == Dimensions::Vec2
                     && (data == F32 || (matches!(data, U8 | U16) && normalized))
@@ -156,6 +159,12 @@ pub(super) fn material(m: &gltf::Material, path: &Path) -> Result<GltfMaterial> 
     )?;
     let emissive = Vec3::from(m.emissive_factor());
     unit_range(path, &field("emissiveFactor"), &emissive.to_array())?;
+    let occlusion_strength = m.occlusion_texture().map_or(1.0, |t| t.strength());
+    unit_range(
+        path,
+        &field("occlusionTexture.strength"),
+        &[occlusion_strength],
+    )?;
     let normal_scale = m.normal_texture().map_or(1.0, |t| t.scale());
     if !(-MAX_NORMAL_SCALE..=MAX_NORMAL_SCALE).contains(&normal_scale) {
         return Err(out_of_range(
@@ -165,17 +174,48 @@ pub(super) fn material(m: &gltf::Material, path: &Path) -> Result<GltfMaterial> 
             &format!("-{MAX_NORMAL_SCALE} ..= {MAX_NORMAL_SCALE}"),
         ));
     }
+    // Every texture reads TEXCOORD_0 (the only set the meshes keep).
+    let image = |t: Option<gltf::texture::Info>, name: &str| {
+        t.map(|t| {
+            warn_other_set(path, &field(name), t.tex_coord());
+            t.texture().source().index()
+        })
+    };
     Ok(GltfMaterial {
         base_color,
-        base_color_image: pbr
-            .base_color_texture()
-            .map(|t| t.texture().source().index()),
+        base_color_image: image(
+            pbr.base_color_texture(),
+            "pbrMetallicRoughness.baseColorTexture",
+        ),
         metallic,
         roughness,
+        metallic_roughness_image: image(
+            pbr.metallic_roughness_texture(),
+            "pbrMetallicRoughness.metallicRoughnessTexture",
+        ),
+        occlusion_image: m.occlusion_texture().map(|t| {
+            warn_other_set(path, &field("occlusionTexture"), t.tex_coord());
+            t.texture().source().index()
+        }),
+        occlusion_strength,
         emissive,
-        normal_image: m.normal_texture().map(|t| t.texture().source().index()),
+        emissive_image: image(m.emissive_texture(), "emissiveTexture"),
+        normal_image: m.normal_texture().map(|t| {
+            warn_other_set(path, &field("normalTexture"), t.tex_coord());
+            t.texture().source().index()
+        }),
         normal_scale,
     })
+}
+
+/// A texture that names a coordinate set other than 0 is drawn with set 0: said once.
+fn warn_other_set(path: &Path, field: &str, set: u32) {
+    if set != 0 {
+        log::warn!(
+            "{}: {field}.texCoord = {set}: only TEXCOORD_0 is read; the texture uses it",
+            path.display()
+        );
+    }
 }
 
 /// A `KHR_lights_punctual` light's values (`node` names it), checked: colour in

@@ -6,7 +6,7 @@ use crate::content_budget::ContentBudget;
 use crate::{Error, Result};
 use std::path::Path;
 
-/// Decodes each image used as a base colour or normal map; the others stay `None`.
+/// Decodes each image a material uses; the others stay `None`.
 pub(super) fn decode_used(
     document: &gltf::Document,
     buffers: &[Vec<u8>],
@@ -18,7 +18,15 @@ pub(super) fn decode_used(
     let mut images: Vec<Option<image::RgbaImage>> = vec![None; document.images().count()];
     let used = materials
         .iter()
-        .flat_map(|m| [m.base_color_image, m.normal_image])
+        .flat_map(|m| {
+            [
+                m.base_color_image,
+                m.normal_image,
+                m.metallic_roughness_image,
+                m.occlusion_image,
+                m.emissive_image,
+            ]
+        })
         .flatten();
     for i in used {
         if images[i].is_some() {

@@ -8,7 +8,7 @@ use crate::content_budget::{ContentBudget, BYTES_PER_INDEX, BYTES_PER_VERTEX};
 use crate::obj::generated_normals;
 use crate::resources::Mesh;
 use crate::{Error, Result};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use std::path::Path;
 
 /// Every mesh's triangle primitives (others are left out with a warning).
@@ -65,6 +65,7 @@ fn checked_counts(p: &gltf::Primitive, what: &str, lengths: &[u64], path: &Path)
     for (s, semantic) in [
         (gltf::Semantic::Normals, Semantic::Normal),
         (gltf::Semantic::TexCoords(0), Semantic::Texcoord),
+        (gltf::Semantic::Tangents, Semantic::Tangent),
     ] {
         if let Some(a) = p.get(&s) {
             let n = checks::accessor(&a, semantic, lengths, path)?;
@@ -126,13 +127,27 @@ fn primitive(
             .collect(),
         None => vec![Vec2::ZERO; n],
     };
-    let mesh = Mesh {
+    let mut mesh = Mesh {
         positions,
         normals,
         texcoords,
+        tangents: Vec::new(),
         indices,
     };
     mesh.validate()?;
+    // A frame for the normal map: the file's, else MikkTSpace's; meshes drawn without a
+    // normal map need none.
+    mesh.tangents = match reader.read_tangents() {
+        Some(t) => {
+            let t: Vec<Vec4> = t.map(Vec4::from).collect();
+            if let Some(i) = t.iter().position(|v| !v.is_finite()) {
+                return Err(bad(format!("tangent {i} is not finite")));
+            }
+            t
+        }
+        None if normal_mapped(p) => super::tangents::mikktspace_tangents(&mesh),
+        None => Vec::new(),
+    };
     let variants = p
         .mappings()
         .flat_map(|m| {
@@ -148,4 +163,11 @@ fn primitive(
         material: p.material().index(),
         variants,
     })
+}
+
+/// Whether any material `p` may be drawn with (its own, or a variant's) has a normal map.
+fn normal_mapped(p: &gltf::Primitive) -> bool {
+    p.material().normal_texture().is_some()
+        || p.mappings()
+            .any(|m| m.material().normal_texture().is_some())
 }

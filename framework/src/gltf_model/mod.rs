@@ -1,8 +1,9 @@
 //! glTF 2.0 models (`.gltf` with `.bin` files or data URIs, and `.glb`), through the
 //! `gltf` crate, into plain data the scene graph is built from: the node tree with its
-//! transforms, triangle meshes, materials (base colour factor and texture, metallic,
-//! roughness, emissive), `KHR_materials_variants` and `KHR_lights_punctual` point
-//! lights.
+//! transforms, triangle meshes with their tangents (stored, or MikkTSpace's:
+//! `tangents.rs`), metallic-roughness materials (base colour, metallic-roughness,
+//! occlusion, emissive and normal textures with their factors),
+//! `KHR_materials_variants` and `KHR_lights_punctual` point lights.
 //!
 //! Everything a file declares is checked before it is read (`checks.rs`): accessor
 //! types, strides and byte ranges, material and light values against the
@@ -10,14 +11,15 @@
 //! then what it will make — its parsed document, vertices, indices, decoded texels,
 //! nodes — is charged to a [`ContentBudget`] before it is made, and its images are held
 //! to the driver's texture size by their headers. An extension the file *requires* and
-//! this loader does not know is refused by name. Not read: occlusion and
-//! metallic-roughness textures (their factors are), skins, morph targets, animations,
-//! cameras, sparse accessors (refused).
+//! this loader does not know is refused by name. Not read: texture coordinates past
+//! `TEXCOORD_0` (a texture that names another set reads set 0, with a warning), texture
+//! transforms, skins, morph targets, animations, cameras, sparse accessors (refused).
 
 mod checks;
 mod images;
 mod meshes;
 mod nodes;
+pub mod tangents;
 #[cfg(test)]
 mod tests;
 
@@ -82,7 +84,7 @@ pub struct GltfPrimitive {
     pub variants: Vec<(usize, usize)>,
 }
 
-/// What the G-buffer uses of a material.
+/// A metallic-roughness material, as the G-buffer takes it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GltfMaterial {
     /// Base colour factor (linear RGBA).
@@ -93,8 +95,16 @@ pub struct GltfMaterial {
     pub metallic: f32,
     /// Roughness factor.
     pub roughness: f32,
+    /// The image of the metallic-roughness texture (linear: G roughness, B metalness).
+    pub metallic_roughness_image: Option<usize>,
+    /// The image of the occlusion texture (linear, R), and its strength.
+    pub occlusion_image: Option<usize>,
+    /// …
+    pub occlusion_strength: f32,
     /// Emissive factor (linear RGB).
     pub emissive: Vec3,
+    /// The image of the emissive texture (sRGB).
+    pub emissive_image: Option<usize>,
     /// The image of the tangent-space normal map (linear), and its scale.
     pub normal_image: Option<usize>,
     /// …
@@ -110,7 +120,7 @@ pub struct GltfModel {
     pub meshes: Vec<Vec<GltfPrimitive>>,
     /// Materials.
     pub materials: Vec<GltfMaterial>,
-    /// Decoded images: those used as base colour or normal map (others `None`).
+    /// Decoded images: those a material uses (others `None`).
     pub images: Vec<Option<image::RgbaImage>>,
     /// `KHR_materials_variants` names.
     pub variants: Vec<String>,

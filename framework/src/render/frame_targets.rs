@@ -31,25 +31,40 @@ pub struct FrameTargets {
     pub(super) light_layers: OnceCell<Vec<RenderTarget>>,
 }
 
-const GBUFFER_COLORS: [TextureFormat; 2] = [TextureFormat::Rgba8, TextureFormat::Rgba16F];
+/// Albedo and specular; normal and emissive; with metallic-roughness surfaces, a third:
+/// emission and metalness (`shaders/framework/common/gbuffer_read.glsl`).
+const GBUFFER_COLORS: [TextureFormat; 3] = [
+    TextureFormat::Rgba8,
+    TextureFormat::Rgba16F,
+    TextureFormat::Rgba16F,
+];
 const GBUFFER_DEPTH: TextureFormat = TextureFormat::Depth32F;
 
 impl FrameTargets {
-    pub(super) fn new(gl: &Gl, width: u32, height: u32, layers: Option<u32>) -> Result<Self> {
+    /// The targets of a `width`×`height` frame, `layers` deep when layered; with
+    /// `material`, the G-buffer's third target for metallic-roughness surfaces.
+    pub(super) fn new(
+        gl: &Gl,
+        width: u32,
+        height: u32,
+        layers: Option<u32>,
+        material: bool,
+    ) -> Result<Self> {
+        let colors = &GBUFFER_COLORS[..if material { 3 } else { 2 }];
         let gbuffer = match layers {
             None => RenderTarget::with_textures(
                 gl,
                 &format!("gbuffer {width}x{height}"),
                 width,
                 height,
-                &GBUFFER_COLORS,
+                colors,
                 Some(GBUFFER_DEPTH),
             )?,
             Some(n) => RenderTarget::with_arrays(
                 gl,
                 &format!("layered gbuffer {width}x{height}x{n}"),
                 (width, height, n),
-                &GBUFFER_COLORS,
+                colors,
                 Some(GBUFFER_DEPTH),
             )?,
         };

@@ -10,6 +10,7 @@ pub mod environment;
 pub mod frame_graph;
 mod frame_targets;
 mod gl_state;
+pub mod image_lighting;
 mod light_batches;
 mod light_culling;
 mod pass;

@@ -2,13 +2,14 @@
 //! buffer and a primitive type.
 
 use crate::{Error, Gl, Result};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use glow::HasContext;
 
 /// Attribute names and their fixed locations (RenderChimp's names): every program binds
-/// `Vertex` to 0, `Normal` to 1 and `Texcoord` to 2 before linking, so any mesh works
-/// with any program.
-pub const ATTRIBUTES: [&str; 3] = ["Vertex", "Normal", "Texcoord"];
+/// `Vertex` to 0, `Normal` to 1, `Texcoord` to 2 and `Tangent` to 3 before linking, so
+/// any mesh works with any program. A mesh without tangents leaves location 3 off, and
+/// a program reads GL's default for it, (0, 0, 0, 1).
+pub const ATTRIBUTES: [&str; 4] = ["Vertex", "Normal", "Texcoord", "Tangent"];
 
 /// How indices are assembled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,7 +22,8 @@ pub enum Primitive {
     Points,
 }
 
-/// Mesh data on the CPU: positions, normals, texture coordinates and indices.
+/// Mesh data on the CPU: positions, normals, texture coordinates, tangents (optional)
+/// and indices.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     /// `Vertex`.
@@ -30,6 +32,9 @@ pub struct Mesh {
     pub normals: Vec<Vec3>,
     /// `Texcoord`.
     pub texcoords: Vec<Vec2>,
+    /// `Tangent`: xyz along +u of the texture, w the bitangent's sign (glTF's
+    /// convention); empty when the mesh has none.
+    pub tangents: Vec<Vec4>,
     /// Triangle-list indices.
     pub indices: Vec<u32>,
 }
@@ -42,11 +47,13 @@ impl Mesh {
             what: "mesh".into(),
             reason,
         };
-        if self.normals.len() != n || self.texcoords.len() != n {
+        let tangents_ok = self.tangents.is_empty() || self.tangents.len() == n;
+        if self.normals.len() != n || self.texcoords.len() != n || !tangents_ok {
             return Err(bad(format!(
-                "{n} positions, {} normals, {} texcoords",
+                "{n} positions, {} normals, {} texcoords, {} tangents",
                 self.normals.len(),
-                self.texcoords.len()
+                self.texcoords.len(),
+                self.tangents.len()
             )));
         }
         if let Some(&i) = self.indices.iter().find(|&&i| i as usize >= n) {
@@ -75,16 +82,22 @@ pub struct VertexArray {
 }
 
 impl VertexArray {
-    /// Uploads a triangle mesh as interleaved `Vertex, Normal, Texcoord` (8 floats).
+    /// Uploads a triangle mesh as interleaved `Vertex, Normal, Texcoord` (8 floats),
+    /// and `Tangent` (4 more) when it has them.
     pub fn from_mesh(gl: &Gl, mesh: &Mesh) -> Result<Self> {
         mesh.validate()?;
-        let mut data = Vec::with_capacity(mesh.positions.len() * 8);
+        let tangents = !mesh.tangents.is_empty();
+        let mut data = Vec::with_capacity(mesh.positions.len() * if tangents { 12 } else { 8 });
         for i in 0..mesh.positions.len() {
             data.extend_from_slice(&mesh.positions[i].to_array());
             data.extend_from_slice(&mesh.normals[i].to_array());
             data.extend_from_slice(&mesh.texcoords[i].to_array());
+            if tangents {
+                data.extend_from_slice(&mesh.tangents[i].to_array());
+            }
         }
-        Self::new(gl, &[3, 3, 2], &data, &mesh.indices, Primitive::Triangles)
+        let layout: &[i32] = if tangents { &[3, 3, 2, 4] } else { &[3, 3, 2] };
+        Self::new(gl, layout, &data, &mesh.indices, Primitive::Triangles)
     }
 
     /// Uploads interleaved data. `components[i]` floats belong to attribute location `i`

@@ -31,3 +31,34 @@ vec3 world_position(vec2 frag, float ndc_z)
     vec4 world = ViewProjectionInverse THIS_VIEW * ndc;
     return world.xyz / world.w;
 }
+
+#ifdef PBR_SURFACES
+// A scene with models has a third target, and the models' surfaces are glTF's
+// metallic-roughness ones, written by gbuffer.fs with PBR_MATERIAL:
+//   AlbedoSpecular  rgb base colour,  a roughness
+//   NormalEmissive  xyz normal,       w = -1 - occlusion (negative: this kind of surface)
+//   Material        rgb emission,     a metalness
+// The other surfaces keep their two targets as they are (w >= 0) and leave the third
+// unwritten.
+uniform GBUFFER_SAMPLER Material;
+
+struct MetallicRoughness {
+    vec3 base;
+    float roughness;
+    float metallic;
+    float occlusion;
+    vec3 emission;
+};
+
+bool is_metallic_roughness(vec4 normal_emissive)
+{
+    return normal_emissive.w < 0.0;
+}
+
+MetallicRoughness metallic_roughness(vec4 albedo_spec, vec4 normal_emissive, ivec2 texel)
+{
+    vec4 material = gbuffer_fetch(Material, texel);
+    return MetallicRoughness(albedo_spec.rgb, albedo_spec.a, material.a,
+        clamp(-1.0 - normal_emissive.w, 0.0, 1.0), material.rgb);
+}
+#endif

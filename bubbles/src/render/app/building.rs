@@ -54,6 +54,7 @@ pub(super) fn planned_memory(
     if let Some(p) = &panorama {
         estimate = estimate.with_environment(p.width, p.height);
     }
+    let estimate = estimate.with_image_lighting(scene);
     estimate.check(scene.render.memory_budget, &scene.file)?;
     Ok((estimate, panorama))
 }
@@ -178,6 +179,16 @@ pub(super) fn gpu(
             size,
             hdri.settings,
         )?);
+    }
+    // Models are metallic-roughness surfaces, lit by the environment (or the sky); a
+    // scene without them keeps the G-buffer and the programs it had.
+    if !scene.models.is_empty() {
+        use framework::render::image_lighting::ImageLighting;
+        let lighting = match &deferred.environment {
+            Some(map) => ImageLighting::from_environment(&mut renderer, &shader_dir, map)?,
+            None => ImageLighting::from_sky(&mut renderer, &shader_dir, &deferred.sky)?,
+        };
+        deferred.set_image_lighting(Some(Rc::new(lighting)));
     }
     Ok(Gpu {
         renderer,

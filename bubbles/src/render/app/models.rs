@@ -10,10 +10,10 @@
 //! Everything a load makes is charged to the content budget before it is made: the
 //! loaders charge what a file holds, this module what each placed instance adds.
 //!
-//! glTF materials in a G-buffer of albedo and one specular weight (documented in the
-//! docs/content.md): albedo = base colour factor × base colour texture × (1 − 0.5 · metallic)
-//! (metal has little diffuse), specular weight = (1 − roughness)² · (0.25 + 0.75 ·
-//! metallic), emissive = the emissive factor's luminance over the albedo's.
+//! Every model is a metallic-roughness surface (the G-buffer program built with
+//! `PBR_MATERIAL`, lit by the environment: `framework::render::image_lighting`): a glTF
+//! material with its factors and textures as the file gives them; an OBJ part a
+//! dielectric (metalness 0) of its `Kd` and `map_Kd` at roughness [`OBJ_ROUGHNESS`].
 
 use super::*;
 use crate::cli::scene::ModelSettings;
@@ -21,10 +21,17 @@ use framework::content_budget::{ContentBudget, BYTES_PER_DRAW, BYTES_PER_NODE, M
 use framework::gltf_model::GltfModel;
 use framework::obj::ObjModel;
 use framework::resources::Mesh;
-use framework::{Pipeline, RenderState, ShaderProgram};
+use framework::{Pipeline, RenderState};
 use glam::{EulerRot, Quat};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+
+/// The roughness of an OBJ part (the loader reads no `Ns`): a satin dielectric.
+pub const OBJ_ROUGHNESS: f32 = 0.6;
+/// A glTF primitive without a material is drawn in the `[[model]]`'s colour, as a
+/// dielectric of this roughness (glTF's own default material is a rough white metal,
+/// which in most panoramas reads as grey).
+const FALLBACK_ROUGHNESS: f32 = 0.5;
 
 /// What the models added to the world.
 #[derive(Clone, Copy, Debug, Default)]
@@ -122,7 +129,8 @@ pub(super) fn add_models(
                 charge_instance(budget, m, 0, parts.len())?;
                 for (part, (mesh, texture)) in model.parts.iter().zip(parts) {
                     let albedo = part.diffuse.unwrap_or(m.color);
-                    let mut g = model_geometry(mesh, &pipeline, albedo, 0.2, 0.0);
+                    let surface = Surface::dielectric(albedo, OBJ_ROUGHNESS);
+                    let mut g = model_geometry(mesh, &pipeline, &surface);
                     if let Some(t) = texture {
                         g.uniforms
                             .set("BaseColorMap", t.clone())
@@ -147,28 +155,14 @@ pub(super) fn add_models(
     Ok(added)
 }
 
-/// The G-buffer program and pipeline every model draws with, with the defaults of a
-/// surface that has no textures.
+/// The G-buffer pipeline every model draws with: metallic-roughness surfaces.
 fn model_pipeline(gl: &framework::Gl, shader_dir: &SourceDir) -> Result<Rc<Pipeline>, Error> {
-    let program = Rc::new(ShaderProgram::load(
-        gl,
-        shader_dir,
-        "framework/gbuffer",
-        "",
-    )?);
-    let white = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
-    program.set_uniform(
-        "BaseColorMap",
-        Rc::new(Texture::from_image(gl, &white, true)?),
-    );
-    program.set_uniform("UseBaseColorMap", 0);
-    program.set_uniform("TexcoordsFromTop", 0);
-    // The normal map's sampler needs a texture of its own unit too: a flat one.
-    let flat = image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 255, 255]));
-    program.set_uniform("NormalMap", Rc::new(Texture::from_image(gl, &flat, false)?));
-    program.set_uniform("UseNormalMap", 0);
-    program.set_uniform("NormalScale", 1.0f32);
-    Ok(Pipeline::new(program, RenderState::default(), "model"))
+    let program = framework::render::image_lighting::metallic_roughness_program(gl, shader_dir)?;
+    Ok(Pipeline::new(
+        Rc::new(program),
+        RenderState::default(),
+        "model",
+    ))
 }
 
 /// Charges one placed instance: its scene-graph nodes (the model's own node, `groups`
@@ -208,7 +202,13 @@ fn load_file(
             .collect::<Result<Vec<Vec<_>>, Error>>()?;
         let mut textures = HashMap::new();
         for m in &model.materials {
-            let maps = [(m.base_color_image, true), (m.normal_image, false)];
+            let maps = [
+                (m.base_color_image, true),
+                (m.emissive_image, true),
+                (m.normal_image, false),
+                (m.metallic_roughness_image, false),
+                (m.occlusion_image, false),
+            ];
             for (image, srgb) in maps.into_iter().filter_map(|(i, s)| Some((i?, s))) {
                 if let std::collections::hash_map::Entry::Vacant(slot) =
                     textures.entry((image, srgb))
@@ -313,52 +313,78 @@ fn add_gltf_nodes(
                 .and_then(|v| p.variants.iter().find(|(pv, _)| *pv == v).map(|(_, m)| *m))
                 .or(p.material)
                 .and_then(|m| model.materials.get(m));
-            let (albedo, specular, emissive) = match material {
-                Some(m) => {
-                    let base = m.base_color.truncate() * (1.0 - 0.5 * m.metallic);
-                    let luminance = |c: Vec3| c.dot(Vec3::new(0.2126, 0.7152, 0.0722));
-                    let emissive = luminance(m.emissive) / luminance(base).max(1e-3);
-                    let specular = (1.0 - m.roughness).powi(2) * (0.25 + 0.75 * m.metallic);
-                    (base, specular, emissive)
-                }
-                None => (fallback, 0.2, 0.0),
+            let surface = match material {
+                Some(m) => Surface {
+                    base: m.base_color.truncate(),
+                    metallic: m.metallic,
+                    roughness: m.roughness,
+                    occlusion_strength: m.occlusion_strength,
+                    emission: m.emissive,
+                },
+                None => Surface::dielectric(fallback, FALLBACK_ROUGHNESS),
             };
-            let mut g =
-                model_geometry(&parts.meshes[mesh][k], pipeline, albedo, specular, emissive);
+            let mut g = model_geometry(&parts.meshes[mesh][k], pipeline, &surface);
             g.uniforms.set("TexcoordsFromTop", 1);
-            if let Some(image) = material.and_then(|m| m.base_color_image) {
-                g.uniforms
-                    .set("BaseColorMap", parts.textures[&(image, true)].clone())
-                    .set("UseBaseColorMap", 1);
-            }
-            if let Some(m) = material.filter(|m| m.normal_image.is_some()) {
-                let image = m.normal_image.expect("filtered");
-                g.uniforms
-                    .set("NormalMap", parts.textures[&(image, false)].clone())
-                    .set("UseNormalMap", 1)
-                    .set("NormalScale", m.normal_scale);
+            if let Some(m) = material {
+                let maps = [
+                    ("BaseColorMap", m.base_color_image, true),
+                    ("EmissiveMap", m.emissive_image, true),
+                    ("MetallicRoughnessMap", m.metallic_roughness_image, false),
+                    ("OcclusionMap", m.occlusion_image, false),
+                ];
+                for (name, image, srgb) in maps {
+                    if let Some(image) = image {
+                        g.uniforms.set(name, parts.textures[&(image, srgb)].clone());
+                    }
+                }
+                if m.base_color_image.is_some() {
+                    g.uniforms.set("UseBaseColorMap", 1);
+                }
+                if let Some(image) = m.normal_image {
+                    g.uniforms
+                        .set("NormalMap", parts.textures[&(image, false)].clone())
+                        .set("UseNormalMap", 1)
+                        .set("NormalScale", m.normal_scale);
+                }
             }
             world.add_geometry(&format!("{} primitive {k}", n.name), id, g);
         }
     }
 }
 
-/// A model's mesh as G-buffer geometry with a plain material (the uniforms every model
-/// geometry sets; textures are added by the caller).
-fn model_geometry(
-    mesh: &SharedMesh,
-    pipeline: &Rc<Pipeline>,
-    albedo: Vec3,
-    specular: f32,
-    emissive: f32,
-) -> Geometry {
+/// A metallic-roughness surface's factors (its textures multiply them).
+struct Surface {
+    base: Vec3,
+    metallic: f32,
+    roughness: f32,
+    occlusion_strength: f32,
+    emission: Vec3,
+}
+
+impl Surface {
+    fn dielectric(base: Vec3, roughness: f32) -> Self {
+        Surface {
+            base,
+            metallic: 0.0,
+            roughness,
+            occlusion_strength: 0.0,
+            emission: Vec3::ZERO,
+        }
+    }
+}
+
+/// A model's mesh as G-buffer geometry with `surface`'s factors (textures are added
+/// by the caller).
+fn model_geometry(mesh: &SharedMesh, pipeline: &Rc<Pipeline>, surface: &Surface) -> Geometry {
     let mut g = Geometry::new(mesh.vertex_array.clone(), "gbuffer", pipeline.clone())
         .with_bound_radius(mesh.reach);
     g.uniforms
-        .set("Albedo", albedo)
-        .set("Albedo2", albedo)
-        .set("Specular", specular.clamp(0.0, 1.0))
-        .set("Emissive", emissive.clamp(0.0, 100.0))
+        .set("Albedo", surface.base)
+        .set("Albedo2", surface.base)
+        .set("Metallic", surface.metallic)
+        .set("Roughness", surface.roughness)
+        .set("OcclusionStrength", surface.occlusion_strength)
+        .set("EmissiveColor", surface.emission)
         .set("Pattern", 0)
         .set("PatternScale", 1.0f32);
     g

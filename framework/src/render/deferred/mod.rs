@@ -8,8 +8,11 @@
 //!    pixel once for all the lights that reach its tile, added into an RGBA16F
 //!    accumulation target. Lights whose sphere is outside the frustum are skipped; no
 //!    lights, no pass.
+//!    With [`DeferredRenderer::set_image_lighting`] (a scene with models) the G-buffer
+//!    has a third target, and its metallic-roughness surfaces are lit by GGX.
 //! 3. **Composite**: ambient (sky-coloured, by normal) + lights + emissive, with the
-//!    sky where nothing was drawn, into an RGBA16F HDR target — the frame's own HDR
+//!    sky where nothing was drawn (metallic-roughness surfaces: the environment's
+//!    prefiltered specular and diffuse light, `super::image_lighting`), into an RGBA16F HDR target — the frame's own HDR
 //!    target (which shares the G-buffer's depth, so forward passes can depth-test
 //!    against the scene) or any other target of the same size, e.g. one face of a cube
 //!    map.
@@ -71,13 +74,23 @@ pub enum Destination<'a> {
     Target(&'a RenderTarget),
 }
 
+/// Which composite a draw needs: (a probe's lookup maps, lights, an environment map,
+/// metallic-roughness surfaces), each a constant of its program.
+type CompositeVariant = (bool, bool, bool, bool);
+
 /// The deferred pipeline's programs, targets and lighting parameters.
 pub struct DeferredRenderer {
     gl: Gl,
     light: Rc<Pipeline>,
+    /// The light pass for a G-buffer with metallic-roughness surfaces, built on first use.
+    metallic_roughness_light: OnceCell<Rc<Pipeline>>,
     /// The composite's variants, each built on first use: with or without a probe's
-    /// lookup maps (`LOOKUP_MAPS`: [`super::LookupMaps`]), lights and an environment map.
-    composites: RefCell<HashMap<(bool, bool, bool), Rc<Pipeline>>>,
+    /// lookup maps (`LOOKUP_MAPS`: [`super::LookupMaps`]), lights, an environment map
+    /// and metallic-roughness surfaces.
+    composites: RefCell<HashMap<CompositeVariant, Rc<Pipeline>>>,
+    /// Set for a world with metallic-roughness surfaces (its models): the G-buffer's
+    /// third target and the light they get from the environment.
+    image_lighting: Option<Rc<super::image_lighting::ImageLighting>>,
     /// Mip levels of a probe's maps, all of them in a draw a level.
     cube_downsample: OnceCell<super::CubeDownsample>,
     /// Where the programs built on first use come from.
@@ -119,7 +132,9 @@ impl DeferredRenderer {
         Ok(DeferredRenderer {
             gl: gl.clone(),
             light,
+            metallic_roughness_light: OnceCell::new(),
             composites: RefCell::new(HashMap::new()),
+            image_lighting: None,
             cube_downsample: OnceCell::new(),
             shader_dir: shader_dir.clone(),
             tonemap,
@@ -149,17 +164,19 @@ impl DeferredRenderer {
     /// a frame without lights, or under a procedural sky, pays for neither's lookups
     /// (llvmpipe runs both sides of a branch on a uniform).
     fn composite(&self, lookup_maps: bool, lit: bool) -> Result<Rc<Pipeline>> {
-        let key = (lookup_maps, lit, self.environment.is_some());
+        let pbr = self.image_lighting.is_some();
+        let key = (lookup_maps, lit, self.environment.is_some(), pbr);
         if let Some(p) = self.composites.borrow().get(&key) {
             return Ok(p.clone());
         }
         let defines = format!(
-            "{}#define HAS_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
+            "{}{}#define HAS_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
             if lookup_maps {
                 "#define LOOKUP_MAPS\n"
             } else {
                 ""
             },
+            if pbr { "#define PBR_SURFACES\n" } else { "" },
             lit as i32,
             key.2 as i32
         );
@@ -180,12 +197,54 @@ impl DeferredRenderer {
         &self.gl
     }
 
+    /// Lights metallic-roughness surfaces (the G-buffer programs built with
+    /// `PBR_MATERIAL`: the models') by `lighting`, and gives every G-buffer the third
+    /// target they write; `None` leaves a world without them as it was, target for
+    /// target and bit for bit. Drops the targets made so far (the kept ones of
+    /// [`DeferredRenderer::kept_layered_frame`] are the caller's to make again).
+    pub fn set_image_lighting(
+        &mut self,
+        lighting: Option<Rc<super::image_lighting::ImageLighting>>,
+    ) {
+        self.image_lighting = lighting;
+        self.frames.clear();
+        self.layered_frames.clear();
+    }
+
+    /// The lighting of metallic-roughness surfaces, if the world has them.
+    pub fn image_lighting(&self) -> Option<&Rc<super::image_lighting::ImageLighting>> {
+        self.image_lighting.as_ref()
+    }
+
+    /// The light pass's program for this G-buffer.
+    fn light_pipeline(&self) -> Result<Rc<Pipeline>> {
+        if self.image_lighting.is_none() {
+            return Ok(self.light.clone());
+        }
+        if let Some(p) = self.metallic_roughness_light.get() {
+            return Ok(p.clone());
+        }
+        let program = ShaderProgram::load(
+            &self.gl,
+            &self.shader_dir,
+            "framework/deferred_light",
+            &format!(
+                "#define MAX_LIGHTS {}\n#define PBR_SURFACES\n",
+                light_batches::MAX_LIGHTS
+            ),
+        )?;
+        let additive = RenderState::fullscreen().with_blend(Blend::Additive);
+        let built = Pipeline::new(Rc::new(program), additive, "");
+        Ok(self.metallic_roughness_light.get_or_init(|| built).clone())
+    }
+
     /// The targets for a resolution, made on first use.
     pub fn frame(&mut self, width: u32, height: u32) -> Result<Rc<FrameTargets>> {
         if let Some(f) = self.frames.get(&(width, height)) {
             return Ok(f.clone());
         }
-        let f = Rc::new(FrameTargets::new(&self.gl, width, height, None)?);
+        let material = self.image_lighting.is_some();
+        let f = Rc::new(FrameTargets::new(&self.gl, width, height, None, material)?);
         self.targets_created += 1;
         self.frames.insert((width, height), f.clone());
         Ok(f)
@@ -197,7 +256,10 @@ impl DeferredRenderer {
             return Ok(f.clone());
         }
         let layers = Some(MAX_VIEWS as u32);
-        let f = Rc::new(FrameTargets::new(&self.gl, width, height, layers)?);
+        let material = self.image_lighting.is_some();
+        let f = Rc::new(FrameTargets::new(
+            &self.gl, width, height, layers, material,
+        )?);
         self.targets_created += 1;
         self.layered_frames.insert((width, height), f.clone());
         Ok(f)
@@ -209,7 +271,8 @@ impl DeferredRenderer {
     /// them.
     pub fn kept_layered_frame(&mut self, width: u32, height: u32) -> Result<FrameTargets> {
         self.targets_created += 1;
-        FrameTargets::new(&self.gl, width, height, Some(MAX_VIEWS as u32))
+        let material = self.image_lighting.is_some();
+        FrameTargets::new(&self.gl, width, height, Some(MAX_VIEWS as u32), material)
     }
 
     /// Drops the targets of every resolution but `keep` (after a window resize).
@@ -339,7 +402,8 @@ impl DeferredRenderer {
         let target = frame.light()?;
         FrameTargets::begin_cleared(r, target, &frame.light_layers, views, false)?;
         let mut u = self.gbuffer_uniforms(frame, size);
-        r.apply_pipeline(&self.light);
+        let pipeline = self.light_pipeline()?;
+        r.apply_pipeline(&pipeline);
         let rect_value = |&(_, (x, y, w, h)): &(usize, light_batches::Rect)| {
             Vec4::new(x as f32, y as f32, w as f32, h as f32)
         };
@@ -421,6 +485,9 @@ impl DeferredRenderer {
         }
         u.set("AmbientScale", self.ambient);
         self.sky_uniforms(&mut u);
+        if let Some(lighting) = &self.image_lighting {
+            lighting.set_uniforms(&mut u);
+        }
         let pipeline = self.composite(lookup_maps, lit)?;
         r.begin_pass(out, ClearAction::LOAD);
         r.apply_pipeline(&pipeline);
@@ -436,6 +503,9 @@ impl DeferredRenderer {
         let mut u = Uniforms::new();
         u.set("AlbedoSpecular", sampled(&colors[0]));
         u.set("NormalEmissive", sampled(&colors[1]));
+        if let Some(material) = colors.get(2) {
+            u.set("Material", sampled(material));
+        }
         u.set("Depth", sampled(frame.depth()));
         u.set(
             "InvResolution",
