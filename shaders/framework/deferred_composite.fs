@@ -13,7 +13,9 @@
 // With PBR_SURFACES (a scene with models: the G-buffer's third target, gbuffer_read.glsl)
 // a metallic-roughness surface is lit by the environment instead
 // (common/image_lighting.glsl): no ambient scale, the specular lobe and the diffuse at
-// their physical strength, times the occlusion, plus its emission.
+// their physical strength, times the occlusion, plus its emission. With PBR_ONLY the
+// program shades only those (drawn where the G-buffer's stencil marks them, after the
+// program without PBR_SURFACES drew the rest: DeferredRenderer::composite_with).
 #include "common/gbuffer_read.glsl"
 #include "common/sky.glsl"
 #ifdef PBR_SURFACES
@@ -47,6 +49,7 @@ void main()
     LookupNormal = vec4(0.0);
     LookupUnlit = vec4(0.0);
 #endif
+#ifndef PBR_ONLY
     if (depth_is_background(depth)) {
         vec3 dir = normalize(world_position(gl_FragCoord.xy, NDC_FAR) - ViewPosition THIS_VIEW);
         Color = vec4(sky_radiance(dir), 1.0);
@@ -55,6 +58,7 @@ void main()
 #endif
         return;
     }
+#endif
     vec4 albedo_spec = gbuffer_fetch(AlbedoSpecular, texel);
     vec4 normal_emissive = gbuffer_fetch(NormalEmissive, texel);
     vec3 n = normalize(normal_emissive.xyz);
@@ -63,7 +67,11 @@ void main()
     vec4 lookup_albedo = albedo_spec;
 #ifdef PBR_SURFACES
     vec3 unlit;
+#ifdef PBR_ONLY
+    if (true) {
+#else
     if (is_metallic_roughness(normal_emissive)) {
+#endif
         MetallicRoughness m = metallic_roughness(albedo_spec, normal_emissive, texel);
         vec3 v = normalize(ViewPosition THIS_VIEW - p);
         unlit = image_lighting(m.base, m.metallic, m.roughness, m.occlusion, n, v) + m.emission;

@@ -21,6 +21,13 @@ use glam::{Mat4, Vec3, Vec4};
 use integration_tests::{context, output_dir, repo_root, BACKENDS};
 use std::rc::Rc;
 
+/// The metallic-roughness surfaces' state: opaque, their pixels marked as their kind.
+fn surface_state() -> RenderState {
+    RenderState::default().with_stencil(framework::render::Stencil::Mark(
+        framework::render::METALLIC_ROUGHNESS_MARK,
+    ))
+}
+
 const W: u32 = 200;
 const H: u32 = 96;
 
@@ -70,7 +77,7 @@ fn add_sphere(
     radius: f32,
     metallic: f32,
     roughness: f32,
-) {
+) -> framework::NodeId {
     let va = Rc::new(VertexArray::from_mesh(gl, &shapes::sphere(radius, 64, 32)).unwrap());
     let mut g = Geometry::new(va, "gbuffer", pipeline.clone()).with_bound_radius(radius);
     g.uniforms
@@ -80,6 +87,7 @@ fn add_sphere(
     let root = world.root();
     let id = world.add_geometry(&format!("sphere m{metallic} r{roughness}"), root, g);
     world.transform_mut(id).set_translation(at);
+    id
 }
 
 #[test]
@@ -108,7 +116,7 @@ fn white_furnace_spheres_are_as_bright_as_the_sky() {
         deferred.environment = Some(env);
         deferred.set_image_lighting(Some(Rc::new(lighting)));
         let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, RenderState::default(), "furnace");
+        let pipeline = Pipeline::new(program, surface_state(), "furnace");
         let mut world = World::new();
         let roughness = [0.0, 0.25, 0.5, 0.75, 1.0];
         for (row, metallic) in [0.0f32, 1.0].into_iter().enumerate() {
@@ -230,7 +238,7 @@ fn a_mirror_sphere_reflects_the_panorama_texel_for_texel() {
         deferred.environment = Some(env);
         deferred.set_image_lighting(Some(Rc::new(lighting)));
         let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, RenderState::default(), "mirror");
+        let pipeline = Pipeline::new(program, surface_state(), "mirror");
         let mut world = World::new();
         let (centre, radius) = (Vec3::new(0.0, 0.3, 0.0), 1.0);
         add_sphere(&mut world, gl, &pipeline, centre, radius, 1.0, 0.0);
@@ -329,7 +337,7 @@ fn rougher_metals_reflect_a_blurrier_world() {
         deferred.environment = Some(env);
         deferred.set_image_lighting(Some(Rc::new(lighting)));
         let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, RenderState::default(), "grid");
+        let pipeline = Pipeline::new(program, surface_state(), "grid");
         let mut world = World::new();
         let roughness = [0.0, 0.25, 0.5, 0.75, 1.0];
         let mut centres = Vec::new();
@@ -431,7 +439,7 @@ fn the_material_textures_read_the_channels_gltf_names() {
         deferred.environment = Some(env);
         deferred.set_image_lighting(Some(Rc::new(lighting)));
         let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, RenderState::default(), "channels");
+        let pipeline = Pipeline::new(program, surface_state(), "channels");
         let view = CameraView::look_at(
             Vec3::new(0.3, 0.4, 2.6),
             Vec3::ZERO,
@@ -528,7 +536,7 @@ fn stored_tangents_and_the_derivative_frame_agree_on_a_flat_quad() {
             ImageLighting::from_sky(&mut r, &shaders, &deferred.sky.clone()).unwrap(),
         )));
         let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, RenderState::default(), "tangents");
+        let pipeline = Pipeline::new(program, surface_state(), "tangents");
         // The quad in XZ, u along +X; its texture coordinates as glTF's (v down the
         // image), read with TexcoordsFromTop.
         let mut quad = shapes::plane(2.0, 2.0, 1.0);
@@ -577,6 +585,121 @@ fn stored_tangents_and_the_derivative_frame_agree_on_a_flat_quad() {
         );
         assert!(degrees(stored, want) < 1.0, "{backend:?}: {stored}");
         assert!(degrees(derivative, want) < 1.0, "{backend:?}: {derivative}");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// The composite shades each kind of surface with its own program where the G-buffer's
+/// stencil marks it (llvmpipe would run both kinds' code everywhere for a branch); into
+/// a target without the marks one program tells them apart per pixel. The two give the
+/// same image, bit for bit, with the framework's surfaces, models, the sky and a lamp in
+/// one view.
+#[test]
+fn kinds_composited_apart_match_kinds_told_apart_per_pixel() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let shaders = framework::shader_dir();
+        let mut r = Renderer::new(&ctx).unwrap();
+        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
+        deferred.set_image_lighting(Some(Rc::new(
+            ImageLighting::from_sky(&mut r, &shaders, &deferred.sky.clone()).unwrap(),
+        )));
+        let mr = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
+        let mr = Pipeline::new(mr, surface_state(), "models");
+        let plain =
+            Rc::new(framework::ShaderProgram::load(gl, &shaders, "framework/gbuffer", "").unwrap());
+        let plain = Pipeline::new(plain, RenderState::default(), "framework's");
+        let mut world = World::new();
+        let spheres = [
+            add_sphere(
+                &mut world,
+                gl,
+                &mr,
+                Vec3::new(-0.6, 0.0, 0.0),
+                0.7,
+                1.0,
+                0.3,
+            ),
+            add_sphere(
+                &mut world,
+                gl,
+                &mr,
+                Vec3::new(0.9, 0.2, -0.6),
+                0.5,
+                0.0,
+                0.6,
+            ),
+        ];
+        let va =
+            Rc::new(VertexArray::from_mesh(gl, &shapes::cuboid(Vec3::new(3.0, 0.2, 2.0))).unwrap());
+        let mut g = Geometry::new(va, "gbuffer", plain.clone());
+        g.uniforms
+            .set("Albedo", Vec3::new(0.6, 0.5, 0.4))
+            .set("Albedo2", Vec3::new(0.6, 0.5, 0.4))
+            .set("Specular", 0.5f32)
+            .set("Emissive", 0.0f32)
+            .set("Pattern", 0)
+            .set("PatternScale", 1.0f32);
+        let root = world.root();
+        let floor = world.add_geometry("floor", root, g);
+        world
+            .transform_mut(floor)
+            .set_translation(Vec3::new(0.0, -0.7, 0.0));
+        let lamp = world.add_light(
+            "lamp",
+            root,
+            framework::scene::Light {
+                color: Vec3::new(1.0, 0.9, 0.8),
+                intensity: 8.0,
+                radius: 6.0,
+            },
+        );
+        world
+            .transform_mut(lamp)
+            .set_translation(Vec3::new(0.5, 1.5, 1.5));
+        let (w, h) = (96, 64);
+        let view = CameraView::look_at(
+            Vec3::new(0.2, 0.8, 3.5),
+            Vec3::ZERO,
+            Vec3::Y,
+            0.8,
+            w as f32 / h as f32,
+            0.1,
+            20.0,
+        );
+        let apart = deferred
+            .render_scene(&mut r, &world, &view, &[], None, (w, h))
+            .unwrap()
+            .hdr()
+            .read_rgba_f32(0)
+            .unwrap();
+        let unmarked =
+            RenderTarget::with_textures(gl, "unmarked", w, h, &[TextureFormat::Rgba16F], None)
+                .unwrap();
+        deferred
+            .render_scene(&mut r, &world, &view, &[], Some(&unmarked), (w, h))
+            .unwrap();
+        let per_pixel = unmarked.read_rgba_f32(0).unwrap();
+        let differing = apart.iter().zip(&per_pixel).filter(|(a, b)| a != b).count();
+        // And the models are in the image: without them, their pixels change.
+        let without = deferred
+            .render_scene(&mut r, &world, &view, &spheres, None, (w, h))
+            .unwrap()
+            .hdr()
+            .read_rgba_f32(0)
+            .unwrap();
+        let model_pixels = apart
+            .chunks(4)
+            .zip(without.chunks(4))
+            .filter(|(a, b)| a != b)
+            .count();
+        eprintln!(
+            "{backend:?}: {differing} values differ of {}; the models cover {model_pixels} pixels",
+            apart.len()
+        );
+        assert_eq!(differing, 0, "{backend:?}");
+        assert!(model_pixels > 500, "{backend:?}: {model_pixels}");
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }

@@ -17,9 +17,11 @@ use framework::Capabilities;
 /// depth, light accumulation RGBA16F, HDR colour RGBA16F.
 pub const VIEW_BYTES_PER_PIXEL: u64 = 4 + 8 + 4 + 8 + 8;
 
-/// Bytes per pixel of the G-buffer's third target (RGBA16F emission and metalness),
-/// which every view and capture has in a scene with models.
-pub const MATERIAL_BYTES_PER_PIXEL: u64 = 8;
+/// Bytes per pixel that every view and capture adds in a scene with models: the
+/// G-buffer's third target (RGBA16F emission and metalness) and the stencil that marks
+/// each pixel's kind of surface (32-bit float depth with 8-bit stencil is stored in 8
+/// bytes, not 4).
+pub const MATERIAL_BYTES_PER_PIXEL: u64 = 8 + 4;
 
 /// Bytes per pixel of the main view's 8-bit output image and its read-back copy.
 pub const OUTPUT_BYTES_PER_PIXEL: u64 = 4 + 4;
@@ -95,7 +97,7 @@ impl MemoryEstimate {
     fn add_material(&mut self, scene: &Scene, what: &str, pixels: u64) {
         if !scene.models.is_empty() {
             self.add(
-                format!("{what}: the models' material target"),
+                format!("{what}: the models' material target and stencil"),
                 pixels * MATERIAL_BYTES_PER_PIXEL,
             );
         }
@@ -172,7 +174,8 @@ impl MemoryEstimate {
                     format!("capture targets at {first}²"),
                     capture_targets_bytes(first, layered),
                 );
-                e.add_material(scene, "capture targets", texels);
+                let layers = if layered { 6 } else { 1 };
+                e.add_material(scene, "capture targets", layers * (first as u64).pow(2));
             }
         }
         e
@@ -236,7 +239,8 @@ impl MemoryEstimate {
                 format!("capture targets at {s}²"),
                 capture_targets_bytes(s, layered),
             );
-            e.add_material(scene, "capture targets", 6 * (s as u64).pow(2));
+            let layers = if layered { 6 } else { 1 };
+            e.add_material(scene, "capture targets", layers * (s as u64).pow(2));
         }
         e
     }
@@ -329,6 +333,43 @@ mod tests {
             MemoryEstimate::first_frame(&crate::cli::scene::load_default().unwrap(), 6, false)
                 .check(2 << 30, &s.file)
                 .is_ok()
+        );
+    }
+
+    #[test]
+    fn models_add_the_material_target_and_their_lighting_and_nothing_else_does() {
+        let plain = crate::cli::scene::load_default().unwrap();
+        let mut with_model = plain.clone();
+        with_model.models.push(crate::cli::scene::ModelSettings {
+            path: "m.obj".into(),
+            position: glam::Vec3::ZERO,
+            rotation_deg: glam::Vec3::ZERO,
+            scale: 1.0,
+            color: glam::Vec3::ONE,
+            variant: None,
+        });
+        let estimate = |s: &Scene| {
+            MemoryEstimate::first_frame(s, 6, false)
+                .with_image_lighting(s)
+                .total()
+        };
+        let (w, h) = (plain.render.width as u64, plain.render.height as u64);
+        let first = plain.reflections.first_face() as u64;
+        let captures = if plain.reflections.relights() {
+            6 * 6
+        } else {
+            1
+        } * first
+            * first;
+        // Without a panorama the sky is drawn into a 128² cube, then prefiltered.
+        let lighting = 2 * cube_map_bytes(128) + 32 * 32 * 16;
+        let added = (w * h + captures) * MATERIAL_BYTES_PER_PIXEL + lighting;
+        assert_eq!(estimate(&with_model) - estimate(&plain), added);
+        assert_eq!(
+            MemoryEstimate::first_frame(&plain, 6, false)
+                .with_image_lighting(&plain)
+                .total(),
+            MemoryEstimate::first_frame(&plain, 6, false).total()
         );
     }
 

@@ -3,7 +3,8 @@
 
 use super::{ClearAction, Renderer, Views};
 use crate::resources::{
-    Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, Texture, TextureFormat, MAX_VIEWS,
+    Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, Texture, TextureArray,
+    TextureFormat, MAX_VIEWS,
 };
 use crate::{Gl, Result};
 use glam::Vec4;
@@ -39,6 +40,10 @@ const GBUFFER_COLORS: [TextureFormat; 3] = [
     TextureFormat::Rgba16F,
 ];
 const GBUFFER_DEPTH: TextureFormat = TextureFormat::Depth32F;
+/// With the third target, the depth also holds each pixel's kind of surface (0 the
+/// framework's, 1 metallic-roughness: `resources::Stencil`), so the composite shades
+/// each kind with its own program where it is.
+const GBUFFER_DEPTH_STENCIL: TextureFormat = TextureFormat::Depth32FStencil8;
 
 impl FrameTargets {
     /// The targets of a `width`×`height` frame, `layers` deep when layered; with
@@ -51,6 +56,11 @@ impl FrameTargets {
         material: bool,
     ) -> Result<Self> {
         let colors = &GBUFFER_COLORS[..if material { 3 } else { 2 }];
+        let depth = if material {
+            GBUFFER_DEPTH_STENCIL
+        } else {
+            GBUFFER_DEPTH
+        };
         let gbuffer = match layers {
             None => RenderTarget::with_textures(
                 gl,
@@ -58,14 +68,14 @@ impl FrameTargets {
                 width,
                 height,
                 colors,
-                Some(GBUFFER_DEPTH),
+                Some(depth),
             )?,
             Some(n) => RenderTarget::with_arrays(
                 gl,
                 &format!("layered gbuffer {width}x{height}x{n}"),
                 (width, height, n),
                 colors,
-                Some(GBUFFER_DEPTH),
+                Some(depth),
             )?,
         };
         Ok(FrameTargets {
@@ -123,24 +133,41 @@ impl FrameTargets {
             return Ok(t);
         }
         let (w, h) = self.size;
-        let formats = [TextureFormat::Rgba16F];
-        let t = match self.layers {
-            None => RenderTarget::with_textures(
+        let colour = match self.layers {
+            None => Attachment::Texture(Rc::new(Texture::empty(
                 &self.gl,
-                &format!("light accumulation {w}x{h}"),
                 w,
                 h,
-                &formats,
-                None,
-            )?,
-            Some(n) => RenderTarget::with_arrays(
+                TextureFormat::Rgba16F,
+            )?)),
+            Some(n) => Attachment::ArrayLayered(Rc::new(TextureArray::empty(
                 &self.gl,
-                &format!("layered light accumulation {w}x{h}x{n}"),
-                (w, h, n),
-                &formats,
-                None,
-            )?,
+                w,
+                h,
+                n,
+                TextureFormat::Rgba16F,
+            )?)),
         };
+        // With surfaces of two kinds the light pass reads their marks too (one program a
+        // kind, `DeferredRenderer::light_pass`): the G-buffer's depth-stencil, never
+        // written here.
+        let depth = match self.gbuffer.has_stencil() {
+            true => DepthAttachment::Shared(self.depth().clone()),
+            false => DepthAttachment::None,
+        };
+        let layered = if self.layers.is_some() {
+            "layered "
+        } else {
+            ""
+        };
+        let t = RenderTarget::new(
+            &self.gl,
+            RenderTargetDesc {
+                name: format!("{layered}light accumulation {w}x{h}"),
+                colors: vec![colour],
+                depth,
+            },
+        )?;
         Ok(self.light.get_or_init(|| t))
     }
 

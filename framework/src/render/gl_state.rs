@@ -1,7 +1,7 @@
 //! Render state onto GL: the depth, blend and cull calls a [`RenderState`] stands for,
 //! issued only where it differs from the state set before.
 
-use crate::resources::{Blend, Cull, DepthFunc, RenderState};
+use crate::resources::{Blend, Cull, DepthFunc, RenderState, Stencil};
 use glow::HasContext;
 
 /// Sets GL state to `s`, changing only what differs from `old` (the state set last, if
@@ -25,6 +25,9 @@ pub(super) fn apply(gl: &glow::Context, old: Option<RenderState>, s: RenderState
         if old.is_none_or(|o| o.blend != s.blend) {
             set_blend(gl, s.blend);
         }
+        if old.is_none_or(|o| o.stencil != s.stencil) {
+            set_stencil(gl, s.stencil);
+        }
         if old.is_none_or(|o| o.cull != s.cull) {
             match s.cull {
                 Cull::None => gl.disable(glow::CULL_FACE),
@@ -40,6 +43,25 @@ pub(super) fn apply(gl: &glow::Context, old: Option<RenderState>, s: RenderState
         }
     }
     s
+}
+
+unsafe fn set_stencil(gl: &glow::Context, stencil: Stencil) {
+    match stencil {
+        Stencil::Off => gl.disable(glow::STENCIL_TEST),
+        Stencil::Mark(value) => {
+            gl.enable(glow::STENCIL_TEST);
+            gl.stencil_func(glow::ALWAYS, value as i32, 0xff);
+            // Written where the fragment passes the depth test: the nearest surface's.
+            gl.stencil_op(glow::KEEP, glow::KEEP, glow::REPLACE);
+            gl.stencil_mask(0xff);
+        }
+        Stencil::Only(value) => {
+            gl.enable(glow::STENCIL_TEST);
+            gl.stencil_func(glow::EQUAL, value as i32, 0xff);
+            gl.stencil_op(glow::KEEP, glow::KEEP, glow::KEEP);
+            gl.stencil_mask(0);
+        }
+    }
 }
 
 unsafe fn set_blend(gl: &glow::Context, blend: Blend) {

@@ -23,6 +23,7 @@ pub use cube_capture::{CaptureAt, CaptureMode, CubeCapture, LookupMaps, Refresh}
 pub use cube_downsample::{CubeDownsample, DownsampleTargets, MAX_DOWNSAMPLED_MAPS};
 pub use deferred::{
     DeferredRenderer, DeferredStats, Destination, FrameTargets, LayeredStages, Sky, VisibleLight,
+    METALLIC_ROUGHNESS_MARK,
 };
 pub use frame_graph::{
     FrameGraph, FrameReport, Handle, PassBuilder, PassId, PassObserver, SkipReason,
@@ -30,5 +31,5 @@ pub use frame_graph::{
 pub use pass::{ClearAction, Draw, PassTarget};
 pub use renderer::{DrawStats, Renderer};
 // The pipeline's parts, where drawing code looks for them.
-pub use crate::resources::{Blend, Cull, DepthFunc, Pipeline, RenderState};
+pub use crate::resources::{Blend, Cull, DepthFunc, Pipeline, RenderState, Stencil};
 pub use views::{LayeredViews, Views};

@@ -115,6 +115,12 @@ impl Renderer {
                 });
                 gl.clear_depth_f32(crate::depth::CLEAR_DEPTH);
                 mask |= glow::DEPTH_BUFFER_BIT;
+                // And the stencil, where the depth has one (its marks: `Stencil`), which
+                // obeys the stencil write mask: the next pipeline sets every state again.
+                gl.stencil_mask(0xff);
+                gl.clear_stencil(0);
+                mask |= glow::STENCIL_BUFFER_BIT;
+                self.applied_state = None;
             }
             if mask != 0 {
                 gl.disable(glow::SCISSOR_TEST);

@@ -23,11 +23,14 @@ pub enum TextureFormat {
     Depth32F,
     /// 24-bit depth with 8-bit stencil.
     Depth24Stencil8,
+    /// 32-bit float depth with 8-bit stencil (the G-buffer's where surfaces of two
+    /// kinds are composited apart: `DeferredRenderer::set_image_lighting`).
+    Depth32FStencil8,
 }
 
 impl TextureFormat {
     /// Every format, for tests that check completeness of each.
-    pub const ALL: [TextureFormat; 10] = [
+    pub const ALL: [TextureFormat; 11] = [
         TextureFormat::Rgba8,
         TextureFormat::Srgb8Alpha8,
         TextureFormat::Rgba16F,
@@ -38,6 +41,7 @@ impl TextureFormat {
         TextureFormat::Depth24,
         TextureFormat::Depth32F,
         TextureFormat::Depth24Stencil8,
+        TextureFormat::Depth32FStencil8,
     ];
 
     /// `(internal format, pixel format, pixel type)` for `glTexImage*`.
@@ -54,6 +58,11 @@ impl TextureFormat {
             TextureFormat::Depth24 => (DEPTH_COMPONENT24, DEPTH_COMPONENT, UNSIGNED_INT),
             TextureFormat::Depth32F => (DEPTH_COMPONENT32F, DEPTH_COMPONENT, FLOAT),
             TextureFormat::Depth24Stencil8 => (DEPTH24_STENCIL8, DEPTH_STENCIL, UNSIGNED_INT_24_8),
+            TextureFormat::Depth32FStencil8 => (
+                DEPTH32F_STENCIL8,
+                DEPTH_STENCIL,
+                FLOAT_32_UNSIGNED_INT_24_8_REV,
+            ),
         };
         (i as i32, f, t)
     }
@@ -68,6 +77,7 @@ impl TextureFormat {
             TextureFormat::Rg16F | TextureFormat::R32F => 4,
             TextureFormat::R11fG11fB10f => 12,
             TextureFormat::Depth24 | TextureFormat::Depth32F | TextureFormat::Depth24Stencil8 => 4,
+            TextureFormat::Depth32FStencil8 => 8,
         }
     }
 
@@ -75,15 +85,27 @@ impl TextureFormat {
     pub fn is_depth(self) -> bool {
         matches!(
             self,
-            TextureFormat::Depth24 | TextureFormat::Depth32F | TextureFormat::Depth24Stencil8
+            TextureFormat::Depth24
+                | TextureFormat::Depth32F
+                | TextureFormat::Depth24Stencil8
+                | TextureFormat::Depth32FStencil8
+        )
+    }
+
+    /// Whether this depth format has a stencil.
+    pub fn has_stencil(self) -> bool {
+        matches!(
+            self,
+            TextureFormat::Depth24Stencil8 | TextureFormat::Depth32FStencil8
         )
     }
 
     /// The framebuffer attachment point a texture of this format uses.
     pub fn depth_attachment_point(self) -> u32 {
-        match self {
-            TextureFormat::Depth24Stencil8 => glow::DEPTH_STENCIL_ATTACHMENT,
-            _ => glow::DEPTH_ATTACHMENT,
+        if self.has_stencil() {
+            glow::DEPTH_STENCIL_ATTACHMENT
+        } else {
+            glow::DEPTH_ATTACHMENT
         }
     }
 

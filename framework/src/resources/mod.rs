@@ -23,7 +23,7 @@ pub use cube_map::{CubeFace, CubeMap};
 pub use format::TextureFormat;
 pub use pipeline::Pipeline;
 pub use preprocess::{preprocess, PreprocessedSource};
-pub use render_state::{Blend, Cull, DepthFunc, RenderState};
+pub use render_state::{Blend, Cull, DepthFunc, RenderState, Stencil};
 pub use render_target::{Attachment, DepthAttachment, RenderTarget, RenderTargetDesc};
 pub(crate) use shader_program::TextureUnits;
 pub use shader_program::{ShaderProgram, FULLSCREEN_VS, MAX_VIEWS};

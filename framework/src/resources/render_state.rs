@@ -44,10 +44,25 @@ pub enum DepthFunc {
     Always,
 }
 
+/// The stencil test, by use: marking the pixels a kind of surface covers, and drawing
+/// only where a mark is (a full-screen pass then shades each kind apart — on llvmpipe,
+/// which runs both sides of a branch, a branch by kind costs both kinds everywhere).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stencil {
+    /// No stencil test, nothing written.
+    Off,
+    /// Always passes; writes this value where the fragment lands.
+    Mark(u8),
+    /// Passes where the stencil holds this value; writes nothing.
+    Only(u8),
+}
+
 /// The fixed-function state a pipeline draws with.
 ///
 /// The default is what opaque geometry wants: depth test `Nearer` and depth write on,
-/// no blending, back faces culled.
+/// no blending, back faces culled, and on a target with a stencil its pixels marked 0,
+/// the framework's own kind of surface (a kind marked otherwise is composited apart:
+/// `DeferredRenderer::set_image_lighting`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RenderState {
     /// Test fragments against the depth buffer.
@@ -60,6 +75,8 @@ pub struct RenderState {
     pub blend: Blend,
     /// Face culling.
     pub cull: Cull,
+    /// The stencil test (on a target whose depth has a stencil).
+    pub stencil: Stencil,
 }
 
 impl Default for RenderState {
@@ -70,6 +87,7 @@ impl Default for RenderState {
             depth_func: DepthFunc::Nearer,
             blend: Blend::None,
             cull: Cull::Back,
+            stencil: Stencil::Mark(0),
         }
     }
 }
@@ -83,6 +101,7 @@ impl RenderState {
             depth_func: DepthFunc::Always,
             blend: Blend::None,
             cull: Cull::None,
+            stencil: Stencil::Off,
         }
     }
 
@@ -94,12 +113,19 @@ impl RenderState {
             depth_func: DepthFunc::Nearer,
             blend: Blend::Alpha,
             cull,
+            stencil: Stencil::Off,
         }
     }
 
     /// Returns the state with a different blend.
     pub fn with_blend(mut self, blend: Blend) -> Self {
         self.blend = blend;
+        self
+    }
+
+    /// Returns the state with a stencil test.
+    pub fn with_stencil(mut self, stencil: Stencil) -> Self {
+        self.stencil = stencil;
         self
     }
 

@@ -42,7 +42,8 @@ impl Attachment {
         }
     }
 
-    fn format(&self) -> TextureFormat {
+    /// The attached texture's format.
+    pub fn format(&self) -> TextureFormat {
         match self {
             Attachment::Texture(t) => t.format(),
             Attachment::CubeFace(c, _)
@@ -391,6 +392,13 @@ impl RenderTarget {
     /// The depth attachment, to share with another target.
     pub fn depth(&self) -> Option<&Attachment> {
         self.depth.as_ref()
+    }
+
+    /// Whether the depth attachment has a stencil.
+    pub fn has_stencil(&self) -> bool {
+        self.depth
+            .as_ref()
+            .is_some_and(|d| d.format().has_stencil())
     }
 
     /// The depth attachment as a 2D array texture, if it is one.

@@ -158,11 +158,11 @@ pub(super) fn add_models(
 /// The G-buffer pipeline every model draws with: metallic-roughness surfaces.
 fn model_pipeline(gl: &framework::Gl, shader_dir: &SourceDir) -> Result<Rc<Pipeline>, Error> {
     let program = framework::render::image_lighting::metallic_roughness_program(gl, shader_dir)?;
-    Ok(Pipeline::new(
-        Rc::new(program),
-        RenderState::default(),
-        "model",
-    ))
+    // Its pixels marked as their kind, for the composite to shade them apart.
+    let state = RenderState::default().with_stencil(framework::render::Stencil::Mark(
+        framework::render::METALLIC_ROUGHNESS_MARK,
+    ));
+    Ok(Pipeline::new(Rc::new(program), state, "model"))
 }
 
 /// Charges one placed instance: its scene-graph nodes (the model's own node, `groups`

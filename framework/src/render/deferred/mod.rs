@@ -32,8 +32,8 @@ use super::light_culling::visible_lights;
 pub use super::light_culling::VisibleLight;
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Renderer, Views};
 use crate::resources::{
-    Attachment, Blend, CubeMap, Pipeline, RenderState, RenderTarget, ShaderProgram, Texture,
-    UniformValue, Uniforms, MAX_VIEWS,
+    Attachment, Blend, CubeMap, Pipeline, RenderState, RenderTarget, ShaderProgram, Stencil,
+    Texture, UniformValue, Uniforms, MAX_VIEWS,
 };
 use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
@@ -75,15 +75,32 @@ pub enum Destination<'a> {
 }
 
 /// Which composite a draw needs: (a probe's lookup maps, lights, an environment map,
-/// metallic-roughness surfaces), each a constant of its program.
-type CompositeVariant = (bool, bool, bool, bool);
+/// the surfaces it shades), each a constant of its program.
+type CompositeVariant = (bool, bool, bool, Surfaces);
+
+/// The kinds of surface a composite program shades.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Surfaces {
+    /// The framework's (and the sky): the only kind in a world without models.
+    Framework,
+    /// Both, told apart per pixel (a target without the stencil that marks them).
+    Both,
+    /// Metallic-roughness surfaces alone (drawn where the stencil marks them).
+    MetallicRoughness,
+}
+
+/// The stencil mark of metallic-roughness surfaces in the G-buffer (the framework's
+/// are 0, `RenderState::default`): the models' pipelines draw with
+/// `Stencil::Mark(METALLIC_ROUGHNESS_MARK)`.
+pub const METALLIC_ROUGHNESS_MARK: u8 = 1;
 
 /// The deferred pipeline's programs, targets and lighting parameters.
 pub struct DeferredRenderer {
     gl: Gl,
     light: Rc<Pipeline>,
-    /// The light pass for a G-buffer with metallic-roughness surfaces, built on first use.
-    metallic_roughness_light: OnceCell<Rc<Pipeline>>,
+    /// The light pass for a G-buffer with metallic-roughness surfaces, built on first use:
+    /// both kinds told apart per pixel, and each kind where the stencil marks it.
+    metallic_roughness_light: OnceCell<[Rc<Pipeline>; 3]>,
     /// The composite's variants, each built on first use: with or without a probe's
     /// lookup maps (`LOOKUP_MAPS`: [`super::LookupMaps`]), lights, an environment map
     /// and metallic-roughness surfaces.
@@ -163,9 +180,8 @@ impl DeferredRenderer {
     /// an environment map, built on first use. Each choice is a constant of its program:
     /// a frame without lights, or under a procedural sky, pays for neither's lookups
     /// (llvmpipe runs both sides of a branch on a uniform).
-    fn composite(&self, lookup_maps: bool, lit: bool) -> Result<Rc<Pipeline>> {
-        let pbr = self.image_lighting.is_some();
-        let key = (lookup_maps, lit, self.environment.is_some(), pbr);
+    fn composite(&self, lookup_maps: bool, lit: bool, surfaces: Surfaces) -> Result<Rc<Pipeline>> {
+        let key = (lookup_maps, lit, self.environment.is_some(), surfaces);
         if let Some(p) = self.composites.borrow().get(&key) {
             return Ok(p.clone());
         }
@@ -176,7 +192,11 @@ impl DeferredRenderer {
             } else {
                 ""
             },
-            if pbr { "#define PBR_SURFACES\n" } else { "" },
+            match surfaces {
+                Surfaces::Framework => "",
+                Surfaces::Both => "#define PBR_SURFACES\n",
+                Surfaces::MetallicRoughness => "#define PBR_SURFACES\n#define PBR_ONLY\n",
+            },
             lit as i32,
             key.2 as i32
         );
@@ -187,7 +207,13 @@ impl DeferredRenderer {
             &defines,
         )?;
         let label = if lookup_maps { "lookup maps" } else { "" };
-        let built = Pipeline::new(Rc::new(program), RenderState::fullscreen(), label);
+        let state = RenderState::fullscreen().with_stencil(match surfaces {
+            Surfaces::Both => Stencil::Off,
+            Surfaces::Framework if self.image_lighting.is_none() => Stencil::Off,
+            Surfaces::Framework => Stencil::Only(0),
+            Surfaces::MetallicRoughness => Stencil::Only(METALLIC_ROUGHNESS_MARK),
+        });
+        let built = Pipeline::new(Rc::new(program), state, label);
         self.composites.borrow_mut().insert(key, built.clone());
         Ok(built)
     }
@@ -209,6 +235,7 @@ impl DeferredRenderer {
         self.image_lighting = lighting;
         self.frames.clear();
         self.layered_frames.clear();
+        self.composites.borrow_mut().clear();
     }
 
     /// The lighting of metallic-roughness surfaces, if the world has them.
@@ -216,26 +243,49 @@ impl DeferredRenderer {
         self.image_lighting.as_ref()
     }
 
-    /// The light pass's program for this G-buffer.
-    fn light_pipeline(&self) -> Result<Rc<Pipeline>> {
+    /// The light pass's pipelines for this G-buffer, drawn one after the other: with
+    /// surfaces of two kinds on a `light_target` that holds their marks, one a kind.
+    /// Each with whether it reads metallic-roughness surfaces.
+    fn light_pipelines(&self, light_target: &RenderTarget) -> Result<Vec<(Rc<Pipeline>, bool)>> {
         if self.image_lighting.is_none() {
-            return Ok(self.light.clone());
+            return Ok(vec![(self.light.clone(), false)]);
         }
-        if let Some(p) = self.metallic_roughness_light.get() {
-            return Ok(p.clone());
-        }
-        let program = ShaderProgram::load(
-            &self.gl,
-            &self.shader_dir,
-            "framework/deferred_light",
-            &format!(
-                "#define MAX_LIGHTS {}\n#define PBR_SURFACES\n",
-                light_batches::MAX_LIGHTS
-            ),
-        )?;
-        let additive = RenderState::fullscreen().with_blend(Blend::Additive);
-        let built = Pipeline::new(Rc::new(program), additive, "");
-        Ok(self.metallic_roughness_light.get_or_init(|| built).clone())
+        let [both, framework, metallic_roughness] = match self.metallic_roughness_light.get() {
+            Some(p) => p,
+            None => {
+                let load = |extra: &str| {
+                    ShaderProgram::load(
+                        &self.gl,
+                        &self.shader_dir,
+                        "framework/deferred_light",
+                        &format!("#define MAX_LIGHTS {}\n{extra}", light_batches::MAX_LIGHTS),
+                    )
+                    .map(Rc::new)
+                };
+                let additive = RenderState::fullscreen().with_blend(Blend::Additive);
+                let built = [
+                    Pipeline::new(load("#define PBR_SURFACES\n")?, additive, ""),
+                    Pipeline::new(
+                        self.light.program().clone(),
+                        additive.with_stencil(Stencil::Only(0)),
+                        "",
+                    ),
+                    Pipeline::new(
+                        load("#define PBR_SURFACES\n#define PBR_ONLY\n")?,
+                        additive.with_stencil(Stencil::Only(METALLIC_ROUGHNESS_MARK)),
+                        "",
+                    ),
+                ];
+                self.metallic_roughness_light.get_or_init(|| built)
+            }
+        };
+        Ok(match light_target.has_stencil() {
+            true => vec![
+                (framework.clone(), false),
+                (metallic_roughness.clone(), true),
+            ],
+            false => vec![(both.clone(), true)],
+        })
     }
 
     /// The targets for a resolution, made on first use.
@@ -401,9 +451,9 @@ impl DeferredRenderer {
         let size = frame.size;
         let target = frame.light()?;
         FrameTargets::begin_cleared(r, target, &frame.light_layers, views, false)?;
-        let mut u = self.gbuffer_uniforms(frame, size);
-        let pipeline = self.light_pipeline()?;
-        r.apply_pipeline(&pipeline);
+        let framework_uniforms = self.gbuffer_uniforms(frame, size);
+        let mut metallic_roughness_uniforms = framework_uniforms.clone();
+        Self::material_uniform(frame, &mut metallic_roughness_uniforms);
         let rect_value = |&(_, (x, y, w, h)): &(usize, light_batches::Rect)| {
             Vec4::new(x as f32, y as f32, w as f32, h as f32)
         };
@@ -411,35 +461,43 @@ impl DeferredRenderer {
             Views::One(_) => light_batches::tiled(lights, size),
             Views::Layered(_) => light_batches::layered(lights),
         };
-        for batch in &batches {
-            let positions: Vec<Vec3> = batch.lights.iter().map(|&i| lights[i].position).collect();
-            let colors: Vec<Vec3> = batch
-                .lights
-                .iter()
-                .map(|&i| lights[i].light.color * lights[i].light.intensity)
-                .collect();
-            let radii: Vec<f32> = batch
-                .lights
-                .iter()
-                .map(|&i| lights[i].light.radius)
-                .collect();
-            u.set("LightCount", batch.lights.len() as i32)
-                .set("LightPosition", positions)
-                .set("LightColor", colors)
-                .set("LightRadius", radii);
-            match views {
-                Views::One(_) => {
-                    u.set("LightRect", rect_value(&batch.rects[0]));
-                    r.apply_uniforms(&u);
-                    r.draw(Draw::vertices(6, views))?;
-                }
-                Views::Layered(layered) => {
-                    let touched = layered.filter(|i| batch.rects.iter().any(|&(v, _)| v == i));
-                    // One instance a touched view, in order: the rectangles are sorted so.
-                    let rects: Vec<Vec4> = batch.rects.iter().map(rect_value).collect();
-                    u.set("LightRect", UniformValue::Vec4Array(rects));
-                    r.apply_uniforms(&u);
-                    r.draw(Draw::vertices(6, Views::Layered(&touched)))?;
+        for (pipeline, reads_material) in self.light_pipelines(target)? {
+            r.apply_pipeline(&pipeline);
+            let mut u = match reads_material {
+                true => metallic_roughness_uniforms.clone(),
+                false => framework_uniforms.clone(),
+            };
+            for batch in &batches {
+                let positions: Vec<Vec3> =
+                    batch.lights.iter().map(|&i| lights[i].position).collect();
+                let colors: Vec<Vec3> = batch
+                    .lights
+                    .iter()
+                    .map(|&i| lights[i].light.color * lights[i].light.intensity)
+                    .collect();
+                let radii: Vec<f32> = batch
+                    .lights
+                    .iter()
+                    .map(|&i| lights[i].light.radius)
+                    .collect();
+                u.set("LightCount", batch.lights.len() as i32)
+                    .set("LightPosition", positions)
+                    .set("LightColor", colors)
+                    .set("LightRadius", radii);
+                match views {
+                    Views::One(_) => {
+                        u.set("LightRect", rect_value(&batch.rects[0]));
+                        r.apply_uniforms(&u);
+                        r.draw(Draw::vertices(6, views))?;
+                    }
+                    Views::Layered(layered) => {
+                        let touched = layered.filter(|i| batch.rects.iter().any(|&(v, _)| v == i));
+                        // One instance a touched view, in order: the rectangles are sorted so.
+                        let rects: Vec<Vec4> = batch.rects.iter().map(rect_value).collect();
+                        u.set("LightRect", UniformValue::Vec4Array(rects));
+                        r.apply_uniforms(&u);
+                        r.draw(Draw::vertices(6, Views::Layered(&touched)))?;
+                    }
                 }
             }
         }
@@ -483,18 +541,44 @@ impl DeferredRenderer {
         } else {
             self.stats.light_passes_skipped += views.len() as u32;
         }
-        u.set("AmbientScale", self.ambient);
-        self.sky_uniforms(&mut u);
-        if let Some(lighting) = &self.image_lighting {
-            lighting.set_uniforms(&mut u);
-        }
-        let pipeline = self.composite(lookup_maps, lit)?;
+        // Each kind of surface by its own program where the stencil marks it (llvmpipe
+        // runs both sides of a branch, so one program for both costs both everywhere);
+        // on a target without the marks, one program tells them apart per pixel.
+        let passes: &[Surfaces] = match &self.image_lighting {
+            None => &[Surfaces::Framework],
+            Some(_) if out.has_stencil() => &[Surfaces::Framework, Surfaces::MetallicRoughness],
+            Some(_) => &[Surfaces::Both],
+        };
         r.begin_pass(out, ClearAction::LOAD);
-        r.apply_pipeline(&pipeline);
-        r.apply_uniforms(&u);
-        r.draw(Draw::vertices(3, views))?;
+        for &surfaces in passes {
+            let mut u = u.clone();
+            if surfaces != Surfaces::MetallicRoughness {
+                u.set("AmbientScale", self.ambient);
+                self.sky_uniforms(&mut u);
+            }
+            if let (true, Some(lighting)) = (surfaces != Surfaces::Framework, &self.image_lighting)
+            {
+                Self::material_uniform(frame, &mut u);
+                lighting.set_uniforms(&mut u);
+            }
+            let pipeline = self.composite(lookup_maps, lit, surfaces)?;
+            r.apply_pipeline(&pipeline);
+            r.apply_uniforms(&u);
+            r.draw(Draw::vertices(3, views))?;
+        }
         r.end_pass();
         Ok(())
+    }
+
+    /// The G-buffer's third target, which programs shading metallic-roughness surfaces
+    /// read besides the first two.
+    fn material_uniform(frame: &FrameTargets, u: &mut Uniforms) {
+        if let Some(material) = frame.gbuffer.colors().get(2) {
+            u.set(
+                "Material",
+                material.sampled().expect("a texture or an array"),
+            );
+        }
     }
 
     fn gbuffer_uniforms(&self, frame: &FrameTargets, size: (u32, u32)) -> Uniforms {
@@ -503,9 +587,6 @@ impl DeferredRenderer {
         let mut u = Uniforms::new();
         u.set("AlbedoSpecular", sampled(&colors[0]));
         u.set("NormalEmissive", sampled(&colors[1]));
-        if let Some(material) = colors.get(2) {
-            u.set("Material", sampled(material));
-        }
         u.set("Depth", sampled(frame.depth()));
         u.set(
             "InvResolution",
