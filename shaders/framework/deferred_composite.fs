@@ -67,11 +67,7 @@ void main()
     vec4 lookup_albedo = albedo_spec;
 #ifdef PBR_SURFACES
     vec3 unlit;
-#ifdef PBR_ONLY
-    if (true) {
-#else
     if (is_metallic_roughness(normal_emissive)) {
-#endif
         MetallicRoughness m = metallic_roughness(albedo_spec, normal_emissive, texel);
         vec3 v = normalize(ViewPosition THIS_VIEW - p);
         unlit = image_lighting(m.base, m.metallic, m.roughness, m.occlusion, n, v) + m.emission;

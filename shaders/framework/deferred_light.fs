@@ -33,11 +33,7 @@ void main()
     // A metallic-roughness surface (gbuffer_read.glsl): the GGX lobe and the diffuse
     // it leaves, under the same falloff. With PBR_ONLY the program shades only those
     // (drawn where the stencil marks them; the program without PBR_SURFACES the rest).
-#ifdef PBR_ONLY
-    if (true) {
-#else
     if (is_metallic_roughness(normal_emissive)) {
-#endif
         MetallicRoughness m = metallic_roughness(albedo_spec, normal_emissive, texel);
         vec3 v = normalize(eye - p);
         for (int i = 0; i < LightCount; ++i) {

@@ -90,33 +90,62 @@ fn add_sphere(
     id
 }
 
+/// What every test here draws with: a renderer, the deferred pipeline lighting
+/// metallic-roughness surfaces by `sky` (a panorama at a face size and its settings, or
+/// the procedural sky), the surfaces' G-buffer pipeline, and the environment map.
+struct Lab {
+    r: Renderer,
+    deferred: DeferredRenderer,
+    surfaces: Rc<Pipeline>,
+    environment: Option<Rc<CubeMap>>,
+}
+
+fn lab(ctx: &framework::GlContext, sky: Option<(&HdrImage, u32, EnvironmentSettings)>) -> Lab {
+    let gl = ctx.gl();
+    let shaders = framework::shader_dir();
+    let mut r = Renderer::new(ctx).unwrap();
+    let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
+    let lighting = match sky {
+        Some((image, size, settings)) => {
+            let panorama = Rc::new(panorama_texture(gl, image).unwrap());
+            let env = environment_cube(&mut r, &shaders, &panorama, size, settings).unwrap();
+            deferred.environment = Some(env.clone());
+            ImageLighting::from_environment(&mut r, &shaders, &env).unwrap()
+        }
+        None => ImageLighting::from_sky(&mut r, &shaders, &deferred.sky.clone()).unwrap(),
+    };
+    deferred.set_image_lighting(Some(Rc::new(lighting)));
+    let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
+    Lab {
+        r,
+        environment: deferred.environment.clone(),
+        deferred,
+        surfaces: Pipeline::new(program, surface_state(), "metallic-roughness"),
+    }
+}
+
+/// The shipped sharp panorama.
+fn venice() -> HdrImage {
+    framework::image_io::load_hdr_panorama(&repo_root().join("assets/hdri/venice_sunset_1k.hdr"))
+        .unwrap()
+}
+
 #[test]
 fn white_furnace_spheres_are_as_bright_as_the_sky() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
-        let shaders = framework::shader_dir();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
         let white = HdrImage {
             width: 64,
             height: 32,
             rgb: vec![[1.0; 3]; 64 * 32],
         };
-        let panorama = Rc::new(panorama_texture(gl, &white).unwrap());
-        let env = environment_cube(
-            &mut r,
-            &shaders,
-            &panorama,
-            32,
-            EnvironmentSettings::default(),
-        )
-        .unwrap();
-        let lighting = ImageLighting::from_environment(&mut r, &shaders, &env).unwrap();
-        deferred.environment = Some(env);
-        deferred.set_image_lighting(Some(Rc::new(lighting)));
-        let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, surface_state(), "furnace");
+        let Lab {
+            mut r,
+            mut deferred,
+            surfaces: pipeline,
+            ..
+        } = lab(&ctx, Some((&white, 32, EnvironmentSettings::default())));
         let mut world = World::new();
         let roughness = [0.0, 0.25, 0.5, 0.75, 1.0];
         for (row, metallic) in [0.0f32, 1.0].into_iter().enumerate() {
@@ -215,30 +244,18 @@ fn cube_lookup(faces: &[Vec<f32>], size: u32, dir: Vec3) -> Option<Vec3> {
 
 #[test]
 fn a_mirror_sphere_reflects_the_panorama_texel_for_texel() {
-    let panorama_file = repo_root().join("assets/hdri/venice_sunset_1k.hdr");
-    let image = framework::image_io::load_hdr_panorama(&panorama_file).unwrap();
+    let image = venice();
+    let size = framework::render::environment::face_size_for(image.width);
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
-        let shaders = framework::shader_dir();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
-        let panorama = Rc::new(panorama_texture(gl, &image).unwrap());
-        let size = framework::render::environment::face_size_for(image.width);
-        let env = environment_cube(
-            &mut r,
-            &shaders,
-            &panorama,
-            size,
-            EnvironmentSettings::default(),
-        )
-        .unwrap();
-        let lighting = ImageLighting::from_environment(&mut r, &shaders, &env).unwrap();
-        let faces = read_faces(gl, &env);
-        deferred.environment = Some(env);
-        deferred.set_image_lighting(Some(Rc::new(lighting)));
-        let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, surface_state(), "mirror");
+        let Lab {
+            mut r,
+            mut deferred,
+            surfaces: pipeline,
+            environment,
+        } = lab(&ctx, Some((&image, size, EnvironmentSettings::default())));
+        let faces = read_faces(gl, &environment.unwrap());
         let mut world = World::new();
         let (centre, radius) = (Vec3::new(0.0, 0.3, 0.0), 1.0);
         add_sphere(&mut world, gl, &pipeline, centre, radius, 1.0, 0.0);
@@ -316,28 +333,21 @@ fn a_mirror_sphere_reflects_the_panorama_texel_for_texel() {
 /// roughness — and none is a NaN.
 #[test]
 fn rougher_metals_reflect_a_blurrier_world() {
-    let image = framework::image_io::load_hdr_panorama(
-        &repo_root().join("assets/hdri/venice_sunset_1k.hdr"),
-    )
-    .unwrap();
+    let image = venice();
+    let size = framework::render::environment::face_size_for(image.width);
+    let settings = EnvironmentSettings {
+        rotation_deg: 150.0,
+        ..EnvironmentSettings::default()
+    };
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
-        let shaders = framework::shader_dir();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
-        let panorama = Rc::new(panorama_texture(gl, &image).unwrap());
-        let size = framework::render::environment::face_size_for(image.width);
-        let settings = EnvironmentSettings {
-            rotation_deg: 150.0,
-            ..EnvironmentSettings::default()
-        };
-        let env = environment_cube(&mut r, &shaders, &panorama, size, settings).unwrap();
-        let lighting = ImageLighting::from_environment(&mut r, &shaders, &env).unwrap();
-        deferred.environment = Some(env);
-        deferred.set_image_lighting(Some(Rc::new(lighting)));
-        let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, surface_state(), "grid");
+        let Lab {
+            mut r,
+            mut deferred,
+            surfaces: pipeline,
+            ..
+        } = lab(&ctx, Some((&image, size, settings)));
         let mut world = World::new();
         let roughness = [0.0, 0.25, 0.5, 0.75, 1.0];
         let mut centres = Vec::new();
@@ -416,30 +426,16 @@ fn texel(gl: &framework::Gl, rgba: [u8; 4], srgb: bool) -> Rc<framework::Texture
 /// surface made by factors alone.
 #[test]
 fn the_material_textures_read_the_channels_gltf_names() {
+    let image = venice();
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
-        let shaders = framework::shader_dir();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
-        let image = framework::image_io::load_hdr_panorama(
-            &repo_root().join("assets/hdri/venice_sunset_1k.hdr"),
-        )
-        .unwrap();
-        let panorama = Rc::new(panorama_texture(gl, &image).unwrap());
-        let env = environment_cube(
-            &mut r,
-            &shaders,
-            &panorama,
-            64,
-            EnvironmentSettings::default(),
-        )
-        .unwrap();
-        let lighting = ImageLighting::from_environment(&mut r, &shaders, &env).unwrap();
-        deferred.environment = Some(env);
-        deferred.set_image_lighting(Some(Rc::new(lighting)));
-        let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, surface_state(), "channels");
+        let Lab {
+            mut r,
+            mut deferred,
+            surfaces: pipeline,
+            ..
+        } = lab(&ctx, Some((&image, 64, EnvironmentSettings::default())));
         let view = CameraView::look_at(
             Vec3::new(0.3, 0.4, 2.6),
             Vec3::ZERO,
@@ -529,14 +525,12 @@ fn stored_tangents_and_the_derivative_frame_agree_on_a_flat_quad() {
     for backend in BACKENDS {
         let ctx = context(backend);
         let gl = ctx.gl();
-        let shaders = framework::shader_dir();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
-        deferred.set_image_lighting(Some(Rc::new(
-            ImageLighting::from_sky(&mut r, &shaders, &deferred.sky.clone()).unwrap(),
-        )));
-        let program = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let pipeline = Pipeline::new(program, surface_state(), "tangents");
+        let Lab {
+            mut r,
+            mut deferred,
+            surfaces: pipeline,
+            ..
+        } = lab(&ctx, None);
         // The quad in XZ, u along +X; its texture coordinates as glTF's (v down the
         // image), read with TexcoordsFromTop.
         let mut quad = shapes::plane(2.0, 2.0, 1.0);
@@ -600,13 +594,12 @@ fn kinds_composited_apart_match_kinds_told_apart_per_pixel() {
         let ctx = context(backend);
         let gl = ctx.gl();
         let shaders = framework::shader_dir();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
-        deferred.set_image_lighting(Some(Rc::new(
-            ImageLighting::from_sky(&mut r, &shaders, &deferred.sky.clone()).unwrap(),
-        )));
-        let mr = Rc::new(metallic_roughness_program(gl, &shaders).unwrap());
-        let mr = Pipeline::new(mr, surface_state(), "models");
+        let Lab {
+            mut r,
+            mut deferred,
+            surfaces: mr,
+            ..
+        } = lab(&ctx, None);
         let plain =
             Rc::new(framework::ShaderProgram::load(gl, &shaders, "framework/gbuffer", "").unwrap());
         let plain = Pipeline::new(plain, RenderState::default(), "framework's");

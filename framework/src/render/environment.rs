@@ -87,29 +87,48 @@ pub fn environment_cube(
     let rotation = Mat3::from_rotation_y(settings.rotation_deg.to_radians());
     let scale = settings.intensity * settings.exposure.exp2();
     for face in CubeFace::ALL {
-        let target = RenderTarget::new(
-            &gl,
-            crate::resources::RenderTargetDesc {
-                name: format!("environment face {}", face.label()),
-                colors: vec![crate::resources::Attachment::CubeFace(cube.clone(), face)],
-                depth: crate::resources::DepthAttachment::None,
-            },
-        )?;
         let mut u = Uniforms::new();
         u.set("Panorama", panorama.clone())
-            .set("FaceForward", face.direction())
-            .set("FaceUp", face.up())
-            .set("FaceSize", size as f32)
             .set("Rotation", rotation)
             .set("Scale", scale);
-        r.begin_pass(&target, ClearAction::LOAD);
-        r.apply_pipeline(&pipeline);
-        r.apply_uniforms(&u);
-        r.draw(Draw::fullscreen())?;
-        r.end_pass();
+        draw_cube_face(r, &pipeline, u, &cube, face, 0)?;
     }
     cube.generate_mipmaps();
     Ok(cube)
+}
+
+/// Fills `face` of `cube` at mip `level` with a full-screen `pipeline` whose fragment
+/// shader finds its direction from `FaceForward`, `FaceUp` and `FaceSize` (set here, the
+/// basis captures use: `CubeFace::direction` and `up`), with the other uniforms `u`.
+pub fn draw_cube_face(
+    r: &mut Renderer,
+    pipeline: &Rc<Pipeline>,
+    mut u: Uniforms,
+    cube: &Rc<CubeMap>,
+    face: CubeFace,
+    level: u32,
+) -> Result<()> {
+    let target = RenderTarget::new(
+        r.gl(),
+        crate::resources::RenderTargetDesc {
+            name: format!("cube {} level {level}", face.label()),
+            colors: vec![crate::resources::Attachment::CubeFaceLevel(
+                cube.clone(),
+                face,
+                level,
+            )],
+            depth: crate::resources::DepthAttachment::None,
+        },
+    )?;
+    u.set("FaceForward", face.direction())
+        .set("FaceUp", face.up())
+        .set("FaceSize", (cube.size() >> level).max(1) as f32);
+    r.begin_pass(&target, ClearAction::LOAD);
+    r.apply_pipeline(pipeline);
+    r.apply_uniforms(&u);
+    r.draw(Draw::fullscreen())?;
+    r.end_pass();
+    Ok(())
 }
 
 /// The direction a panorama texel (column `x` of `width`, row `y` of `height`, at its

@@ -50,9 +50,15 @@ struct MetallicRoughness {
     vec3 emission;
 };
 
+// Whether this pixel is such a surface. A program built with PBR_ONLY too is drawn only
+// where the G-buffer's stencil marks them (DeferredRenderer), and knows it.
 bool is_metallic_roughness(vec4 normal_emissive)
 {
+#ifdef PBR_ONLY
+    return true;
+#else
     return normal_emissive.w < 0.0;
+#endif
 }
 
 MetallicRoughness metallic_roughness(vec4 albedo_spec, vec4 normal_emissive, ivec2 texel)

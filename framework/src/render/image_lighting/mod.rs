@@ -20,7 +20,8 @@ mod surface_program;
 
 pub use surface_program::metallic_roughness_program;
 
-use super::{ClearAction, Draw, Renderer, Sky};
+use super::environment::draw_cube_face;
+use super::{Renderer, Sky};
 use crate::resources::{
     Attachment, CubeFace, CubeMap, DepthAttachment, Filter, Pipeline, RenderState, RenderTarget,
     RenderTargetDesc, ShaderProgram, Texture, TextureFormat, Uniforms, Wrap,
@@ -73,21 +74,12 @@ impl ImageLighting {
         for level in 0..specular.levels() {
             // The levels past roughness 1 (never read) hold roughness 1 too.
             let roughness = (level as f32 / last.max(1) as f32).min(1.0);
-            let face_size = (size >> level).max(1);
             for face in CubeFace::ALL {
-                let target = face_target(&gl, &specular, face, level)?;
                 let mut u = Uniforms::new();
                 u.set("Environment", environment.clone())
-                    .set("FaceForward", face.direction())
-                    .set("FaceUp", face.up())
-                    .set("FaceSize", face_size as f32)
                     .set("SourceSize", size as f32)
                     .set("Roughness", if level == 0 { 0.0 } else { roughness });
-                r.begin_pass(&target, ClearAction::LOAD);
-                r.apply_pipeline(&pipeline);
-                r.apply_uniforms(&u);
-                r.draw(Draw::fullscreen())?;
-                r.end_pass();
+                draw_cube_face(r, &pipeline, u, &specular, face, level)?;
             }
         }
         Ok(ImageLighting {
@@ -114,21 +106,13 @@ impl ImageLighting {
         )?);
         let pipeline = Pipeline::new(program, RenderState::fullscreen(), "sky to cube");
         for face in CubeFace::ALL {
-            let target = face_target(&gl, &cube, face, 0)?;
             let mut u = Uniforms::new();
-            u.set("FaceForward", face.direction())
-                .set("FaceUp", face.up())
-                .set("FaceSize", SKY_FACE_SIZE as f32)
-                .set("SkyZenith", sky.zenith)
+            u.set("SkyZenith", sky.zenith)
                 .set("SkyHorizon", sky.horizon)
                 .set("SkyGround", sky.ground)
                 .set("SunDirection", sky.sun_direction.normalize())
                 .set("SunColor", sky.sun_color);
-            r.begin_pass(&target, ClearAction::LOAD);
-            r.apply_pipeline(&pipeline);
-            r.apply_uniforms(&u);
-            r.draw(Draw::fullscreen())?;
-            r.end_pass();
+            draw_cube_face(r, &pipeline, u, &cube, face, 0)?;
         }
         cube.generate_mipmaps();
         Self::from_environment(r, shader_dir, &cube)
