@@ -129,6 +129,30 @@ fn a_data_uri_triangle_loads() {
     assert!(n.iter().all(|v| (*v - Vec3::Z).length() < 1e-6), "{n:?}");
 }
 
+/// A normal-mapped primitive without `TANGENT` (the shoe's) gets MikkTSpace's, one per
+/// vertex, unit, perpendicular to its normal; one without a normal map gets none.
+#[test]
+fn tangents_are_the_files_or_mikktspaces_where_a_normal_map_needs_them() {
+    let model = load_gltf(&shoe(), &mut ContentBudget::unlimited()).unwrap();
+    for p in model.meshes.iter().flatten() {
+        let m = &p.mesh;
+        assert_eq!(
+            m.tangents.len(),
+            m.positions.len(),
+            "the shoe is normal-mapped"
+        );
+        for (t, n) in m.tangents.iter().zip(&m.normals) {
+            let unit = (t.truncate().length() - 1.0).abs() < 1e-4;
+            assert!(
+                t.w.abs() == 1.0 && unit && t.truncate().dot(*n).abs() < 1e-3,
+                "{t} {n}"
+            );
+        }
+    }
+    let plain = parse(&triangle(GOOD, [0, 1, 2]), 1 << 30).unwrap();
+    assert!(plain.meshes[0][0].mesh.tangents.is_empty());
+}
+
 #[test]
 fn bad_files_are_refused_by_name_and_reason() {
     let d = dir();
@@ -184,6 +208,14 @@ fn bad_files_are_refused_by_name_and_reason() {
     huge["buffers"][0]["byteLength"] = json!(4_800_000_006u64);
     let mut cycle = triangle(GOOD, [0, 1, 2]);
     cycle["nodes"] = json!([{"mesh": 0, "children": [1]}, {"children": [0]}]);
+    // TANGENT must be VEC4 (xyz and the bitangent's sign): the positions' VEC3 is not.
+    let mut tangent_vec3 = triangle(GOOD, [0, 1, 2]);
+    tangent_vec3["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = json!(0);
+    let mut occlusion = triangle(GOOD, [0, 1, 2]);
+    occlusion["images"] = json!([{"uri": "none.png"}]);
+    occlusion["textures"] = json!([{"source": 0}]);
+    occlusion["materials"] = json!([{"occlusionTexture": {"index": 0, "strength": 2.0}}]);
+    occlusion["meshes"][0]["primitives"][0]["material"] = json!(0);
     let mut draco = triangle(GOOD, [0, 1, 2]);
     draco["extensionsUsed"] = json!(["KHR_draco_mesh_compression"]);
     draco["extensionsRequired"] = json!(["KHR_draco_mesh_compression"]);
@@ -209,6 +241,16 @@ fn bad_files_are_refused_by_name_and_reason() {
             "not finite",
         ),
         ("node cycle", cycle, "cycle"),
+        (
+            "a TANGENT of three components",
+            tangent_vec3,
+            "accessors[0] (TANGENT): Vec3 of F32 is not a type TANGENT may have",
+        ),
+        (
+            "an occlusion strength of 2",
+            occlusion,
+            "materials[0].occlusionTexture.strength: 2 is out of range 0 ..= 1",
+        ),
         // Refused by name (by the gltf crate's validation, which knows the list too).
         ("unsupported extension", draco, "KHR_draco_mesh_compression"),
     ] {
