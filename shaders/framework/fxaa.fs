@@ -46,16 +46,29 @@ float luma_at(vec2 uv)
     return luma(textureLod(Ldr, uv, 0.0).rgb);
 }
 
+// A pixel's own texel: what the filtered lookup at its centre returns, without the
+// filtering (on llvmpipe the nine taps of the neighbourhood are a large part of the pass).
+float luma_of(ivec2 p)
+{
+    return luma(texelFetch(Ldr, p, 0).rgb);
+}
+
 void main()
 {
-    vec2 texel = 1.0 / vec2(textureSize(Ldr, 0));
+    ivec2 size = textureSize(Ldr, 0);
+    vec2 texel = 1.0 / vec2(size);
     vec2 uv = gl_FragCoord.xy * texel; // this pixel's centre
-    vec3 centre = textureLod(Ldr, uv, 0.0).rgb;
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    ivec2 last = size - 1;
+    // The neighbours, clamped at the border as the clamped sampler was.
+    ivec2 up = ivec2(0, 1);
+    ivec2 right = ivec2(1, 0);
+    vec3 centre = texelFetch(Ldr, p, 0).rgb;
     float m = luma(centre);
-    float n = luma_at(uv + vec2(0.0, texel.y));
-    float s = luma_at(uv - vec2(0.0, texel.y));
-    float e = luma_at(uv + vec2(texel.x, 0.0));
-    float w = luma_at(uv - vec2(texel.x, 0.0));
+    float n = luma_of(min(p + up, last));
+    float s = luma_of(max(p - up, ivec2(0)));
+    float e = luma_of(min(p + right, last));
+    float w = luma_of(max(p - right, ivec2(0)));
     float lo = min(m, min(min(n, s), min(e, w)));
     float hi = max(m, max(max(n, s), max(e, w)));
     float range = hi - lo;
@@ -63,10 +76,10 @@ void main()
         Color = vec4(centre, 1.0);
         return;
     }
-    float ne = luma_at(uv + texel);
-    float sw = luma_at(uv - texel);
-    float nw = luma_at(uv + vec2(-texel.x, texel.y));
-    float se = luma_at(uv + vec2(texel.x, -texel.y));
+    float ne = luma_of(clamp(p + up + right, ivec2(0), last));
+    float sw = luma_of(clamp(p - up - right, ivec2(0), last));
+    float nw = luma_of(clamp(p + up - right, ivec2(0), last));
+    float se = luma_of(clamp(p - up + right, ivec2(0), last));
 
     // 5b. The sub-pixel floor.
     float low_pass = (2.0 * (n + s + e + w) + (ne + nw + se + sw)) / 12.0;
