@@ -16,7 +16,9 @@
 
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Views};
 use crate::resources::TextureUnits;
-use crate::resources::{AutoValue, Pipeline, RenderState, ShaderProgram, Uniforms, VertexArray};
+use crate::resources::{
+    AutoValue, Pipeline, RenderState, ShaderProgram, Stencil, Uniforms, VertexArray,
+};
 use crate::scene::{Frustum, NodeId, World};
 use crate::{Error, Gl, GlContext, Result};
 use glam::Mat4;
@@ -107,20 +109,21 @@ impl Renderer {
                 mask |= glow::COLOR_BUFFER_BIT;
             }
             if clear.depth {
-                // Clearing depth obeys the depth mask.
+                // Clearing depth obeys the depth mask; the stencil (where the depth has
+                // one: its marks, `Stencil`) the stencil write mask, which only
+                // `Stencil::Only` leaves at 0, so a state with it is no longer the one set.
                 gl.depth_mask(true);
-                self.applied_state = self.applied_state.map(|s| RenderState {
-                    depth_write: true,
-                    ..s
-                });
-                gl.clear_depth_f32(crate::depth::CLEAR_DEPTH);
-                mask |= glow::DEPTH_BUFFER_BIT;
-                // And the stencil, where the depth has one (its marks: `Stencil`), which
-                // obeys the stencil write mask: the next pipeline sets every state again.
                 gl.stencil_mask(0xff);
+                self.applied_state = self
+                    .applied_state
+                    .map(|s| RenderState {
+                        depth_write: true,
+                        ..s
+                    })
+                    .filter(|s| !matches!(s.stencil, Stencil::Only(_)));
+                gl.clear_depth_f32(crate::depth::CLEAR_DEPTH);
                 gl.clear_stencil(0);
-                mask |= glow::STENCIL_BUFFER_BIT;
-                self.applied_state = None;
+                mask |= glow::DEPTH_BUFFER_BIT | glow::STENCIL_BUFFER_BIT;
             }
             if mask != 0 {
                 gl.disable(glow::SCISSOR_TEST);

@@ -12,10 +12,11 @@
 //!    has a third target, and its metallic-roughness surfaces are lit by GGX.
 //! 3. **Composite**: ambient (sky-coloured, by normal) + lights + emissive, with the
 //!    sky where nothing was drawn (metallic-roughness surfaces: the environment's
-//!    prefiltered specular and diffuse light, `super::image_lighting`), into an RGBA16F HDR target — the frame's own HDR
-//!    target (which shares the G-buffer's depth, so forward passes can depth-test
-//!    against the scene) or any other target of the same size, e.g. one face of a cube
-//!    map.
+//!    prefiltered specular and diffuse light, `super::image_lighting`, each kind of
+//!    surface by its own program where the G-buffer's stencil marks it), into an
+//!    RGBA16F HDR target — the frame's own HDR target (which shares the G-buffer's
+//!    depth, so forward passes can depth-test against the scene) or any other target
+//!    of the same size, e.g. one face of a cube map.
 //! 4. **Tone map** ([`DeferredRenderer::tonemap`]): exposure, ACES fit, sRGB encoding.
 //!
 //! It renders from any [`CameraView`] into a target of any size; per-size targets are
@@ -236,11 +237,6 @@ impl DeferredRenderer {
         self.frames.clear();
         self.layered_frames.clear();
         self.composites.borrow_mut().clear();
-    }
-
-    /// The lighting of metallic-roughness surfaces, if the world has them.
-    pub fn image_lighting(&self) -> Option<&Rc<super::image_lighting::ImageLighting>> {
-        self.image_lighting.as_ref()
     }
 
     /// The light pass's pipelines for this G-buffer, drawn one after the other: with
