@@ -12,7 +12,6 @@ use framework::image_io::HdrImage;
 use framework::render::environment::{environment_cube, panorama_texture, EnvironmentSettings};
 use framework::render::image_lighting::{metallic_roughness_program, ImageLighting};
 use framework::render::ClearAction;
-use framework::resources::{Attachment, DepthAttachment, RenderTargetDesc};
 use framework::{
     shapes, CameraView, CubeFace, CubeMap, DeferredRenderer, Geometry, Pipeline, RenderState,
     RenderTarget, Renderer, TextureFormat, VertexArray, World,
@@ -196,17 +195,10 @@ fn read_faces(gl: &framework::Gl, cube: &Rc<CubeMap>) -> Vec<Vec<f32>> {
     CubeFace::ALL
         .iter()
         .map(|&face| {
-            RenderTarget::new(
-                gl,
-                RenderTargetDesc {
-                    name: "read".into(),
-                    colors: vec![Attachment::CubeFaceLevel(cube.clone(), face, 0)],
-                    depth: DepthAttachment::None,
-                },
-            )
-            .unwrap()
-            .read_rgba_f32(0)
-            .unwrap()
+            RenderTarget::cube_face_level(gl, cube, face, 0)
+                .unwrap()
+                .read_rgba_f32(0)
+                .unwrap()
         })
         .collect()
 }

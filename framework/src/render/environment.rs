@@ -108,18 +108,7 @@ pub fn draw_cube_face(
     face: CubeFace,
     level: u32,
 ) -> Result<()> {
-    let target = RenderTarget::new(
-        r.gl(),
-        crate::resources::RenderTargetDesc {
-            name: format!("cube {} level {level}", face.label()),
-            colors: vec![crate::resources::Attachment::CubeFaceLevel(
-                cube.clone(),
-                face,
-                level,
-            )],
-            depth: crate::resources::DepthAttachment::None,
-        },
-    )?;
+    let target = RenderTarget::cube_face_level(r.gl(), cube, face, level)?;
     u.set("FaceForward", face.direction())
         .set("FaceUp", face.up())
         .set("FaceSize", (cube.size() >> level).max(1) as f32);

@@ -185,6 +185,23 @@ impl RenderTarget {
         )
     }
 
+    /// A target drawing into (or read back from) one face of `cube` at mip `level`.
+    pub fn cube_face_level(
+        gl: &Gl,
+        cube: &Rc<CubeMap>,
+        face: CubeFace,
+        level: u32,
+    ) -> Result<Self> {
+        Self::new(
+            gl,
+            RenderTargetDesc {
+                name: format!("cube {} level {level}", face.label()),
+                colors: vec![Attachment::CubeFaceLevel(cube.clone(), face, level)],
+                depth: DepthAttachment::None,
+            },
+        )
+    }
+
     /// A layered target: new 2D array textures of `layers` layers in the given colour
     /// formats and optional depth format, every layer attached (`gl_Layer` picks one).
     pub fn with_arrays(

@@ -23,8 +23,8 @@ pub use surface_program::metallic_roughness_program;
 use super::environment::draw_cube_face;
 use super::{Renderer, Sky};
 use crate::resources::{
-    Attachment, CubeFace, CubeMap, DepthAttachment, Filter, Pipeline, RenderState, RenderTarget,
-    RenderTargetDesc, ShaderProgram, Texture, TextureFormat, Uniforms, Wrap,
+    CubeFace, CubeMap, Filter, Pipeline, RenderState, RenderTarget, ShaderProgram, Texture,
+    TextureFormat, Uniforms, Wrap,
 };
 use crate::{Result, SourceDir};
 use brdf_table::{brdf_table, BRDF_TABLE_SIZE};
@@ -128,23 +128,6 @@ impl ImageLighting {
     }
 }
 
-/// A target drawing into one face of one level of `cube`.
-fn face_target(
-    gl: &crate::Gl,
-    cube: &Rc<CubeMap>,
-    face: CubeFace,
-    level: u32,
-) -> Result<RenderTarget> {
-    RenderTarget::new(
-        gl,
-        RenderTargetDesc {
-            name: format!("image lighting {} level {level}", face.label()),
-            colors: vec![Attachment::CubeFaceLevel(cube.clone(), face, level)],
-            depth: DepthAttachment::None,
-        },
-    )
-}
-
 /// The split-sum table as an RGBA32F texture (A, B, 0, 1), bilinear, clamped.
 fn brdf_texture(gl: &crate::Gl) -> Result<Texture> {
     let bytes: Vec<u8> = brdf_table()
@@ -169,7 +152,8 @@ fn irradiance_of(gl: &crate::Gl, environment: &Rc<CubeMap>) -> Result<ShIrradian
     let size = (environment.size() >> level).max(1);
     let mut samples = Vec::with_capacity((size * size * 6) as usize);
     for face in CubeFace::ALL {
-        let texels = face_target(gl, environment, face, level)?.read_rgba_f32(0)?;
+        let texels =
+            RenderTarget::cube_face_level(gl, environment, face, level)?.read_rgba_f32(0)?;
         for y in 0..size {
             for x in 0..size {
                 let (dir, solid_angle) = face_texel(face.direction(), face.up(), x, y, size);
