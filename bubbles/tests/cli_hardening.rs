@@ -175,7 +175,7 @@ fn every_bad_input_exits_2_with_its_reason_and_writes_nothing() {
             &[
                 "render", "--width", "16384", "--height", "8192", "--out", &o,
             ],
-            &["main view 16384x8192", "5.00 GiB", "memory budget"],
+            &["main view 16384x8192", "4.01 GiB", "memory budget"],
         ),
         case(
             "16384² image",

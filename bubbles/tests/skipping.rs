@@ -107,7 +107,7 @@ fn a_static_scene_captures_once() {
 }
 
 #[test]
-fn no_lights_means_no_light_pass_and_no_light_targets() {
+fn no_lights_composite_unlit_with_no_target_of_their_own() {
     let ctx = context(BACKENDS[0]);
     let mut s = scene();
     s.courtyard = false; // the courtyard brings the lamps
@@ -116,17 +116,13 @@ fn no_lights_means_no_light_pass_and_no_light_targets() {
     app.render_image().unwrap();
     let plan = app.frame_report();
     println!(
-        "skip no lights: lights pass run = {}, render targets allocated = {}",
-        plan.ran("lights"),
+        "skip no lights: composite run = {}, render targets allocated = {}",
+        plan.ran("composite"),
         app.allocated_targets()
     );
-    assert!(!plan.ran("lights"));
-    assert!(plan
-        .skipped
-        .iter()
-        .any(|(n, r)| n == "lights" && *r == SkipReason::Unread));
-    // The main view's G-buffer and HDR target, and the cube faces' G-buffer: no light
-    // accumulation targets, and no HDR target for the face size.
+    // The lights are shaded in the composite (no pass or target of their own): the main
+    // view's G-buffer and HDR target, and the cube faces' G-buffer.
+    assert!(plan.ran("composite") && !plan.ran("lights"));
     assert_eq!(app.allocated_targets(), 3);
 }
 
@@ -135,12 +131,13 @@ fn cube_face_sizes_allocate_no_hdr_target() {
     let ctx = context(BACKENDS[0]);
     let mut app = BubblesApp::new(&ctx, scene()).unwrap();
     app.render_image().unwrap();
-    // Main view: G-buffer, light, HDR. Faces (16²): G-buffer and light only.
+    // Main view: G-buffer and HDR. Faces (16²): the G-buffer only (the composite writes
+    // the face).
     println!(
         "skip face targets: {} render targets allocated",
         app.allocated_targets()
     );
-    assert_eq!(app.allocated_targets(), 5);
+    assert_eq!(app.allocated_targets(), 3);
 }
 
 #[test]

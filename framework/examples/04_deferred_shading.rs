@@ -1,4 +1,4 @@
-//! Lesson 4 — deferred shading: the G-buffer, a light pass, the composite, tone mapping.
+//! Lesson 4 — deferred shading: the G-buffer, the composite that lights it, tone mapping.
 //!
 //! `cargo run --release -p framework --example 04_deferred_shading -- --out deferred.png`
 //!
@@ -35,17 +35,14 @@ fn run(args: Args) -> framework::Result<()> {
     let view = CameraView::from_camera(&scene.world, scene.camera).expect("a camera node");
     let views = Views::One(&view);
 
-    // The four stages. `frame` holds the G-buffer, the light accumulation and the HDR
-    // target of this size, made on first use and kept.
+    // The three stages. `frame` holds the G-buffer and the HDR target of this size, made
+    // on first use and kept. The composite shades each screen tile with the lights that
+    // reach it (their spheres' rectangles on screen), reading the G-buffer once.
     let frame = deferred.frame(args.width, args.height)?;
     deferred.gbuffer_pass(&mut renderer, &scene.world, views, &[], &frame)?;
     let lights = deferred.visible_lights(&scene.world, views, args.size());
-    let lit = !lights.is_empty();
-    if lit {
-        deferred.light_pass(&mut renderer, views, &lights, &frame)?;
-    }
     let hdr = frame.ensure_hdr()?;
-    deferred.composite_pass(&mut renderer, views, &frame, lit, hdr)?;
+    deferred.composite_pass(&mut renderer, views, &frame, &lights, hdr)?;
     renderer.begin_pass(&target, ClearAction::LOAD);
     deferred.tonemap(&mut renderer, hdr.color_texture(0).expect("an HDR colour"))?;
     renderer.end_pass();

@@ -9,15 +9,14 @@
 //! and it is not up to date. Here lesson 4's frame is declared with two passes more — a
 //! view of the normals that nothing presents, and a probe whose map is still valid — and
 //! the report says what ran and why the others did not. This is how the bubbles' frame
-//! skips a capture whose faces are valid, a light pass no light reaches, or reflections
-//! in a mode that samples none (`bubbles/src/render/app/frame.rs`).
+//! skips a capture whose faces are valid, or reflections in a mode that samples none (`bubbles/src/render/app/frame.rs`).
 
 mod common;
 
 use clap::Parser;
 use common::little_scene::LittleScene;
 use common::{exit_on_error, Args};
-use framework::render::frame_graph::kinds::{GBuffer, Hdr, LightAccumulation, Output, Reflection};
+use framework::render::frame_graph::kinds::{GBuffer, Hdr, Output, Reflection};
 use framework::render::{ClearAction, FrameGraph, FrameTargets, Views};
 use framework::{CameraView, DeferredRenderer, RenderTarget, Renderer, World};
 use std::rc::Rc;
@@ -49,7 +48,6 @@ fn run(args: Args) -> framework::Result<()> {
     let targets = deferred.frame(args.width, args.height)?;
     targets.ensure_hdr()?;
     let lights = deferred.visible_lights(&scene.world, Views::One(&view), args.size());
-    let lit = !lights.is_empty();
     let mut frame = Frame {
         renderer: Renderer::new(&context)?,
         deferred,
@@ -72,18 +70,6 @@ fn run(args: Args) -> framework::Result<()> {
             let views = Views::One(&f.view);
             f.deferred
                 .gbuffer_pass(&mut f.renderer, &f.world, views, &[], &f.targets)
-        },
-    );
-    let light = g.add_pass(
-        "lights",
-        |b| {
-            b.read(gbuffer);
-            b.create::<LightAccumulation>("light")
-        },
-        move |f: &mut Frame| {
-            let views = Views::One(&f.view);
-            f.deferred
-                .light_pass(&mut f.renderer, views, &lights, &f.targets)
         },
     );
     // A view of the normals for debugging: nothing presents it, so it is culled.
@@ -109,16 +95,13 @@ fn run(args: Args) -> framework::Result<()> {
         "composite",
         |b| {
             b.read(gbuffer);
-            if lit {
-                b.read(light);
-            }
             b.create::<Hdr>("hdr")
         },
         move |f: &mut Frame| {
             let views = Views::One(&f.view);
             let out = f.targets.ensure_hdr()?;
             f.deferred
-                .composite_pass(&mut f.renderer, views, &f.targets, lit, out)
+                .composite_pass(&mut f.renderer, views, &f.targets, &lights, out)
         },
     );
     g.add_pass(

@@ -30,8 +30,8 @@
 // (common/film_thickness.glsl). The two outputs go to dual-source blending:
 //   dst = Color + Transmittance * dst.
 // Glints: the sun and the nearest lamps reflected by the same R through a sharp,
-// normalised Blinn-Phong lobe (a nearly perfect mirror). Everything is HDR; the tone
-// map comes after.
+// normalised Blinn-Phong lobe (a nearly perfect mirror), in the main view. Everything
+// is HDR; the tone map comes after.
 #include "common/wobble.glsl"
 #include "common/surface_hit.glsl"
 #include "common/bubble_variant.glsl"
@@ -105,11 +105,20 @@ vec3 glint_lobe(vec3 n, vec3 v, vec3 l, vec3 e)
 }
 
 // The physical film: reflected light (returned) and transmittance (out).
+//
+// Not the glints for a bubble drawn into a cube face (FACE_MESH): there a texel spans
+// several degrees of the bubble's normal, the lobe one, so a texel's centre meets a
+// glint by chance (about one in twenty) and then holds all of it — an alias, not the
+// highlight — while the sun's and up to eight lamps' lobes cost every texel of every
+// bubble in every face (docs/reflections.md, "What a frame pays for").
 vec3 physical(vec3 n, vec3 v, vec3 env, vec3 q, vec3 position, out vec3 transmit)
 {
     float d = film_thickness(q);
     vec3 r = film_reflectance(d, max(dot(n, v), 0.0));
     transmit = 1.0 - r;
+#ifdef FACE_MESH
+    return r * env;
+#else
     vec3 glints = glint_lobe(n, v, SunDirection, SunIrradiance);
     for (int i = 0; i < GlintCount && i < MAX_GLINTS; ++i) {
         vec3 to_light = GlintPosition[i] - position;
@@ -118,6 +127,7 @@ vec3 physical(vec3 n, vec3 v, vec3 env, vec3 q, vec3 position, out vec3 transmit
         glints += glint_lobe(n, v, to_light / max(dist, 1e-6), e);
     }
     return r * (env + glints);
+#endif
 }
 
 void main()

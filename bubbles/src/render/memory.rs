@@ -2,7 +2,7 @@
 //!
 //! llvmpipe keeps "GPU" memory in the process's own RAM, and a valid scene can ask for
 //! far more than a machine has (28 000 bubbles with a 128² cube map each is 28 GiB; a
-//! 16384² image needs 5 GiB of render targets). So before anything is made, the app
+//! 16384×8192 image needs 4 GiB of render targets). So before anything is made, the app
 //! adds up what the frame will create — every render target, cube map and mip level,
 //! from the formats the deferred pipeline uses — and refuses with the estimate, the
 //! budget and the knob to turn when it does not fit. Probes that grow later (face size
@@ -14,8 +14,8 @@ use crate::Error;
 use framework::Capabilities;
 
 /// Bytes per pixel of one view's targets: G-buffer RGBA8 + RGBA16F + 32-bit float
-/// depth, light accumulation RGBA16F, HDR colour RGBA16F.
-pub const VIEW_BYTES_PER_PIXEL: u64 = 4 + 8 + 4 + 8 + 8;
+/// depth, HDR colour RGBA16F (the lights are shaded in the composite: no target).
+pub const VIEW_BYTES_PER_PIXEL: u64 = 4 + 8 + 4 + 8;
 
 /// Bytes per pixel that every view and capture adds in a scene with models: the
 /// G-buffer's third target (RGBA16F emission and metalness) and the stencil that marks
@@ -62,10 +62,10 @@ pub fn capture_targets_bytes(size: u32, layered: bool) -> u64 {
 }
 
 /// Bytes per texel of a relightable probe's own targets: G-buffer RGBA8 + RGBA16F + 32-bit
-/// float depth, light accumulation RGBA16F — six layers, kept with the probe.
-pub const KEPT_BYTES_PER_TEXEL: u64 = 4 + 8 + 4 + 8;
+/// float depth — six layers, kept with the probe.
+pub const KEPT_BYTES_PER_TEXEL: u64 = 4 + 8 + 4;
 
-/// A relightable probe's kept G-buffer and light accumulation at `size`² (six layers).
+/// A relightable probe's kept G-buffer at `size`² (six layers).
 pub fn kept_targets_bytes(size: u32) -> u64 {
     6 * (size as u64).pow(2) * KEPT_BYTES_PER_TEXEL
 }
@@ -124,7 +124,7 @@ impl MemoryEstimate {
         let first = r.first_face();
         let mut e = MemoryEstimate::default();
         e.add(
-            format!("main view {w}x{h} (G-buffer, light, HDR, output)"),
+            format!("main view {w}x{h} (G-buffer, HDR, output)"),
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
         e.add_material(scene, "main view", w * h);
@@ -322,7 +322,7 @@ mod tests {
         let m = e.check(2 << 30, &s.file).unwrap_err().to_string();
         for part in [
             "estimated",
-            "5.00 GiB",
+            "4.01 GiB",
             "memory budget of 2.00 GiB",
             "--memory-budget",
             "main view 16384x8192",

@@ -1,20 +1,18 @@
-//! The deferred renderer's targets for one resolution: the G-buffer, the light
-//! accumulation and the HDR colour target, each made on first use and kept.
+//! The deferred renderer's targets for one resolution: the G-buffer and the HDR colour
+//! target, each made on first use and kept.
 
 use super::{ClearAction, Renderer, Views};
 use crate::resources::{
-    Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, Texture, TextureArray,
-    TextureFormat, MAX_VIEWS,
+    Attachment, DepthAttachment, RenderTarget, RenderTargetDesc, Texture, TextureFormat, MAX_VIEWS,
 };
 use crate::{Gl, Result};
 use glam::Vec4;
 use std::cell::OnceCell;
 use std::rc::Rc;
 
-/// The targets of one resolution. The G-buffer always exists; the light accumulation
-/// and HDR targets are made on first use, so a resolution used only for cube faces
-/// (composited straight into the face) never allocates an HDR target, and a scene
-/// without lights never allocates a light target. Layered targets (for single-pass cube
+/// The targets of one resolution. The G-buffer always exists; the HDR target is made on
+/// first use, so a resolution used only for cube faces (composited straight into the
+/// face) never allocates one. Layered targets (for single-pass cube
 /// captures) hold 2D arrays of [`MAX_VIEWS`] layers and have no HDR target: they
 /// composite straight into a layered cube map.
 pub struct FrameTargets {
@@ -23,13 +21,11 @@ pub struct FrameTargets {
     /// `Some(layers)` for layered targets.
     layers: Option<u32>,
     pub(super) gbuffer: RenderTarget,
-    light: OnceCell<RenderTarget>,
     hdr: OnceCell<RenderTarget>,
-    /// Layered only: one target per layer of the G-buffer and of the light target, to
+    /// Layered only: one target per layer of the G-buffer, to
     /// clear just the layers a capture renders (a layered clear clears all of them).
     /// They attach the same textures, so they allocate no memory.
     pub(super) gbuffer_layers: OnceCell<Vec<RenderTarget>>,
-    pub(super) light_layers: OnceCell<Vec<RenderTarget>>,
 }
 
 /// Albedo and specular; normal and emissive; with metallic-roughness surfaces, a third:
@@ -83,10 +79,8 @@ impl FrameTargets {
             size: (width, height),
             layers,
             gbuffer,
-            light: OnceCell::new(),
             hdr: OnceCell::new(),
             gbuffer_layers: OnceCell::new(),
-            light_layers: OnceCell::new(),
         })
     }
 
@@ -126,49 +120,6 @@ impl FrameTargets {
         }
         r.begin_pass(target, clear);
         Ok(())
-    }
-
-    pub(super) fn light(&self) -> Result<&RenderTarget> {
-        if let Some(t) = self.light.get() {
-            return Ok(t);
-        }
-        let (w, h) = self.size;
-        let colour = match self.layers {
-            None => Attachment::Texture(Rc::new(Texture::empty(
-                &self.gl,
-                w,
-                h,
-                TextureFormat::Rgba16F,
-            )?)),
-            Some(n) => Attachment::ArrayLayered(Rc::new(TextureArray::empty(
-                &self.gl,
-                w,
-                h,
-                n,
-                TextureFormat::Rgba16F,
-            )?)),
-        };
-        // With surfaces of two kinds the light pass reads their marks too (one program a
-        // kind, `DeferredRenderer::light_pass`): the G-buffer's depth-stencil, never
-        // written here.
-        let depth = match self.gbuffer.has_stencil() {
-            true => DepthAttachment::Shared(self.depth().clone()),
-            false => DepthAttachment::None,
-        };
-        let layered = if self.layers.is_some() {
-            "layered "
-        } else {
-            ""
-        };
-        let t = RenderTarget::new(
-            &self.gl,
-            RenderTargetDesc {
-                name: format!("{layered}light accumulation {w}x{h}"),
-                colors: vec![colour],
-                depth,
-            },
-        )?;
-        Ok(self.light.get_or_init(|| t))
     }
 
     /// The HDR colour target (its depth is the G-buffer's), made on first use. Layered
@@ -221,8 +172,8 @@ impl FrameTargets {
     pub fn size(&self) -> (u32, u32) {
         self.size
     }
-    /// How many render targets this resolution has allocated (1 to 3).
+    /// How many render targets this resolution has allocated (1 or 2).
     pub fn allocated(&self) -> usize {
-        1 + self.light.get().is_some() as usize + self.hdr.get().is_some() as usize
+        1 + self.hdr.get().is_some() as usize
     }
 }

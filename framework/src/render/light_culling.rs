@@ -1,6 +1,6 @@
 //! Which lights a view needs: a light whose sphere of influence misses every view's
 //! frustum is culled, and each one kept gets the pixel rectangle that bounds it on
-//! screen, so the light pass shades only the pixels it can reach.
+//! screen, so the composite shades it only on the tiles it can reach.
 
 use super::{CameraView, Views};
 use crate::scene::{Light, World};
@@ -16,8 +16,8 @@ pub struct VisibleLight {
 
 /// The lights whose sphere touches at least one of the views (of pixel size `size`),
 /// each with the views it touches and its pixel rectangle in each: what
-/// [`super::DeferredRenderer::light_pass`] draws, and how many (light, view) pairs
-/// were culled. None visible means no light pass is needed.
+/// [`super::DeferredRenderer::composite_pass`] shades, and how many (light, view) pairs
+/// were culled.
 pub fn visible_lights(world: &World, views: Views, size: (u32, u32)) -> (Vec<VisibleLight>, u32) {
     let mut culled = 0;
     // Built once per call, not once per light.

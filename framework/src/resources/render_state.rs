@@ -9,7 +9,7 @@ pub enum Blend {
     /// `RGB_d = A_s·RGB_s + (1 − A_s)·RGB_d` — the report's equation (1);
     /// `A_d = (1 − A_s)·A_d`, what still shows through of what was there.
     Alpha,
-    /// `RGB_d = RGB_s + RGB_d` (light accumulation).
+    /// `RGB_d = RGB_s + RGB_d` (lights added to a composite).
     Additive,
     /// `RGB_d = RGB_s + (1 − A_s)·RGB_d` (premultiplied alpha).
     Premultiplied,

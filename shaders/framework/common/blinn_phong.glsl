@@ -1,5 +1,5 @@
 // One point light on a surface: Lambert diffuse plus a Blinn-Phong highlight, with the
-// framework's falloff. Shared by the deferred light pass and the forward reference the
+// framework's falloff. Shared by the deferred composite and the forward reference the
 // tests compare it with.
 #include "point_light.glsl"
 

@@ -13,7 +13,7 @@
 use super::*;
 use crate::render::tessellation::{projected_radius, SHELL_LOD};
 use framework::render::frame_graph::kinds::{
-    GBuffer, Hdr, LightAccumulation, Output as OutputImage, Reflection, Scene as SceneData,
+    GBuffer, Hdr, Output as OutputImage, Reflection, Scene as SceneData,
 };
 use framework::render::{Antialias, FrameGraph, Fxaa, Handle};
 
@@ -198,7 +198,7 @@ impl BubblesApp {
         (bind_reflections(g, &reflections), reflections)
     }
 
-    /// The main view's deferred passes (G-buffer, lights, composite into the frame's HDR
+    /// The main view's deferred passes (G-buffer, the lit composite into the frame's HDR
     /// target) and, when kept, its image without bubbles.
     fn declare_main_view(
         &mut self,
@@ -216,7 +216,6 @@ impl BubblesApp {
             Views::One(&view),
             self.images.size,
         );
-        let lit = !lights.is_empty();
         let f = frame.clone();
         let gbuffer = g.add_pass(
             "gbuffer",
@@ -236,37 +235,22 @@ impl BubblesApp {
             },
         );
         let f = frame.clone();
-        let light = g.add_pass(
-            "lights",
-            |b| {
-                b.read(gbuffer);
-                b.create::<LightAccumulation>("light")
-            },
-            move |app: &mut BubblesApp| {
-                let views = Views::One(&view);
-                Ok(app
-                    .gpu
-                    .deferred
-                    .light_pass(&mut app.gpu.renderer, views, &lights, &f)?)
-            },
-        );
-        let f = frame.clone();
         let hdr = g.add_pass(
             "composite",
             |b| {
                 b.read(gbuffer);
-                if lit {
-                    b.read(light);
-                }
                 b.create::<Hdr>("hdr")
             },
             move |app: &mut BubblesApp| {
                 let out = f.ensure_hdr()?;
                 let views = Views::One(&view);
-                Ok(app
-                    .gpu
-                    .deferred
-                    .composite_pass(&mut app.gpu.renderer, views, &f, lit, out)?)
+                Ok(app.gpu.deferred.composite_pass(
+                    &mut app.gpu.renderer,
+                    views,
+                    &f,
+                    &lights,
+                    out,
+                )?)
             },
         );
         if self.images.wants_backdrop {

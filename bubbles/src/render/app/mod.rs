@@ -93,7 +93,7 @@ pub struct FrameStats {
     /// Of those, faces whose G-buffer was rendered (the rest were re-lit or
     /// re-composited on a kept G-buffer: `[reflections.freshness] relight`).
     pub faces_geometry: u32,
-    /// Faces re-lit on their kept G-buffer (light pass and composite only).
+    /// Faces re-lit on their kept G-buffer (the composite only, which lights them).
     pub faces_relit: u32,
     /// Faces only re-composited (their geometry and lights unchanged, bubbles redrawn).
     pub faces_recomposited: u32,

@@ -5,8 +5,8 @@
 //! instance routed to its face by `gl_Layer`. Both give the same image.
 //!
 //! A *relightable* capture ([`CubeCapture::relightable`], layered) keeps its own
-//! G-buffer and light accumulation between captures, so that a face whose geometry did
-//! not change is re-lit, or only re-composited, instead of rendered again
+//! G-buffer between captures, so that a face whose geometry did not change is re-lit, or
+//! only re-composited, instead of rendered again
 //! ([`CubeCapture::capture_stages`]; relightable probes, as several engines ship them).
 //! One with lookup maps ([`CubeCapture::with_lookup_maps`]) also keeps, in three more
 //! cube maps, the surface its lights lit ([`LookupMaps`]), so that whoever samples the
@@ -107,7 +107,7 @@ pub struct CubeCapture {
     /// A mipmapped capture's mip levels: the radiance's, and the lookup maps' with it,
     /// rebuilt in one layered pass a level after every capture.
     mips: Option<DownsampleTargets>,
-    /// A relightable capture's own layered G-buffer and light accumulation.
+    /// A relightable capture's own layered G-buffer.
     kept: Option<FrameTargets>,
     /// Its lookup maps ([`CubeCapture::with_lookup_maps`]).
     lookup: Option<Lookup>,

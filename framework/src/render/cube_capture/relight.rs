@@ -1,5 +1,5 @@
-//! A capture that keeps its G-buffer and light accumulation between captures, so a face
-//! whose geometry did not change is re-lit or only re-composited on them.
+//! A capture that keeps its G-buffer between captures, so a face whose geometry did not
+//! change is re-lit or only re-composited on it.
 
 use super::CubeCapture;
 use crate::render::{ClearAction, DeferredRenderer, LayeredStages, LayeredViews, Renderer, Views};
@@ -16,7 +16,7 @@ use std::rc::Rc;
 pub enum Refresh {
     /// The composite and what is drawn after it (its geometry and lights unchanged).
     Composite,
-    /// The light pass and the composite on the kept G-buffer (its geometry unchanged).
+    /// The composite, which lights it, on the kept G-buffer (its geometry unchanged).
     Relight,
     /// Everything, G-buffer first.
     Full,
@@ -24,9 +24,9 @@ pub enum Refresh {
 
 impl CubeCapture {
     /// A mipmapped cube map captured layered (only: [`CaptureMode::Layered`]) with its
-    /// own G-buffer and light accumulation, kept from one capture to the next for
-    /// [`CubeCapture::capture_stages`]. Costs a layered G-buffer and light target of its
-    /// size (24 bytes a texel, six layers) besides the cube map.
+    /// own G-buffer, kept from one capture to the next for [`CubeCapture::capture_stages`].
+    /// Costs a layered G-buffer of its size (16 bytes a texel, six layers) besides the
+    /// cube map.
     pub fn relightable(
         deferred: &mut DeferredRenderer,
         size: u32,
@@ -55,7 +55,7 @@ impl CubeCapture {
     }
 
     /// Captures each face of `faces` redoing what its [`Refresh`] says on the kept
-    /// G-buffer and light accumulation of a relightable capture, then calls `after` with
+    /// G-buffer of a relightable capture, then calls `after` with
     /// all their views (forward passes are drawn again into every face captured, since the
     /// composite rewrote it). A face gets the image a full capture would give, provided
     /// what its refresh skips is unchanged since that face's last capture: the caller's

@@ -1,6 +1,6 @@
 //! Rendering on targets kept from an earlier render (a reflection probe's): a view
-//! redoes only the stages its change needs — everything, the lighting and composite,
-//! or the composite alone — and the composite that also writes a probe's lookup maps.
+//! redoes only the stages its change needs — everything, or the composite alone (which
+//! lights it) — and the composite that also writes a probe's lookup maps.
 
 use super::{DeferredRenderer, FrameTargets};
 use crate::render::LayeredViews;
@@ -11,14 +11,15 @@ use crate::Result;
 
 /// Which views of a layered render redo which stage, on targets kept from earlier renders
 /// ([`DeferredRenderer::kept_layered_frame`], e.g. one reflection probe's): a view
-/// whose geometry is unchanged keeps its G-buffer layer and redoes the light pass and
-/// the composite (re-lit), or only the composite (its lights unchanged too: what is
-/// drawn after the composite changed). Each set should contain the one before.
+/// whose geometry is unchanged keeps its G-buffer layer and redoes the composite, which
+/// lights it — because its lights changed (re-lit) or because what is drawn after the
+/// composite changed (re-composited; the two are told apart for the statistics, at the
+/// same cost). Each set should contain the one before.
 #[derive(Clone, Copy)]
 pub struct LayeredStages<'a> {
     /// Views that redo everything, G-buffer first.
     pub geometry: &'a LayeredViews,
-    /// Views whose light accumulation is redone (the re-lit ones and `geometry`).
+    /// Views whose lights changed (the re-lit ones and `geometry`).
     pub lighting: &'a LayeredViews,
     /// Views composited (all of them).
     pub composite: &'a LayeredViews,
@@ -33,10 +34,7 @@ impl DeferredRenderer {
     /// [`DeferredRenderer::kept_layered_frame`]), into `out` (a layered HDR target with
     /// `frame`'s depth). Gives each view the image [`DeferredRenderer::render_scene_layered`]
     /// would, provided what a view skips is unchanged since its last render: its
-    /// geometry for a re-lit view, its geometry and lights for a re-composited one.
-    ///
-    /// A view's light accumulation is always written when it is re-lit — cleared to
-    /// zero where no light reaches it — so the composite can always add it.
+    /// geometry.
     pub fn render_layered_stages(
         &mut self,
         r: &mut Renderer,
@@ -49,23 +47,14 @@ impl DeferredRenderer {
         if !stages.geometry.is_empty() {
             self.gbuffer_pass(r, world, Views::Layered(stages.geometry), exclude, frame)?;
         }
-        if !stages.lighting.is_empty() {
-            let views = Views::Layered(stages.lighting);
-            let lights = self.visible_lights(world, views, frame.size);
-            if lights.is_empty() {
-                FrameTargets::begin_cleared(r, frame.light()?, &frame.light_layers, views, false)?;
-                r.end_pass();
-            } else {
-                self.light_pass(r, views, &lights, frame)?;
-            }
-            self.stats.relit += (stages.lighting.len() - stages.geometry.len()) as u32;
-        }
         if !stages.composite.is_empty() {
             let views = Views::Layered(stages.composite);
+            let lights = self.visible_lights(world, views, frame.size);
             match stages.lookup {
-                Some(lookup) => self.composite_with(r, views, frame, true, lookup, true)?,
-                None => self.composite_pass(r, views, frame, true, out)?,
+                Some(lookup) => self.composite_with(r, views, frame, &lights, lookup, true)?,
+                None => self.composite_pass(r, views, frame, &lights, out)?,
             }
+            self.stats.relit += (stages.lighting.len() - stages.geometry.len()) as u32;
             self.stats.recomposited += (stages.composite.len() - stages.lighting.len()) as u32;
         }
         Ok(())
@@ -89,10 +78,6 @@ impl DeferredRenderer {
         };
         self.gbuffer_pass(r, world, views, exclude, &frame)?;
         let lights = self.visible_lights(world, views, frame.size);
-        let lit = !lights.is_empty();
-        if lit {
-            self.light_pass(r, views, &lights, &frame)?;
-        }
-        self.composite_with(r, views, &frame, lit, out, true)
+        self.composite_with(r, views, &frame, &lights, out, true)
     }
 }

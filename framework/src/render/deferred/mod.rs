@@ -3,21 +3,21 @@
 //! 1. **G-buffer pass**: every geometry node with a `"gbuffer"` program writes
 //!    albedo + specular (RGBA8), normal + emissive (RGBA16F) and depth (DEPTH32F,
 //!    sampleable).
-//! 2. **Light pass**: each point light bounded by the pixel rectangle of its sphere on
-//!    screen; the lights shaded in batches over screen tiles (`light_batches.rs`), each
-//!    pixel once for all the lights that reach its tile, added into an RGBA16F
-//!    accumulation target. Lights whose sphere is outside the frustum are skipped; no
-//!    lights, no pass.
+//! 2. **Composite**: ambient (sky-coloured, by normal) + point lights + emissive, with
+//!    the sky where nothing was drawn, into an RGBA16F HDR target — the frame's own HDR
+//!    target (which shares the G-buffer's depth, so forward passes can depth-test
+//!    against the scene) or any other target of the same size, e.g. one face of a cube
+//!    map. Each point light is bounded by the pixel rectangle of its sphere on screen;
+//!    the composite is drawn by screen tiles (`light_batches.rs`), each with the lights
+//!    that reach it, so a pixel reads the G-buffer once for all of its shading (a light
+//!    pass into an accumulation target, which the composite read, cost llvmpipe a
+//!    quarter of the frame: docs/notebook.md). Lights whose sphere is outside every
+//!    view are skipped.
 //!    With [`DeferredRenderer::set_image_lighting`] (a scene with models) the G-buffer
-//!    has a third target, and its metallic-roughness surfaces are lit by GGX.
-//! 3. **Composite**: ambient (sky-coloured, by normal) + lights + emissive, with the
-//!    sky where nothing was drawn (metallic-roughness surfaces: the environment's
-//!    prefiltered specular and diffuse light, `super::image_lighting`, each kind of
-//!    surface by its own program where the G-buffer's stencil marks it), into an
-//!    RGBA16F HDR target — the frame's own HDR target (which shares the G-buffer's
-//!    depth, so forward passes can depth-test against the scene) or any other target
-//!    of the same size, e.g. one face of a cube map.
-//! 4. **Tone map** ([`DeferredRenderer::tonemap`]): exposure, ACES fit, sRGB encoding.
+//!    has a third target, and its metallic-roughness surfaces are lit by GGX and by the
+//!    environment's prefiltered specular and diffuse light (`super::image_lighting`),
+//!    each kind of surface by its own program where the G-buffer's stencil marks it.
+//! 3. **Tone map** ([`DeferredRenderer::tonemap`]): exposure, ACES fit, sRGB encoding.
 //!
 //! It renders from any [`CameraView`] into a target of any size; per-size targets are
 //! made on first use and kept. [`DeferredRenderer::render_scene_layered`] renders up to
@@ -49,20 +49,17 @@ use std::rc::Rc;
 /// reset.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DeferredStats {
-    /// Scenes rendered (each is one G-buffer + light + composite sequence).
+    /// Scenes rendered (each is one G-buffer + composite sequence).
     pub scenes: u32,
-    /// Light passes run (a scene with no visible lights runs none).
-    pub light_passes: u32,
-    /// Scenes whose light pass was skipped because no light touches the view.
-    pub light_passes_skipped: u32,
-    /// Lights drawn.
+    /// Lights drawn (a light a view it reaches).
     pub lights_drawn: u32,
     /// Lights skipped because their sphere is outside the view.
     pub lights_culled: u32,
     /// Views re-lit on their kept G-buffer (no G-buffer pass for them):
     /// [`DeferredRenderer::render_layered_stages`].
     pub relit: u32,
-    /// Views only re-composited on their kept G-buffer and light accumulation.
+    /// Views only re-composited on their kept G-buffer (their lights unchanged: what is
+    /// drawn after the composite changed).
     pub recomposited: u32,
 }
 
@@ -75,8 +72,9 @@ pub enum Destination<'a> {
     Target(&'a RenderTarget),
 }
 
-/// Which composite a draw needs: (a probe's lookup maps, lights, an environment map,
-/// the surfaces it shades), each a constant of its program.
+/// Which composite a draw needs: (a probe's lookup maps, only adding lights beyond a
+/// draw's [`light_batches::MAX_LIGHTS`], an environment map, the surfaces it shades),
+/// each a constant of its program.
 type CompositeVariant = (bool, bool, bool, Surfaces);
 
 /// The kinds of surface a composite program shades.
@@ -98,13 +96,9 @@ pub const METALLIC_ROUGHNESS_MARK: u8 = 1;
 /// The deferred pipeline's programs, targets and lighting parameters.
 pub struct DeferredRenderer {
     gl: Gl,
-    light: Rc<Pipeline>,
-    /// The light pass for a G-buffer with metallic-roughness surfaces, built on first use:
-    /// both kinds told apart per pixel, and each kind where the stencil marks it.
-    metallic_roughness_light: OnceCell<[Rc<Pipeline>; 3]>,
     /// The composite's variants, each built on first use: with or without a probe's
-    /// lookup maps (`LOOKUP_MAPS`: [`super::LookupMaps`]), lights, an environment map
-    /// and metallic-roughness surfaces.
+    /// lookup maps (`LOOKUP_MAPS`: [`super::LookupMaps`]), adding lights only, an
+    /// environment map and metallic-roughness surfaces.
     composites: RefCell<HashMap<CompositeVariant, Rc<Pipeline>>>,
     /// Set for a world with metallic-roughness surfaces (its models): the G-buffer's
     /// third target and the light they get from the environment.
@@ -133,15 +127,6 @@ impl DeferredRenderer {
     pub fn new(gl: &Gl, shader_dir: &crate::SourceDir) -> Result<Self> {
         let fullscreen =
             |name: &str| ShaderProgram::load_fullscreen(gl, shader_dir, name, "").map(Rc::new);
-        let additive = RenderState::fullscreen().with_blend(Blend::Additive);
-        // The shader's light arrays are as long as a batch (one constant, both sides).
-        let light = ShaderProgram::load(
-            gl,
-            shader_dir,
-            "framework/deferred_light",
-            &format!("#define MAX_LIGHTS {}", light_batches::MAX_LIGHTS),
-        )?;
-        let light = Pipeline::new(Rc::new(light), additive, "");
         let tonemap = Pipeline::new(
             fullscreen("framework/tonemap")?,
             RenderState::fullscreen(),
@@ -149,8 +134,6 @@ impl DeferredRenderer {
         );
         Ok(DeferredRenderer {
             gl: gl.clone(),
-            light,
-            metallic_roughness_light: OnceCell::new(),
             composites: RefCell::new(HashMap::new()),
             image_lighting: None,
             cube_downsample: OnceCell::new(),
@@ -177,19 +160,34 @@ impl DeferredRenderer {
         Ok(self.cube_downsample.get_or_init(|| built))
     }
 
-    /// The composite for a draw with (or without) a probe's `lookup_maps`, lights and
-    /// an environment map, built on first use. Each choice is a constant of its program:
-    /// a frame without lights, or under a procedural sky, pays for neither's lookups
-    /// (llvmpipe runs both sides of a branch on a uniform).
-    fn composite(&self, lookup_maps: bool, lit: bool, surfaces: Surfaces) -> Result<Rc<Pipeline>> {
-        let key = (lookup_maps, lit, self.environment.is_some(), surfaces);
+    /// The composite for a draw with (or without) a probe's `lookup_maps`, only adding
+    /// lights (`lights_only`) and an environment map, built on first use. Each choice
+    /// is a constant of its program: a frame under a procedural sky pays nothing for a
+    /// map's lookups (llvmpipe runs both sides of a branch on a uniform).
+    fn composite(
+        &self,
+        lookup_maps: bool,
+        lights_only: bool,
+        surfaces: Surfaces,
+    ) -> Result<Rc<Pipeline>> {
+        let key = (
+            lookup_maps,
+            lights_only,
+            self.environment.is_some(),
+            surfaces,
+        );
         if let Some(p) = self.composites.borrow().get(&key) {
             return Ok(p.clone());
         }
         let defines = format!(
-            "{}{}#define HAS_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
+            "{}{}{}#define MAX_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
             if lookup_maps {
                 "#define LOOKUP_MAPS\n"
+            } else {
+                ""
+            },
+            if lights_only {
+                "#define LIGHTS_ONLY\n"
             } else {
                 ""
             },
@@ -198,22 +196,30 @@ impl DeferredRenderer {
                 Surfaces::Both => "#define PBR_SURFACES\n",
                 Surfaces::MetallicRoughness => "#define PBR_SURFACES\n#define PBR_ONLY\n",
             },
-            lit as i32,
+            light_batches::MAX_LIGHTS,
             key.2 as i32
         );
-        let program = ShaderProgram::load_fullscreen(
+        let program = ShaderProgram::load_over(
             &self.gl,
             &self.shader_dir,
+            "framework/screen_rect.vs",
             "framework/deferred_composite",
             &defines,
         )?;
         let label = if lookup_maps { "lookup maps" } else { "" };
-        let state = RenderState::fullscreen().with_stencil(match surfaces {
-            Surfaces::Both => Stencil::Off,
-            Surfaces::Framework if self.image_lighting.is_none() => Stencil::Off,
-            Surfaces::Framework => Stencil::Only(0),
-            Surfaces::MetallicRoughness => Stencil::Only(METALLIC_ROUGHNESS_MARK),
-        });
+        let blend = if lights_only {
+            Blend::Additive
+        } else {
+            Blend::None
+        };
+        let state = RenderState::fullscreen()
+            .with_blend(blend)
+            .with_stencil(match surfaces {
+                Surfaces::Both => Stencil::Off,
+                Surfaces::Framework if self.image_lighting.is_none() => Stencil::Off,
+                Surfaces::Framework => Stencil::Only(0),
+                Surfaces::MetallicRoughness => Stencil::Only(METALLIC_ROUGHNESS_MARK),
+            });
         let built = Pipeline::new(Rc::new(program), state, label);
         self.composites.borrow_mut().insert(key, built.clone());
         Ok(built)
@@ -237,51 +243,6 @@ impl DeferredRenderer {
         self.frames.clear();
         self.layered_frames.clear();
         self.composites.borrow_mut().clear();
-    }
-
-    /// The light pass's pipelines for this G-buffer, drawn one after the other: with
-    /// surfaces of two kinds on a `light_target` that holds their marks, one a kind.
-    /// Each with whether it reads metallic-roughness surfaces.
-    fn light_pipelines(&self, light_target: &RenderTarget) -> Result<Vec<(Rc<Pipeline>, bool)>> {
-        if self.image_lighting.is_none() {
-            return Ok(vec![(self.light.clone(), false)]);
-        }
-        let [both, framework, metallic_roughness] = match self.metallic_roughness_light.get() {
-            Some(p) => p,
-            None => {
-                let load = |extra: &str| {
-                    ShaderProgram::load(
-                        &self.gl,
-                        &self.shader_dir,
-                        "framework/deferred_light",
-                        &format!("#define MAX_LIGHTS {}\n{extra}", light_batches::MAX_LIGHTS),
-                    )
-                    .map(Rc::new)
-                };
-                let additive = RenderState::fullscreen().with_blend(Blend::Additive);
-                let built = [
-                    Pipeline::new(load("#define PBR_SURFACES\n")?, additive, ""),
-                    Pipeline::new(
-                        self.light.program().clone(),
-                        additive.with_stencil(Stencil::Only(0)),
-                        "",
-                    ),
-                    Pipeline::new(
-                        load("#define PBR_SURFACES\n#define PBR_ONLY\n")?,
-                        additive.with_stencil(Stencil::Only(METALLIC_ROUGHNESS_MARK)),
-                        "",
-                    ),
-                ];
-                self.metallic_roughness_light.get_or_init(|| built)
-            }
-        };
-        Ok(match light_target.has_stencil() {
-            true => vec![
-                (framework.clone(), false),
-                (metallic_roughness.clone(), true),
-            ],
-            false => vec![(both.clone(), true)],
-        })
     }
 
     /// The targets for a resolution, made on first use.
@@ -313,8 +274,7 @@ impl DeferredRenderer {
 
     /// Layered targets ([`MAX_VIEWS`] layers) of their own for the caller to keep, not
     /// shared with other renders of that size: [`DeferredRenderer::render_layered_stages`]
-    /// then finds each layer's G-buffer and light accumulation as the last render left
-    /// them.
+    /// then finds each layer's G-buffer as the last render left it.
     pub fn kept_layered_frame(&mut self, width: u32, height: u32) -> Result<FrameTargets> {
         self.targets_created += 1;
         let material = self.image_lighting.is_some();
@@ -409,11 +369,7 @@ impl DeferredRenderer {
     ) -> Result<()> {
         self.gbuffer_pass(r, world, views, exclude, frame)?;
         let lights = self.visible_lights(world, views, frame.size);
-        let lit = !lights.is_empty();
-        if lit {
-            self.light_pass(r, views, &lights, frame)?;
-        }
-        self.composite_pass(r, views, frame, lit, out)
+        self.composite_pass(r, views, frame, &lights, out)
     }
 
     /// Stage 1: every geometry node with a `"gbuffer"` pipeline but those in `exclude`,
@@ -433,87 +389,19 @@ impl DeferredRenderer {
         Ok(())
     }
 
-    /// Stage 2: `lights` (from [`DeferredRenderer::visible_lights`]) added into
-    /// `frame`'s light target (made on first use, cleared first), in batches
-    /// ([`super::light_batches`]): one draw shades a rectangle with every light of its
-    /// batch, one view's rectangles by tiles, a layered draw's one a view.
-    pub fn light_pass(
-        &mut self,
-        r: &mut Renderer,
-        views: Views,
-        lights: &[VisibleLight],
-        frame: &FrameTargets,
-    ) -> Result<()> {
-        let size = frame.size;
-        let target = frame.light()?;
-        FrameTargets::begin_cleared(r, target, &frame.light_layers, views, false)?;
-        let framework_uniforms = self.gbuffer_uniforms(frame, size);
-        let mut metallic_roughness_uniforms = framework_uniforms.clone();
-        Self::material_uniform(frame, &mut metallic_roughness_uniforms);
-        let rect_value = |&(_, (x, y, w, h)): &(usize, light_batches::Rect)| {
-            Vec4::new(x as f32, y as f32, w as f32, h as f32)
-        };
-        let batches = match views {
-            Views::One(_) => light_batches::tiled(lights, size),
-            Views::Layered(_) => light_batches::layered(lights),
-        };
-        for (pipeline, reads_material) in self.light_pipelines(target)? {
-            r.apply_pipeline(&pipeline);
-            let mut u = match reads_material {
-                true => metallic_roughness_uniforms.clone(),
-                false => framework_uniforms.clone(),
-            };
-            for batch in &batches {
-                let positions: Vec<Vec3> =
-                    batch.lights.iter().map(|&i| lights[i].position).collect();
-                let colors: Vec<Vec3> = batch
-                    .lights
-                    .iter()
-                    .map(|&i| lights[i].light.color * lights[i].light.intensity)
-                    .collect();
-                let radii: Vec<f32> = batch
-                    .lights
-                    .iter()
-                    .map(|&i| lights[i].light.radius)
-                    .collect();
-                u.set("LightCount", batch.lights.len() as i32)
-                    .set("LightPosition", positions)
-                    .set("LightColor", colors)
-                    .set("LightRadius", radii);
-                match views {
-                    Views::One(_) => {
-                        u.set("LightRect", rect_value(&batch.rects[0]));
-                        r.apply_uniforms(&u);
-                        r.draw(Draw::vertices(6, views))?;
-                    }
-                    Views::Layered(layered) => {
-                        let touched = layered.filter(|i| batch.rects.iter().any(|&(v, _)| v == i));
-                        // One instance a touched view, in order: the rectangles are sorted so.
-                        let rects: Vec<Vec4> = batch.rects.iter().map(rect_value).collect();
-                        u.set("LightRect", UniformValue::Vec4Array(rects));
-                        r.apply_uniforms(&u);
-                        r.draw(Draw::vertices(6, Views::Layered(&touched)))?;
-                    }
-                }
-            }
-        }
-        self.stats.lights_drawn += lights.iter().map(|l| l.rects.len() as u32).sum::<u32>();
-        r.end_pass();
-        self.stats.light_passes += views.len() as u32;
-        Ok(())
-    }
-
-    /// Stage 3: ambient + the light target (when `lit`, i.e. the light pass ran this
-    /// frame) + emissive, with the sky where nothing was drawn, into `out`.
+    /// Stage 2: ambient + `lights` (from [`DeferredRenderer::visible_lights`]) +
+    /// emissive, with the sky where nothing was drawn, into `out`: by tiles of one view,
+    /// each with the lights that reach it, or over every whole view of a layered draw
+    /// ([`super::light_batches`]).
     pub fn composite_pass(
         &mut self,
         r: &mut Renderer,
         views: Views,
         frame: &FrameTargets,
-        lit: bool,
+        lights: &[VisibleLight],
         out: &RenderTarget,
     ) -> Result<()> {
-        self.composite_with(r, views, frame, lit, out, false)
+        self.composite_with(r, views, frame, lights, out, false)
     }
 
     /// [`DeferredRenderer::composite_pass`]; with `lookup_maps`, also into the lookup
@@ -523,20 +411,17 @@ impl DeferredRenderer {
         r: &mut Renderer,
         views: Views,
         frame: &FrameTargets,
-        lit: bool,
+        lights: &[VisibleLight],
         out: &RenderTarget,
         lookup_maps: bool,
     ) -> Result<()> {
-        let mut u = self.gbuffer_uniforms(frame, frame.size);
-        if lit {
-            let light = frame.light()?;
-            u.set(
-                "LightAccumulation",
-                light.colors()[0].sampled().expect("a texture or an array"),
-            );
-        } else {
-            self.stats.light_passes_skipped += views.len() as u32;
-        }
+        let size = frame.size;
+        let batches = match views {
+            Views::One(_) => light_batches::tiled(lights, size),
+            Views::Layered(layered) => light_batches::layered(lights, layered.len(), size),
+        };
+        self.stats.lights_drawn += lights.iter().map(|l| l.rects.len() as u32).sum::<u32>();
+        let u = self.gbuffer_uniforms(frame, size);
         // Each kind of surface by its own program where the stencil marks it (llvmpipe
         // runs both sides of a branch, so one program for both costs both everywhere);
         // on a target without the marks, one program tells them apart per pixel.
@@ -544,6 +429,9 @@ impl DeferredRenderer {
             None => &[Surfaces::Framework],
             Some(_) if out.has_stencil() => &[Surfaces::Framework, Surfaces::MetallicRoughness],
             Some(_) => &[Surfaces::Both],
+        };
+        let rect_value = |&(_, (x, y, w, h)): &(usize, light_batches::Rect)| {
+            Vec4::new(x as f32, y as f32, w as f32, h as f32)
         };
         r.begin_pass(out, ClearAction::LOAD);
         for &surfaces in passes {
@@ -557,10 +445,48 @@ impl DeferredRenderer {
                 Self::material_uniform(frame, &mut u);
                 lighting.set_uniforms(&mut u);
             }
-            let pipeline = self.composite(lookup_maps, lit, surfaces)?;
-            r.apply_pipeline(&pipeline);
-            r.apply_uniforms(&u);
-            r.draw(Draw::vertices(3, views))?;
+            // The composite's draws first, then those that add the lights beyond one draw
+            // over the pixels the composite wrote.
+            for adds in [false, true] {
+                let mut todo = batches.iter().filter(|b| b.adds == adds).peekable();
+                if todo.peek().is_none() {
+                    continue;
+                }
+                let pipeline = self.composite(lookup_maps, adds, surfaces)?;
+                r.apply_pipeline(&pipeline);
+                for batch in todo {
+                    let of = |f: &dyn Fn(&VisibleLight) -> Vec3| -> Vec<Vec3> {
+                        batch.lights.iter().map(|&i| f(&lights[i])).collect()
+                    };
+                    u.set("LightCount", batch.lights.len() as i32);
+                    if !batch.lights.is_empty() {
+                        let radii: Vec<f32> = batch
+                            .lights
+                            .iter()
+                            .map(|&i| lights[i].light.radius)
+                            .collect();
+                        u.set("LightPosition", of(&|l| l.position))
+                            .set("LightColor", of(&|l| l.light.color * l.light.intensity))
+                            .set("LightRadius", radii);
+                    }
+                    match views {
+                        Views::One(_) => {
+                            u.set("ScreenRect", rect_value(&batch.rects[0]));
+                            r.apply_uniforms(&u);
+                            r.draw(Draw::vertices(6, views))?;
+                        }
+                        Views::Layered(layered) => {
+                            let touched =
+                                layered.filter(|i| batch.rects.iter().any(|&(v, _)| v == i));
+                            // One instance a touched view, in order: the rectangles are so.
+                            let rects: Vec<Vec4> = batch.rects.iter().map(rect_value).collect();
+                            u.set("ScreenRect", UniformValue::Vec4Array(rects));
+                            r.apply_uniforms(&u);
+                            r.draw(Draw::vertices(6, Views::Layered(&touched)))?;
+                        }
+                    }
+                }
+            }
         }
         r.end_pass();
         Ok(())
@@ -614,7 +540,7 @@ impl DeferredRenderer {
 
     /// The lights whose sphere touches at least one of the views (of pixel size `size`),
     /// each with the views it touches and its pixel rectangle in each: what
-    /// [`DeferredRenderer::light_pass`] draws. None means no light pass is needed.
+    /// [`DeferredRenderer::composite_pass`] shades.
     pub fn visible_lights(
         &mut self,
         world: &World,

@@ -84,11 +84,23 @@ impl ShaderProgram {
     /// triangle (`framework/fullscreen.vs` in `dir`: one triangle from `gl_VertexID`
     /// that covers the viewport, `Uv` 0..1 across it; one per view when layered).
     pub fn load_fullscreen(gl: &Gl, dir: &SourceDir, name: &str, defines: &str) -> Result<Self> {
+        Self::load_over(gl, dir, FULLSCREEN_VS, name, defines)
+    }
+
+    /// `name.fs` from `dir` over the vertex stage `vertex` (a path in `dir`, e.g.
+    /// `framework/screen_rect.vs`: a rectangle of pixels from `gl_VertexID`).
+    pub fn load_over(
+        gl: &Gl,
+        dir: &SourceDir,
+        vertex: &str,
+        name: &str,
+        defines: &str,
+    ) -> Result<Self> {
         let file = |rel: String| ShaderFile {
             dir: dir.clone(),
             rel: PathBuf::from(rel),
         };
-        let (vs, fs) = (file(FULLSCREEN_VS.into()), file(format!("{name}.fs")));
+        let (vs, fs) = (file(vertex.into()), file(format!("{name}.fs")));
         Self::build(gl, name, &vs, &fs, defines, false, &[])
     }
 
