@@ -52,13 +52,6 @@
 uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's alone)
 #endif
 
-#define MODE_RADIAL 0
-#define MODE_NOISE 1
-#define MODE_CUBEMAP 2
-#define MODE_FINAL 3
-#define MODE_UNDERWATER 4
-#define MODE_PHYSICAL 5
-
 uniform samplerCube Reflection;
 uniform vec3 ViewPosition PER_VIEW; // automatic
 uniform float AlphaRim;
@@ -77,6 +70,9 @@ uniform mat4 WorldInverseTranspose; // automatic
 in vec3 WorldPosition;
 in vec3 WorldNormal;
 in vec3 LocalPosition;
+#ifdef FACE_MESH
+in float FaceFilmNm; // bubble.vs
+#endif
 uniform vec3 SunDirection;            // toward the sun, world
 uniform vec3 SunIrradiance;           // the sun disc's radiance times its solid angle
 uniform int GlintCount;
@@ -106,14 +102,20 @@ vec3 glint_lobe(vec3 n, vec3 v, vec3 l, vec3 e)
 
 // The physical film: reflected light (returned) and transmittance (out).
 //
-// Not the glints for a bubble drawn into a cube face (FACE_MESH): there a texel spans
+// For a bubble drawn into a cube face (FACE_MESH), the film's thickness is the mesh's,
+// interpolated: its two noise evaluations a texel were most of what such a bubble cost.
+// Not the glints there either: a texel spans
 // several degrees of the bubble's normal, the lobe one, so a texel's centre meets a
 // glint by chance (about one in twenty) and then holds all of it — an alias, not the
 // highlight — while the sun's and up to eight lamps' lobes cost every texel of every
 // bubble in every face (docs/reflections.md, "What a frame pays for").
 vec3 physical(vec3 n, vec3 v, vec3 env, vec3 q, vec3 position, out vec3 transmit)
 {
+#ifdef FACE_MESH
+    float d = FaceFilmNm;
+#else
     float d = film_thickness(q);
+#endif
     vec3 r = film_reflectance(d, max(dot(n, v), 0.0));
     transmit = 1.0 - r;
 #ifdef FACE_MESH

@@ -6,6 +6,7 @@
 // Vertex and Normal are the wobbled ones.
 #include "common/wobble.glsl"
 #include "common/bubble_variant.glsl"
+#include "common/film_thickness.glsl"
 #include "../framework/common/views_vertex.glsl"
 
 layout(location = 0) in vec3 Vertex;
@@ -21,6 +22,11 @@ uniform float ShellRadius;          // in radii: just outside the wobble's reach
 out vec3 WorldPosition;
 out vec3 WorldNormal;
 out vec3 LocalPosition;
+#ifdef FACE_MESH
+// The physical film's thickness at the vertex: in a cube face the film is interpolated
+// across the mesh, whose triangles are a few texels (bubble.fs, physical()).
+out float FaceFilmNm;
+#endif
 
 void main()
 {
@@ -38,6 +44,9 @@ void main()
         n = wobbled_normal(q);
     }
     LocalPosition = q;
+#ifdef FACE_MESH
+    FaceFilmNm = Mode == MODE_PHYSICAL ? film_thickness(q) : 0.0;
+#endif
     WorldPosition = (World * vec4(p, 1.0)).xyz;
     WorldNormal = ExactSurface ? vec3(0.0) : mat3(WorldInverseTranspose) * n;
     gl_Position = WorldViewProjection THIS_VIEW * vec4(p, 1.0);

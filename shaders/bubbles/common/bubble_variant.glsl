@@ -11,6 +11,14 @@
 //
 // FACE_MESH: a bubble drawn into a cube face as its mesh wobbled once this frame
 // (transform feedback, `face_bubbles_as_mesh`); Vertex and Normal are the wobbled ones.
+// The render modes (bubble.fs).
+#define MODE_RADIAL 0
+#define MODE_NOISE 1
+#define MODE_CUBEMAP 2
+#define MODE_FINAL 3
+#define MODE_UNDERWATER 4
+#define MODE_PHYSICAL 5
+
 #ifdef VARIANT_MODE
 const int Mode = VARIANT_MODE;
 const bool ExactSurface = VARIANT_EXACT_SURFACE;
