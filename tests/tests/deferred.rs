@@ -1,6 +1,7 @@
 //! The deferred pipeline on both backends: it matches a forward-shaded reference of the
-//! same scene, matches its golden images, gives the same image on EGL and OSMesa, raises
-//! no GL error through a full frame and leaks no GL object.
+//! same scene, matches its golden images, gives the same image on EGL and OSMesa, adds
+//! the lights beyond one draw's by more draws, raises no GL error through a full frame
+//! and leaks no GL object.
 
 use courtyard::CourtyardScene;
 use framework::render::{CaptureAt, ClearAction, CubeCapture, Destination, Draw, Views};
@@ -322,4 +323,113 @@ fn reference_world(
         .transform_mut(lamp)
         .set_translation(Vec3::new(1.0, 2.5, 1.5));
     (world, lamp, light)
+}
+
+/// The reference world with its lamp split into `n` lamps in the same place, each with
+/// an `n`th of its intensity: the same light, summed by the composite's draws.
+fn split_lamp_world(gl: &framework::Gl, n: usize) -> World {
+    let shaders = framework::shader_dir();
+    let gbuffer = Rc::new(ShaderProgram::load(gl, &shaders, "framework/gbuffer", "").unwrap());
+    let pipeline = Pipeline::new(gbuffer, RenderState::default(), "");
+    let (mut world, lamp, light) = reference_world(gl, &pipeline, &pipeline);
+    let at = world.world_position(lamp);
+    world.light_mut(lamp).expect("the lamp").intensity = light.intensity / n as f32;
+    for i in 1..n {
+        let extra = world.add_light(
+            &format!("lamp {i}"),
+            world.root(),
+            Light {
+                intensity: light.intensity / n as f32,
+                ..light
+            },
+        );
+        world.transform_mut(extra).set_translation(at);
+    }
+    world
+}
+
+#[test]
+fn lights_beyond_one_draw_are_added_by_more_draws_in_a_view_and_in_a_layered_capture() {
+    // More lights than one draw shades reach every pixel: the composite takes the first
+    // MAX_LIGHTS and further draws add the rest, in one view and in a cube capture's
+    // layered draw alike. The split lamp must light as the whole one does, up to the
+    // half-float rounding of the HDR target the extra draws add into.
+    let many = framework::render::MAX_LIGHTS + 5;
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let shaders = framework::shader_dir();
+        let mut r = Renderer::new(&ctx).unwrap();
+        let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
+        let view = CameraView::look_at(
+            Vec3::new(0.5, 2.0, 4.5),
+            Vec3::new(0.0, 0.4, 0.0),
+            Vec3::Y,
+            1.0,
+            W as f32 / H as f32,
+            0.1,
+            50.0,
+        );
+        let (mut images, mut draws) = (Vec::new(), Vec::new());
+        for n in [1, many] {
+            let world = split_lamp_world(gl, n);
+            deferred.reset_stats();
+            r.reset_stats();
+            let frame = deferred
+                .render_scene(&mut r, &world, &view, &[], None, (W, H))
+                .unwrap();
+            assert_eq!(deferred.stats().lights_drawn, n as u32, "{backend:?}");
+            draws.push(r.stats().draw_calls);
+            let hdr = frame.hdr().read_rgba_f32(0).unwrap();
+            let size = 32;
+            let capture_depth = deferred
+                .frame(size, size)
+                .unwrap()
+                .gbuffer()
+                .depth()
+                .unwrap()
+                .clone();
+            let capture =
+                CubeCapture::mipmapped_with_depth(gl, size, TextureFormat::Rgba16F, capture_depth)
+                    .unwrap();
+            capture
+                .capture_faces(
+                    &mut deferred,
+                    &mut r,
+                    &world,
+                    (Vec3::new(0.0, 1.0, 1.0), 0.05, 40.0),
+                    &[],
+                    &framework::CubeFace::ALL,
+                    framework::render::CaptureMode::Layered,
+                    &mut |_, _| {},
+                )
+                .unwrap();
+            let faces: Vec<Vec<f32>> = framework::CubeFace::ALL
+                .iter()
+                .map(|&f| capture.face_target(f).read_rgba_f32(0).unwrap())
+                .collect();
+            images.push((hdr, faces));
+        }
+        let worst = |a: &[f32], b: &[f32]| {
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| (x - y).abs() / x.abs().max(y.abs()).max(1e-3))
+                .fold(0.0f32, f32::max)
+        };
+        let (one, split) = (&images[0], &images[1]);
+        let view_error = worst(&one.0, &split.0);
+        let face_error = (0..6)
+            .map(|f| worst(&one.1[f], &split.1[f]))
+            .fold(0.0f32, f32::max);
+        println!(
+            "{backend:?}: one lamp against {many} lamps of 1/{many} of it: worst relative \
+             difference {view_error:.5} in the view, {face_error:.5} in the capture's faces"
+        );
+        // A half float keeps 11 bits: two roundings of the sum, each within 2^-11.
+        assert!(view_error <= 2e-3 && face_error <= 2e-3, "{backend:?}");
+        // The extra lights came by draws of their own (the composite's draws and the
+        // G-buffer's are the same in both worlds).
+        assert!(draws[1] > draws[0], "{backend:?}: draws {draws:?}");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
 }

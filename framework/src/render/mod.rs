@@ -12,6 +12,7 @@ mod frame_targets;
 mod gl_state;
 pub mod image_lighting;
 mod light_batches;
+pub use light_batches::MAX_LIGHTS;
 mod light_culling;
 mod pass;
 mod renderer;

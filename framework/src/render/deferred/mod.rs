@@ -11,7 +11,7 @@
 //!    the composite is drawn by screen tiles (`light_batches.rs`), each with the lights
 //!    that reach it, so a pixel reads the G-buffer once for all of its shading (a light
 //!    pass into an accumulation target, which the composite read, cost llvmpipe a
-//!    quarter of the frame: docs/notebook.md). Lights whose sphere is outside every
+//!    sixth of the frame without bubbles: docs/notebook.md). Lights whose sphere is outside every
 //!    view are skipped.
 //!    With [`DeferredRenderer::set_image_lighting`] (a scene with models) the G-buffer
 //!    has a third target, and its metallic-roughness surfaces are lit by GGX and by the
