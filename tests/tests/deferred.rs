@@ -127,15 +127,7 @@ fn deferred_matches_a_forward_reference() {
         let forward_pipeline = Pipeline::new(forward.clone(), RenderState::default(), "");
 
         let (world, lamp, light) = reference_world(gl, &gbuffer_pipeline, &forward_pipeline);
-        let view = CameraView::look_at(
-            Vec3::new(0.5, 2.0, 4.5),
-            Vec3::new(0.0, 0.4, 0.0),
-            Vec3::Y,
-            1.0,
-            W as f32 / H as f32,
-            0.1,
-            50.0,
-        );
+        let view = reference_view();
 
         let mut r = Renderer::new(&ctx).unwrap();
         let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
@@ -272,6 +264,19 @@ fn a_full_frame_raises_no_gl_error_and_leaks_nothing() {
 
 /// The comparison's world: a floor, a box and a sphere drawn by both pipelines, and one
 /// lamp (its node and light).
+/// The camera both reference-world tests look through.
+fn reference_view() -> CameraView {
+    CameraView::look_at(
+        Vec3::new(0.5, 2.0, 4.5),
+        Vec3::new(0.0, 0.4, 0.0),
+        Vec3::Y,
+        1.0,
+        W as f32 / H as f32,
+        0.1,
+        50.0,
+    )
+}
+
 fn reference_world(
     gl: &framework::Gl,
     gbuffer_pipeline: &Rc<Pipeline>,
@@ -361,15 +366,7 @@ fn lights_beyond_one_draw_are_added_by_more_draws_in_a_view_and_in_a_layered_cap
         let shaders = framework::shader_dir();
         let mut r = Renderer::new(&ctx).unwrap();
         let mut deferred = DeferredRenderer::new(gl, &shaders).unwrap();
-        let view = CameraView::look_at(
-            Vec3::new(0.5, 2.0, 4.5),
-            Vec3::new(0.0, 0.4, 0.0),
-            Vec3::Y,
-            1.0,
-            W as f32 / H as f32,
-            0.1,
-            50.0,
-        );
+        let view = reference_view();
         let (mut images, mut draws) = (Vec::new(), Vec::new());
         for n in [1, many] {
             let world = split_lamp_world(gl, n);
