@@ -164,18 +164,18 @@ pub const ROWS: [RowSpec; 22] = [
         "what drawing bubbles into faces as meshes saves and loses",
     ),
     (
-        "adaptive-budget-0.5",
+        "adaptive-budget-0.4",
         "adaptive",
-        "schedule.budget_share = 0.5",
+        "schedule.budget_share = 0.4",
         Look::Reference,
         "a smaller capture budget",
     ),
     (
-        "adaptive-budget-1.5",
+        "adaptive-budget-0.9",
         "adaptive",
-        "schedule.budget_share = 1.5",
+        "schedule.budget_share = 0.9",
         Look::Reference,
-        "a larger capture budget",
+        "a larger capture budget (the default before 0.6)",
     ),
     (
         "adaptive-unlimited",

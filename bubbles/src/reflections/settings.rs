@@ -159,13 +159,13 @@ impl Default for ReflectionSettings {
 pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 /// The adaptive preset's error budget (ꟻLIP over the bubbles' pixels).
 pub const ADAPTIVE_ERROR_BUDGET: f32 = 0.004;
-/// The adaptive preset's capture budget, a share of the main view's estimated cost. With
-/// the cost model fitted to wall time (`capture_cost.rs`) the share is one of time: the
-/// bench's sweep put the bubble-pixel error at 0.0153 / 0.0176 (seeded / busy) at 0.8
-/// and 0.0146 / 0.0168 at 1.0, against 0.0152 / 0.0170 for the model before at 0.35
-/// (whose captures cost 0.8–1.4 of the main view); 0.9 keeps that error at that cost
-/// (`docs/reflections.md`, *The cost model*).
-pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.9;
+/// The adaptive preset's capture budget, a share of the main view's estimated cost (the
+/// cost model is fitted to wall time, `capture_cost.rs`, so it is a share of time). The
+/// bench in one run (640×360, bubble-pixel mean seeded / busy): 0.4 gives 0.0187 /
+/// 0.0206, 0.6 0.0163 / 0.0182, 0.9 0.0146 / 0.0169 at 1.24× / 1.19× the frame of 0.6.
+/// 0.6 is the cheapest share within the error the default had when issue 27 asked for
+/// speed (0.0166 / 0.0194) on both scenes (`docs/reflections.md`, *The cost model*).
+pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.6;
 /// The most lights the lamp correction takes (its table's width:
 /// `reflections/lamp_history.rs`).
 pub const MAX_CORRECTED_LAMPS: usize = 16;

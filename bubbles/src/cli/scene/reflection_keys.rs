@@ -15,7 +15,7 @@
 //! interval = 1                # fixed: capture each map every n-th frame, 1 ..= 1000
 //! budget_faces = 0            # fixed: at most this many faces a frame (0: no limit)
 //! error_budget = 0.004        # adaptive: allowed mean error over the bubbles' pixels
-//! budget_share = 0.9          # adaptive: captures cost at most this share of the main view
+//! budget_share = 0.6          # adaptive: captures cost at most this share of the main view
 //!
 //! [reflections.faces]
 //! size = 128                  # texels, 1 ..= 4096 (the largest with by_screen; default render.cube_size)
