@@ -26,11 +26,13 @@ def read(path):
                     pixels=float(row["pixels"]),
                     views=float(row["main_view_draws"]),
                     coverage=float(row["bubble_coverage"]),
+                    lights=float(row["lights"]),
                 )
             else:
-                # ms = CAPTURE + faces (BUBBLE_VIEW views_per_face + TEXEL size²)
+                # ms = CAPTURE + faces (BUBBLE_VIEW views_per_face
+                #                      + (TEXEL + LIGHT_TEXEL lights) size²)
                 texels = float(row["faces"]) * float(row["face_size"]) ** 2
-                x = [1.0, float(row["bubble_views"]), texels]
+                x = [1.0, float(row["bubble_views"]), texels, texels * float(row["lights"])]
                 frame["captures"].append((x, float(row["ms"])))
     return [frames[k] for k in sorted(frames) if k >= 2]
 
@@ -46,15 +48,23 @@ def main(paths):
                 cap_x.append(x)
                 cap_y.append(ms)
                 spent += ms
-            main_x.append([f["views"], f["pixels"], f["pixels"] * f["coverage"]])
+            main_x.append(
+                [f["views"], f["pixels"], f["pixels"] * f["coverage"], f["pixels"] * f["lights"]]
+            )
             main_y.append(f["wall"] - spent)
         files.append((path, c0, len(cap_y), m0, len(main_y)))
     cap_x, cap_y = np.array(cap_x), np.array(cap_y)
     main_x, main_y = np.array(main_x), np.array(main_y)
     c, _ = nnls(cap_x, cap_y)
     m, _ = nnls(main_x, main_y)
-    print(f"CAPTURE_MS = {c[0]:.3g}; BUBBLE_VIEW_MS = {c[1]:.3g}; TEXEL_MS = {c[2]:.3g}")
-    print(f"MAIN_VIEW_DRAW_MS = {m[0]:.3g}; PIXEL_MS = {m[1]:.3g}; BUBBLE_PIXEL_MS = {m[2]:.3g}")
+    print(
+        f"CAPTURE_MS = {c[0]:.3g}; BUBBLE_VIEW_MS = {c[1]:.3g}; TEXEL_MS = {c[2]:.3g}; "
+        f"LIGHT_TEXEL_MS = {c[3]:.3g}"
+    )
+    print(
+        f"MAIN_VIEW_DRAW_MS = {m[0]:.3g}; PIXEL_MS = {m[1]:.3g}; BUBBLE_PIXEL_MS = {m[2]:.3g}; "
+        f"LIGHT_PIXEL_MS = {m[3]:.3g}"
+    )
     print(f"{len(cap_y)} captures, {len(main_y)} frames")
     for path, c0, c1, m0, m1 in files:
         n = max(m1 - m0, 1)

@@ -164,9 +164,9 @@ pub const ROWS: [RowSpec; 22] = [
         "what drawing bubbles into faces as meshes saves and loses",
     ),
     (
-        "adaptive-budget-0.4",
+        "adaptive-budget-0.5",
         "adaptive",
-        "schedule.budget_share = 0.4",
+        "schedule.budget_share = 0.5",
         Look::Reference,
         "a smaller capture budget",
     ),
@@ -175,7 +175,7 @@ pub const ROWS: [RowSpec; 22] = [
         "adaptive",
         "schedule.budget_share = 0.9",
         Look::Reference,
-        "a larger capture budget (the default before 0.6)",
+        "a larger capture budget",
     ),
     (
         "adaptive-unlimited",

@@ -92,6 +92,7 @@ impl CaptureLog {
             pixels: w * h,
             main_view_draws: s.main_view_draws,
             bubble_coverage: s.bubble_coverage,
+            lights: s.main_view_lights,
             captures: app.take_capture_timings(),
         });
         self.last = Some(now);

@@ -9,57 +9,89 @@
 //! rows and the re-light test compare images bit for bit).
 //!
 //! The unit is a millisecond of llvmpipe on this project's 2-core machine, by the wall
-//! clock. The constants are a non-negative least-squares fit to 1 306 captures, each
+//! clock. The constants are a non-negative least-squares fit to 4 505 captures, each
 //! bracketed by `glFinish` (`bubbles render --capture-log`, `capture_timing.rs`), and
-//! the frames they ran in: the bench's seeded and busy scenes at 640×360 and 320×180
-//! and the default scene at 640×360 (physical, FXAA) and 320×180, all under the
-//! adaptive preset, 30 frames each. Per scene the fit lands within 20 % of the
-//! measured captures (0.87–1.22×) and main view (0.81–1.09×); the commands and the
-//! fitting script are in docs/reflections.md, *The cost model*.
+//! the 1 900 frames they ran in: the bench's seeded and busy scenes, the default scene
+//! (the window's look at 640×360) and the default and seeded scenes with 12 more lamps
+//! (16 lights), at 640×360 and 320×180, all under the adaptive preset, 40 frames each,
+//! five rounds in alternating order (the machine's speed drifts within an hour). Per
+//! scene and size the fit lands within 0.84–1.31× of the measured captures and
+//! 0.80–1.18× of the main view; the commands, scenes and the fitting script are in
+//! docs/bench/cost-model/ (docs/reflections.md, *The cost model*).
 //!
-//! What the fit found: a capture costs its texels and the other bubbles drawn into it
-//! (each a wobbled mesh with the film's shading, about a third of a millisecond), not
-//! the scene's nodes (their draws are cheap next to their texels' deferred passes; the
-//! fit gave them nothing). The model it replaced counted every view alike and was
-//! fitted to GL timer queries: it put the main view at 1.7–2.7 times its cost and the
-//! captures at 0.3–0.8 of theirs, so a `budget_share` of 0.35 let captures take 0.8–1.4
-//! of the main view. On a desktop GPU every figure is some hundred times smaller; the
-//! schedule uses only their ratios.
+//! What the fit found: a capture costs its texels, more with every light that reaches
+//! it (the composite loops over them at every texel), and the other bubbles drawn into
+//! it (each a wobbled mesh, about 0.3 ms), not the scene's nodes (their draws are cheap
+//! next to their texels' deferred passes) nor a fixed part a probe. The main view's
+//! pixels cost by the lights too: within the fitted scenes (4 to 16 lights) the fit
+//! gave a pixel no part without them. Without the lights terms the same data was fitted
+//! within 0.79–1.36× (captures) and 0.81–1.27× (main view). On a desktop
+//! GPU every figure is some hundred times smaller; the schedule uses only their ratios.
 //!
-//! Not in the model: a frame that captures every probe (no budget) pays up to 1.4× the
-//! sum of its captures' estimates — sixteen probes' layered G-buffers do not stay in
-//! the CPU's caches — but such a frame has no budget to keep.
+//! Not in the model: how the time of a texel or a pixel falls at smaller sizes (the
+//! 320×180 runs' captures are overestimated by up to 1.31×, as much as the runs of one
+//! configuration differ from each other); and a frame that captures every probe (no
+//! budget) pays up to 1.4× the sum of its captures' estimates — sixteen probes'
+//! layered G-buffers do not stay in the CPU's caches — but such a frame has no budget
+//! to keep.
 
 /// The fixed part of one probe's capture (its passes' set-up, the mip levels), shared
-/// by the faces captured with it.
-pub const CAPTURE_MS: f32 = 0.41;
+/// by the faces captured with it: the fit gave it nothing.
+pub const CAPTURE_MS: f32 = 0.0;
 /// One other bubble drawn into a face.
-pub const BUBBLE_VIEW_MS: f32 = 0.31;
+pub const BUBBLE_VIEW_MS: f32 = 0.288;
 /// One texel of a face through the passes.
-pub const TEXEL_MS: f32 = 0.000245;
+pub const TEXEL_MS: f32 = 0.000111;
+/// One texel of a face for each light that reaches the probe (the composite's loop).
+pub const LIGHT_TEXEL_MS: f32 = 0.00000499;
 /// One view drawn into the main view.
-pub const MAIN_VIEW_DRAW_MS: f32 = 0.24;
-/// One pixel of the main view through the passes (G-buffer, lights, composite, tone
-/// map).
-pub const PIXEL_MS: f32 = 0.000127;
+pub const MAIN_VIEW_DRAW_MS: f32 = 0.241;
+/// One pixel of the main view through the passes (G-buffer, composite, tone map)
+/// without lights: the fit gave it nothing beside the lights' term.
+pub const PIXEL_MS: f32 = 0.0;
+/// One pixel for each light within reach (the composite's loop over a tile's lights).
+pub const LIGHT_PIXEL_MS: f32 = 0.00000631;
 /// One pixel more for each bubble layer over it (the ray cast and the film).
-pub const BUBBLE_PIXEL_MS: f32 = 0.00102;
+pub const BUBBLE_PIXEL_MS: f32 = 0.00111;
 
-/// The estimated cost of capturing `faces` faces of one probe, `size`² texels each,
-/// with `bubble_views` other bubbles drawn into each.
-pub fn capture_ms(size: u32, bubble_views: f32, faces: usize) -> f32 {
-    let texels = (size as f32).powi(2);
-    CAPTURE_MS + faces as f32 * (BUBBLE_VIEW_MS * bubble_views + TEXEL_MS * texels)
+/// What a probe's capture draws, as the model prices it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CaptureLoad {
+    /// Texels on a face's side.
+    pub face_size: u32,
+    /// Other bubbles drawn into each face (`Probe::predicted_bubble_views_per_face`).
+    pub bubble_views_per_face: f32,
+    /// Lights that reach the probe (`captures.rs`, `lights_reaching`).
+    pub lights: u32,
 }
 
-/// The estimated cost of the main view: `view_draws` views drawn into a frame of
-/// `pixels`, of which the bubbles cover the fraction `bubble_coverage` (summed over
-/// bubbles, so overlaps count twice as they are drawn twice).
-pub fn main_view_ms(pixels: u32, view_draws: u32, bubble_coverage: f32) -> f32 {
-    let pixels = pixels as f32;
-    MAIN_VIEW_DRAW_MS * view_draws as f32
-        + PIXEL_MS * pixels
-        + BUBBLE_PIXEL_MS * pixels * bubble_coverage.clamp(0.0, 4.0)
+/// The estimated cost of capturing `faces` faces of a probe with `load`.
+pub fn capture_ms(load: CaptureLoad, faces: usize) -> f32 {
+    let texels = (load.face_size as f32).powi(2);
+    let texel_ms = TEXEL_MS + LIGHT_TEXEL_MS * load.lights as f32;
+    CAPTURE_MS + faces as f32 * (BUBBLE_VIEW_MS * load.bubble_views_per_face + texel_ms * texels)
+}
+
+/// What the main view draws, as the model prices it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MainViewLoad {
+    /// The frame's pixels.
+    pub pixels: u32,
+    /// Views drawn into it.
+    pub view_draws: u32,
+    /// The fraction of it the bubbles cover (summed over bubbles, so overlaps count
+    /// twice as they are drawn twice).
+    pub bubble_coverage: f32,
+    /// Lights within reach of the eye.
+    pub lights: u32,
+}
+
+/// The estimated cost of the main view.
+pub fn main_view_ms(load: MainViewLoad) -> f32 {
+    let pixels = load.pixels as f32;
+    MAIN_VIEW_DRAW_MS * load.view_draws as f32
+        + (PIXEL_MS + LIGHT_PIXEL_MS * load.lights as f32) * pixels
+        + BUBBLE_PIXEL_MS * pixels * load.bubble_coverage.clamp(0.0, 4.0)
 }
 
 #[cfg(test)]
@@ -68,24 +100,45 @@ mod tests {
 
     #[test]
     fn the_model_grows_with_its_counts_and_fits_the_timed_frames() {
-        let ms = capture_ms;
+        let load = |face_size, bubble_views_per_face, lights| CaptureLoad {
+            face_size,
+            bubble_views_per_face,
+            lights,
+        };
+        let ms = |size, views, faces| capture_ms(load(size, views, 4), faces);
         assert!(ms(16, 2.0, 6) < ms(32, 2.0, 6) && ms(32, 2.0, 6) < ms(64, 2.0, 6));
         assert!(ms(32, 1.0, 6) < ms(32, 4.0, 6));
-        assert!(ms(32, 2.0, 1) < ms(32, 2.0, 2) && ms(32, 2.0, 2) < 2.0 * ms(32, 2.0, 1));
-        // The fit's data, a frame (the mean of 28 after the first two): the seeded scene
-        // at 640×360 measured 95.9 ms of captures — 1.7 probes at 128², 1.5 at 64² and
-        // 0.5 at 32², 4.9 faces each, drawing 8.3 other bubbles a face — and a main view
-        // of 99.5 ms: 65 views, bubbles over 24.5 %.
-        let main = main_view_ms(640 * 360, 65, 0.245);
-        assert!((80.0..120.0).contains(&main), "{main}");
-        let probe = |size, share| share * capture_ms(size, 8.3, 5);
-        let captures = probe(128, 1.7) + probe(64, 1.5) + probe(32, 0.5);
-        assert!((75.0..115.0).contains(&captures), "{captures}");
-        // The default scene at 640×360: 68.5 ms for 35 views, bubbles over 11 %.
-        let main = main_view_ms(640 * 360, 35, 0.11);
-        assert!((55.0..80.0).contains(&main), "{main}");
+        // Faces of one capture share its fixed part (the fit gave it none).
+        assert!(ms(32, 2.0, 1) < ms(32, 2.0, 2) && ms(32, 2.0, 2) <= 2.0 * ms(32, 2.0, 1));
+        assert!(capture_ms(load(64, 2.0, 4), 6) < capture_ms(load(64, 2.0, 16), 6));
+        // The fit's data, a frame (the mean of 190 over five runs, each after its first
+        // two frames): the seeded scene at 640×360 measured 52.2 ms of captures — 1.37
+        // probes at 128², 1.11 at 64² and 0.34 at 32², 4.4 faces each, drawing 8.2 other
+        // bubbles a face, 4 lights — and a main view of 79.8 ms: 64 views, bubbles over
+        // 24.4 %; with 16 lights, 60.7 and 106.2 ms (72 views).
+        let view = |pixels, view_draws, bubble_coverage, lights| {
+            main_view_ms(MainViewLoad {
+                pixels,
+                view_draws,
+                bubble_coverage,
+                lights,
+            })
+        };
+        let main = view(640 * 360, 64, 0.244, 4);
+        assert!((64.0..96.0).contains(&main), "{main}");
+        let main = view(640 * 360, 72, 0.244, 16);
+        assert!((85.0..128.0).contains(&main), "{main}");
+        // 4.4 faces a capture: a face at a time, as the model has no fixed part.
+        let probe = |size, share: f32, lights| share * 4.4 * capture_ms(load(size, 8.2, lights), 1);
+        let captures = probe(128, 1.37, 4) + probe(64, 1.11, 4) + probe(32, 0.34, 4);
+        assert!((39.0..65.0).contains(&captures), "{captures}");
+        let captures = probe(128, 1.34, 16) + probe(64, 1.29, 16) + probe(32, 0.42, 16);
+        assert!((45.0..76.0).contains(&captures), "{captures}");
+        // The default scene at 640×360: 41.9 ms for 35 views, bubbles over 11 %.
+        let main = view(640 * 360, 35, 0.111, 4);
+        assert!((33.0..50.0).contains(&main), "{main}");
         assert!(
-            main_view_ms(320 * 180, 49, 0.3) > main_view_ms(320 * 180, 49, 0.15),
+            view(320 * 180, 49, 0.3, 4) > view(320 * 180, 49, 0.15, 4),
             "bubbles cost pixels"
         );
     }

@@ -21,6 +21,9 @@ pub struct CaptureTiming {
     pub scene_views: u32,
     /// Views of other bubbles drawn into them.
     pub bubble_views: u32,
+    /// Lights that reach the probe (the composite shades each at every texel they
+    /// reach).
+    pub lights: u32,
     /// Faces rendered from their G-buffer up.
     pub full: u32,
     /// Faces re-lit on their kept G-buffer.
@@ -44,13 +47,15 @@ pub struct FrameTiming {
     pub main_view_draws: u32,
     /// The bubbles' summed share of the screen.
     pub bubble_coverage: f32,
+    /// The lights within reach of the eye.
+    pub lights: u32,
     /// The captures, in the order they ran.
     pub captures: Vec<CaptureTiming>,
 }
 
 /// The CSV header of [`to_csv`].
 pub const CSV_HEADER: &str = "frame,row,wall_ms,pixels,main_view_draws,bubble_coverage,\
-face_size,faces,scene_views,bubble_views,full,relit,recomposited,ms";
+face_size,faces,scene_views,bubble_views,lights,full,relit,recomposited,ms";
 
 /// The frames as CSV: a `frame` row each, then a `capture` row for each capture.
 pub fn to_csv(frames: &[FrameTiming]) -> String {
@@ -59,18 +64,19 @@ pub fn to_csv(frames: &[FrameTiming]) -> String {
     for f in frames {
         let _ = writeln!(
             out,
-            "{},frame,{:.3},{},{},{:.5},,,,,,,,",
-            f.frame, f.wall_ms, f.pixels, f.main_view_draws, f.bubble_coverage
+            "{},frame,{:.3},{},{},{:.5},,,,,{},,,,",
+            f.frame, f.wall_ms, f.pixels, f.main_view_draws, f.bubble_coverage, f.lights
         );
         for c in &f.captures {
             let _ = writeln!(
                 out,
-                "{},capture,,,,,{},{},{},{},{},{},{},{:.3}",
+                "{},capture,,,,,{},{},{},{},{},{},{},{},{:.3}",
                 f.frame,
                 c.face_size,
                 c.faces,
                 c.scene_views,
                 c.bubble_views,
+                c.lights,
                 c.full,
                 c.relit,
                 c.recomposited,
@@ -92,6 +98,7 @@ mod tests {
             faces: 6,
             scene_views: 100,
             bubble_views: 12,
+            lights: 4,
             full: 6,
             relit: 0,
             recomposited: 0,
@@ -103,6 +110,7 @@ mod tests {
             pixels: 57_600,
             main_view_draws: 40,
             bubble_coverage: 0.2,
+            lights: 4,
             captures: vec![capture, capture],
         }];
         let csv = to_csv(&frames);

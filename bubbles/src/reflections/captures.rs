@@ -3,7 +3,7 @@
 //! `planning.rs`, how bubbles are pointed at maps in `maps.rs`, the meshes that draw
 //! bubbles into faces in `face_meshes.rs`.
 
-use super::capture_cost::capture_ms;
+use super::capture_cost::{capture_ms, CaptureLoad};
 use super::capture_timing::CaptureTiming;
 use super::invalidation::ChangeKind;
 use super::settings::Schedule;
@@ -67,6 +67,17 @@ fn bubble_views_seen(
         }
     }
     (seen, others)
+}
+
+/// The lights whose range comes within a capture's far plane of `at`: the lights a
+/// probe there shades, each at every texel it reaches (the cost model's lights).
+pub(crate) fn lights_reaching(ctx: &Surroundings, at: Vec3) -> u32 {
+    let far = ctx.scene.camera.far;
+    let world = &ctx.stage.world;
+    world
+        .lights()
+        .filter(|(_, light, position)| (*position - at).length() < far + light.radius)
+        .count() as u32
 }
 
 /// Above this many changed regions in a frame, faces are invalidated wholesale.
@@ -200,8 +211,13 @@ impl Reflections {
             self.probes[p].record_draws(seen, 6, others);
         }
         let size = self.probes[p].size();
-        let bubble_views_per_face = bubble_views as f32 / faces.len().max(1) as f32;
-        ctx.stats.capture_ms_estimated += capture_ms(size, bubble_views_per_face, faces.len());
+        let lights = lights_reaching(ctx, eye);
+        let load = CaptureLoad {
+            face_size: size,
+            bubble_views_per_face: bubble_views as f32 / faces.len().max(1) as f32,
+            lights,
+        };
+        ctx.stats.capture_ms_estimated += capture_ms(load, faces.len());
         ctx.stats.capture_view_draws += views_drawn;
         ctx.stats.probes_captured += 1;
         ctx.stats.capture_texels += faces.len() as u64 * (size as u64).pow(2);
@@ -218,6 +234,7 @@ impl Reflections {
                 faces: faces.len() as u32,
                 scene_views,
                 bubble_views,
+                lights,
                 full: done.scenes - before.scenes,
                 relit: done.relit - before.relit,
                 recomposited: done.recomposited - before.recomposited,

@@ -2,8 +2,8 @@
 //! face size fitted to its bubbles, every face of an empty map, and a first fill without
 //! bubbles where a capture would show a bubble whose map is missing.
 
-use super::capture_cost::main_view_ms;
-use super::captures::Surroundings;
+use super::capture_cost::{main_view_ms, MainViewLoad};
+use super::captures::{lights_reaching, Surroundings};
 use super::schedule::{due_faces, ProbeView};
 use super::state::Reflections;
 use crate::render::app::draw::{set_lookup_maps, NO_FACES};
@@ -107,16 +107,23 @@ impl Reflections {
         let invalidation = ctx.scene.reflections.invalidates();
         let screen_area = (ctx.size.0 * ctx.size.1) as f32;
         let drawable = self.drawable_bubbles(ctx);
+        let lights: Vec<u32> = (0..self.probes.len())
+            .map(|p| lights_reaching(ctx, self.probe_center(ctx, p)))
+            .collect();
         let views: Vec<ProbeView> = self
             .probes
             .iter()
             .zip(drawable)
-            .map(|(probe, drawable)| (probe, drawable, probe.largest_radius_px(sizes)))
-            .map(|(probe, drawable, radius_px)| ProbeView {
+            .zip(lights)
+            .map(|((probe, drawable), lights)| {
+                (probe, drawable, lights, probe.largest_radius_px(sizes))
+            })
+            .map(|(probe, drawable, lights, radius_px)| ProbeView {
                 needed: samples && probe.members.iter().any(|&i| sizes[i].0),
                 radius_px,
                 face_size: ctx.scene.reflections.face_size_for(radius_px),
                 bubble_views_per_face: probe.predicted_bubble_views_per_face(drawable),
+                lights,
                 coverage: probe
                     .members
                     .iter()
@@ -134,10 +141,19 @@ impl Reflections {
             })
             .collect();
         let covered: f32 = views.iter().map(|v| v.coverage).sum();
-        let main_ms = main_view_ms(ctx.size.0 * ctx.size.1, self.main_view_draws, covered);
+        // The eye is the origin (camera-relative rendering).
+        let main_lights = lights_reaching(ctx, Vec3::ZERO);
+        let main = MainViewLoad {
+            pixels: ctx.size.0 * ctx.size.1,
+            view_draws: self.main_view_draws,
+            bubble_coverage: covered,
+            lights: main_lights,
+        };
+        let main_ms = main_view_ms(main);
         ctx.stats.main_view_ms_estimated = main_ms;
         ctx.stats.main_view_draws = self.main_view_draws;
         ctx.stats.bubble_coverage = covered;
+        ctx.stats.main_view_lights = main_lights;
         let chosen = due_faces(
             &ctx.scene.reflections,
             ctx.stage.frame_index,

@@ -22,7 +22,7 @@
 //! error left is over the error budget and the frame's capture budget lasts
 //! (`budget_share` of the main view's estimated cost, `capture_cost.rs`).
 
-use super::capture_cost::capture_ms;
+use super::capture_cost::{capture_ms, CaptureLoad};
 use super::settings::{ReflectionSettings, Schedule, BUBBLE_STALENESS_ERROR};
 
 /// One face that may be captured this frame.
@@ -50,10 +50,23 @@ pub struct ProbeView {
     /// Other bubbles' views its capture will draw per face
     /// (`Probe::predicted_bubble_views_per_face`).
     pub bubble_views_per_face: f32,
+    /// Lights that reach it (each shaded at every texel of its faces).
+    pub lights: u32,
     /// Frames since each face was captured (`u32::MAX`: never).
     pub age: [u32; 6],
     /// Whether each face already shows the scene as it is now.
     pub current: [bool; 6],
+}
+
+impl ProbeView {
+    /// What its capture draws, as the cost model prices it.
+    pub fn load(&self) -> CaptureLoad {
+        CaptureLoad {
+            face_size: self.face_size,
+            bubble_views_per_face: self.bubble_views_per_face,
+            lights: self.lights,
+        }
+    }
 }
 
 /// The faces to capture this frame (frame number `frame_index`; `main_view_ms`, the
@@ -152,7 +165,7 @@ fn by_error_per_cost(
         } else {
             0.0
         };
-        let cost = |n| capture_ms(probe.face_size, probe.bubble_views_per_face, n);
+        let cost = |n| capture_ms(probe.load(), n);
         let mut faces: Vec<FaceCandidate> = (0..6)
             .filter(|&f| probe.age[f] == u32::MAX || (!probe.current[f] && probe.age[f] > 0))
             .map(|f| candidate(p, f, probe))
@@ -187,7 +200,7 @@ fn by_error_per_cost(
         // As many of its faces as the budget has room for; a probe whose one face is
         // over the whole budget still gets it when nothing else was taken, so none
         // waits for ever; a cheaper probe further down may still fit.
-        let cost = |n| capture_ms(probe.face_size, probe.bubble_views_per_face, n);
+        let cost = |n| capture_ms(probe.load(), n);
         let fits = (1..=faces.len())
             .rev()
             .find(|&n| spent + cost(n) <= budget_ms)
@@ -216,6 +229,7 @@ mod tests {
             coverage: 0.05,
             face_size: 32,
             bubble_views_per_face: 3.0,
+            lights: 4,
             age: [age; 6],
             current: [current; 6],
         }
@@ -276,15 +290,15 @@ mod tests {
 
     #[test]
     fn adaptive_takes_the_most_error_per_cost_within_the_budgets() {
-        // A 12.5 ms budget: one probe of six 32² faces fits, two do not.
+        // A 7.5 ms budget: one probe of six 32² faces fits, two do not.
         let s = ReflectionSettings {
             schedule: Schedule::Adaptive {
                 error_budget: 0.004,
-                budget_share: 0.25,
+                budget_share: 0.15,
             },
             ..ReflectionSettings::preset("adaptive", 128).unwrap()
         };
-        let budget = 0.25 * MAIN_MS;
+        let budget = 0.15 * MAIN_MS;
         let view = |coverage, face_size, age| ProbeView {
             coverage,
             face_size,
@@ -296,7 +310,7 @@ mod tests {
         let due = due_faces(&s, 9, &[small, big], MAIN_MS);
         assert_eq!(due.len(), 6, "{due:?}");
         assert!(due.iter().all(|c| c.probe == 1), "{due:?}");
-        let capture = capture_ms(32, 3.0, 6);
+        let capture = capture_ms(view(0.2, 32, 3).load(), 6);
         assert!(
             capture <= budget && 2.0 * capture > budget,
             "{capture} of {budget}"
@@ -324,7 +338,7 @@ mod tests {
         let mut huge = view(0.6, 256, 4);
         huge.age[3] = 7;
         let due = due_faces(&s, 9, &[huge], MAIN_MS);
-        assert!(capture_ms(256, 3.0, 1) > budget);
+        assert!(capture_ms(huge.load(), 1) > budget);
         assert_eq!((due.len(), due[0].face), (1, 3), "{due:?}");
         // Within the error budget nothing is captured: one frame of staleness of a
         // probe with a hundredth of the bubble pixels.

@@ -118,6 +118,8 @@ pub struct FrameStats {
     pub main_view_draws: u32,
     /// The bubbles' summed share of the screen the estimate counts.
     pub bubble_coverage: f32,
+    /// The lights within reach of the eye the estimate counts.
+    pub main_view_lights: u32,
     /// Passes the frame graph ran.
     pub passes_run: u32,
     /// Passes the frame graph skipped (unread or up to date).
