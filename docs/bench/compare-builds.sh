@@ -35,7 +35,9 @@ done
 seconds() {
   local start end
   start=$(date +%s.%N)
-  "$@" > /dev/null
+  # A failed render must stop the run, not time an error (set -e does not reach
+  # into the command substitution this runs in).
+  "$@" > /dev/null || { echo "failed: $*" >&2; exit 1; }
   end=$(date +%s.%N)
   echo "$end - $start" | bc -l
 }
@@ -53,8 +55,8 @@ for round in $(seq "$rounds"); do
         args=(--reflections "$preset")
       fi
       common=(render "${args[@]}" --width 320 --height 180 --mode final --out "$work/last.png")
-      one=$(cd "$work/$sha" && seconds "$bin" "${common[@]}" --frames 1)
-      many=$(cd "$work/$sha" && seconds "$bin" "${common[@]}" --frames $((frames + 1)))
+      one=$(cd "$work/$sha" && seconds "$bin" "${common[@]}" --frames 1) || exit 1
+      many=$(cd "$work/$sha" && seconds "$bin" "${common[@]}" --frames $((frames + 1))) || exit 1
       ms=$(echo "($many - $one) * 1000 / $frames" | bc -l)
       printf '%s %s %s %.1f\n' "$round" "$sha" "$preset" "$ms" | tee -a "$results" >&2
     done
