@@ -46,6 +46,16 @@ fn frame(
     correct: bool,
     now: Vec3,
 ) -> image::RgbaImage {
+    frame_and_corrected(ctx, captured_at, correct, now).0
+}
+
+/// The same, with the number of bubbles the frame drew with the lamp correction.
+fn frame_and_corrected(
+    ctx: &HeadlessContext,
+    captured_at: Option<Vec3>,
+    correct: bool,
+    now: Vec3,
+) -> (image::RgbaImage, u32) {
     let mut app = BubblesApp::new(ctx, still(captured_at.is_some(), correct)).unwrap();
     app.set_time(3.0);
     let root = app.world_mut().root();
@@ -66,7 +76,7 @@ fn frame(
         Some(_) => assert_eq!(faces, 0, "a stale map stays stale"),
         None => assert!(faces >= 6, "a fresh map is captured: {faces} faces"),
     }
-    image
+    (image, app.stats().lamp_corrected_bubbles)
 }
 
 /// Pixels where `a` and `b` differ by more than a level, and their mean difference
@@ -121,6 +131,35 @@ fn a_stale_map_is_corrected_for_a_moved_lamp_and_a_fresh_one_is_not_touched() {
             (left_px as f64) * after_levels < 0.5 * (moved_px as f64) * before_levels,
             "{backend:?}: summed over the pixels the move changed, most of the difference \
              must go: {moved_px} px × {before_levels:.2} → {left_px} px × {after_levels:.2}"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// A map that no lamp changed since its capture is drawn without the correction, which
+/// would add nothing there (and costs its lookups and lamp loop at every pixel): the
+/// image is the uncorrected program's, bit for bit; a lamp that moved since turns it on.
+#[test]
+fn a_map_no_lamp_changed_since_is_drawn_without_the_correction() {
+    let (then, now) = (Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -2.0));
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let (moved, corrected) = frame_and_corrected(&ctx, Some(then), true, now);
+        assert_eq!(
+            corrected, 1,
+            "{backend:?}: the lamp moved since the capture"
+        );
+        let (still, corrected) = frame_and_corrected(&ctx, Some(now), true, now);
+        assert_eq!(corrected, 0, "{backend:?}: no lamp moved since the capture");
+        assert!(
+            still == frame(&ctx, Some(now), false, now),
+            "{backend:?}: drawn as without the correction"
+        );
+        let (fresh, corrected) = frame_and_corrected(&ctx, None, true, now);
+        assert_eq!(corrected, 0, "{backend:?}: a map captured this frame");
+        assert!(
+            moved != still && still == fresh,
+            "{backend:?}: a stale map of still lamps is the fresh one"
         );
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }

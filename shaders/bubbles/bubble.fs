@@ -46,8 +46,10 @@
 #include "common/lamp_correction.glsl"
 // Not for a bubble drawn into a cube face (FACE_MESH): a few texels seen through a film
 // that reflects a few per cent, where the correction's lookups and lamps cost every
-// capture (docs/notebook.md, "Lamp correction").
-#if defined(LAMP_CORRECTION) && !defined(FACE_MESH)
+// capture (docs/notebook.md, "Lamp correction"). Nor for a bubble whose map no lamp
+// changed since its faces were captured (VARIANT_LAMPS_UNCHANGED): the correction would
+// add nothing, at the price of its lookups and its lamp loop at every pixel.
+#if defined(LAMP_CORRECTION) && !defined(FACE_MESH) && !defined(VARIANT_LAMPS_UNCHANGED)
 #define CORRECTS_LAMPS
 uniform bool CorrectLamps; // this bubble's map has lookup maps (not the sky's alone)
 #endif

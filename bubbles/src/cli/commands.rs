@@ -260,6 +260,13 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
             "draw calls: {} ({} of bubbles)",
             s.draw_calls, s.bubble_draws
         );
+        if app.scene.reflections.corrections.lamps {
+            println!(
+                "lamp correction: {} of {} bubbles' maps (the others: no lamp changed since their capture)",
+                s.lamp_corrected_bubbles,
+                app.scene.bubbles.len()
+            );
+        }
         println!("render targets allocated: {}", app.allocated_targets());
         // The first frame compiles shaders and fills every map: start-up, not a frame.
         match FrameSummary::of(times.all_ms().get(1..).unwrap_or_default()) {

@@ -161,6 +161,7 @@ impl Reflections {
         let how = BubbleDraw {
             pipelines: &ctx.bubbles.pipelines,
             sidedness: ctx.bubbles.sidedness,
+            lamps: None,
         };
         let started = ctx.timing.is_some().then(|| {
             ctx.gpu.renderer.finish();

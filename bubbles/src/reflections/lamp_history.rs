@@ -28,6 +28,31 @@ pub struct LampHistory {
     texture: Rc<Texture>,
     /// The table's bytes, kept so a frame's upload allocates nothing.
     bytes: Vec<u8>,
+    /// When a lamp last changed.
+    changes: LastChange,
+}
+
+/// The last frame whose lamps differed from the ones recorded before it: a face
+/// captured since is lit as the lamps light it now, and its correction would add
+/// nothing.
+#[derive(Default)]
+struct LastChange {
+    lamps: Option<Vec<LampState>>,
+    frame: Option<u64>,
+}
+
+impl LastChange {
+    fn record(&mut self, frame: u64, lamps: &[LampState]) {
+        if self.lamps.as_deref().is_some_and(|last| last != lamps) {
+            self.frame = Some(frame);
+        }
+        self.lamps = Some(lamps.to_vec());
+    }
+
+    /// Whether a lamp changed after frame `captured`.
+    fn after(&self, captured: u64) -> bool {
+        self.frame.is_some_and(|c| c > captured)
+    }
 }
 
 impl LampHistory {
@@ -40,6 +65,7 @@ impl LampHistory {
             rows: vec![Vec::new(); HISTORY as usize],
             texture: Rc::new(texture),
             bytes: Vec::new(),
+            changes: LastChange::default(),
         })
     }
 
@@ -59,8 +85,16 @@ impl LampHistory {
         (now.saturating_sub(captured) < HISTORY as u64).then(|| Self::row(captured))
     }
 
+    /// Whether the correction has anything to do for a face captured in frame
+    /// `captured`, seen in frame `now`: a lamp changed after its capture, and its row is
+    /// still in the table (an older face is not corrected at all).
+    pub fn changed_since(&self, captured: u64, now: u64) -> bool {
+        Self::row_of_capture(captured, now).is_some() && self.changes.after(captured)
+    }
+
     /// Records the lamps of frame `frame` and uploads the table relative to `eye`.
     pub fn record(&mut self, frame: u64, lamps: Vec<LampState>, eye: DVec3) -> Result<(), Error> {
+        self.changes.record(frame, &lamps);
         self.rows[Self::row(frame) as usize] = lamps;
         self.bytes.clear();
         for row in &self.rows {
@@ -79,5 +113,31 @@ impl LampHistory {
         }
         self.texture.write(&self.bytes)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_face_needs_correcting_only_for_a_change_after_its_capture() {
+        let lamp = |x: f64| (DVec3::new(x, 1.0, 0.0), Vec3::ONE, 4.0);
+        let mut changes = LastChange::default();
+        for frame in 0..5 {
+            changes.record(frame, &[lamp(0.0)]);
+        }
+        assert!(!changes.after(0), "still lamps change nothing");
+        changes.record(5, &[lamp(0.5)]);
+        assert!(changes.after(4) && !changes.after(5));
+        changes.record(6, &[lamp(0.5)]);
+        assert!(
+            changes.after(4) && !changes.after(5),
+            "a still frame keeps the change"
+        );
+        changes.record(7, &[lamp(0.5), lamp(2.0)]);
+        assert!(changes.after(6), "a lamp added is a change");
+        changes.record(8, &[]);
+        assert!(changes.after(7), "and so is one taken away");
     }
 }

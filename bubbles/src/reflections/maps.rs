@@ -38,6 +38,7 @@ impl Reflections {
             .map(|p| self.probe_center(ctx, p))
             .collect();
         self.map_ready = vec![false; ctx.bubbles.list.len()];
+        self.lamps_changed = vec![false; ctx.bubbles.list.len()];
         let correct = self.place_parallax_proxy(ctx);
         let correct_lamps = ctx.scene.reflections.corrections.lamps;
         for (i, b) in ctx.bubbles.list.iter().enumerate() {
@@ -67,6 +68,7 @@ impl Reflections {
                 })
                 .collect();
             let lookup = self.probes[q].capture.lookup_maps();
+            self.lamps_changed[i] = lookup.is_some() && self.lamps_changed_since(ctx, q);
             if let Some(g) = ctx.stage.world.geometry_mut(b.node) {
                 set_lookup_maps(&mut g.uniforms, (&cube, lookup), &faces, correct_lamps);
                 g.uniforms
@@ -74,6 +76,7 @@ impl Reflections {
                     .set("ProbeOffset", offsets);
             }
         }
+        ctx.stats.lamp_corrected_bubbles = self.lamps_changed.iter().filter(|&&c| c).count() as u32;
     }
 
     /// Gives the bubble program the parallax proxy (the courtyard's interior, relative
@@ -164,6 +167,20 @@ impl Reflections {
         p.set_uniform("LampCount", count as i32);
         p.set_uniform("LampRowNow", LampHistory::row(ctx.stage.frame_index) as i32);
         Ok(())
+    }
+
+    /// Whether a lamp changed since some face of probe `p` was captured (one the
+    /// correction still corrects).
+    fn lamps_changed_since(&self, ctx: &Surroundings, p: usize) -> bool {
+        let Some(history) = self.lamp_history.as_ref() else {
+            return false;
+        };
+        let now = ctx.stage.frame_index;
+        self.probes[p]
+            .capture_frames()
+            .iter()
+            .flatten()
+            .any(|&captured| history.changed_since(captured, now))
     }
 
     /// Probe `p`'s faces as the lamp correction needs them: where each was captured

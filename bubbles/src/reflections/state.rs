@@ -25,6 +25,9 @@ pub struct Reflections {
     /// Per bubble: whether its `Reflection` uniform holds a complete map (its own
     /// probe's, or while that is being filled a complete neighbour's).
     pub(crate) map_ready: Vec<bool>,
+    /// Per bubble: whether the map it shows has a face that a lamp's change since its
+    /// capture leaves to the lamp correction (otherwise it is drawn without it).
+    pub(crate) lamps_changed: Vec<bool>,
     /// Whether the memory budget has already held a probe back (warned once).
     pub(crate) warned_budget: bool,
     /// Views drawn last frame outside the captures: the main view's work, of which the

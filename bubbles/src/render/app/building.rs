@@ -137,6 +137,12 @@ pub(super) fn fit_settings_to(scene: &mut Scene, world: &World, caps: &Capabilit
     let file = scene.file.display().to_string();
     let r = &mut scene.reflections;
     let lights = world.lights().count();
+    if r.corrections.lamps && lights == 0 {
+        // Nothing to correct, and its lookup maps would cost every capture (a light
+        // added later through the API is not corrected, as past the table's lights).
+        log::info!("{file}: no lights: stale maps need no lamp correction");
+        r.corrections.lamps = false;
+    }
     if r.corrections.lamps && lights > MAX_CORRECTED_LAMPS {
         log::warn!(
             "{file}: {lights} lights, more than the {MAX_CORRECTED_LAMPS} the lamp correction \
@@ -223,6 +229,7 @@ pub(super) fn bubble_set(
         list: Vec::new(),
         meshes: Tessellations::new(gl)?,
         pipelines: BubblePipelines::new(&program, variant)?,
+        lamps_unchanged: BubblePipelines::lamps_unchanged(&program, variant, lamp_correction)?,
         program,
         gradient,
         film_table,

@@ -69,6 +69,21 @@ pub(crate) fn set_lookup_maps(
 pub(crate) struct BubbleDraw<'a> {
     pub pipelines: &'a BubblePipelines,
     pub sidedness: Sidedness,
+    /// The main view's, with the lamp correction: the pipelines without it, and per
+    /// bubble whether its map needs it (`Reflections::lamps_changed`).
+    pub lamps: Option<(&'a BubblePipelines, &'a [bool])>,
+}
+
+impl BubbleDraw<'_> {
+    /// The draws of bubble `i` when it has no mesh of its own for a face.
+    fn main_draws(&self, i: usize) -> &[Rc<framework::Pipeline>] {
+        match self.lamps {
+            Some((unchanged, changed)) if !changed.get(i).copied().unwrap_or(true) => {
+                unchanged.draws(self.sidedness)
+            }
+            _ => self.pipelines.draws(self.sidedness),
+        }
+    }
 }
 
 /// Drawing bubbles into a cube face of `size`² texels: bubbles under a texel are left
@@ -137,7 +152,6 @@ pub(crate) fn draw_bubbles_except(
         .map(|b| (world.world_position(b.node), b.bound_radius()))
         .collect();
     let mut draws = 0;
-    let main = how.pipelines.draws(how.sidedness);
     for i in back_to_front(eye, &spheres) {
         let (centre, radius) = spheres[i];
         let distance = (centre - eye).length();
@@ -151,7 +165,7 @@ pub(crate) fn draw_bubbles_except(
         });
         let pipelines = match wobbled {
             Some((_, specialised)) => specialised.draws(how.sidedness),
-            None => main,
+            None => how.main_draws(i),
         };
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);

@@ -355,6 +355,11 @@ impl BubblesApp {
         let how = BubbleDraw {
             pipelines: &self.bubbles.pipelines,
             sidedness: self.bubbles.sidedness,
+            lamps: self
+                .bubbles
+                .lamps_unchanged
+                .as_ref()
+                .map(|p| (p, self.reflections.lamps_changed.as_slice())),
         };
         self.gpu.renderer.begin_pass(hdr, ClearAction::LOAD);
         self.log.stats.bubble_draws += draw_bubbles(

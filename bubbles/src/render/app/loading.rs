@@ -105,6 +105,9 @@ pub struct BubbleVariant {
     pub surface: DrawnSurface,
     /// Whether a map captured elsewhere is looked up through the parallax correction.
     pub parallax: bool,
+    /// Whether the lamp correction is left out (a program that has it, drawing a
+    /// bubble whose map no lamp changed since: `BubbleDraw::lamps`).
+    pub lamps_unchanged: bool,
 }
 
 /// The surface a bubble draw shades.
@@ -129,6 +132,15 @@ impl BubbleVariant {
                 DrawnSurface::Mesh
             },
             parallax: scene.reflections.corrections.parallax && scene.courtyard,
+            lamps_unchanged: false,
+        }
+    }
+
+    /// The same, for a bubble whose map the lamps light as they are now.
+    pub fn with_lamps_unchanged(self) -> Self {
+        BubbleVariant {
+            lamps_unchanged: true,
+            ..self
         }
     }
 
@@ -152,6 +164,9 @@ impl BubbleVariant {
         );
         if self.surface == DrawnSurface::PreWobbledMesh {
             d.push_str("#define FACE_MESH 1\n");
+        }
+        if self.lamps_unchanged {
+            d.push_str("#define VARIANT_LAMPS_UNCHANGED 1\n");
         }
         d
     }
@@ -246,6 +261,18 @@ impl BubblePipelines {
     /// Both sides in one draw: the pipeline bubble nodes carry for their pass.
     pub fn both_sides(&self) -> &Rc<Pipeline> {
         &self.pipelines[0]
+    }
+
+    /// With the lamp correction in `base` (`corrected`): the pipelines of `variant`
+    /// without it.
+    pub fn lamps_unchanged(
+        base: &ShaderProgram,
+        variant: BubbleVariant,
+        corrected: bool,
+    ) -> Result<Option<Self>, Error> {
+        corrected
+            .then(|| Self::new(base, variant.with_lamps_unchanged()))
+            .transpose()
     }
 
     /// The draws of one bubble, in order.

@@ -99,6 +99,10 @@ pub struct FrameStats {
     pub faces_recomposited: u32,
     /// Bubble draw calls (main view and reflections).
     pub bubble_draws: u32,
+    /// Bubbles whose maps the main view corrects for the lamps (with the lamp
+    /// correction; the others' maps no lamp changed since their capture, and they are
+    /// drawn without it).
+    pub lamp_corrected_bubbles: u32,
     /// All draw calls.
     pub draw_calls: u32,
     /// Views drawn into (`DrawStats::view_draws`), all of them.
@@ -271,6 +275,9 @@ impl BubblesApp {
         program: Rc<ShaderProgram>,
         variant: BubbleVariant,
     ) -> Result<(), Error> {
+        let lamps_unchanged = self.scene.reflections.corrections.lamps;
+        self.bubbles.lamps_unchanged =
+            BubblePipelines::lamps_unchanged(&program, variant, lamps_unchanged)?;
         self.bubbles.pipelines = BubblePipelines::new(&program, variant)?;
         self.bubbles.program = program;
         // Made again, from this program and variant, when a capture needs it.

@@ -58,6 +58,9 @@ pub(crate) struct BubbleSet {
     pub program: Rc<ShaderProgram>,
     /// Its pipelines for the main view's variant (the current mode).
     pub pipelines: BubblePipelines,
+    /// With the lamp correction: the same variant without it, for the bubbles whose
+    /// maps no lamp changed since their capture.
+    pub lamps_unchanged: Option<BubblePipelines>,
     /// The report's colour gradient (figure 2).
     pub gradient: Rc<Texture>,
     /// The physical mode's reflectance table.
