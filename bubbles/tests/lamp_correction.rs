@@ -164,3 +164,31 @@ fn a_map_no_lamp_changed_since_is_drawn_without_the_correction() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// A world without a light has nothing for the correction to correct: the app starts
+/// without it (no lookup maps in its captures), and says so in the settings it keeps.
+#[test]
+fn a_world_without_lights_starts_without_the_correction() {
+    let mut s = still(true, true);
+    s.courtyard = false;
+    s.lights.clear();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let mut app = BubblesApp::new(&ctx, s.clone()).unwrap();
+        assert!(
+            !app.scene.reflections.corrections.lamps,
+            "{backend:?}: no light, no lamp correction"
+        );
+        let image = app.render_image().unwrap();
+        assert!(
+            app.stats().cube_faces >= 6,
+            "{backend:?}: its map is captured"
+        );
+        assert_eq!(app.stats().lamp_corrected_bubbles, 0, "{backend:?}");
+        assert!(
+            image.pixels().any(|p| p[0] != image.get_pixel(0, 0)[0]),
+            "{backend:?}: the bubble shows its reflection"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
