@@ -43,10 +43,16 @@ struct LastChange {
 
 impl LastChange {
     fn record(&mut self, frame: u64, lamps: &[LampState]) {
-        if self.lamps.as_deref().is_some_and(|last| last != lamps) {
-            self.frame = Some(frame);
+        match &mut self.lamps {
+            Some(last) if last != lamps => {
+                self.frame = Some(frame);
+                // In place: no allocation a frame while the lamps keep their number.
+                last.clear();
+                last.extend_from_slice(lamps);
+            }
+            Some(_) => {}
+            None => self.lamps = Some(lamps.to_vec()),
         }
-        self.lamps = Some(lamps.to_vec());
     }
 
     /// Whether a lamp changed after frame `captured`.

@@ -132,8 +132,8 @@ pub(super) fn stage(
 /// Turns off what the driver or the world cannot run, and says so: the lamp correction
 /// past its table's lights (and in a world without lights, where it has nothing to do),
 /// layered capture (and with it re-lighting, whose kept G-buffers are layered) without
-/// `GL_ARB_shader_viewport_layer_array`. The app then
-/// holds the settings in effect: what it reports is what runs.
+/// `GL_ARB_shader_viewport_layer_array`. The app then holds the settings in effect:
+/// what it reports is what runs.
 pub(super) fn fit_settings_to(scene: &mut Scene, world: &World, caps: &Capabilities) {
     let file = scene.file.display().to_string();
     let r = &mut scene.reflections;

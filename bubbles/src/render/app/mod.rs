@@ -275,10 +275,11 @@ impl BubblesApp {
         program: Rc<ShaderProgram>,
         variant: BubbleVariant,
     ) -> Result<(), Error> {
-        let lamps_unchanged = self.scene.reflections.corrections.lamps;
-        self.bubbles.lamps_unchanged =
-            BubblePipelines::lamps_unchanged(&program, variant, lamps_unchanged)?;
+        // Both made before either is replaced: an error keeps the last good pair.
+        let corrected = self.scene.reflections.corrections.lamps;
+        let lamps_unchanged = BubblePipelines::lamps_unchanged(&program, variant, corrected)?;
         self.bubbles.pipelines = BubblePipelines::new(&program, variant)?;
+        self.bubbles.lamps_unchanged = lamps_unchanged;
         self.bubbles.program = program;
         // Made again, from this program and variant, when a capture needs it.
         self.reflections.face_bubble = None;
