@@ -162,8 +162,8 @@ pub const ADAPTIVE_ERROR_BUDGET: f32 = 0.004;
 /// The adaptive preset's capture budget, a share of the main view's estimated cost (the
 /// cost model is fitted to wall time, `capture_cost.rs`, so it is a share of time). The
 /// bench (640×360, bubble-pixel mean seeded / busy): 0.4 gives 0.0176 / 0.0205, 0.5
-/// 0.0169 / 0.0189, 0.6 0.0157 / 0.0183, 0.9 0.0142 / 0.0167 at 1.3–1.4× the frame of
-/// 0.6. 0.6 is the cheapest share within the error the default had
+/// 0.0169 / 0.0189, 0.6 0.0157 / 0.0183, 0.9 0.0142 / 0.0167 at 1.1–1.2× the frame of
+/// 0.6 (0.5: 0.84–0.88×). 0.6 is the cheapest share within the error the default had
 /// when issue 27 asked for speed (0.0166 / 0.0194) on both scenes (`docs/reflections.md`,
 /// *Today's results*).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.6;
