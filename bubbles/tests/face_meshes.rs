@@ -108,3 +108,41 @@ fn a_mode_switch_gives_the_faces_a_program_for_the_new_mode() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// The map's alpha keeps what still shows through the bubbles drawn over a face (the
+/// physical film's mean transmittance, multiplied wall by wall). A bubble drawn into a
+/// face as its mesh is one draw that shades its far wall behind its near one
+/// (`bubble.fs`, `far_wall`): over the texels the other bubbles cover, what they take
+/// from the background must be what the exact surface's two draws take — a near wall
+/// alone would take about half.
+#[test]
+fn a_bubble_in_a_face_is_both_its_walls_in_one_draw() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let (_, exact) = render(&ctx, scene(false, RenderMode::Physical));
+        let (_, mesh) = render(&ctx, scene(true, RenderMode::Physical));
+        // Opacity (1 - alpha) summed where either draw covered the texel.
+        let (mut covered, mut taken_exact, mut taken_mesh) = (0, 0.0f64, 0.0f64);
+        for (e, m) in exact.chunks(4).zip(mesh.chunks(4)) {
+            if e[3] < 0.999 || m[3] < 0.999 {
+                covered += 1;
+                taken_exact += 1.0 - e[3] as f64;
+                taken_mesh += 1.0 - m[3] as f64;
+            }
+        }
+        let ratio = taken_mesh / taken_exact;
+        println!(
+            "both walls in one draw {backend:?}: {covered} texels covered by other bubbles; \
+             opacity taken, one draw / two draws of the exact surface: {ratio:.3}"
+        );
+        assert!(
+            covered > 100,
+            "{backend:?}: the faces must see other bubbles ({covered})"
+        );
+        assert!(
+            (0.85..1.15).contains(&ratio),
+            "{backend:?}: one draw takes {ratio:.3}x the two draws' opacity"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

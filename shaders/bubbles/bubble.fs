@@ -74,6 +74,10 @@ in vec3 WorldNormal;
 in vec3 LocalPosition;
 #ifdef FACE_MESH
 in float FaceFilmNm; // bubble.vs
+in vec3 FarWorldPosition;
+in vec3 FarNormal;
+in vec3 FarLocalPosition;
+in float FarFilmNm;
 #endif
 uniform vec3 SunDirection;            // toward the sun, world
 uniform vec3 SunIrradiance;           // the sun disc's radiance times its solid angle
@@ -134,6 +138,57 @@ vec3 physical(vec3 n, vec3 v, vec3 env, vec3 q, vec3 position, out vec3 transmit
 #endif
 }
 
+// The report's modes: a wall's colour and alpha, from n.v, the point its colour noise
+// is taken at, and its reflection.
+vec4 report_colour(float ndv, vec3 colour_point, vec3 env)
+{
+    float facing = pow(ndv, AlphaPower);
+    float alpha = AlphaRim - (AlphaRim - AlphaCentre) * facing;
+
+    vec3 radial = film_colour(mix(RadialThickness.x, RadialThickness.y, facing));
+    float noise = snoise(colour_point * ColourNoiseFrequency + NoiseOffset.zxy);
+    vec3 noisy = film_colour(mix(NoiseThickness.x, NoiseThickness.y, noise * 0.5 + 0.5));
+
+    vec3 rgb;
+    if (Mode == MODE_RADIAL) {
+        rgb = radial;
+    } else if (Mode == MODE_NOISE) {
+        rgb = noisy;
+    } else if (Mode == MODE_CUBEMAP) {
+        rgb = env;
+        alpha = 1.0;
+    } else if (Mode == MODE_UNDERWATER) {
+        rgb = env;
+    } else {
+        vec3 film = mix(radial, noisy, NoiseWeight);
+        rgb = ReflectionWeight * env * mix(vec3(1.0), film, FilmTint) + FilmWeight * film;
+    }
+    return vec4(rgb, alpha);
+}
+
+#ifdef FACE_MESH
+// A bubble in a cube face is drawn once, as its near wall (front faces), and shades
+// its far wall too, at the point bubble.vs found behind each vertex: one rasterisation
+// and one blend a bubble instead of two draws, which were most of what the other
+// bubbles cost a capture (docs/notebook.md, "Both walls of a bubble in a face").
+// Its point, normal (flipped to face the eye: the inside) and film thickness are
+// interpolated like the near wall's. A face whose eye is inside the bubble
+// draws its back faces instead, each its own wall alone (gl_FrontFacing false).
+struct FarWall {
+    float ndv;
+    vec3 env;
+};
+
+FarWall far_wall()
+{
+    vec3 n = -normalize(mat3(WorldInverseTranspose) * FarNormal);
+    vec3 to_eye = ViewPosition THIS_VIEW - FarWorldPosition;
+    vec3 v = to_eye / max(length(to_eye), 1e-20);
+    vec3 dir = parallax_corrected(reflect(-v, n), World[3].xyz);
+    return FarWall(clamp(dot(n, v), 0.0, 1.0), texture(Reflection, dir).rgb);
+}
+#endif
+
 void main()
 {
     // The surface point: q its direction from the centre (bubble-local), position in
@@ -172,35 +227,35 @@ void main()
     if (Mode == MODE_PHYSICAL) {
         vec3 transmit;
         Color = vec4(physical(n, v, env, q, position, transmit), 1.0);
+#ifdef FACE_MESH
+        if (gl_FrontFacing) {
+            // The far wall, seen through this one: its light filtered by this wall's
+            // transmittance, and what is behind filtered by both.
+            FarWall far = far_wall();
+            vec3 r = film_reflectance(FarFilmNm, far.ndv);
+            Color.rgb += transmit * (r * far.env);
+            transmit *= 1.0 - r;
+        }
+#endif
         // Its alpha: the mean, what a probe's map keeps of what shows through.
         Transmittance = vec4(transmit, dot(transmit, vec3(1.0 / 3.0)));
         return;
     }
 
-    float facing = pow(ndv, AlphaPower);
-    float alpha = AlphaRim - (AlphaRim - AlphaCentre) * facing;
-
-    vec3 radial = film_colour(mix(RadialThickness.x, RadialThickness.y, facing));
     // The report's point is the mesh's (slightly inside the sphere between vertices).
     vec3 colour_point = ExactSurface ? q : LocalPosition;
-    float noise = snoise(colour_point * ColourNoiseFrequency + NoiseOffset.zxy);
-    vec3 noisy = film_colour(mix(NoiseThickness.x, NoiseThickness.y, noise * 0.5 + 0.5));
-
-    vec3 rgb;
-    if (Mode == MODE_RADIAL) {
-        rgb = radial;
-    } else if (Mode == MODE_NOISE) {
-        rgb = noisy;
-    } else if (Mode == MODE_CUBEMAP) {
-        rgb = env;
-        alpha = 1.0;
-    } else if (Mode == MODE_UNDERWATER) {
-        rgb = env;
-    } else {
-        vec3 film = mix(radial, noisy, NoiseWeight);
-        rgb = ReflectionWeight * env * mix(vec3(1.0), film, FilmTint) + FilmWeight * film;
+    Color = report_colour(ndv, colour_point, env);
+#ifdef FACE_MESH
+    if (gl_FrontFacing) {
+        // The far wall seen through this one: A = 1 - (1 - a)(1 - a_far) of what is
+        // behind is covered, by the near wall's colour over the far wall's.
+        FarWall far = far_wall();
+        vec4 behind = report_colour(far.ndv, FarLocalPosition, far.env);
+        float alpha = 1.0 - (1.0 - Color.a) * (1.0 - behind.a);
+        vec3 premultiplied = Color.a * Color.rgb + (1.0 - Color.a) * behind.a * behind.rgb;
+        Color = vec4(alpha > 0.0 ? premultiplied / alpha : Color.rgb, alpha);
     }
-    Color = vec4(rgb, alpha);
+#endif
     // Unused by the report modes' alpha blending; written so every output is defined.
-    Transmittance = vec4(1.0 - alpha);
+    Transmittance = vec4(1.0 - Color.a);
 }

@@ -3,7 +3,9 @@
 // only a shell around the surface (radius ShellRadius, no wobble): the fragment stage
 // finds the surface itself (common/surface_hit.glsl). With PreWobbled (a bubble drawn
 // into a cube face, FACE_MESH) the mesh was wobbled once this frame (bubble_wobble.vs):
-// Vertex and Normal are the wobbled ones.
+// Vertex and Normal are the wobbled ones, and the draw, of the near wall alone, also
+// carries the far wall behind each vertex (FarLocalPosition: bubble.fs shades both walls
+// in one draw).
 #include "common/wobble.glsl"
 #include "common/bubble_variant.glsl"
 #include "common/film_thickness.glsl"
@@ -26,6 +28,24 @@ out vec3 LocalPosition;
 // The physical film's thickness at the vertex: in a cube face the film is interpolated
 // across the mesh, whose triangles are a few texels (bubble.fs, physical()).
 out float FaceFilmNm;
+// The far wall behind this vertex, in the direction where the ray from the face's eye
+// through the vertex leaves the sphere of the vertex's radius: its wobbled point (in the
+// world), its wobbled normal (bubble-local) and the film's thickness there, each
+// interpolated across the near wall's triangle as the near wall's own are.
+uniform mat4 WorldInverse;          // automatic
+uniform vec3 ViewPosition PER_VIEW; // automatic
+out vec3 FarWorldPosition;
+out vec3 FarNormal;
+out vec3 FarLocalPosition;
+out float FarFilmNm;
+
+vec3 far_wall(vec3 eye, vec3 p)
+{
+    vec3 d = normalize(p - eye);
+    float b = dot(eye, d);
+    float c = dot(eye, eye) - dot(p, p);
+    return eye + (sqrt(max(b * b - c, 0.0)) - b) * d;
+}
 #endif
 
 void main()
@@ -46,6 +66,18 @@ void main()
     LocalPosition = q;
 #ifdef FACE_MESH
     FaceFilmNm = Mode == MODE_PHYSICAL ? film_thickness(q) : 0.0;
+    vec3 eye_local = (WorldInverse * vec4(ViewPosition THIS_VIEW, 1.0)).xyz;
+    vec3 far = normalize(far_wall(eye_local, p));
+    // Once more on the sphere of the far wall's own radius there.
+    vec3 d = normalize(p - eye_local);
+    float rf = 1.0 + wobble(far);
+    float b = dot(eye_local, d);
+    float c = dot(eye_local, eye_local) - rf * rf;
+    far = normalize(eye_local + (sqrt(max(b * b - c, 0.0)) - b) * d);
+    FarLocalPosition = far;
+    FarWorldPosition = (World * vec4(wobbled(far), 1.0)).xyz;
+    FarNormal = wobbled_normal(far);
+    FarFilmNm = Mode == MODE_PHYSICAL ? film_thickness(far) : 0.0;
 #endif
     WorldPosition = (World * vec4(p, 1.0)).xyz;
     WorldNormal = ExactSurface ? vec3(0.0) : mat3(WorldInverseTranspose) * n;

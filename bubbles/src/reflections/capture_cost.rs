@@ -9,28 +9,27 @@
 //! rows and the re-light test compare images bit for bit).
 //!
 //! The unit is a millisecond of llvmpipe on this project's 2-core machine, by the wall
-//! clock. The constants are a non-negative least-squares fit to 4 505 captures, each
+//! clock. The constants are a non-negative least-squares fit to 3 963 captures, each
 //! bracketed by `glFinish` (`bubbles render --capture-log`, `capture_timing.rs`), and
-//! the 1 900 frames they ran in: the bench's seeded and busy scenes, the default scene
+//! the 1 140 frames they ran in: the bench's seeded and busy scenes, the default scene
 //! (the window's look at 640×360) and the default and seeded scenes with 12 more lamps
 //! (16 lights), at 640×360 and 320×180, all under the adaptive preset, 40 frames each,
-//! five rounds in alternating order (the machine's speed drifts within an hour). Per
-//! scene and size the fit lands within 0.84–1.31× of the measured captures and
-//! 0.80–1.18× of the main view; the commands, scenes and the fitting script are in
+//! three rounds in alternating order (the machine's speed drifts within an hour). Per
+//! scene and size the fit lands within 0.87–1.57× of the measured captures and
+//! 0.78–1.19× of the main view; the commands, scenes and the fitting script are in
 //! docs/bench/cost-model/ (docs/reflections.md, *The cost model*).
 //!
 //! What the fit found: a capture costs its texels, more with every light that reaches
 //! it (the composite loops over them at every texel), and the other bubbles drawn into
-//! it (each a wobbled mesh, about 0.3 ms), not the scene's nodes (their draws are cheap
+//! it (each a wobbled mesh, both walls in one draw, about 0.45 ms), not the scene's nodes (their draws are cheap
 //! next to their texels' deferred passes) nor a fixed part a probe. The main view's
 //! pixels cost by the lights too: within the fitted scenes (4 to 16 lights) the fit
-//! gave a pixel no part without them. Without the lights terms the same data was fitted
-//! within 0.79–1.36× (captures) and 0.81–1.27× (main view). On a desktop
+//! gave a pixel no part without them. On a desktop
 //! GPU every figure is some hundred times smaller; the schedule uses only their ratios.
 //!
 //! Not in the model: how the time of a texel or a pixel falls at smaller sizes (the
-//! 320×180 runs' captures are overestimated by up to 1.31×, as much as the runs of one
-//! configuration differ from each other); and a frame that captures every probe (no
+//! 320×180 runs' captures are overestimated by up to 1.57×, about as much as the runs
+//! of one configuration differ from each other); and a frame that captures every probe (no
 //! budget) pays up to 1.4× the sum of its captures' estimates — sixteen probes'
 //! layered G-buffers do not stay in the CPU's caches — but such a frame has no budget
 //! to keep.
@@ -39,20 +38,20 @@
 /// by the faces captured with it: the fit gave it nothing.
 pub const CAPTURE_MS: f32 = 0.0;
 /// One other bubble drawn into a face.
-pub const BUBBLE_VIEW_MS: f32 = 0.288;
+pub const BUBBLE_VIEW_MS: f32 = 0.455;
 /// One texel of a face through the passes.
-pub const TEXEL_MS: f32 = 0.000111;
+pub const TEXEL_MS: f32 = 0.000104;
 /// One texel of a face for each light that reaches the probe (the composite's loop).
-pub const LIGHT_TEXEL_MS: f32 = 0.00000499;
+pub const LIGHT_TEXEL_MS: f32 = 0.00000398;
 /// One view drawn into the main view.
-pub const MAIN_VIEW_DRAW_MS: f32 = 0.241;
+pub const MAIN_VIEW_DRAW_MS: f32 = 0.195;
 /// One pixel of the main view through the passes (G-buffer, composite, tone map)
 /// without lights: the fit gave it nothing beside the lights' term.
 pub const PIXEL_MS: f32 = 0.0;
 /// One pixel for each light within reach (the composite's loop over a tile's lights).
-pub const LIGHT_PIXEL_MS: f32 = 0.00000631;
+pub const LIGHT_PIXEL_MS: f32 = 0.00000526;
 /// One pixel more for each bubble layer over it (the ray cast and the film).
-pub const BUBBLE_PIXEL_MS: f32 = 0.00111;
+pub const BUBBLE_PIXEL_MS: f32 = 0.000941;
 
 /// What a probe's capture draws, as the model prices it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,11 +110,12 @@ mod tests {
         // Faces of one capture share its fixed part (the fit gave it none).
         assert!(ms(32, 2.0, 1) < ms(32, 2.0, 2) && ms(32, 2.0, 2) <= 2.0 * ms(32, 2.0, 1));
         assert!(capture_ms(load(64, 2.0, 4), 6) < capture_ms(load(64, 2.0, 16), 6));
-        // The fit's data, a frame (the mean of 190 over five runs, each after its first
-        // two frames): the seeded scene at 640×360 measured 52.2 ms of captures — 1.37
-        // probes at 128², 1.11 at 64² and 0.34 at 32², 4.4 faces each, drawing 8.2 other
-        // bubbles a face, 4 lights — and a main view of 79.8 ms: 64 views, bubbles over
-        // 24.4 %; with 16 lights, 60.7 and 106.2 ms (72 views).
+        // The fit's data, a frame (the mean of 114 over three runs, each after its first
+        // two frames): the seeded scene at 640×360 measured 71.8 ms of captures — 2.08
+        // probes at 128², 1.89 at 64² and 0.53 at 32², 4.7 faces each, drawing 4.19 other
+        // bubbles a face, 4 lights — and a main view of 64.6 ms: 64 views, bubbles over
+        // 24.4 %; with 16 lights, 83.0 and 91.7 ms (72 views; 2.03, 1.84 and 0.58 probes,
+        // 4.73 faces, 4.18 bubbles a face).
         let view = |pixels, view_draws, bubble_coverage, lights| {
             main_view_ms(MainViewLoad {
                 pixels,
@@ -125,18 +125,24 @@ mod tests {
             })
         };
         let main = view(640 * 360, 64, 0.244, 4);
-        assert!((64.0..96.0).contains(&main), "{main}");
+        assert!((52.0..78.0).contains(&main), "{main}");
         let main = view(640 * 360, 72, 0.244, 16);
-        assert!((85.0..128.0).contains(&main), "{main}");
-        // 4.4 faces a capture: a face at a time, as the model has no fixed part.
-        let probe = |size, share: f32, lights| share * 4.4 * capture_ms(load(size, 8.2, lights), 1);
-        let captures = probe(128, 1.37, 4) + probe(64, 1.11, 4) + probe(32, 0.34, 4);
-        assert!((39.0..65.0).contains(&captures), "{captures}");
-        let captures = probe(128, 1.34, 16) + probe(64, 1.29, 16) + probe(32, 0.42, 16);
-        assert!((45.0..76.0).contains(&captures), "{captures}");
-        // The default scene at 640×360: 41.9 ms for 35 views, bubbles over 11 %.
+        assert!((73.0..110.0).contains(&main), "{main}");
+        // A face at a time, as the model has no fixed part.
+        let probe = |size, share: f32, faces: f32, views, lights| {
+            share * faces * capture_ms(load(size, views, lights), 1)
+        };
+        let captures = probe(128, 2.08, 4.7, 4.19, 4)
+            + probe(64, 1.89, 4.7, 4.19, 4)
+            + probe(32, 0.53, 4.7, 4.19, 4);
+        assert!((57.0..86.0).contains(&captures), "{captures}");
+        let captures = probe(128, 2.03, 4.73, 4.18, 16)
+            + probe(64, 1.84, 4.73, 4.18, 16)
+            + probe(32, 0.58, 4.73, 4.18, 16);
+        assert!((66.0..100.0).contains(&captures), "{captures}");
+        // The default scene at 640×360: 37.3 ms for 35 views, bubbles over 11 %.
         let main = view(640 * 360, 35, 0.111, 4);
-        assert!((33.0..50.0).contains(&main), "{main}");
+        assert!((30.0..45.0).contains(&main), "{main}");
         assert!(
             view(320 * 180, 49, 0.3, 4) > view(320 * 180, 49, 0.15, 4),
             "bubbles cost pixels"

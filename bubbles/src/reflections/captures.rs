@@ -49,8 +49,10 @@ fn bubble_views_seen(
         return (0, 0);
     }
     let views = LayeredViews::cube(eye, &CubeFace::ALL, 0.02, ctx.scene.camera.far);
-    // A bubble is drawn as its back faces, then its front faces: two views a face.
+    // A bubble is drawn as its back faces, then its front faces: two views a face; as
+    // a wobbled mesh, both walls in one draw.
     let draws = match ctx.bubbles.sidedness {
+        _ if ctx.scene.reflections.face_bubbles_as_mesh() => 1,
         Sidedness::TwoPass => 2,
         Sidedness::SinglePass => 1,
     };

@@ -228,7 +228,7 @@ mod tests {
             radius_px: 40.0,
             coverage: 0.05,
             face_size: 32,
-            bubble_views_per_face: 3.0,
+            bubble_views_per_face: 2.0,
             lights: 4,
             age: [age; 6],
             current: [current; 6],

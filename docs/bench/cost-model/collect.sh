@@ -1,7 +1,7 @@
 #!/bin/bash
 # The capture logs the cost model (bubbles/src/reflections/capture_cost.rs) is fitted to:
-# five rounds of ten runs — the default scene (the window's look at 640x360), the bench's
-# seeded and busy scenes, and the default and seeded scenes with 16 lights, at 640x360
+# ROUNDS (default five) rounds of ten runs — the default scene (the window's look at
+# 640x360), the bench's seeded and busy scenes, and the default and seeded scenes with 16 lights, at 640x360
 # and 320x180, 40 frames each, under the adaptive preset — the rounds in alternating
 # order, since this machine's speed drifts within an hour. Run from the repository root
 # after `cargo build --release`; then
@@ -23,7 +23,7 @@ runs=(
   "$here/seeded.toml final 320 180 seeded-320"
   "assets/scenes/default.toml physical 640 360 default-640"
 )
-for round in 1 2 3 4 5; do
+for round in $(seq "${ROUNDS:-5}"); do
   order=("${runs[@]}")
   if (( round % 2 == 0 )); then
     mapfile -t order < <(printf '%s\n' "${runs[@]}" | tac)

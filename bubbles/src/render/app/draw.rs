@@ -164,7 +164,10 @@ pub(crate) fn draw_bubbles_except(
             Some((w.meshes.get(i)?.as_ref()?, w.pipelines))
         });
         let pipelines = match wobbled {
-            Some((_, specialised)) => specialised.draws(how.sidedness),
+            // Inside its sphere the face sees the bubble's inside alone.
+            Some((_, specialised)) => {
+                specialised.face_mesh_draw(distance <= bubbles[i].settings.radius)
+            }
             None => how.main_draws(i),
         };
         for pipeline in pipelines {

@@ -275,6 +275,17 @@ impl BubblePipelines {
             .transpose()
     }
 
+    /// The one draw of a bubble drawn into a cube face as its wobbled mesh
+    /// (`DrawnSurface::PreWobbledMesh`), which shades both walls where it draws the near
+    /// one (`bubble.fs`, `far_wall`): its front faces; its back faces, each wall alone,
+    /// when the face's eye is inside it (`eye_inside`) and it has no near wall.
+    pub fn face_mesh_draw(&self, eye_inside: bool) -> &[Rc<Pipeline>] {
+        match eye_inside {
+            false => &self.pipelines[2..],
+            true => &self.pipelines[1..2],
+        }
+    }
+
     /// The draws of one bubble, in order.
     pub fn draws(&self, sidedness: Sidedness) -> &[Rc<Pipeline>] {
         match sidedness {
