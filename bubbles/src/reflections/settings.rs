@@ -161,11 +161,11 @@ pub const BUBBLE_STALENESS_ERROR: f32 = 0.0057;
 pub const ADAPTIVE_ERROR_BUDGET: f32 = 0.004;
 /// The adaptive preset's capture budget, a share of the main view's estimated cost (the
 /// cost model is fitted to wall time, `capture_cost.rs`, so it is a share of time). The
-/// bench (640×360, bubble-pixel mean seeded / busy): 0.4 gives 0.0176 / 0.0205, 0.5
-/// 0.0169 / 0.0189, 0.6 0.0157 / 0.0183, 0.9 0.0142 / 0.0167 at 1.1–1.2× the frame of
-/// 0.6 (0.5: 0.84–0.88×). 0.6 is the cheapest share within the error the default had
-/// when issue 27 asked for speed (0.0166 / 0.0194) on both scenes (`docs/reflections.md`,
-/// *Today's results*).
+/// bench (640×360, bubble-pixel mean seeded / busy): 0.5 gives 0.0168 / 0.0194, 0.6
+/// 0.0160 / 0.0175, 0.9 0.0148 / 0.0162 at 1.15–1.24× the frame of 0.6 (0.5: 0.80–0.91×;
+/// a run before, 0.4 gave 0.0176 / 0.0205). 0.6 is the cheapest share within the error
+/// the default had when issue 27 asked for speed (0.0166 / 0.0194) on both scenes
+/// (`docs/reflections.md`, *Today's results*).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.6;
 /// The most lights the lamp correction takes (its table's width:
 /// `reflections/lamp_history.rs`).
