@@ -49,12 +49,15 @@ fn bubble_views_seen(
         return (0, 0);
     }
     let views = LayeredViews::cube(eye, &CubeFace::ALL, 0.02, ctx.scene.camera.far);
-    // A bubble is drawn as its back faces, then its front faces: two views a face; as
-    // a wobbled mesh, both walls in one draw.
-    let draws = match ctx.bubbles.sidedness {
-        _ if ctx.scene.reflections.face_bubbles_as_mesh() => 1,
-        Sidedness::TwoPass => 2,
-        Sidedness::SinglePass => 1,
+    // As its wobbled mesh a bubble is one draw of both walls; otherwise its back faces,
+    // then its front faces: two views a face.
+    let draws = if ctx.scene.reflections.face_bubbles_as_mesh() {
+        1
+    } else {
+        match ctx.bubbles.sidedness {
+            Sidedness::TwoPass => 2,
+            Sidedness::SinglePass => 1,
+        }
     };
     let mut seen = 0;
     let mut others = 0;
