@@ -21,16 +21,16 @@
 //!
 //! What the fit found: a capture costs its texels, more with every light that reaches
 //! it (the composite loops over them at every texel), and the other bubbles drawn into
-//! it (each a wobbled mesh, both walls in one draw, about 0.45 ms), not the scene's nodes (their draws are cheap
-//! next to their texels' deferred passes) nor a fixed part a probe. The main view's
-//! pixels cost by the lights too: within the fitted scenes (4 to 16 lights) the fit
-//! gave a pixel no part without them. On a desktop
-//! GPU every figure is some hundred times smaller; the schedule uses only their ratios.
+//! it (each a wobbled mesh, both walls in one draw, about 0.45 ms), not the scene's
+//! nodes (their draws are cheap next to their texels' deferred passes) nor a fixed part
+//! a probe. The main view's pixels cost by the lights too: within the fitted scenes (4
+//! to 16 lights) the fit gave a pixel no part without them. On a desktop GPU every
+//! figure is some hundred times smaller; the schedule uses only their ratios.
 //!
 //! Not in the model: how the time of a texel or a pixel falls at smaller sizes (the
 //! 320×180 runs' captures are overestimated by up to 1.57×, about as much as the runs
-//! of one configuration differ from each other); and a frame that captures every probe (no
-//! budget) pays up to 1.4× the sum of its captures' estimates — sixteen probes'
+//! of one configuration differ from each other); and a frame that captures every probe
+//! (no budget) pays up to 1.4× the sum of its captures' estimates — sixteen probes'
 //! layered G-buffers do not stay in the CPU's caches — but such a frame has no budget
 //! to keep.
 
