@@ -28,10 +28,11 @@ out vec3 LocalPosition;
 // The physical film's thickness at the vertex: in a cube face the film is interpolated
 // across the mesh, whose triangles are a few texels (bubble.fs, physical()).
 out float FaceFilmNm;
-// The far wall behind this vertex, in the direction where the ray from the face's eye
-// through the vertex leaves the sphere of the vertex's radius: its wobbled point (in the
-// world), its wobbled normal (bubble-local) and the film's thickness there, each
-// interpolated across the near wall's triangle as the near wall's own are.
+// The far wall behind this vertex: the direction where the ray from the face's eye
+// through the vertex leaves the sphere of the vertex's radius, then that of the wobbled
+// radius there; its wobbled point (in the world), its wobbled normal (bubble-local) and
+// the film's thickness there, each interpolated across the near wall's triangle as the
+// near wall's own are.
 uniform mat4 WorldInverse;          // automatic
 uniform vec3 ViewPosition PER_VIEW; // automatic
 out vec3 FarWorldPosition;
@@ -39,12 +40,13 @@ out vec3 FarNormal;
 out vec3 FarLocalPosition;
 out float FarFilmNm;
 
-vec3 far_wall(vec3 eye, vec3 p)
+// The direction from the centre of where the ray from `eye` along the unit `d` leaves
+// the sphere of `radius` (bubble-local).
+vec3 ray_exit(vec3 eye, vec3 d, float radius)
 {
-    vec3 d = normalize(p - eye);
     float b = dot(eye, d);
-    float c = dot(eye, eye) - dot(p, p);
-    return eye + (sqrt(max(b * b - c, 0.0)) - b) * d;
+    float c = dot(eye, eye) - radius * radius;
+    return normalize(eye + (sqrt(max(b * b - c, 0.0)) - b) * d);
 }
 #endif
 
@@ -66,14 +68,10 @@ void main()
     LocalPosition = q;
 #ifdef FACE_MESH
     FaceFilmNm = Mode == MODE_PHYSICAL ? film_thickness(q) : 0.0;
-    vec3 eye_local = (WorldInverse * vec4(ViewPosition THIS_VIEW, 1.0)).xyz;
-    vec3 far = normalize(far_wall(eye_local, p));
-    // Once more on the sphere of the far wall's own radius there.
-    vec3 d = normalize(p - eye_local);
-    float rf = 1.0 + wobble(far);
-    float b = dot(eye_local, d);
-    float c = dot(eye_local, eye_local) - rf * rf;
-    far = normalize(eye_local + (sqrt(max(b * b - c, 0.0)) - b) * d);
+    vec3 eye = (WorldInverse * vec4(ViewPosition THIS_VIEW, 1.0)).xyz;
+    vec3 d = normalize(p - eye);
+    vec3 far = ray_exit(eye, d, length(p));
+    far = ray_exit(eye, d, 1.0 + wobble(far));
     FarLocalPosition = far;
     FarWorldPosition = (World * vec4(wobbled(far), 1.0)).xyz;
     FarNormal = wobbled_normal(far);
