@@ -228,6 +228,16 @@ fn bad_input_exits_2_naming_the_file_and_writes_nothing() {
 
     let o = bubbles(&["render", "--mode", "glossy", "--out", s(&out)]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    // The window's frame target, refused before a window opens.
+    for fps in ["-3", "nan", "1e9", "fast"] {
+        let o = bubbles(&["--target-fps", fps]);
+        assert_eq!(o.status.code(), Some(2), "{fps}: {}", text(&o));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("--target-fps") && err.contains("frame rate"),
+            "{err}"
+        );
+    }
     let o = bubbles(&[
         "render",
         "--scene",
@@ -569,8 +579,10 @@ fn the_window_demo_renders_frames_under_xvfb() {
     let (o, shot) = demo_under_xvfb("demo", &["--exit-after", "3"]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("rendered 3 frames"), "{}", text(&o));
-    // What a user compares builds by: the frames after the first, timed.
+    // What a user compares builds by: the frames after the first, timed; and the
+    // frame target the captures were held to (the default).
     assert_eq!(frame_time_line(&text(&o)).2, 2);
+    assert!(text(&o).contains("frame target: 30 fps"), "{}", text(&o));
     let img = image::open(&shot).unwrap().to_rgba8();
     assert_eq!(img.dimensions(), (200, 120));
     let distinct: std::collections::HashSet<_> = img.pixels().map(|p| p.0).collect();

@@ -49,7 +49,7 @@ type RowSpec = (&'static str, &'static str, &'static str, Look, &'static str);
 /// The rows. The first four are the anchors every report needs; the rest answer the
 /// questions of `docs/reflections.md`, one knob each against `seed` (the report's
 /// scheme) or against `adaptive` (the default).
-pub const ROWS: [RowSpec; 22] = [
+pub const ROWS: [RowSpec; 24] = [
     (
         "reference",
         "reference",
@@ -162,6 +162,20 @@ pub const ROWS: [RowSpec; 22] = [
         "surface.in_faces = \"exact\"",
         Look::Reference,
         "what drawing bubbles into faces as meshes saves and loses",
+    ),
+    (
+        "adaptive-budget-0.2",
+        "adaptive",
+        "schedule.budget_share = 0.2",
+        Look::Reference,
+        "the window's least capture budget (its frame-time target's floor)",
+    ),
+    (
+        "adaptive-budget-0.3",
+        "adaptive",
+        "schedule.budget_share = 0.3",
+        Look::Reference,
+        "a capture budget between the window's floor and the default",
     ),
     (
         "adaptive-budget-0.5",

@@ -41,6 +41,11 @@ pub struct Cli {
     /// Write the last frame the panel was drawn over here when the window closes.
     #[arg(long, value_name = "FILE")]
     pub screenshot_ui: Option<PathBuf>,
+    /// Hold the window at this frame rate by what the adaptive reflections capture
+    /// each frame (0: capture the schedule's share of the frame, as headless)
+    /// [default: 30].
+    #[arg(long, value_name = "FPS", value_parser = parse_fps, allow_negative_numbers = true)]
+    pub target_fps: Option<f32>,
     /// Start with the panel closed (F1 opens it).
     #[arg(long)]
     pub no_panel: bool,
@@ -66,6 +71,20 @@ pub fn parse_sizes(s: &str) -> Result<Sizes, String> {
         })
         .collect::<Result<Vec<_>, String>>()
         .map(Sizes)
+}
+
+/// The window's frame-rate target when none is given.
+pub const DEFAULT_TARGET_FPS: f32 = 30.0;
+
+/// A frame-rate target: 0 (none) ..= 1000 frames a second.
+pub fn parse_fps(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(fps) if (0.0..=1000.0).contains(&fps) => Ok(fps),
+        _ => Err(format!(
+            "'{}' is not a frame rate from 0 (none) to 1000",
+            framework::input_file::excerpt(s)
+        )),
+    }
 }
 
 #[derive(Subcommand)]

@@ -2,12 +2,15 @@
 //! check every output before any work, render, write. Exit status and messages are
 //! `main`'s.
 
-use crate::cli::args::{BenchArgs, Cli, Command, FiguresArgs, GradientArgs, RenderArgs};
+use crate::cli::args::{
+    BenchArgs, Cli, Command, FiguresArgs, GradientArgs, RenderArgs, DEFAULT_TARGET_FPS,
+};
 use crate::cli::demo::{Demo, DemoConfig};
 use crate::cli::frame_pattern::FramePattern;
 use crate::cli::scene::{self, Scene};
 use crate::physics::{gradient, thin_film};
 use crate::reflections::capture_timing::{self, FrameTiming};
+use crate::reflections::frame_pacing::MIN_BUDGET_SHARE;
 use crate::render::app::BubblesApp;
 use crate::render::memory;
 use crate::render::mode::RenderMode;
@@ -571,6 +574,7 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         frame_time_in_title: true,
         resize_script: cli.resize_script.clone().map(|s| s.0).unwrap_or_default(),
     };
+    let target_fps = Some(cli.target_fps.unwrap_or(DEFAULT_TARGET_FPS)).filter(|&f| f > 0.0);
     let config = DemoConfig {
         scene,
         shaders,
@@ -578,6 +582,7 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
         final_screenshot: screenshot,
         panel_screenshot,
         panel_open: !cli.no_panel,
+        target_fps,
         save_path: cli
             .save_to
             .clone()
@@ -592,6 +597,13 @@ pub fn demo(cli: &Cli) -> Result<(), Error> {
     );
     if let Some(summary) = times.summary() {
         println!("frame time: {summary} (the first frame, start-up, not counted)");
+    }
+    match target_fps {
+        Some(fps) => println!(
+            "frame target: {fps} fps (the adaptive captures held to the time it leaves, at \
+             least {MIN_BUDGET_SHARE} of the main view; --target-fps 0: their share alone)"
+        ),
+        None => println!("frame target: none (the adaptive captures at their share alone)"),
     }
     Ok(())
 }

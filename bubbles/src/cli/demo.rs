@@ -36,6 +36,8 @@ pub struct DemoConfig {
     pub panel_screenshot: Option<OutputFile>,
     /// Whether the panel starts open.
     pub panel_open: bool,
+    /// The frame rate the adaptive captures are held to (`None`: their share alone).
+    pub target_fps: Option<f32>,
     /// Where the panel's Save writes, until the user types another path.
     pub save_path: PathBuf,
     /// Where the shaders come from (a folder is re-read on F6).
@@ -135,7 +137,8 @@ impl Demo {
                     Ok(app)
                 });
         match built {
-            Ok(app) => {
+            Ok(mut app) => {
+                app.pace_frames(self.config.target_fps);
                 self.app = app;
                 self.scene = scene;
                 let (world, node) = (self.app.world_ref(), self.app.camera());
@@ -232,6 +235,10 @@ impl Demo {
                     true => self.app.time_passes(),
                     false => self.app.stop_timing_passes(),
                 },
+                Action::TargetFps(fps) => {
+                    self.config.target_fps = fps;
+                    self.app.pace_frames(fps);
+                }
                 Action::Save(path) => self.save(&path),
             }
         }
@@ -256,13 +263,14 @@ impl WindowApp for Demo {
     fn init(context: &GlContext, size: (u32, u32), mut config: DemoConfig) -> Result<Self> {
         let mut scene = config.scene.clone();
         (scene.render.width, scene.render.height) = (size.0.max(1), size.1.max(1));
-        let app =
+        let mut app =
             BubblesApp::with_shader_dir(context, scene, config.shaders.clone()).map_err(|e| {
                 framework::Error::Invalid {
                     what: "bubbles".into(),
                     reason: e.to_string(),
                 }
             })?;
+        app.pace_frames(config.target_fps);
         let fly = FlyCamera::new(app.world_ref(), app.camera());
         let c = config.scene.camera;
         println!("bubbles: F1 panel, WASD/QE fly, drag to look, O orbit (drag, wheel, middle-drag) or fly, 1-5 report modes, 6 physical, F5 screenshot, F6 reload shaders, Esc quits");
@@ -295,6 +303,7 @@ impl WindowApp for Demo {
         if let Some(start) = self.frame_start.replace(now) {
             let ms = (now - start).as_secs_f32() * 1e3;
             self.panel.frame_done(ms, &self.app.last_pass_times());
+            self.app.frame_measured(ms);
         }
         self.act(context);
         for path in &input.dropped {
@@ -397,6 +406,7 @@ impl WindowApp for Demo {
             passes: &passes,
             memory_estimate: self.app.memory_estimate().total(),
             camera_speed: self.fly_speed,
+            target_fps: self.config.target_fps,
         };
         let actions = self.panel.show(ui, &shown);
         self.actions.extend(actions);

@@ -4,7 +4,8 @@
 //! section 4 proposes updating every n-th frame, updating only a few per frame, and
 //! sharing one map between bubbles close together. Each is a setting here
 //! ([`settings`]), with an adaptive policy that spends a per-frame capture budget where
-//! it cuts the most error over the bubbles' pixels ([`schedule`], [`capture_cost`]).
+//! it cuts the most error over the bubbles' pixels ([`schedule`], [`capture_cost`]);
+//! in the window, that budget is also held to a frame-time target ([`frame_pacing`]).
 //!
 //! A *probe* ([`probe`]) is one cube map and the bubbles that sample it. Each face
 //! remembers when it was last captured and what it saw ([`invalidation`]); a stale
@@ -14,6 +15,7 @@ pub mod capture_cost;
 pub mod capture_timing;
 pub(crate) mod captures;
 mod face_meshes;
+pub mod frame_pacing;
 pub mod invalidation;
 pub mod lamp_history;
 mod maps;

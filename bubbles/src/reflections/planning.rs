@@ -4,7 +4,7 @@
 
 use super::capture_cost::{main_view_ms, MainViewLoad};
 use super::captures::{lights_reaching, Surroundings};
-use super::schedule::{due_faces, ProbeView};
+use super::schedule::{due_faces, FrameBudget, ProbeView};
 use super::state::Reflections;
 use crate::render::app::draw::{set_lookup_maps, NO_FACES};
 use crate::Error;
@@ -154,11 +154,18 @@ impl Reflections {
         ctx.stats.main_view_draws = self.main_view_draws;
         ctx.stats.bubble_coverage = covered;
         ctx.stats.main_view_lights = main_lights;
+        // In the window, what its frame-time target leaves the captures.
+        let cap_ms = self.pacer.map(|p| p.capture_cap_ms(main_ms));
+        ctx.stats.capture_cap_ms = cap_ms;
+        let budget = FrameBudget {
+            main_view_ms: main_ms,
+            cap_ms: cap_ms.unwrap_or(f32::INFINITY),
+        };
         let chosen = due_faces(
             &ctx.scene.reflections,
             ctx.stage.frame_index,
             &views,
-            main_ms,
+            budget,
         );
         let mut plans: Vec<ProbePlan> = views
             .iter()

@@ -69,8 +69,29 @@ impl ProbeView {
     }
 }
 
-/// The faces to capture this frame (frame number `frame_index`; `main_view_ms`, the
-/// estimated cost of its main view, `capture_cost::main_view_ms`), in capture order.
+/// What the adaptive captures of a frame may spend: a share of the main view's
+/// estimated cost, capped (in the window) by what a frame-time target leaves
+/// (`frame_pacing.rs`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameBudget {
+    /// The main view's estimated cost, ms (`capture_cost::main_view_ms`).
+    pub main_view_ms: f32,
+    /// The most the captures may cost, ms (infinite: not paced).
+    pub cap_ms: f32,
+}
+
+impl FrameBudget {
+    /// A frame that holds no frame rate (headless): the share alone.
+    pub fn unpaced(main_view_ms: f32) -> Self {
+        FrameBudget {
+            main_view_ms,
+            cap_ms: f32::INFINITY,
+        }
+    }
+}
+
+/// The faces to capture this frame (frame number `frame_index`; `budget`, what the
+/// adaptive policy's captures may spend), in capture order.
 ///
 /// A face never captured is always due (first, within the budget). Otherwise only a
 /// face that is not current can be due: every `interval`-th frame for the fixed policy
@@ -81,15 +102,16 @@ pub fn due_faces(
     settings: &ReflectionSettings,
     frame_index: u64,
     probes: &[ProbeView],
-    main_view_ms: f32,
+    budget: FrameBudget,
 ) -> Vec<FaceCandidate> {
     let (interval, budget_faces) = match settings.schedule {
         Schedule::Adaptive {
             error_budget,
             budget_share,
         } => {
+            // A share of 0 asks for every stale face: no frame target holds it back.
             let budget_ms = if budget_share > 0.0 {
-                budget_share * main_view_ms
+                (budget_share * budget.main_view_ms).min(budget.cap_ms)
             } else {
                 f32::INFINITY
             };
@@ -220,7 +242,10 @@ mod tests {
     use super::*;
 
     /// A main view estimated at 50 ms: the adaptive preset's budget is a share of it.
-    const MAIN_MS: f32 = 50.0;
+    const MAIN_MS: FrameBudget = FrameBudget {
+        main_view_ms: 50.0,
+        cap_ms: f32::INFINITY,
+    };
 
     fn probe(age: u32, current: bool) -> ProbeView {
         ProbeView {
@@ -298,7 +323,7 @@ mod tests {
             },
             ..ReflectionSettings::preset("adaptive", 128).unwrap()
         };
-        let budget = 0.15 * MAIN_MS;
+        let budget = 0.15 * MAIN_MS.main_view_ms;
         let view = |coverage, face_size, age| ProbeView {
             coverage,
             face_size,
@@ -353,6 +378,38 @@ mod tests {
         let fresh = [view(0.1, 32, u32::MAX), view(0.5, 32, 30)];
         let due = due_faces(&s, 9, &fresh, MAIN_MS);
         assert!(due.iter().take(6).all(|c| c.probe == 0), "{due:?}");
+    }
+
+    #[test]
+    fn a_frame_target_caps_the_share_but_not_an_unlimited_schedule() {
+        let adaptive = |budget_share| ReflectionSettings {
+            schedule: Schedule::Adaptive {
+                error_budget: 0.0,
+                budget_share,
+            },
+            ..ReflectionSettings::preset("adaptive", 128).unwrap()
+        };
+        let probes = [probe(5, false), probe(6, false), probe(7, false)];
+        let one_probe = capture_ms(probes[0].load(), 6);
+        let paced = FrameBudget {
+            cap_ms: 1.01 * one_probe,
+            ..MAIN_MS
+        };
+        // The share alone (60 % of 50 ms) takes every probe; the cap one of them.
+        assert_eq!(due_faces(&adaptive(0.6), 9, &probes, MAIN_MS).len(), 18);
+        let due = due_faces(&adaptive(0.6), 9, &probes, paced);
+        assert_eq!(due.len(), 6, "{due:?}");
+        // A cap above the share changes nothing; a share of 0 (every stale face) is
+        // not paced.
+        let loose = FrameBudget {
+            cap_ms: 1e3,
+            ..MAIN_MS
+        };
+        assert_eq!(
+            due_faces(&adaptive(0.01), 9, &probes, loose),
+            due_faces(&adaptive(0.01), 9, &probes, MAIN_MS)
+        );
+        assert_eq!(due_faces(&adaptive(0.0), 9, &probes, paced).len(), 18);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! bubbles have a map to show, and the meshes and programs that draw bubbles into
 //! cube faces. One value the app holds; the settings it follows are the scene's.
 
+use super::frame_pacing::FramePacer;
 use super::invalidation::ChangeTracker;
 use super::lamp_history::LampHistory;
 use super::probe::Probe;
@@ -33,6 +34,8 @@ pub struct Reflections {
     /// Views drawn last frame outside the captures: the main view's work, of which the
     /// adaptive captures may spend a share (`capture_cost.rs`).
     pub(crate) main_view_draws: u32,
+    /// In the window: the frame-time target the captures are held to.
+    pub(crate) pacer: Option<FramePacer>,
     /// With bubbles drawn into faces as meshes: the program that wobbles a mesh by
     /// transform feedback, per bubble the mesh the faces draw this frame, and the
     /// bubble program's pipelines specialised for them (made when a capture needs

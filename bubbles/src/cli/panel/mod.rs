@@ -44,6 +44,8 @@ pub struct Shown<'a> {
     pub memory_estimate: u64,
     /// The fly camera's speed, units a second.
     pub camera_speed: f32,
+    /// The frame rate the captures are held to (`None`: their share alone).
+    pub target_fps: Option<f32>,
 }
 
 /// What the user asked for.
@@ -54,6 +56,8 @@ pub enum Action {
     Apply(Box<Scene>),
     /// Set the fly camera's speed.
     CameraSpeed(f32),
+    /// Hold the frame rate at this many frames a second (`None`: no target).
+    TargetFps(Option<f32>),
     /// Time every pass on the GPU (true) or stop.
     TimePasses(bool),
     /// Write the running scene here.
@@ -242,11 +246,24 @@ impl Panel {
                 }
             });
         }
+        let mut fps = shown.target_fps.unwrap_or(0.0);
+        if number(ui, "frame target, fps (0: none)", &mut fps, 0.5).changed() {
+            match crate::cli::args::parse_fps(&fps.to_string()) {
+                Ok(fps) => actions.push(Action::TargetFps(Some(fps).filter(|&f| f > 0.0))),
+                Err(e) => self.error = Some(format!("frame target: {e}")),
+            }
+        }
         let s = shown.stats;
         ui.label(format!(
             "cube faces this frame: {} ({} probes, {} re-lit, {} re-composited)",
             s.cube_faces, s.probes_captured, s.faces_relit, s.faces_recomposited
         ));
+        if let Some(cap) = s.capture_cap_ms {
+            ui.label(format!(
+                "captures: {:.1} of at most {cap:.1} ms by the cost model (the frame target)",
+                s.capture_ms_estimated
+            ));
+        }
         let budget = shown.scene.render.memory_budget;
         let used = shown.memory_estimate as f32 / budget.max(1) as f32;
         ui.add(egui::ProgressBar::new(used.clamp(0.0, 1.0)).text(format!(

@@ -29,6 +29,7 @@ fn harness<'a>() -> Harness<'a, State> {
                     passes: &[],
                     memory_estimate: 20 << 20,
                     camera_speed: 3.0,
+                    target_fps: Some(30.0),
                 };
                 let actions = state.panel.show(ui, &shown);
                 // The demo runs what it is given; here the scene simply becomes it.
@@ -106,3 +107,31 @@ fn the_preset_the_bubble_count_and_save_reach_the_demo() {
 }
 
 use crate::reflections::settings::ReflectionSettings;
+
+#[test]
+fn the_frame_target_reaches_the_demo_and_an_impossible_one_is_refused() {
+    let mut h = harness();
+    h.run();
+    let field = "frame target, fps (0: none)";
+    h.get_by_label(field).set_value_accesskit(20.0);
+    h.run();
+    h.get_by_label(field).set_value_accesskit(0.0);
+    h.run();
+    h.get_by_label(field).set_value_accesskit(5000.0);
+    h.run();
+    let state = h.state();
+    let targets: Vec<&Action> = state
+        .actions
+        .iter()
+        .filter(|a| matches!(a, Action::TargetFps(_)))
+        .collect();
+    assert_eq!(
+        targets,
+        [&Action::TargetFps(Some(20.0)), &Action::TargetFps(None)]
+    );
+    let error = state.panel.error.clone().unwrap_or_default();
+    assert!(
+        error.contains("frame target") && error.contains("1000"),
+        "{error}"
+    );
+}

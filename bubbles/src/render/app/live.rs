@@ -4,6 +4,7 @@
 //! environment — builds the app anew (the window keeps its view and time).
 
 use super::*;
+use crate::reflections::frame_pacing::FramePacer;
 
 /// Whether `new` differs from `old` only in what [`BubblesApp::apply_live`] takes.
 pub fn live_change(old: &Scene, new: &Scene) -> bool {
@@ -47,5 +48,26 @@ impl BubblesApp {
         // at the next frame's time.
         self.set_time(self.stage.time);
         Ok(true)
+    }
+}
+
+impl BubblesApp {
+    /// Holds the adaptive captures to `fps` frames a second (`None`: the schedule's
+    /// share alone, as headless): the window's frame-time target
+    /// (`reflections/frame_pacing.rs`). What it has learnt of this machine is kept
+    /// when only the target changes.
+    pub fn pace_frames(&mut self, fps: Option<f32>) {
+        let kept = self.reflections.pacer;
+        self.reflections.pacer =
+            fps.map(|fps| kept.map_or(FramePacer::new(fps), |p| p.retargeted(fps)));
+    }
+
+    /// Tells the pacer the wall time of the last frame rendered, ms.
+    pub fn frame_measured(&mut self, ms: f32) {
+        let s = self.log.stats;
+        let estimated = s.main_view_ms_estimated + s.capture_ms_estimated;
+        if let Some(p) = self.reflections.pacer.as_mut() {
+            p.frame_done(ms, estimated);
+        }
     }
 }

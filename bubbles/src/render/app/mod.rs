@@ -115,6 +115,9 @@ pub struct FrameStats {
     pub capture_texels: u64,
     /// The captures' cost as `capture_cost.rs` estimates it from their counts, ms.
     pub capture_ms_estimated: f32,
+    /// What the window's frame-time target left the captures, ms by the cost model
+    /// (`None`: not paced, or the schedule did not run).
+    pub capture_cap_ms: Option<f32>,
     /// The main view's estimated cost the adaptive budget was a share of, ms (from
     /// last frame's counts; 0 when the schedule did not run).
     pub main_view_ms_estimated: f32,
