@@ -49,7 +49,7 @@ type RowSpec = (&'static str, &'static str, &'static str, Look, &'static str);
 /// The rows. The first four are the anchors every report needs; the rest answer the
 /// questions of `docs/reflections.md`, one knob each against `seed` (the report's
 /// scheme) or against `adaptive` (the default).
-pub const ROWS: [RowSpec; 24] = [
+pub const ROWS: [RowSpec; 23] = [
     (
         "reference",
         "reference",
@@ -169,13 +169,6 @@ pub const ROWS: [RowSpec; 24] = [
         "schedule.budget_share = 0.2",
         Look::Reference,
         "the window's least capture budget (its frame-time target's floor)",
-    ),
-    (
-        "adaptive-budget-0.3",
-        "adaptive",
-        "schedule.budget_share = 0.3",
-        Look::Reference,
-        "a capture budget between the window's floor and the default",
     ),
     (
         "adaptive-budget-0.5",

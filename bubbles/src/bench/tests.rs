@@ -204,7 +204,8 @@ fn configs_have_unique_names_and_the_four_anchors() {
         assert!(names.contains(anchor));
     }
     // Every row answers a question, and only cost rows (and the floor) change the look.
-    assert!(c.len() <= 22, "{} rows", c.len());
+    // (22 until the window's frame-rate target, whose least share has its row.)
+    assert!(c.len() <= 23, "{} rows", c.len());
     for config in &c {
         assert!(!config.question.is_empty(), "{}", config.name);
         if !config.scored() && config.name != "no-bubbles" {
