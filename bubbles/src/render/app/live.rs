@@ -1,7 +1,8 @@
 //! Settings a running app takes without being built again: what a frame reads as it
 //! draws (the exposure, the anti-aliasing, the mode, each bubble's film and wobble
-//! depth). Anything else — the reflections, the bubbles' number or places, the
-//! environment — builds the app anew (the window keeps its view and time).
+//! depth), and the window's frame-rate target, which holds the captures to the time a
+//! frame leaves them. Anything else — the reflections, the bubbles' number or places,
+//! the environment — builds the app anew (the window keeps its view and time).
 
 use super::*;
 use crate::reflections::frame_pacing::FramePacer;
