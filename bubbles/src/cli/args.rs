@@ -76,15 +76,23 @@ pub fn parse_sizes(s: &str) -> Result<Sizes, String> {
 /// The window's frame-rate target when none is given.
 pub const DEFAULT_TARGET_FPS: f32 = 30.0;
 
-/// A frame-rate target: 0 (none) ..= 1000 frames a second.
+/// A frame-rate target: 0 (none) ..= 1000 frames a second (`--target-fps`).
 pub fn parse_fps(s: &str) -> Result<f32, String> {
-    match s.trim().parse::<f32>() {
-        Ok(fps) if (0.0..=1000.0).contains(&fps) => Ok(fps),
-        _ => Err(format!(
+    let refused = || {
+        format!(
             "'{}' is not a frame rate from 0 (none) to 1000",
             framework::input_file::excerpt(s)
-        )),
-    }
+        )
+    };
+    s.trim()
+        .parse::<f32>()
+        .map_err(|_| refused())
+        .and_then(|fps| checked_fps(fps).ok_or_else(refused))
+}
+
+/// `fps` if it is a frame-rate target, 0 (none) ..= 1000 (the panel's field too).
+pub fn checked_fps(fps: f32) -> Option<f32> {
+    (0.0..=1000.0).contains(&fps).then_some(fps)
 }
 
 #[derive(Subcommand)]

@@ -80,16 +80,6 @@ pub struct FrameBudget {
     pub cap_ms: f32,
 }
 
-impl FrameBudget {
-    /// A frame that holds no frame rate (headless): the share alone.
-    pub fn unpaced(main_view_ms: f32) -> Self {
-        FrameBudget {
-            main_view_ms,
-            cap_ms: f32::INFINITY,
-        }
-    }
-}
-
 /// The faces to capture this frame (frame number `frame_index`; `budget`, what the
 /// adaptive policy's captures may spend), in capture order.
 ///
