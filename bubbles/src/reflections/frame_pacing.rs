@@ -15,7 +15,7 @@
 //! Headless renders are not paced: a scene renders the same image every time.
 
 /// The least share of the main view the captures keep under a frame-time target: the
-/// bench's `adaptive-budget-0.2` row (`docs/reflections.md`, *Holding a frame rate*).
+/// bench's `adaptive-budget-0.2` row (`docs/reflections.md`, *The window's least share*).
 pub const MIN_BUDGET_SHARE: f32 = 0.2;
 
 /// How much of each new frame's ratio the smoothed one takes (an exponential average
