@@ -623,11 +623,14 @@ fn the_window_survives_minimise_and_extreme_sizes() {
             "2",
             "--reflections",
             "every-frame",
+            "--target-fps",
+            "0",
             "--resize-script",
             script,
         ],
     );
     let out = text(&o);
+    assert!(out.contains("frame target: none"), "{out}");
     println!(
         "stress window resize {script}: {}",
         out.lines().last().unwrap_or("")
