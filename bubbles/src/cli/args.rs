@@ -78,21 +78,21 @@ pub const DEFAULT_TARGET_FPS: f32 = 30.0;
 
 /// A frame-rate target: 0 (none) ..= 1000 frames a second (`--target-fps`).
 pub fn parse_fps(s: &str) -> Result<f32, String> {
-    let refused = || {
-        format!(
-            "'{}' is not a frame rate from 0 (none) to 1000",
-            framework::input_file::excerpt(s)
-        )
-    };
-    s.trim()
-        .parse::<f32>()
-        .map_err(|_| refused())
-        .and_then(|fps| checked_fps(fps).ok_or_else(refused))
+    let typed = framework::input_file::excerpt(s);
+    let fps = s.trim().parse::<f32>().map_err(|_| refused_fps(&typed))?;
+    checked_fps(fps).map_err(|_| refused_fps(&typed))
 }
 
 /// `fps` if it is a frame-rate target, 0 (none) ..= 1000 (the panel's field too).
-pub fn checked_fps(fps: f32) -> Option<f32> {
-    (0.0..=1000.0).contains(&fps).then_some(fps)
+pub fn checked_fps(fps: f32) -> Result<f32, String> {
+    match (0.0..=1000.0).contains(&fps) {
+        true => Ok(fps),
+        false => Err(refused_fps(&fps.to_string())),
+    }
+}
+
+fn refused_fps(typed: &str) -> String {
+    format!("'{typed}' is not a frame rate from 0 (none) to 1000")
 }
 
 #[derive(Subcommand)]

@@ -249,10 +249,8 @@ impl Panel {
         let mut fps = shown.target_fps.unwrap_or(0.0);
         if number(ui, "frame target, fps (0: none)", &mut fps, 0.5).changed() {
             match crate::cli::args::checked_fps(fps) {
-                Some(fps) => actions.push(Action::TargetFps(Some(fps).filter(|&f| f > 0.0))),
-                None => {
-                    self.error = Some(format!("frame target: {fps} is not from 0 (none) to 1000"))
-                }
+                Ok(fps) => actions.push(Action::TargetFps(Some(fps).filter(|&f| f > 0.0))),
+                Err(e) => self.error = Some(format!("frame target: {e}")),
             }
         }
         let s = shown.stats;

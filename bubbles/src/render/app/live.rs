@@ -50,9 +50,7 @@ impl BubblesApp {
         self.set_time(self.stage.time);
         Ok(true)
     }
-}
 
-impl BubblesApp {
     /// Holds the adaptive captures to `fps` frames a second (`None`: the schedule's
     /// share alone, as headless): the window's frame-time target
     /// (`reflections/frame_pacing.rs`). What it has learnt of this machine is kept
