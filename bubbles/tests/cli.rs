@@ -304,7 +304,7 @@ fn frame_time_line(out: &str) -> (f64, f64, usize) {
 }
 
 #[test]
-fn render_stats_report_the_frame_time_and_the_passes_gpu_time() {
+fn render_stats_report_the_frame_time_and_the_time_of_each_pass() {
     let d = dir("frame-time");
     let out = d.join("f.png");
     let args = [
@@ -346,16 +346,32 @@ fn render_stats_report_the_frame_time_and_the_passes_gpu_time() {
     let o = bubbles(&[&["render", "--pass-times"][..], &args].concat());
     let t = text(&o);
     assert!(o.status.success(), "{t}");
-    let passes: Vec<(f64, &str)> = t
+    // Each line: the wall time, the GL timer's, the pass.
+    let passes: Vec<(f64, f64, &str)> = t
         .lines()
-        .skip_while(|l| !l.starts_with("GPU time by pass"))
+        .skip_while(|l| !l.starts_with("time by pass"))
         .skip(1)
         .take_while(|l| l.starts_with("  "))
         .map(|l| {
-            let (ms, name) = l.trim().split_once("  ").unwrap();
-            (ms.trim().parse().unwrap(), name.trim())
+            let (wall, rest) = l.trim().split_once("  ").unwrap();
+            let (timer, name) = rest.trim().split_once("  ").unwrap();
+            let ms = |s: &str| s.trim().parse::<f64>().unwrap();
+            (ms(wall), ms(timer), name.trim())
         })
         .collect();
+    let wall_sum = t
+        .lines()
+        .find(|l| l.starts_with("time by pass"))
+        .and_then(|l| l.split("(sum ").nth(1))
+        .and_then(|s| s.split(')').next())
+        .map(|s| s.parse::<f64>().unwrap())
+        .unwrap_or_else(|| panic!("no sum of the wall times: {t}"));
+    let listed: f64 = passes.iter().map(|p| p.0).sum();
+    // The sum is of the unrounded times; each line is rounded to 0.01 ms.
+    assert!(
+        (wall_sum - listed).abs() <= 0.05 + 0.005 * passes.len() as f64,
+        "{wall_sum} against {listed}: {t}"
+    );
     for pass in [
         "gbuffer",
         "composite",
@@ -364,7 +380,9 @@ fn render_stats_report_the_frame_time_and_the_passes_gpu_time() {
         "capture probe",
     ] {
         assert!(
-            passes.iter().any(|&(ms, n)| n == pass && ms > 0.0),
+            passes
+                .iter()
+                .any(|&(wall, timer, n)| n == pass && wall > 0.0 && timer >= 0.0),
             "{pass}: {t}"
         );
     }

@@ -98,8 +98,9 @@ pub const ESTIMATED_CAPTURES: &str = "capture probe (estimated)";
 /// The breakdown's row for the main view's estimated cost.
 pub const ESTIMATED_MAIN_VIEW: &str = "main view (estimated)";
 
-/// The GPU time per frame of each kind of pass for one configuration, from GL timer
-/// queries over (at most) ten frames after the warm-up; then what the adaptive
+/// The time per frame of each kind of pass for one configuration, by the wall clock
+/// between `glFinish`es (`pass_timer.rs`: on llvmpipe the GL timer queries are not a
+/// pass's cost) over (at most) ten frames after the warm-up; then what the adaptive
 /// schedule's cost model (`capture_cost.rs`) estimates from the same frames' counts for
 /// the captures and for the main view, per frame, named `… (estimated)`.
 pub fn pass_breakdown(
@@ -123,7 +124,11 @@ pub fn pass_breakdown(
         captures += app.stats().capture_ms_estimated as f64;
         main += app.stats().main_view_ms_estimated as f64;
     }
-    let mut times = app.pass_times();
+    let mut times: Vec<(String, f64)> = app
+        .pass_times()
+        .into_iter()
+        .map(|t| (t.kind, t.wall_ms))
+        .collect();
     if main > 0.0 {
         let n = frames.max(1) as f64;
         times.push((ESTIMATED_CAPTURES.into(), captures / n));

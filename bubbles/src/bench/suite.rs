@@ -282,7 +282,7 @@ fn breakdown(
         }
     }
     let mut md = format!(
-        "### Where the time goes, scene `{}` (GPU ms per frame by pass, GL timer queries)\n\n| pass |",
+        "### Where the time goes, scene `{}` (ms per frame by pass, wall clock between glFinishes)\n\n| pass |",
         bench.name
     );
     for config in &chosen {

@@ -231,8 +231,9 @@ pub struct RenderArgs {
     /// and the frame time (median and p95 of the frames after the first).
     #[arg(long)]
     pub stats: bool,
-    /// Print the GPU time of each kind of pass, per frame, over the frames after the
-    /// first (GL timer queries; they serialise the frame, so its frame time is higher).
+    /// Print the time of each kind of pass, per frame, over the frames after the first:
+    /// by the wall clock between glFinishes, and by GL timer queries (both serialise the
+    /// frame, so its frame time is higher)
     #[arg(long)]
     pub pass_times: bool,
     /// Write each capture's wall time and counts, and each frame's, to this CSV (for

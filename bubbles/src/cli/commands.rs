@@ -14,6 +14,7 @@ use crate::reflections::frame_pacing::MIN_BUDGET_SHARE;
 use crate::render::app::BubblesApp;
 use crate::render::memory;
 use crate::render::mode::RenderMode;
+use crate::render::pass_timer::PassTime;
 use crate::Error;
 use framework::frame_times::{FrameSummary, FrameTimes};
 use framework::output_file::{commit_all, OutputFile};
@@ -295,18 +296,22 @@ pub fn render(args: &RenderArgs) -> Result<(), Error> {
     Ok(())
 }
 
-/// GPU time per frame by kind of pass, largest first, and their sum.
-fn print_pass_times(times: &[(String, f64)]) {
+/// Time per frame by kind of pass, largest first by the wall clock, and the sums.
+fn print_pass_times(times: &[PassTime]) {
     if times.is_empty() {
-        println!("GPU time by pass: no frame after the first (give --frames 2 or more)");
+        println!("time by pass: no frame after the first (give --frames 2 or more)");
         return;
     }
     let mut sorted = times.to_vec();
-    sorted.sort_by(|a, b| b.1.total_cmp(&a.1));
-    let total: f64 = times.iter().map(|(_, ms)| ms).sum();
-    println!("GPU time by pass, ms per frame (sum {total:.1}):");
-    for (pass, ms) in sorted {
-        println!("  {ms:8.2}  {pass}");
+    sorted.sort_by(|a, b| b.wall_ms.total_cmp(&a.wall_ms));
+    let wall: f64 = times.iter().map(|t| t.wall_ms).sum();
+    let timer: f64 = times.iter().map(|t| t.timer_ms).sum();
+    println!(
+        "time by pass, ms per frame: wall clock between glFinishes (sum {wall:.1}), \
+         GL timer query (sum {timer:.1}; on llvmpipe not the pass's cost: pass_timer.rs)"
+    );
+    for t in sorted {
+        println!("  {:8.2}  {:8.2}  {}", t.wall_ms, t.timer_ms, t.kind);
     }
 }
 

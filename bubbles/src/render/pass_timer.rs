@@ -1,15 +1,22 @@
-//! The GPU time of each frame-graph pass, from GL timer queries (`GL_TIME_ELAPSED`,
-//! core since GL 3.3; llvmpipe implements them): what a frame's time goes to.
+//! The time of each frame-graph pass: what a frame's time goes to, by two clocks.
 //!
-//! One query per executed pass, begun before the pass and ended after it (passes do not
-//! nest, so neither do the queries), read back once the frame is done. Times are summed
-//! by kind: the probe number is dropped, so `capture probe 3` counts as `capture probe`.
+//! Each pass is bracketed by `glFinish`, and timed both by the wall clock from the
+//! finish before it to the finish after it, and by a GL timer query (`GL_TIME_ELAPSED`,
+//! core since GL 3.3) begun and ended inside the same bracket. Passes do not nest, so
+//! neither do the brackets. Times are summed by kind: the probe number is dropped, so
+//! `capture probe 3` counts as `capture probe`.
 //!
-//! Each query is bracketed by `glFinish`. llvmpipe bins a pass's draws and rasterises
-//! them when something forces it — typically the next pass binding another target or
-//! sampling this one's — so without the finish a pass's work was counted in the next
-//! pass's query: the first breakdowns had the main view's composite, a full-screen
-//! triangle, at 40–56 ms of a 320×180 frame, which was the G-buffer's rasterisation.
+//! Why two clocks. On a GPU the timer query is the pass's own GPU time, and the wall
+//! time adds the CPU's submission and the finish's round trip. On llvmpipe, whose
+//! rasteriser runs on the CPU and whose `glFinish` returns when it is done, the wall
+//! time is what the pass cost — the command stream's processing (vertex shading and
+//! binning run on the calling thread) included, where its timer queries can miss most
+//! of a pass: the seeded bench scene's bubble pass (`off`, 640×360) read 29.7 ms by the
+//! timer and 32.1 by the wall clock, and with its cube-map lookup taken out 1.6 ms by
+//! the timer and 27.2 by the wall clock (docs/notebook.md, "tenth pass"). So the wall
+//! time is the one printed first and the one the panel and the bench use; the timer is
+//! kept beside it, for a GPU.
+//!
 //! The finishes serialise the frame, so a timed frame is a little slower than an untimed
 //! one; the bench times frames in runs without this timer.
 
@@ -17,15 +24,50 @@ use crate::render::app::BubblesApp;
 use framework::render::PassObserver;
 use framework::Gl;
 use glow::HasContext;
+use std::time::Instant;
+
+/// One kind of pass's time: in one frame, or its mean over frames.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PassTime {
+    /// The kind (`capture probe`, `bubbles`, …).
+    pub kind: String,
+    /// Milliseconds by the wall clock between the `glFinish`es around the pass.
+    pub wall_ms: f64,
+    /// Milliseconds by the GL timer query (0 for a pass whose query could not be made).
+    pub timer_ms: f64,
+}
+
+/// A pass timed in this frame: its name, when it began, its query.
+struct Running {
+    name: String,
+    began: Instant,
+    wall_ms: Option<f64>,
+    query: Option<glow::Query>,
+}
 
 /// Times passes; sums them by kind over the frames it saw.
 pub struct PassTimer {
     gl: Gl,
-    running: Vec<(String, glow::Query)>,
-    totals: Vec<(String, f64)>,
+    running: Vec<Running>,
+    totals: Vec<PassTime>,
     /// The last frame's times by kind.
-    last: Vec<(String, f64)>,
+    last: Vec<PassTime>,
     frames: u32,
+}
+
+/// Adds `ms` of `kind` to `times` (a new entry at the end for a kind not seen yet).
+fn add(times: &mut Vec<PassTime>, kind: &str, wall_ms: f64, timer_ms: f64) {
+    match times.iter_mut().find(|t| t.kind == kind) {
+        Some(t) => {
+            t.wall_ms += wall_ms;
+            t.timer_ms += timer_ms;
+        }
+        None => times.push(PassTime {
+            kind: kind.to_string(),
+            wall_ms,
+            timer_ms,
+        }),
+    }
 }
 
 /// `capture probe 3` → `capture probe`.
@@ -50,37 +92,38 @@ impl PassTimer {
     /// Waits for the frame's queries and adds their times to the totals.
     pub fn end_frame(&mut self) {
         self.last.clear();
-        for (name, query) in self.running.drain(..) {
-            let ns = unsafe {
+        for pass in self.running.drain(..) {
+            let timer_ms = pass.query.map_or(0.0, |query| unsafe {
                 let ns = self.gl.get_query_parameter_u64(query, glow::QUERY_RESULT);
                 self.gl.delete_query(query);
-                ns
+                ns as f64 / 1e6
+            });
+            // A pass whose `after` never came (it failed) is left out.
+            let Some(wall_ms) = pass.wall_ms else {
+                continue;
             };
-            let kind = pass_kind(&name);
-            let ms = ns as f64 / 1e6;
-            match self.last.iter_mut().find(|(k, _)| *k == kind) {
-                Some((_, total)) => *total += ms,
-                None => self.last.push((kind.clone(), ms)),
-            }
-            match self.totals.iter_mut().find(|(k, _)| *k == kind) {
-                Some((_, total)) => *total += ms,
-                None => self.totals.push((kind, ms)),
-            }
+            let kind = pass_kind(&pass.name);
+            add(&mut self.last, &kind, wall_ms, timer_ms);
+            add(&mut self.totals, &kind, wall_ms, timer_ms);
         }
         self.frames += 1;
     }
 
-    /// The last frame's milliseconds by pass kind, in the order they ran.
-    pub fn last_frame(&self) -> &[(String, f64)] {
+    /// The last frame's times by pass kind, in the order they ran.
+    pub fn last_frame(&self) -> &[PassTime] {
         &self.last
     }
 
-    /// Mean milliseconds per frame of each pass kind, in the order first seen.
-    pub fn per_frame(&self) -> Vec<(String, f64)> {
+    /// Mean times per frame of each pass kind, in the order first seen.
+    pub fn per_frame(&self) -> Vec<PassTime> {
         let n = self.frames.max(1) as f64;
         self.totals
             .iter()
-            .map(|(k, t)| (k.clone(), t / n))
+            .map(|t| PassTime {
+                kind: t.kind.clone(),
+                wall_ms: t.wall_ms / n,
+                timer_ms: t.timer_ms / n,
+            })
             .collect()
     }
 }
@@ -88,22 +131,33 @@ impl PassTimer {
 impl PassObserver<BubblesApp> for PassTimer {
     fn before(&mut self, _: &mut BubblesApp, name: &str) {
         unsafe {
-            // Finish what earlier passes queued, so this query times this pass alone.
+            // Finish what earlier passes queued, so this pass is timed alone.
             self.gl.finish();
-            // A query that cannot be made leaves the pass untimed rather than failing it.
-            if let Ok(query) = self.gl.create_query() {
+            // A query that cannot be made leaves the timer's column at 0 rather than
+            // failing the pass.
+            let query = self.gl.create_query().ok();
+            if let Some(query) = query {
                 self.gl.begin_query(glow::TIME_ELAPSED, query);
-                self.running.push((name.to_string(), query));
             }
+            self.running.push(Running {
+                name: name.to_string(),
+                began: Instant::now(),
+                wall_ms: None,
+                query,
+            });
         }
     }
 
     fn after(&mut self, _: &mut BubblesApp, name: &str) {
-        if self.running.last().is_some_and(|(n, _)| n == name) {
-            unsafe {
-                // Make the driver do this pass's binned work inside its own query.
-                self.gl.finish();
-                self.gl.end_query(glow::TIME_ELAPSED)
+        let Some(pass) = self.running.last_mut().filter(|p| p.name == name) else {
+            return;
+        };
+        unsafe {
+            // Make the driver do this pass's binned work inside its own bracket.
+            self.gl.finish();
+            pass.wall_ms = Some(pass.began.elapsed().as_secs_f64() * 1e3);
+            if pass.query.is_some() {
+                self.gl.end_query(glow::TIME_ELAPSED);
             }
         }
     }
@@ -111,8 +165,10 @@ impl PassObserver<BubblesApp> for PassTimer {
 
 impl Drop for PassTimer {
     fn drop(&mut self) {
-        for (_, query) in self.running.drain(..) {
-            unsafe { self.gl.delete_query(query) }
+        for pass in self.running.drain(..) {
+            if let Some(query) = pass.query {
+                unsafe { self.gl.delete_query(query) }
+            }
         }
     }
 }

@@ -1,5 +1,5 @@
 //! The last seconds of frame times the panel graphs: each frame's wall time and, while
-//! the pass timers run, the sum of its passes' GPU times.
+//! the pass timers run, the sum of its passes' times (wall clock, `pass_timer.rs`).
 
 use std::collections::VecDeque;
 
@@ -11,8 +11,8 @@ pub const SECONDS: f32 = 5.0;
 pub struct Sample {
     /// Wall time from the frame before, ms.
     pub frame_ms: f32,
-    /// Its passes' GPU time, ms, when they were timed.
-    pub gpu_ms: Option<f32>,
+    /// Its passes' time, ms, when they were timed.
+    pub passes_ms: Option<f32>,
 }
 
 /// The frames of the last [`SECONDS`].
@@ -67,9 +67,9 @@ impl FrameHistory {
         Spread::of(self.samples.iter().map(|s| s.frame_ms).collect())
     }
 
-    /// The GPU times' median and 95th percentile, over the frames that were timed.
-    pub fn gpu(&self) -> Option<Spread> {
-        Spread::of(self.samples.iter().filter_map(|s| s.gpu_ms).collect())
+    /// The timed passes' sums: median and 95th percentile, over the frames that were timed.
+    pub fn passes(&self) -> Option<Spread> {
+        Spread::of(self.samples.iter().filter_map(|s| s.passes_ms).collect())
     }
 }
 
@@ -82,10 +82,10 @@ mod tests {
         let mut h = FrameHistory::default();
         assert_eq!(h.frame(), None);
         for i in 0..1000 {
-            let gpu_ms = (i % 2 == 0).then_some(5.0);
+            let passes_ms = (i % 2 == 0).then_some(5.0);
             h.push(Sample {
                 frame_ms: 10.0 + (i % 20) as f32,
-                gpu_ms,
+                passes_ms,
             });
         }
         let span: f32 = h.samples().map(|s| s.frame_ms).sum();
@@ -95,10 +95,10 @@ mod tests {
         );
         let f = h.frame().unwrap();
         assert!((19.0..=20.0).contains(&f.median) && f.p95 >= 28.0, "{f:?}");
-        assert_eq!(h.gpu().unwrap().median, 5.0);
+        assert_eq!(h.passes().unwrap().median, 5.0);
         h.push(Sample {
             frame_ms: f32::NAN,
-            gpu_ms: None,
+            passes_ms: None,
         });
         assert!(h.frame().unwrap().median.is_finite());
     }

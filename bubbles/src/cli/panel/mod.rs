@@ -26,6 +26,7 @@ use crate::reflections::settings::{FaceSize, Schedule, PRESETS};
 use crate::render::app::{live_change, FrameStats};
 use crate::render::memory;
 use crate::render::mode::RenderMode;
+use crate::render::pass_timer::PassTime;
 use egui::{DragValue, Ui};
 use framework::render::Antialias;
 use framework::window::egui;
@@ -38,8 +39,8 @@ pub struct Shown<'a> {
     pub scene: &'a Scene,
     /// The last frame's counts.
     pub stats: FrameStats,
-    /// The last frame's GPU time by pass, ms, when the pass timers run.
-    pub passes: &'a [(String, f64)],
+    /// The last frame's time by pass, when the pass timers run.
+    pub passes: &'a [PassTime],
     /// The memory the app planned at start, bytes.
     pub memory_estimate: u64,
     /// The fly camera's speed, units a second.
@@ -58,7 +59,7 @@ pub enum Action {
     CameraSpeed(f32),
     /// Hold the frame rate at this many frames a second (`None`: no target).
     TargetFps(Option<f32>),
-    /// Time every pass on the GPU (true) or stop.
+    /// Time every pass (true) or stop.
     TimePasses(bool),
     /// Write the running scene here.
     Save(PathBuf),
@@ -100,13 +101,13 @@ impl Panel {
         }
     }
 
-    /// Adds a frame to the graph: its wall time and, when timed, its passes' GPU time.
-    pub fn frame_done(&mut self, frame_ms: f32, passes: &[(String, f64)]) {
-        let gpu = (self.time_passes && !passes.is_empty())
-            .then(|| passes.iter().map(|(_, ms)| *ms as f32).sum());
+    /// Adds a frame to the graph: its wall time and, when timed, its passes'.
+    pub fn frame_done(&mut self, frame_ms: f32, passes: &[PassTime]) {
+        let passes_ms = (self.time_passes && !passes.is_empty())
+            .then(|| passes.iter().map(|t| t.wall_ms as f32).sum());
         self.history.push(Sample {
             frame_ms,
-            gpu_ms: gpu,
+            passes_ms,
         });
     }
 
@@ -198,21 +199,25 @@ impl Panel {
         let fps = frame.map_or(0.0, |s| 1000.0 / s.median.max(1e-3));
         ui.label(format!("frame {} · {fps:.1} fps", spread(frame)));
         if self.time_passes {
-            ui.label(format!("GPU {}", spread(self.history.gpu())));
+            ui.label(format!("passes {}", spread(self.history.passes())));
         }
-        let points = |gpu: bool| {
+        let points = |passes: bool| {
             let mut t = 0.0;
             let mut out = Vec::new();
             for s in self.history.samples() {
                 t += s.frame_ms as f64 / 1e3;
-                let y = if gpu { s.gpu_ms } else { Some(s.frame_ms) };
+                let y = if passes {
+                    s.passes_ms
+                } else {
+                    Some(s.frame_ms)
+                };
                 if let Some(y) = y {
                     out.push([t, y as f64]);
                 }
             }
             out
         };
-        let (frame_line, gpu_line) = (points(false), points(true));
+        let (frame_line, passes_line) = (points(false), points(true));
         egui_plot::Plot::new("frame times")
             .height(90.0)
             .include_y(0.0)
@@ -224,24 +229,31 @@ impl Panel {
             .legend(egui_plot::Legend::default())
             .show(ui, |plot| {
                 plot.line(egui_plot::Line::new("frame", frame_line));
-                if !gpu_line.is_empty() {
-                    plot.line(egui_plot::Line::new("GPU", gpu_line));
+                if !passes_line.is_empty() {
+                    plot.line(egui_plot::Line::new("passes", passes_line));
                 }
             });
         if ui
             .checkbox(
                 &mut self.time_passes,
-                "time passes on the GPU (serialises the frame)",
+                "time each pass (serialises the frame)",
             )
             .changed()
         {
             actions.push(Action::TimePasses(self.time_passes));
         }
         if self.time_passes && !shown.passes.is_empty() {
+            // The wall clock between glFinishes, then the GL timer (pass_timer.rs says
+            // why both).
             egui::Grid::new("passes").striped(true).show(ui, |ui| {
-                for (name, ms) in shown.passes {
-                    ui.label(name);
-                    ui.label(format!("{ms:.2} ms"));
+                ui.label("pass");
+                ui.label("wall");
+                ui.label("GL timer");
+                ui.end_row();
+                for t in shown.passes {
+                    ui.label(&t.kind);
+                    ui.label(format!("{:.2} ms", t.wall_ms));
+                    ui.label(format!("{:.2} ms", t.timer_ms));
                     ui.end_row();
                 }
             });

@@ -3,6 +3,7 @@
 //! and the rendered image; and the helpers that render a run of frames.
 
 use super::*;
+use crate::render::pass_timer::PassTime;
 
 impl BubblesApp {
     /// The world.
@@ -149,8 +150,9 @@ impl BubblesApp {
         Ok(backdrop.read_rgba8(0)?)
     }
 
-    /// From now on, time every pass on the GPU (GL timer queries; each frame then waits
-    /// for its queries, so use it for a breakdown, not for frame times).
+    /// From now on, time every pass, by the wall clock between `glFinish`es and by GL
+    /// timer queries (`pass_timer.rs`; the finishes serialise each frame, so use it for
+    /// a breakdown, not for frame times).
     pub fn time_passes(&mut self) {
         if self.log.pass_timer.is_none() {
             self.log.pass_timer = Some(crate::render::pass_timer::PassTimer::new(
@@ -180,8 +182,8 @@ impl BubblesApp {
         self.log.pass_timer = None;
     }
 
-    /// The last frame's GPU milliseconds by kind of pass (empty when not timing).
-    pub fn last_pass_times(&self) -> Vec<(String, f64)> {
+    /// The last frame's times by kind of pass (empty when not timing).
+    pub fn last_pass_times(&self) -> Vec<PassTime> {
         self.log
             .pass_timer
             .as_ref()
@@ -194,9 +196,8 @@ impl BubblesApp {
         self.gpu.renderer.forget_state();
     }
 
-    /// Mean GPU milliseconds per frame of each kind of pass, since
-    /// [`BubblesApp::time_passes`].
-    pub fn pass_times(&self) -> Vec<(String, f64)> {
+    /// Mean times per frame of each kind of pass, since [`BubblesApp::time_passes`].
+    pub fn pass_times(&self) -> Vec<PassTime> {
         self.log
             .pass_timer
             .as_ref()

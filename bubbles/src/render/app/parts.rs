@@ -92,7 +92,7 @@ pub(crate) struct Images {
 pub(crate) struct FrameLog {
     pub stats: FrameStats,
     pub report: FrameReport,
-    /// With `time_passes`: the GPU time of every pass.
+    /// With `time_passes`: the time of every pass (`pass_timer.rs`).
     pub pass_timer: Option<PassTimer>,
     /// With `time_captures`: each capture's wall time since last taken.
     pub capture_timing: Option<Vec<CaptureTiming>>,
