@@ -3,7 +3,9 @@
 // from that description. It runs after deferred shading and needs no extra samples:
 //
 // 1. Luma contrast: a pixel whose 4-neighbourhood spans less than EDGE_THRESHOLD of its
-//    brightest luma (or EDGE_THRESHOLD_MIN in the dark) is not on an edge: kept.
+//    brightest luma (or EDGE_THRESHOLD_MIN in the dark) is not on an edge: kept. It is
+//    discarded: the pass copied the image into its target first (framework
+//    render/antialias.rs), and on llvmpipe only a discard stops the rest of the shader.
 // 2. Orientation: second differences down the three columns against along the three
 //    rows of the 3x3 neighbourhood say whether the edge runs horizontally or vertically.
 // 3. Side: of the two neighbours across the edge, the one with the larger luma step is
@@ -73,8 +75,7 @@ void main()
     float hi = max(m, max(max(n, s), max(e, w)));
     float range = hi - lo;
     if (range < max(EDGE_THRESHOLD_MIN, hi * EDGE_THRESHOLD)) {
-        Color = vec4(centre, 1.0);
-        return;
+        discard;
     }
     float ne = luma_of(clamp(p + up + right, ivec2(0), last));
     float sw = luma_of(clamp(p - up - right, ivec2(0), last));

@@ -2,10 +2,17 @@
 //! Lottes 2009), run on the tone-mapped image. MSAA does not combine with a G-buffer
 //! lit per pixel without per-sample shading; a post-process filter works on any image,
 //! at the cost of one full-screen pass.
+//!
+//! The pass copies the image into its target first and then draws only the pixels on
+//! an edge: the others `discard`, and keep the copy, which is what the filter would have
+//! written there (its own texel). On llvmpipe a pixel that leaves by `return` still runs
+//! the whole shader under a mask, while a SIMD group whose pixels have all discarded
+//! stops; the window's look at 640×360 spent 5.7–9.8 ms in the pass and 1.1–1.7 with the
+//! edge work edited out (docs/notebook.md, "tenth pass").
 
 use super::{Draw, Renderer};
 use crate::resources::{Pipeline, RenderState};
-use crate::{Gl, Result, ShaderProgram, SourceDir, Texture, Uniforms};
+use crate::{Gl, RenderTarget, Result, ShaderProgram, SourceDir, Uniforms};
 use std::fmt;
 use std::rc::Rc;
 use std::str::FromStr;
@@ -72,11 +79,15 @@ impl Fxaa {
         })
     }
 
-    /// Draws `ldr` (a tone-mapped image with linear filtering, the size of the open
-    /// pass's target) anti-aliased into the open pass.
-    pub fn apply(&self, r: &mut Renderer, ldr: &Rc<Texture>) -> Result<()> {
+    /// Draws `ldr`'s image (tone-mapped, its first colour texture with linear
+    /// filtering, the size of the open pass's target) anti-aliased into the open pass.
+    pub fn apply(&self, r: &mut Renderer, ldr: &RenderTarget) -> Result<()> {
+        let texture = ldr.color_texture(0).ok_or_else(|| {
+            crate::Error::Gl(format!("FXAA: '{}' has no colour texture", ldr.name()))
+        })?;
+        r.copy_colour_from(ldr);
         let mut u = Uniforms::new();
-        u.set("Ldr", ldr.clone());
+        u.set("Ldr", texture.clone());
         r.apply_pipeline(&self.pipeline);
         r.apply_uniforms(&u);
         r.draw(Draw::fullscreen())?;

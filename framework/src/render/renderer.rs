@@ -52,6 +52,8 @@ pub struct Renderer {
     pipeline: Option<Rc<Pipeline>>,
     uniforms: Uniforms,
     in_pass: bool,
+    /// The open pass's framebuffer (`None`: the window's).
+    target: Option<glow::Framebuffer>,
     size: (u32, u32),
     /// A VAO with no attributes, for [`Draw::Vertices`] (a core profile needs some VAO
     /// bound to draw).
@@ -73,6 +75,7 @@ impl Renderer {
             pipeline: None,
             uniforms: Uniforms::new(),
             in_pass: false,
+            target: None,
             size: (0, 0),
             empty_vao,
             stats: DrawStats::default(),
@@ -98,6 +101,7 @@ impl Renderer {
             PassTarget::Target(t) => (Some(t.raw()), (t.width(), t.height())),
         };
         self.size = (width, height);
+        self.target = fbo;
         let gl = &self.gl;
         unsafe {
             gl.bind_framebuffer(glow::FRAMEBUFFER, fbo);
@@ -129,6 +133,41 @@ impl Renderer {
                 gl.disable(glow::SCISSOR_TEST);
                 gl.clear(mask);
             }
+        }
+    }
+
+    /// Copies `source`'s first colour attachment, texel for texel, into the open pass's
+    /// target (a framebuffer blit: no program, no blending, and no colour mask apply).
+    ///
+    /// # Panics
+    /// Outside a pass, or if `source` is not the open target's size.
+    pub fn copy_colour_from(&mut self, source: &crate::RenderTarget) {
+        assert!(self.in_pass, "copy_colour_from outside a pass");
+        let (w, h) = self.size;
+        assert_eq!(
+            (source.width(), source.height()),
+            (w, h),
+            "copy_colour_from: '{}' is not the target's size",
+            source.name()
+        );
+        let gl = &self.gl;
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(source.raw()));
+            gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            let (w, h) = (w as i32, h as i32);
+            gl.blit_framebuffer(
+                0,
+                0,
+                w,
+                h,
+                0,
+                0,
+                w,
+                h,
+                glow::COLOR_BUFFER_BIT,
+                glow::NEAREST,
+            );
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, self.target);
         }
     }
 

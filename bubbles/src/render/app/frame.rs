@@ -404,11 +404,10 @@ impl BubblesApp {
                 PassTarget::Target(self.images.image.as_ref().expect("made when declared"))
             }
         };
-        let source = self.images.tonemapped.as_ref().expect("made when declared");
-        let ldr = source.color_texture(0).expect("colour").clone();
+        let ldr = self.images.tonemapped.as_ref().expect("made when declared");
         self.gpu.renderer.begin_pass(target, ClearAction::LOAD);
         let fxaa = self.images.fxaa.as_ref().expect("loaded when declared");
-        fxaa.apply(&mut self.gpu.renderer, &ldr)?;
+        fxaa.apply(&mut self.gpu.renderer, ldr)?;
         self.gpu.renderer.end_pass();
         Ok(())
     }
