@@ -47,39 +47,54 @@ pub fn clean_up_on_signal() -> Result<()> {
     })
 }
 
-/// A temporary file listed in [`STAGED`] while it lives.
+/// A temporary file listed in [`STAGED`] while it exists.
+///
+/// The list's lock is held from before the file is made until it is listed, and from
+/// before it is renamed or deleted until it is no longer listed: the signal handler takes
+/// the same lock, so it never runs between the two and misses a file (a `kill` landing
+/// just after the file appeared left it behind, now and then).
 struct Temporary(Option<tempfile::NamedTempFile>);
 
+fn staged_list() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+    STAGED.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 impl Temporary {
-    fn new(file: tempfile::NamedTempFile) -> Self {
-        let mut staged = STAGED.lock().unwrap_or_else(|e| e.into_inner());
+    /// Makes the file with `make` and lists it, as one step for the signal handler.
+    fn create(
+        make: impl FnOnce() -> std::io::Result<tempfile::NamedTempFile>,
+    ) -> std::io::Result<Self> {
+        let mut staged = staged_list();
+        let file = make()?;
         staged.push(file.path().to_path_buf());
-        Temporary(Some(file))
+        Ok(Temporary(Some(file)))
     }
 
     fn file(&mut self) -> &mut tempfile::NamedTempFile {
         self.0.as_mut().expect("present until taken")
     }
 
-    /// The file, no longer listed (it is about to be renamed into place).
-    fn take(mut self) -> tempfile::NamedTempFile {
+    /// Hands the file to `rename` (which moves it into place, or fails and drops it,
+    /// which deletes it) and unlists it, as one step for the signal handler.
+    fn rename<T>(mut self, rename: impl FnOnce(tempfile::NamedTempFile) -> T) -> T {
+        let mut staged = staged_list();
         let file = self.0.take().expect("present until taken");
-        unlist(file.path());
-        file
+        let path = file.path().to_path_buf();
+        let done = rename(file);
+        staged.retain(|p| *p != path);
+        done
     }
 }
 
 impl Drop for Temporary {
     fn drop(&mut self) {
-        if let Some(file) = &self.0 {
-            unlist(file.path());
+        if let Some(file) = self.0.take() {
+            let mut staged = staged_list();
+            let path = file.path().to_path_buf();
+            drop(file); // deletes it
+            staged.retain(|p| *p != path);
         }
     }
-}
-
-fn unlist(path: &Path) {
-    let mut staged = STAGED.lock().unwrap_or_else(|e| e.into_inner());
-    staged.retain(|p| p != path);
 }
 
 /// A path checked for writing. Cheap to keep until the output is ready.
@@ -193,14 +208,15 @@ impl OutputFile {
     }
 
     fn temporary(&self) -> std::io::Result<Temporary> {
-        tempfile::Builder::new()
-            .prefix(".out-")
-            .suffix(".tmp")
-            .rand_bytes(8)
-            // 0666 less the umask for a new file, as any program would create it.
-            .permissions(Permissions::from_mode(0o666))
-            .tempfile_in(self.folder())
-            .map(Temporary::new)
+        Temporary::create(|| {
+            tempfile::Builder::new()
+                .prefix(".out-")
+                .suffix(".tmp")
+                .rand_bytes(8)
+                // 0666 less the umask for a new file, as any program would create it.
+                .permissions(Permissions::from_mode(0o666))
+                .tempfile_in(self.folder())
+        })
     }
 
     fn io_error(&self, what: &str, e: impl std::fmt::Display) -> Error {
@@ -268,10 +284,9 @@ impl Staged {
     pub fn commit(self) -> Result<()> {
         let output = self.output;
         self.tmp
-            .take()
-            .persist(&output.target)
-            .map(drop)
-            .map_err(|e| output.io_error("cannot rename into place", e.error))
+            // A failed rename's file is dropped (deleted) inside: under the lock.
+            .rename(|file| file.persist(&output.target).map(drop).map_err(|e| e.error))
+            .map_err(|e| output.io_error("cannot rename into place", e))
     }
 
     /// Like [`Staged::commit`], but fails instead of replacing a file that appeared at
@@ -279,10 +294,12 @@ impl Staged {
     pub fn commit_new(self) -> Result<()> {
         let output = self.output;
         self.tmp
-            .take()
-            .persist_noclobber(&output.target)
-            .map(drop)
-            .map_err(|e| output.io_error("cannot create", e.error))
+            .rename(|file| {
+                file.persist_noclobber(&output.target)
+                    .map(drop)
+                    .map_err(|e| e.error)
+            })
+            .map_err(|e| output.io_error("cannot create", e))
     }
 }
 
