@@ -188,6 +188,9 @@ impl Demo {
             _ => PathBuf::from("."),
         };
         let text = write::to_toml(&self.running_scene(), &folder);
+        // The whole frame, the part under the panel too (the next frame's render sets
+        // what is seen again).
+        self.app.shade_only(None);
         let frame = self
             .app
             .render(Output::Image)
@@ -379,6 +382,13 @@ impl WindowApp for Demo {
     }
 
     fn render(&mut self, context: &GlContext, size: (u32, u32)) -> Result<()> {
+        // What the panel covers is not shaded, but for a screenshot (F5), which is the
+        // whole frame without the panel.
+        let seen = self
+            .panel
+            .leaves_visible(size)
+            .filter(|_| !self.screenshot_due);
+        self.app.shade_only(seen);
         self.app
             .render(Output::Screen(size.0, size.1))
             .map_err(|e| framework::Error::Invalid {
@@ -430,6 +440,7 @@ impl WindowApp for Demo {
         }
         if let Some(out) = self.config.final_screenshot.take() {
             let size = self.size;
+            self.app.shade_only(None);
             if size.0 > 0 && size.1 > 0 && self.app.render(Output::Screen(size.0, size.1)).is_ok() {
                 save_screenshot(context, size, out.path(), false);
             }

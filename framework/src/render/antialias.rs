@@ -60,6 +60,12 @@ impl FromStr for Antialias {
     }
 }
 
+/// How far from a pixel FXAA reads, in pixels: its search along an edge reaches 20.5
+/// texels each way (`shaders/framework/fxaa.fs`, `SEARCH_STEPS`), its last sample half a
+/// texel across, and its neighbourhood one; rounded up with a margin. A region shaded
+/// this much wider than what is seen is anti-aliased there as the whole image would be.
+pub const FXAA_REACH: u32 = 24;
+
 /// The FXAA pass.
 pub struct Fxaa {
     pipeline: Rc<Pipeline>,

@@ -18,7 +18,7 @@ mod pass;
 mod renderer;
 mod views;
 
-pub use antialias::{Antialias, Fxaa};
+pub use antialias::{Antialias, Fxaa, FXAA_REACH};
 pub use camera_view::CameraView;
 pub use cube_capture::{CaptureAt, CaptureMode, CubeCapture, LookupMaps, Refresh};
 pub use cube_downsample::{CubeDownsample, DownsampleTargets, MAX_DOWNSAMPLED_MAPS};

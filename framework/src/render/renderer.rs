@@ -54,6 +54,9 @@ pub struct Renderer {
     in_pass: bool,
     /// The open pass's framebuffer (`None`: the window's).
     target: Option<glow::Framebuffer>,
+    /// The region the passes begun from now on draw and clear, `[x, y, width, height]`
+    /// (the scissor test; `None`: the whole target).
+    clip: Option<[i32; 4]>,
     size: (u32, u32),
     /// A VAO with no attributes, for [`Draw::Vertices`] (a core profile needs some VAO
     /// bound to draw).
@@ -76,6 +79,7 @@ impl Renderer {
             uniforms: Uniforms::new(),
             in_pass: false,
             target: None,
+            clip: None,
             size: (0, 0),
             empty_vao,
             stats: DrawStats::default(),
@@ -129,11 +133,27 @@ impl Renderer {
                 gl.clear_stencil(0);
                 mask |= glow::DEPTH_BUFFER_BIT | glow::STENCIL_BUFFER_BIT;
             }
+            match self.clip {
+                Some([x, y, w, h]) => {
+                    gl.enable(glow::SCISSOR_TEST);
+                    gl.scissor(x, y, w, h);
+                }
+                None => gl.disable(glow::SCISSOR_TEST),
+            }
             if mask != 0 {
-                gl.disable(glow::SCISSOR_TEST);
                 gl.clear(mask);
             }
         }
+    }
+
+    /// Limits the passes begun from now on to `region` (`x, y, width, height` in pixels
+    /// from the bottom left; the scissor test: draws, clears and copies outside it leave
+    /// the target as it was), or lets them cover their whole target again (`None`). For
+    /// a frame part of which is hidden (the window's panel): what nobody sees is not
+    /// shaded.
+    pub fn clip_passes(&mut self, region: Option<(u32, u32, u32, u32)>) {
+        let int = |v: u32| v.min(i32::MAX as u32) as i32;
+        self.clip = region.map(|(x, y, w, h)| [int(x), int(y), int(w), int(h)]);
     }
 
     /// Copies `source`'s first colour attachment, texel for texel, into the open pass's
@@ -179,11 +199,15 @@ impl Renderer {
         assert!(self.in_pass, "end_pass without begin_pass");
         self.in_pass = false;
         self.pipeline = None;
+        if self.clip.is_some() {
+            // Nothing between passes (a blit, a mipmap) is clipped.
+            unsafe { self.gl.disable(glow::SCISSOR_TEST) }
+        }
     }
 
     /// Someone else drew with the context (the window's panel): the state this renderer
     /// last applied is unknown, so the next pipeline sets all of it again, and the
-    /// scissor test it never uses is off.
+    /// scissor test is off (a pass sets it again: `clip_passes`).
     pub fn forget_state(&mut self) {
         self.applied_state = None;
         unsafe { self.gl.disable(glow::SCISSOR_TEST) }

@@ -23,7 +23,7 @@ mod tests;
 
 use crate::cli::scene::Scene;
 use crate::reflections::settings::{FaceSize, Schedule, PRESETS};
-use crate::render::app::{live_change, FrameStats};
+use crate::render::app::{live_change, FrameStats, Region};
 use crate::render::memory;
 use crate::render::mode::RenderMode;
 use crate::render::pass_timer::PassTime;
@@ -83,6 +83,10 @@ pub struct Panel {
     draft: Option<Scene>,
     history: FrameHistory,
     time_passes: bool,
+    /// How far from the window's left edge the panel reached when last shown, pixels;
+    /// `None` while a button is held (the panel may be being resized: the next frame's
+    /// edge is not known).
+    covers: Option<u32>,
 }
 
 impl Panel {
@@ -98,6 +102,7 @@ impl Panel {
             draft: None,
             history: FrameHistory::default(),
             time_passes: false,
+            covers: None,
         }
     }
 
@@ -114,7 +119,7 @@ impl Panel {
     /// The panel's widgets for this frame; what the user did.
     pub fn show(&mut self, root: &mut Ui, shown: &Shown) -> Vec<Action> {
         let mut actions = Vec::new();
-        egui::Panel::left("bubbles panel")
+        let panel = egui::Panel::left("bubbles panel")
             .default_size(290.0)
             .resizable(true)
             .show(root, |ui| {
@@ -122,7 +127,20 @@ impl Panel {
                     self.contents(ui, shown, &mut actions);
                 });
             });
+        let (held, scale) = root
+            .ctx()
+            .input(|i| (i.pointer.any_down(), i.pixels_per_point));
+        let right = panel.response.rect.max.x * scale;
+        self.covers = (!held && right.is_finite()).then(|| right.max(0.0).ceil() as u32);
         actions
+    }
+
+    /// The part of a window of `size` pixels the panel leaves visible, as the app's
+    /// `shade_only` takes it, while the panel is open; `None` where the whole window
+    /// is seen, or where the panel's edge is not known.
+    pub fn leaves_visible(&self, size: (u32, u32)) -> Option<Region> {
+        let covers = self.covers.filter(|_| self.open)?.min(size.0);
+        Some((covers, 0, size.0 - covers, size.1))
     }
 
     fn contents(&mut self, ui: &mut Ui, shown: &Shown, actions: &mut Vec<Action>) {

@@ -135,3 +135,24 @@ fn the_frame_target_reaches_the_demo_and_an_impossible_one_is_refused() {
         "{error}"
     );
 }
+
+#[test]
+fn the_panel_says_how_much_of_the_window_it_leaves_visible() {
+    // Nothing is known before the panel was shown.
+    let unshown = Panel::new(true, PathBuf::from("saved.toml"));
+    assert_eq!(unshown.leaves_visible((420, 1400)), None);
+    let mut h = harness();
+    h.run();
+    let (x, y, w, height) = h.state().panel.leaves_visible((420, 1400)).unwrap();
+    // Its default width (290 points at one pixel a point) and a few pixels of frame.
+    assert!((290..320).contains(&x), "the panel reaches {x} px");
+    assert_eq!((y, x + w, height), (0, 420, 1400));
+    // A window narrower than the panel is all covered.
+    assert_eq!(
+        h.state().panel.leaves_visible((200, 100)),
+        Some((200, 0, 0, 100))
+    );
+    // Closed, it covers nothing.
+    h.state_mut().panel.open = false;
+    assert_eq!(h.state().panel.leaves_visible((420, 1400)), None);
+}

@@ -65,6 +65,16 @@ impl BubblesApp {
             .collect()
     }
 
+    /// From the next frame on, shades only what of the output is seen, `region` (`x, y,
+    /// width, height` in pixels from the bottom left), for the part of a window its
+    /// panel covers: the main view's passes leave the rest as it was, but for the few
+    /// pixels around the region FXAA reads. The region is then what a whole frame shows
+    /// there, bit for bit (a GL test); the captures are whole. `None` (the default): all
+    /// of it.
+    pub fn shade_only(&mut self, region: Option<Region>) {
+        self.images.seen = region;
+    }
+
     /// Renders one frame at the current time into `output`.
     pub fn render(&mut self, output: Output) -> Result<(), Error> {
         self.gpu.renderer.reset_stats();
@@ -127,7 +137,8 @@ impl BubblesApp {
         let mut g = FrameGraph::new();
         let scene = g.import::<SceneData>("scene");
         let (bound, reflections) = self.declare_reflections(&mut g, scene, &probes);
-        let (frame, hdr) = self.declare_main_view(&mut g, scene, view)?;
+        let clip = self.clip();
+        let (frame, hdr) = self.declare_main_view(&mut g, scene, view, clip)?;
         let f = frame.clone();
         let with_bubbles = g.add_pass(
             "bubbles",
@@ -139,10 +150,41 @@ impl BubblesApp {
                 b.read(hdr);
                 b.write(hdr)
             },
-            move |app: &mut BubblesApp| app.draw_main_bubbles(&view, f.ensure_hdr()?),
+            move |app: &mut BubblesApp| {
+                app.clipped(clip, |app| app.draw_main_bubbles(&view, f.ensure_hdr()?))
+            },
         );
         self.declare_output(&mut g, with_bubbles, output, frame)?;
         Ok(g)
+    }
+
+    /// The region the main view's passes shade: what [`shade_only`] said is seen, and
+    /// around it as far as FXAA reads, so that what is seen is what a whole frame shows.
+    ///
+    /// [`shade_only`]: BubblesApp::shade_only
+    fn clip(&self) -> Option<Region> {
+        let (x, y, w, h) = self.images.seen?;
+        let reach = match self.antialias() {
+            Antialias::Fxaa => framework::render::FXAA_REACH,
+            Antialias::None => 0,
+        };
+        let (width, height) = self.images.size;
+        let (x0, y0) = (x.saturating_sub(reach), y.saturating_sub(reach));
+        let x1 = x.saturating_add(w).saturating_add(reach).min(width);
+        let y1 = y.saturating_add(h).saturating_add(reach).min(height);
+        Some((x0, y0, x1.saturating_sub(x0), y1.saturating_sub(y0)))
+    }
+
+    /// Runs a main-view pass limited to `clip`; the passes after it are whole again.
+    fn clipped(
+        &mut self,
+        clip: Option<Region>,
+        pass: impl FnOnce(&mut Self) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        self.gpu.renderer.clip_passes(clip);
+        let done = pass(self);
+        self.gpu.renderer.clip_passes(None);
+        done
     }
 
     /// The captures: first fills of empty maps (without bubbles), then the due faces of
@@ -205,6 +247,7 @@ impl BubblesApp {
         g: &mut Graph,
         scene: Handle<SceneData>,
         view: CameraView,
+        clip: Option<Region>,
     ) -> Result<(Rc<FrameTargets>, Handle<Hdr>), Error> {
         let frame = self
             .gpu
@@ -224,14 +267,16 @@ impl BubblesApp {
                 b.create::<GBuffer>("gbuffer")
             },
             move |app: &mut BubblesApp| {
-                let views = Views::One(&view);
-                Ok(app.gpu.deferred.gbuffer_pass(
-                    &mut app.gpu.renderer,
-                    &app.stage.world,
-                    views,
-                    &[],
-                    &f,
-                )?)
+                app.clipped(clip, |app| {
+                    let views = Views::One(&view);
+                    Ok(app.gpu.deferred.gbuffer_pass(
+                        &mut app.gpu.renderer,
+                        &app.stage.world,
+                        views,
+                        &[],
+                        &f,
+                    )?)
+                })
             },
         );
         let f = frame.clone();
@@ -242,15 +287,17 @@ impl BubblesApp {
                 b.create::<Hdr>("hdr")
             },
             move |app: &mut BubblesApp| {
-                let out = f.ensure_hdr()?;
-                let views = Views::One(&view);
-                Ok(app.gpu.deferred.composite_pass(
-                    &mut app.gpu.renderer,
-                    views,
-                    &f,
-                    &lights,
-                    out,
-                )?)
+                app.clipped(clip, |app| {
+                    let out = f.ensure_hdr()?;
+                    let views = Views::One(&view);
+                    Ok(app.gpu.deferred.composite_pass(
+                        &mut app.gpu.renderer,
+                        views,
+                        &f,
+                        &lights,
+                        out,
+                    )?)
+                })
             },
         );
         if self.images.wants_backdrop {
@@ -284,6 +331,7 @@ impl BubblesApp {
         if matches!(output, Output::Image) && self.images.image.is_none() {
             self.images.image = Some(self.rgba8_target("bubbles output")?);
         }
+        let clip = self.clip();
         if self.antialias() == Antialias::None {
             g.add_pass(
                 "tonemap",
@@ -292,7 +340,11 @@ impl BubblesApp {
                     let image = b.create::<OutputImage>("output");
                     b.present(image)
                 },
-                move |app: &mut BubblesApp| app.tonemap_into(Destination::Output(output), &frame),
+                move |app: &mut BubblesApp| {
+                    app.clipped(clip, |app| {
+                        app.tonemap_into(Destination::Output(output), &frame)
+                    })
+                },
             );
             return Ok(());
         }
@@ -308,7 +360,11 @@ impl BubblesApp {
                 b.read(with_bubbles);
                 b.create::<OutputImage>("tone-mapped")
             },
-            move |app: &mut BubblesApp| app.tonemap_into(Destination::Tonemapped, &frame),
+            move |app: &mut BubblesApp| {
+                app.clipped(clip, |app| {
+                    app.tonemap_into(Destination::Tonemapped, &frame)
+                })
+            },
         );
         g.add_pass(
             "antialias",
@@ -317,7 +373,7 @@ impl BubblesApp {
                 let image = b.create::<OutputImage>("output");
                 b.present(image)
             },
-            move |app: &mut BubblesApp| app.antialias_into(output),
+            move |app: &mut BubblesApp| app.clipped(clip, |app| app.antialias_into(output)),
         );
         Ok(())
     }

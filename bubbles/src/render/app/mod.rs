@@ -61,6 +61,7 @@ pub use loading::{
     film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient,
     load_wobble_program, wobble_uniforms, BubblePipelines, BubbleVariant, DrawnSurface,
 };
+pub use parts::Region;
 use parts::{BubbleSet, FrameLog, Gpu, Images, Stage};
 pub use physical::MAX_GLINTS;
 
@@ -194,6 +195,7 @@ impl BubblesApp {
             backdrop: None,
             tonemapped: None,
             fxaa: None,
+            seen: None,
         };
         let mut app = BubblesApp {
             scene,

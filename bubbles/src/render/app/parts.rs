@@ -73,6 +73,9 @@ pub(crate) struct BubbleSet {
     pub forced_lod: Option<usize>,
 }
 
+/// A rectangle of the output in pixels: x, y (from the bottom left), width, height.
+pub type Region = (u32, u32, u32, u32);
+
 /// The frame's size and the targets its images go through.
 pub(crate) struct Images {
     pub size: (u32, u32),
@@ -85,6 +88,8 @@ pub(crate) struct Images {
     /// With anti-aliasing: the tone-mapped image it reads, and its pass.
     pub tonemapped: Option<RenderTarget>,
     pub fxaa: Option<Fxaa>,
+    /// The part of the output anyone sees (`BubblesApp::shade_only`); `None`: all of it.
+    pub seen: Option<Region>,
 }
 
 /// What the last frame did.
