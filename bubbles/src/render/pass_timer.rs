@@ -2,8 +2,10 @@
 //!
 //! Each pass is bracketed by `glFinish`, and timed both by the wall clock from the
 //! finish before it to the finish after it, and by a GL timer query (`GL_TIME_ELAPSED`,
-//! core since GL 3.3) begun and ended inside the same bracket. Passes do not nest, so
-//! neither do the brackets. Times are summed by kind: the probe number is dropped, so
+//! core since GL 3.3) begun and ended inside the same bracket. The finishes make either
+//! clock the pass's own: llvmpipe rasterises a pass's draws when something forces it,
+//! and without them the G-buffer's work was counted in the composite's. Passes do not
+//! nest, so neither do the brackets. Times are summed by kind: the probe number is dropped, so
 //! `capture probe 3` counts as `capture probe`.
 //!
 //! Why two clocks. On a GPU the timer query is the pass's own GPU time, and the wall

@@ -157,7 +157,8 @@ impl Renderer {
     }
 
     /// Copies `source`'s first colour attachment, texel for texel, into the open pass's
-    /// target (a framebuffer blit: no program, no blending, and no colour mask apply).
+    /// target (a framebuffer blit: no program, blending or colour mask applies; the
+    /// pass's clip does).
     ///
     /// # Panics
     /// Outside a pass, or if `source` is not the open target's size.
