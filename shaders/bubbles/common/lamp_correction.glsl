@@ -41,10 +41,11 @@ uniform int LampRowNow;
 
 // How the light of the lamps on the surface patch of radius `patch` at p toward `eye`
 // changed from history row `then` to row `now`. A lamp that did not change adds
-// nothing and is not shaded (the same numbers in both rows).
+// nothing (the same numbers in both rows).
 vec3 lamps_change(int now, int then, vec3 n, vec3 p, float patch, vec3 eye, vec4 albedo_spec)
 {
     vec3 change = vec3(0.0);
+    vec3 v = normalize(eye - p);
     for (int i = 0; i < LampCount; ++i) {
         vec4 at_now = texelFetch(LampHistory, ivec2(2 * i, now), 0);
         vec4 at_then = texelFetch(LampHistory, ivec2(2 * i, then), 0);
@@ -53,8 +54,8 @@ vec3 lamps_change(int now, int then, vec3 n, vec3 p, float patch, vec3 eye, vec4
         if (at_now == at_then && color_now == color_then) {
             continue;
         }
-        change += point_light_over(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_now.xyz, color_now, at_now.w, patch)
-            - point_light_over(n, p, eye, albedo_spec.rgb, albedo_spec.a, at_then.xyz, color_then, at_then.w, patch);
+        change += point_light_toward(n, p, v, albedo_spec.rgb, albedo_spec.a, at_now.xyz, color_now, at_now.w, patch)
+            - point_light_toward(n, p, v, albedo_spec.rgb, albedo_spec.a, at_then.xyz, color_then, at_then.w, patch);
     }
     return change;
 }

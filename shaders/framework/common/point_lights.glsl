@@ -16,6 +16,7 @@ uniform float LightRadius[MAX_LIGHTS];
 vec3 point_lights(vec3 n, vec3 p, vec3 eye, vec4 albedo_spec)
 {
     vec3 lit = vec3(0.0);
+    vec3 v = normalize(eye - p);
     for (int i = 0; i < LightCount; ++i) {
         // A light whose rectangle only shares this pixel's tile adds nothing: its
         // falloff is zero from its radius on.
@@ -23,7 +24,7 @@ vec3 point_lights(vec3 n, vec3 p, vec3 eye, vec4 albedo_spec)
         if (dot(to_light, to_light) >= LightRadius[i] * LightRadius[i]) {
             continue;
         }
-        lit += point_light(n, p, eye, albedo_spec.rgb, albedo_spec.a, LightPosition[i], LightColor[i], LightRadius[i]);
+        lit += point_light_toward(n, p, v, albedo_spec.rgb, albedo_spec.a, LightPosition[i], LightColor[i], LightRadius[i], 0.0);
     }
     return lit;
 }
