@@ -84,8 +84,9 @@ pub struct Panel {
     history: FrameHistory,
     time_passes: bool,
     /// How far from the window's left edge the panel reached when last shown, pixels;
-    /// `None` while a button is held (the panel may be being resized: the next frame's
-    /// edge is not known).
+    /// `None` while one of its widgets has the pointer (it may be its edge, being
+    /// dragged: the next frame's edge is not known). A drag in the view (looking
+    /// around) keeps it.
     covers: Option<u32>,
 }
 
@@ -127,11 +128,10 @@ impl Panel {
                     self.contents(ui, shown, &mut actions);
                 });
             });
-        let (held, scale) = root
-            .ctx()
-            .input(|i| (i.pointer.any_down(), i.pixels_per_point));
-        let right = panel.response.rect.max.x * scale;
-        self.covers = (!held && right.is_finite()).then(|| right.max(0.0).ceil() as u32);
+        let ctx = root.ctx();
+        let right = panel.response.rect.max.x * ctx.pixels_per_point();
+        let resizing = ctx.egui_is_using_pointer();
+        self.covers = (!resizing && right.is_finite()).then(|| right.max(0.0).ceil() as u32);
         actions
     }
 

@@ -156,3 +156,29 @@ fn the_panel_says_how_much_of_the_window_it_leaves_visible() {
     h.state_mut().panel.open = false;
     assert_eq!(h.state().panel.leaves_visible((420, 1400)), None);
 }
+
+#[test]
+fn a_drag_in_the_view_keeps_the_panels_edge_and_dragging_the_edge_forgets_it() {
+    let mut h = harness();
+    h.run();
+    let known = h.state().panel.leaves_visible((420, 1400));
+    let (x, ..) = known.unwrap();
+    // Looking around: a drag that starts in the view, right of the panel.
+    h.hover_at(egui::pos2(400.0, 700.0));
+    h.drag_at(egui::pos2(400.0, 700.0));
+    h.hover_at(egui::pos2(380.0, 690.0));
+    h.run();
+    assert_eq!(h.state().panel.leaves_visible((420, 1400)), known);
+    h.drop_at(egui::pos2(380.0, 690.0));
+    h.run();
+    // The panel's own edge, being dragged: where it will be is not known.
+    let edge = egui::pos2(x as f32 - 1.0, 700.0);
+    h.hover_at(edge);
+    h.drag_at(edge);
+    h.hover_at(egui::pos2(x as f32 - 40.0, 700.0));
+    h.run();
+    assert_eq!(h.state().panel.leaves_visible((420, 1400)), None);
+    h.drop_at(egui::pos2(x as f32 - 40.0, 700.0));
+    h.run();
+    assert!(h.state().panel.leaves_visible((420, 1400)).is_some());
+}
