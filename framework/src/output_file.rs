@@ -34,7 +34,7 @@ static STAGED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 /// outputs as they were, with nothing beside them. Call once, early in `main`.
 pub fn clean_up_on_signal() -> Result<()> {
     ctrlc::set_handler(|| {
-        let staged = STAGED.lock().unwrap_or_else(|e| e.into_inner());
+        let staged = staged_list();
         for path in staged.iter() {
             let _ = std::fs::remove_file(path);
         }
