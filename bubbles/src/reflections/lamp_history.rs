@@ -3,18 +3,18 @@
 //! by lighting its surface with the lamps of now and of then, so the shader needs the
 //! lamps as they were in every frame a face still in use was captured in.
 //!
-//! A ring of [`HISTORY`] (`LAMP_HISTORY_FRAMES`) frames, one row each, kept on the CPU in absolute coordinates
-//! (the world is stored relative to the eye, which moves) and uploaded each frame
-//! relative to the eye of now, as one RGBA32F texture: 2 × [`MAX_CORRECTED_LAMPS`]
-//! texels a row (position and range; colour × intensity), 128 KiB in all. A face older
-//! than the ring is not corrected (its row is gone); the schedule captures a face in
-//! use long before (in the bench's steady state a face's age is some ten frames).
+//! A ring of [`HISTORY`] (`LAMP_HISTORY_FRAMES`) frames, one row each, kept on the CPU in
+//! absolute coordinates (the world is stored relative to the eye, which moves). The
+//! bubble program gets them as uniforms relative to the eye of now: this frame's lamps
+//! (`LampNow`, for every bubble) and, per bubble, the lamps of each face's capture
+//! (`LampThen`). They were a texture, one row a frame, until the shader's four fetches a
+//! lamp turned out to cost a quarter of the correction on llvmpipe (docs/notebook.md,
+//! "eleventh pass"). A face older than the ring is not corrected (its row is gone); the
+//! schedule captures a face in use long before (in the bench's steady state a face's age
+//! is some ten frames).
 
 use super::settings::MAX_CORRECTED_LAMPS;
-use crate::Error;
-use framework::{Texture, TextureFormat};
-use glam::{DVec3, Vec3};
-use std::rc::Rc;
+use glam::{DVec3, Vec3, Vec4};
 
 /// Frames the table remembers.
 const HISTORY: u32 = crate::reflections::settings::LAMP_HISTORY_FRAMES;
@@ -22,12 +22,9 @@ const HISTORY: u32 = crate::reflections::settings::LAMP_HISTORY_FRAMES;
 /// One lamp in one frame: absolute position, colour × intensity, range.
 pub type LampState = (DVec3, Vec3, f32);
 
-/// The lamps of the last [`HISTORY`] frames and the texture that holds them.
+/// The lamps of the last [`HISTORY`] frames.
 pub struct LampHistory {
     rows: Vec<Vec<LampState>>,
-    texture: Rc<Texture>,
-    /// The table's bytes, kept so a frame's upload allocates nothing.
-    bytes: Vec<u8>,
     /// When a lamp last changed.
     changes: LastChange,
 }
@@ -61,64 +58,106 @@ impl LastChange {
     }
 }
 
+/// The lamp correction's uniforms for one bubble's map: per face whether it is
+/// corrected, and the lamps of its capture (`FaceCorrected`, `LampThen`).
+pub struct FaceLamps {
+    /// 1 for a face captured in an earlier frame the history still holds, else 0.
+    pub corrected: [f32; 6],
+    /// Face f's lamp i at `2 (f · count + i)` and the next entry, as [`LampHistory::now`]
+    /// gives them.
+    pub then: Vec<Vec4>,
+}
+
+impl FaceLamps {
+    /// No face corrected (a map without lookup maps, or none captured yet).
+    pub fn none() -> Self {
+        FaceLamps {
+            corrected: [0.0; 6],
+            then: Vec::new(),
+        }
+    }
+}
+
+impl Default for LampHistory {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl LampHistory {
     /// An empty history (every row without lamps).
-    pub fn new(gl: &framework::Gl) -> Result<Self, Error> {
-        let width = 2 * MAX_CORRECTED_LAMPS as u32;
-        let texture = Texture::empty(gl, width, HISTORY, TextureFormat::Rgba32F)?;
-        texture.set_filter(framework::resources::Filter::Nearest);
-        Ok(LampHistory {
+    pub fn new() -> Self {
+        LampHistory {
             rows: vec![Vec::new(); HISTORY as usize],
-            texture: Rc::new(texture),
-            bytes: Vec::new(),
             changes: LastChange::default(),
-        })
-    }
-
-    /// The table (what the bubble program samples as `LampHistory`).
-    pub fn texture(&self) -> &Rc<Texture> {
-        &self.texture
+        }
     }
 
     /// The row of frame `frame`.
-    pub fn row(frame: u64) -> u32 {
-        (frame % HISTORY as u64) as u32
+    fn row(frame: u64) -> usize {
+        (frame % HISTORY as u64) as usize
     }
 
-    /// The row of a face captured in `captured` as seen in frame `now`, `None` when it
-    /// has been overwritten since.
-    pub fn row_of_capture(captured: u64, now: u64) -> Option<u32> {
-        (now.saturating_sub(captured) < HISTORY as u64).then(|| Self::row(captured))
+    /// Whether frame `captured`, seen in frame `now`, is still in the ring.
+    fn remembers(captured: u64, now: u64) -> bool {
+        now.saturating_sub(captured) < HISTORY as u64
     }
 
     /// Whether the correction has anything to do for a face captured in frame
     /// `captured`, seen in frame `now`: a lamp changed after its capture, and its row is
     /// still in the table (an older face is not corrected at all).
     pub fn changed_since(&self, captured: u64, now: u64) -> bool {
-        Self::row_of_capture(captured, now).is_some() && self.changes.after(captured)
+        Self::remembers(captured, now) && self.changes.after(captured)
     }
 
-    /// Records the lamps of frame `frame` and uploads the table relative to `eye`.
-    pub fn record(&mut self, frame: u64, lamps: Vec<LampState>, eye: DVec3) -> Result<(), Error> {
+    /// Records the lamps of frame `frame` (at most [`MAX_CORRECTED_LAMPS`] are
+    /// corrected; the app checks at start-up that they fit).
+    pub fn record(&mut self, frame: u64, lamps: Vec<LampState>) {
         self.changes.record(frame, &lamps);
-        self.rows[Self::row(frame) as usize] = lamps;
-        self.bytes.clear();
-        for row in &self.rows {
-            for i in 0..MAX_CORRECTED_LAMPS {
-                // An unused slot is a black lamp (it adds nothing).
-                let texels = match row.get(i) {
-                    Some(&(at, color, radius)) => {
-                        let at = (at - eye).as_vec3();
-                        [at.x, at.y, at.z, radius, color.x, color.y, color.z, 0.0]
-                    }
-                    None => [0.0; 8],
-                };
-                self.bytes
-                    .extend(texels.iter().flat_map(|v| v.to_ne_bytes()));
+        self.rows[Self::row(frame)] = lamps;
+    }
+
+    /// How many lamps frame `frame` had, as the shader loops over them (`LampCount`).
+    pub fn count(&self, frame: u64) -> usize {
+        self.rows[Self::row(frame)].len().min(MAX_CORRECTED_LAMPS)
+    }
+
+    /// Frame `now`'s lamps relative to `eye`, two entries each (`LampNow`).
+    pub fn now(&self, now: u64, eye: DVec3) -> Vec<Vec4> {
+        let mut out = Vec::with_capacity(2 * self.count(now));
+        self.push_row(&mut out, now, now, eye);
+        out
+    }
+
+    /// The lamps of the faces captured in `captured` (per face, `None`: never), seen in
+    /// frame `now` from `eye`.
+    pub fn faces(&self, captured: [Option<u64>; 6], now: u64, eye: DVec3) -> FaceLamps {
+        let corrected =
+            captured.map(|c| c.is_some_and(|c| c != now && Self::remembers(c, now)) as u8 as f32);
+        let mut then = Vec::with_capacity(12 * self.count(now));
+        for (f, c) in captured.iter().enumerate() {
+            match c {
+                &Some(c) if corrected[f] != 0.0 => self.push_row(&mut then, c, now, eye),
+                // Never read (the face is not corrected): the slots keep their place.
+                _ => then.resize(then.len() + 2 * self.count(now), Vec4::ZERO),
             }
         }
-        self.texture.write(&self.bytes)?;
-        Ok(())
+        FaceLamps { corrected, then }
+    }
+
+    /// Appends the first `count(now)` lamps of frame `frame`'s row relative to `eye`: a
+    /// lamp that row lacks is black (it adds nothing).
+    fn push_row(&self, out: &mut Vec<Vec4>, frame: u64, now: u64, eye: DVec3) {
+        let row = &self.rows[Self::row(frame)];
+        for i in 0..self.count(now) {
+            match row.get(i) {
+                Some(&(at, color, radius)) => {
+                    out.push((at - eye).as_vec3().extend(radius));
+                    out.push(color.extend(0.0));
+                }
+                None => out.extend([Vec4::ZERO; 2]),
+            }
+        }
     }
 }
 
@@ -145,5 +184,46 @@ mod tests {
         assert!(changes.after(6), "a lamp added is a change");
         changes.record(8, &[]);
         assert!(changes.after(7), "and so is one taken away");
+    }
+
+    #[test]
+    fn each_face_gets_the_lamps_of_its_capture_relative_to_the_eye_of_now() {
+        let lamp = |x: f64| (DVec3::new(x, 1.0, 0.0), Vec3::new(1.0, 2.0, 3.0), 4.0);
+        let mut h = LampHistory::new();
+        for frame in 0..=300 {
+            // Two lamps until frame 299, which has one.
+            let lamps = match frame {
+                299.. => vec![lamp(frame as f64)],
+                _ => vec![lamp(frame as f64), lamp(-(frame as f64))],
+            };
+            h.record(frame, lamps);
+        }
+        let eye = DVec3::new(10.0, 0.0, 0.0);
+        let now = h.now(300, eye);
+        assert_eq!(h.count(300), 1);
+        assert_eq!(
+            now,
+            vec![
+                Vec4::new(290.0, 1.0, 0.0, 4.0),
+                Vec4::new(1.0, 2.0, 3.0, 0.0)
+            ]
+        );
+        // Face 0 this frame, 1 a frame ago, 2 too old for the ring, 3 never, 4 and 5
+        // ten frames ago.
+        let faces = h.faces(
+            [Some(300), Some(299), Some(20), None, Some(290), Some(290)],
+            300,
+            eye,
+        );
+        assert_eq!(faces.corrected, [0.0, 1.0, 0.0, 0.0, 1.0, 1.0]);
+        // Two entries a face (one lamp now), every face keeping its place.
+        assert_eq!(faces.then.len(), 12);
+        assert_eq!(faces.then[2], Vec4::new(289.0, 1.0, 0.0, 4.0));
+        assert_eq!(faces.then[8], Vec4::new(280.0, 1.0, 0.0, 4.0));
+        assert_eq!(
+            faces.then[0],
+            Vec4::ZERO,
+            "a face not corrected is never read"
+        );
     }
 }

@@ -3,11 +3,10 @@
 //! record of each face; and a probe's map re-made at a new size.
 
 use super::captures::Surroundings;
-use super::lamp_history::LampHistory;
+use super::lamp_history::FaceLamps;
 use super::probe::Probe;
-use super::settings::MAX_CORRECTED_LAMPS;
 use super::state::Reflections;
-use crate::render::app::draw::{new_capture, set_lookup_maps, CapturedFace, NO_FACES};
+use crate::render::app::draw::{new_capture, set_lookup_maps, CapturedFaces};
 use crate::render::memory::{self, MemoryEstimate};
 use crate::Error;
 use framework::render::CaptureMode;
@@ -70,7 +69,12 @@ impl Reflections {
             let lookup = self.probes[q].capture.lookup_maps();
             self.lamps_changed[i] = lookup.is_some() && self.lamps_changed_since(ctx, q);
             if let Some(g) = ctx.stage.world.geometry_mut(b.node) {
-                set_lookup_maps(&mut g.uniforms, (&cube, lookup), &faces, correct_lamps);
+                set_lookup_maps(
+                    &mut g.uniforms,
+                    (&cube, lookup),
+                    Some(&faces),
+                    correct_lamps,
+                );
                 g.uniforms
                     .set("Reflection", cube)
                     .set("ProbeOffset", offsets);
@@ -134,7 +138,7 @@ impl Reflections {
             if let Some(g) = ctx.stage.world.geometry_mut(node) {
                 g.uniforms.set("Reflection", capture.cube_map().clone());
                 let maps = (capture.cube_map(), capture.lookup_maps());
-                set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
+                set_lookup_maps(&mut g.uniforms, maps, None, kind.1);
             }
         }
         self.probes[p].replace_capture(capture);
@@ -160,12 +164,11 @@ impl Reflections {
                 )
             })
             .collect();
-        let count = lamps.len().min(MAX_CORRECTED_LAMPS);
-        history.record(ctx.stage.frame_index, lamps, ctx.stage.eye)?;
+        let frame = ctx.stage.frame_index;
+        history.record(frame, lamps);
         let p = &ctx.bubbles.program;
-        p.set_uniform("LampHistory", history.texture().clone());
-        p.set_uniform("LampCount", count as i32);
-        p.set_uniform("LampRowNow", LampHistory::row(ctx.stage.frame_index) as i32);
+        p.set_uniform("LampNow", history.now(frame, ctx.stage.eye));
+        p.set_uniform("LampCount", history.count(frame) as i32);
         Ok(())
     }
 
@@ -184,15 +187,16 @@ impl Reflections {
     }
 
     /// Probe `p`'s faces as the lamp correction needs them: where each was captured
-    /// (relative to the eye) and its row in the history.
-    pub(super) fn captured_faces(&self, ctx: &Surroundings, p: usize) -> [CapturedFace; 6] {
+    /// (relative to the eye), whether it is corrected and the lamps of its capture.
+    pub(super) fn captured_faces(&self, ctx: &Surroundings, p: usize) -> CapturedFaces {
         let probe = &self.probes[p];
-        let frames = probe.capture_frames();
-        let eyes = probe.capture_eyes();
-        std::array::from_fn(|f| {
-            let eye = eyes[f]?;
-            let row = frames[f].and_then(|c| LampHistory::row_of_capture(c, ctx.stage.frame_index));
-            Some(((eye - ctx.stage.eye).as_vec3(), row))
-        })
+        let eyes = probe
+            .capture_eyes()
+            .map(|e| e.map_or(Vec3::ZERO, |e| (e - ctx.stage.eye).as_vec3()));
+        let lamps = match &self.lamp_history {
+            Some(h) => h.faces(probe.capture_frames(), ctx.stage.frame_index, ctx.stage.eye),
+            None => FaceLamps::none(),
+        };
+        CapturedFaces { eyes, lamps }
     }
 }

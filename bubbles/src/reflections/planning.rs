@@ -6,7 +6,7 @@ use super::capture_cost::{main_view_ms, MainViewLoad};
 use super::captures::{lights_reaching, Surroundings};
 use super::schedule::{due_faces, FrameBudget, ProbeView};
 use super::state::Reflections;
-use crate::render::app::draw::{set_lookup_maps, NO_FACES};
+use crate::render::app::draw::set_lookup_maps;
 use crate::Error;
 use framework::CubeFace;
 use glam::Vec3;
@@ -96,7 +96,7 @@ impl Reflections {
                 if let Some(g) = ctx.stage.world.geometry_mut(b.node) {
                     g.uniforms.set("Reflection", map.clone());
                     // No lookup maps: the sky's map holds everything.
-                    set_lookup_maps(&mut g.uniforms, (&map, None), &NO_FACES, correct_lamps);
+                    set_lookup_maps(&mut g.uniforms, (&map, None), None, correct_lamps);
                 }
             }
             self.map_ready = vec![true; ctx.bubbles.list.len()];

@@ -167,8 +167,8 @@ pub const ADAPTIVE_ERROR_BUDGET: f32 = 0.004;
 /// the default had when issue 27 asked for speed (0.0166 / 0.0194) on both scenes
 /// (`docs/reflections.md`, *Today's results*).
 pub const ADAPTIVE_BUDGET_SHARE: f32 = 0.6;
-/// The most lights the lamp correction takes (its table's width:
-/// `reflections/lamp_history.rs`).
+/// The most lights the lamp correction takes (the size of the bubble program's lamp
+/// arrays, `LampNow` and `LampThen`: `reflections/lamp_history.rs`).
 pub const MAX_CORRECTED_LAMPS: usize = 16;
 /// The frames of lamps the lamp correction remembers: a face older than this is not
 /// corrected (`reflections/lamp_history.rs`).

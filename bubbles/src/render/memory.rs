@@ -145,12 +145,6 @@ impl MemoryEstimate {
         if scene.render.antialias == Some(framework::render::Antialias::Fxaa) {
             e.add(format!("anti-aliasing input {w}x{h}"), w * h * 4);
         }
-        if r.corrections.lamps {
-            // `reflections/lamp_history.rs`: RGBA32F, two texels a lamp, a row a frame.
-            use crate::reflections::settings::{LAMP_HISTORY_FRAMES, MAX_CORRECTED_LAMPS};
-            let (lamps, rows) = (MAX_CORRECTED_LAMPS as u64, LAMP_HISTORY_FRAMES as u64);
-            e.add("the lamps of the last frames".into(), 2 * lamps * rows * 16);
-        }
         if probes > 0 {
             e.add(
                 format!("{probes} cube maps at {first}² with mip levels"),

@@ -7,8 +7,8 @@
 // (framework `CubeCapture::with_lookup_maps`, shaders/framework/deferred_composite.fs):
 // albedo and specular; normal and coverage; the radiance without the lamps, and the
 // distance from the capture's centre times coverage. The sampler lights that surface
-// twice, with the lamps as they are now and as they were when the face was captured (a
-// table of the last frames' lamps, LampHistory), and adds the difference to the map:
+// twice, with the lamps as they are now and as they were when the face was captured
+// (the CPU keeps the last frames' lamps), and adds the difference to the map:
 //
 //   env = max(map + T * (lamps_now(surface) - lamps_then(surface)), T * unlit)
 //
@@ -29,28 +29,33 @@
 uniform samplerCube LookupAlbedo;   // rgb albedo, a specular strength
 uniform samplerCube LookupNormal;   // xyz normal, a coverage
 uniform samplerCube LookupUnlit;    // rgb the radiance without lamps, a distance × coverage
-// Per face (GL order): where it was captured (world, relative to the eye), and the
-// LampHistory row of its capture (-1: older than the table, not corrected).
+// Per face (GL order): where it was captured (world, relative to the eye), and whether
+// it is corrected (1: captured in an earlier frame the lamp history still holds; 0:
+// this frame, or too long ago to know).
 uniform vec3 ProbeEye[6];
-uniform float CaptureRow[6];
-// Row r, texels 2i and 2i + 1: lamp i as it was in that frame — position (relative to
-// the eye now) and range; colour × intensity. Unused lamps are black.
-uniform sampler2D LampHistory;
+uniform float FaceCorrected[6];
+// The lamps (bubbles/src/reflections/lamp_history.rs), two entries each: position
+// (relative to the eye now) and range; colour × intensity. LampNow[2i], [2i + 1]: lamp i
+// this frame; LampThen[2(f·LampCount + i)], [… + 1]: lamp i as it was when face f of
+// this bubble's map was captured. Uniforms, not a table texture: with the lamps in a
+// texture, its four fetches a lamp were a quarter of the correction's cost on llvmpipe.
 uniform int LampCount;
-uniform int LampRowNow;
+uniform vec4 LampNow[2 * MAX_CORRECTED_LAMPS];
+uniform vec4 LampThen[12 * MAX_CORRECTED_LAMPS];
 
 // How the light of the lamps on the surface patch of radius `patch` at p toward `eye`
-// changed from history row `then` to row `now`. A lamp that did not change adds
-// nothing (the same numbers in both rows).
-vec3 lamps_change(int now, int then, vec3 n, vec3 p, float patch, vec3 eye, vec4 albedo_spec)
+// changed since face `face` was captured. A lamp that did not change adds nothing (the
+// same numbers in both).
+vec3 lamps_change(int face, vec3 n, vec3 p, float patch, vec3 eye, vec4 albedo_spec)
 {
     vec3 change = vec3(0.0);
     vec3 v = normalize(eye - p);
+    int then = 2 * face * LampCount;
     for (int i = 0; i < LampCount; ++i) {
-        vec4 at_now = texelFetch(LampHistory, ivec2(2 * i, now), 0);
-        vec4 at_then = texelFetch(LampHistory, ivec2(2 * i, then), 0);
-        vec3 color_now = texelFetch(LampHistory, ivec2(2 * i + 1, now), 0).rgb;
-        vec3 color_then = texelFetch(LampHistory, ivec2(2 * i + 1, then), 0).rgb;
+        vec4 at_now = LampNow[2 * i];
+        vec4 at_then = LampThen[then + 2 * i];
+        vec3 color_now = LampNow[2 * i + 1].rgb;
+        vec3 color_then = LampThen[then + 2 * i + 1].rgb;
         if (at_now == at_then && color_now == color_then) {
             continue;
         }
@@ -73,8 +78,7 @@ vec3 lamp_corrected(vec4 radiance, vec3 dir, int face)
     vec4 albedo_spec = texture(LookupAlbedo, dir);
     vec4 unlit_distance = texture(LookupUnlit, dir);
     float coverage = normal_coverage.a;
-    int then = int(CaptureRow[face]);
-    if (!(coverage > 1e-4) || then < 0 || then == LampRowNow) {
+    if (!(coverage > 1e-4) || FaceCorrected[face] == 0.0) {
         return radiance.rgb; // sky, a face too old to know, or one captured this frame
     }
     float distance = unlit_distance.a / coverage;
@@ -87,7 +91,7 @@ vec3 lamp_corrected(vec4 radiance, vec3 dir, int face)
     // middle); its half is the patch's radius.
     float texel = 2.0 / float(textureSize(LookupNormal, 0).x);
     float patch = 0.5 * distance * max(angle, texel);
-    vec3 change = lamps_change(LampRowNow, then, n, p, patch, eye, albedo_spec);
+    vec3 change = lamps_change(face, n, p, patch, eye, albedo_spec);
     float t = radiance.a;
     return max(radiance.rgb + t * change, t * unlit_distance.rgb);
 }

@@ -4,7 +4,7 @@
 //! the world, so that the app holds only what runs; load the GPU side and the bubbles'
 //! program; add the bubbles; make their probes.
 
-use super::draw::{new_capture, set_lookup_maps, NO_FACES};
+use super::draw::{new_capture, set_lookup_maps};
 use super::models;
 use super::parts::{BubbleSet, Gpu, Stage};
 use super::{
@@ -298,13 +298,13 @@ pub(super) fn reflections(
                 let map = capture.cube_map();
                 g.uniforms.set("Reflection", map.clone());
                 let maps = (map, capture.lookup_maps());
-                set_lookup_maps(&mut g.uniforms, maps, &NO_FACES, kind.1);
+                set_lookup_maps(&mut g.uniforms, maps, None, kind.1);
             }
         }
         probes.push(Probe::new(members, nodes, capture));
     }
     let lamp_history = match kind.1 {
-        true => Some(LampHistory::new(&gl)?),
+        true => Some(LampHistory::new()),
         false => None,
     };
     let wobble = match settings.face_bubbles_as_mesh() {

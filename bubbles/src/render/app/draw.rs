@@ -1,6 +1,7 @@
 //! Drawing bubbles far to near, two passes each, and making a probe's capture.
 
 use super::*;
+use crate::reflections::lamp_history::FaceLamps;
 use framework::resources::{CubeMap, Uniforms};
 
 /// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its
@@ -32,19 +33,21 @@ pub(crate) fn new_capture(
     Ok(capture)
 }
 
-/// One face's capture as the lamp correction needs it: where (relative to the eye) and
-/// its row in the lamp history (`None`: older than the history).
-pub(crate) type CapturedFace = Option<(Vec3, Option<u32>)>;
-/// No face captured.
-pub(crate) const NO_FACES: [CapturedFace; 6] = [None; 6];
+/// A map's faces as the lamp correction needs them: where each was captured (relative to
+/// the eye; zero for a face never captured) and the lamps of its capture.
+pub(crate) struct CapturedFaces {
+    pub eyes: [Vec3; 6],
+    pub lamps: FaceLamps,
+}
 
 /// With `correct_lamps` (the program has the lamp correction), points a bubble's lamp
 /// correction at `maps` (`None`: its map has none, and `map`, any cube map, fills the
-/// samplers so each sees a texture of its type), with each face's capture.
+/// samplers so each sees a texture of its type), with its faces' captures (`None`: no
+/// face corrected yet).
 pub(crate) fn set_lookup_maps(
     u: &mut Uniforms,
     (map, maps): (&Rc<CubeMap>, Option<&LookupMaps>),
-    faces: &[CapturedFace; 6],
+    faces: Option<&CapturedFaces>,
     correct_lamps: bool,
 ) {
     if !correct_lamps {
@@ -54,14 +57,19 @@ pub(crate) fn set_lookup_maps(
         Some(m) => (&m.albedo, &m.normal, &m.unlit),
         None => (map, map, map),
     };
-    let eyes = faces.map(|f| f.map_or(Vec3::ZERO, |(eye, _)| eye));
-    let rows = faces.map(|f| f.and_then(|(_, row)| row).map_or(-1.0, |r| r as f32));
+    let (eyes, corrected) = match faces {
+        Some(f) => (f.eyes, f.lamps.corrected),
+        None => ([Vec3::ZERO; 6], [0.0; 6]),
+    };
     u.set("CorrectLamps", maps.is_some())
         .set("LookupAlbedo", albedo.clone())
         .set("LookupNormal", normal.clone())
         .set("LookupUnlit", unlit.clone())
         .set("ProbeEye", eyes.to_vec())
-        .set("CaptureRow", rows.to_vec());
+        .set("FaceCorrected", corrected.to_vec());
+    if let Some(f) = faces.filter(|f| !f.lamps.then.is_empty()) {
+        u.set("LampThen", f.lamps.then.clone());
+    }
 }
 
 /// How the bubbles are drawn: their pipelines and which of them each bubble gets.

@@ -49,7 +49,7 @@ fn bubble_defines(noise: NoiseVariant) -> String {
     format!(
         "#define SNOISE_VARIANT {}\n#define FILM_MAX_NM {:.1}\n#define FILM_TEXELS {:.1}\n\
          #define MAX_WOBBLE {:?}\n#define FILM_TABLE_W {:.1}\n#define FILM_TABLE_H {:.1}\n\
-         #define MAX_GLINTS {}\n",
+         #define MAX_GLINTS {}\n#define MAX_CORRECTED_LAMPS {}\n",
         noise.define(),
         gradient::MAX_THICKNESS_NM,
         gradient::WIDTH as f64,
@@ -57,6 +57,7 @@ fn bubble_defines(noise: NoiseVariant) -> String {
         film_table::THICKNESS_TEXELS as f64,
         film_table::COS_TEXELS as f64,
         super::MAX_GLINTS,
+        crate::reflections::settings::MAX_CORRECTED_LAMPS,
     )
 }
 
