@@ -4,6 +4,13 @@
 // light_batches.rs), so a pixel reads the G-buffer once for its whole shading. With
 // LIGHTS_ONLY, the lights of a tile beyond one draw's MAX_LIGHTS, added by the blend.
 //
+// Where the target shares the G-buffer's depth, the sky and the surfaces are drawn apart,
+// each where the depth test lets it (DeferredRenderer::composite_with): SKY_ONLY over
+// the background, SURFACES_ONLY over what was drawn. llvmpipe runs both sides of a
+// branch for every pixel, so one program for both made every surface pixel pay for
+// the sky too (a fifth of the main view's composite; docs/notebook.md, "eleventh
+// pass").
+//
 // With LOOKUP_MAPS (a reflection probe whose sampler corrects its map for the lamps'
 // change since the capture, common/lamp_correction.glsl) the surface the lamps light is
 // also written to three more targets, the probe's lookup maps: albedo and specular
@@ -36,26 +43,35 @@ layout(location = 2) out vec4 LookupNormal;
 layout(location = 3) out vec4 LookupUnlit;
 #endif
 
+// The sky along this pixel's ray, and what the lookup maps keep of it.
+void shade_sky()
+{
+#ifdef LIGHTS_ONLY
+    Color = vec4(0.0);
+#else
+    vec3 dir = normalize(world_position(gl_FragCoord.xy, NDC_FAR) - ViewPosition THIS_VIEW);
+    Color = vec4(sky_radiance(dir), 1.0);
+#ifdef LOOKUP_MAPS
+    LookupUnlit = vec4(Color.rgb, 0.0);
+#endif
+#endif
+}
+
 void main()
 {
-    ivec2 texel = ivec2(gl_FragCoord.xy);
-    float depth = gbuffer_fetch(Depth, texel).r;
 #ifdef LOOKUP_MAPS
     LookupAlbedo = vec4(0.0);
     LookupNormal = vec4(0.0);
     LookupUnlit = vec4(0.0);
 #endif
-#ifndef PBR_ONLY
-    if (depth_is_background(depth)) {
-#ifdef LIGHTS_ONLY
-        Color = vec4(0.0);
+#ifdef SKY_ONLY
+    shade_sky();
 #else
-        vec3 dir = normalize(world_position(gl_FragCoord.xy, NDC_FAR) - ViewPosition THIS_VIEW);
-        Color = vec4(sky_radiance(dir), 1.0);
-#ifdef LOOKUP_MAPS
-        LookupUnlit = vec4(Color.rgb, 0.0);
-#endif
-#endif
+    ivec2 texel = ivec2(gl_FragCoord.xy);
+    float depth = gbuffer_fetch(Depth, texel).r;
+#if !defined(PBR_ONLY) && !defined(SURFACES_ONLY)
+    if (depth_is_background(depth)) {
+        shade_sky();
         return;
     }
 #endif
@@ -95,6 +111,7 @@ void main()
     LookupAlbedo = lookup_albedo;
     LookupNormal = vec4(n, 1.0);
     LookupUnlit = vec4(unlit, length(p - eye));
+#endif
 #endif
 #endif
 }

@@ -3,6 +3,7 @@
 // pixel edges, so it covers exactly the pixels of the rectangle — what a scissor would
 // keep, and unlike a scissor it can differ per view in a layered draw.
 #include "common/views_vertex.glsl"
+#include "common/depth.glsl"
 
 uniform vec4 ScreenRect PER_VIEW; // x, y, width, height in pixels
 uniform vec2 InvResolution;
@@ -13,6 +14,7 @@ void main()
                                     vec2(0, 0), vec2(1, 1), vec2(0, 1));
     vec4 rect = ScreenRect THIS_VIEW;
     vec2 pixel = rect.xy + CORNERS[gl_VertexID] * rect.zw;
-    gl_Position = vec4(pixel * InvResolution * 2.0 - 1.0, 0.0, 1.0);
+    // At the clear depth, so a depth test can pick the background or what was drawn.
+    gl_Position = vec4(pixel * InvResolution * 2.0 - 1.0, NDC_CLEAR_DEPTH, 1.0);
     select_view_layer();
 }

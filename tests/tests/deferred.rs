@@ -93,6 +93,96 @@ fn cube_cross_matches_golden_on_both_backends() {
     }
 }
 
+/// Into its own HDR target, which shares the G-buffer's depth, the composite draws the
+/// sky and the surfaces apart, each where the depth test lets it; into a target of the
+/// caller's without that depth, one program tells them apart per pixel. Both must give
+/// the same image bit for bit, under the procedural sky and under a map: a pixel left
+/// out or drawn twice by a wrong depth test would differ.
+#[test]
+fn the_sky_and_the_surfaces_drawn_apart_give_the_whole_composite_bit_for_bit() {
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let mut scene = CourtyardScene::new(gl, W as f32 / H as f32).unwrap();
+        scene.environment.update(&mut scene.world, 2.5);
+        let mut r = Renderer::new(&ctx).unwrap();
+        let mut deferred = DeferredRenderer::new(gl, &framework::shader_dir()).unwrap();
+        let view = CameraView::from_camera(&scene.world, scene.camera).unwrap();
+        // A map of the courtyard itself stands in for a panorama.
+        let map = CubeCapture::new(gl, 16, TextureFormat::Rgba16F).unwrap();
+        let at = CaptureAt {
+            centre: Vec3::new(0.0, 1.6, 0.0),
+            near: 0.05,
+            far: 100.0,
+            exclude: &[],
+        };
+        map.capture(&mut deferred, &mut r, &scene.world, at)
+            .unwrap();
+        for sky in ["procedural", "map"] {
+            if sky == "map" {
+                deferred.environment = Some(map.cube_map().clone());
+            }
+            let frame = deferred
+                .render_scene(&mut r, &scene.world, &view, &[], None, (W, H))
+                .unwrap();
+            let apart = frame.hdr().read_rgba_f32(0).unwrap();
+            let own = RenderTarget::with_textures(gl, "own", W, H, &[TextureFormat::Rgba16F], None)
+                .unwrap();
+            deferred
+                .render_scene(&mut r, &scene.world, &view, &[], Some(&own), (W, H))
+                .unwrap();
+            let whole = own.read_rgba_f32(0).unwrap();
+            let differ = apart
+                .chunks(4)
+                .zip(whole.chunks(4))
+                .filter(|(a, b)| {
+                    a.iter()
+                        .zip(b.iter())
+                        .any(|(x, y)| x.to_bits() != y.to_bits())
+                })
+                .count();
+            eprintln!(
+                "{backend:?}, {sky} sky: {differ} of {} pixels differ",
+                W * H
+            );
+            assert_eq!(differ, 0, "{backend:?}, {sky} sky");
+            // Both parts are in the picture: the courtyard's walls, and the sky above.
+            let depth = read_depth(gl, frame.gbuffer());
+            let background = depth.iter().filter(|&&d| d <= 0.0).count();
+            assert!(
+                background > 0 && background < depth.len(),
+                "{backend:?}: {background} of {} pixels are the sky",
+                depth.len()
+            );
+        }
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// The depth buffer of `target`, bottom row first.
+fn read_depth(gl: &framework::Gl, target: &RenderTarget) -> Vec<f32> {
+    use glow::HasContext;
+    let (w, h) = (target.width(), target.height());
+    let mut depth = vec![0f32; (w * h) as usize];
+    // SAFETY: f32 has no invalid bit patterns; the buffer holds w × h floats.
+    let bytes =
+        unsafe { std::slice::from_raw_parts_mut(depth.as_mut_ptr().cast::<u8>(), depth.len() * 4) };
+    unsafe {
+        gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(target.raw()));
+        gl.read_pixels(
+            0,
+            0,
+            w as i32,
+            h as i32,
+            glow::DEPTH_COMPONENT,
+            glow::FLOAT,
+            glow::PixelPackData::Slice(Some(bytes)),
+        );
+        gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+    }
+    depth
+}
+
 /// A floor and a box, one point light, the sky: drawn deferred and forward.
 #[test]
 fn deferred_matches_a_forward_reference() {

@@ -19,6 +19,7 @@ pub(super) fn apply(gl: &glow::Context, old: Option<RenderState>, s: RenderState
             gl.depth_func(match s.depth_func {
                 DepthFunc::Nearer => glow::GREATER,
                 DepthFunc::NearerOrEqual => glow::GEQUAL,
+                DepthFunc::Farther => glow::LESS,
                 DepthFunc::Always => glow::ALWAYS,
             });
         }

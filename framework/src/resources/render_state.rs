@@ -40,6 +40,9 @@ pub enum DepthFunc {
     Nearer,
     /// Passes when nearer or at the same depth (`GL_GEQUAL`).
     NearerOrEqual,
+    /// Passes when farther than what is there (`GL_LESS`): a rectangle at the clear
+    /// depth over what was drawn.
+    Farther,
     /// Always passes.
     Always,
 }

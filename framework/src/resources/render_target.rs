@@ -42,6 +42,24 @@ impl Attachment {
         }
     }
 
+    /// Whether both attach the same image: the same texture, and of a cube map or an
+    /// array the same face, level or layer (or both all of them).
+    pub fn same_image(&self, other: &Attachment) -> bool {
+        use Attachment::*;
+        match (self, other) {
+            (Texture(a), Texture(b)) => Rc::ptr_eq(a, b),
+            (CubeFace(a, f), CubeFace(b, g)) => Rc::ptr_eq(a, b) && f == g,
+            (CubeFaceLevel(a, f, l), CubeFaceLevel(b, g, m)) => {
+                Rc::ptr_eq(a, b) && f == g && l == m
+            }
+            (CubeLayered(a), CubeLayered(b)) => Rc::ptr_eq(a, b),
+            (CubeLevelLayered(a, l), CubeLevelLayered(b, m)) => Rc::ptr_eq(a, b) && l == m,
+            (ArrayLayered(a), ArrayLayered(b)) => Rc::ptr_eq(a, b),
+            (ArrayLayer(a, l), ArrayLayer(b, m)) => Rc::ptr_eq(a, b) && l == m,
+            _ => false,
+        }
+    }
+
     /// The attached texture's format.
     pub fn format(&self) -> TextureFormat {
         match self {

@@ -24,3 +24,12 @@ float depth_to_ndc(float window_depth)
 
 // The NDC depth of the far plane, where the sky is.
 #define NDC_FAR 0.0
+
+// The NDC depth whose window depth is the clear value: a rectangle drawn there passes
+// a test against the depth buffer only over the background (GL_GEQUAL) or only over
+// what was drawn (GL_LESS).
+#if CLIP_ZERO_TO_ONE
+#define NDC_CLEAR_DEPTH 0.0
+#else
+#define NDC_CLEAR_DEPTH -1.0
+#endif

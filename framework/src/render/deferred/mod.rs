@@ -33,8 +33,8 @@ use super::light_culling::visible_lights;
 pub use super::light_culling::VisibleLight;
 use super::{CameraView, ClearAction, Draw, LayeredViews, PassTarget, Renderer, Views};
 use crate::resources::{
-    Attachment, Blend, CubeMap, Pipeline, RenderState, RenderTarget, ShaderProgram, Stencil,
-    Texture, UniformValue, Uniforms, MAX_VIEWS,
+    Attachment, Blend, CubeMap, DepthFunc, Pipeline, RenderState, RenderTarget, ShaderProgram,
+    Stencil, Texture, UniformValue, Uniforms, MAX_VIEWS,
 };
 use crate::scene::{NodeId, World};
 use crate::{Gl, Result};
@@ -73,9 +73,23 @@ pub enum Destination<'a> {
 }
 
 /// Which composite a draw needs: (a probe's lookup maps, only adding lights beyond a
-/// draw's [`light_batches::MAX_LIGHTS`], an environment map, the surfaces it shades),
-/// each a constant of its program.
-type CompositeVariant = (bool, bool, bool, Surfaces);
+/// draw's [`light_batches::MAX_LIGHTS`], an environment map, the surfaces it shades,
+/// the pixels it draws), each a constant of its program.
+type CompositeVariant = (bool, bool, bool, Surfaces, Part);
+
+/// Which pixels a composite program shades. Where the target shares the G-buffer's
+/// depth, the depth test tells the background from what was drawn before any shading,
+/// so the sky and the surfaces are drawn apart, each by a program without the other's
+/// branch (llvmpipe runs both sides of a branch for every pixel).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Part {
+    /// Every pixel, the sky or a surface told apart by the depth it reads.
+    Whole,
+    /// The background alone (the depth test passes where nothing was drawn).
+    Sky,
+    /// What was drawn alone.
+    Surfaces,
+}
 
 /// The kinds of surface a composite program shades.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -169,18 +183,20 @@ impl DeferredRenderer {
         lookup_maps: bool,
         lights_only: bool,
         surfaces: Surfaces,
+        part: Part,
     ) -> Result<Rc<Pipeline>> {
         let key = (
             lookup_maps,
             lights_only,
             self.environment.is_some(),
             surfaces,
+            part,
         );
         if let Some(p) = self.composites.borrow().get(&key) {
             return Ok(p.clone());
         }
         let defines = format!(
-            "{}{}{}#define MAX_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
+            "{}{}{}{}#define MAX_LIGHTS {}\n#define SKY_FROM_MAP {}\n",
             if lookup_maps {
                 "#define LOOKUP_MAPS\n"
             } else {
@@ -196,6 +212,11 @@ impl DeferredRenderer {
                 Surfaces::Both => "#define PBR_SURFACES\n",
                 Surfaces::MetallicRoughness => "#define PBR_SURFACES\n#define PBR_ONLY\n",
             },
+            match part {
+                Part::Whole => "",
+                Part::Sky => "#define SKY_ONLY\n",
+                Part::Surfaces => "#define SURFACES_ONLY\n",
+            },
             light_batches::MAX_LIGHTS,
             key.2 as i32
         );
@@ -206,20 +227,33 @@ impl DeferredRenderer {
             "framework/deferred_composite",
             &defines,
         )?;
-        let label = if lookup_maps { "lookup maps" } else { "" };
+        let label = match (lookup_maps, part) {
+            (true, Part::Sky) => "lookup maps, sky",
+            (true, _) => "lookup maps",
+            (false, Part::Sky) => "sky",
+            (false, _) => "",
+        };
         let blend = if lights_only {
             Blend::Additive
         } else {
             Blend::None
         };
-        let state = RenderState::fullscreen()
-            .with_blend(blend)
-            .with_stencil(match surfaces {
-                Surfaces::Both => Stencil::Off,
-                Surfaces::Framework if self.image_lighting.is_none() => Stencil::Off,
-                Surfaces::Framework => Stencil::Only(0),
-                Surfaces::MetallicRoughness => Stencil::Only(METALLIC_ROUGHNESS_MARK),
-            });
+        let mut state =
+            RenderState::fullscreen()
+                .with_blend(blend)
+                .with_stencil(match (surfaces, part) {
+                    (_, Part::Sky) | (Surfaces::Both, _) => Stencil::Off,
+                    (Surfaces::Framework, _) if self.image_lighting.is_none() => Stencil::Off,
+                    (Surfaces::Framework, _) => Stencil::Only(0),
+                    (Surfaces::MetallicRoughness, _) => Stencil::Only(METALLIC_ROUGHNESS_MARK),
+                });
+        // The rectangles lie at the clear depth (`screen_rect.vs`).
+        state.depth_func = match part {
+            Part::Whole => state.depth_func,
+            Part::Sky => DepthFunc::NearerOrEqual,
+            Part::Surfaces => DepthFunc::Farther,
+        };
+        state.depth_test = part != Part::Whole;
         let built = Pipeline::new(Rc::new(program), state, label);
         self.composites.borrow_mut().insert(key, built.clone());
         Ok(built)
@@ -433,12 +467,43 @@ impl DeferredRenderer {
         let rect_value = |&(_, (x, y, w, h)): &(usize, light_batches::Rect)| {
             Vec4::new(x as f32, y as f32, w as f32, h as f32)
         };
+        // The sky apart, where the depth test can see the G-buffer's depth.
+        let apart = out.depth().is_some_and(|d| d.same_image(frame.depth()));
         r.begin_pass(out, ClearAction::LOAD);
+        let surfaces_part = if apart {
+            let mut u = Uniforms::new();
+            u.set(
+                "InvResolution",
+                Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32),
+            );
+            self.sky_uniforms_for(&mut u, Part::Sky);
+            let pipeline = self.composite(lookup_maps, false, Surfaces::Framework, Part::Sky)?;
+            r.apply_pipeline(&pipeline);
+            let whole = Vec4::new(0.0, 0.0, size.0 as f32, size.1 as f32);
+            match views {
+                Views::One(_) => {
+                    u.set("ScreenRect", whole);
+                    r.apply_uniforms(&u);
+                    r.draw(Draw::vertices(6, views))?;
+                }
+                Views::Layered(layered) => {
+                    u.set(
+                        "ScreenRect",
+                        UniformValue::Vec4Array(vec![whole; layered.len()]),
+                    );
+                    r.apply_uniforms(&u);
+                    r.draw(Draw::vertices(6, views))?;
+                }
+            }
+            Part::Surfaces
+        } else {
+            Part::Whole
+        };
         for &surfaces in passes {
             let mut u = u.clone();
             if surfaces != Surfaces::MetallicRoughness {
                 u.set("AmbientScale", self.ambient);
-                self.sky_uniforms(&mut u);
+                self.sky_uniforms_for(&mut u, surfaces_part);
             }
             if let (true, Some(lighting)) = (surfaces != Surfaces::Framework, &self.image_lighting)
             {
@@ -452,7 +517,7 @@ impl DeferredRenderer {
                 if todo.peek().is_none() {
                     continue;
                 }
-                let pipeline = self.composite(lookup_maps, adds, surfaces)?;
+                let pipeline = self.composite(lookup_maps, adds, surfaces, surfaces_part)?;
                 r.apply_pipeline(&pipeline);
                 for batch in todo {
                     let of = |f: &dyn Fn(&VisibleLight) -> Vec3| -> Vec<Vec3> {
@@ -521,19 +586,30 @@ impl DeferredRenderer {
     /// `shaders/framework/common/sky.glsl` with `SKY_FROM_MAP` defined as whether
     /// [`DeferredRenderer::environment`] is set: the choice is the program's).
     pub fn sky_uniforms(&self, u: &mut Uniforms) {
+        self.sky_uniforms_for(u, Part::Whole);
+    }
+
+    /// The sky's uniforms a composite program drawing `part` reads: the sky's radiance
+    /// for the background, its ambient light for the surfaces.
+    fn sky_uniforms_for(&self, u: &mut Uniforms, part: Part) {
+        let (radiance, ambient) = (part != Part::Surfaces, part != Part::Sky);
         match &self.environment {
             Some(map) => {
-                // The 4×4 mip: each texel averages about 22° of sky.
-                let lod = (map.size() as f32).log2() - 2.0;
-                u.set("SkyMap", map.clone())
-                    .set("SkyAmbientLod", lod.max(0.0));
+                u.set("SkyMap", map.clone());
+                if ambient {
+                    // The 4×4 mip: each texel averages about 22° of sky.
+                    let lod = (map.size() as f32).log2() - 2.0;
+                    u.set("SkyAmbientLod", lod.max(0.0));
+                }
             }
             None => {
                 u.set("SkyZenith", self.sky.zenith)
                     .set("SkyHorizon", self.sky.horizon)
-                    .set("SkyGround", self.sky.ground)
-                    .set("SunDirection", self.sky.sun_direction.normalize())
-                    .set("SunColor", self.sky.sun_color);
+                    .set("SkyGround", self.sky.ground);
+                if radiance {
+                    u.set("SunDirection", self.sky.sun_direction.normalize())
+                        .set("SunColor", self.sky.sun_color);
+                }
             }
         }
     }
