@@ -5,22 +5,47 @@ uniform float Specular;    // 0..1
 uniform float Emissive;    // added as albedo * Emissive in the composite
 // Patterns are laid in the node's own frame (not absolute world coordinates), so they
 // stay exact when a scene is far from the origin or rendered camera-relative.
+//
+// Pattern, UseBaseColorMap, UseNormalMap and TexcoordsFromTop are options: each draw is
+// shaded by this program's variant with the node's values as constants
+// (ShaderProgram::variant_for), since llvmpipe runs both sides of a branch on a uniform
+// and a plain wall paid for three patterns and two texture lookups it did not use.
+#pragma option Pattern
+#pragma option UseBaseColorMap
+#pragma option UseNormalMap
+#pragma option TexcoordsFromTop
+#ifdef OPTION_Pattern
+const int Pattern = OPTION_Pattern;
+#else
 uniform int Pattern;       // 0 plain, 1 XZ checker, 2 horizontal bands, 3 texcoord tiles,
                            // each box-filtered over the pixel
+#endif
 uniform float PatternScale;
 // A base colour texture (sRGB, sampled as linear) multiplying the albedo, for loaded
 // models. A texture's v = 0 is the image's bottom row (Texture::from_image), as in
 // OBJ files; glTF's v = 0 is the top row, so glTF models set TexcoordsFromTop.
 uniform sampler2D BaseColorMap;
+#ifdef OPTION_UseBaseColorMap
+const int UseBaseColorMap = OPTION_UseBaseColorMap;
+#else
 uniform int UseBaseColorMap;
+#endif
+#ifdef OPTION_TexcoordsFromTop
+const int TexcoordsFromTop = OPTION_TexcoordsFromTop;
+#else
 uniform int TexcoordsFromTop;
+#endif
 // A tangent-space normal map (linear RGB, +Y up) for loaded models. The tangent frame
 // is the mesh's stored one (glTF's TANGENT, or MikkTSpace's where the file has none:
 // framework/src/gltf_model/tangents.rs) where it has one; else it comes from
 // screen-space derivatives of the position and the texture coordinates (the
 // "cotangent frame", Schüler 2013).
 uniform sampler2D NormalMap;
+#ifdef OPTION_UseNormalMap
+const int UseNormalMap = OPTION_UseNormalMap;
+#else
 uniform int UseNormalMap;
+#endif
 uniform float NormalScale;
 
 #ifdef PBR_MATERIAL

@@ -1,10 +1,13 @@
 //! `ShaderProgram::specialised`, on both backends: the same files with more defines,
 //! which turn a uniform into a constant; built once per set of defines; the program's
-//! uniform values shared with it; a layered variant cannot be specialised.
+//! uniform values shared with it; a layered variant cannot be specialised. And a
+//! program's options (`#pragma option NAME`), which a draw's values make constants
+//! (`ShaderProgram::variant_for`).
 
 use framework::render::{ClearAction, Draw};
 use framework::{
     Pipeline, RenderState, RenderTarget, Renderer, ShaderProgram, SourceDir, TextureFormat,
+    Uniforms,
 };
 use glam::{Vec3, Vec4};
 use integration_tests::{context, output_dir, BACKENDS};
@@ -88,6 +91,63 @@ fn a_specialised_program_fixes_its_constants_and_shares_the_rest() {
             refused.is_err(),
             "{backend:?}: a layered variant is not specialised"
         );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// `Tint` where `Mode` is 1, green otherwise; `Mode` an option.
+const OPTION_FS: &str = "#pragma option Mode
+#ifdef OPTION_Mode
+const int Mode = OPTION_Mode;
+#else
+uniform int Mode;
+#endif
+uniform vec3 Tint;
+out vec4 Colour;
+void main() { Colour = vec4(Mode == 1 ? Tint : vec3(0.0, 1.0, 0.0), 1.0); }
+";
+
+#[test]
+fn a_draw_is_shaded_by_the_variant_its_option_values_make() {
+    let dir = output_dir().join("program_options");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("mode.vs"), VS).unwrap();
+    std::fs::write(dir.join("mode.fs"), OPTION_FS).unwrap();
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let gl = ctx.gl();
+        let mut r = Renderer::new(&ctx).unwrap();
+        let target =
+            RenderTarget::with_textures(gl, "mode", 4, 4, &[TextureFormat::Rgba16F], None).unwrap();
+        let base = Rc::new(ShaderProgram::load(gl, &SourceDir::disk(&dir), "mode", "").unwrap());
+        base.set_uniform("Tint", Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(base.options(), ["Mode"], "{backend:?}");
+        let mut one = Uniforms::new();
+        one.set("Mode", 1);
+        let mut frame = Uniforms::new();
+        frame.set("Mode", 0);
+        let variant = |values: &[&Uniforms]| base.variant_for(values).unwrap().unwrap();
+
+        // The node's value, a constant of the variant, which the program's own
+        // specialisation by that define is.
+        let v1 = variant(&[&one]);
+        let by_define = base.specialised("#define OPTION_Mode 1\n").unwrap();
+        assert!(
+            Rc::ptr_eq(&v1, &by_define),
+            "{backend:?}: one variant per value"
+        );
+        assert!(base.has_uniform("Mode") && !v1.has_uniform("Mode"));
+        assert_eq!(drawn(&mut r, &target, &v1), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        // The first of the values given wins; none given is GL's 0.
+        let v0 = variant(&[&frame, &one]);
+        assert!(Rc::ptr_eq(&v0, &variant(&[])), "{backend:?}: unset is 0");
+        assert_eq!(drawn(&mut r, &target, &v0), Vec4::new(0.0, 1.0, 0.0, 1.0));
+        // A value of another type leaves the option a uniform.
+        let mut float = Uniforms::new();
+        float.set("Mode", 1.0f32);
+        assert!(variant(&[&float]).has_uniform("Mode"), "{backend:?}");
+        // A variant is not specialised again.
+        assert!(v1.variant_for(&[&one]).unwrap().is_none(), "{backend:?}");
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }

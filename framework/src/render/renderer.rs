@@ -377,6 +377,10 @@ impl Renderer {
             return Ok(false);
         }
         let (model, bound) = Self::placed_bound(world, id);
+        // The program's variant for this node's options (a program without options
+        // draws itself): the frame's uniforms win over the node's, as they do on upload.
+        let variant = program.variant_for(&[&self.uniforms, &geometry.uniforms])?;
+        let program = variant.as_deref().unwrap_or(program);
         match views {
             Views::One(view) => {
                 if let Some((centre, radius)) = bound {

@@ -57,6 +57,9 @@ pub struct ShaderProgram {
     inherits_defaults: bool,
     /// The specialised variants built so far, by their extra defines.
     specialised: RefCell<Vec<(String, Rc<ShaderProgram>)>>,
+    /// Its options: the `int` uniforms its sources name in `#pragma option NAME` lines,
+    /// which each draw makes constants ([`ShaderProgram::variant_for`]).
+    options: Vec<String>,
     /// Every sampler uniform, and the unit it is parked on when a draw gives it no
     /// texture ([`TextureUnits`]).
     samplers: Vec<(glow::NativeUniformLocation, u32)>,
@@ -153,6 +156,7 @@ impl ShaderProgram {
         }
         let vs = preprocess(&vs_file.dir, &vs_file.rel, &header)?;
         let fs = preprocess(&fs_file.dir, &fs_file.rel, &header)?;
+        let options = declared_options(&[&vs.text, &fs.text]);
         unsafe {
             let raw = gl.create_program().map_err(Error::Gl)?;
             let mut shaders = Vec::new();
@@ -212,6 +216,7 @@ impl ShaderProgram {
                 layered: RefCell::new(None),
                 inherits_defaults: false,
                 specialised: RefCell::new(Vec::new()),
+                options,
                 samplers,
             })
         }
@@ -284,6 +289,46 @@ impl ShaderProgram {
         Ok(variant)
     }
 
+    /// The variant a draw with these uniform values is shaded by: this program
+    /// specialised ([`ShaderProgram::specialised`]) with each of its options
+    /// (`#pragma option NAME` in its sources, for an `int` uniform the shader declares
+    /// as `OPTION_NAME` when that is defined) a constant of the value the draw gives it
+    /// — the first of `values` that has it, else this program's default, else 0, GL's
+    /// value of a uniform never set. An option given a value that is not an `int` stays
+    /// a uniform. `None` for a program without options, or one that is itself a variant.
+    ///
+    /// Why: a shader that picks its surface's features by uniforms (a pattern, a texture
+    /// map or none) runs every feature for every pixel on llvmpipe, which executes both
+    /// sides of a branch; its variants run only their own.
+    pub fn variant_for(&self, values: &[&Uniforms]) -> Result<Option<Rc<ShaderProgram>>> {
+        if self.options.is_empty() || self.inherits_defaults || self.is_layered {
+            return Ok(None);
+        }
+        let mut defines = String::new();
+        {
+            let defaults = self.defaults.borrow();
+            for name in &self.options {
+                let value = values
+                    .iter()
+                    .find_map(|u| u.get(name))
+                    .or_else(|| defaults.get(name));
+                match value {
+                    Some(UniformValue::Int(v)) => {
+                        defines.push_str(&format!("#define OPTION_{name} {v}\n"))
+                    }
+                    None => defines.push_str(&format!("#define OPTION_{name} 0\n")),
+                    Some(_) => {}
+                }
+            }
+        }
+        self.specialised(&defines).map(Some)
+    }
+
+    /// The program's options (`#pragma option NAME` lines of its sources).
+    pub fn options(&self) -> &[String] {
+        &self.options
+    }
+
     /// The program's name (the file stem it was loaded from).
     pub fn name(&self) -> &str {
         &self.name
@@ -336,4 +381,21 @@ impl Drop for ShaderProgram {
     fn drop(&mut self) {
         unsafe { self.gl.delete_program(self.raw) }
     }
+}
+
+/// The names of `#pragma option NAME` lines in `sources`, each once, in order. GLSL
+/// compilers ignore a pragma they do not know.
+fn declared_options(sources: &[&str]) -> Vec<String> {
+    let mut names: Vec<String> = Vec::new();
+    for line in sources.iter().flat_map(|s| s.lines()) {
+        let mut words = line.split_whitespace();
+        if let (Some("#pragma"), Some("option"), Some(name), None) =
+            (words.next(), words.next(), words.next(), words.next())
+        {
+            if !names.iter().any(|n| n == name) {
+                names.push(name.to_string());
+            }
+        }
+    }
+    names
 }
