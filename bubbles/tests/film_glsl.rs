@@ -75,7 +75,7 @@ fn glsl_film_matches_its_cpu_twins() {
         drain_s: 60.0,
     };
     let time = 250.0;
-    let (thinning, angles) = (f.thinning(time), f.swirl_angles(time, 5));
+    let (thinning, turns) = (f.thinning(time), f.swirl_turns(time, 5));
     let offset = Vec3::new(3.7, -12.25, 40.5);
     let environment = Vec3::new(2.5, 0.8, 0.3);
     let background = Vec4::new(0.2, 0.6, 1.4, 1.0);
@@ -130,7 +130,7 @@ fn glsl_film_matches_its_cpu_twins() {
                 .set("FilmBottomNm", f.bottom_nm)
                 .set("FilmSwirl", f.swirl)
                 .set("FilmThinning", thinning)
-                .set("SwirlAngles", glam::Vec2::from(angles))
+                .set("SwirlTurns", glam::Vec4::from_array(turns))
                 .set("NoiseOffset", offset);
             r.begin_pass(&out, clear);
             r.apply_pipeline(p);
@@ -143,7 +143,7 @@ fn glsl_film_matches_its_cpu_twins() {
         let gpu = run(0, &lookups, ClearAction::LOAD, &replace);
         check_lookups(backend, &gpu, &lookups, &table);
         let gpu = run(1, &points, ClearAction::LOAD, &replace);
-        check_thickness(backend, &gpu, &points, (&f, thinning, angles, offset));
+        check_thickness(backend, &gpu, &points, (&f, thinning, turns, offset));
         let gpu = run(2, &lookups, ClearAction::color(background), &blended);
         check_blend(backend, &gpu, &lookups, &table, (environment, background));
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
@@ -173,12 +173,12 @@ fn check_thickness(
     backend: BackendChoice,
     gpu: &[f32],
     points: &[[f32; 4]],
-    (f, thinning, angles, offset): (&FilmSettings, f32, [f32; 2], Vec3),
+    (f, thinning, turns, offset): (&FilmSettings, f32, [f32; 4], Vec3),
 ) {
     let mut worst = 0.0f32;
     for (i, q) in points.iter().enumerate() {
         let q = Vec3::new(q[0], q[1], q[2]);
-        let cpu = film::thickness_nm(f, q, thinning, angles, offset, NoiseVariant::WebglNoise);
+        let cpu = film::thickness_nm(f, q, thinning, turns, offset, NoiseVariant::WebglNoise);
         let e = (gpu[4 * i] - cpu).abs() / cpu.max(1.0);
         assert!(e.is_finite(), "{backend:?}: non-finite thickness at {q}");
         worst = integration_tests::largest([worst, e]);

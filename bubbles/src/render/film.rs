@@ -51,28 +51,37 @@ impl FilmSettings {
 
     /// The swirl fields' angles at `time`, each reduced to [0, 2π) in f64 (a rotation by
     /// a reduced angle is the same rotation, so the pattern moves continuously).
-    pub fn swirl_angles(&self, time: f64, seed: u32) -> [f32; 2] {
+    pub fn swirl_angles(&self, time: f64, seed: u32) -> [f64; 2] {
         // Bubbles turn their films at slightly different rates.
         let k = 1.0 + 0.1 * ((seed % 7) as f64 - 3.0) / 3.0;
-        SWIRL_RATES.map(|w| (w * k * time).rem_euclid(TAU) as f32)
+        SWIRL_RATES.map(|w| (w * k * time).rem_euclid(TAU))
+    }
+
+    /// The swirl fields' turns at `time`, as the shader takes them (`SwirlTurns`): the
+    /// cosine and sine of each angle, `[cos a, sin a, cos b, sin b]`, taken here in f64
+    /// once a frame rather than by every pixel (on llvmpipe its four sines and cosines
+    /// were about a twentieth of the bubbles' pass).
+    pub fn swirl_turns(&self, time: f64, seed: u32) -> [f32; 4] {
+        let [a, b] = self.swirl_angles(time, seed);
+        [a.cos(), a.sin(), b.cos(), b.sin()].map(|v| v as f32)
     }
 }
 
 /// The thickness the shader computes at the bubble-local unit point `q`
 /// (`shaders/bubbles/common/film_thickness.glsl`, operation by operation in f32; the tests
-/// compare the two), given this frame's thinning and swirl angles.
+/// compare the two), given this frame's thinning and swirl turns
+/// ([`FilmSettings::swirl_turns`]).
 pub fn thickness_nm(
     f: &FilmSettings,
     q: Vec3,
     thinning: f32,
-    angles: [f32; 2],
+    turns: [f32; 4],
     offset: Vec3,
     variant: NoiseVariant,
 ) -> f32 {
-    let turned = |q: Vec3, a: f32| {
-        let (s, c) = a.sin_cos();
-        Vec3::new(c * q.x + s * q.z, q.y, -s * q.x + c * q.z)
-    };
+    let turned =
+        |q: Vec3, (c, s): (f32, f32)| Vec3::new(c * q.x + s * q.z, q.y, -s * q.x + c * q.z);
+    let angles = [(turns[0], turns[1]), (turns[2], turns[3])];
     let h = (q.y * 0.5 + 0.5).clamp(0.0, 1.0);
     let (top, bottom) = (f.top_nm.max(1.0), f.bottom_nm.max(1.0));
     let mut d = bottom * (top / bottom).powf(h);
@@ -115,7 +124,7 @@ mod tests {
                 &f,
                 q,
                 thinning,
-                [0.0; 2],
+                [1.0, 0.0, 1.0, 0.0],
                 Vec3::ZERO,
                 NoiseVariant::WebglNoise,
             )
@@ -133,11 +142,15 @@ mod tests {
         let f = FilmSettings::default();
         for t in [0.0, 1.0, 1e3, 1e6, 1e9] {
             let [a, b] = f.swirl_angles(t, 3);
-            assert!((0.0..TAU as f32).contains(&a) && (0.0..TAU as f32).contains(&b));
+            assert!((0.0..TAU).contains(&a) && (0.0..TAU).contains(&b));
             // One frame later the rotation has moved by a tiny angle (modulo 2π).
             let [a2, _] = f.swirl_angles(t + 1.0 / 60.0, 3);
-            let step = ((a2 - a) as f64).rem_euclid(TAU);
+            let step = (a2 - a).rem_euclid(TAU);
             assert!(step < 0.01, "{t}: {a} -> {a2}");
+            // The turns the shader takes are the angles' cosines and sines.
+            let [ca, sa, cb, sb] = f.swirl_turns(t, 3);
+            assert!((ca - a.cos() as f32).abs() < 1e-7 && (sa - a.sin() as f32).abs() < 1e-7);
+            assert!((cb * cb + sb * sb - 1.0).abs() < 1e-6, "{t}: a rotation");
         }
     }
 }

@@ -17,7 +17,7 @@ impl BubblesApp {
         let modal = self.bubbles.mode == RenderMode::Physical;
         for b in &self.bubbles.list {
             let f = b.settings.film;
-            let [low, high] = f.swirl_angles(time, b.settings.seed);
+            let turns = f.swirl_turns(time, b.settings.seed);
             if let Some(g) = self.stage.world.geometry_mut(b.node) {
                 // The shape is a soap bubble's in this mode (wobble.glsl's ModalShape).
                 g.uniforms
@@ -28,7 +28,7 @@ impl BubblesApp {
                     .set("FilmBottomNm", f.bottom_nm)
                     .set("FilmSwirl", f.swirl)
                     .set("FilmThinning", f.thinning(time))
-                    .set("SwirlAngles", glam::Vec2::new(low, high));
+                    .set("SwirlTurns", glam::Vec4::from_array(turns));
             }
         }
     }
