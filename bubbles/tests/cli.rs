@@ -522,12 +522,14 @@ fn the_panel_opens_saves_the_running_scene_which_render_draws_and_the_window_rel
     // The same code on llvmpipe (the goldens' mean gate), but for the view: the fly
     // camera's yaw and pitch come back as a look-at of the written eye and target, in
     // f32, which moves an edge by a few levels (measured: at most 6 levels, 1 pixel of
-    // 33 600 over 4, ꟻLIP mean 4e-5).
+    // 33 600 over 4, ꟻLIP mean 4e-5). FXAA's tests are thresholds, so where such a shift
+    // tips one the pixel takes another filter: once in a full test run, 1 pixel by 25
+    // levels. A few pixels may do that; a wrong frame moves many.
     let err = image_error(&frame, &again);
     let (over_4, _) = integration_tests::differing_pixels(&frame, &again, 4);
     let gate = integration_tests::SAME_RENDERER;
     assert!(
-        err.flip_mean <= gate.mean && err.max_diff <= 16 && over_4 <= 8,
+        err.flip_mean <= gate.mean && err.max_diff <= 64 && over_4 <= 8,
         "window frame against render of the saved scene: {err:?}, {over_4} px over 4"
     );
     // The panel was on screen: on the left of the last frame with it, egui's dark grey

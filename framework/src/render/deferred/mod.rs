@@ -471,30 +471,7 @@ impl DeferredRenderer {
         let apart = out.depth().is_some_and(|d| d.same_image(frame.depth()));
         r.begin_pass(out, ClearAction::LOAD);
         let surfaces_part = if apart {
-            let mut u = Uniforms::new();
-            u.set(
-                "InvResolution",
-                Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32),
-            );
-            self.sky_uniforms_for(&mut u, Part::Sky);
-            let pipeline = self.composite(lookup_maps, false, Surfaces::Framework, Part::Sky)?;
-            r.apply_pipeline(&pipeline);
-            let whole = Vec4::new(0.0, 0.0, size.0 as f32, size.1 as f32);
-            match views {
-                Views::One(_) => {
-                    u.set("ScreenRect", whole);
-                    r.apply_uniforms(&u);
-                    r.draw(Draw::vertices(6, views))?;
-                }
-                Views::Layered(layered) => {
-                    u.set(
-                        "ScreenRect",
-                        UniformValue::Vec4Array(vec![whole; layered.len()]),
-                    );
-                    r.apply_uniforms(&u);
-                    r.draw(Draw::vertices(6, views))?;
-                }
-            }
+            self.composite_sky(r, views, size, lookup_maps)?;
             Part::Surfaces
         } else {
             Part::Whole
@@ -554,6 +531,34 @@ impl DeferredRenderer {
             }
         }
         r.end_pass();
+        Ok(())
+    }
+
+    /// The sky over the background of the views in the open pass, whose depth is the
+    /// G-buffer's (the composite's [`Part::Sky`]; the surfaces follow apart).
+    fn composite_sky(
+        &mut self,
+        r: &mut Renderer,
+        views: Views,
+        size: (u32, u32),
+        lookup_maps: bool,
+    ) -> Result<()> {
+        let mut u = Uniforms::new();
+        u.set(
+            "InvResolution",
+            Vec2::new(1.0 / size.0 as f32, 1.0 / size.1 as f32),
+        );
+        self.sky_uniforms_for(&mut u, Part::Sky);
+        let whole = Vec4::new(0.0, 0.0, size.0 as f32, size.1 as f32);
+        let rect = match views {
+            Views::One(_) => UniformValue::Vec4(whole),
+            Views::Layered(layered) => UniformValue::Vec4Array(vec![whole; layered.len()]),
+        };
+        u.set("ScreenRect", rect);
+        let pipeline = self.composite(lookup_maps, false, Surfaces::Framework, Part::Sky)?;
+        r.apply_pipeline(&pipeline);
+        r.apply_uniforms(&u);
+        r.draw(Draw::vertices(6, views))?;
         Ok(())
     }
 
