@@ -22,6 +22,12 @@ use uniform_upload::{active_uniforms, UniformInfo};
 /// see it as `MAX_VIEWS`.
 pub const MAX_VIEWS: usize = 6;
 
+/// The most options (`#pragma option NAME`) one program may declare.
+pub const MAX_OPTIONS: usize = 8;
+
+/// A value for each option of a program, in order (`None`: left a uniform).
+type OptionValues = [Option<i32>; MAX_OPTIONS];
+
 /// The vertex stage of every full-screen pass ([`ShaderProgram::load_fullscreen`]),
 /// relative to the shader folder.
 pub const FULLSCREEN_VS: &str = "framework/fullscreen.vs";
@@ -60,6 +66,8 @@ pub struct ShaderProgram {
     /// Its options: the `int` uniforms its sources name in `#pragma option NAME` lines,
     /// which each draw makes constants ([`ShaderProgram::variant_for`]).
     options: Vec<String>,
+    /// The variants built for the options' values so far.
+    by_options: RefCell<Vec<(OptionValues, Rc<ShaderProgram>)>>,
     /// Every sampler uniform, and the unit it is parked on when a draw gives it no
     /// texture ([`TextureUnits`]).
     samplers: Vec<(glow::NativeUniformLocation, u32)>,
@@ -157,6 +165,15 @@ impl ShaderProgram {
         let vs = preprocess(&vs_file.dir, &vs_file.rel, &header)?;
         let fs = preprocess(&fs_file.dir, &fs_file.rel, &header)?;
         let options = declared_options(&[&vs.text, &fs.text]);
+        if options.len() > MAX_OPTIONS {
+            return Err(Error::Invalid {
+                what: format!("program '{name}'"),
+                reason: format!(
+                    "declares {} options (`#pragma option`), more than {MAX_OPTIONS}",
+                    options.len()
+                ),
+            });
+        }
         unsafe {
             let raw = gl.create_program().map_err(Error::Gl)?;
             let mut shaders = Vec::new();
@@ -217,6 +234,7 @@ impl ShaderProgram {
                 inherits_defaults: false,
                 specialised: RefCell::new(Vec::new()),
                 options,
+                by_options: RefCell::new(Vec::new()),
                 samplers,
             })
         }
@@ -304,24 +322,35 @@ impl ShaderProgram {
         if self.options.is_empty() || self.inherits_defaults || self.is_layered {
             return Ok(None);
         }
-        let mut defines = String::new();
+        // Each option's constant (`None`: left a uniform), found without allocating:
+        // this runs for every node drawn.
+        let mut key: OptionValues = [None; MAX_OPTIONS];
         {
             let defaults = self.defaults.borrow();
-            for name in &self.options {
+            for (slot, name) in key.iter_mut().zip(&self.options) {
                 let value = values
                     .iter()
                     .find_map(|u| u.get(name))
                     .or_else(|| defaults.get(name));
-                match value {
-                    Some(UniformValue::Int(v)) => {
-                        defines.push_str(&format!("#define OPTION_{name} {v}\n"))
-                    }
-                    None => defines.push_str(&format!("#define OPTION_{name} 0\n")),
-                    Some(_) => {}
-                }
+                *slot = match value {
+                    Some(UniformValue::Int(v)) => Some(*v),
+                    None => Some(0),
+                    Some(_) => None,
+                };
             }
         }
-        self.specialised(&defines).map(Some)
+        if let Some((_, p)) = self.by_options.borrow().iter().find(|(k, _)| *k == key) {
+            return Ok(Some(p.clone()));
+        }
+        let mut defines = String::new();
+        for (name, value) in self.options.iter().zip(key) {
+            if let Some(v) = value {
+                defines.push_str(&format!("#define OPTION_{name} {v}\n"));
+            }
+        }
+        let variant = self.specialised(&defines)?;
+        self.by_options.borrow_mut().push((key, variant.clone()));
+        Ok(Some(variant))
     }
 
     /// The program's options (`#pragma option NAME` lines of its sources).
