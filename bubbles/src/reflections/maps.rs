@@ -69,12 +69,7 @@ impl Reflections {
             let lookup = self.probes[q].capture.lookup_maps();
             self.lamps_changed[i] = lookup.is_some() && self.lamps_changed_since(ctx, q);
             if let Some(g) = ctx.stage.world.geometry_mut(b.node) {
-                set_lookup_maps(
-                    &mut g.uniforms,
-                    (&cube, lookup),
-                    Some(&faces),
-                    correct_lamps,
-                );
+                set_lookup_maps(&mut g.uniforms, (&cube, lookup), Some(faces), correct_lamps);
                 g.uniforms
                     .set("Reflection", cube)
                     .set("ProbeOffset", offsets);

@@ -47,7 +47,7 @@ pub(crate) struct CapturedFaces {
 pub(crate) fn set_lookup_maps(
     u: &mut Uniforms,
     (map, maps): (&Rc<CubeMap>, Option<&LookupMaps>),
-    faces: Option<&CapturedFaces>,
+    faces: Option<CapturedFaces>,
     correct_lamps: bool,
 ) {
     if !correct_lamps {
@@ -57,9 +57,9 @@ pub(crate) fn set_lookup_maps(
         Some(m) => (&m.albedo, &m.normal, &m.unlit),
         None => (map, map, map),
     };
-    let (eyes, corrected) = match faces {
-        Some(f) => (f.eyes, f.lamps.corrected),
-        None => ([Vec3::ZERO; 6], [0.0; 6]),
+    let (eyes, corrected, then) = match faces {
+        Some(f) => (f.eyes, f.lamps.corrected, f.lamps.then),
+        None => ([Vec3::ZERO; 6], [0.0; 6], Vec::new()),
     };
     u.set("CorrectLamps", maps.is_some())
         .set("LookupAlbedo", albedo.clone())
@@ -67,8 +67,8 @@ pub(crate) fn set_lookup_maps(
         .set("LookupUnlit", unlit.clone())
         .set("ProbeEye", eyes.to_vec())
         .set("FaceCorrected", corrected.to_vec());
-    if let Some(f) = faces.filter(|f| !f.lamps.then.is_empty()) {
-        u.set("LampThen", f.lamps.then.clone());
+    if !then.is_empty() {
+        u.set("LampThen", then);
     }
 }
 
