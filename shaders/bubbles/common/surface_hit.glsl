@@ -60,22 +60,32 @@ float surface_refine(vec3 o, vec3 d, float a, float ga, float b, float gb)
 
 // The first crossing of g marching from `outside` (g > 0) toward `inside`; false when g
 // stays positive (the ray misses the surface).
+//
+// The march only brackets the crossing; the refinement runs once, after it. On llvmpipe
+// a branch runs for every pixel whether or not any takes it, so a refinement inside the
+// loop ran its four noise evaluations in every step the group of pixels marched: up to
+// 21 evaluations a pixel where 9 are needed (docs/notebook.md, "twelfth pass").
 bool surface_march(vec3 o, vec3 d, float outside, float inside, out float t)
 {
     float a = outside;
     float ga = surface_gap(o, d, a);
+    float b = a;
+    float gb = ga;
+    bool crossed = false;
     for (int i = 1; i <= SURFACE_MARCH; ++i) {
-        float b = mix(outside, inside, float(i) / float(SURFACE_MARCH));
-        float gb = surface_gap(o, d, b);
+        b = mix(outside, inside, float(i) / float(SURFACE_MARCH));
+        gb = surface_gap(o, d, b);
         if (gb <= 0.0) {
-            t = surface_refine(o, d, a, ga, b, gb);
-            return true;
+            crossed = true;
+            break;
         }
         a = b;
         ga = gb;
     }
-    t = a;
-    return false;
+    // A ray that never crossed keeps its last point; the refinement's result is then not
+    // used (refining a bracket without a crossing divides by a gap that may be zero).
+    t = crossed ? surface_refine(o, d, a, ga, b, gb) : a;
+    return crossed;
 }
 
 // The surface point in the direction of the ray's closest approach to the centre (at
