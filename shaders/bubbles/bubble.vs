@@ -62,8 +62,7 @@ void main()
         p = Vertex;
         n = Normal;
     } else {
-        p = wobbled(q);
-        n = wobbled_normal(q);
+        p = wobbled_with_normal(q, n);
     }
     LocalPosition = q;
 #ifdef FACE_MESH
@@ -73,8 +72,9 @@ void main()
     vec3 far = ray_exit(eye, d, length(p));
     far = ray_exit(eye, d, 1.0 + wobble(far));
     FarLocalPosition = far;
-    FarWorldPosition = (World * vec4(wobbled(far), 1.0)).xyz;
-    FarNormal = wobbled_normal(far);
+    vec3 far_normal;
+    FarWorldPosition = (World * vec4(wobbled_with_normal(far, far_normal), 1.0)).xyz;
+    FarNormal = far_normal;
     FarFilmNm = Mode == MODE_PHYSICAL ? film_thickness(far) : 0.0;
 #endif
     WorldPosition = (World * vec4(p, 1.0)).xyz;

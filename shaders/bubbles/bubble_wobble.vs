@@ -15,8 +15,7 @@ out vec3 WobbledNormal; // bubble space
 void main()
 {
     vec3 q = normalize(Vertex);
-    WobbledVertex = wobbled(q);
-    WobbledNormal = wobbled_normal(q);
+    WobbledVertex = wobbled_with_normal(q, WobbledNormal);
     // Nothing is rasterised (GL_RASTERIZER_DISCARD).
     gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
 }

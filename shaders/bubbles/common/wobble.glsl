@@ -65,22 +65,36 @@ vec3 wobbled(vec3 q)
     return q * (1.0 + wobble(q));
 }
 
-// The bubble-local normal of the wobbled surface at the unit direction q. The surface
-// is the zero set of G(p) = |p| - 1 - W(p / |p|), W the wobble as a function of the
-// point (wobble(q) above, its noise's gradient exact: simplex_noise.glsl); at
-// p = q (1 + W) the gradient of G is q - (∇W - q (q . ∇W)) / (1 + W). One noise
-// evaluation, where a finite difference took three and was off by its step.
-vec3 wobbled_normal(vec3 q)
+// The wobbled point at the unit direction q, and (out) the bubble-local normal of the
+// wobbled surface there. The surface is the zero set of G(p) = |p| - 1 - W(p / |p|), W
+// the wobble as a function of the point (wobble(q) above, its noise's gradient exact:
+// simplex_noise.glsl); at p = q (1 + W) the gradient of G is
+// q - (∇W - q (q . ∇W)) / (1 + W). One noise evaluation for both, where a finite
+// difference took three and was off by its step. The point is wobbled(q)'s bit for bit:
+// snoise_gradient's value is snoise's, by the same operations. The vertex stages need
+// both at each vertex; taking them from one evaluation halves their noise, which
+// llvmpipe runs on the thread that issues the draws.
+vec3 wobbled_with_normal(vec3 q, out vec3 normal)
 {
     if (ModalShape) {
         vec3 g;
         float w = modal_offset(q, g);
-        return normalize(q - (g - q * dot(q, g)) / (1.0 + w));
+        normal = normalize(q - (g - q * dot(q, g)) / (1.0 + w));
+        return q * (1.0 + w);
     }
     float a = clamp(WobbleAmplitude, 0.0, MAX_WOBBLE);
     vec3 noise_gradient;
     float angle = WOBBLE_WAVES * snoise_gradient(q * WobbleFrequency + NoiseOffset, noise_gradient) + WobblePhase;
     float w = a * sin(angle);
     vec3 g = (a * cos(angle) * WOBBLE_WAVES * WobbleFrequency) * noise_gradient;
-    return normalize(q - (g - q * dot(q, g)) / (1.0 + w));
+    normal = normalize(q - (g - q * dot(q, g)) / (1.0 + w));
+    return q * (1.0 + w);
+}
+
+// The normal alone (the fragment stage of the exact surface, at its hit).
+vec3 wobbled_normal(vec3 q)
+{
+    vec3 normal;
+    wobbled_with_normal(q, normal);
+    return normal;
 }
