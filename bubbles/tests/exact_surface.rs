@@ -101,3 +101,85 @@ fn the_exact_surface_is_the_same_on_every_shell_tessellation() {
         assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
     }
 }
+
+/// The scene with the exact surface and one bubble where `center` and `radius` put it,
+/// seen from `eye` toward `target`, at t = 3 s; drawn as its silhouette's polygon (as
+/// the main view draws it) or, with `shell`, as the finest shell.
+fn render_one(
+    ctx: &framework::HeadlessContext,
+    (center, radius): (glam::Vec3, f32),
+    (eye, target): (glam::Vec3, glam::Vec3),
+    shell: bool,
+) -> image::RgbaImage {
+    let mut s = scene(true);
+    s.bubbles.truncate(1);
+    s.bubbles[0].center = center;
+    s.bubbles[0].radius = radius;
+    s.bubbles[0].drift = glam::Vec3::ZERO;
+    (s.camera.position, s.camera.target) = (eye, target);
+    render(ctx, s, shell.then_some(FINEST_LOD))
+}
+
+/// A bubble half sunk into the floor. Its silhouette's polygon lies in front of the
+/// whole bubble, so the depth test passes it over the floor; the fragment stage's test
+/// of each hit against the scene's depth is what hides the walls below the floor. The
+/// finest shell follows the surface to a percent of its radius and shows what the depth
+/// test does to the surface itself; the two may differ only on the thin band where the
+/// floor cuts the walls. Without the hit's test every pixel of the bubble below the
+/// floor differs (128 px here, with the hit's test edited out).
+#[test]
+fn a_wall_behind_the_floor_is_hidden_though_its_polygon_is_in_front() {
+    let bubble = (glam::Vec3::new(0.8, 0.1, 0.0), 0.7);
+    let camera = (
+        glam::Vec3::new(0.0, 1.9, 6.8),
+        glam::Vec3::new(0.0, 0.8, 0.0),
+    );
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let polygon = render_one(&ctx, bubble, camera, false);
+        let shell = render_one(&ctx, bubble, camera, true);
+        let name = backend_name(backend);
+        let dir = output_dir();
+        polygon
+            .save(dir.join(format!("sunk_bubble_polygon_{name}.png")))
+            .unwrap();
+        shell
+            .save(dir.join(format!("sunk_bubble_shell_{name}.png")))
+            .unwrap();
+        let moved = differing(&polygon, &shell);
+        println!("{backend:?}: polygon against the finest shell, a bubble in the floor: {moved} px differ by more than 4 levels");
+        assert!(moved <= 40, "{backend:?}: {moved} px");
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}
+
+/// An eye inside a bubble (the fly camera can go there): the polygon cannot be made,
+/// and the bubble is drawn over the whole view, where each pixel finds the wall in
+/// front of it; the same image as the shell's, whose back faces the eye sees from
+/// inside.
+#[test]
+fn an_eye_inside_a_bubble_sees_its_wall_all_round() {
+    let bubble = (glam::Vec3::new(0.0, 1.8, 0.0), 1.05);
+    let camera = (
+        glam::Vec3::new(0.1, 1.85, 0.05),
+        glam::Vec3::new(0.0, 1.7, -5.0),
+    );
+    for backend in BACKENDS {
+        let ctx = context(backend);
+        let polygon = render_one(&ctx, bubble, camera, false);
+        let shell = render_one(&ctx, bubble, camera, true);
+        let moved = differing(&polygon, &shell);
+        let plain = render_one(&ctx, (glam::Vec3::new(0.0, 30.0, 0.0), 0.1), camera, false);
+        let film = differing(&polygon, &plain);
+        println!(
+            "{backend:?}: inside a bubble, polygon against shell {moved} px, against no bubble {film} px"
+        );
+        let all = (polygon.width() * polygon.height()) as usize;
+        assert!(moved <= 10, "{backend:?}: {moved} px");
+        assert!(
+            film * 2 > all,
+            "{backend:?}: the wall covers only {film} of {all} px"
+        );
+        assert_eq!(ctx.gl_error_count(), 0, "{backend:?}");
+    }
+}

@@ -41,6 +41,7 @@
 #include "../framework/common/point_light.glsl"
 #include "common/thin_film.glsl"
 #include "../framework/common/views_fragment.glsl"
+#include "../framework/common/depth.glsl"
 // Included whatever the defines: an #include inside an inactive #if would take the
 // #line that follows it along, and the compiler's line numbers after it would be wrong.
 #include "common/lamp_correction.glsl"
@@ -68,6 +69,16 @@ uniform float FilmWeight;
 uniform float FilmTint;
 uniform mat4 World;                 // automatic
 uniform mat4 WorldInverseTranspose; // automatic
+#ifndef FACE_MESH
+// Drawn as the polygon around the silhouette (bubble.vs), which lies in front of the
+// whole bubble: the depth test against the opaque scene passed it wherever the scene is
+// farther than the bubble's nearest point, and the hit is tested here against that
+// depth (the G-buffer's, which the target shares and nothing writes while bubbles are
+// drawn), as the test would test the surface itself.
+uniform int Silhouette;
+uniform sampler2D SceneDepth;
+uniform mat4 WorldViewProjection PER_VIEW; // automatic
+#endif
 
 in vec3 WorldPosition;
 in vec3 WorldNormal;
@@ -203,6 +214,13 @@ void main()
         missed = !surface_hit(ViewPosition THIS_VIEW, WorldPosition, gl_FrontFacing, hit);
         q = normalize(hit);
         position = (World * vec4(hit, 1.0)).xyz;
+#ifndef FACE_MESH
+        // Behind the opaque scene (the depth test's GL_GREATER with reversed-Z, at the
+        // hit): as missed.
+        vec4 clip = WorldViewProjection THIS_VIEW * vec4(hit, 1.0);
+        float scene = texelFetch(SceneDepth, ivec2(gl_FragCoord.xy), 0).r;
+        missed = missed || (Silhouette != 0 && !(ndc_to_depth(clip.z / clip.w) > scene));
+#endif
     }
     vec3 n = ExactSurface
         ? normalize(mat3(WorldInverseTranspose) * wobbled_normal(q))

@@ -1,7 +1,9 @@
 // A bubble: a unit sphere (scaled by the node to its radius) whose vertices wobble along
-// the normal (common/wobble.glsl, report section 2.2). With ExactSurface the mesh is
-// only a shell around the surface (radius ShellRadius, no wobble): the fragment stage
-// finds the surface itself (common/surface_hit.glsl). With PreWobbled (a bubble drawn
+// the normal (common/wobble.glsl, report section 2.2). With ExactSurface the fragment
+// stage finds the surface itself (common/surface_hit.glsl), and what is drawn only
+// decides which pixels look for it: in the main view the polygon around the bubble's
+// silhouette (Silhouette; its corners placed by the CPU, bubbles/src/render/silhouette.rs),
+// elsewhere the mesh as a shell around the surface (radius ShellRadius, no wobble). With PreWobbled (a bubble drawn
 // into a cube face, FACE_MESH) the mesh was wobbled once this frame (bubble_wobble.vs):
 // Vertex and Normal are the wobbled ones, and the draw, of the near wall alone, also
 // carries the far wall behind each vertex (FarLocalPosition: bubble.fs shades both walls
@@ -20,6 +22,12 @@ uniform mat4 WorldViewProjection PER_VIEW; // automatic (per view when layered)
 // ExactSurface: the fragment stage finds the surface and its normal, draw the shell;
 // PreWobbled: the mesh is already wobbled (common/bubble_variant.glsl).
 uniform float ShellRadius;          // in radii: just outside the wobble's reach (CPU, per mesh)
+#ifndef FACE_MESH
+// Per draw: 1 when the draw is the silhouette's polygon, whose vertex k goes to corner k
+// (bubble-local); 0 for a shell (the program's default).
+uniform int Silhouette;
+uniform vec3 SilhouetteCorner[6];
+#endif
 
 out vec3 WorldPosition;
 out vec3 WorldNormal;
@@ -57,7 +65,11 @@ void main()
     vec3 n = vec3(0.0);
     // Branches, not selects: the noise must not be evaluated where it is not used.
     if (ExactSurface) {
+#ifdef FACE_MESH
         p = q * ShellRadius;
+#else
+        p = Silhouette != 0 ? SilhouetteCorner[gl_VertexID % 6] : q * ShellRadius;
+#endif
     } else if (PreWobbled) {
         p = Vertex;
         n = Normal;

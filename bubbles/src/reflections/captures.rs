@@ -167,6 +167,7 @@ impl Reflections {
             pipelines: &ctx.bubbles.pipelines,
             sidedness: ctx.bubbles.sidedness,
             lamps: None,
+            silhouettes: None,
         };
         let started = ctx.timing.is_some().then(|| {
             ctx.gpu.renderer.finish();

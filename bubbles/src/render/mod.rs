@@ -8,4 +8,5 @@ pub mod memory;
 pub mod mode;
 pub mod ordering;
 pub mod pass_timer;
+pub mod silhouette;
 pub mod tessellation;

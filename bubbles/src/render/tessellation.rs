@@ -10,12 +10,16 @@
 //! off the default frame at 640×360, and the bench's bubble-pixel error up by 0.0006
 //! seeded, 0.0002 busy; not taken.)
 //!
-//! With the exact surface the mesh is only a shell that the ray cast starts from, and
-//! the image is the same on every shell (a GL test), so the shell is always the
-//! coarsest sphere, [`SHELL_LOD`]. Its triangles are what llvmpipe pays for: it shades
-//! a triangle's fragments in 4×4 blocks, so a triangle of a few pixels costs a block or
-//! more of ray casts; the default frame at 640×360 was about a fifth faster with the
-//! 12×6 shell than with shells tessellated by screen size, its image within 1 level.
+//! With the exact surface the main view draws no sphere at all but the polygon around
+//! the bubble's silhouette (`render/silhouette.rs`); a mesh is then only a shell that
+//! the ray cast starts from where a polygon is not drawn (bubbles drawn into faces with
+//! the exact surface, and a tessellation forced to show the shell's), and the image is
+//! the same on every shell (a GL test), so the shell is always the coarsest sphere,
+//! [`SHELL_LOD`]. Triangles are what llvmpipe pays for: it shades a triangle's
+//! fragments in blocks, so the blocks along each edge run the ray cast once for each
+//! triangle they touch; the default frame at 640×360 was about a fifth faster with the
+//! 12×6 shell than with shells tessellated by screen size, its image within 1 level,
+//! and the window's bubble pass 0.75× with the polygon instead of the 12×6 shell.
 
 use crate::render::bubble::shell_radius;
 use framework::{shapes, Gl, VertexArray};
@@ -57,9 +61,11 @@ pub fn projected_radius(focal: f32, r: f32, d: f32) -> f32 {
     }
 }
 
-/// The sphere at every level of [`LODS`], made once.
+/// The sphere at every level of [`LODS`], made once, and the polygon the main view
+/// draws a bubble with the exact surface as (`render/silhouette.rs`).
 pub struct Tessellations {
     meshes: Vec<Rc<VertexArray>>,
+    silhouette: VertexArray,
     /// Each level's triangle indices (a wobbled copy is drawn with them).
     indices: Vec<Vec<u32>>,
 }
@@ -76,7 +82,16 @@ impl Tessellations {
             .map(|m| VertexArray::from_mesh(gl, m).map(Rc::new))
             .collect::<framework::Result<Vec<_>>>()?;
         let indices = spheres.into_iter().map(|m| m.indices).collect();
-        Ok(Tessellations { meshes, indices })
+        Ok(Tessellations {
+            meshes,
+            silhouette: crate::render::silhouette::mesh(gl)?,
+            indices,
+        })
+    }
+
+    /// The polygon the main view draws a bubble with the exact surface as.
+    pub fn silhouette(&self) -> &VertexArray {
+        &self.silhouette
     }
 
     /// An empty vertex array for a wobbled copy of `lod` (position and normal per

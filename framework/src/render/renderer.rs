@@ -192,6 +192,43 @@ impl Renderer {
         }
     }
 
+    /// Copies `source`'s depth into the open pass's target, which must have the same
+    /// size and depth format: a snapshot that a later pass samples while the original
+    /// stays attached to its target for the depth test. (Sampling the attached texture
+    /// itself, with depth writes off, cost the bubbles' pass on llvmpipe more than twice
+    /// what the copy and the test of the copy do: docs/notebook.md, "twelfth pass".)
+    ///
+    /// # Panics
+    /// Outside a pass, or when the sizes differ.
+    pub fn copy_depth_from(&mut self, source: &crate::RenderTarget) {
+        assert!(self.in_pass, "copy_depth_from outside a pass");
+        let (w, h) = self.size;
+        assert_eq!(
+            (source.width(), source.height()),
+            (w, h),
+            "copy_depth_from: '{}' is not the target's size",
+            source.name()
+        );
+        let gl = &self.gl;
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(source.raw()));
+            let (w, h) = (w as i32, h as i32);
+            gl.blit_framebuffer(
+                0,
+                0,
+                w,
+                h,
+                0,
+                0,
+                w,
+                h,
+                glow::DEPTH_BUFFER_BIT,
+                glow::NEAREST,
+            );
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, self.target);
+        }
+    }
+
     /// Ends the pass begun last.
     ///
     /// # Panics

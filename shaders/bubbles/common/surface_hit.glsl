@@ -4,12 +4,15 @@
 // Why: the wobble (common/wobble.glsl) ripples: its slope reaches about 1 and a flat
 // triangle of the 48×24 mesh misses the surface by up to 5 % of the radius, even the
 // 96×48 mesh by 2 % (docs/reflections.md, *The exact surface*). The outline and the rim, where
-// the bubble is brightest, are then a few pixels off. With ExactSurface the mesh is not
-// the surface but a shell around it: a sphere of radius ShellRadius, just outside the
-// wobble's reach, so it covers every pixel the surface can cover. Each fragment of the
-// shell walks its ray to the surface
+// the bubble is brightest, are then a few pixels off. With ExactSurface what is drawn is
+// not the surface but something that covers every pixel the surface can cover: in the
+// main view a polygon around the silhouette of the sphere the wobble stays inside
+// (bubble.vs, bubbles/src/render/silhouette.rs), in a cube face a shell, a sphere of
+// radius ShellRadius just outside the wobble's reach. Each of its fragments walks its
+// ray to the surface
 //   g(t) = |o + t d| - (1 + wobble(normalize(o + t d))) = 0     (bubble-local, unit radius)
-// and a ray that never gets inside is discarded.
+// and a ray that never gets inside is discarded. Only the ray through the fragment is
+// used, never the point drawn, so the image does not depend on what was drawn.
 //
 // The surface lies between the spheres of radius 1 - a and 1 + a (a the wobble's
 // amplitude). A ray that misses the outer one is discarded at once. Otherwise the ray

@@ -22,6 +22,16 @@ float depth_to_ndc(float window_depth)
 #endif
 }
 
+// The window-space depth of an NDC depth (what the depth test compares).
+float ndc_to_depth(float ndc_z)
+{
+#if CLIP_ZERO_TO_ONE
+    return ndc_z;
+#else
+    return ndc_z * 0.5 + 0.5;
+#endif
+}
+
 // The NDC depth of the far plane, where the sky is.
 #define NDC_FAR 0.0
 

@@ -2,6 +2,8 @@
 
 use super::*;
 use crate::reflections::lamp_history::FaceLamps;
+use crate::render::bubble::MAX_WOBBLE;
+use crate::render::silhouette;
 use framework::resources::{CubeMap, Uniforms};
 
 /// A cube map of `size`² faces, cleared to black: `relightable`, with a G-buffer of its
@@ -80,6 +82,42 @@ pub(crate) struct BubbleDraw<'a> {
     /// The main view's, with the lamp correction: the pipelines without it, and per
     /// bubble whether its map needs it (`Reflections::lamps_changed`).
     pub lamps: Option<(&'a BubblePipelines, &'a [bool])>,
+    /// The main view's, with the exact surface: each bubble drawn as the polygon
+    /// around its silhouette.
+    pub silhouettes: Option<Silhouettes<'a>>,
+}
+
+/// Bubbles with the exact surface drawn as the polygon around their silhouette
+/// (`render/silhouette.rs`) rather than their shell: the polygon's mesh, the view it is
+/// made for, and the scene's depth, which the fragment stage tests each hit against.
+#[derive(Clone, Copy)]
+pub(crate) struct Silhouettes<'a> {
+    pub mesh: &'a framework::VertexArray,
+    pub view: &'a CameraView,
+    pub depth: &'a Rc<framework::Texture>,
+}
+
+impl Silhouettes<'_> {
+    /// The uniforms that draw `bubble` as its polygon (`bubble.vs`: `Silhouette`,
+    /// `SilhouetteCorner`; `bubble.fs`: `SceneDepth`), or `None` where the polygon is
+    /// not made (a view that is not a perspective one): the bubble's shell is drawn.
+    fn uniforms(&self, world: &World, bubble: &Bubble) -> Option<Uniforms> {
+        let to_world = world.world_matrix(bubble.node);
+        let amplitude = bubble.settings.wobble_amplitude.clamp(0.0, MAX_WOBBLE);
+        // The sphere the ray cast starts on (surface_hit.glsl's outer sphere).
+        let reach = bubble.settings.radius * (1.0 + amplitude + 1e-3);
+        let corners = silhouette::corners(self.view, to_world.w_axis.truncate(), reach)?;
+        let to_local = to_world.inverse();
+        let local: Vec<Vec3> = corners
+            .iter()
+            .map(|&c| to_local.transform_point3(c))
+            .collect();
+        let mut u = Uniforms::new();
+        u.set("Silhouette", 1)
+            .set("SilhouetteCorner", local)
+            .set("SceneDepth", self.depth.clone());
+        Some(u)
+    }
 }
 
 impl BubbleDraw<'_> {
@@ -178,11 +216,19 @@ pub(crate) fn draw_bubbles_except(
             }
             None => how.main_draws(i),
         };
+        let silhouette = match (wobbled, face, how.silhouettes) {
+            (None, None, Some(s)) => s.uniforms(world, &bubbles[i]).map(|u| (s.mesh, u)),
+            _ => None,
+        };
         for pipeline in pipelines {
             r.apply_pipeline(pipeline);
-            let draw = match wobbled {
-                Some(((_, mesh), _)) => Draw::node_as(world, node, mesh, views),
-                None => Draw::node(world, node, views),
+            let draw = match (wobbled, &silhouette) {
+                (Some(((_, mesh), _)), _) => Draw::node_as(world, node, mesh, views),
+                (None, Some((mesh, u))) => {
+                    r.apply_uniforms(u);
+                    Draw::node_as(world, node, mesh, views)
+                }
+                (None, None) => Draw::node(world, node, views),
             };
             if r.draw(draw)? {
                 draws += 1;

@@ -408,7 +408,25 @@ impl BubblesApp {
 
     /// The bubbles far to near over the main view's HDR image.
     fn draw_main_bubbles(&mut self, view: &CameraView, hdr: &RenderTarget) -> Result<(), Error> {
+        // With the exact surface, unless a tessellation is forced (to show the shell's),
+        // each bubble is drawn as the polygon around its silhouette, its hits tested
+        // against the depth the HDR target shares with the G-buffer.
+        let exact = self.bubbles.pipelines.variant.surface == DrawnSurface::Exact;
+        let silhouettes = exact && self.bubbles.forced_lod.is_none();
+        let depth = match silhouettes {
+            true => self.scene_depth(hdr)?,
+            false => None,
+        };
+        let silhouettes = match &depth {
+            Some(depth) => Some(Silhouettes {
+                mesh: self.bubbles.meshes.silhouette(),
+                view,
+                depth,
+            }),
+            _ => None,
+        };
         let how = BubbleDraw {
+            silhouettes,
             pipelines: &self.bubbles.pipelines,
             sidedness: self.bubbles.sidedness,
             lamps: self
@@ -427,6 +445,37 @@ impl BubblesApp {
         )?;
         self.gpu.renderer.end_pass();
         Ok(())
+    }
+
+    /// A copy of `hdr`'s depth (the G-buffer's, after the opaque scene), made now for
+    /// the bubbles' fragment stage to sample; `None` when `hdr` has no 2D depth.
+    fn scene_depth(&mut self, hdr: &RenderTarget) -> Result<Option<Rc<framework::Texture>>, Error> {
+        let Some(framework::Attachment::Texture(depth)) = hdr.depth() else {
+            return Ok(None);
+        };
+        let size = (depth.width(), depth.height());
+        let fits = |t: &RenderTarget| {
+            (t.width(), t.height()) == size
+                && t.depth().is_some_and(|d| d.format() == depth.format())
+        };
+        if !self.images.scene_depth.as_ref().is_some_and(fits) {
+            let gl = self.gpu.renderer.gl().clone();
+            self.images.scene_depth = Some(RenderTarget::depth_only(
+                &gl,
+                "scene depth",
+                size.0,
+                size.1,
+                depth.format(),
+            )?);
+        }
+        let copy = self.images.scene_depth.as_ref().expect("made above");
+        self.gpu.renderer.begin_pass(copy, ClearAction::LOAD);
+        self.gpu.renderer.copy_depth_from(hdr);
+        self.gpu.renderer.end_pass();
+        Ok(match copy.depth() {
+            Some(framework::Attachment::Texture(t)) => Some(t.clone()),
+            _ => None,
+        })
     }
 
     /// The tone map of `frame`'s HDR image into `to`.

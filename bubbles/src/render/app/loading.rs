@@ -92,6 +92,9 @@ pub fn load_bubble_program(
     }
     let program = ShaderProgram::load(gl, dir, "bubbles/bubble", &defines)?;
     look.apply(&program);
+    // A draw is a shell unless it says it is a silhouette's polygon (`draw.rs`); the
+    // value a program keeps from its last draw must not carry over to the next.
+    program.set_uniform("Silhouette", 0);
     Ok(program)
 }
 

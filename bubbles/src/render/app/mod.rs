@@ -55,7 +55,7 @@ mod physical;
 use crate::reflections::captures::Surroundings;
 use crate::reflections::planning::ProbePlan;
 use crate::reflections::state::{LevelMesh, Reflections};
-use draw::{draw_bubbles, BubbleDraw};
+use draw::{draw_bubbles, BubbleDraw, Silhouettes};
 pub use live::live_change;
 pub use loading::{
     film_table_texture, load_bubble_program, load_gradient, load_shipped_gradient,
@@ -196,6 +196,7 @@ impl BubblesApp {
             tonemapped: None,
             fxaa: None,
             seen: None,
+            scene_depth: None,
         };
         let mut app = BubblesApp {
             scene,
@@ -407,5 +408,6 @@ impl BubblesApp {
         self.images.image = None;
         self.images.backdrop = None;
         self.images.tonemapped = None;
+        self.images.scene_depth = None;
     }
 }

@@ -90,6 +90,9 @@ pub(crate) struct Images {
     pub fxaa: Option<Fxaa>,
     /// The part of the output anyone sees (`BubblesApp::shade_only`); `None`: all of it.
     pub seen: Option<Region>,
+    /// With the exact surface: a copy of the main view's depth after the opaque scene,
+    /// which the bubbles drawn as their silhouettes test their hits against.
+    pub scene_depth: Option<RenderTarget>,
 }
 
 /// What the last frame did.
