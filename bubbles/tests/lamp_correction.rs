@@ -5,7 +5,7 @@
 //! without the correction, on both backends; a fresh map is the map itself, bit for bit.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{ReflectionSettings, Surface};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::mode::RenderMode;
 use framework::scene::Light;
@@ -24,6 +24,9 @@ fn still(capture_once: bool, lamp_correction: bool) -> Scene {
     s.bubbles[0].drift = Vec3::ZERO;
     let policy = if capture_once { "off" } else { "every-frame" };
     s.reflections = ReflectionSettings::preset(policy, 64).unwrap();
+    // The report's mesh in both, so that captured once and every frame differ in
+    // staleness alone (`off`'s own surface is the exact one).
+    s.reflections.surface = Surface::Mesh;
     s.reflections.corrections.lamps = lamp_correction;
     s
 }

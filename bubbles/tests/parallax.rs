@@ -4,7 +4,7 @@
 //! capture, with and without the correction, on both backends.
 
 use bubbles::cli::scene::{self, Scene};
-use bubbles::reflections::settings::ReflectionSettings;
+use bubbles::reflections::settings::{ReflectionSettings, Surface};
 use bubbles::render::app::BubblesApp;
 use bubbles::render::mode::RenderMode;
 use framework::HeadlessContext;
@@ -22,6 +22,9 @@ fn drifting(capture_once: bool, parallax_correction: bool) -> Scene {
     s.bubbles[0].drift = Vec3::new(1.2, 0.6, 1.2);
     let policy = if capture_once { "off" } else { "every-frame" };
     s.reflections = ReflectionSettings::preset(policy, 64).unwrap();
+    // The report's mesh in both, so that captured once and every frame differ in
+    // staleness alone (`off`'s own surface is the exact one).
+    s.reflections.surface = Surface::Mesh;
     s.reflections.corrections.parallax = parallax_correction;
     s
 }

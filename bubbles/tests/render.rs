@@ -203,7 +203,8 @@ fn the_bubbles_draw_with_a_program_specialised_for_their_settings() {
     use bubbles::render::app::DrawnSurface;
     let ctx = context(BACKENDS[0]);
     for (preset, surface) in [
-        ("off", DrawnSurface::Mesh),
+        ("every-frame", DrawnSurface::Mesh),
+        ("off", DrawnSurface::Exact),
         ("adaptive", DrawnSurface::Exact),
     ] {
         let mut scene = small_scene();

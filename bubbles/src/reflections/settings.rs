@@ -193,9 +193,14 @@ pub const PRESETS: [&str; 4] = ["every-frame", "reference", "off", "adaptive"];
 
 impl ReflectionSettings {
     /// A named preset: `every-frame` (the report's scheme at `face_size`), `reference`
-    /// (the same at 512² with the exact surface), `off` (captured once) or `adaptive`
-    /// (the demo's default; layered capture where the driver has it). The first three
-    /// capture in six passes, as the report did.
+    /// (the same at 512² with the exact surface), `off` (captured once, the exact
+    /// surface) or `adaptive` (the demo's default; layered capture where the driver has
+    /// it). The first three capture in six passes, as the report did.
+    ///
+    /// `off` draws the exact surface, as `adaptive` does: drawn as the polygon around
+    /// its silhouette it costs less than the report's 48×24 mesh (whose 2 304 triangles
+    /// a wall were most of that frame's bubbles on llvmpipe) and is closer to the truth,
+    /// and `off` against `adaptive` is then what live reflections cost, like for like.
     pub fn preset(name: &str, face_size: u32) -> Result<Self, String> {
         let every = ReflectionSettings {
             faces: FaceSize::Fixed(face_size),
@@ -212,6 +217,9 @@ impl ReflectionSettings {
             }),
             "off" => Ok(ReflectionSettings {
                 schedule: Schedule::Once,
+                surface: Surface::Exact {
+                    in_faces: FaceBubbles::WobbledMesh,
+                },
                 ..every
             }),
             "adaptive" => Ok(ReflectionSettings {
