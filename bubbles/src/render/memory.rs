@@ -128,6 +128,15 @@ impl MemoryEstimate {
             w * h * (VIEW_BYTES_PER_PIXEL + OUTPUT_BYTES_PER_PIXEL),
         );
         e.add_material(scene, "main view", w * h);
+        if r.exact_surface() {
+            // The copy of the depth the bubbles drawn as their silhouettes test their hits
+            // against (`render/app/frame.rs`), in the G-buffer depth's format.
+            let bytes = if scene.models.is_empty() { 4 } else { 8 };
+            e.add(
+                "main view's depth copy (the bubbles' hits)".into(),
+                w * h * bytes,
+            );
+        }
         // Each bubble's wobbled copy of its mesh for the cube faces: position and normal
         // per vertex, (segments + 1) × (rings + 1) vertices, at the level of the
         // bubble's size in a face — finer than the default 48×24 only where it spans
@@ -292,6 +301,7 @@ pub fn check_limits(scene: &Scene, caps: &Capabilities) -> Result<(), Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reflections::settings::{FaceBubbles, ReflectionSettings, Surface};
 
     #[test]
     fn sizes_follow_the_formats() {
@@ -365,6 +375,18 @@ mod tests {
                 .total(),
             MemoryEstimate::first_frame(&plain, 6, false).total()
         );
+    }
+
+    #[test]
+    fn the_exact_surface_adds_the_depth_copy_its_hits_are_tested_against() {
+        let mut s = crate::cli::scene::load_default().unwrap();
+        s.reflections = ReflectionSettings::preset("every-frame", 128).unwrap();
+        let mesh = MemoryEstimate::first_frame(&s, 0, false).total();
+        s.reflections.surface = Surface::Exact {
+            in_faces: FaceBubbles::Exact,
+        };
+        let exact = MemoryEstimate::first_frame(&s, 0, false).total();
+        assert_eq!(exact - mesh, 640 * 360 * 4);
     }
 
     #[test]

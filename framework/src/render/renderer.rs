@@ -163,33 +163,7 @@ impl Renderer {
     /// # Panics
     /// Outside a pass, or if `source` is not the open target's size.
     pub fn copy_colour_from(&mut self, source: &crate::RenderTarget) {
-        assert!(self.in_pass, "copy_colour_from outside a pass");
-        let (w, h) = self.size;
-        assert_eq!(
-            (source.width(), source.height()),
-            (w, h),
-            "copy_colour_from: '{}' is not the target's size",
-            source.name()
-        );
-        let gl = &self.gl;
-        unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(source.raw()));
-            gl.read_buffer(glow::COLOR_ATTACHMENT0);
-            let (w, h) = (w as i32, h as i32);
-            gl.blit_framebuffer(
-                0,
-                0,
-                w,
-                h,
-                0,
-                0,
-                w,
-                h,
-                glow::COLOR_BUFFER_BIT,
-                glow::NEAREST,
-            );
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, self.target);
-        }
+        self.blit_from(source, "copy_colour_from", glow::COLOR_BUFFER_BIT);
     }
 
     /// Copies `source`'s depth into the open pass's target, which must have the same
@@ -201,30 +175,28 @@ impl Renderer {
     /// # Panics
     /// Outside a pass, or when the sizes differ.
     pub fn copy_depth_from(&mut self, source: &crate::RenderTarget) {
-        assert!(self.in_pass, "copy_depth_from outside a pass");
+        self.blit_from(source, "copy_depth_from", glow::DEPTH_BUFFER_BIT);
+    }
+
+    /// Blits the buffers of `mask` from `source` (colour: its first attachment) into the
+    /// open pass's target, the same size.
+    fn blit_from(&mut self, source: &crate::RenderTarget, caller: &str, mask: u32) {
+        assert!(self.in_pass, "{caller} outside a pass");
         let (w, h) = self.size;
         assert_eq!(
             (source.width(), source.height()),
             (w, h),
-            "copy_depth_from: '{}' is not the target's size",
+            "{caller}: '{}' is not the target's size",
             source.name()
         );
         let gl = &self.gl;
         unsafe {
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(source.raw()));
+            if mask == glow::COLOR_BUFFER_BIT {
+                gl.read_buffer(glow::COLOR_ATTACHMENT0);
+            }
             let (w, h) = (w as i32, h as i32);
-            gl.blit_framebuffer(
-                0,
-                0,
-                w,
-                h,
-                0,
-                0,
-                w,
-                h,
-                glow::DEPTH_BUFFER_BIT,
-                glow::NEAREST,
-            );
+            gl.blit_framebuffer(0, 0, w, h, 0, 0, w, h, mask, glow::NEAREST);
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, self.target);
         }
     }

@@ -410,7 +410,7 @@ impl BubblesApp {
     fn draw_main_bubbles(&mut self, view: &CameraView, hdr: &RenderTarget) -> Result<(), Error> {
         // With the exact surface, unless a tessellation is forced (to show the shell's),
         // each bubble is drawn as the polygon around its silhouette, its hits tested
-        // against the depth the HDR target shares with the G-buffer.
+        // against a copy of the depth the HDR target shares with the G-buffer.
         let exact = self.bubbles.pipelines.variant.surface == DrawnSurface::Exact;
         let silhouettes = exact && self.bubbles.forced_lod.is_none();
         let depth = match silhouettes {
