@@ -73,8 +73,8 @@ uniform mat4 WorldInverseTranspose; // automatic
 // Drawn as the polygon around the silhouette (bubble.vs), which lies in front of the
 // whole bubble: the depth test against the opaque scene passed it wherever the scene is
 // farther than the bubble's nearest point, and the hit is tested here against that
-// depth (the G-buffer's, which the target shares and nothing writes while bubbles are
-// drawn), as the test would test the surface itself.
+// depth (SceneDepth: a copy of the G-buffer's made before the bubbles are drawn,
+// bubbles/src/render/app/frame.rs), as the test would test the surface itself.
 uniform int Silhouette;
 uniform sampler2D SceneDepth;
 uniform mat4 WorldViewProjection PER_VIEW; // automatic

@@ -2,8 +2,9 @@
 // the normal (common/wobble.glsl, report section 2.2). With ExactSurface the fragment
 // stage finds the surface itself (common/surface_hit.glsl), and what is drawn only
 // decides which pixels look for it: in the main view the polygon around the bubble's
-// silhouette (Silhouette; its corners placed by the CPU, bubbles/src/render/silhouette.rs),
-// elsewhere the mesh as a shell around the surface (radius ShellRadius, no wobble). With PreWobbled (a bubble drawn
+// silhouette (Silhouette; its corners placed by the CPU:
+// bubbles/src/render/silhouette.rs), elsewhere the mesh as a shell around the surface
+// (radius ShellRadius, no wobble). With PreWobbled (a bubble drawn
 // into a cube face, FACE_MESH) the mesh was wobbled once this frame (bubble_wobble.vs):
 // Vertex and Normal are the wobbled ones, and the draw, of the near wall alone, also
 // carries the far wall behind each vertex (FarLocalPosition: bubble.fs shades both walls
