@@ -31,6 +31,30 @@ const VS: &str = "void main()
 }
 ";
 
+/// The files of program `name` (the full-screen `VS` and `fs`) written into a folder of
+/// their own under the tests' output.
+fn program_files(folder: &str, name: &str, fs: &str) -> std::path::PathBuf {
+    let dir = output_dir().join(folder);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(format!("{name}.vs")), VS).unwrap();
+    std::fs::write(dir.join(format!("{name}.fs")), fs).unwrap();
+    dir
+}
+
+/// On `ctx`: a renderer, a 4×4 target, and program `name` loaded from `dir`.
+fn setup(
+    ctx: &framework::HeadlessContext,
+    dir: &std::path::Path,
+    name: &str,
+) -> (Renderer, RenderTarget, Rc<ShaderProgram>) {
+    let gl = ctx.gl();
+    let r = Renderer::new(ctx).unwrap();
+    let target =
+        RenderTarget::with_textures(gl, name, 4, 4, &[TextureFormat::Rgba16F], None).unwrap();
+    let program = ShaderProgram::load(gl, &SourceDir::disk(dir), name, "").unwrap();
+    (r, target, Rc::new(program))
+}
+
 /// The colour `program` draws over a 4×4 target.
 fn drawn(r: &mut Renderer, target: &RenderTarget, program: &Rc<ShaderProgram>) -> Vec4 {
     let pipeline = Pipeline::new(program.clone(), RenderState::fullscreen(), "tint");
@@ -44,17 +68,10 @@ fn drawn(r: &mut Renderer, target: &RenderTarget, program: &Rc<ShaderProgram>) -
 
 #[test]
 fn a_specialised_program_fixes_its_constants_and_shares_the_rest() {
-    let dir = output_dir().join("specialised_programs");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("tint.vs"), VS).unwrap();
-    std::fs::write(dir.join("tint.fs"), FS).unwrap();
+    let dir = program_files("specialised_programs", "tint", FS);
     for backend in BACKENDS {
         let ctx = context(backend);
-        let gl = ctx.gl();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let target =
-            RenderTarget::with_textures(gl, "tint", 4, 4, &[TextureFormat::Rgba16F], None).unwrap();
-        let base = Rc::new(ShaderProgram::load(gl, &SourceDir::disk(&dir), "tint", "").unwrap());
+        let (mut r, target, base) = setup(&ctx, &dir, "tint");
         base.set_uniform("Tint", Vec3::new(0.0, 0.0, 1.0));
         base.set_uniform("Gain", 0.5f32);
         let fixed = base.specialised("#define FIXED_TINT 1\n").unwrap();
@@ -109,17 +126,10 @@ void main() { Colour = vec4(Mode == 1 ? Tint : vec3(0.0, 1.0, 0.0), 1.0); }
 
 #[test]
 fn a_draw_is_shaded_by_the_variant_its_option_values_make() {
-    let dir = output_dir().join("program_options");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("mode.vs"), VS).unwrap();
-    std::fs::write(dir.join("mode.fs"), OPTION_FS).unwrap();
+    let dir = program_files("program_options", "mode", OPTION_FS);
     for backend in BACKENDS {
         let ctx = context(backend);
-        let gl = ctx.gl();
-        let mut r = Renderer::new(&ctx).unwrap();
-        let target =
-            RenderTarget::with_textures(gl, "mode", 4, 4, &[TextureFormat::Rgba16F], None).unwrap();
-        let base = Rc::new(ShaderProgram::load(gl, &SourceDir::disk(&dir), "mode", "").unwrap());
+        let (mut r, target, base) = setup(&ctx, &dir, "mode");
         base.set_uniform("Tint", Vec3::new(0.0, 0.0, 1.0));
         assert_eq!(base.options(), ["Mode"], "{backend:?}");
         let mut one = Uniforms::new();
